@@ -1,0 +1,139 @@
+//! Viewport, depth range, clip planes, hints, buffers, strings, flush/finish.
+
+use crate::context::Context;
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::state::{MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
+
+/// Largest viewport and framebuffer dimension (GL_MAX_VIEWPORT_DIMS, OSMESA_MAX_WIDTH).
+pub const MAX_VIEWPORT: i32 = 16384;
+
+impl Context {
+    pub(crate) fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        if w < 0 || h < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let v = &mut self.st.viewport;
+        v.x = x;
+        v.y = y;
+        v.w = w.min(MAX_VIEWPORT);
+        v.h = h.min(MAX_VIEWPORT);
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn depth_range(&mut self, n: f64, f: f64) -> GlResult {
+        let clamp = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+        self.st.viewport.near = clamp(n);
+        self.st.viewport.far = clamp(f);
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glClipPlane: the plane is stored in eye coordinates, p · M⁻¹ (§2.12).
+    pub(crate) fn clip_plane(&mut self, plane: u32, eq: [f64; 4]) -> GlResult {
+        let i = plane.wrapping_sub(gl::CLIP_PLANE0) as usize;
+        if i >= MAX_CLIP_PLANES {
+            return Err(GlError::InvalidEnum);
+        }
+        let inv = crate::matrix::inverse(self.mats.modelview.top()).unwrap_or(glam::Mat4::ZERO);
+        let inv = inv.as_dmat4();
+        // Row vector times matrix: e_j = Σ_i p_i · inv[j][i] (column j, row i).
+        let cols = inv.to_cols_array_2d();
+        let mut e = [0.0; 4];
+        for (j, col) in cols.iter().enumerate() {
+            e[j] = (0..4).map(|i| eq[i] * col[i]).sum();
+        }
+        self.st.transform.clip_planes[i] = e;
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn hint(&mut self, target: u32, mode: u32) -> GlResult {
+        if !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
+            return Err(GlError::InvalidEnum);
+        }
+        *self.st.hint.slot(target).ok_or(GlError::InvalidEnum)? = mode;
+        Ok(())
+    }
+
+    /// glDrawBuffer: a single-buffered OSMesa context draws to FRONT (= FRONT_LEFT);
+    /// buffers that do not exist give INVALID_OPERATION (§4.2.1).
+    pub(crate) fn draw_buffer(&mut self, b: u32) -> GlResult {
+        self.st.color.set_draw_buffer(check_buffer(b)?);
+        Ok(())
+    }
+
+    pub(crate) fn read_buffer(&mut self, b: u32) -> GlResult {
+        if b == gl::NONE {
+            return Err(GlError::InvalidOperation);
+        }
+        self.st.color.set_read_buffer(check_buffer(b)?);
+        Ok(())
+    }
+
+    pub(crate) fn active_texture(&mut self, t: u32) -> GlResult {
+        let u = t.wrapping_sub(gl::TEXTURE0) as usize;
+        if u >= MAX_TEXTURE_UNITS {
+            return Err(GlError::InvalidEnum);
+        }
+        self.st.active_texture = u;
+        Ok(())
+    }
+
+    /// glClientActiveTexture.
+    pub fn client_active_texture(&mut self, t: u32) {
+        let u = t.wrapping_sub(gl::TEXTURE0) as usize;
+        if u >= MAX_TEXTURE_UNITS {
+            return self.record(GlError::InvalidEnum);
+        }
+        self.client.arrays.client_active_texture = u;
+    }
+
+    /// glGetString.
+    pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return None;
+        }
+        match name {
+            gl::VENDOR => Some("glemu"),
+            gl::RENDERER => Some("glemu (CPU, fixed-function GL 2.1)"),
+            gl::VERSION => Some(concat!("2.1 glemu ", env!("CARGO_PKG_VERSION"))),
+            gl::EXTENSIONS => Some(EXTENSIONS),
+            gl::SHADING_LANGUAGE_VERSION => None.or_else(|| {
+                self.record(GlError::InvalidEnum);
+                None
+            }),
+            _ => {
+                self.record(GlError::InvalidEnum);
+                None
+            }
+        }
+    }
+
+    /// glFlush / glFinish: all rendering is done when a command returns, so both only
+    /// check they are not inside glBegin/glEnd; the C layer then copies to the client buffer.
+    pub fn finish(&mut self) -> bool {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return false;
+        }
+        true
+    }
+}
+
+/// Extensions whose enums and behaviour glemu implements.
+pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax \
+GL_EXT_blend_subtract GL_EXT_separate_specular_color GL_EXT_rescale_normal \
+GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
+GL_EXT_draw_range_elements";
+
+fn check_buffer(b: u32) -> GlResult<u32> {
+    match b {
+        gl::NONE | gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(b),
+        gl::BACK | gl::BACK_LEFT | gl::RIGHT | gl::FRONT_RIGHT | gl::BACK_RIGHT | gl::AUX0
+        | gl::AUX1 | gl::AUX2 | gl::AUX3 => Err(GlError::InvalidOperation),
+        _ => Err(GlError::InvalidEnum),
+    }
+}

@@ -1,0 +1,11 @@
+//! GL semantics: validation, GL errors and state changes, one file per GL area.
+//! Rendering work lives elsewhere (tnl/, raster/, fragment/).
+
+pub mod attrib;
+pub mod enable;
+pub mod fragment;
+pub mod get;
+pub mod lighting;
+pub mod matrix;
+pub mod misc;
+pub mod polygon;

@@ -1,0 +1,230 @@
+//! The command table: every GL command that may be compiled into a display list (§5.4),
+//! in one canonical form. Immediate execution and display-list playback both go through
+//! [`Context::submit`] → [`Context::execute`], so they cannot diverge.
+//!
+//! The C layer converts each gl* variant (f/d/i/s/b/ub, v) to its canonical form here;
+//! GL semantics (validation, errors, state changes) live in `crate::api`.
+
+use crate::context::Context;
+use crate::error::GlResult;
+
+/// Up to four parameters given as floats or as integers (glLightiv and friends convert
+/// integer colours differently from integer positions, so the form is kept).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum P4 {
+    F([f32; 4]),
+    I([i32; 4]),
+}
+
+impl P4 {
+    /// Components as floats, integers converted directly (positions, exponents, …).
+    pub fn floats(&self) -> [f32; 4] {
+        match *self {
+            P4::F(f) => f,
+            P4::I(i) => i.map(|x| x as f32),
+        }
+    }
+    /// Components as floats, integers mapped to [-1, 1] as colours are (§2.14.2, Table 2.9).
+    pub fn colors(&self) -> [f32; 4] {
+        match *self {
+            P4::F(f) => f,
+            P4::I(i) => i.map(crate::convert::int_to_float),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Cmd {
+    // --- vertex specification (§2.6–2.7): allowed between Begin and End
+    Begin(u32),
+    End,
+    Vertex([f32; 4]),
+    Normal([f32; 3]),
+    Color([f32; 4]),
+    /// glMultiTexCoord(target, …); glTexCoord is unit TEXTURE0.
+    TexCoord(u32, [f32; 4]),
+    EdgeFlag(bool),
+    Material(u32, u32, P4),
+    CallList(u32),
+    /// glCallLists: list names before adding the list base, which applies at execution.
+    CallLists(Vec<u32>),
+    // --- everything else: INVALID_OPERATION between Begin and End
+    Rect([f32; 4]),
+    Enable(u32),
+    Disable(u32),
+    MatrixMode(u32),
+    LoadIdentity,
+    LoadMatrix([f32; 16]),
+    MultMatrix([f32; 16]),
+    Translate([f32; 3]),
+    Rotate(f32, [f32; 3]),
+    Scale([f32; 3]),
+    Frustum([f64; 6]),
+    Ortho([f64; 6]),
+    PushMatrix,
+    PopMatrix,
+    Viewport(i32, i32, i32, i32),
+    DepthRange(f64, f64),
+    ClipPlane(u32, [f64; 4]),
+    ShadeModel(u32),
+    Light(u32, u32, P4),
+    LightModel(u32, P4),
+    ColorMaterial(u32, u32),
+    CullFace(u32),
+    FrontFace(u32),
+    PolygonMode(u32, u32),
+    PolygonOffset(f32, f32),
+    LineWidth(f32),
+    PointSize(f32),
+    DepthFunc(u32),
+    DepthMask(bool),
+    ClearDepth(f64),
+    StencilFuncSeparate(u32, u32, i32, u32),
+    StencilOpSeparate(u32, u32, u32, u32),
+    StencilMaskSeparate(u32, u32),
+    ClearStencil(i32),
+    AlphaFunc(u32, f32),
+    BlendFuncSeparate(u32, u32, u32, u32),
+    BlendEquationSeparate(u32, u32),
+    BlendColor([f32; 4]),
+    ColorMask([bool; 4]),
+    ClearColor([f32; 4]),
+    Scissor(i32, i32, i32, i32),
+    Fog(u32, P4),
+    Hint(u32, u32),
+    Clear(u32),
+    ClearAccum([f32; 4]),
+    Accum(u32, f32),
+    ListBase(u32),
+    PushAttrib(u32),
+    PopAttrib,
+    DrawBuffer(u32),
+    ReadBuffer(u32),
+    ActiveTexture(u32),
+}
+
+impl Cmd {
+    /// Commands allowed between glBegin and glEnd (§2.6.3).
+    pub fn allowed_in_begin(&self) -> bool {
+        matches!(
+            self,
+            Cmd::End
+                | Cmd::Vertex(_)
+                | Cmd::Normal(_)
+                | Cmd::Color(_)
+                | Cmd::TexCoord(..)
+                | Cmd::EdgeFlag(_)
+                | Cmd::Material(..)
+                | Cmd::CallList(_)
+                | Cmd::CallLists(_)
+        )
+    }
+}
+
+impl Context {
+    /// Entry point of every listable command: compile it, execute it, or both (glNewList mode).
+    pub fn submit(&mut self, cmd: Cmd) {
+        if self.lists.compiling() {
+            let execute = self.lists.compile_and_execute();
+            if execute {
+                self.lists.record(cmd.clone());
+                self.execute(cmd);
+            } else {
+                self.lists.record(cmd);
+            }
+        } else {
+            self.execute(cmd);
+        }
+    }
+
+    /// Execute one command, recording the GL error it raises.
+    pub fn execute(&mut self, cmd: Cmd) {
+        if self.in_begin() && !cmd.allowed_in_begin() {
+            self.record(crate::error::GlError::InvalidOperation);
+            return;
+        }
+        let r = self.execute_inner(cmd);
+        if let Err(e) = r {
+            self.record(e);
+        }
+    }
+
+    fn execute_inner(&mut self, cmd: Cmd) -> GlResult {
+        match cmd {
+            Cmd::Begin(mode) => self.begin(mode),
+            Cmd::End => self.end(),
+            Cmd::Vertex(v) => {
+                self.vertex(v);
+                Ok(())
+            }
+            Cmd::Normal(n) => {
+                self.st.current.normal = n;
+                Ok(())
+            }
+            Cmd::Color(c) => self.color(c),
+            Cmd::TexCoord(unit, t) => self.tex_coord(unit, t),
+            Cmd::EdgeFlag(e) => {
+                self.st.current.edge_flag = e;
+                Ok(())
+            }
+            Cmd::Material(face, pname, p) => self.material(face, pname, p),
+            Cmd::CallList(l) => self.call_list(l),
+            Cmd::CallLists(ls) => self.call_lists(&ls),
+            Cmd::Rect(r) => self.rect(r),
+            Cmd::Enable(cap) => self.set_enabled(cap, true),
+            Cmd::Disable(cap) => self.set_enabled(cap, false),
+            Cmd::MatrixMode(m) => self.matrix_mode(m),
+            Cmd::LoadIdentity => self.load_identity(),
+            Cmd::LoadMatrix(m) => self.load_matrix(m),
+            Cmd::MultMatrix(m) => self.mult_matrix(m),
+            Cmd::Translate(v) => self.translate(v),
+            Cmd::Rotate(a, v) => self.rotate(a, v),
+            Cmd::Scale(v) => self.scale(v),
+            Cmd::Frustum(p) => self.frustum(p),
+            Cmd::Ortho(p) => self.ortho(p),
+            Cmd::PushMatrix => self.push_matrix(),
+            Cmd::PopMatrix => self.pop_matrix(),
+            Cmd::Viewport(x, y, w, h) => self.viewport(x, y, w, h),
+            Cmd::DepthRange(n, f) => self.depth_range(n, f),
+            Cmd::ClipPlane(p, eq) => self.clip_plane(p, eq),
+            Cmd::ShadeModel(m) => self.shade_model(m),
+            Cmd::Light(l, pname, p) => self.light(l, pname, p),
+            Cmd::LightModel(pname, p) => self.light_model(pname, p),
+            Cmd::ColorMaterial(face, mode) => self.color_material(face, mode),
+            Cmd::CullFace(m) => self.cull_face(m),
+            Cmd::FrontFace(m) => self.front_face(m),
+            Cmd::PolygonMode(face, mode) => self.polygon_mode(face, mode),
+            Cmd::PolygonOffset(f, u) => self.polygon_offset(f, u),
+            Cmd::LineWidth(w) => self.line_width(w),
+            Cmd::PointSize(s) => self.point_size(s),
+            Cmd::DepthFunc(f) => self.depth_func(f),
+            Cmd::DepthMask(m) => self.depth_mask(m),
+            Cmd::ClearDepth(d) => self.clear_depth(d),
+            Cmd::StencilFuncSeparate(face, f, r, m) => self.stencil_func_separate(face, f, r, m),
+            Cmd::StencilOpSeparate(face, a, b, c) => self.stencil_op_separate(face, a, b, c),
+            Cmd::StencilMaskSeparate(face, m) => self.stencil_mask_separate(face, m),
+            Cmd::ClearStencil(s) => self.clear_stencil(s),
+            Cmd::AlphaFunc(f, r) => self.alpha_func(f, r),
+            Cmd::BlendFuncSeparate(a, b, c, d) => self.blend_func_separate(a, b, c, d),
+            Cmd::BlendEquationSeparate(a, b) => self.blend_equation_separate(a, b),
+            Cmd::BlendColor(c) => self.blend_color(c),
+            Cmd::ColorMask(m) => self.color_mask(m),
+            Cmd::ClearColor(c) => self.clear_color(c),
+            Cmd::Scissor(x, y, w, h) => self.scissor(x, y, w, h),
+            Cmd::Fog(pname, p) => self.fog(pname, p),
+            Cmd::Hint(t, m) => self.hint(t, m),
+            Cmd::Clear(mask) => self.clear(mask),
+            Cmd::ClearAccum(c) => self.clear_accum(c),
+            Cmd::Accum(op, v) => self.accum(op, v),
+            Cmd::ListBase(b) => {
+                self.st.list_base = b;
+                Ok(())
+            }
+            Cmd::PushAttrib(mask) => self.push_attrib(mask),
+            Cmd::PopAttrib => self.pop_attrib(),
+            Cmd::DrawBuffer(b) => self.draw_buffer(b),
+            Cmd::ReadBuffer(b) => self.read_buffer(b),
+            Cmd::ActiveTexture(t) => self.active_texture(t),
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! The GL context: state, framebuffer, vertex assembly, display lists and the error flag.
+//!
+//! `Context` is the safe Rust face of glemu. Every GL entry point is a method: listable
+//! commands go through [`Context::submit`] (see `command.rs`), queries and client-side
+//! calls are plain methods in `crate::api`. Nothing here touches raw pointers: the C layer
+//! turns pointers into slices before it calls in.
+
+use crate::derived::Derived;
+use crate::error::GlError;
+use crate::framebuffer::{FbConfig, Framebuffer};
+use crate::matrix::MatrixStacks;
+use crate::state::{ClientState, State};
+use crate::vertex::assemble::Assembler;
+use crate::vertex::lists::DisplayLists;
+
+/// What a context is created with (OSMesaCreateContextExt's arguments).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextConfig {
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub accum_bits: u32,
+}
+
+impl Default for ContextConfig {
+    fn default() -> Self {
+        ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 }
+    }
+}
+
+pub struct Context {
+    pub(crate) config: ContextConfig,
+    pub(crate) st: State,
+    pub(crate) client: ClientState,
+    pub(crate) mats: MatrixStacks,
+    pub(crate) fb: Framebuffer,
+    pub(crate) asm: Assembler,
+    pub(crate) lists: DisplayLists,
+    pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
+    pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
+    pub(crate) error: Option<GlError>,
+    pub(crate) derived: Derived,
+    /// Set by every state change; derived state is rebuilt before the next draw.
+    pub(crate) dirty: bool,
+    /// The viewport is set to the buffer size on the first MakeCurrent only (§2.11.1 / OSMesa).
+    pub(crate) viewport_initialized: bool,
+}
+
+impl Context {
+    /// A context with a framebuffer of `width` × `height` (it can be resized with
+    /// [`Context::resize`], as OSMesaMakeCurrent does).
+    pub fn new(config: ContextConfig, width: u32, height: u32) -> Context {
+        let fbc = FbConfig {
+            depth_bits: config.depth_bits,
+            stencil_bits: config.stencil_bits,
+            accum_bits: config.accum_bits,
+        };
+        let mut ctx = Context {
+            config,
+            st: State::default(),
+            client: ClientState::default(),
+            mats: MatrixStacks::default(),
+            fb: Framebuffer::new(width, height, fbc),
+            asm: Assembler::default(),
+            lists: DisplayLists::default(),
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
+            error: None,
+            derived: Derived::default(),
+            dirty: true,
+            viewport_initialized: false,
+        };
+        ctx.resize(width, height);
+        ctx
+    }
+
+    pub fn config(&self) -> ContextConfig {
+        self.config
+    }
+
+    /// Give the framebuffer a new size (contents are kept where they overlap). The first
+    /// call also sets the viewport and scissor box to the whole buffer, as OSMesa does.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        if self.fb.width() != width || self.fb.height() != height {
+            self.fb.resize(width, height);
+        }
+        if !self.viewport_initialized && width > 0 && height > 0 {
+            self.viewport_initialized = true;
+            let (w, h) = (width as i32, height as i32);
+            self.st.viewport.w = w;
+            self.st.viewport.h = h;
+            self.st.scissor.set_box(0, 0, w, h);
+        }
+        self.dirty = true;
+    }
+
+    /// Record an error: the first one sticks until glGetError (§2.5).
+    pub(crate) fn record(&mut self, e: GlError) {
+        if self.error.is_none() {
+            self.error = Some(e);
+        }
+    }
+
+    /// glGetError.
+    pub fn get_error(&mut self) -> u32 {
+        self.error.take().map_or(crate::gl_enums::NO_ERROR, GlError::to_gl)
+    }
+
+    pub(crate) fn in_begin(&self) -> bool {
+        self.asm.active()
+    }
+
+    /// Record `r`'s error, if any (for entry points outside the command table).
+    pub(crate) fn check(&mut self, r: crate::error::GlResult) {
+        if let Err(e) = r {
+            self.record(e);
+        }
+    }
+
+    /// The framebuffer (colour, depth, stencil, accumulation).
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+}

@@ -1,0 +1,1 @@
+//! STUB: the fragment helper replaces this file.

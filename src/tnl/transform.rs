@@ -1,0 +1,1 @@
+//! STUB: replaced by its owner.

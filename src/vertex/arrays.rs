@@ -1,0 +1,282 @@
+//! Client vertex arrays (§2.8): pointer state, and fetching vertices from the arrays.
+//!
+//! The core never dereferences a client pointer. It stores each pointer as an address;
+//! before a draw the C layer asks [`ArrayState::extent`] how many bytes each enabled array
+//! needs for the indices drawn and hands the core [`ArraySlices`]. Reads outside a slice
+//! (a short array) fall back to the current attribute instead of reading past it.
+
+use crate::gl_enums as gl;
+use crate::state::MAX_TEXTURE_UNITS;
+
+/// The component type of an array (Table 2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompType {
+    Byte,
+    UByte,
+    Short,
+    UShort,
+    Int,
+    UInt,
+    Float,
+    Double,
+}
+
+impl CompType {
+    pub fn from_gl(t: u32) -> Option<CompType> {
+        Some(match t {
+            gl::BYTE => CompType::Byte,
+            gl::UNSIGNED_BYTE => CompType::UByte,
+            gl::SHORT => CompType::Short,
+            gl::UNSIGNED_SHORT => CompType::UShort,
+            gl::INT => CompType::Int,
+            gl::UNSIGNED_INT => CompType::UInt,
+            gl::FLOAT => CompType::Float,
+            gl::DOUBLE => CompType::Double,
+            _ => return None,
+        })
+    }
+    pub fn to_gl(self) -> u32 {
+        match self {
+            CompType::Byte => gl::BYTE,
+            CompType::UByte => gl::UNSIGNED_BYTE,
+            CompType::Short => gl::SHORT,
+            CompType::UShort => gl::UNSIGNED_SHORT,
+            CompType::Int => gl::INT,
+            CompType::UInt => gl::UNSIGNED_INT,
+            CompType::Float => gl::FLOAT,
+            CompType::Double => gl::DOUBLE,
+        }
+    }
+    pub fn bytes(self) -> usize {
+        match self {
+            CompType::Byte | CompType::UByte => 1,
+            CompType::Short | CompType::UShort => 2,
+            CompType::Int | CompType::UInt | CompType::Float => 4,
+            CompType::Double => 8,
+        }
+    }
+    /// Read component `i` at `bytes` (native endianness); `normalize` maps integers as
+    /// colours and normals are mapped (Table 2.9).
+    fn read(self, bytes: &[u8], i: usize, normalize: bool) -> Option<f32> {
+        use crate::convert::*;
+        let n = self.bytes();
+        let b = bytes.get(i * n..i * n + n)?;
+        Some(match self {
+            CompType::Byte => {
+                let v = b[0] as i8;
+                if normalize { byte_to_float(v) } else { v as f32 }
+            }
+            CompType::UByte => {
+                if normalize { ubyte_to_float(b[0]) } else { b[0] as f32 }
+            }
+            CompType::Short => {
+                let v = i16::from_ne_bytes([b[0], b[1]]);
+                if normalize { short_to_float(v) } else { v as f32 }
+            }
+            CompType::UShort => {
+                let v = u16::from_ne_bytes([b[0], b[1]]);
+                if normalize { ushort_to_float(v) } else { v as f32 }
+            }
+            CompType::Int => {
+                let v = i32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+                if normalize { int_to_float(v) } else { v as f32 }
+            }
+            CompType::UInt => {
+                let v = u32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+                if normalize { uint_to_float(v) } else { v as f32 }
+            }
+            CompType::Float => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+            CompType::Double => {
+                let mut a = [0u8; 8];
+                a.copy_from_slice(b);
+                f64::from_ne_bytes(a) as f32
+            }
+        })
+    }
+}
+
+/// One array's pointer state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrayDesc {
+    pub enabled: bool,
+    pub size: usize,
+    pub ty: CompType,
+    /// The stride as given (0 = tightly packed).
+    pub stride: usize,
+    /// The client address (never dereferenced by the core).
+    pub ptr: usize,
+}
+
+impl ArrayDesc {
+    fn new(size: usize, ty: CompType) -> ArrayDesc {
+        ArrayDesc { enabled: false, size, ty, stride: 0, ptr: 0 }
+    }
+    pub fn elem_bytes(&self) -> usize {
+        self.size * self.ty.bytes()
+    }
+    pub fn effective_stride(&self) -> usize {
+        if self.stride == 0 { self.elem_bytes() } else { self.stride }
+    }
+    /// Bytes needed to read elements 0..=max_index.
+    pub fn extent(&self, max_index: usize) -> usize {
+        max_index.saturating_mul(self.effective_stride()).saturating_add(self.elem_bytes())
+    }
+    fn fetch(&self, data: &[u8], index: usize, normalize: bool, out: &mut [f32]) -> bool {
+        let Some(start) = index.checked_mul(self.effective_stride()) else { return false };
+        let Some(elem) = data.get(start..) else { return false };
+        if elem.len() < self.elem_bytes() {
+            return false;
+        }
+        for (i, o) in out.iter_mut().enumerate().take(self.size) {
+            match self.ty.read(elem, i, normalize) {
+                Some(v) => *o = v,
+                None => return false,
+            }
+        }
+        true
+    }
+}
+
+/// GL_CLIENT_VERTEX_ARRAY_BIT.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ArrayState {
+    pub vertex: ArrayDesc,
+    pub normal: ArrayDesc,
+    pub color: ArrayDesc,
+    pub tex: [ArrayDesc; MAX_TEXTURE_UNITS],
+    pub edge: ArrayDesc,
+    pub client_active_texture: usize,
+}
+
+impl Default for ArrayState {
+    fn default() -> Self {
+        ArrayState {
+            vertex: ArrayDesc::new(4, CompType::Float),
+            normal: ArrayDesc::new(3, CompType::Float),
+            color: ArrayDesc::new(4, CompType::Float),
+            tex: [ArrayDesc::new(4, CompType::Float); MAX_TEXTURE_UNITS],
+            edge: ArrayDesc::new(1, CompType::UByte),
+            client_active_texture: 0,
+        }
+    }
+}
+
+/// Which array a slice belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrayKind {
+    Vertex,
+    Normal,
+    Color,
+    Tex(usize),
+    Edge,
+}
+
+/// The bytes of each enabled array, as the C layer found them.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ArraySlices<'a> {
+    pub vertex: Option<&'a [u8]>,
+    pub normal: Option<&'a [u8]>,
+    pub color: Option<&'a [u8]>,
+    pub tex: [Option<&'a [u8]>; MAX_TEXTURE_UNITS],
+    pub edge: Option<&'a [u8]>,
+}
+
+impl ArraySlices<'_> {
+    pub fn set<'b>(self, kind: ArrayKind, data: &'b [u8]) -> ArraySlices<'b>
+    where
+        Self: 'b,
+    {
+        let mut s: ArraySlices<'b> = self;
+        match kind {
+            ArrayKind::Vertex => s.vertex = Some(data),
+            ArrayKind::Normal => s.normal = Some(data),
+            ArrayKind::Color => s.color = Some(data),
+            ArrayKind::Tex(i) => s.tex[i.min(MAX_TEXTURE_UNITS - 1)] = Some(data),
+            ArrayKind::Edge => s.edge = Some(data),
+        }
+        s
+    }
+}
+
+impl ArrayState {
+    pub fn desc(&self, kind: ArrayKind) -> &ArrayDesc {
+        match kind {
+            ArrayKind::Vertex => &self.vertex,
+            ArrayKind::Normal => &self.normal,
+            ArrayKind::Color => &self.color,
+            ArrayKind::Tex(i) => &self.tex[i.min(MAX_TEXTURE_UNITS - 1)],
+            ArrayKind::Edge => &self.edge,
+        }
+    }
+
+    /// Every enabled array with a non-null pointer, and the bytes it needs for indices
+    /// up to `max_index`: what the C layer must turn into slices.
+    pub fn extents(&self, max_index: usize) -> Vec<(ArrayKind, usize, usize)> {
+        let mut kinds = vec![ArrayKind::Vertex, ArrayKind::Normal, ArrayKind::Color, ArrayKind::Edge];
+        kinds.extend((0..MAX_TEXTURE_UNITS).map(ArrayKind::Tex));
+        kinds
+            .into_iter()
+            .filter_map(|k| {
+                let d = self.desc(k);
+                (d.enabled && d.ptr != 0).then(|| (k, d.ptr, d.extent(max_index)))
+            })
+            .collect()
+    }
+
+    pub fn flag_mut(&mut self, cap: u32) -> Option<&mut bool> {
+        Some(match cap {
+            gl::VERTEX_ARRAY => &mut self.vertex.enabled,
+            gl::NORMAL_ARRAY => &mut self.normal.enabled,
+            gl::COLOR_ARRAY => &mut self.color.enabled,
+            gl::TEXTURE_COORD_ARRAY => &mut self.tex[self.client_active_texture].enabled,
+            gl::EDGE_FLAG_ARRAY => &mut self.edge.enabled,
+            _ => return None,
+        })
+    }
+
+    pub fn is_enabled(&self, cap: u32) -> Option<bool> {
+        let mut c = self.clone();
+        c.flag_mut(cap).map(|f| *f)
+    }
+
+    /// Fill `v` (pre-set to the current attributes) from the enabled arrays at `index`.
+    /// Returns false when the vertex array is disabled or too short (no vertex is made).
+    pub fn fetch(&self, s: &ArraySlices, index: usize, v: &mut super::VertexIn) -> bool {
+        if let (true, Some(d)) = (self.normal.enabled, s.normal) {
+            let mut n = v.normal;
+            if self.normal.fetch(d, index, true, &mut n) {
+                v.normal = n;
+            }
+        }
+        if let (true, Some(d)) = (self.color.enabled, s.color) {
+            let mut c = [0.0, 0.0, 0.0, 1.0];
+            if self.color.fetch(d, index, true, &mut c) {
+                v.color = c;
+            }
+        }
+        for u in 0..MAX_TEXTURE_UNITS {
+            if let (true, Some(d)) = (self.tex[u].enabled, s.tex[u]) {
+                let mut t = [0.0, 0.0, 0.0, 1.0];
+                if self.tex[u].fetch(d, index, false, &mut t) {
+                    v.tex[u] = t;
+                }
+            }
+        }
+        if let (true, Some(d)) = (self.edge.enabled, s.edge) {
+            let mut e = [1.0];
+            if self.edge.fetch(d, index, false, &mut e) {
+                v.edge = e[0] != 0.0;
+            }
+        }
+        if !self.vertex.enabled {
+            return false;
+        }
+        let Some(d) = s.vertex else { return false };
+        let mut p = [0.0, 0.0, 0.0, 1.0];
+        if !self.vertex.fetch(d, index, false, &mut p) {
+            return false;
+        }
+        v.pos = p;
+        true
+    }
+}
