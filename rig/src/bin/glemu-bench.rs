@@ -1,0 +1,326 @@
+//! glemu-bench: side-by-side speed of glemu and llvmpipe on the core scenes.
+//!
+//! usage: glemu-bench [--scenes lit_smooth,lit_flat] [--sizes 512,1024] [--rounds 3]
+//!                    [--frames 10] [--warmup 3] [--impls glemu,llvmpipe2,llvmpipe0]
+//!
+//! For every scene and size, each round runs every implementation once (the order rotates from
+//! round to round, so slow drift of the shared machine hits all of them alike): a child
+//! `glemu-render` renders `warmup` untimed and `frames` timed frames, each ending in glFinish.
+//! Rounds × frames timed frames per cell (default 30). Prints a Markdown table of median/min/max
+//! milliseconds per frame and the glemu/llvmpipe ratios; writes all frame times to
+//! target/bench/core.json. Progress goes to stderr. The last frames are kept as raw RGBA under
+//! target/bench/frames/, and the table shows how close glemu's picture is to llvmpipe's, so a
+//! fast but wrong renderer is visible.
+//!
+//! Build glemu's library in the same profile first: cargo build --release -p glemu-osmesa -p glemu-rig
+
+use glemu_rig::compare::compare;
+use glemu_rig::impls::{self, Impl, RenderJob, Rendered};
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy)]
+struct Variant {
+    key: &'static str,
+    label: &'static str,
+    imp: Impl,
+    threads: Option<u32>,
+}
+
+const VARIANTS: [Variant; 3] = [
+    Variant {
+        key: "glemu",
+        label: "glemu",
+        imp: Impl::Glemu,
+        threads: None,
+    },
+    Variant {
+        key: "llvmpipe2",
+        label: "llvmpipe LP_NUM_THREADS=2",
+        imp: Impl::Llvmpipe,
+        threads: Some(2),
+    },
+    Variant {
+        key: "llvmpipe0",
+        label: "llvmpipe LP_NUM_THREADS=0",
+        imp: Impl::Llvmpipe,
+        threads: Some(0),
+    },
+];
+
+struct Opts {
+    scenes: Vec<String>,
+    sizes: Vec<u32>,
+    rounds: usize,
+    frames: usize,
+    warmup: usize,
+    variants: Vec<Variant>,
+}
+
+fn list(v: Option<String>) -> Vec<String> {
+    v.unwrap_or_default()
+        .split(',')
+        .filter(|s| !s.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+fn parse() -> Result<Opts, String> {
+    let mut o = Opts {
+        scenes: vec!["lit_smooth".into(), "lit_flat".into()],
+        sizes: vec![512, 1024],
+        rounds: 3,
+        frames: 10,
+        warmup: 3,
+        variants: VARIANTS.to_vec(),
+    };
+    let mut it = std::env::args().skip(1);
+    let num = |v: Option<String>| {
+        v.and_then(|s| s.parse::<usize>().ok())
+            .ok_or("expected a number")
+    };
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--scenes" => o.scenes = list(it.next()),
+            "--sizes" => {
+                o.sizes = list(it.next())
+                    .iter()
+                    .map(|s| s.parse().map_err(|_| format!("bad size {s}")))
+                    .collect::<Result<_, _>>()?
+            }
+            "--rounds" => o.rounds = num(it.next())?.max(1),
+            "--frames" => o.frames = num(it.next())?.max(1),
+            "--warmup" => o.warmup = num(it.next())?,
+            "--impls" => {
+                o.variants = list(it.next())
+                    .iter()
+                    .map(|k| {
+                        VARIANTS
+                            .iter()
+                            .copied()
+                            .find(|v| v.key == k)
+                            .ok_or(format!("unknown impl {k} (glemu, llvmpipe2, llvmpipe0)"))
+                    })
+                    .collect::<Result<_, _>>()?
+            }
+            other => return Err(format!("unknown argument {other}")),
+        }
+    }
+    if o.rounds * o.frames < 20 {
+        eprintln!(
+            "glemu-bench: note: only {} timed frames per cell",
+            o.rounds * o.frames
+        );
+    }
+    Ok(o)
+}
+
+struct Cell {
+    scene: String,
+    size: u32,
+    variant: Variant,
+    renderer: String,
+    frames_ms: Vec<f64>,
+    last: Option<Rendered>,
+    error: Option<String>,
+}
+
+impl Cell {
+    fn stats(&self) -> Option<(f64, f64, f64)> {
+        if self.frames_ms.is_empty() {
+            return None;
+        }
+        let mut v = self.frames_ms.clone();
+        v.sort_by(|a, b| a.total_cmp(b));
+        let n = v.len();
+        let median = if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            (v[n / 2 - 1] + v[n / 2]) / 2.0
+        };
+        Some((median, v[0], v[n - 1]))
+    }
+}
+
+fn main() {
+    let opts = match parse() {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("glemu-bench: {e}");
+            std::process::exit(2);
+        }
+    };
+    let exe = std::env::current_exe().expect("current exe");
+    let render_bin = exe.with_file_name("glemu-render");
+    let bench_dir = impls::target_dir(&exe).join("bench");
+    let mut cells: Vec<Cell> = Vec::new();
+    for scene in &opts.scenes {
+        for &size in &opts.sizes {
+            let base = cells.len();
+            for &variant in &opts.variants {
+                let c = Cell {
+                    scene: scene.clone(),
+                    size,
+                    variant,
+                    renderer: String::new(),
+                    frames_ms: vec![],
+                    last: None,
+                    error: None,
+                };
+                cells.push(c);
+            }
+            let nv = opts.variants.len();
+            for round in 0..opts.rounds {
+                for k in 0..nv {
+                    let cell = &mut cells[base + (k + round) % nv];
+                    if cell.error.is_some() {
+                        continue;
+                    }
+                    let v = cell.variant;
+                    eprintln!(
+                        "[round {}/{}] {scene} {size}² {} ...",
+                        round + 1,
+                        opts.rounds,
+                        v.label
+                    );
+                    let out = bench_dir
+                        .join("frames")
+                        .join(format!("{scene}-{size}-{}.rgba", v.key));
+                    let mut job = RenderJob::new(scene, size, size, out);
+                    job.frames = Some((opts.frames, opts.warmup));
+                    job.lp_threads = v.threads;
+                    match impls::render(v.imp, &render_bin, &job) {
+                        Ok(r) if !r.renderer.contains(v.imp.renderer_tag()) => {
+                            cell.error = Some(format!(
+                                "GL_RENDERER {:?} does not name {}",
+                                r.renderer,
+                                v.imp.renderer_tag()
+                            ))
+                        }
+                        Ok(r) => {
+                            cell.renderer = r.renderer.clone();
+                            cell.frames_ms.extend_from_slice(&r.frames_ms);
+                            cell.last = Some(r);
+                        }
+                        Err(e) => cell.error = Some(e),
+                    }
+                    if let Some(e) = &cell.error {
+                        eprintln!("  error: {e}");
+                    }
+                }
+            }
+        }
+    }
+    print_table(&cells, &opts);
+    let json = write_json(&cells, &opts, &bench_dir);
+    match json {
+        Ok(p) => eprintln!("wrote {}", p.display()),
+        Err(e) => eprintln!("glemu-bench: {e}"),
+    }
+    if cells.iter().any(|c| c.error.is_some()) {
+        std::process::exit(1);
+    }
+}
+
+fn fmt_stats(c: &Cell) -> String {
+    match (c.stats(), &c.error) {
+        (_, Some(_)) => "error".into(),
+        (Some((med, min, max)), _) => format!("{med:.2} ({min:.2}–{max:.2})"),
+        (None, _) => "–".into(),
+    }
+}
+
+fn print_table(cells: &[Cell], opts: &Opts) {
+    let nv = opts.variants.len();
+    let mut head = String::from("| scene | size |");
+    for v in &opts.variants {
+        head += &format!(" {} ms median (min–max) |", v.label);
+    }
+    let glemu_idx = opts.variants.iter().position(|v| v.imp == Impl::Glemu);
+    let llvm: Vec<usize> = (0..nv)
+        .filter(|&i| opts.variants[i].imp == Impl::Llvmpipe)
+        .collect();
+    if glemu_idx.is_some() {
+        for &i in &llvm {
+            head += &format!(" glemu / {} |", opts.variants[i].key);
+        }
+        if !llvm.is_empty() {
+            head += " glemu vs llvmpipe ≤2 LSB |";
+        }
+    }
+    println!("\n{head}");
+    println!("|{}", "---|".repeat(head.matches('|').count() - 1));
+    for group in cells.chunks(nv) {
+        let mut line = format!("| {} | {}² |", group[0].scene, group[0].size);
+        for c in group {
+            line += &format!(" {} |", fmt_stats(c));
+        }
+        if let Some(gi) = glemu_idx {
+            let g = &group[gi];
+            for &i in &llvm {
+                match (g.stats(), group[i].stats()) {
+                    (Some((gm, ..)), Some((lm, ..))) => line += &format!(" {:.2}× |", gm / lm),
+                    _ => line += " – |",
+                }
+            }
+            if let (Some(gr), Some(lr)) =
+                (&g.last, llvm.first().and_then(|&i| group[i].last.as_ref()))
+            {
+                match compare(&gr.picture, &lr.picture) {
+                    Ok(d) => line += &format!(" {:.3}% |", d.within2_pct),
+                    Err(e) => line += &format!(" {e} |"),
+                }
+            } else if !llvm.is_empty() {
+                line += " – |";
+            }
+        }
+        println!("{line}");
+    }
+    println!(
+        "\n{} rounds × {} timed frames (+{} warm-up per round) per cell; ratio < 1 means glemu is faster.",
+        opts.rounds, opts.frames, opts.warmup
+    );
+}
+
+fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String> {
+    let esc = |s: &str| {
+        s.replace('\\', "\\\\")
+            .replace('"', "\\\"")
+            .replace('\n', "\\n")
+    };
+    let mut rows = Vec::new();
+    for c in cells {
+        let (med, min, max) = c.stats().unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        let num = |x: f64| {
+            if x.is_finite() {
+                format!("{x:.4}")
+            } else {
+                "null".into()
+            }
+        };
+        let frames: Vec<String> = c.frames_ms.iter().map(|&x| num(x)).collect();
+        rows.push(format!(
+            "    {{\"scene\":\"{}\",\"size\":{},\"impl\":\"{}\",\"lp_num_threads\":{},\"renderer\":\"{}\",\"median_ms\":{},\"min_ms\":{},\"max_ms\":{},\"error\":{},\"frames_ms\":[{}]}}",
+            esc(&c.scene),
+            c.size,
+            c.variant.key,
+            c.variant.threads.map_or("null".into(), |t| t.to_string()),
+            esc(&c.renderer),
+            num(med),
+            num(min),
+            num(max),
+            c.error.as_ref().map_or("null".into(), |e| format!("\"{}\"", esc(e))),
+            frames.join(",")
+        ));
+    }
+    let json = format!(
+        "{{\n  \"rounds\":{},\"frames_per_round\":{},\"warmup_per_round\":{},\n  \"results\":[\n{}\n  ]\n}}\n",
+        opts.rounds,
+        opts.frames,
+        opts.warmup,
+        rows.join(",\n")
+    );
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join("core.json");
+    std::fs::write(&path, json).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}

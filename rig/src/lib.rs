@@ -1,0 +1,26 @@
+//! glemu-rig: conformance and speed rig.
+//!
+//! One render program (`glemu-render`) drives any OSMesa implementation through the C ABI, so the
+//! same scene code runs on glemu and on Mesa; implementations differ only by which libOSMesa the
+//! child process loads (see `impls`). `compare` measures how far two pictures are apart.
+//!
+//! Running it:
+//! - `cargo test -p glemu-rig` — conformance of every scene (builds glemu-osmesa too);
+//!   `-- --nocapture` prints the figure tables; pictures land in target/conformance/.
+//! - `target/debug/glemu-render --lib /usr/lib/x86_64-linux-gnu/libOSMesa.so.8 --scene lit_smooth
+//!   --size 256 256 --out x.png` (run with `env -u LD_LIBRARY_PATH GALLIUM_DRIVER=softpipe` for
+//!   Mesa); `--list` names the scenes.
+//! - `cargo build --release -p glemu-osmesa -p glemu-rig && target/release/glemu-bench` — speed
+//!   table of glemu vs llvmpipe; JSON in target/bench/core.json.
+//! - `glemu-diff A.png B.png [OUT.png]` — the comparison figures for any two pictures.
+
+#[allow(clippy::all, non_upper_case_globals, non_snake_case, unused)]
+pub mod gl {
+    include!(concat!(env!("OUT_DIR"), "/gl_bindings.rs"));
+}
+
+pub mod compare;
+pub mod impls;
+pub mod picture;
+pub mod scenes;
+pub mod shapes;
