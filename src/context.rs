@@ -120,4 +120,9 @@ impl Context {
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb
     }
+
+    /// The framebuffer, mutably (the C layer imports a client buffer through it).
+    pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
+        &mut self.fb
+    }
 }

@@ -1,10 +1,38 @@
 //! Derived state: values computed from GL state when it changes, never stored in it.
-//! Rebuilt by [`Context::validate`] before a draw when `dirty` is set.
+//! Rebuilt by [`Context::validate`] before a draw when `dirty` is set: the prepared
+//! per-vertex stages, the fragment path, the varyings to interpolate, the viewport
+//! transform and the rectangle fragments may land in.
 
 use crate::context::Context;
+use crate::draw::DrawScratch;
+use crate::fragment::{FragmentInputs, FragmentPath};
+use crate::raster::{var, ClipRect};
+use crate::state::lighting::{ColorControl, ShadeModel};
+use crate::tnl::transform::TnlSetup;
 
 #[derive(Default)]
-pub struct Derived {}
+pub struct Derived {
+    pub tnl: Option<TnlSetup>,
+    pub fragment: Option<FragmentPath>,
+    /// Varyings the rasterizer interpolates (a prefix of the `raster::var` layout).
+    pub n_var: usize,
+    pub n_tex_units: usize,
+    pub clip_rect: ClipRect,
+    /// Bit i set when user clip plane i is enabled.
+    pub user_clip_mask: u8,
+    /// Window = ndc · scale + offset (x, y, z).
+    pub vp_scale: [f32; 3],
+    pub vp_offset: [f32; 3],
+    pub flat: bool,
+    pub two_side: bool,
+    pub scratch: DrawScratch,
+}
+
+impl Default for ClipRect {
+    fn default() -> Self {
+        ClipRect { x0: 0, y0: 0, x1: 0, y1: 0 }
+    }
+}
 
 impl Context {
     /// Rebuild derived state if any state changed since the last draw.
@@ -13,5 +41,35 @@ impl Context {
             return;
         }
         self.dirty = false;
+        let st = &self.st;
+        let d = &mut self.derived;
+        d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top()));
+        let separate = st.enables.lighting && st.lighting.model.color_control == ColorControl::SeparateSpecular;
+        let inputs = FragmentInputs { color_sum: separate };
+        d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
+        d.user_clip_mask = st
+            .enables
+            .clip_plane
+            .iter()
+            .enumerate()
+            .fold(0u8, |m, (i, &on)| if on { m | 1 << i } else { m });
+        let v = &st.viewport;
+        let (n, f) = (v.near as f32, v.far as f32);
+        d.vp_scale = [v.w as f32 / 2.0, v.h as f32 / 2.0, (f - n) / 2.0];
+        d.vp_offset = [v.x as f32 + v.w as f32 / 2.0, v.y as f32 + v.h as f32 / 2.0, (n + f) / 2.0];
+        d.flat = st.lighting.shade_model == ShadeModel::Flat;
+        d.two_side = st.enables.lighting && st.lighting.model.two_side;
+        d.n_tex_units = 0;
+        d.n_var = if d.n_tex_units > 0 {
+            var::TEX + 4 * d.n_tex_units
+        } else if st.enables.fog {
+            var::FOG + 1
+        } else if separate {
+            var::SPEC + 4
+        } else {
+            var::COLOR + 4
+        };
+        let fb = ClipRect { x0: 0, y0: 0, x1: self.fb.width() as i32, y1: self.fb.height() as i32 };
+        d.clip_rect = if st.enables.scissor_test { fb.intersect(&st.scissor.rect()) } else { fb };
     }
 }

@@ -1,20 +1,71 @@
-//! STUB: the fragment helper replaces this file.
+//! The framebuffer (§4): colour RGBA8, depth, stencil and accumulation buffers, and the
+//! OSMesa client buffer formats it is copied to and from.
+//!
+//! Layout: every buffer is a row-major array of `width × height` values, row 0 is the
+//! bottom row (GL window y = 0), so rows are contiguous and a horizontal band of rows is
+//! one contiguous slice of each buffer ([`Framebuffer::bands_mut`] splits them for
+//! rendering on several threads).
+//!
+//! - colour: one `u32` per pixel, R in the low byte (`u32::from_le_bytes([r, g, b, a])`);
+//! - depth: one `u32` per pixel holding a `depth_bits` unsigned value (empty when 0 bits);
+//! - stencil: one `u8` per pixel (empty when 0 bits);
+//! - accumulation: RGBA `f32` per pixel when `accum_bits > 0` (the accum ops live elsewhere).
+
+use crate::gl_enums as gl;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FbConfig {
+    /// 0, 16, 24 or 32 (other nonzero values are rounded up to one of these).
     pub depth_bits: u32,
+    /// 0 or up to 8.
     pub stencil_bits: u32,
     pub accum_bits: u32,
 }
 
+/// Packs an RGBA8 pixel as the colour buffer stores it.
+#[inline(always)]
+pub fn pack_rgba(c: [u8; 4]) -> u32 {
+    u32::from_le_bytes(c)
+}
+#[inline(always)]
+pub fn unpack_rgba(p: u32) -> [u8; 4] {
+    p.to_le_bytes()
+}
+
+#[derive(Clone, Debug)]
 pub struct Framebuffer {
     w: u32,
     h: u32,
+    depth_bits: u32,
+    stencil_bits: u32,
+    accum_bits: u32,
+    pub color: Vec<u32>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+    pub accum: Option<Vec<f32>>,
 }
 
 impl Framebuffer {
-    pub fn new(w: u32, h: u32, _c: FbConfig) -> Framebuffer {
-        Framebuffer { w, h }
+    pub fn new(w: u32, h: u32, c: FbConfig) -> Framebuffer {
+        let depth_bits = match c.depth_bits {
+            0 => 0,
+            1..=16 => 16,
+            17..=24 => 24,
+            _ => 32,
+        };
+        let stencil_bits = c.stencil_bits.min(8);
+        let n = w as usize * h as usize;
+        Framebuffer {
+            w,
+            h,
+            depth_bits,
+            stencil_bits,
+            accum_bits: c.accum_bits,
+            color: vec![0; n],
+            depth: if depth_bits > 0 { vec![0; n] } else { Vec::new() },
+            stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
+            accum: if c.accum_bits > 0 { Some(vec![0.0; 4 * n]) } else { None },
+        }
     }
     pub fn width(&self) -> u32 {
         self.w
@@ -22,8 +73,413 @@ impl Framebuffer {
     pub fn height(&self) -> u32 {
         self.h
     }
+    pub fn config(&self) -> FbConfig {
+        FbConfig {
+            depth_bits: self.depth_bits,
+            stencil_bits: self.stencil_bits,
+            accum_bits: self.accum_bits,
+        }
+    }
+    pub fn depth_bits(&self) -> u32 {
+        self.depth_bits
+    }
+    pub fn stencil_bits(&self) -> u32 {
+        self.stencil_bits
+    }
+    /// The largest depth value, 2^bits − 1 (0 without a depth buffer).
+    pub fn depth_max(&self) -> u32 {
+        match self.depth_bits {
+            0 => 0,
+            32 => u32::MAX,
+            b => (1u32 << b) - 1,
+        }
+    }
+    /// The largest stencil value, 2^bits − 1 (0 without a stencil buffer).
+    pub fn stencil_max(&self) -> u8 {
+        ((1u32 << self.stencil_bits) - 1) as u8
+    }
+    pub fn has_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
+    pub fn has_stencil(&self) -> bool {
+        self.stencil_bits > 0
+    }
+    pub fn has_accum(&self) -> bool {
+        self.accum.is_some()
+    }
+
+    /// Index of pixel (x, y); the caller keeps x < width, y < height.
+    #[inline]
+    pub fn index(&self, x: u32, y: u32) -> usize {
+        y as usize * self.w as usize + x as usize
+    }
+    /// The RGBA8 colour at (x, y), or None outside the buffer.
+    pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+        (x < self.w && y < self.h).then(|| unpack_rgba(self.color[self.index(x, y)]))
+    }
+
+    /// New size; contents are kept where old and new overlap (anchored at the bottom-left,
+    /// window (0, 0)); new pixels are zero.
     pub fn resize(&mut self, w: u32, h: u32) {
+        fn regrid<T: Copy>(v: &[T], ow: u32, oh: u32, nw: u32, nh: u32, per: usize, z: T) -> Vec<T> {
+            let mut out = vec![z; nw as usize * nh as usize * per];
+            let cw = ow.min(nw) as usize * per;
+            for y in 0..oh.min(nh) as usize {
+                let s = y * ow as usize * per;
+                let d = y * nw as usize * per;
+                out[d..d + cw].copy_from_slice(&v[s..s + cw]);
+            }
+            out
+        }
+        let (ow, oh) = (self.w, self.h);
+        self.color = regrid(&self.color, ow, oh, w, h, 1, 0);
+        if self.has_depth() {
+            self.depth = regrid(&self.depth, ow, oh, w, h, 1, 0);
+        }
+        if self.has_stencil() {
+            self.stencil = regrid(&self.stencil, ow, oh, w, h, 1, 0);
+        }
+        if let Some(a) = &self.accum {
+            self.accum = Some(regrid(a, ow, oh, w, h, 4, 0.0));
+        }
         self.w = w;
         self.h = h;
+    }
+
+    /// glGet of the framebuffer's sizes (Table 6.33): RED_BITS … ALPHA_BITS (8 each, the
+    /// colour buffer is RGBA8), DEPTH_BITS, STENCIL_BITS, ACCUM_*_BITS (16 per channel when
+    /// there is an accumulation buffer, as Mesa's RGBA16 SNORM storage reports).
+    pub fn get(&self, pname: u32) -> Option<crate::state::Got> {
+        use crate::state::Got;
+        Some(match pname {
+            gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => Got::int(8),
+            gl::DEPTH_BITS => Got::int(self.depth_bits as i64),
+            gl::STENCIL_BITS => Got::int(self.stencil_bits as i64),
+            gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS | gl::ACCUM_ALPHA_BITS => {
+                Got::int(if self.has_accum() { 16 } else { 0 })
+            }
+            _ => return None,
+        })
+    }
+
+    /// A mutable view of the whole buffer, as the fragment stage writes it.
+    pub fn view_mut(&mut self) -> FbView<'_> {
+        FbView {
+            y0: 0,
+            rows: self.h,
+            width: self.w,
+            color: &mut self.color,
+            depth: &mut self.depth,
+            stencil: &mut self.stencil,
+        }
+    }
+
+    /// Split into horizontal bands of `rows_per_band` rows (the last may be shorter), each
+    /// borrowing contiguous slices, for rendering bands on several threads.
+    pub fn bands_mut(&mut self, rows_per_band: u32) -> Vec<FbView<'_>> {
+        let rpb = rows_per_band.max(1);
+        let w = self.w as usize;
+        let n = (rpb as usize * w).max(1);
+        let mut colors = self.color.chunks_mut(n);
+        let mut depths = self.depth.chunks_mut(n);
+        let mut stencils = self.stencil.chunks_mut(n);
+        let mut out = Vec::new();
+        let mut y0 = 0;
+        while y0 < self.h {
+            let rows = rpb.min(self.h - y0);
+            out.push(FbView {
+                y0,
+                rows,
+                width: self.w,
+                color: colors.next().unwrap_or(&mut []),
+                depth: depths.next().unwrap_or(&mut []),
+                stencil: stencils.next().unwrap_or(&mut []),
+            });
+            y0 += rows;
+        }
+        out
+    }
+}
+
+/// Rows `y0 .. y0 + rows` of a framebuffer, borrowed mutably. `depth` / `stencil` are
+/// empty when the framebuffer has no such buffer.
+pub struct FbView<'a> {
+    pub y0: u32,
+    pub rows: u32,
+    pub width: u32,
+    pub color: &'a mut [u32],
+    pub depth: &'a mut [u32],
+    pub stencil: &'a mut [u8],
+}
+
+impl FbView<'_> {
+    /// Offset of the first pixel of window row `y` in this view's slices, if the row is in it.
+    #[inline]
+    pub fn row_offset(&self, y: i32) -> Option<usize> {
+        let r = y.checked_sub(self.y0 as i32)?;
+        (r >= 0 && (r as u32) < self.rows).then(|| r as usize * self.width as usize)
+    }
+}
+
+/// The client buffer formats of OSMesaCreateContext / OSMesaMakeCurrent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClientFormat {
+    Rgba,
+    Bgra,
+    Argb,
+    Rgb,
+    Bgr,
+    /// GL_UNSIGNED_SHORT_5_6_5: native-endian u16, red in the high 5 bits.
+    Rgb565,
+}
+
+/// OSMESA_BGRA, OSMESA_ARGB, OSMESA_BGR, OSMESA_RGB_565 (osmesa.h); OSMESA_RGBA / RGB are
+/// GL_RGBA / GL_RGB.
+pub const OSMESA_BGRA: u32 = 0x1;
+pub const OSMESA_ARGB: u32 = 0x2;
+pub const OSMESA_BGR: u32 = 0x4;
+pub const OSMESA_RGB_565: u32 = 0x5;
+
+impl ClientFormat {
+    /// From OSMesaMakeCurrent's `format` (OSMesaCreateContext's) and `type`.
+    pub fn from_osmesa(format: u32, ty: u32) -> Option<ClientFormat> {
+        Some(match (format, ty) {
+            (gl::RGBA, gl::UNSIGNED_BYTE) => ClientFormat::Rgba,
+            (OSMESA_BGRA, gl::UNSIGNED_BYTE) => ClientFormat::Bgra,
+            (OSMESA_ARGB, gl::UNSIGNED_BYTE) => ClientFormat::Argb,
+            (gl::RGB, gl::UNSIGNED_BYTE) => ClientFormat::Rgb,
+            (OSMESA_BGR, gl::UNSIGNED_BYTE) => ClientFormat::Bgr,
+            (OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5) => ClientFormat::Rgb565,
+            _ => return None,
+        })
+    }
+    pub fn bytes_per_pixel(self) -> usize {
+        match self {
+            ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => 4,
+            ClientFormat::Rgb | ClientFormat::Bgr => 3,
+            ClientFormat::Rgb565 => 2,
+        }
+    }
+    fn encode(self, [r, g, b, a]: [u8; 4], out: &mut [u8]) {
+        match self {
+            ClientFormat::Rgba => out.copy_from_slice(&[r, g, b, a]),
+            ClientFormat::Bgra => out.copy_from_slice(&[b, g, r, a]),
+            ClientFormat::Argb => out.copy_from_slice(&[a, r, g, b]),
+            ClientFormat::Rgb => out.copy_from_slice(&[r, g, b]),
+            ClientFormat::Bgr => out.copy_from_slice(&[b, g, r]),
+            ClientFormat::Rgb565 => {
+                // 8 → n bits rounding to nearest: (c·(2^n − 1) + 127) / 255.
+                let q = |c: u8, m: u32| (c as u32 * m + 127) / 255;
+                let v = (q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31);
+                out.copy_from_slice(&(v as u16).to_ne_bytes());
+            }
+        }
+    }
+    fn decode(self, p: &[u8]) -> [u8; 4] {
+        match self {
+            ClientFormat::Rgba => [p[0], p[1], p[2], p[3]],
+            ClientFormat::Bgra => [p[2], p[1], p[0], p[3]],
+            ClientFormat::Argb => [p[1], p[2], p[3], p[0]],
+            ClientFormat::Rgb => [p[0], p[1], p[2], 255],
+            ClientFormat::Bgr => [p[2], p[1], p[0], 255],
+            ClientFormat::Rgb565 => {
+                let v = u16::from_ne_bytes([p[0], p[1]]) as u32;
+                // n → 8 bits rounding to nearest: (c·255 + m/2) / m.
+                let e = |c: u32, m: u32| ((c * 255 + m / 2) / m) as u8;
+                [e(v >> 11, 31), e((v >> 5) & 63, 63), e(v & 31, 31), 255]
+            }
+        }
+    }
+}
+
+/// Why a client-buffer copy did not happen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CopyError {
+    /// `row_length` (in pixels) is smaller than the framebuffer width.
+    RowLength,
+    /// The client buffer is shorter than `row_length × height` pixels.
+    TooShort,
+}
+
+impl Framebuffer {
+    fn client_rows(&self, len: usize, fmt: ClientFormat, row_length: usize) -> Result<usize, CopyError> {
+        if row_length < self.w as usize {
+            return Err(CopyError::RowLength);
+        }
+        let stride = row_length * fmt.bytes_per_pixel();
+        // The last row only needs `width` pixels.
+        let need = match self.h as usize {
+            0 => 0,
+            h => (h - 1) * stride + self.w as usize * fmt.bytes_per_pixel(),
+        };
+        if len < need {
+            return Err(CopyError::TooShort);
+        }
+        Ok(stride)
+    }
+
+    /// Copy the colour buffer into a client buffer of `fmt`, `row_length` pixels per row.
+    /// With `y_up` (the OSMesa default) memory row 0 is the bottom row; otherwise the top.
+    pub fn export(&self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        let stride = self.client_rows(out.len(), fmt, row_length)?;
+        let bpp = fmt.bytes_per_pixel();
+        let (w, h) = (self.w as usize, self.h as usize);
+        for y in 0..h {
+            let my = if y_up { y } else { h - 1 - y };
+            let src = &self.color[y * w..(y + 1) * w];
+            let dst = &mut out[my * stride..my * stride + w * bpp];
+            for (p, d) in src.iter().zip(dst.chunks_exact_mut(bpp)) {
+                fmt.encode(unpack_rgba(*p), d);
+            }
+        }
+        Ok(())
+    }
+
+    /// Copy a client buffer into the colour buffer (formats without alpha give alpha 255).
+    pub fn import(&mut self, src: &[u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        let stride = self.client_rows(src.len(), fmt, row_length)?;
+        let bpp = fmt.bytes_per_pixel();
+        let (w, h) = (self.w as usize, self.h as usize);
+        for y in 0..h {
+            let my = if y_up { y } else { h - 1 - y };
+            let s = &src[my * stride..my * stride + w * bpp];
+            let d = &mut self.color[y * w..(y + 1) * w];
+            for (p, sp) in d.iter_mut().zip(s.chunks_exact(bpp)) {
+                *p = pack_rgba(fmt.decode(sp));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cfg() -> FbConfig {
+        FbConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 16 }
+    }
+
+    /// A 3×2 buffer whose pixel (x, y) is (10x + y, 100 + y, 200 − x, 50 + x + y).
+    fn sample() -> Framebuffer {
+        let mut fb = Framebuffer::new(3, 2, cfg());
+        for y in 0..2u32 {
+            for x in 0..3u32 {
+                let i = fb.index(x, y);
+                fb.color[i] = pack_rgba([(10 * x + y) as u8, (100 + y) as u8, (200 - x) as u8, (50 + x + y) as u8]);
+            }
+        }
+        fb
+    }
+
+    #[test]
+    fn buffers_follow_config() {
+        let fb = Framebuffer::new(4, 3, cfg());
+        assert_eq!((fb.color.len(), fb.depth.len(), fb.stencil.len()), (12, 12, 12));
+        assert_eq!(fb.accum.as_ref().map(|a| a.len()), Some(48));
+        assert_eq!(fb.depth_max(), 0xff_ffff);
+        let fb = Framebuffer::new(4, 3, FbConfig { depth_bits: 16, stencil_bits: 0, accum_bits: 0 });
+        assert_eq!((fb.depth_max(), fb.has_stencil(), fb.has_accum()), (0xffff, false, false));
+        assert_eq!(Framebuffer::new(1, 1, FbConfig { depth_bits: 32, ..cfg() }).depth_max(), u32::MAX);
+        assert_eq!(fb.get(gl::DEPTH_BITS).unwrap().values(), &[16.0]);
+        assert_eq!(fb.get(gl::ACCUM_RED_BITS).unwrap().values(), &[0.0]);
+        assert_eq!(Framebuffer::new(1, 1, cfg()).get(gl::STENCIL_BITS).unwrap().values(), &[8.0]);
+        assert!(fb.get(gl::FOG).is_none());
+    }
+
+    #[test]
+    fn resize_keeps_overlap() {
+        let mut fb = sample();
+        let i = fb.index(2, 1);
+        fb.depth[i] = 77;
+        fb.resize(2, 4);
+        assert_eq!(fb.pixel(1, 1), Some([11, 101, 199, 52]));
+        assert_eq!(fb.pixel(0, 3), Some([0, 0, 0, 0]));
+        assert_eq!(fb.pixel(2, 1), None);
+        fb.resize(3, 2);
+        assert_eq!(fb.depth[fb.index(2, 1)], 0, "column 2 was cut off by the narrower size");
+        assert_eq!(fb.pixel(1, 0), Some([10, 100, 199, 51]));
+    }
+
+    #[test]
+    fn bands_are_contiguous_rows() {
+        let mut fb = Framebuffer::new(4, 5, cfg());
+        let bands = fb.bands_mut(2);
+        assert_eq!(bands.iter().map(|b| (b.y0, b.rows, b.color.len())).collect::<Vec<_>>(), vec![(0, 2, 8), (2, 2, 8), (4, 1, 4)]);
+        assert_eq!(bands[1].row_offset(3), Some(4));
+        assert_eq!(bands[1].row_offset(4), None);
+    }
+
+    #[test]
+    fn export_every_format_both_orientations() {
+        let fb = sample();
+        let px = |x: u32, y: u32| fb.pixel(x, y).unwrap();
+        for fmt in [ClientFormat::Rgba, ClientFormat::Bgra, ClientFormat::Argb, ClientFormat::Rgb, ClientFormat::Bgr, ClientFormat::Rgb565] {
+            for y_up in [true, false] {
+                let bpp = fmt.bytes_per_pixel();
+                let rl = 4; // one padding pixel per row
+                let mut out = vec![0xEEu8; rl * 2 * bpp];
+                fb.export(&mut out, fmt, rl, y_up).unwrap();
+                for y in 0..2u32 {
+                    let my = if y_up { y } else { 1 - y } as usize;
+                    for x in 0..3u32 {
+                        let o = (my * rl + x as usize) * bpp;
+                        let [r, g, b, a] = px(x, y);
+                        let want: Vec<u8> = match fmt {
+                            ClientFormat::Rgba => vec![r, g, b, a],
+                            ClientFormat::Bgra => vec![b, g, r, a],
+                            ClientFormat::Argb => vec![a, r, g, b],
+                            ClientFormat::Rgb => vec![r, g, b],
+                            ClientFormat::Bgr => vec![b, g, r],
+                            ClientFormat::Rgb565 => {
+                                let q = |c: u8, m: f64| (c as f64 * m / 255.0).round() as u16;
+                                let v = (q(r, 31.0) << 11) | (q(g, 63.0) << 5) | q(b, 31.0);
+                                v.to_ne_bytes().to_vec()
+                            }
+                        };
+                        assert_eq!(&out[o..o + bpp], &want[..], "{fmt:?} y_up={y_up} ({x},{y})");
+                    }
+                    let pad = (my * rl + 3) * bpp;
+                    assert!(out[pad..pad + bpp].iter().all(|&b| b == 0xEE), "padding untouched");
+                }
+                // Import gives the pixels back (565 and alpha-less formats lose what they lack).
+                let mut back = Framebuffer::new(3, 2, cfg());
+                back.import(&out, fmt, rl, y_up).unwrap();
+                for y in 0..2 {
+                    for x in 0..3 {
+                        let (o, n) = (px(x, y), back.pixel(x, y).unwrap());
+                        match fmt {
+                            ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => assert_eq!(n, o),
+                            ClientFormat::Rgb | ClientFormat::Bgr => assert_eq!(n, [o[0], o[1], o[2], 255]),
+                            ClientFormat::Rgb565 => {
+                                // 5 bits: one step is 255/31 ≈ 8.2, so rounding twice is within 4.
+                                for c in 0..3 {
+                                    assert!((n[c] as i32 - o[c] as i32).abs() <= 4, "{n:?} vs {o:?}");
+                                }
+                                assert_eq!(n[3], 255);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rgb565_endpoints_exact_and_short_buffers_rejected() {
+        let mut fb = Framebuffer::new(2, 1, cfg());
+        fb.color[0] = pack_rgba([255, 255, 255, 255]);
+        fb.color[1] = pack_rgba([255, 0, 0, 9]);
+        let mut out = [0u8; 4];
+        fb.export(&mut out, ClientFormat::Rgb565, 2, true).unwrap();
+        assert_eq!(u16::from_ne_bytes([out[0], out[1]]), 0xffff);
+        assert_eq!(u16::from_ne_bytes([out[2], out[3]]), 0xf800);
+        let mut back = Framebuffer::new(2, 1, cfg());
+        back.import(&out, ClientFormat::Rgb565, 2, true).unwrap();
+        assert_eq!(back.pixel(1, 0), Some([255, 0, 0, 255]));
+        assert_eq!(fb.export(&mut [0u8; 7], ClientFormat::Rgba, 2, true), Err(CopyError::TooShort));
+        assert_eq!(fb.export(&mut [0u8; 8], ClientFormat::Rgba, 1, true), Err(CopyError::RowLength));
+        assert_eq!(ClientFormat::from_osmesa(OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5), Some(ClientFormat::Rgb565));
+        assert_eq!(ClientFormat::from_osmesa(gl::RGBA, gl::FLOAT), None);
     }
 }

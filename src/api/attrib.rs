@@ -1,16 +1,205 @@
-//! glPushAttrib / glPopAttrib, glPushClientAttrib / glPopClientAttrib (§6.1.14).
+//! glPushAttrib / glPopAttrib, glPushClientAttrib / glPopClientAttrib (§6.1.14, Table 6.2–6.45).
+//!
+//! A push saves the whole state (a few KB; cheaper than tracking groups) with its mask;
+//! a pop writes back only the groups in the mask, including the enables each group owns.
 
 use crate::context::Context;
-use crate::error::GlResult;
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::state::{ClientState, Enables, State};
 
-pub struct SavedAttrib {}
-pub struct SavedClientAttrib {}
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH.
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+pub struct SavedAttrib {
+    mask: u32,
+    st: Box<State>,
+}
+
+pub struct SavedClientAttrib {
+    mask: u32,
+    client: Box<ClientState>,
+}
+
+/// Copy the enables of the groups in `mask` from `saved` into `cur`.
+fn restore_enables(mask: u32, cur: &mut Enables, saved: &Enables) {
+    if mask & gl::ENABLE_BIT != 0 {
+        *cur = *saved;
+        return;
+    }
+    if mask & gl::POLYGON_BIT != 0 {
+        cur.cull_face = saved.cull_face;
+        cur.polygon_offset_fill = saved.polygon_offset_fill;
+        cur.polygon_offset_line = saved.polygon_offset_line;
+        cur.polygon_offset_point = saved.polygon_offset_point;
+    }
+    if mask & gl::LIGHTING_BIT != 0 {
+        cur.lighting = saved.lighting;
+        cur.light = saved.light;
+        cur.color_material = saved.color_material;
+    }
+    if mask & gl::FOG_BIT != 0 {
+        cur.fog = saved.fog;
+    }
+    if mask & gl::DEPTH_BUFFER_BIT != 0 {
+        cur.depth_test = saved.depth_test;
+    }
+    if mask & gl::STENCIL_BUFFER_BIT != 0 {
+        cur.stencil_test = saved.stencil_test;
+    }
+    if mask & gl::COLOR_BUFFER_BIT != 0 {
+        cur.alpha_test = saved.alpha_test;
+        cur.blend = saved.blend;
+        cur.dither = saved.dither;
+    }
+    if mask & gl::TRANSFORM_BIT != 0 {
+        cur.clip_plane = saved.clip_plane;
+        cur.normalize = saved.normalize;
+        cur.rescale_normal = saved.rescale_normal;
+    }
+    if mask & gl::SCISSOR_BIT != 0 {
+        cur.scissor_test = saved.scissor_test;
+    }
+    if mask & gl::TEXTURE_BIT != 0 {
+        cur.tex = saved.tex;
+    }
+    if mask & gl::MULTISAMPLE_BIT != 0 {
+        cur.multisample = saved.multisample;
+        cur.sample_alpha_to_coverage = saved.sample_alpha_to_coverage;
+        cur.sample_alpha_to_one = saved.sample_alpha_to_one;
+        cur.sample_coverage = saved.sample_coverage;
+    }
+    if mask & gl::EVAL_BIT != 0 {
+        cur.auto_normal = saved.auto_normal;
+    }
+}
+
+fn restore(mask: u32, cur: &mut State, s: State) {
+    restore_enables(mask, &mut cur.enables, &s.enables);
+    let on = |bit: u32| mask & bit != 0;
+    if on(gl::CURRENT_BIT) {
+        cur.current = s.current;
+    }
+    if on(gl::POINT_BIT) {
+        cur.point = s.point;
+    }
+    if on(gl::LINE_BIT) {
+        cur.line = s.line;
+    }
+    if on(gl::POLYGON_BIT) {
+        cur.polygon = s.polygon;
+    }
+    if on(gl::LIGHTING_BIT) {
+        cur.lighting = s.lighting;
+    }
+    if on(gl::FOG_BIT) {
+        cur.fog = s.fog;
+    }
+    if on(gl::DEPTH_BUFFER_BIT) {
+        cur.depth = s.depth;
+    }
+    if on(gl::STENCIL_BUFFER_BIT) {
+        cur.stencil = s.stencil;
+    }
+    if on(gl::COLOR_BUFFER_BIT) {
+        cur.color = s.color;
+    }
+    if on(gl::TRANSFORM_BIT) {
+        cur.transform = s.transform;
+    }
+    if on(gl::VIEWPORT_BIT) {
+        cur.viewport = s.viewport;
+    }
+    if on(gl::SCISSOR_BIT) {
+        cur.scissor = s.scissor;
+    }
+    if on(gl::HINT_BIT) {
+        cur.hint = s.hint;
+    }
+    if on(gl::ACCUM_BUFFER_BIT) {
+        cur.accum_clear = s.accum_clear;
+    }
+    if on(gl::LIST_BIT) {
+        cur.list_base = s.list_base;
+    }
+    if on(gl::TEXTURE_BIT) {
+        cur.active_texture = s.active_texture;
+    }
+}
 
 impl Context {
-    pub(crate) fn push_attrib(&mut self, _mask: u32) -> GlResult {
+    pub(crate) fn push_attrib(&mut self, mask: u32) -> GlResult {
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return Err(GlError::StackOverflow);
+        }
+        self.attrib_stack.push(SavedAttrib { mask, st: Box::new(self.st.clone()) });
         Ok(())
     }
+
     pub(crate) fn pop_attrib(&mut self) -> GlResult {
+        let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
+        restore(saved.mask, &mut self.st, *saved.st);
+        self.dirty = true;
         Ok(())
+    }
+
+    /// glPushClientAttrib.
+    pub fn push_client_attrib(&mut self, mask: u32) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if self.client_attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.record(GlError::StackOverflow);
+        }
+        self.client_attrib_stack.push(SavedClientAttrib { mask, client: Box::new(self.client.clone()) });
+    }
+
+    /// glPopClientAttrib.
+    pub fn pop_client_attrib(&mut self) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        let Some(saved) = self.client_attrib_stack.pop() else {
+            return self.record(GlError::StackUnderflow);
+        };
+        let c = *saved.client;
+        if saved.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {
+            self.client.pixel = c.pixel;
+        }
+        if saved.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.client.arrays = c.arrays;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Cmd, Context, ContextConfig};
+    use crate::gl_enums as gl;
+
+    #[test]
+    fn pop_restores_only_the_pushed_groups() {
+        let mut c = Context::new(ContextConfig::default(), 4, 4);
+        c.submit(Cmd::Enable(gl::DEPTH_TEST));
+        c.submit(Cmd::PushAttrib(gl::DEPTH_BUFFER_BIT));
+        c.submit(Cmd::Disable(gl::DEPTH_TEST));
+        c.submit(Cmd::Enable(gl::BLEND));
+        c.submit(Cmd::PopAttrib);
+        assert!(c.is_enabled(gl::DEPTH_TEST));
+        assert!(c.is_enabled(gl::BLEND), "BLEND is not in DEPTH_BUFFER_BIT");
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        c.submit(Cmd::PopAttrib);
+        assert_eq!(c.get_error(), gl::STACK_UNDERFLOW);
+    }
+
+    #[test]
+    fn push_overflows_at_the_limit() {
+        let mut c = Context::new(ContextConfig::default(), 4, 4);
+        for _ in 0..super::MAX_ATTRIB_STACK_DEPTH {
+            c.submit(Cmd::PushAttrib(gl::ALL_ATTRIB_BITS));
+        }
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        c.submit(Cmd::PushAttrib(gl::ALL_ATTRIB_BITS));
+        assert_eq!(c.get_error(), gl::STACK_OVERFLOW);
     }
 }

@@ -10,6 +10,9 @@ impl Context {
         if *flag != on {
             *flag = on;
             self.dirty = true;
+            if cap == crate::gl_enums::COLOR_MATERIAL {
+                self.update_color_material();
+            }
         }
         Ok(())
     }

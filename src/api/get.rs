@@ -1,3 +1,143 @@
-//! glGet* (§6.1): each state group answers its own pnames.
+//! glGet* (§6.1): the context's own pnames, then each state group in turn.
+//! Every pname in GL 2.1's state tables that glemu models answers here; others give
+//! GL_INVALID_ENUM.
 
+use crate::api::attrib::MAX_ATTRIB_STACK_DEPTH;
 use crate::context::Context;
+use crate::error::GlError;
+use crate::gl_enums as gl;
+use crate::state::transform::MatrixMode;
+use crate::state::{Got, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
+use crate::vertex::arrays::ArrayDesc;
+
+impl Context {
+    /// glGet{Boolean,Integer,Float,Double}v: the value of `pname`, or `None` with
+    /// GL_INVALID_ENUM (or INVALID_OPERATION inside glBegin/glEnd) recorded.
+    pub fn get(&mut self, pname: u32) -> Option<Got> {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return None;
+        }
+        let unit = self.st.active_texture;
+        let got = self
+            .get_own(pname)
+            .or_else(|| self.st.enables.get(pname, unit).map(Got::bool))
+            .or_else(|| self.client.arrays.is_enabled(pname).map(Got::bool))
+            .or_else(|| self.st.lighting.get(pname))
+            .or_else(|| self.st.point.get(pname))
+            .or_else(|| self.st.line.get(pname))
+            .or_else(|| self.st.polygon.get(pname))
+            .or_else(|| self.st.depth.get(pname))
+            .or_else(|| self.st.stencil.get(pname))
+            .or_else(|| self.st.color.get(pname))
+            .or_else(|| self.st.fog.get(pname))
+            .or_else(|| self.st.scissor.get(pname))
+            .or_else(|| self.client.pixel.get(pname));
+        if got.is_none() {
+            self.record(GlError::InvalidEnum);
+        }
+        got
+    }
+
+    fn get_own(&self, pname: u32) -> Option<Got> {
+        let m = &self.mats;
+        let unit = self.st.active_texture;
+        let mat = |x: &glam::Mat4| Got::floats(&x.to_cols_array());
+        let tmat = |x: &glam::Mat4| Got::floats(&x.transpose().to_cols_array());
+        let c = &self.st.current;
+        let a = &self.client.arrays;
+        let array = |d: &ArrayDesc, what: u32| -> Got {
+            match what {
+                0 => Got::int(d.size as i64),
+                1 => Got::enum_(d.ty.to_gl()),
+                _ => Got::int(d.stride as i64),
+            }
+        };
+        let v = &self.st.viewport;
+        let fbc = self.fb.config();
+        Some(match pname {
+            gl::MATRIX_MODE => Got::enum_(match self.st.transform.matrix_mode {
+                MatrixMode::ModelView => gl::MODELVIEW,
+                MatrixMode::Projection => gl::PROJECTION,
+                MatrixMode::Texture => gl::TEXTURE,
+            }),
+            gl::MODELVIEW_MATRIX => mat(m.modelview.top()),
+            gl::PROJECTION_MATRIX => mat(m.projection.top()),
+            gl::TEXTURE_MATRIX => mat(m.texture[unit].top()),
+            gl::TRANSPOSE_MODELVIEW_MATRIX => tmat(m.modelview.top()),
+            gl::TRANSPOSE_PROJECTION_MATRIX => tmat(m.projection.top()),
+            gl::TRANSPOSE_TEXTURE_MATRIX => tmat(m.texture[unit].top()),
+            gl::MODELVIEW_STACK_DEPTH => Got::int(m.modelview.depth() as i64),
+            gl::PROJECTION_STACK_DEPTH => Got::int(m.projection.depth() as i64),
+            gl::TEXTURE_STACK_DEPTH => Got::int(m.texture[unit].depth() as i64),
+            gl::MAX_MODELVIEW_STACK_DEPTH => Got::int(m.modelview.max as i64),
+            gl::MAX_PROJECTION_STACK_DEPTH => Got::int(m.projection.max as i64),
+            gl::MAX_TEXTURE_STACK_DEPTH => Got::int(m.texture[unit].max as i64),
+            gl::VIEWPORT => Got::ints(&[v.x as i64, v.y as i64, v.w as i64, v.h as i64]),
+            gl::DEPTH_RANGE => Got { kind: crate::state::get::Kind::Color, ..Got::floats(&[v.near as f32, v.far as f32]) },
+            gl::MAX_VIEWPORT_DIMS => Got::ints(&[crate::api::misc::MAX_VIEWPORT as i64; 2]),
+            gl::CURRENT_COLOR => Got::color(&c.color),
+            gl::CURRENT_NORMAL => Got::color(&c.normal),
+            gl::CURRENT_TEXTURE_COORDS => Got::floats(&c.tex[unit]),
+            gl::EDGE_FLAG => Got::bool(c.edge_flag),
+            gl::VERTEX_ARRAY_SIZE => array(&a.vertex, 0),
+            gl::VERTEX_ARRAY_TYPE => array(&a.vertex, 1),
+            gl::VERTEX_ARRAY_STRIDE => array(&a.vertex, 2),
+            gl::NORMAL_ARRAY_TYPE => array(&a.normal, 1),
+            gl::NORMAL_ARRAY_STRIDE => array(&a.normal, 2),
+            gl::COLOR_ARRAY_SIZE => array(&a.color, 0),
+            gl::COLOR_ARRAY_TYPE => array(&a.color, 1),
+            gl::COLOR_ARRAY_STRIDE => array(&a.color, 2),
+            gl::TEXTURE_COORD_ARRAY_SIZE => array(&a.tex[a.client_active_texture], 0),
+            gl::TEXTURE_COORD_ARRAY_TYPE => array(&a.tex[a.client_active_texture], 1),
+            gl::TEXTURE_COORD_ARRAY_STRIDE => array(&a.tex[a.client_active_texture], 2),
+            gl::EDGE_FLAG_ARRAY_STRIDE => array(&a.edge, 2),
+            gl::CLIENT_ACTIVE_TEXTURE => Got::enum_(gl::TEXTURE0 + a.client_active_texture as u32),
+            gl::ACTIVE_TEXTURE => Got::enum_(gl::TEXTURE0 + unit as u32),
+            gl::MAX_TEXTURE_UNITS => Got::int(MAX_TEXTURE_UNITS as i64),
+            gl::LIST_BASE => Got::int(self.st.list_base as i64),
+            gl::LIST_INDEX => Got::int(self.lists.index() as i64),
+            gl::LIST_MODE => Got::enum_(self.lists.mode()),
+            gl::MAX_LIST_NESTING => Got::int(crate::vertex::lists::MAX_LIST_NESTING as i64),
+            gl::ATTRIB_STACK_DEPTH => Got::int(self.attrib_stack.len() as i64),
+            gl::CLIENT_ATTRIB_STACK_DEPTH => Got::int(self.client_attrib_stack.len() as i64),
+            gl::MAX_ATTRIB_STACK_DEPTH | gl::MAX_CLIENT_ATTRIB_STACK_DEPTH => Got::int(MAX_ATTRIB_STACK_DEPTH as i64),
+            gl::MAX_CLIP_PLANES => Got::int(MAX_CLIP_PLANES as i64),
+            gl::RGBA_MODE => Got::bool(true),
+            gl::INDEX_MODE | gl::DOUBLEBUFFER | gl::STEREO => Got::bool(false),
+            gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => Got::int(8),
+            gl::DEPTH_BITS => Got::int(fbc.depth_bits as i64),
+            gl::STENCIL_BITS => Got::int(fbc.stencil_bits as i64),
+            gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS | gl::ACCUM_ALPHA_BITS => {
+                Got::int(if fbc.accum_bits > 0 { 16 } else { 0 })
+            }
+            gl::ACCUM_CLEAR_VALUE => Got::color(&self.st.accum_clear),
+            gl::AUX_BUFFERS | gl::SAMPLE_BUFFERS | gl::SAMPLES => Got::int(0),
+            gl::SUBPIXEL_BITS => Got::int(8),
+            gl::RENDER_MODE => Got::enum_(gl::RENDER),
+            gl::PERSPECTIVE_CORRECTION_HINT => Got::enum_(self.st.hint.perspective_correction),
+            gl::POINT_SMOOTH_HINT => Got::enum_(self.st.hint.point_smooth),
+            gl::LINE_SMOOTH_HINT => Got::enum_(self.st.hint.line_smooth),
+            gl::POLYGON_SMOOTH_HINT => Got::enum_(self.st.hint.polygon_smooth),
+            gl::FOG_HINT => Got::enum_(self.st.hint.fog),
+            gl::GENERATE_MIPMAP_HINT => Got::enum_(self.st.hint.generate_mipmap),
+            _ => return None,
+        })
+    }
+
+    /// glGetClipPlane: the plane in eye coordinates.
+    pub fn get_clip_plane(&mut self, plane: u32) -> Option<[f64; 4]> {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return None;
+        }
+        let i = plane.wrapping_sub(gl::CLIP_PLANE0) as usize;
+        match self.st.transform.clip_planes.get(i) {
+            Some(p) => Some(*p),
+            None => {
+                self.record(GlError::InvalidEnum);
+                None
+            }
+        }
+    }
+}

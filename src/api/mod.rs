@@ -1,6 +1,7 @@
 //! GL semantics: validation, GL errors and state changes, one file per GL area.
 //! Rendering work lives elsewhere (tnl/, raster/, fragment/).
 
+pub mod arrays;
 pub mod attrib;
 pub mod enable;
 pub mod fragment;
@@ -8,4 +9,6 @@ pub mod get;
 pub mod lighting;
 pub mod matrix;
 pub mod misc;
+pub mod params;
+pub mod pixels;
 pub mod polygon;

@@ -1,12 +1,124 @@
-//! STUB: the raster helper replaces this file.
+//! glCullFace, glFrontFace, glPolygonMode, glPolygonOffset, glLineWidth, glPointSize
+//! (§3.3–3.5). Sizes are stored as given; the rasterizer clamps them to what it supports.
+
 use crate::context::Context;
-use crate::error::GlResult;
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::state::polygon::{CullFaceMode, FrontFace, PolygonFill};
 
 impl Context {
-    pub(crate) fn cull_face(&mut self, _m: u32) -> GlResult { Ok(()) }
-    pub(crate) fn front_face(&mut self, _m: u32) -> GlResult { Ok(()) }
-    pub(crate) fn polygon_mode(&mut self, _face: u32, _mode: u32) -> GlResult { Ok(()) }
-    pub(crate) fn polygon_offset(&mut self, _f: f32, _u: f32) -> GlResult { Ok(()) }
-    pub(crate) fn line_width(&mut self, _w: f32) -> GlResult { Ok(()) }
-    pub(crate) fn point_size(&mut self, _s: f32) -> GlResult { Ok(()) }
+    /// glCullFace.
+    pub(crate) fn cull_face(&mut self, m: u32) -> GlResult {
+        let m = CullFaceMode::from_gl(m).ok_or(GlError::InvalidEnum)?;
+        self.st.polygon.cull_face_mode = m;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glFrontFace.
+    pub(crate) fn front_face(&mut self, m: u32) -> GlResult {
+        let m = FrontFace::from_gl(m).ok_or(GlError::InvalidEnum)?;
+        self.st.polygon.front_face = m;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glPolygonMode.
+    pub(crate) fn polygon_mode(&mut self, face: u32, mode: u32) -> GlResult {
+        let mode = PolygonFill::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let (front, back) = match face {
+            gl::FRONT => (true, false),
+            gl::BACK => (false, true),
+            gl::FRONT_AND_BACK => (true, true),
+            _ => return Err(GlError::InvalidEnum),
+        };
+        if front {
+            self.st.polygon.front_mode = mode;
+        }
+        if back {
+            self.st.polygon.back_mode = mode;
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glPolygonOffset.
+    pub(crate) fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        self.st.polygon.offset_factor = factor;
+        self.st.polygon.offset_units = units;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glLineWidth: GL_INVALID_VALUE for width ≤ 0.
+    pub(crate) fn line_width(&mut self, w: f32) -> GlResult {
+        if w <= 0.0 {
+            return Err(GlError::InvalidValue);
+        }
+        self.st.line.width = w;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// glPointSize: GL_INVALID_VALUE for size ≤ 0.
+    pub(crate) fn point_size(&mut self, s: f32) -> GlResult {
+        if s <= 0.0 {
+            return Err(GlError::InvalidValue);
+        }
+        self.st.point.size = s;
+        self.dirty = true;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::context::{Context, ContextConfig};
+    use crate::gl_enums as gl;
+    use crate::state::polygon::{CullFaceMode, FrontFace, PolygonFill};
+    use crate::Cmd;
+
+    fn ctx() -> Context {
+        Context::new(ContextConfig::default(), 4, 4)
+    }
+
+    #[test]
+    fn errors_and_state() {
+        let mut c = ctx();
+        c.execute(Cmd::CullFace(gl::LEFT));
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.execute(Cmd::CullFace(gl::FRONT_AND_BACK));
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert_eq!(c.st.polygon.cull_face_mode, CullFaceMode::FrontAndBack);
+
+        c.execute(Cmd::FrontFace(gl::FRONT));
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.execute(Cmd::FrontFace(gl::CW));
+        assert_eq!(c.st.polygon.front_face, FrontFace::Cw);
+
+        c.execute(Cmd::PolygonMode(gl::FRONT, 0x1234));
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.execute(Cmd::PolygonMode(gl::LEFT, gl::LINE));
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.execute(Cmd::PolygonMode(gl::FRONT, gl::LINE));
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert_eq!((c.st.polygon.front_mode, c.st.polygon.back_mode), (PolygonFill::Line, PolygonFill::Fill));
+
+        for bad in [0.0, -1.0] {
+            c.execute(Cmd::LineWidth(bad));
+            assert_eq!(c.get_error(), gl::INVALID_VALUE);
+            c.execute(Cmd::PointSize(bad));
+            assert_eq!(c.get_error(), gl::INVALID_VALUE);
+        }
+        assert_eq!((c.st.line.width, c.st.point.size), (1.0, 1.0));
+        c.execute(Cmd::PointSize(1000.0));
+        c.execute(Cmd::LineWidth(2.5));
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert_eq!((c.st.line.width, c.st.point.size), (2.5, 1000.0));
+
+        c.dirty = false;
+        c.execute(Cmd::PolygonOffset(1.0, 2.0));
+        assert!(c.dirty);
+        assert_eq!((c.st.polygon.offset_factor, c.st.polygon.offset_units), (1.0, 2.0));
+    }
 }

@@ -1,1 +1,207 @@
-//! STUB: the fragment helper replaces this file.
+//! The per-fragment pipeline (§3.8–§4.1), run on the spans the rasterizer produces.
+//!
+//! ## Order (spec order; scissor and pixel ownership are the rasterizer's clip rectangle)
+//! ```text
+//!  colour = var·w (perspective-correct) ─► texturing (hook, textures issue) ─► colour sum
+//!  ─► fog ─► alpha test ─► stencil test ─► depth test (+ stencil ops) ─► blend ─► colour mask
+//!  ─► RGBA8 write
+//! ```
+//! When there is no alpha test, depth/stencil run first ("early z"): colour cannot then
+//! influence them, so the pixels are the same and occluded fragments are never shaded.
+//!
+//! ## Speed: a path chosen when state changes, never a per-pixel branch on GL state
+//! [`FragmentPath::new`] turns GL state into precomputed constants ([`Consts`]) and a short
+//! list of stage functions (tiny-skia style): shade, alpha test, depth/stencil, write. Each
+//! stage is a loop over a chunk of up to [`CHUNK`] pixels specialised with const generic
+//! parameters (fog mode, colour sum, alpha func, depth func and write mask, blend mode,
+//! colour mask), so inside a loop there is no test of GL state, only of the per-pixel
+//! "alive" mask. Stencil, unusual blend factor combinations and the general path
+//! ([`FragmentPath::general`]: one pixel at a time, every op read from [`Consts`]) use the
+//! same op functions with runtime enums; the tests in `tests.rs` prove every specialised
+//! combination gives the same pixels as the general path.
+//!
+//! ## Precision
+//! Colour math in f32 until the write; conversion to unorm8 rounds ties to even and
+//! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `blend.rs`).
+//! Depth compares in the buffer's fixed point (16/24/32 bits, rounded to nearest).
+//! No dithering (Mesa does not dither either).
+
+pub mod blend;
+pub mod clear;
+pub mod convert;
+pub mod fog;
+mod general;
+mod stages;
+pub mod stencil;
+#[cfg(test)]
+mod tests;
+
+use crate::framebuffer::{FbView, Framebuffer};
+use crate::raster::{Plane, Planes, SpanSink};
+use crate::state::fragment::CompareFunc;
+use crate::state::State;
+use blend::BlendK;
+use fog::FogK;
+use stencil::StencilK;
+
+/// Pixels processed per stage call.
+pub const CHUNK: usize = 64;
+
+/// What the fragment stage needs that is not in [`State`] groups it owns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FragmentInputs {
+    /// Add the secondary colour (SPEC slot) to the primary: GL_COLOR_SUM, or lighting with
+    /// GL_SEPARATE_SPECULAR_COLOR (§3.9). The lead's derived-state code sets it.
+    pub color_sum: bool,
+}
+
+/// Depth test constants (present only when the test is enabled and a depth buffer exists).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthK {
+    pub func: CompareFunc,
+    pub write: bool,
+    /// 2^bits − 1 as f64.
+    pub max: f64,
+}
+
+/// Every constant the fragment ops need, precomputed from GL state.
+/// `None` means the op is disabled (or has no buffer to act on).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Consts {
+    pub color_sum: bool,
+    pub fog: Option<FogK>,
+    /// Alpha test function and reference (clamped to [0, 1]).
+    pub alpha: Option<(CompareFunc, f32)>,
+    /// Front and back stencil state.
+    pub stencil: Option<[StencilK; 2]>,
+    pub depth: Option<DepthK>,
+    pub blend: Option<BlendK>,
+    /// Bits of each RGBA8 pixel the colour write may change (0: no colour writes).
+    pub color_mask: u32,
+}
+
+impl Consts {
+    pub fn new(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> Consts {
+        let en = &st.enables;
+        let c = &st.color;
+        let fog = en.fog.then(|| FogK::new(&st.fog));
+        let alpha = (en.alpha_test && c.alpha_func != CompareFunc::Always)
+            .then_some((c.alpha_func, c.alpha_ref));
+        let smax = fb.stencil_max();
+        let stencil = (en.stencil_test && fb.has_stencil())
+            .then(|| [StencilK::new(&st.stencil.front, smax), StencilK::new(&st.stencil.back, smax)]);
+        let depth = (en.depth_test && fb.has_depth()).then_some(DepthK {
+            func: st.depth.func,
+            write: st.depth.write,
+            max: fb.depth_max() as f64,
+        });
+        let blend = en.blend.then(|| BlendK {
+            src_rgb: c.src_rgb,
+            dst_rgb: c.dst_rgb,
+            src_alpha: c.src_alpha,
+            dst_alpha: c.dst_alpha,
+            eq_rgb: c.eq_rgb,
+            eq_alpha: c.eq_alpha,
+            color: convert::unorm8x4(c.blend_color),
+        });
+        let mut color_mask = 0u32;
+        if c.draws() {
+            for (i, on) in c.color_mask.iter().enumerate() {
+                if *on {
+                    color_mask |= 0xff << (8 * i);
+                }
+            }
+        }
+        Consts { color_sum: inp.color_sum, fog, alpha, stencil, depth, blend, color_mask }
+    }
+}
+
+/// The fragment path for the current state: constants plus the chosen stage functions.
+#[derive(Clone, Debug)]
+pub struct FragmentPath {
+    pub k: Consts,
+    imp: Impl,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Impl {
+    Staged(stages::Stages),
+    General,
+}
+
+impl FragmentPath {
+    /// The specialised path for `st` (choose it again whenever state changes).
+    pub fn new(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+        let k = Consts::new(st, fb, inp);
+        let imp = Impl::Staged(stages::Stages::select(&k));
+        FragmentPath { k, imp }
+    }
+    /// The general (reference) path: every op decided per pixel from [`Consts`].
+    pub fn general(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+        FragmentPath { k: Consts::new(st, fb, inp), imp: Impl::General }
+    }
+    /// Whether drawing with this path can change any buffer at all.
+    pub fn writes_anything(&self) -> bool {
+        let k = &self.k;
+        k.color_mask != 0
+            || k.depth.is_some_and(|d| d.write)
+            || k.stencil.is_some_and(|s| s.iter().any(|f| f.write_mask != 0))
+    }
+    /// A short name of the chosen stages (for tests and debugging).
+    pub fn describe(&self) -> String {
+        match &self.imp {
+            Impl::Staged(s) => s.describe(),
+            Impl::General => "general".into(),
+        }
+    }
+}
+
+/// Evaluate a plane at a pixel centre: a·xc + (b·yc + c). Every path uses this form (with
+/// the row part precomputed or not, the same float operations) so they agree bit for bit.
+#[inline(always)]
+pub(crate) fn eval(p: &Plane, xc: f32, row: f32) -> f32 {
+    p.a * xc + row
+}
+#[inline(always)]
+pub(crate) fn row_part(p: &Plane, yc: f32) -> f32 {
+    p.b * yc + p.c
+}
+
+/// Texturing hook (§3.8.13, texture environments): called with the interpolated primary
+/// colour before the colour sum. The textures issue replaces this no-op; it will need the
+/// TEX slots of `planes`, `w` and the bound textures (through [`Consts`]).
+#[inline(always)]
+pub(crate) fn texture_hook(_k: &Consts, _planes: &Planes, _xc: f32, _yc: f32, _w: f32, _rgba: &mut [f32; 4]) {}
+
+/// Receives the rasterizer's spans and runs the fragment path on them.
+pub struct FragmentSink<'a> {
+    path: &'a FragmentPath,
+    view: FbView<'a>,
+}
+
+impl<'a> FragmentSink<'a> {
+    /// A sink writing to the whole framebuffer.
+    pub fn new(path: &'a FragmentPath, fb: &'a mut Framebuffer) -> FragmentSink<'a> {
+        FragmentSink { path, view: fb.view_mut() }
+    }
+    /// A sink writing to one band of rows (see [`Framebuffer::bands_mut`]); spans outside
+    /// the band are ignored.
+    pub fn with_view(path: &'a FragmentPath, view: FbView<'a>) -> FragmentSink<'a> {
+        FragmentSink { path, view }
+    }
+}
+
+impl SpanSink for FragmentSink<'_> {
+    fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {
+        let Some(off) = self.view.row_offset(y) else { return };
+        let x0 = x0.max(0);
+        let x1 = x1.min(self.view.width as i32);
+        if x0 >= x1 {
+            return;
+        }
+        match &self.path.imp {
+            Impl::Staged(s) => s.run(&self.path.k, planes, &mut self.view, off, y, x0, x1),
+            Impl::General => general::span(&self.path.k, planes, &mut self.view, off, y, x0, x1),
+        }
+    }
+}

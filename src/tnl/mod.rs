@@ -5,6 +5,7 @@
 
 pub mod clip;
 pub mod lighting;
+pub mod texgen;
 pub mod transform;
 
 use crate::state::MAX_TEXTURE_UNITS;

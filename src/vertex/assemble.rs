@@ -42,6 +42,7 @@ impl Context {
         let verts = std::mem::take(&mut self.asm.verts);
         self.draw_batch(mode, &verts);
         self.asm.verts = verts;
+        self.update_color_material();
         self.asm.verts.clear();
         Ok(())
     }
@@ -56,8 +57,8 @@ impl Context {
 
     pub(crate) fn color(&mut self, c: [f32; 4]) -> GlResult {
         self.st.current.color = c;
-        if self.st.enables.color_material && !self.in_begin() {
-            self.dirty = true;
+        if !self.in_begin() {
+            self.update_color_material();
         }
         Ok(())
     }

@@ -1,0 +1,315 @@
+//! glReadPixels (§4.3.2) and the pack-side pixel storage layout (§4.3.2, §3.6.1 Table 3.1).
+//!
+//! Supported: formats RGBA, RGB, BGRA, BGR, RED, GREEN, BLUE, ALPHA, LUMINANCE,
+//! LUMINANCE_ALPHA, DEPTH_COMPONENT, STENCIL_INDEX; types UNSIGNED_BYTE, UNSIGNED_SHORT,
+//! UNSIGNED_INT and FLOAT. Signed and packed types are GL_INVALID_ENUM here (not
+//! implemented). LUMINANCE is R + G + B clamped to 1 (§4.3.2, as Mesa packs it). Pixels of
+//! the rectangle outside the framebuffer leave the client memory untouched.
+
+use crate::context::Context;
+use crate::error::GlError;
+use crate::framebuffer::unpack_rgba;
+use crate::gl_enums as gl;
+use crate::state::fragment::PixelStoreModes;
+
+/// What one component of a pixel group holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Comp {
+    R,
+    G,
+    B,
+    A,
+    /// Luminance: R + G + B, clamped.
+    L,
+    Depth,
+    Stencil,
+}
+
+fn components(format: u32) -> Option<&'static [Comp]> {
+    use Comp::*;
+    Some(match format {
+        gl::RGBA => &[R, G, B, A],
+        gl::RGB => &[R, G, B],
+        gl::BGRA => &[B, G, R, A],
+        gl::BGR => &[B, G, R],
+        gl::RED => &[R],
+        gl::GREEN => &[G],
+        gl::BLUE => &[B],
+        gl::ALPHA => &[A],
+        gl::LUMINANCE => &[L],
+        gl::LUMINANCE_ALPHA => &[L, A],
+        gl::DEPTH_COMPONENT => &[Depth],
+        gl::STENCIL_INDEX => &[Stencil],
+        _ => return None,
+    })
+}
+
+/// Component types read back; the size in bytes.
+fn type_size(ty: u32) -> Option<usize> {
+    Some(match ty {
+        gl::UNSIGNED_BYTE => 1,
+        gl::UNSIGNED_SHORT => 2,
+        gl::UNSIGNED_INT | gl::FLOAT => 4,
+        _ => return None,
+    })
+}
+
+/// Byte layout of a packed w × h image: (offset of the first pixel, row stride, bytes per
+/// pixel group, total bytes needed).
+fn layout(m: &PixelStoreModes, w: usize, h: usize, n: usize, s: usize) -> (usize, usize, usize, usize) {
+    let l = if m.row_length > 0 { m.row_length as usize } else { w };
+    let a = m.alignment.max(1) as usize;
+    // §4.3.2 / Table 3.1: k = n·l when s ≥ a, else (a/s)·⌈s·n·l / a⌉ elements.
+    let k = if s >= a { n * l } else { (a / s) * (s * n * l).div_ceil(a) };
+    let stride = k * s;
+    let group = n * s;
+    let start = m.skip_rows.max(0) as usize * stride + m.skip_pixels.max(0) as usize * group;
+    let total = if w == 0 || h == 0 { 0 } else { start + (h - 1) * stride + w * group };
+    (start, stride, group, total)
+}
+
+/// One component value before conversion to the client type.
+#[derive(Clone, Copy)]
+enum Val {
+    /// Colour in unorm8.
+    U8(u8),
+    /// A normalized value in [0, 1] (depth).
+    Norm(f64),
+    /// An index (stencil): converted without scaling.
+    Index(u32),
+}
+
+fn encode(v: Val, ty: u32, swap: bool, out: &mut [u8]) {
+    let bytes: [u8; 4] = match (ty, v) {
+        (gl::UNSIGNED_BYTE, Val::U8(c)) => [c, 0, 0, 0],
+        (gl::UNSIGNED_BYTE, Val::Norm(f)) => [(f * 255.0).round() as u8, 0, 0, 0],
+        (gl::UNSIGNED_BYTE, Val::Index(i)) => [i as u8, 0, 0, 0],
+        (gl::UNSIGNED_SHORT, Val::U8(c)) => ((c as u16) * 257).to_ne_bytes_4(),
+        (gl::UNSIGNED_SHORT, Val::Norm(f)) => ((f * 65535.0).round() as u16).to_ne_bytes_4(),
+        (gl::UNSIGNED_SHORT, Val::Index(i)) => (i as u16).to_ne_bytes_4(),
+        (gl::UNSIGNED_INT, Val::U8(c)) => (c as u32 * 0x0101_0101).to_ne_bytes(),
+        (gl::UNSIGNED_INT, Val::Norm(f)) => ((f * 4294967295.0).round() as u32).to_ne_bytes(),
+        (gl::UNSIGNED_INT, Val::Index(i)) => i.to_ne_bytes(),
+        (_, Val::U8(c)) => (c as f32 / 255.0).to_ne_bytes(),
+        (_, Val::Norm(f)) => (f as f32).to_ne_bytes(),
+        (_, Val::Index(i)) => (i as f32).to_ne_bytes(),
+    };
+    let n = out.len();
+    out.copy_from_slice(&bytes[..n]);
+    if swap {
+        out.reverse();
+    }
+}
+
+trait NeBytes4 {
+    fn to_ne_bytes_4(self) -> [u8; 4];
+}
+impl NeBytes4 for u16 {
+    fn to_ne_bytes_4(self) -> [u8; 4] {
+        let b = self.to_ne_bytes();
+        [b[0], b[1], 0, 0]
+    }
+}
+
+impl Context {
+    /// The number of bytes glReadPixels writes for a w × h rectangle in `format` / `ty`
+    /// under the current pack modes (alignment, row length, skip pixels / rows); None when
+    /// the arguments are invalid.
+    pub fn pixel_pack_size(&self, w: i32, h: i32, format: u32, ty: u32) -> Option<usize> {
+        if w < 0 || h < 0 {
+            return None;
+        }
+        let n = components(format)?.len();
+        let s = type_size(ty)?;
+        Some(layout(&self.client.pixel.pack, w as usize, h as usize, n, s).3)
+    }
+
+    /// glReadPixels from the read buffer (the colour buffer), depth or stencil buffer into
+    /// `out`, laid out by the pack modes. A too-short `out` records INVALID_OPERATION and
+    /// writes nothing.
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if w < 0 || h < 0 {
+            return self.record(GlError::InvalidValue);
+        }
+        if format == gl::COLOR_INDEX {
+            // An RGBA framebuffer has no colour indices (§4.3.2).
+            return self.record(GlError::InvalidOperation);
+        }
+        let (Some(comps), Some(s)) = (components(format), type_size(ty)) else {
+            return self.record(GlError::InvalidEnum);
+        };
+        if (comps[0] == Comp::Depth && !self.fb.has_depth()) || (comps[0] == Comp::Stencil && !self.fb.has_stencil()) {
+            return self.record(GlError::InvalidOperation);
+        }
+        let m = self.client.pixel.pack;
+        let (start, stride, group, total) = layout(&m, w as usize, h as usize, comps.len(), s);
+        if out.len() < total {
+            return self.record(GlError::InvalidOperation);
+        }
+        let fb = &self.fb;
+        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
+        let dmax = fb.depth_max();
+        let swap = m.swap_bytes && s > 1;
+        for j in 0..h as i64 {
+            let fy = y as i64 + j;
+            if fy < 0 || fy >= fh {
+                continue;
+            }
+            // Only the columns inside the framebuffer.
+            let i0 = (-(x as i64)).max(0);
+            let i1 = (fw - x as i64).min(w as i64);
+            for i in i0..i1 {
+                let idx = (fy * fw + x as i64 + i) as usize;
+                let rgba = unpack_rgba(fb.color[idx]);
+                let base = start + j as usize * stride + i as usize * group;
+                for (ci, c) in comps.iter().enumerate() {
+                    let v = match c {
+                        Comp::R => Val::U8(rgba[0]),
+                        Comp::G => Val::U8(rgba[1]),
+                        Comp::B => Val::U8(rgba[2]),
+                        Comp::A => Val::U8(rgba[3]),
+                        Comp::L => Val::U8((rgba[0] as u32 + rgba[1] as u32 + rgba[2] as u32).min(255) as u8),
+                        Comp::Depth => Val::Norm(fb.depth[idx] as f64 / dmax.max(1) as f64),
+                        Comp::Stencil => Val::Index(fb.stencil[idx] as u32),
+                    };
+                    let o = base + ci * s;
+                    encode(v, ty, swap, &mut out[o..o + s]);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::ContextConfig;
+    use crate::framebuffer::pack_rgba;
+
+    /// A 4×3 context whose pixel (x, y) is (10x, 20y, 200, 100 + x + y); depth x·y·1000,
+    /// stencil 16y + x.
+    fn ctx() -> Context {
+        let mut c = Context::new(ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 }, 4, 3);
+        for y in 0..3u32 {
+            for x in 0..4u32 {
+                let i = c.fb.index(x, y);
+                c.fb.color[i] = pack_rgba([(10 * x) as u8, (20 * y) as u8, 200, (100 + x + y) as u8]);
+                c.fb.depth[i] = x * y * 1000;
+                c.fb.stencil[i] = (16 * y + x) as u8;
+            }
+        }
+        c
+    }
+
+    #[test]
+    fn rgba_ubyte_rows_bottom_up() {
+        let mut c = ctx();
+        let mut out = vec![0u8; 4 * 2 * 2];
+        c.read_pixels(1, 1, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert_eq!(&out[..8], &[10, 20, 200, 102, 20, 20, 200, 103]);
+        assert_eq!(&out[8..], &[10, 40, 200, 103, 20, 40, 200, 104]);
+    }
+
+    #[test]
+    fn formats_and_float() {
+        let mut c = ctx();
+        let px = |c: &mut Context, f: u32, ty: u32, n: usize| {
+            let mut o = vec![0u8; n];
+            c.read_pixels(3, 2, 1, 1, f, ty, &mut o);
+            assert_eq!(c.get_error(), gl::NO_ERROR);
+            o
+        };
+        // (3, 2) = (30, 40, 200, 105).
+        assert_eq!(px(&mut c, gl::BGRA, gl::UNSIGNED_BYTE, 4), [200, 40, 30, 105]);
+        assert_eq!(px(&mut c, gl::BGR, gl::UNSIGNED_BYTE, 3), [200, 40, 30]);
+        assert_eq!(px(&mut c, gl::RGB, gl::UNSIGNED_BYTE, 3), [30, 40, 200]);
+        assert_eq!(px(&mut c, gl::GREEN, gl::UNSIGNED_BYTE, 1), [40]);
+        assert_eq!(px(&mut c, gl::ALPHA, gl::UNSIGNED_BYTE, 1), [105]);
+        assert_eq!(px(&mut c, gl::LUMINANCE, gl::UNSIGNED_BYTE, 1), [255], "30+40+200 clamps");
+        assert_eq!(px(&mut c, gl::LUMINANCE_ALPHA, gl::UNSIGNED_BYTE, 2), [255, 105]);
+        let f = px(&mut c, gl::RED, gl::FLOAT, 4);
+        assert_eq!(f32::from_ne_bytes(f[..4].try_into().unwrap()), 30.0 / 255.0);
+        let us = px(&mut c, gl::BLUE, gl::UNSIGNED_SHORT, 2);
+        assert_eq!(u16::from_ne_bytes([us[0], us[1]]), 200 * 257);
+        let st = px(&mut c, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, 1);
+        assert_eq!(st, [35]);
+        let st = px(&mut c, gl::STENCIL_INDEX, gl::FLOAT, 4);
+        assert_eq!(f32::from_ne_bytes(st[..4].try_into().unwrap()), 35.0);
+        let d = px(&mut c, gl::DEPTH_COMPONENT, gl::FLOAT, 4);
+        assert_eq!(f32::from_ne_bytes(d[..4].try_into().unwrap()), (6000.0f64 / 16777215.0) as f32);
+        let d = px(&mut c, gl::DEPTH_COMPONENT, gl::UNSIGNED_BYTE, 1);
+        assert_eq!(d, [0], "6000/2^24 of 255 rounds to 0");
+    }
+
+    #[test]
+    fn alignment_row_length_and_skips() {
+        let mut c = ctx();
+        // RGB ubyte, 3 pixels wide: 9 bytes a row, padded to 12 by alignment 4.
+        assert_eq!(c.pixel_pack_size(3, 2, gl::RGB, gl::UNSIGNED_BYTE), Some(12 + 9));
+        c.pixel_store(gl::PACK_ALIGNMENT, 1.0);
+        assert_eq!(c.pixel_pack_size(3, 2, gl::RGB, gl::UNSIGNED_BYTE), Some(18));
+        c.pixel_store(gl::PACK_ALIGNMENT, 8.0);
+        assert_eq!(c.pixel_pack_size(3, 2, gl::RGB, gl::UNSIGNED_BYTE), Some(16 + 9));
+        // FLOAT components (4 bytes) ignore alignments ≤ 4.
+        c.pixel_store(gl::PACK_ALIGNMENT, 4.0);
+        assert_eq!(c.pixel_pack_size(3, 2, gl::RGB, gl::FLOAT), Some(36 + 36));
+        // Row length 5 pixels, skip 1 row and 2 pixels: RGBA ubyte stride 20.
+        c.pixel_store(gl::PACK_ROW_LENGTH, 5.0);
+        c.pixel_store(gl::PACK_SKIP_ROWS, 1.0);
+        c.pixel_store(gl::PACK_SKIP_PIXELS, 2.0);
+        assert_eq!(c.pixel_pack_size(2, 2, gl::RGBA, gl::UNSIGNED_BYTE), Some(20 + 8 + 20 + 8));
+        let mut out = vec![0xEEu8; 56];
+        c.read_pixels(0, 0, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert!(out[..28].iter().all(|&b| b == 0xEE), "skipped bytes untouched");
+        assert_eq!(&out[28..36], &[0, 0, 200, 100, 10, 0, 200, 101]);
+        assert_eq!(&out[48..56], &[0, 20, 200, 101, 10, 20, 200, 102]);
+        assert!(out[36..48].iter().all(|&b| b == 0xEE), "row padding untouched");
+    }
+
+    #[test]
+    fn outside_pixels_untouched_and_errors() {
+        let mut c = ctx();
+        let mut out = vec![0xEEu8; 3 * 4];
+        c.read_pixels(-1, 2, 3, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert_eq!(&out[..4], &[0xEE; 4]);
+        assert_eq!(&out[4..8], &[0, 40, 200, 102]);
+        // Above the top row: nothing written.
+        let mut out2 = vec![0xEEu8; 4];
+        c.read_pixels(0, 3, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut out2);
+        assert_eq!(out2, [0xEE; 4]);
+        c.read_pixels(0, 0, -1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::INVALID_VALUE);
+        c.read_pixels(0, 0, 1, 1, gl::RGBA, gl::BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.read_pixels(0, 0, 1, 1, 0xFFFF, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.read_pixels(0, 0, 1, 1, gl::COLOR_INDEX, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+        c.read_pixels(0, 0, 4, 3, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(c.get_error(), gl::INVALID_OPERATION, "too-short buffer");
+        let mut none = Context::new(ContextConfig { depth_bits: 0, stencil_bits: 0, accum_bits: 0 }, 2, 2);
+        none.read_pixels(0, 0, 1, 1, gl::DEPTH_COMPONENT, gl::FLOAT, &mut out);
+        assert_eq!(none.get_error(), gl::INVALID_OPERATION);
+        none.read_pixels(0, 0, 1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(none.get_error(), gl::INVALID_OPERATION);
+    }
+
+    #[test]
+    fn swap_bytes() {
+        let mut c = ctx();
+        c.pixel_store(gl::PACK_SWAP_BYTES, 1.0);
+        let mut out = [0u8; 2];
+        c.read_pixels(0, 0, 1, 1, gl::ALPHA, gl::UNSIGNED_SHORT, &mut out);
+        let v = 100u16 * 257;
+        let mut want = v.to_ne_bytes();
+        want.reverse();
+        assert_eq!(out, want);
+    }
+}

@@ -1,0 +1,94 @@
+//! Conversions between the fragment stage's floats and the framebuffer's fixed point.
+//!
+//! Colour (§2.14.9, §4.1.8 for unorm targets): clamp to [0, 1], scale by 255 and round to
+//! nearest, ties to even. This is what llvmpipe does for RGBA8 targets: gallivm
+//! `lp_bld_conv.c`, the "4x4x32 → 1x16x8" / "2x8x32 → 1x16x8" special cases of
+//! `lp_build_conv`, multiply by 255.0 and round with `lp_build_iround` (cvtps2dq, round to
+//! nearest even), then rely on the saturating packs to clamp; NaN becomes 0.
+//!
+//! Depth (§2.11.1, §4.1.6): window z clamped to [0, 1], times 2^bits − 1, rounded to nearest
+//! (ties to even), as gallium's `util_pack_z` (u_pack_color.h, `lrint`) does for Z16 / Z24 /
+//! Z32 unorm buffers.
+
+/// Clamp to [0, 1] with NaN → 0 (`f32::clamp` would keep NaN; max/min return the
+/// non-NaN operand).
+#[inline(always)]
+#[allow(clippy::manual_clamp)]
+pub fn sat01(v: f32) -> f32 {
+    v.max(0.0).min(1.0)
+}
+
+/// A colour component in [0, 1] (anything else is clamped, NaN → 0) as unorm8.
+#[inline(always)]
+pub fn unorm8(c: f32) -> u8 {
+    let v = sat01(c) * 255.0;
+    // Adding 2^23 leaves the value rounded to an integer (ties to even, the default FP
+    // rounding) in the low mantissa bits: v ≤ 255 fits in the low 8 bits.
+    (v + 8_388_608.0).to_bits() as u8
+}
+
+#[inline(always)]
+pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
+    [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+}
+
+/// Window depth z as a fixed-point value of a buffer whose largest value is `max`.
+#[inline(always)]
+pub fn depth_fixed(z: f32, max: f64) -> u32 {
+    let v = sat01(z) as f64 * max;
+    // As in `unorm8`: adding 2^52 rounds to an integer (ties to even) held in the low
+    // mantissa bits; v ≤ 2^32 − 1 fits in the low 32. Same result as `round_ties_even`,
+    // without a libm call on targets lacking SSE4.1.
+    (v + 4_503_599_627_370_496.0).to_bits() as u32
+}
+
+/// A depth-buffer value back to [0, 1] (glReadPixels of DEPTH_COMPONENT as FLOAT).
+#[inline]
+pub fn depth_float(d: u32, max: u32) -> f32 {
+    if max == 0 {
+        0.0
+    } else {
+        (d as f64 / max as f64) as f32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm8_matches_round_half_even_of_x_times_255() {
+        for i in 0..=100_000 {
+            let x = i as f32 / 100_000.0;
+            let want = (x * 255.0).round_ties_even() as u8;
+            assert_eq!(unorm8(x), want, "x = {x}");
+        }
+        assert_eq!(unorm8(-0.5), 0);
+        assert_eq!(unorm8(7.0), 255);
+        assert_eq!(unorm8(f32::NAN), 0);
+        assert_eq!(unorm8(f32::INFINITY), 255);
+        assert_eq!(unorm8(f32::NEG_INFINITY), 0);
+        // 0.5·255 = 127.5: a tie, rounds to the even 128; 2.5 → 2 (not 3 as +0.5 would give).
+        assert_eq!(unorm8(0.5), 128);
+        assert_eq!(unorm8(2.5 / 255.0), (2.5f32 / 255.0 * 255.0).round_ties_even() as u8);
+    }
+
+    #[test]
+    fn depth_rounds_to_nearest() {
+        assert_eq!(depth_fixed(1.0, 65535.0), 65535);
+        assert_eq!(depth_fixed(0.0, 65535.0), 0);
+        assert_eq!(depth_fixed(2.0, 65535.0), 65535);
+        assert_eq!(depth_fixed(f32::NAN, 65535.0), 0);
+        // 0.25·65535 = 16383.75 → 16384.
+        assert_eq!(depth_fixed(0.25, 65535.0), 16384);
+        assert_eq!(depth_fixed(1.0, u32::MAX as f64), u32::MAX);
+        assert_eq!(depth_fixed(0.5, 16_777_215.0), 8_388_608);
+        for i in 0..=10_000 {
+            let z = i as f32 / 10_000.0;
+            for max in [65535.0, 16_777_215.0, u32::MAX as f64] {
+                assert_eq!(depth_fixed(z, max), (z as f64 * max).round_ties_even() as u32, "{z} of {max}");
+            }
+        }
+        assert_eq!(depth_float(65535, 65535), 1.0);
+    }
+}

@@ -1,0 +1,61 @@
+//! The general path: one fragment at a time, in spec order, every op decided from
+//! [`Consts`] at run time. It is the reference the specialised stages are tested against,
+//! and the fallback for anything they do not cover.
+
+use super::blend;
+use super::convert::unorm8x4;
+use super::stages::{frag_depth, shade_pixel, Rows};
+use super::Consts;
+use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
+use crate::raster::Planes;
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
+    let r = Rows::new(p, y);
+    let face = if p.front_facing { 0 } else { 1 };
+    let no_fog = super::fog::FogK::new(&Default::default());
+    let fk = k.fog.as_ref().unwrap_or(&no_fog);
+    for x in x0..x1 {
+        let i = off + x as usize;
+        let xc = x as f32 + 0.5;
+        let rgba = shade_pixel(k, p, &r, xc, k.color_sum, k.fog.map(|f| f.mode), fk);
+        // Alpha test (§4.1.4).
+        if let Some((func, reference)) = k.alpha {
+            if !func.test(rgba[3], reference) {
+                continue;
+            }
+        }
+        // Stencil test (§4.1.5).
+        let sk = k.stencil.as_ref().map(|s| &s[face]);
+        if let Some(sk) = sk {
+            if !sk.test(fb.stencil[i]) {
+                fb.stencil[i] = sk.update(sk.sfail, fb.stencil[i]);
+                continue;
+            }
+        }
+        // Depth test (§4.1.6); disabled or without a buffer it passes and writes nothing.
+        let mut pass = true;
+        if let Some(dk) = k.depth {
+            let z = frag_depth(p, &r, xc, dk.max);
+            pass = dk.func.test(z, fb.depth[i]);
+            if pass && dk.write {
+                fb.depth[i] = z;
+            }
+        }
+        if let Some(sk) = sk {
+            let op = if pass { sk.dppass } else { sk.dpfail };
+            fb.stencil[i] = sk.update(op, fb.stencil[i]);
+        }
+        if !pass {
+            continue;
+        }
+        // Blending (§4.1.8), then the colour mask (§4.2.2).
+        let old = fb.color[i];
+        let s = unorm8x4(rgba);
+        let v = match &k.blend {
+            Some(bk) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
+            None => pack_rgba(s),
+        };
+        fb.color[i] = (v & k.color_mask) | (old & !k.color_mask);
+    }
+}

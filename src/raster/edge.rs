@@ -1,0 +1,178 @@
+//! Fixed-point edge functions: the coverage model shared by triangles, lines and points.
+//!
+//! This is the model of Mesa's llvmpipe (lp_setup_tri.c, lp_rast_tri_tmp.h), which is what
+//! OSMesa renders with, reproduced so that coverage matches it pixel for pixel:
+//!
+//! * Vertices are snapped to 8 sub-pixel bits after subtracting the pixel-centre offset ½, so
+//!   the sample of pixel (px, py) sits at the integer fixed-point position (256·px, 256·py).
+//! * Every edge a→b of a convex polygon (triangle, line quad, point square) gets an integer
+//!   edge function, positive inside; a pixel is covered when all are > 0.
+//! * Ties (a sample exactly on an edge) are broken by adding 1 to the edge constant of the
+//!   edges that own their samples: left edges, and horizontal edges on the bottom side in GL
+//!   window coordinates. Two polygons sharing an edge therefore never both cover a sample,
+//!   and never both miss it.
+//!
+//! Mesa renders OSMesa buffers y-flipped (gallium surfaces are y-down; OSMesa's framebuffer
+//! is a window-system one, so the state tracker inverts the viewport and selects
+//! `bottom_edge_rule`; OSMesa flips rows again when it copies to the client buffer). The
+//! rules above are written in that y-down frame, so this module works in it too. The
+//! "lp frame" is gallium's translated by whole pixels (which changes nothing): fixed-point x
+//! as gallium's, fixed-point y = gallium's − 256·(H − 1), so the sample of GL pixel (px, py)
+//! is at (256·px, −256·py). In floats, a point at GL y has lp-frame y′ = −y (gallium's y − H);
+//! llvmpipe's snapping formulas apply to y′ unchanged, and the result is then moved by +256.
+//!
+//! Spans are found per row analytically: each edge bounds the row's run from one side, found
+//! by one exact integer division, so coverage costs O(rows) and not O(pixels).
+
+use super::ClipRect;
+
+/// Sub-pixel bits (llvmpipe FIXED_ORDER).
+pub const ORDER: u32 = 8;
+/// One pixel in fixed point.
+pub const ONE: i64 = 1 << ORDER;
+/// Largest |window coordinate| (pixels) rasterized. Beyond this the fixed-point products
+/// could overflow; such primitives are dropped (the caller clips to the view volume, so
+/// only absurd viewports get here).
+pub const MAX_COORD: f32 = (1 << 20) as f32;
+
+/// A point in the lp frame, fixed point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fx {
+    pub x: i64,
+    pub y: i64,
+}
+
+/// Whether `v` can be rasterized (finite and not absurdly far away).
+#[inline]
+pub fn in_range(v: f32) -> bool {
+    v.abs() <= MAX_COORD // false for NaN
+}
+
+/// Triangle snapping: (v − ½)·256 in f32, rounded to nearest, ties to even (llvmpipe uses
+/// `cvtps2dq` in the default rounding mode).
+#[inline]
+pub fn snap_tri(v: f32) -> i64 {
+    ((v - 0.5) * 256.0).round_ties_even() as i64
+}
+
+/// Line/point snapping of an already offset value `t` (util_iround(256·t):
+/// `(int)(f + 0.5f)` for f ≥ 0, `(int)(f − 0.5f)` otherwise), for x, which is the same in
+/// the lp frame as in gallium's.
+#[inline]
+pub fn iround_fixed(t: f32) -> i64 {
+    let f = t * 256.0;
+    if f >= 0.0 {
+        (f + 0.5).trunc() as i64
+    } else {
+        (f - 0.5).trunc() as i64
+    }
+}
+
+/// The same for y′ = −(GL y) (the caller adds [`ONE`] to the result, see the frame above):
+/// gallium's y is y′ plus the framebuffer height, positive on screen, so its
+/// half-away-from-zero rounding is half-up here.
+#[inline]
+pub fn iround_fixed_y(t: f32) -> i64 {
+    (t * 256.0 + 0.5).floor() as i64
+}
+
+/// util_iround of a plain value.
+#[inline]
+pub fn iround(f: f32) -> i64 {
+    if f >= 0.0 {
+        (f + 0.5).trunc() as i64
+    } else {
+        (f - 0.5).trunc() as i64
+    }
+}
+
+/// One edge function E(X, Y) = c + dcdy·Y − dcdx·X (lp frame, fixed point); inside when > 0.
+#[derive(Clone, Copy, Debug)]
+pub struct Edge {
+    dcdx: i64,
+    dcdy: i64,
+    c: i64,
+}
+
+impl Edge {
+    /// The edge a→b of a polygon wound so that its inside is positive, with the tie rule.
+    pub fn new(a: Fx, b: Fx) -> Edge {
+        let dcdx = a.y - b.y;
+        let dcdy = a.x - b.x;
+        let mut c = dcdx * a.x - dcdy * a.y;
+        // Left edges own their samples; of horizontal edges the one at the bottom in GL
+        // coordinates (llvmpipe's bottom_edge_rule, chosen for window-system buffers).
+        if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+            c += 1;
+        }
+        Edge { dcdx, dcdy, c }
+    }
+
+    /// An edge from explicit coefficients (points use axis-aligned planes).
+    pub fn raw(dcdx: i64, dcdy: i64, c: i64) -> Edge {
+        Edge { dcdx, dcdy, c }
+    }
+
+    /// Value at lp-frame fixed point (x, y).
+    #[inline]
+    pub fn at(&self, x: i64, y: i64) -> i64 {
+        self.c + self.dcdy * y - self.dcdx * x
+    }
+}
+
+/// Inclusive GL pixel bounds of the samples inside the fixed-point hull of `pts`,
+/// intersected with `clip` (exclusive upper bounds there). None when empty.
+pub fn pixel_bounds(pts: &[Fx], clip: &ClipRect) -> Option<(i32, i32, i32, i32)> {
+    let (mut x0, mut x1, mut y0, mut y1) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
+    for p in pts {
+        x0 = x0.min(p.x);
+        x1 = x1.max(p.x);
+        y0 = y0.min(p.y);
+        y1 = y1.max(p.y);
+    }
+    // Samples at X = 256·px; GL row py samples at lp Y = −256·py.
+    let px0 = ceil_div(x0, ONE).max(clip.x0 as i64);
+    let px1 = x1.div_euclid(ONE).min(clip.x1 as i64 - 1);
+    let py0 = ceil_div(-y1, ONE).max(clip.y0 as i64);
+    let py1 = (-y0).div_euclid(ONE).min(clip.y1 as i64 - 1);
+    if px0 > px1 || py0 > py1 {
+        return None;
+    }
+    Some((px0 as i32, py0 as i32, px1 as i32, py1 as i32))
+}
+
+#[inline]
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
+}
+
+/// Call `f(y, x0, x1)` (x1 exclusive) for the covered run of every row of GL pixels in
+/// `bounds` (inclusive, from [`pixel_bounds`]). Convex polygons have one run per row.
+pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
+    let (bx0, by0, bx1, by1) = bounds;
+    for py in by0..=by1 {
+        let y = -(py as i64) * ONE;
+        let mut lo = bx0 as i64;
+        let mut hi = bx1 as i64;
+        for e in edges {
+            // Along the row: E(px) = k − d·px.
+            let k = e.c + e.dcdy * y;
+            let d = e.dcdx * ONE;
+            if d == 0 {
+                if k <= 0 {
+                    hi = lo - 1;
+                    break;
+                }
+            } else if d > 0 {
+                // k − d·px > 0  ⇔  px ≤ ⌊(k − 1)/d⌋
+                hi = hi.min((k - 1).div_euclid(d));
+            } else {
+                // k + |d|·px > 0  ⇔  px ≥ ⌊−k/|d|⌋ + 1
+                lo = lo.max((-k).div_euclid(-d) + 1);
+            }
+        }
+        if lo <= hi {
+            f(py as i32, lo as i32, hi as i32 + 1);
+        }
+    }
+}
