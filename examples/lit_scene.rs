@@ -10,7 +10,7 @@
 //! cargo run --release --example lit_scene -- [out.png] [width height] [flat|smooth]
 //! ```
 
-use glemu_osmesa as osmesa;
+use OSMesa as osmesa; // the glemu-osmesa crate (its library is named after the .so it builds)
 use glemu_rig::gl::{self, Gl};
 use std::ffi::{c_void, CString};
 

@@ -2,10 +2,13 @@
 //! per-vertex stages → decompose into triangles / lines / points → clip → divide by w and
 //! viewport → facing and culling → polygon mode → rasterize → fragment path.
 //!
-//! Decomposition follows what Mesa's draw module does with GL's last-vertex provoking
-//! convention, so flat shading and the interpolation across a quad's diagonal agree:
-//! quads (0,1,3)(1,2,3); quad strips (2,0,3)(0,1,3); polygons fan (i+1, i+2, 0) so the first
-//! vertex provokes; triangle strips keep the winding with (i+(i&1), i+1−(i&1), i+2).
+//! Decomposition (the spec leaves the diagonal of a quad open; smooth colours across it
+//! depend on the choice) matches llvmpipe as probed on Mesa 22.3.6 (tests/README.md):
+//! a quad is split along v0–v2, (0,1,2)(0,2,3), except quads drawn by glDrawElements /
+//! glDrawRangeElements or replayed from a display list, which Mesa draws indexed and splits
+//! along v1–v3, (0,1,3)(1,2,3). Quad strips split along 2i–2i+3, polygons fan from vertex 0,
+//! triangle strips keep the winding with (i+(i&1), i+1−(i&1), i+2). Flat shading takes the
+//! colour of Table 2.12's provoking vertex whatever the split.
 
 use crate::context::Context;
 use crate::fragment::FragmentSink;
@@ -23,7 +26,16 @@ struct Tri {
     boundary: [bool; 3],
 }
 
-fn decompose_triangles(prim: Primitive, n: usize, out: &mut Vec<Tri>) {
+/// How a batch of quads is split (see the module note).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuadSplit {
+    /// Along v0–v2: immediate mode and glDrawArrays.
+    Fan,
+    /// Along v1–v3: indexed draws and display-list replay.
+    Indexed,
+}
+
+fn decompose_triangles(prim: Primitive, n: usize, split: QuadSplit, out: &mut Vec<Tri>) {
     let t = |a, b, c, p, e: [bool; 3]| Tri { v: [a, b, c], provoking: p, boundary: e };
     match prim {
         Primitive::Triangles => {
@@ -44,15 +56,20 @@ fn decompose_triangles(prim: Primitive, n: usize, out: &mut Vec<Tri>) {
         }
         Primitive::Quads => {
             for i in (0..n / 4 * 4).step_by(4) {
-                out.push(t(i, i + 1, i + 3, i + 3, [true, false, true]));
-                out.push(t(i + 1, i + 2, i + 3, i + 3, [true, true, false]));
+                if split == QuadSplit::Fan {
+                    out.push(t(i, i + 1, i + 2, i + 3, [true, true, false]));
+                    out.push(t(i, i + 2, i + 3, i + 3, [false, true, true]));
+                } else {
+                    out.push(t(i, i + 1, i + 3, i + 3, [true, false, true]));
+                    out.push(t(i + 1, i + 2, i + 3, i + 3, [true, true, false]));
+                }
             }
         }
         Primitive::QuadStrip => {
             let mut i = 0;
             while i + 3 < n {
-                out.push(t(i + 2, i, i + 3, i + 3, [true, false, true]));
                 out.push(t(i, i + 1, i + 3, i + 3, [true, true, false]));
+                out.push(t(i, i + 3, i + 2, i + 3, [false, true, true]));
                 i += 2;
             }
         }
@@ -112,7 +129,8 @@ impl Context {
             }
             _ => {
                 sc.tris.clear();
-                decompose_triangles(prim, sc.clip_verts.len(), &mut sc.tris);
+                let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
+                decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
                 self.draw_tris(&mut sc);
             }
         }
@@ -300,17 +318,21 @@ mod tests {
     #[test]
     fn quads_split_so_the_last_vertex_provokes() {
         let mut out = Vec::new();
-        decompose_triangles(Primitive::Quads, 8, &mut out);
+        decompose_triangles(Primitive::Quads, 8, QuadSplit::Fan, &mut out);
         assert_eq!(out.len(), 4);
+        assert_eq!(out[0].v, [0, 1, 2]);
+        assert_eq!(out[1].v, [0, 2, 3]);
+        assert!(out.iter().all(|t| t.provoking % 4 == 3));
+        out.clear();
+        decompose_triangles(Primitive::Quads, 4, QuadSplit::Indexed, &mut out);
         assert_eq!(out[0].v, [0, 1, 3]);
         assert_eq!(out[1].v, [1, 2, 3]);
-        assert!(out.iter().all(|t| t.provoking % 4 == 3));
     }
 
     #[test]
     fn polygon_fans_with_the_first_vertex_provoking_and_marks_boundary_edges() {
         let mut out = Vec::new();
-        decompose_triangles(Primitive::Polygon, 5, &mut out);
+        decompose_triangles(Primitive::Polygon, 5, QuadSplit::Fan, &mut out);
         assert_eq!(out.len(), 3);
         assert!(out.iter().all(|t| t.provoking == 0));
         let boundary: usize = out.iter().map(|t| t.boundary.iter().filter(|&&b| b).count()).sum();
@@ -320,7 +342,7 @@ mod tests {
     #[test]
     fn strips_keep_winding() {
         let mut out = Vec::new();
-        decompose_triangles(Primitive::TriangleStrip, 5, &mut out);
+        decompose_triangles(Primitive::TriangleStrip, 5, QuadSplit::Fan, &mut out);
         assert_eq!(out[0].v, [0, 1, 2]);
         assert_eq!(out[1].v, [2, 1, 3]);
         assert_eq!(out[2].v, [2, 3, 4]);

@@ -10,6 +10,13 @@
 //! - depth: one `u32` per pixel holding a `depth_bits` unsigned value (empty when 0 bits);
 //! - stencil: one `u8` per pixel (empty when 0 bits);
 //! - accumulation: RGBA `f32` per pixel when `accum_bits > 0` (the accum ops live elsewhere).
+//!
+//! Colour formats without alpha or with fewer bits ([`ColorFormat`], set from the OSMesa
+//! client format) are kept in the same RGBA8 storage, but every colour write is quantised
+//! to what Mesa's own buffer would hold, read back as Mesa reads it: alpha 255 for RGB
+//! formats; for RGB565 the unorm8 value truncated to 5/6/5 bits and re-expanded by bit
+//! replication (probed on Mesa 22.3.6 llvmpipe: readback, blending against the destination
+//! and client memory all match this for every value).
 
 use crate::gl_enums as gl;
 
@@ -32,10 +39,58 @@ pub fn unpack_rgba(p: u32) -> [u8; 4] {
     p.to_le_bytes()
 }
 
+/// What the colour buffer holds (the RGBA8 storage is quantised to it on every write).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ColorFormat {
+    #[default]
+    Rgba8,
+    /// No alpha: alpha reads (and blends as destination alpha) 1.
+    Rgb8,
+    /// 5/6/5 bits, no alpha.
+    Rgb565,
+}
+
+/// Branch-free quantisation of a packed RGBA8 value to a [`ColorFormat`]:
+/// `(v & keep) | ((v >> 5) & lo5) | ((v >> 6) & lo6) | force`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Quantize {
+    pub keep: u32,
+    pub lo5: u32,
+    pub lo6: u32,
+    pub force: u32,
+}
+
+impl Quantize {
+    #[inline(always)]
+    pub fn apply(&self, v: u32) -> u32 {
+        (v & self.keep) | ((v >> 5) & self.lo5) | ((v >> 6) & self.lo6) | self.force
+    }
+}
+
+impl ColorFormat {
+    pub fn quantize(self) -> Quantize {
+        match self {
+            ColorFormat::Rgba8 => Quantize { keep: !0, lo5: 0, lo6: 0, force: 0 },
+            ColorFormat::Rgb8 => Quantize { keep: 0x00ff_ffff, lo5: 0, lo6: 0, force: 0xff00_0000 },
+            // R and B keep their top 5 bits and replicate the top 3 below; G top 6, 2 below.
+            ColorFormat::Rgb565 => Quantize { keep: 0x00f8_fcf8, lo5: 0x0007_0007, lo6: 0x0000_0300, force: 0xff00_0000 },
+        }
+    }
+    /// Bits of red, green, blue, alpha.
+    pub fn bits(self) -> [u32; 4] {
+        match self {
+            ColorFormat::Rgba8 => [8, 8, 8, 8],
+            ColorFormat::Rgb8 => [8, 8, 8, 0],
+            ColorFormat::Rgb565 => [5, 6, 5, 0],
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     w: u32,
     h: u32,
+    format: ColorFormat,
     depth_bits: u32,
     stencil_bits: u32,
     accum_bits: u32,
@@ -58,6 +113,7 @@ impl Framebuffer {
         Framebuffer {
             w,
             h,
+            format: ColorFormat::Rgba8,
             depth_bits,
             stencil_bits,
             accum_bits: c.accum_bits,
@@ -78,6 +134,18 @@ impl Framebuffer {
             depth_bits: self.depth_bits,
             stencil_bits: self.stencil_bits,
             accum_bits: self.accum_bits,
+        }
+    }
+    pub fn color_format(&self) -> ColorFormat {
+        self.format
+    }
+    /// Set the colour format (OSMesaMakeCurrent, from the client format); the current
+    /// contents are quantised to it.
+    pub fn set_color_format(&mut self, f: ColorFormat) {
+        self.format = f;
+        let q = f.quantize();
+        for p in self.color.iter_mut() {
+            *p = q.apply(*p);
         }
     }
     pub fn depth_bits(&self) -> u32 {
@@ -146,13 +214,16 @@ impl Framebuffer {
         self.h = h;
     }
 
-    /// glGet of the framebuffer's sizes (Table 6.33): RED_BITS … ALPHA_BITS (8 each, the
-    /// colour buffer is RGBA8), DEPTH_BITS, STENCIL_BITS, ACCUM_*_BITS (16 per channel when
+    /// glGet of the framebuffer's sizes (Table 6.33): RED_BITS … ALPHA_BITS (of the colour
+    /// format), DEPTH_BITS, STENCIL_BITS, ACCUM_*_BITS (16 per channel when
     /// there is an accumulation buffer, as Mesa's RGBA16 SNORM storage reports).
     pub fn get(&self, pname: u32) -> Option<crate::state::Got> {
         use crate::state::Got;
         Some(match pname {
-            gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => Got::int(8),
+            gl::RED_BITS => Got::int(self.format.bits()[0] as i64),
+            gl::GREEN_BITS => Got::int(self.format.bits()[1] as i64),
+            gl::BLUE_BITS => Got::int(self.format.bits()[2] as i64),
+            gl::ALPHA_BITS => Got::int(self.format.bits()[3] as i64),
             gl::DEPTH_BITS => Got::int(self.depth_bits as i64),
             gl::STENCIL_BITS => Got::int(self.stencil_bits as i64),
             gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS | gl::ACCUM_ALPHA_BITS => {
@@ -253,6 +324,14 @@ impl ClientFormat {
             _ => return None,
         })
     }
+    /// The colour format a context rendering to this client format has (as Mesa's).
+    pub fn color_format(self) -> ColorFormat {
+        match self {
+            ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => ColorFormat::Rgba8,
+            ClientFormat::Rgb | ClientFormat::Bgr => ColorFormat::Rgb8,
+            ClientFormat::Rgb565 => ColorFormat::Rgb565,
+        }
+    }
     pub fn bytes_per_pixel(self) -> usize {
         match self {
             ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => 4,
@@ -268,9 +347,9 @@ impl ClientFormat {
             ClientFormat::Rgb => out.copy_from_slice(&[r, g, b]),
             ClientFormat::Bgr => out.copy_from_slice(&[b, g, r]),
             ClientFormat::Rgb565 => {
-                // 8 → n bits rounding to nearest: (c·(2^n − 1) + 127) / 255.
-                let q = |c: u8, m: u32| (c as u32 * m + 127) / 255;
-                let v = (q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31);
+                // The top 5/6/5 bits, as Mesa packs unorm8 into B5G6R5.
+                let (r, g, b) = (r as u32 >> 3, g as u32 >> 2, b as u32 >> 3);
+                let v = (r << 11) | (g << 5) | b;
                 out.copy_from_slice(&(v as u16).to_ne_bytes());
             }
         }
@@ -284,9 +363,9 @@ impl ClientFormat {
             ClientFormat::Bgr => [p[2], p[1], p[0], 255],
             ClientFormat::Rgb565 => {
                 let v = u16::from_ne_bytes([p[0], p[1]]) as u32;
-                // n → 8 bits rounding to nearest: (c·255 + m/2) / m.
-                let e = |c: u32, m: u32| ((c * 255 + m / 2) / m) as u8;
-                [e(v >> 11, 31), e((v >> 5) & 63, 63), e(v & 31, 31), 255]
+                // Bit replication, as Mesa reads B5G6R5 back.
+                let (r, g, b) = (v >> 11, (v >> 5) & 63, v & 31);
+                [((r << 3) | (r >> 2)) as u8, ((g << 2) | (g >> 4)) as u8, ((b << 3) | (b >> 2)) as u8, 255]
             }
         }
     }
@@ -335,7 +414,8 @@ impl Framebuffer {
         Ok(())
     }
 
-    /// Copy a client buffer into the colour buffer (formats without alpha give alpha 255).
+    /// Copy a client buffer into the colour buffer (formats without alpha give alpha 255),
+    /// quantised to the colour format.
     pub fn import(&mut self, src: &[u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
         let stride = self.client_rows(src.len(), fmt, row_length)?;
         let bpp = fmt.bytes_per_pixel();
@@ -344,8 +424,9 @@ impl Framebuffer {
             let my = if y_up { y } else { h - 1 - y };
             let s = &src[my * stride..my * stride + w * bpp];
             let d = &mut self.color[y * w..(y + 1) * w];
+            let q = self.format.quantize();
             for (p, sp) in d.iter_mut().zip(s.chunks_exact(bpp)) {
-                *p = pack_rgba(fmt.decode(sp));
+                *p = q.apply(pack_rgba(fmt.decode(sp)));
             }
         }
         Ok(())
@@ -432,8 +513,7 @@ mod tests {
                             ClientFormat::Rgb => vec![r, g, b],
                             ClientFormat::Bgr => vec![b, g, r],
                             ClientFormat::Rgb565 => {
-                                let q = |c: u8, m: f64| (c as f64 * m / 255.0).round() as u16;
-                                let v = (q(r, 31.0) << 11) | (q(g, 63.0) << 5) | q(b, 31.0);
+                                let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
                                 v.to_ne_bytes().to_vec()
                             }
                         };
@@ -452,11 +532,11 @@ mod tests {
                             ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => assert_eq!(n, o),
                             ClientFormat::Rgb | ClientFormat::Bgr => assert_eq!(n, [o[0], o[1], o[2], 255]),
                             ClientFormat::Rgb565 => {
-                                // 5 bits: one step is 255/31 ≈ 8.2, so rounding twice is within 4.
-                                for c in 0..3 {
-                                    assert!((n[c] as i32 - o[c] as i32).abs() <= 4, "{n:?} vs {o:?}");
-                                }
-                                assert_eq!(n[3], 255);
+                                let rep = |c: u8, bits: u32| {
+                                    let t = (c as u32 >> (8 - bits)) << (8 - bits);
+                                    (t | (t >> bits)) as u8
+                                };
+                                assert_eq!(n, [rep(o[0], 5), rep(o[1], 6), rep(o[2], 5), 255]);
                             }
                         }
                     }
@@ -481,5 +561,30 @@ mod tests {
         assert_eq!(fb.export(&mut [0u8; 8], ClientFormat::Rgba, 1, true), Err(CopyError::RowLength));
         assert_eq!(ClientFormat::from_osmesa(OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5), Some(ClientFormat::Rgb565));
         assert_eq!(ClientFormat::from_osmesa(gl::RGBA, gl::FLOAT), None);
+    }
+
+    #[test]
+    fn quantisation_matches_mesa_readback() {
+        // Values probed on Mesa 22.3.6 llvmpipe, OSMESA_RGB_565: drawing (10, 100, 200) reads
+        // back (8, 101, 206, 255); clearing to (51, 102, 153) reads (49, 101, 156, 255).
+        let q = ColorFormat::Rgb565.quantize();
+        assert_eq!(unpack_rgba(q.apply(pack_rgba([10, 100, 200, 7]))), [8, 101, 206, 255]);
+        assert_eq!(unpack_rgba(q.apply(pack_rgba([51, 102, 153, 77]))), [49, 101, 156, 255]);
+        for c in 0..=255u8 {
+            let v = unpack_rgba(q.apply(pack_rgba([c, c, c, 0])));
+            let r5 = c as u32 >> 3;
+            let g6 = c as u32 >> 2;
+            assert_eq!(v, [((r5 << 3) | (r5 >> 2)) as u8, ((g6 << 2) | (g6 >> 4)) as u8, ((r5 << 3) | (r5 >> 2)) as u8, 255]);
+            assert_eq!(q.apply(pack_rgba(v)), pack_rgba(v), "idempotent");
+        }
+        let rgb = ColorFormat::Rgb8.quantize();
+        assert_eq!(unpack_rgba(rgb.apply(pack_rgba([1, 2, 3, 4]))), [1, 2, 3, 255]);
+        assert_eq!(ColorFormat::Rgba8.quantize().apply(0x1234_5678), 0x1234_5678);
+        let mut fb = Framebuffer::new(1, 1, cfg());
+        fb.color[0] = pack_rgba([10, 100, 200, 7]);
+        fb.set_color_format(ClientFormat::Rgb565.color_format());
+        assert_eq!(fb.pixel(0, 0), Some([8, 101, 206, 255]));
+        assert_eq!(fb.get(gl::GREEN_BITS).unwrap().values(), &[6.0]);
+        assert_eq!(fb.get(gl::ALPHA_BITS).unwrap().values(), &[0.0]);
     }
 }

@@ -224,7 +224,9 @@ impl Context {
         let Some(p) = self.check_draw(mode, count) else { return };
         let Some(it) = IndexType::from_gl(ty) else { return self.record(GlError::InvalidEnum) };
         let idx = it.decode(indices, count as usize);
+        self.asm.indexed = true;
         self.draw_indexed(p, mode, idx.into_iter().map(|i| i as usize), s);
+        self.asm.indexed = false;
     }
 
     /// glDrawRangeElements: as glDrawElements; INVALID_VALUE when end < start.

@@ -203,6 +203,7 @@ impl Context {
         let fb = &mut self.fb;
         if mask & gl::COLOR_BUFFER_BIT != 0 && st.color.draws() {
             let v = crate::framebuffer::pack_rgba(convert::unorm8x4(st.color.clear_color));
+            let v = fb.color_format().quantize().apply(v);
             let mut m = 0u32;
             for (i, on) in st.color.color_mask.iter().enumerate() {
                 if *on {

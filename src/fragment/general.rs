@@ -56,6 +56,6 @@ pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, 
             Some(bk) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
             None => pack_rgba(s),
         };
-        fb.color[i] = (v & k.color_mask) | (old & !k.color_mask);
+        fb.color[i] = k.quant.apply((v & k.color_mask) | (old & !k.color_mask));
     }
 }

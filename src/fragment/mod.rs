@@ -4,7 +4,7 @@
 //! ```text
 //!  colour = var·w (perspective-correct) ─► texturing (hook, textures issue) ─► colour sum
 //!  ─► fog ─► alpha test ─► stencil test ─► depth test (+ stencil ops) ─► blend ─► colour mask
-//!  ─► RGBA8 write
+//!  ─► RGBA8 write (quantised to RGB / RGB565 buffers, see `framebuffer.rs`)
 //! ```
 //! When there is no alpha test, depth/stencil run first ("early z"): colour cannot then
 //! influence them, so the pixels are the same and occluded fragments are never shaded.
@@ -36,7 +36,7 @@ pub mod stencil;
 #[cfg(test)]
 mod tests;
 
-use crate::framebuffer::{FbView, Framebuffer};
+use crate::framebuffer::{FbView, Framebuffer, Quantize};
 use crate::raster::{Plane, Planes, SpanSink};
 use crate::state::fragment::CompareFunc;
 use crate::state::State;
@@ -78,6 +78,8 @@ pub struct Consts {
     pub blend: Option<BlendK>,
     /// Bits of each RGBA8 pixel the colour write may change (0: no colour writes).
     pub color_mask: u32,
+    /// Quantisation of written colours to the buffer's colour format (RGB, RGB565).
+    pub quant: Quantize,
 }
 
 impl Consts {
@@ -112,7 +114,8 @@ impl Consts {
                 }
             }
         }
-        Consts { color_sum: inp.color_sum, fog, alpha, stencil, depth, blend, color_mask }
+        let quant = fb.color_format().quantize();
+        Consts { color_sum: inp.color_sum, fog, alpha, stencil, depth, blend, color_mask, quant }
     }
 }
 

@@ -201,12 +201,12 @@ fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]
         (mode::GENERAL, Some(b)) => *b,
         _ => fixed_blend(B, k.blend.map_or([0; 4], |b| b.color)),
     };
-    let m = k.color_mask;
+    let (m, q) = (k.color_mask, k.quant);
     for i in 0..c.n {
         if c.alive[i] {
             let s = unorm8x4(c.rgba[i]);
             let v = if B == mode::REPLACE { pack_rgba(s) } else { pack_rgba(blend::blend(&bk, s, unpack_rgba(row[i]))) };
-            row[i] = if MASKED { (v & m) | (row[i] & !m) } else { v };
+            row[i] = q.apply(if MASKED { (v & m) | (row[i] & !m) } else { v });
         }
     }
 }

@@ -403,3 +403,24 @@ fn nan_and_infinite_planes_do_not_panic() {
         }
     }
 }
+
+#[test]
+fn rgb565_and_rgb_buffers_quantise_writes() {
+    use crate::framebuffer::ColorFormat;
+    // Probed on Mesa 22.3.6 llvmpipe (OSMESA_RGB_565): (10, 100, 200)/255 reads back
+    // (8, 101, 206, 255); on OSMESA_RGB, DST_ALPHA blending of white over any colour gives
+    // white (destination alpha is 1).
+    let st = State::default();
+    let mut fb = Framebuffer::new(1, 1, cfg());
+    fb.set_color_format(ColorFormat::Rgb565);
+    one_pixel(&st, &mut fb, &flat([10.0 / 255.0, 100.0 / 255.0, 200.0 / 255.0, 0.3], 0.5), FragmentInputs::default());
+    assert_eq!(unpack_rgba(fb.color[0]), [8, 101, 206, 255]);
+    let mut st = State::default();
+    st.enables.blend = true;
+    st.color.src_rgb = BlendFactor::DstAlpha;
+    let mut fb = Framebuffer::new(1, 1, cfg());
+    fb.color[0] = pack_rgba([51, 102, 153, 76]);
+    fb.set_color_format(ColorFormat::Rgb8);
+    one_pixel(&st, &mut fb, &flat([1.0; 4], 0.5), FragmentInputs::default());
+    assert_eq!(unpack_rgba(fb.color[0]), [255; 4]);
+}

@@ -12,6 +12,8 @@ use crate::state::MAX_TEXTURE_UNITS;
 pub struct Assembler {
     pub mode: Option<Primitive>,
     pub verts: Vec<VertexIn>,
+    /// Set while glDrawElements draws: Mesa splits indexed quads differently (draw.rs).
+    pub indexed: bool,
 }
 
 impl Assembler {

@@ -30,6 +30,10 @@ impl DisplayLists {
             cmds.push(cmd);
         }
     }
+    /// Whether a display list is being executed (glCallList).
+    pub fn replaying(&self) -> bool {
+        self.nesting > 0
+    }
     pub fn index(&self) -> u32 {
         self.compiling.as_ref().map_or(0, |c| c.0)
     }

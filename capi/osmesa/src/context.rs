@@ -1,0 +1,112 @@
+//! An OSMesa context: the GL context behind a mutex, and the application's colour buffer
+//! it is bound to.
+//!
+//! glemu renders into its own framebuffer (`glemu::framebuffer`). The client buffer is
+//! copied into it when the context is made current (so rendering starts from the
+//! buffer's pixels, as classic Mesa did) and copied out after every glFlush / glFinish,
+//! when the context is released or another one is made current, and on
+//! OSMesaGetColorBuffer. Gallium OSMesa copies out on flush only; the client buffer
+//! here is never older than the last of those calls.
+
+use glemu::framebuffer::ClientFormat;
+use glemu::gl_enums as gl;
+use glemu::{Context, ContextConfig};
+use std::sync::Mutex;
+
+/// The OSMESA_* layouts (osmesa.h) a context can be created for, and the component type
+/// OSMesaMakeCurrent must then be given: GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for
+/// OSMESA_RGB_565. (Mesa also takes GL_UNSIGNED_SHORT and GL_FLOAT buffers; glemu does not.)
+pub fn client_format(format: u32, ty: u32) -> Option<ClientFormat> {
+    ClientFormat::from_osmesa(format, ty)
+}
+
+/// Whether `format` is a layout glemu renders to (with either component type).
+pub fn valid_format(format: u32) -> bool {
+    client_format(format, gl::UNSIGNED_BYTE).or(client_format(format, gl::UNSIGNED_SHORT_5_6_5)).is_some()
+}
+
+/// The application's buffer given to OSMesaMakeCurrent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClientBuffer {
+    /// Address of the first byte (never NULL).
+    pub addr: usize,
+    pub format: ClientFormat,
+    /// GL_UNSIGNED_BYTE or GL_UNSIGNED_SHORT_5_6_5.
+    pub ty: u32,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// Everything the mutex guards: the GL context and its binding.
+pub struct Bound {
+    pub gl: Context,
+    pub buffer: Option<ClientBuffer>,
+    /// OSMESA_ROW_LENGTH: pixels per row of the client buffer, 0 = its width.
+    pub row_length: i32,
+    /// OSMESA_Y_UP.
+    pub y_up: bool,
+    /// Set by OSMesaDestroyContext: a thread where the context is still current keeps
+    /// the object alive, but its calls do nothing and the buffer is never touched again.
+    pub destroyed: bool,
+}
+
+// SAFETY: `glemu::Context` is not `Send` only because display lists are shared inside it
+// through `Rc`. Every access to the Context goes through the `Mutex` in `OsContext`, and
+// no `Rc` clone outlives the locked call that made it (the core never hands one out), so
+// two threads never touch a reference count at the same time. The client buffer is an
+// address the application promised stays valid while bound, from any thread.
+// If the core switches `Rc` to `Arc`, this impl can go.
+unsafe impl Send for Bound {}
+
+pub struct OsContext {
+    /// The OSMESA_* layout it was created for (checked by `valid_format`).
+    pub format: u32,
+    pub bound: Mutex<Bound>,
+}
+
+impl OsContext {
+    pub fn new(format: u32, config: ContextConfig) -> OsContext {
+        OsContext {
+            format,
+            bound: Mutex::new(Bound { gl: Context::new(config, 0, 0), buffer: None, row_length: 0, y_up: true, destroyed: false }),
+        }
+    }
+}
+
+impl Bound {
+    /// The bound buffer and its extent: (buffer, row length in pixels, bytes spanned =
+    /// stride × (height − 1) + width × bytes per pixel). None without a buffer, or when
+    /// OSMESA_ROW_LENGTH is shorter than the width (rows would overlap; the buffer is then
+    /// left alone), or when the span would not fit the address space.
+    fn extent(&self) -> Option<(ClientBuffer, usize, usize)> {
+        let b = self.buffer?;
+        let row = match self.row_length {
+            r if r <= 0 => b.width as usize,
+            r if (r as usize) < b.width as usize => return None,
+            r => r as usize,
+        };
+        let bpp = b.format.bytes_per_pixel();
+        let stride = row.checked_mul(bpp)?;
+        let len = stride.checked_mul(b.height.saturating_sub(1) as usize)?.checked_add(b.width as usize * bpp)?;
+        (len <= isize::MAX as usize && b.addr.checked_add(len).is_some()).then_some((b, row, len))
+    }
+
+    /// Copy the framebuffer's colour into the client buffer.
+    pub fn export(&mut self) {
+        let Some((b, row, len)) = self.extent() else { return };
+        // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height` rows of
+        // `row length` pixels of the context's format and stays valid, and is not accessed
+        // by the application during GL calls, while bound. `extent` spans exactly those
+        // bytes and is checked not to wrap.
+        let dst = unsafe { std::slice::from_raw_parts_mut(b.addr as *mut u8, len) };
+        let _ = self.gl.framebuffer().export(dst, b.format, row, self.y_up);
+    }
+
+    /// Copy the client buffer into the framebuffer's colour.
+    pub fn import(&mut self) {
+        let Some((b, row, len)) = self.extent() else { return };
+        // SAFETY: as in `export`; only read here.
+        let src = unsafe { std::slice::from_raw_parts(b.addr as *const u8, len) };
+        let _ = self.gl.framebuffer_mut().import(src, b.format, row, self.y_up);
+    }
+}

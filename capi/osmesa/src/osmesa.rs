@@ -1,0 +1,348 @@
+//! The OSMesa API (osmesa.h), following what Mesa's OSMesa documents and does
+//! (src/gallium/frontends/osmesa/osmesa.c), with these deliberate differences:
+//! - a context handle is looked up among the live contexts, never dereferenced: NULL,
+//!   destroyed or garbage handles make the calls fail (NULL / GL_FALSE) instead of crashing;
+//! - OSMESA_BGR works (gallium has no such format); GL_UNSIGNED_SHORT and GL_FLOAT
+//!   buffers are refused (glemu's colour buffer is 8 bits per channel);
+//! - the client buffer's pixels are loaded into the framebuffer on OSMesaMakeCurrent, and
+//!   the framebuffer is copied out after every glFlush / glFinish, on OSMesaGetColorBuffer,
+//!   and when the context stops being current (another context or NULL made current,
+//!   or it is destroyed), so the buffer is never stale after those calls;
+//! - display-list sharing (`sharelist`) is not implemented: each context has its own lists;
+//! - OSMesaColorClamp and OSMesaPostprocess are accepted and do nothing.
+
+#![allow(non_camel_case_types)]
+
+use crate::boundary::{self, guard};
+use crate::context::{client_format, valid_format, ClientBuffer, OsContext};
+use crate::types::*;
+use glemu::gl_enums as gl;
+use glemu::ContextConfig;
+use std::ffi::CStr;
+
+/// The opaque context type of osmesa.h (`typedef struct osmesa_context *OSMesaContext`).
+pub enum osmesa_context {}
+pub type OSMesaContext = *mut osmesa_context;
+/// `void (*)(void)`; NULL is None.
+pub type OSMESAproc = Option<unsafe extern "C" fn()>;
+
+pub const OSMESA_COLOR_INDEX: GLenum = gl::COLOR_INDEX;
+pub const OSMESA_RGBA: GLenum = gl::RGBA;
+pub const OSMESA_BGRA: GLenum = 0x1;
+pub const OSMESA_ARGB: GLenum = 0x2;
+pub const OSMESA_RGB: GLenum = gl::RGB;
+pub const OSMESA_BGR: GLenum = 0x4;
+pub const OSMESA_RGB_565: GLenum = 0x5;
+pub const OSMESA_ROW_LENGTH: GLint = 0x10;
+pub const OSMESA_Y_UP: GLint = 0x11;
+pub const OSMESA_WIDTH: GLint = 0x20;
+pub const OSMESA_HEIGHT: GLint = 0x21;
+pub const OSMESA_FORMAT: GLint = 0x22;
+pub const OSMESA_TYPE: GLint = 0x23;
+pub const OSMESA_MAX_WIDTH: GLint = 0x24;
+pub const OSMESA_MAX_HEIGHT: GLint = 0x25;
+pub const OSMESA_DEPTH_BITS: GLint = 0x30;
+pub const OSMESA_STENCIL_BITS: GLint = 0x31;
+pub const OSMESA_ACCUM_BITS: GLint = 0x32;
+pub const OSMESA_PROFILE: GLint = 0x33;
+pub const OSMESA_CORE_PROFILE: GLint = 0x34;
+pub const OSMESA_COMPAT_PROFILE: GLint = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: GLint = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: GLint = 0x37;
+
+/// Largest buffer OSMesaMakeCurrent accepts (the core's largest viewport).
+pub const MAX_SIZE: GLint = glemu::api::misc::MAX_VIEWPORT;
+
+/// The buffer sizes asked for → the core's configuration: depth 0 → none, ≤ 16 → 16,
+/// ≤ 24 → 24, else 32; any stencil → 8 bits; any accumulation → a 16-bit one (Mesa's
+/// storage whatever is asked). Negative sizes fail, as in Mesa.
+fn config(depth: GLint, stencil: GLint, accum: GLint) -> Option<ContextConfig> {
+    if depth < 0 || stencil < 0 || accum < 0 {
+        return None;
+    }
+    let depth_bits = match depth {
+        0 => 0,
+        1..=16 => 16,
+        17..=24 => 24,
+        _ => 32,
+    };
+    Some(ContextConfig {
+        depth_bits,
+        stencil_bits: if stencil > 0 { 8 } else { 0 },
+        accum_bits: if accum > 0 { 16 } else { 0 },
+    })
+}
+
+fn create(format: GLenum, cfg: Option<ContextConfig>) -> OSMesaContext {
+    match cfg {
+        Some(cfg) if valid_format(format) => boundary::register(OsContext::new(format, cfg)),
+        _ => std::ptr::null_mut(),
+    }
+}
+
+/// A context for `format` with a 24-bit depth and an 8-bit stencil buffer (Mesa's defaults).
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: GLenum,
+    depth_bits: GLint,
+    stencil_bits: GLint,
+    accum_bits: GLint,
+    _sharelist: OSMesaContext,
+) -> OSMesaContext {
+    guard(|| create(format, config(depth_bits, stencil_bits, accum_bits)))
+}
+
+/// # Safety
+/// `attrib_list` is NULL (all defaults) or a list of (key, value) `int` pairs ended by a
+/// 0 key. Defaults as Mesa: RGBA, no depth, stencil or accumulation buffer, compatibility
+/// profile version 1.0. A core profile, a version above 2.1 or an unknown key → NULL.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _sharelist: OSMesaContext) -> OSMesaContext {
+    guard(|| {
+        let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 0, 0, 0);
+        let (mut major, mut minor) = (1, 0);
+        let mut i = 0;
+        while !attrib_list.is_null() {
+            // SAFETY: the list is 0-terminated pairs; a key other than 0 has a value after it.
+            let key = unsafe { attrib_list.add(i).read_unaligned() };
+            if key == 0 {
+                break;
+            }
+            // SAFETY: as above.
+            let value = unsafe { attrib_list.add(i + 1).read_unaligned() };
+            match key {
+                OSMESA_FORMAT => format = value as GLenum,
+                OSMESA_DEPTH_BITS => depth = value,
+                OSMESA_STENCIL_BITS => stencil = value,
+                OSMESA_ACCUM_BITS => accum = value,
+                OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
+                OSMESA_PROFILE => return std::ptr::null_mut(),
+                OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => major = value,
+                OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => minor = value,
+                _ => return std::ptr::null_mut(),
+            }
+            i += 2;
+        }
+        if (major, minor) > (2, 1) {
+            return std::ptr::null_mut();
+        }
+        create(format, config(depth, stencil, accum))
+    })
+}
+
+/// Free a context. If it is current on this thread it is released first (its pixels
+/// copied to its buffer); later GL calls are no-ops, on this thread and on any other
+/// where it was still current. The application's buffer is not freed, nor touched again.
+#[no_mangle]
+pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+    guard(|| {
+        let Some(c) = boundary::unregister(ctx) else { return };
+        if boundary::current().is_some_and(|cur| std::sync::Arc::ptr_eq(&cur, &c)) {
+            boundary::set_current(None);
+            c.lock().export();
+        }
+        // Other threads where it is still current: their calls become no-ops, and the
+        // application may free the buffer.
+        let mut b = c.lock();
+        b.destroyed = true;
+        b.buffer = None;
+    })
+}
+
+/// Copy the pixels of this thread's current context (if any) to its client buffer.
+fn export_current() {
+    if let Some(cur) = boundary::current() {
+        cur.lock().export();
+    }
+}
+
+/// Bind `ctx` to the application's `buffer` of `width` × `height` pixels and make it
+/// current on this thread. NULL `ctx` releases the current context (GL_TRUE).
+/// GL_FALSE for an unknown context, a NULL buffer, a size outside 1 ..= 16384, or a
+/// `type` that does not match the context's format (GL_UNSIGNED_BYTE, or
+/// GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
+///
+/// # Safety
+/// `buffer` holds `height` rows of OSMESA_ROW_LENGTH (default `width`) pixels of the
+/// context's format, stays valid while bound, and is not read or written by the
+/// application during GL calls on the context (only between them).
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaMakeCurrent(
+    ctx: OSMesaContext,
+    buffer: *mut c_void,
+    ty: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
+    guard(|| {
+        if ctx.is_null() {
+            export_current();
+            boundary::set_current(None);
+            return GL_TRUE;
+        }
+        let Some(c) = boundary::lookup(ctx) else { return GL_FALSE };
+        if buffer.is_null() || !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
+            return GL_FALSE;
+        }
+        let Some(format) = client_format(c.format, ty) else { return GL_FALSE };
+        export_current();
+        {
+            let mut b = c.lock();
+            b.buffer = Some(ClientBuffer { addr: buffer as usize, format, ty, width: width as u32, height: height as u32 });
+            b.gl.resize(width as u32, height as u32);
+            b.import();
+        }
+        boundary::set_current(Some(c));
+        GL_TRUE
+    })
+}
+
+/// This thread's current context, or NULL (also when another thread destroyed it).
+#[no_mangle]
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
+    guard(|| match boundary::current() {
+        Some(c) if !c.lock().destroyed => c.handle(),
+        _ => std::ptr::null_mut(),
+    })
+}
+
+/// OSMESA_ROW_LENGTH (≥ 0; negative values are ignored) or OSMESA_Y_UP of the current
+/// context; other names and no current context are ignored.
+#[no_mangle]
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+    boundary::with_bound(|b| match pname {
+        OSMESA_ROW_LENGTH if value >= 0 => b.row_length = value,
+        OSMESA_Y_UP => b.y_up = value != 0,
+        _ => {}
+    })
+}
+
+/// # Safety
+/// `value` is NULL (nothing is written) or has room for one GLint. Without a current
+/// context the buffer values read 0 (Mesa crashes on some); unknown names write nothing.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+    if value.is_null() {
+        return;
+    }
+    let v = guard(|| {
+        if matches!(pname, OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT) {
+            return Some(MAX_SIZE);
+        }
+        if !matches!(pname, OSMESA_WIDTH | OSMESA_HEIGHT | OSMESA_FORMAT | OSMESA_TYPE | OSMESA_ROW_LENGTH | OSMESA_Y_UP) {
+            return None;
+        }
+        let Some(c) = boundary::current() else { return Some(0) };
+        let b = c.lock();
+        let buf = b.buffer;
+        Some(match pname {
+            OSMESA_WIDTH => buf.map_or(0, |x| x.width as GLint),
+            OSMESA_HEIGHT => buf.map_or(0, |x| x.height as GLint),
+            OSMESA_FORMAT => c.format as GLint,
+            OSMESA_TYPE => buf.map_or(0, |x| x.ty as GLint),
+            OSMESA_ROW_LENGTH => b.row_length,
+            _ => b.y_up as GLint,
+        })
+    });
+    if let Some(v) = v {
+        // SAFETY: non-NULL, room for one GLint by contract.
+        unsafe { value.write_unaligned(v) };
+    }
+}
+
+/// # Safety
+/// Each output pointer is NULL (skipped) or has room for its value.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    format: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let got = guard(|| {
+        let ctx = boundary::lookup(c)?;
+        let mut b = ctx.lock();
+        let buf = b.buffer?;
+        b.export();
+        Some((buf.width as GLint, buf.height as GLint, ctx.format as GLint, buf.addr as *mut c_void))
+    });
+    let (w, h, f, p) = got.unwrap_or((0, 0, 0, std::ptr::null_mut()));
+    // SAFETY: the function's contract; NULLs are skipped by `write`.
+    unsafe {
+        crate::ptr::write(width, [w]);
+        crate::ptr::write(height, [h]);
+        crate::ptr::write(format, [f]);
+        crate::ptr::write(buffer, [p]);
+    }
+    crate::types::from_bool(got.is_some())
+}
+
+/// The depth buffer of context `c`: glemu's own storage, one 32-bit unsigned value per
+/// pixel (`bytesPerValue` = 4) holding a depth of the context's depth bits, row 0 at the
+/// bottom. The pointer stays valid until the context is resized or destroyed. GL_FALSE
+/// (and zeros) without a depth buffer or a bound buffer.
+///
+/// # Safety
+/// Each output pointer is NULL (skipped) or has room for its value.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    bytes_per_value: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let got = guard(|| {
+        let ctx = boundary::lookup(c)?;
+        let b = ctx.lock();
+        b.buffer?;
+        let fb = b.gl.framebuffer();
+        if !fb.has_depth() || fb.depth.is_empty() {
+            return None;
+        }
+        let bpv = std::mem::size_of_val(&fb.depth[0]) as GLint;
+        Some((fb.width() as GLint, fb.height() as GLint, bpv, fb.depth.as_ptr() as *mut c_void))
+    });
+    let (w, h, n, p) = got.unwrap_or((0, 0, 0, std::ptr::null_mut()));
+    // SAFETY: the function's contract; NULLs are skipped by `write`.
+    unsafe {
+        crate::ptr::write(width, [w]);
+        crate::ptr::write(height, [h]);
+        crate::ptr::write(bytes_per_value, [n]);
+        crate::ptr::write(buffer, [p]);
+    }
+    crate::types::from_bool(got.is_some())
+}
+
+/// The address of any exported gl* or OSMesa* function by name; NULL for other names.
+///
+/// # Safety
+/// `func_name` is NULL (→ NULL) or a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetProcAddress(func_name: *const c_char) -> OSMESAproc {
+    if func_name.is_null() {
+        return None;
+    }
+    // SAFETY: the function's contract.
+    let name = unsafe { CStr::from_ptr(func_name) };
+    guard(|| {
+        let p = crate::procs::lookup(name.to_bytes())?;
+        // SAFETY: `p` is the address of an `extern "C"` function; the caller casts it
+        // to that function's real type before calling, as with Mesa.
+        Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn()>(p) })
+    })
+}
+
+/// Accepted; glemu's colour buffer is 8-bit, so there is nothing to clamp.
+#[no_mangle]
+pub extern "C" fn OSMesaColorClamp(_enable: GLboolean) {}
+
+/// Accepted; no post-processing filters exist in glemu.
+#[no_mangle]
+pub extern "C" fn OSMesaPostprocess(_osmesa: OSMesaContext, _filter: *const c_char, _enable_value: c_uint) {}

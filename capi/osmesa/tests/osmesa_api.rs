@@ -1,0 +1,284 @@
+//! The OSMesa API through the C exports: client-buffer formats, row order and row length,
+//! when pixels reach the client buffer, the queries, and the parameter conversions the C
+//! layer does on the way to the core.
+
+mod common;
+use common::*;
+use std::ffi::CStr;
+use std::ptr::null_mut;
+
+fn clear(r: f32, g: f32, b: f32, a: f32) {
+    glClearColor(r, g, b, a);
+    glClear(gl::COLOR_BUFFER_BIT);
+}
+
+#[test]
+fn glfinish_writes_every_client_format() {
+    // Clear colour (1, 0.5, 0, 0.25): 0.5 → 128 and 0.25 → 64 (round to nearest, Table 2.9 inverse).
+    let cases: [(u32, usize, &[u8]); 5] = [
+        (OSMESA_RGBA, 4, &[255, 128, 0, 64]),
+        (OSMESA_BGRA, 4, &[0, 128, 255, 64]),
+        (OSMESA_ARGB, 4, &[64, 255, 128, 0]),
+        (OSMESA_RGB, 3, &[255, 128, 0]),
+        (OSMESA_BGR, 3, &[0, 128, 255]),
+    ];
+    for (format, bpp, want) in cases {
+        let s = Session::new(format, bpp, 3, 2, 0x11);
+        clear(1.0, 0.5, 0.0, 0.25);
+        assert!(s.buf.iter().all(|&b| b == 0x11), "format {format:#x}: nothing copied before glFinish");
+        glFinish();
+        for y in 0..2 {
+            for x in 0..3 {
+                assert_eq!(s.px(x, y, bpp), want, "format {format:#x} pixel ({x},{y})");
+            }
+        }
+    }
+    let s = Session::new(OSMESA_RGB_565, 2, 2, 2, 0);
+    clear(1.0, 0.0, 1.0, 1.0);
+    glFlush();
+    assert_eq!(u16::from_ne_bytes([s.buf[0], s.buf[1]]), 0xf81f, "565: red and blue full, green 0");
+}
+
+#[test]
+fn y_up_and_row_length_choose_where_rows_go() {
+    // 4×3 buffer, 6 pixels per row: the last two of each row are never written.
+    let (w, h, row) = (4i32, 3usize, 6usize);
+    let mut buf = vec![0xEEu8; row * h * 4];
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: the buffer holds 3 rows of 6 RGBA pixels and outlives the context.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, w, h as i32) }, GL_TRUE);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, row as i32);
+    let mut v = 0;
+    // SAFETY: room for one GLint.
+    unsafe { OSMesaGetIntegerv(OSMESA_Y_UP, &mut v) };
+    assert_eq!(v, 1, "Y_UP is on by default");
+    clear(0.0, 0.0, 1.0, 1.0);
+    // Window row 0 (the bottom) red.
+    glEnable(gl::SCISSOR_TEST);
+    glScissor(0, 0, w, 1);
+    clear(1.0, 0.0, 0.0, 1.0);
+    glFinish();
+    let at = |buf: &[u8], x: usize, my: usize| buf[(my * row + x) * 4..(my * row + x) * 4 + 4].to_vec();
+    assert_eq!(at(&buf, 0, 0), [255, 0, 0, 255], "Y_UP: memory row 0 is the bottom row");
+    assert_eq!(at(&buf, 3, 2), [0, 0, 255, 255]);
+    for my in 0..h {
+        assert_eq!(at(&buf, 4, my), [0xEE; 4], "row padding untouched");
+        assert_eq!(at(&buf, 5, my), [0xEE; 4]);
+    }
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glFinish();
+    assert_eq!(at(&buf, 0, 2), [255, 0, 0, 255], "Y_UP off: the bottom row is the last in memory");
+    assert_eq!(at(&buf, 0, 0), [0, 0, 255, 255]);
+    // A row length shorter than the width would overlap rows: the buffer is left alone.
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 2);
+    clear(0.0, 1.0, 0.0, 1.0);
+    glFinish();
+    assert_eq!(at(&buf, 0, 2), [255, 0, 0, 255]);
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn make_current_loads_the_client_buffer() {
+    let (w, h) = (3, 2);
+    let mut buf: Vec<u8> = (0..w * h * 4).map(|i| i as u8 * 7).collect();
+    let orig = buf.clone();
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: 3×2 RGBA, outlives the context.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, w as i32, h as i32) }, GL_TRUE);
+    let mut read = vec![0u8; w * h * 4];
+    // SAFETY: room for 3×2 RGBA (default pack alignment 4 = one row of 12 bytes).
+    unsafe { glReadPixels(0, 0, w as i32, h as i32, gl::RGBA, gl::UNSIGNED_BYTE, read.as_mut_ptr().cast()) };
+    assert_eq!(glGetError(), 0);
+    assert_eq!(read, orig, "the framebuffer starts with the buffer's pixels (Y_UP: same row order)");
+    glFinish();
+    assert_eq!(buf, orig, "and a glFinish without drawing gives them back unchanged");
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn switching_contexts_brings_the_old_buffer_up_to_date() {
+    let mut a = vec![0u8; 4];
+    let mut b = vec![0u8; 4];
+    let (ca, cb) = (OSMesaCreateContext(OSMESA_RGBA, null_mut()), OSMesaCreateContext(OSMESA_RGBA, null_mut()));
+    // SAFETY: 1×1 RGBA buffers that outlive both contexts.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ca, a.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), GL_TRUE);
+        clear(0.0, 1.0, 0.0, 1.0); // no glFinish
+        assert_eq!(OSMesaMakeCurrent(cb, b.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), GL_TRUE);
+        assert_eq!(a, [0, 255, 0, 255], "A's pixels were copied out when B became current");
+        clear(1.0, 0.0, 0.0, 1.0);
+        assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), GL_TRUE);
+        assert_eq!(b, [255, 0, 0, 255], "and B's when it was released");
+    }
+    OSMesaDestroyContext(ca);
+    OSMesaDestroyContext(cb);
+}
+
+#[test]
+fn osmesa_queries() {
+    let s = Session::new(OSMESA_BGRA, 4, 5, 3, 0);
+    let get = |p| {
+        let mut v = -1;
+        // SAFETY: room for one GLint.
+        unsafe { OSMesaGetIntegerv(p, &mut v) };
+        v
+    };
+    assert_eq!(
+        [OSMESA_WIDTH, OSMESA_HEIGHT, OSMESA_FORMAT, OSMESA_TYPE, OSMESA_ROW_LENGTH, OSMESA_Y_UP, OSMESA_MAX_WIDTH, OSMESA_MAX_HEIGHT].map(get),
+        [5, 3, OSMESA_BGRA as i32, gl::UNSIGNED_BYTE as i32, 0, 1, 16384, 16384]
+    );
+    assert_eq!(get(0x7777), -1, "unknown names write nothing");
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 8);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, -3); // ignored
+    assert_eq!(get(OSMESA_ROW_LENGTH), 8);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 0);
+
+    let (mut w, mut h, mut f, mut p) = (0, 0, 0, null_mut());
+    // SAFETY: each output has room for its value.
+    assert_eq!(unsafe { OSMesaGetColorBuffer(s.ctx, &mut w, &mut h, &mut f, &mut p) }, GL_TRUE);
+    assert_eq!((w, h, f, p as *const u8), (5, 3, OSMESA_BGRA as i32, s.buf.as_ptr()));
+
+    glClearDepth(1.0);
+    glClear(gl::DEPTH_BUFFER_BIT);
+    let mut bpv = 0;
+    // SAFETY: as above.
+    assert_eq!(unsafe { OSMesaGetDepthBuffer(s.ctx, &mut w, &mut h, &mut bpv, &mut p) }, GL_TRUE);
+    assert_eq!((w, h, bpv), (5, 3, 4));
+    // SAFETY: the depth storage holds w × h values of bpv bytes while the context lives.
+    let z = unsafe { std::slice::from_raw_parts(p as *const u32, 15) };
+    assert!(z.iter().all(|&d| d == 0xff_ffff), "cleared to 1.0 with 24 depth bits");
+
+    let nodepth = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, null_mut());
+    let mut buf = [0u8; 4];
+    // SAFETY: a 1×1 RGBA buffer outliving the context; outputs have room.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(nodepth, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), GL_TRUE);
+        assert_eq!(OSMesaGetDepthBuffer(nodepth, &mut w, &mut h, &mut bpv, &mut p), GL_FALSE);
+    }
+    assert_eq!((w, h, bpv, p), (0, 0, 0, null_mut()));
+    OSMesaDestroyContext(nodepth);
+    assert!(OSMesaGetCurrentContext().is_null(), "destroying the current context released it");
+
+    // Accepted no-ops.
+    OSMesaColorClamp(GL_TRUE);
+    OSMesaPostprocess(s.ctx, c"pp_jimenezmlaa".as_ptr(), 1);
+}
+
+#[test]
+fn get_string_is_a_static_c_string() {
+    let _s = Session::rgba(1, 1, 0);
+    let r = glGetString(gl::RENDERER);
+    assert!(!r.is_null());
+    // SAFETY: glGetString returns a NUL-terminated string.
+    let text = unsafe { CStr::from_ptr(r.cast()) }.to_str().unwrap();
+    assert!(text.contains("glemu"), "{text}");
+    assert_eq!(glGetString(gl::RENDERER), r, "the same string every time");
+    assert!(glGetString(0x1234).is_null());
+    assert_eq!(glGetError(), gl::INVALID_ENUM);
+}
+
+#[test]
+fn lighting_parameters_read_as_many_values_as_the_pname_takes() {
+    let _s = Session::rgba(1, 1, 0);
+    let get = |pname| {
+        let mut v = [-9.0f32; 5];
+        // SAFETY: room for up to four values (plus one that must stay untouched).
+        unsafe { glGetLightfv(gl::LIGHT1, pname, v.as_mut_ptr()) };
+        v
+    };
+    // SPOT_DIRECTION takes three values: the fourth of the array is not part of it.
+    let dir = [0.0f32, 1.0, -1.0, 77.0];
+    // SAFETY: three readable floats (four given).
+    unsafe { glLightfv(gl::LIGHT1, gl::SPOT_DIRECTION, dir.as_ptr()) };
+    assert_eq!(get(gl::SPOT_DIRECTION), [0.0, 1.0, -1.0, -9.0, -9.0], "three values written back");
+    // Integer colours are normalised by the core (Table 2.9): i32::MAX → 1.0, 0 → 1/(2^32 − 1).
+    let amb = [i32::MAX, 0, i32::MAX, i32::MAX];
+    // SAFETY: four readable ints.
+    unsafe { glLightiv(gl::LIGHT1, gl::AMBIENT, amb.as_ptr()) };
+    assert_eq!(get(gl::AMBIENT)[..4], [1.0, glemu::convert::int_to_float(0), 1.0, 1.0]);
+    // The scalar form.
+    glLightf(gl::LIGHT1, gl::SPOT_CUTOFF, 45.0);
+    assert_eq!(get(gl::SPOT_CUTOFF)[..2], [45.0, -9.0]);
+    glLighti(gl::LIGHT1, gl::SPOT_EXPONENT, 3);
+    assert_eq!(get(gl::SPOT_EXPONENT)[0], 3.0);
+    assert_eq!(glGetError(), 0);
+    // An unknown pname reads nothing and is the core's INVALID_ENUM.
+    // SAFETY: nothing is read for an unknown pname.
+    unsafe { glLightfv(gl::LIGHT1, 0x7777, dir.as_ptr()) };
+    assert_eq!(glGetError(), gl::INVALID_ENUM);
+
+    let mut m = [0i32; 4];
+    let diffuse = [0.25f32, 0.5, 0.75, 1.0];
+    // SAFETY: four floats in, room for four ints out.
+    unsafe {
+        glMaterialfv(gl::FRONT, gl::DIFFUSE, diffuse.as_ptr());
+        glGetMaterialiv(gl::FRONT, gl::DIFFUSE, m.as_mut_ptr());
+    }
+    // §6.1.2: colours map linearly to the integer range; 1.0 → 2^31 − 1.
+    assert_eq!(m[3], i32::MAX);
+    assert!((m[0] as f64 / i32::MAX as f64 - 0.25).abs() < 1e-6);
+}
+
+#[test]
+fn clip_planes_and_array_pointers_round_trip() {
+    let _s = Session::rgba(1, 1, 0);
+    let eq = [1.0, -2.0, 0.5, 3.0];
+    let mut back = [0.0f64; 4];
+    // SAFETY: four doubles each way.
+    unsafe {
+        glClipPlane(gl::CLIP_PLANE0 + 2, eq.as_ptr());
+        glGetClipPlane(gl::CLIP_PLANE0 + 2, back.as_mut_ptr());
+    }
+    assert_eq!(back, eq, "identity modelview: the plane is stored as given");
+    let verts = [0.0f32; 9];
+    glVertexPointer(3, gl::FLOAT, 12, verts.as_ptr().cast());
+    let mut p = null_mut();
+    // SAFETY: room for one pointer.
+    unsafe { glGetPointerv(gl::VERTEX_ARRAY_POINTER, &mut p) };
+    assert_eq!(p as *const f32, verts.as_ptr());
+    assert_eq!(glGetError(), 0);
+}
+
+#[test]
+fn call_lists_reads_every_name_type() {
+    let _s = Session::rgba(1, 1, 0);
+    // Lists base+0 .. base+7 each enable one light.
+    let base = glGenLists(8);
+    assert_ne!(base, 0);
+    for i in 0..8 {
+        glNewList(base + i, gl::COMPILE);
+        glEnable(gl::LIGHT0 + i);
+        glEndList();
+    }
+    assert_eq!(glIsEnabled(gl::LIGHT0), 0, "COMPILE only records");
+    glListBase(base);
+    let lit = || (0..8).filter(|&i| glIsEnabled(gl::LIGHT0 + i) != 0).collect::<Vec<u32>>();
+    let off = || (0..8).for_each(|i| glDisable(gl::LIGHT0 + i));
+    let cases: [(u32, Vec<u8>, Vec<u32>); 9] = [
+        (gl::UNSIGNED_BYTE, vec![1, 3], vec![1, 3]),
+        (gl::BYTE, vec![2, 5], vec![2, 5]),
+        (gl::UNSIGNED_SHORT, [4u16, 6].iter().flat_map(|x| x.to_ne_bytes()).collect(), vec![4, 6]),
+        (gl::SHORT, [7i16].iter().flat_map(|x| x.to_ne_bytes()).collect(), vec![7]),
+        (gl::UNSIGNED_INT, [0u32, 2].iter().flat_map(|x| x.to_ne_bytes()).collect(), vec![0, 2]),
+        (gl::FLOAT, [5.0f32].iter().flat_map(|x| x.to_ne_bytes()).collect(), vec![5]),
+        (gl::_2_BYTES, vec![0, 1, 0, 6], vec![1, 6]),
+        (gl::_3_BYTES, vec![0, 0, 3], vec![3]),
+        (gl::_4_BYTES, vec![0, 0, 0, 7, 0, 0, 0, 4], vec![4, 7]),
+    ];
+    for (ty, bytes, want) in cases {
+        off();
+        let n = want.len() as i32;
+        // SAFETY: `bytes` holds n names of the type.
+        unsafe { glCallLists(n, ty, bytes.as_ptr().cast()) };
+        assert_eq!(glGetError(), 0, "type {ty:#x}");
+        assert_eq!(lit(), want, "type {ty:#x}");
+    }
+    let names = [0u8];
+    // SAFETY: one name given; the calls fail before reading more.
+    unsafe {
+        glCallLists(1, gl::DOUBLE, names.as_ptr().cast());
+        assert_eq!(glGetError(), gl::INVALID_ENUM);
+        glCallLists(-1, gl::UNSIGNED_BYTE, names.as_ptr().cast());
+        assert_eq!(glGetError(), gl::INVALID_VALUE);
+    }
+}

@@ -1,0 +1,257 @@
+//! (c) The C ABI survives bad input: no current context, NULL pointers, bad handles,
+//! bad buffers, a destroyed current context, panics, two threads on one context.
+
+mod common;
+use common::*;
+use std::ptr::{null, null_mut};
+
+#[test]
+fn without_a_current_context_calls_do_nothing() {
+    assert!(OSMesaGetCurrentContext().is_null());
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(gl::COLOR_BUFFER_BIT);
+    glEnable(0xdead); // would be INVALID_ENUM with a context
+    glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, null()); // unsupported: INVALID_OPERATION with one
+    glBegin(gl::TRIANGLES);
+    glVertex3f(0.0, 0.0, 0.0);
+    glEnd();
+    glFinish();
+    assert_eq!(glGetError(), 0);
+    assert!(glGetString(gl::RENDERER).is_null());
+    assert_eq!(glIsEnabled(gl::SCISSOR_TEST), 0);
+    assert_eq!(glGenLists(3), 0);
+    assert_eq!(glIsList(1), 0);
+    let mut v = [7i32; 4];
+    // SAFETY: room for four GLints.
+    unsafe { glGetIntegerv(gl::VIEWPORT, v.as_mut_ptr()) };
+    assert_eq!(v, [7; 4], "nothing is written without a context");
+    let mut w = -1;
+    // SAFETY: room for one GLint.
+    unsafe { OSMesaGetIntegerv(OSMESA_WIDTH, &mut w) };
+    assert_eq!(w, 0);
+    unsafe { OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &mut w) };
+    assert_eq!(w, 16384);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+}
+
+#[test]
+fn null_pointers_are_ignored() {
+    let _s = Session::rgba(4, 4, 0);
+    // SAFETY: NULL is what is being tested; each call documents it as ignored.
+    unsafe {
+        glGetIntegerv(gl::VIEWPORT, null_mut());
+        glGetFloatv(gl::VIEWPORT, null_mut());
+        glGetBooleanv(gl::VIEWPORT, null_mut());
+        glGetDoublev(gl::VIEWPORT, null_mut());
+        glLightfv(gl::LIGHT0, gl::AMBIENT, null());
+        glLightiv(gl::LIGHT0, gl::AMBIENT, null());
+        glMaterialfv(gl::FRONT, gl::DIFFUSE, null());
+        glGetLightfv(gl::LIGHT0, gl::AMBIENT, null_mut());
+        glGetMaterialfv(gl::FRONT, gl::AMBIENT, null_mut());
+        glFogfv(gl::FOG_COLOR, null());
+        glVertex3fv(null());
+        glColor4ubv(null());
+        glNormal3bv(null());
+        glMultiTexCoord2fvARB(gl::TEXTURE0, null());
+        glRectfv(null(), null());
+        glLoadMatrixf(null());
+        glMultTransposeMatrixd(null());
+        glClipPlane(gl::CLIP_PLANE0, null());
+        glGetClipPlane(gl::CLIP_PLANE0, null_mut());
+        glGetPointerv(gl::VERTEX_ARRAY_POINTER, null_mut());
+        glEdgeFlagv(null());
+        glCallLists(3, gl::UNSIGNED_BYTE, null());
+        glMultiDrawArrays(gl::TRIANGLES, null(), null(), 2);
+        glMultiDrawElements(gl::TRIANGLES, null(), gl::UNSIGNED_BYTE, null(), 2);
+    }
+    assert_eq!(glGetError(), 0, "NULL pointers are no-ops, not errors");
+
+    // Drawing with NULL indices or NULL arrays draws nothing and does not crash.
+    glEnableClientState(gl::VERTEX_ARRAY);
+    glVertexPointer(3, gl::FLOAT, 0, null());
+    // SAFETY: NULL indices draw nothing.
+    unsafe { glDrawElements(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, null()) };
+    glDrawArrays(gl::TRIANGLES, 0, 3);
+    glArrayElement(0);
+    assert_eq!(glGetError(), 0);
+    // Errors are still checked: a bad mode with NULL indices is INVALID_ENUM.
+    // SAFETY: as above.
+    unsafe { glDrawElements(0xffff, 3, gl::UNSIGNED_BYTE, null()) };
+    assert_eq!(glGetError(), gl::INVALID_ENUM);
+
+    // glReadPixels into NULL: no crash; the core reports the missing room.
+    // SAFETY: NULL is tested.
+    unsafe { glReadPixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, null_mut()) };
+    assert_eq!(glGetError(), gl::INVALID_OPERATION);
+
+    // OSMesa queries with NULL outputs.
+    // SAFETY: NULL outputs are skipped.
+    unsafe {
+        OSMesaGetIntegerv(OSMESA_WIDTH, null_mut());
+        let s = OSMesaGetCurrentContext();
+        assert_eq!(OSMesaGetColorBuffer(s, null_mut(), null_mut(), null_mut(), null_mut()), GL_TRUE);
+        assert_eq!(OSMesaGetDepthBuffer(s, null_mut(), null_mut(), null_mut(), null_mut()), GL_TRUE);
+        let defaults = OSMesaCreateContextAttribs(null(), null_mut());
+        assert!(!defaults.is_null(), "a NULL attribute list means all defaults");
+        OSMesaDestroyContext(defaults);
+    }
+}
+
+#[test]
+fn make_current_rejects_bad_buffers() {
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    let mut buf = vec![0u8; 4 * 4 * 4];
+    let p = buf.as_mut_ptr().cast();
+    // SAFETY: every call either fails before touching the buffer or gets a valid one.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, null_mut(), gl::UNSIGNED_BYTE, 4, 4), GL_FALSE, "NULL buffer");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 0, 4), GL_FALSE, "width 0");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 4, -1), GL_FALSE, "height < 1");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 16385, 1), GL_FALSE, "wider than OSMESA_MAX_WIDTH");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::FLOAT, 4, 4), GL_FALSE, "type does not match RGBA");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_SHORT_5_6_5, 4, 4), GL_FALSE, "565 is for OSMESA_RGB_565 only");
+        let bogus = 0x1234usize as OSMesaContext;
+        assert_eq!(OSMesaMakeCurrent(bogus, p, gl::UNSIGNED_BYTE, 4, 4), GL_FALSE, "unknown handle");
+        assert!(OSMesaGetCurrentContext().is_null(), "nothing became current");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 4, 4), GL_TRUE);
+        assert_eq!(OSMesaGetCurrentContext(), ctx);
+        // NULL context: release, GL_TRUE.
+        assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), GL_TRUE);
+        assert!(OSMesaGetCurrentContext().is_null());
+    }
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn destroying_the_current_context_makes_later_calls_no_ops() {
+    let mut buf = vec![0u8; 2 * 2 * 4];
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: a 2×2 RGBA buffer that outlives the context.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 2, 2) }, GL_TRUE);
+    glEnable(0xdead);
+    OSMesaDestroyContext(ctx);
+    assert!(OSMesaGetCurrentContext().is_null());
+    assert_eq!(glGetError(), 0, "the pending error went with the context");
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    glClear(gl::COLOR_BUFFER_BIT);
+    glFinish();
+    assert_eq!(buf, vec![0u8; 16], "no drawing after the context is gone");
+    // The handle is dead: every use fails instead of crashing.
+    OSMesaDestroyContext(ctx);
+    OSMesaDestroyContext(null_mut());
+    OSMesaDestroyContext(0x5678usize as OSMesaContext);
+    // SAFETY: the calls fail on the handle before touching the buffer.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 2, 2), GL_FALSE);
+        let (mut w, mut p) = (-1, std::ptr::dangling_mut::<std::ffi::c_void>());
+        assert_eq!(OSMesaGetColorBuffer(ctx, &mut w, null_mut(), null_mut(), &mut p), GL_FALSE);
+        assert_eq!((w, p), (0, null_mut()));
+    }
+}
+
+#[test]
+fn a_context_destroyed_by_another_thread_goes_quiet_here() {
+    let mut buf = vec![0u8; 4];
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: a 1×1 RGBA buffer that outlives the context.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1) }, GL_TRUE);
+    let h = ctx as usize;
+    std::thread::spawn(move || OSMesaDestroyContext(h as OSMesaContext)).join().unwrap();
+    assert!(OSMesaGetCurrentContext().is_null());
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    glClear(gl::COLOR_BUFFER_BIT);
+    glFinish();
+    assert_eq!(glGetString(gl::RENDERER), null());
+    assert_eq!(buf, [0; 4], "the buffer is not touched after the context was destroyed");
+    // SAFETY: releasing.
+    assert_eq!(unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) }, GL_TRUE);
+}
+
+#[test]
+fn create_context_rejects_what_mesa_rejects() {
+    let nul = null_mut();
+    assert!(OSMesaCreateContext(OSMESA_COLOR_INDEX, nul).is_null(), "no colour-index rendering");
+    assert!(OSMesaCreateContext(0x1234, nul).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, -1, 0, 0, nul).is_null(), "negative depth bits");
+    let attribs = |list: &[i32]| {
+        // SAFETY: 0-terminated (key, value) pairs.
+        let c = unsafe { OSMesaCreateContextAttribs(list.as_ptr(), nul) };
+        let ok = !c.is_null();
+        OSMesaDestroyContext(c);
+        ok
+    };
+    assert!(attribs(&[OSMESA_FORMAT, OSMESA_BGRA as i32, OSMESA_DEPTH_BITS, 16, 0]));
+    assert!(attribs(&[OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 2, OSMESA_CONTEXT_MINOR_VERSION, 1, 0]));
+    assert!(!attribs(&[OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0]), "core profile");
+    assert!(!attribs(&[OSMESA_PROFILE, 0x99, 0]), "unknown profile");
+    assert!(!attribs(&[OSMESA_CONTEXT_MAJOR_VERSION, 3, 0]), "GL 3.0");
+    assert!(!attribs(&[OSMESA_CONTEXT_MAJOR_VERSION, 2, OSMESA_CONTEXT_MINOR_VERSION, 2, 0]), "GL 2.2");
+    assert!(!attribs(&[OSMESA_CONTEXT_MAJOR_VERSION, 0, 0]), "major < 1");
+    assert!(!attribs(&[0x7777, 1, 0]), "unknown attribute");
+    assert!(!attribs(&[OSMESA_FORMAT, 0x1234, 0]), "unknown format");
+    assert!(!attribs(&[OSMESA_STENCIL_BITS, -8, 0]), "negative stencil bits");
+}
+
+#[test]
+fn unsupported_functions_record_invalid_operation() {
+    let _s = Session::rgba(2, 2, 0);
+    glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, null());
+    assert_eq!(glGetError(), gl::INVALID_OPERATION);
+    assert_eq!(glGetError(), 0);
+    assert_eq!(glRenderMode(0x1C00), 0);
+    assert_eq!(glGetError(), gl::INVALID_OPERATION);
+    assert!(glMapBuffer(0x8892, 0x88B8).is_null());
+    assert_eq!(glGetError(), gl::INVALID_OPERATION);
+    assert_eq!(glCreateProgram(), 0);
+    assert_eq!(glGetError(), gl::INVALID_OPERATION);
+}
+
+#[test]
+fn a_panic_becomes_the_default_value() {
+    let r: u32 = OSMesa::boundary::guard(|| panic!("a bug inside glemu"));
+    assert_eq!(r, 0);
+    let p: *const u8 = OSMesa::boundary::guard(|| panic!("again"));
+    assert!(p.is_null());
+}
+
+#[test]
+fn contexts_are_per_thread_and_one_context_may_serve_two_threads() {
+    let mut s = Session::rgba(8, 8, 0);
+    let handle = s.ctx as usize;
+    // The binding belongs to the context (as in Mesa), so every thread binds the same
+    // buffer, which outlives them all.
+    let buf = s.buf.as_mut_ptr() as usize;
+    std::thread::spawn(|| {
+        assert!(OSMesaGetCurrentContext().is_null(), "a new thread has no current context");
+        glEnable(0xdead);
+        assert_eq!(glGetError(), 0);
+    })
+    .join()
+    .unwrap();
+    // The same context current on four threads at once: calls are serialised by its lock.
+    let threads: Vec<_> = (0..4)
+        .map(|_| {
+            std::thread::spawn(move || {
+                // SAFETY: a live handle and the session's 8×8 RGBA buffer, which outlives
+                // the threads.
+                let ok = unsafe { OSMesaMakeCurrent(handle as OSMesaContext, buf as *mut _, gl::UNSIGNED_BYTE, 8, 8) };
+                assert_eq!(ok, GL_TRUE);
+                for _ in 0..200 {
+                    glEnable(gl::SCISSOR_TEST);
+                    glClearColor(0.0, 1.0, 0.0, 1.0);
+                    glClear(gl::COLOR_BUFFER_BIT);
+                    glDisable(gl::SCISSOR_TEST);
+                    glFinish();
+                }
+                // SAFETY: releasing.
+                unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+            })
+        })
+        .collect();
+    for t in threads {
+        t.join().unwrap();
+    }
+    assert_eq!(OSMesaGetCurrentContext(), s.ctx);
+    assert_eq!(glGetError(), 0);
+    assert_eq!(s.px(7, 7, 4), [0, 255, 0, 255], "the threads' clears reached the buffer");
+}
