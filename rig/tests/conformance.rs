@@ -137,6 +137,7 @@ scene_tests!(
     paths_arrays,
     paths_list,
     polygon_modes,
+    quad_split,
 );
 
 #[test]

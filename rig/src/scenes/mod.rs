@@ -13,6 +13,7 @@ mod lines_points;
 mod lit;
 mod paths;
 mod polygon_modes;
+mod quads;
 mod spot;
 
 pub type SceneFn = fn(&Gl, i32, i32);
@@ -62,6 +63,10 @@ pub const SCENES: &[Scene] = &[
     Scene {
         name: "polygon_modes",
         run: polygon_modes::polygon_modes,
+    },
+    Scene {
+        name: "quad_split",
+        run: quads::quad_split,
     },
 ];
 
