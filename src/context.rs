@@ -93,6 +93,15 @@ impl Context {
         self.dirty = true;
     }
 
+    /// The colour buffer's format (what an OSMesa client format can hold: RGBA8, RGB8, 565);
+    /// every colour write is quantised to it, as Mesa's own buffer would be.
+    pub fn set_color_format(&mut self, f: crate::framebuffer::ColorFormat) {
+        if self.fb.color_format() != f {
+            self.fb.set_color_format(f);
+            self.dirty = true;
+        }
+    }
+
     /// Record an error: the first one sticks until glGetError (§2.5).
     pub(crate) fn record(&mut self, e: GlError) {
         if self.error.is_none() {

@@ -11,7 +11,7 @@
 //! colour of Table 2.12's provoking vertex whatever the split.
 
 use crate::context::Context;
-use crate::fragment::FragmentSink;
+use crate::fragment::{FragmentPath, FragmentSink};
 use crate::raster::{self, WinVertex};
 use crate::state::polygon::PolygonFill;
 use crate::tnl::{clip, slot, ClipVertex};
@@ -115,26 +115,28 @@ impl Context {
         if verts.is_empty() || self.fb.width() == 0 || self.fb.height() == 0 {
             return;
         }
+        let Some(path) = self.derived.fragment.take() else { return };
         let mut sc = std::mem::take(&mut self.derived.scratch);
         sc.clip_verts.clear();
         if let Some(tnl) = &self.derived.tnl {
             tnl.run(&self.st, verts, &mut sc.clip_verts);
         }
         match prim {
-            Primitive::Points => self.draw_points(&mut sc),
+            Primitive::Points => self.draw_points(&mut sc, &path),
             Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
                 sc.segs.clear();
                 decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
-                self.draw_lines(&mut sc);
+                self.draw_lines(&mut sc, &path);
             }
             _ => {
                 sc.tris.clear();
                 let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
                 decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
-                self.draw_tris(&mut sc);
+                self.draw_tris(&mut sc, &path);
             }
         }
         self.derived.scratch = sc;
+        self.derived.fragment = Some(path);
     }
 
     /// Clip coordinates → window coordinates, with the varyings packed for one face.
@@ -160,25 +162,23 @@ impl Context {
         out
     }
 
-    fn draw_points(&mut self, sc: &mut DrawScratch) {
+    fn draw_points(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
         let d = &self.derived;
         let (mask, size, n_var, rect) = (d.user_clip_mask, self.st.point.draw_size(), d.n_var, d.clip_rect);
-        let path = d.fragment.clone().expect("validate() chose a fragment path");
         for i in 0..sc.clip_verts.len() {
             let v = sc.clip_verts[i];
             if !clip::point_visible(&v, mask) {
                 continue;
             }
             let wv = self.to_window(&v, false, None);
-            let mut sink = FragmentSink::new(&path, &mut self.fb);
+            let mut sink = FragmentSink::new(path, &mut self.fb);
             raster::point::rasterize_point(&wv, size, n_var, &rect, &mut sink);
         }
     }
 
-    fn draw_lines(&mut self, sc: &mut DrawScratch) {
+    fn draw_lines(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
         let d = &self.derived;
         let (mask, width, n_var, rect, flat) = (d.user_clip_mask, self.st.line.draw_width(), d.n_var, d.clip_rect, d.flat);
-        let path = d.fragment.clone().expect("validate() chose a fragment path");
         for k in 0..sc.segs.len() {
             let (ia, ib) = sc.segs[k];
             let (a, b) = (sc.clip_verts[ia], sc.clip_verts[ib]);
@@ -186,12 +186,12 @@ impl Context {
             let provoking = sc.clip_verts[ib];
             let fs = flat.then_some(&provoking);
             let (wa, wb) = (self.to_window(&a, false, fs), self.to_window(&b, false, fs));
-            let mut sink = FragmentSink::new(&path, &mut self.fb);
+            let mut sink = FragmentSink::new(path, &mut self.fb);
             raster::line::rasterize_line(&wa, &wb, width, n_var, &rect, &mut sink);
         }
     }
 
-    fn draw_tris(&mut self, sc: &mut DrawScratch) {
+    fn draw_tris(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
         let mask = self.derived.user_clip_mask;
         for k in 0..sc.tris.len() {
             let t = sc.tris[k];
@@ -206,7 +206,7 @@ impl Context {
                 for (v, e) in vs.iter_mut().zip(t.boundary) {
                     v.edge &= e;
                 }
-                self.draw_polygon(&vs, &provoking);
+                self.draw_polygon(&vs, &provoking, path);
                 continue;
             }
             sc.poly_in.clear();
@@ -222,14 +222,14 @@ impl Context {
                 continue;
             }
             let out = std::mem::take(&mut sc.poly_out);
-            self.draw_polygon(&out, &provoking);
+            self.draw_polygon(&out, &provoking, path);
             sc.poly_out = out;
         }
     }
 
     /// A convex polygon in clip space (inside the view volume): facing, culling, polygon
     /// mode, then triangles fanned from vertex 0.
-    fn draw_polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex) {
+    fn draw_polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, path: &FragmentPath) {
         let n = poly.len();
         // Facing from the snapped window-space area of the whole polygon.
         let front_win: Vec<WinVertex> = poly.iter().map(|v| self.to_window(v, false, None)).collect();
@@ -257,42 +257,47 @@ impl Context {
         };
         let mode = self.st.polygon.mode(front);
         let d = &self.derived;
-        let path = d.fragment.clone().expect("validate() chose a fragment path");
         let rect = d.clip_rect;
         let n_var = d.n_var;
         match mode {
             PolygonFill::Fill => {
                 let params = self.tri_params(front, self.st.enables.polygon_offset_fill);
-                let mut sink = FragmentSink::new(&path, &mut self.fb);
+                let mut sink = FragmentSink::new(path, &mut self.fb);
                 for i in 1..n - 1 {
                     raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, &mut sink);
                 }
             }
-            PolygonFill::Line if !self.st.enables.polygon_offset_line => {
-                let width = self.st.line.draw_width();
-                let mut sink = FragmentSink::new(&path, &mut self.fb);
-                for i in 0..n {
-                    if poly[i].edge {
-                        let j = (i + 1) % n;
-                        raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, &mut sink);
+            PolygonFill::Line | PolygonFill::Point => {
+                let (is_line, offset_on) = match mode {
+                    PolygonFill::Line => (true, self.st.enables.polygon_offset_line),
+                    _ => (false, self.st.enables.polygon_offset_point),
+                };
+                // Polygon offset (§3.5.5) moves the edges and vertices by the polygon's offset.
+                let mut win = win;
+                if offset_on {
+                    let off = raster::triangle::PolygonOffset {
+                        factor: self.st.polygon.offset_factor,
+                        units: self.st.polygon.offset_units,
+                    };
+                    let o = raster::triangle::polygon_offset(&[win[0], win[1], win[2]], off, self.fb.depth_bits());
+                    for v in win.iter_mut() {
+                        v.z = (v.z + o).clamp(0.0, 1.0);
                     }
                 }
-            }
-            PolygonFill::Line => {
-                // Polygon offset on LINE mode needs the polygon's depth slope; not implemented.
-                self.record(crate::error::GlError::InvalidOperation);
-            }
-            PolygonFill::Point if !self.st.enables.polygon_offset_point => {
+                let width = self.st.line.draw_width();
                 let size = self.st.point.draw_size();
-                let mut sink = FragmentSink::new(&path, &mut self.fb);
+                let mut sink = FragmentSink::new(path, &mut self.fb);
                 for i in 0..n {
-                    if poly[i].edge {
+                    if !poly[i].edge {
+                        continue;
+                    }
+                    if is_line {
+                        let j = (i + 1) % n;
+                        raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, &mut sink);
+                    } else {
                         raster::point::rasterize_point(&win[i], size, n_var, &rect, &mut sink);
                     }
                 }
-            }
-            PolygonFill::Point => {
-                self.record(crate::error::GlError::InvalidOperation);
             }
         }
     }

@@ -61,6 +61,7 @@ impl Context {
     /// buffers that do not exist give INVALID_OPERATION (§4.2.1).
     pub(crate) fn draw_buffer(&mut self, b: u32) -> GlResult {
         self.st.color.set_draw_buffer(check_buffer(b)?);
+        self.dirty = true;
         Ok(())
     }
 

@@ -6,9 +6,9 @@
 //! `lp_build_conv`, multiply by 255.0 and round with `lp_build_iround` (cvtps2dq, round to
 //! nearest even), then rely on the saturating packs to clamp; NaN becomes 0.
 //!
-//! Depth (§2.11.1, §4.1.6): window z clamped to [0, 1], times 2^bits − 1, rounded to nearest
-//! (ties to even), as gallium's `util_pack_z` (u_pack_color.h, `lrint`) does for Z16 / Z24 /
-//! Z32 unorm buffers.
+//! Depth (§2.11.1, §4.1.6): window z clamped to [0, 1], times 2^bits − 1 in f32, rounded to
+//! nearest (ties to even), as llvmpipe does (see `depth_fixed`). glClearDepth converts its
+//! f64 value the same way in f64, as gallium's `util_pack_z` (u_pack_color.h, `lrint`) does.
 
 /// Clamp to [0, 1] with NaN → 0 (`f32::clamp` would keep NaN; max/min return the
 /// non-NaN operand).
@@ -33,12 +33,16 @@ pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
 }
 
 /// Window depth z as a fixed-point value of a buffer whose largest value is `max`.
+///
+/// The product is taken in f32 and rounded to nearest (ties to even): llvmpipe's Z16 and
+/// Z24 values are exactly `lrintf(z * max)` (probed on Mesa 22.3.6 over 4096 depths each).
+/// z itself is an f32, so an f64 product would not carry more real precision; for 32-bit
+/// buffers the f32 product is clamped to `max`.
 #[inline(always)]
 pub fn depth_fixed(z: f32, max: f64) -> u32 {
-    let v = sat01(z) as f64 * max;
+    let v = ((sat01(z) * max as f32) as f64).min(max);
     // As in `unorm8`: adding 2^52 rounds to an integer (ties to even) held in the low
-    // mantissa bits; v ≤ 2^32 − 1 fits in the low 32. Same result as `round_ties_even`,
-    // without a libm call on targets lacking SSE4.1.
+    // mantissa bits; v ≤ 2^32 − 1 fits in the low 32. No libm call needed.
     (v + 4_503_599_627_370_496.0).to_bits() as u32
 }
 
@@ -86,7 +90,8 @@ mod tests {
         for i in 0..=10_000 {
             let z = i as f32 / 10_000.0;
             for max in [65535.0, 16_777_215.0, u32::MAX as f64] {
-                assert_eq!(depth_fixed(z, max), (z as f64 * max).round_ties_even() as u32, "{z} of {max}");
+                let want = ((z * max as f32) as f64).min(max).round_ties_even() as u32;
+                assert_eq!(depth_fixed(z, max), want, "{z} of {max}");
             }
         }
         assert_eq!(depth_float(65535, 65535), 1.0);

@@ -143,7 +143,11 @@ fn specialised_paths_match_general_path() {
     for case in 0..3000 {
         let (st, inp) = random_state(&mut rng);
         let c = if case % 7 == 0 { FbConfig { depth_bits: 16, stencil_bits: 0, accum_bits: 0 } } else { cfg() };
-        let fb0 = filled_fb(&mut rng, c);
+        let mut fb0 = filled_fb(&mut rng, c);
+        if case % 5 == 0 {
+            use crate::framebuffer::ColorFormat;
+            fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
+        }
         let fast = FragmentPath::new(&st, &fb0, &inp);
         let general = FragmentPath::general(&st, &fb0, &inp);
         names.insert(fast.describe());

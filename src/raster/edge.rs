@@ -172,7 +172,7 @@ pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl F
             }
         }
         if lo <= hi {
-            f(py as i32, lo as i32, hi as i32 + 1);
+            f(py, lo as i32, hi as i32 + 1);
         }
     }
 }

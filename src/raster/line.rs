@@ -9,6 +9,10 @@
 //! drawn: llvmpipe tests each endpoint against its pixel's diamond and, where the plain
 //! parallelogram would disagree, moves that end by half a pixel along the major axis.
 //! The tests are done in f32 in llvmpipe's y-down frame, exactly as it does them.
+//! Checked against Mesa 22.3.6 on 24 000 random lines (widths 0.5–5, endpoints on 1/2,
+//! 1/4, 1/512 and 1/1024 grids inside 64² and 256² windows): all but 5 identical; those
+//! differ by one pixel where Mesa's own f32 viewport rounding (its y is flipped) moved an
+//! endpoint across a diamond boundary.
 //!
 //! Attributes vary along the major axis only (llvmpipe's "preferred wide-lines formula"):
 //! a = a₁ + (x − x₁)·(a₁ − a₂)/(x₁ − x₂) for x-major lines, perspective-correct through the
@@ -69,9 +73,7 @@ fn line_quad(a: &WinVertex, b: &WinVertex, width: f32) -> Option<[Fx; 4]> {
             yi < 1.0 && yi > 0.0
         };
         // And of the last one (a line exiting there does not draw it).
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(x2diff) != sign(-dx) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(x2diff) != sign(-dx) {
             false
         } else if sign(-y2diff) == sign(dy) {
             true
@@ -87,8 +89,10 @@ fn line_quad(a: &WinVertex, b: &WinVertex, width: f32) -> Option<[Fx; 4]> {
                 x_off_end = -x1diff - 0.5;
                 y_off_end = x_off_end * dydx;
             }
-            // Right end.
-            if (x2diff > 0.0) != draw_end {
+            // Right end. (llvmpipe's source reads `x2diff > 0`; Mesa 22.3.6 measurably
+            // behaves as `>= 0` here: an end exactly on a pixel centre is moved, which
+            // changes only how the long edges round.)
+            if (x2diff >= 0.0) != draw_end {
                 x_off = -x2diff - 0.5;
                 y_off = x_off * dydx;
             }
@@ -124,15 +128,13 @@ fn line_quad(a: &WinVertex, b: &WinVertex, width: f32) -> Option<[Fx; 4]> {
             let xi = fracf(v1.0) + y1diff * dxdy;
             xi < 1.0 && xi > 0.0
         };
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(-y2diff) != sign(dy) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(-y2diff) != sign(dy) {
             false
         } else if sign(x2diff) == sign(-dx) {
             true
         } else {
             let xi = fracf(v2.0) + y2diff * dxdy;
-            xi < 1.0 && xi >= 0.0
+            (0.0..1.0).contains(&xi)
         };
         // Which ends the plain parallelogram draws follows the tie rule (bottom-left in GL,
         // i.e. llvmpipe's bottom_edge_rule in its y-down frame).
@@ -143,7 +145,8 @@ fn line_quad(a: &WinVertex, b: &WinVertex, width: f32) -> Option<[Fx; 4]> {
                 y_off_end = -y1diff + 0.5;
                 x_off_end = y_off_end * dxdy;
             }
-            if (y2diff < 0.0) != draw_end {
+            // As for x-major lines: measured as `<= 0`, not the source's `< 0`.
+            if (y2diff <= 0.0) != draw_end {
                 y_off = -y2diff + 0.5;
                 x_off = y_off * dxdy;
             }
@@ -227,6 +230,7 @@ mod tests {
 
     /// Coverage recorded from Mesa 22.3.6 llvmpipe (see the triangle references):
     /// (width, x1, y1, x2, y2), covered pixels.
+    #[allow(clippy::excessive_precision)] // f32 values as printed with %.9g
     const MESA_LINES: &[([f32; 5], &str)] = &[
         ([1.4, 25.0, 62.5, 25.0, 50.5], "24 51 24 52 24 53 24 54 24 55 24 56 24 57 24 58 24 59 24 60 24 61 24 62"),
         ([0.5, 15.5, 46.0, 6.5, 46.0], "7 45 8 45 9 45 10 45 11 45 12 45 13 45 14 45"),
@@ -240,6 +244,10 @@ mod tests {
         ([1.0, 5.0, 53.1308594, 9.59179688, 52.8816414], "7 52 8 52 5 53 6 53"),
         ([1.0, 63.5, 30.5, 56.5, 20.9257812], "56 21 57 22 58 23 59 24 59 25 60 26 61 27 62 28 62 29 63 30"),
         ([1.0, 18.9296875, 34.5712891, 18.3566399, 36.0641594], "18 35"),
+        // Ends exactly on pixel centres of the right (x-major) or top (y-major) end: these
+        // pin the measured `>= 0` / `<= 0` end tests (one pixel differs otherwise).
+        ([1.0, 11.4609375, 32.9648438, 40.5, 24.4101562], "39 24 35 25 36 25 37 25 38 25 32 26 33 26 34 26 28 27 29 27 30 27 31 27 25 28 26 28 27 28 22 29 23 29 24 29 18 30 19 30 20 30 21 30 15 31 16 31 17 31 11 32 12 32 13 32 14 32"),
+        ([0.5, 41.0, 22.5, 9.69238281, 59.5], "40 22 40 23 39 24 38 25 37 26 36 27 35 28 35 29 34 30 33 31 32 32 31 33 30 34 29 35 29 36 28 37 27 38 26 39 25 40 24 41 24 42 23 43 22 44 21 45 20 46 19 47 19 48 18 49 17 50 16 51 15 52 14 53 13 54 13 55 12 56 11 57 10 58"),
     ];
 
     #[test]

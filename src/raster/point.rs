@@ -79,6 +79,7 @@ mod tests {
     }
 
     /// Coverage recorded from Mesa 22.3.6 llvmpipe: (size, x, y), covered pixels.
+    #[allow(clippy::excessive_precision)] // f32 values as printed with %.9g
     const MESA_POINTS: &[([f32; 3], &str)] = &[
         ([1.5, 63.0, 22.25], "63 22"),
         ([0.3, 37.25, 51.5], "37 51"),

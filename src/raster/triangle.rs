@@ -2,11 +2,13 @@
 //! vertices snapped to 1/256 pixel (round to nearest even after subtracting the pixel-centre
 //! offset), integer edge functions with the bottom-left tie rule (see `edge.rs`), facing from
 //! the sign of the snapped (fixed-point) area, and attribute planes from the unsnapped
-//! float positions.
+//! float positions. Checked against Mesa 22.3.6: 8 400 random triangles (vertices on
+//! 1/2, 1/4, 1/512 and 1/1024 grids, so ties and rounding ties occur) covered identically.
 //!
 //! Polygon offset (§3.5.5) as llvmpipe's setup computes it for filled polygons:
 //! o = factor · max(|∂z/∂x|, |∂z/∂y|) + units · 2 · mrd, mrd = 1/(2^bits − 1) — the factor
-//! 2 is Mesa's (measured on Mesa 22.3.6: glPolygonOffset(0, 1) moves a Z24 depth by 2).
+//! 2 is Mesa's (measured on Mesa 22.3.6: glPolygonOffset(0, 10) raises a Z24 depth at
+//! z = ½ from 8388608 to 8388627, i.e. by 20/(2^24 − 1) before rounding).
 
 use super::edge::{self, Edge, Fx};
 use super::{ClipRect, Plane, Planes, SpanSink, WinVertex};
@@ -246,6 +248,7 @@ pub(crate) mod tests {
 
     /// Coverage recorded from Mesa 22.3.6 llvmpipe (OSMesa, 64×64, glOrtho(0,64,0,64),
     /// vertex coordinates exact in f32): (vertices, covered pixels).
+    #[allow(clippy::excessive_precision)] // f32 values as printed with %.9g
     const MESA_TRIANGLES: &[([f32; 6], &str)] = &[
         ([5.0, 6.5, 9.0, 6.5, 19.5, 10.0], "5 6 6 6 7 6 8 6 9 7 10 7 11 7 13 8 14 8 17 9"),
         ([15.0, 22.5, 12.5, 22.5, 10.5, 10.0], "11 13 11 14 11 15 12 16 12 17 12 18 13 18 12 19 13 19 12 20 13 20 12 21 13 21 14 21"),

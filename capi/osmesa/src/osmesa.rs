@@ -195,6 +195,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             let mut b = c.lock();
             b.buffer = Some(ClientBuffer { addr: buffer as usize, format, ty, width: width as u32, height: height as u32 });
             b.gl.resize(width as u32, height as u32);
+            b.gl.set_color_format(format.color_format());
             b.import();
         }
         boundary::set_current(Some(c));
