@@ -9,7 +9,13 @@ use std::process::Command;
 fn c_program_renders_through_the_shared_library() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let exe = std::env::current_exe().unwrap();
-    let so = exe.parent().and_then(|d| d.parent()).unwrap().join("libOSMesa.so");
+    // `cargo test` leaves the cdylib in deps/ (next to this test); `cargo build` also copies
+    // it up to target/<profile>/.
+    let deps = exe.parent().unwrap();
+    let so = [deps.join("libOSMesa.so"), deps.parent().unwrap().join("libOSMesa.so")]
+        .into_iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| deps.join("libOSMesa.so"));
     assert!(so.exists(), "{} not built", so.display());
 
     let dir = std::env::temp_dir().join(format!("glemu-osmesa-c-{}", std::process::id()));

@@ -28,11 +28,15 @@ fn declared(header: &str) -> BTreeSet<String> {
     names
 }
 
-/// The cdylib next to this test's deps directory (target/<profile>/libOSMesa.so).
+/// The cdylib this test run built: target/<profile>/deps/libOSMesa.so, next to this test
+/// (`cargo build` also copies it to target/<profile>/).
 fn shared_library() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    let profile_dir = exe.parent().and_then(|d| d.parent()).unwrap();
-    let so = profile_dir.join("libOSMesa.so");
+    let deps = exe.parent().unwrap();
+    let so = [deps.join("libOSMesa.so"), deps.parent().unwrap().join("libOSMesa.so")]
+        .into_iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| deps.join("libOSMesa.so"));
     assert!(so.exists(), "{} not built", so.display());
     so
 }
