@@ -118,13 +118,6 @@ impl Context {
         self.asm.active()
     }
 
-    /// Record `r`'s error, if any (for entry points outside the command table).
-    pub(crate) fn check(&mut self, r: crate::error::GlResult) {
-        if let Err(e) = r {
-            self.record(e);
-        }
-    }
-
     /// The framebuffer (colour, depth, stencil, accumulation).
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb

@@ -231,7 +231,8 @@ pub fn render(imp: Impl, render_bin: &Path, job: &RenderJob) -> Result<Rendered,
     })
 }
 
-fn run_with_timeout(mut cmd: Command, timeout: Duration) -> Result<std::process::Output, String> {
+/// Run `cmd` with its output captured, killing it after `timeout`.
+pub fn run_with_timeout(mut cmd: Command, timeout: Duration) -> Result<std::process::Output, String> {
     cmd.stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());

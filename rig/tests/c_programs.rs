@@ -24,13 +24,13 @@
 //! A missing `cc` fails every test with a message saying so.
 
 use glemu_rig::compare::{compare, write_side_by_side, Diff};
-use glemu_rig::impls::{self, MESA_OSMESA};
+use glemu_rig::impls::{self, run_with_timeout, MESA_OSMESA};
 use glemu_rig::picture::Picture;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Command;
 use std::sync::Mutex;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// The core issue's accuracy goal, the same one the conformance scenes are held to: ≥ 99.9 % of
 /// pixels within ±2/255 on every channel against llvmpipe, mean absolute difference ≤ 0.25/255.
@@ -344,41 +344,6 @@ fn run(prog: &str, bin: &Path, lib: Lib, label: &str) -> Result<Run, String> {
     })
 }
 
-fn run_with_timeout(mut cmd: Command, timeout: Duration) -> Result<Output, String> {
-    cmd.stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = cmd.spawn().map_err(|e| format!("spawn: {e}"))?;
-    let mut so = child.stdout.take().expect("piped");
-    let mut se = child.stderr.take().expect("piped");
-    let t_out = std::thread::spawn(move || {
-        let mut v = Vec::new();
-        std::io::Read::read_to_end(&mut so, &mut v).ok();
-        v
-    });
-    let t_err = std::thread::spawn(move || {
-        let mut v = Vec::new();
-        std::io::Read::read_to_end(&mut se, &mut v).ok();
-        v
-    });
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait().map_err(|e| format!("wait: {e}"))? {
-            Some(s) => break s,
-            None if start.elapsed() > timeout => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!("timed out after {timeout:?}"));
-            }
-            None => std::thread::sleep(Duration::from_millis(5)),
-        }
-    };
-    Ok(Output {
-        status,
-        stdout: t_out.join().unwrap_or_default(),
-        stderr: t_err.join().unwrap_or_default(),
-    })
-}
 
 /// Reads the binary PPM (P6) or PAM (P7, RGB or RGB_ALPHA) the programs write, to RGBA8.
 fn load_pnm(path: &Path) -> Result<Picture, String> {
