@@ -12,6 +12,23 @@
 //! ```
 //!
 //! The safe entry point is [`Context`]; the C ABI in `capi/osmesa` only adapts to it.
+//! Every listable GL command is a [`Cmd`] given to [`Context::submit`] (so immediate mode and
+//! display lists share one path); queries and client-side calls are methods.
+//!
+//! ```
+//! use glemu::gl_enums as gl;
+//! use glemu::{Cmd, Context, ContextConfig};
+//!
+//! let mut ctx = Context::new(ContextConfig::default(), 64, 64);
+//! ctx.submit(Cmd::ClearColor([0.0, 0.0, 0.0, 1.0]));
+//! ctx.submit(Cmd::Clear(gl::COLOR_BUFFER_BIT));
+//! ctx.submit(Cmd::Ortho([0.0, 64.0, 0.0, 64.0, -1.0, 1.0])); // glOrtho
+//! ctx.submit(Cmd::Color([1.0, 0.5, 0.0, 1.0]));              // glColor4f
+//! ctx.submit(Cmd::Rect([8.0, 8.0, 56.0, 56.0]));             // glRectf
+//! assert_eq!(ctx.get_error(), gl::NO_ERROR);
+//! assert_eq!(ctx.framebuffer().pixel(32, 32), Some([255, 128, 0, 255]));
+//! assert_eq!(ctx.framebuffer().pixel(2, 2), Some([0, 0, 0, 255]));
+//! ```
 
 pub mod api;
 pub mod command;
