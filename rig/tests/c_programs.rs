@@ -515,7 +515,15 @@ fn check_mesa(prog: &str) {
         "{prog}: llvmpipe picture covers only {:.1}% of pixels",
         100.0 * covered
     );
-    let d = compare(&ours.picture, &sys.picture).expect("same size");
+    // llvmpipe draws OSMESA_RGB striped, and not the same way from run to run (a Mesa 22.3
+    // bug; the RGB panel and BGR, which Mesa refuses, follow RGBA/BGRA/ARGB): compare only the
+    // layouts it renders.
+    let (ours_p, sys_p) = if prog == "osm_formats" {
+        (crop(&ours.picture, 0, 3 * FORMAT_PANEL_W), crop(&sys.picture, 0, 3 * FORMAT_PANEL_W))
+    } else {
+        (ours.picture.clone(), sys.picture.clone())
+    };
+    let d = compare(&ours_p, &sys_p).expect("same size");
     if !d.identical() {
         let path = out_dir().join(format!("{prog}-ours-headers-vs-mesa-headers.png"));
         write_side_by_side(&ours.picture, &sys.picture, &path).expect("write difference picture");
