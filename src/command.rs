@@ -119,6 +119,79 @@ impl Cmd {
                 | Cmd::CallLists(_)
         )
     }
+
+    /// Whether the command reads or writes framebuffer pixels other than by drawing, so
+    /// that deferred spans (`fragment::deferred`) must be rendered before it runs. Only
+    /// commands known to touch state alone (or to draw) say no; any other command, including
+    /// one added later, flushes.
+    pub fn needs_framebuffer(&self) -> bool {
+        !matches!(
+            self,
+            Cmd::Begin(_)
+                | Cmd::End
+                | Cmd::Vertex(_)
+                | Cmd::Normal(_)
+                | Cmd::Color(_)
+                | Cmd::TexCoord(..)
+                | Cmd::EdgeFlag(_)
+                | Cmd::Material(..)
+                | Cmd::CallList(_)
+                | Cmd::CallLists(_)
+                | Cmd::Rect(_)
+                | Cmd::Enable(_)
+                | Cmd::Disable(_)
+                | Cmd::MatrixMode(_)
+                | Cmd::LoadIdentity
+                | Cmd::LoadMatrix(_)
+                | Cmd::MultMatrix(_)
+                | Cmd::Translate(_)
+                | Cmd::Rotate(..)
+                | Cmd::Scale(_)
+                | Cmd::Frustum(_)
+                | Cmd::Ortho(_)
+                | Cmd::PushMatrix
+                | Cmd::PopMatrix
+                | Cmd::Viewport(..)
+                | Cmd::DepthRange(..)
+                | Cmd::ClipPlane(..)
+                | Cmd::ShadeModel(_)
+                | Cmd::Light(..)
+                | Cmd::LightModel(..)
+                | Cmd::ColorMaterial(..)
+                | Cmd::CullFace(_)
+                | Cmd::FrontFace(_)
+                | Cmd::PolygonMode(..)
+                | Cmd::PolygonOffset(..)
+                | Cmd::LineWidth(_)
+                | Cmd::PointSize(_)
+                | Cmd::DepthFunc(_)
+                | Cmd::DepthMask(_)
+                | Cmd::ClearDepth(_)
+                | Cmd::StencilFuncSeparate(..)
+                | Cmd::StencilOpSeparate(..)
+                | Cmd::StencilMaskSeparate(..)
+                | Cmd::ClearStencil(_)
+                | Cmd::AlphaFunc(..)
+                | Cmd::BlendFuncSeparate(..)
+                | Cmd::BlendEquationSeparate(..)
+                | Cmd::BlendColor(_)
+                | Cmd::ColorMask(_)
+                | Cmd::ClearColor(_)
+                | Cmd::Scissor(..)
+                | Cmd::Fog(..)
+                | Cmd::Hint(..)
+                // Colour, depth and stencil clears join the queue; the accumulation
+                // buffer is not drawn to.
+                | Cmd::Clear(_)
+                | Cmd::ClearAccum(_)
+                | Cmd::ListBase(_)
+                | Cmd::PushAttrib(_)
+                | Cmd::PopAttrib
+                | Cmd::DrawBuffer(_)
+                | Cmd::ReadBuffer(_)
+                | Cmd::ActiveTexture(_)
+        )
+    }
 }
 
 impl Context {
@@ -142,6 +215,9 @@ impl Context {
         if self.in_begin() && !cmd.allowed_in_begin() {
             self.record(crate::error::GlError::InvalidOperation);
             return;
+        }
+        if cmd.needs_framebuffer() {
+            self.flush_deferred();
         }
         let r = self.execute_inner(cmd);
         if let Err(e) = r {

@@ -19,11 +19,13 @@ pub struct ContextConfig {
     pub depth_bits: u32,
     pub stencil_bits: u32,
     pub accum_bits: u32,
+    /// How the accumulation buffer computes (float, or Mesa's SNORM16 exactly; `crate::accum`).
+    pub accum_mode: crate::accum::AccumMode,
 }
 
 impl Default for ContextConfig {
     fn default() -> Self {
-        ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 }
+        ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0, accum_mode: crate::accum::AccumMode::Float }
     }
 }
 
@@ -80,6 +82,7 @@ impl Context {
     /// Give the framebuffer a new size (contents are kept where they overlap). The first
     /// call also sets the viewport and scissor box to the whole buffer, as OSMesa does.
     pub fn resize(&mut self, width: u32, height: u32) {
+        self.flush_deferred();
         if self.fb.width() != width || self.fb.height() != height {
             self.fb.resize(width, height);
         }
@@ -96,6 +99,7 @@ impl Context {
     /// The colour buffer's format (what an OSMesa client format can hold: RGBA8, RGB8, 565);
     /// every colour write is quantised to it, as Mesa's own buffer would be.
     pub fn set_color_format(&mut self, f: crate::framebuffer::ColorFormat) {
+        self.flush_deferred();
         if self.fb.color_format() != f {
             self.fb.set_color_format(f);
             self.dirty = true;
@@ -118,13 +122,16 @@ impl Context {
         self.asm.active()
     }
 
-    /// The framebuffer (colour, depth, stencil, accumulation).
-    pub fn framebuffer(&self) -> &Framebuffer {
+    /// The framebuffer (colour, depth, stencil, accumulation), with every deferred span
+    /// rendered (hence `&mut self`).
+    pub fn framebuffer(&mut self) -> &Framebuffer {
+        self.flush_deferred();
         &self.fb
     }
 
     /// The framebuffer, mutably (the C layer imports a client buffer through it).
     pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
+        self.flush_deferred();
         &mut self.fb
     }
 }

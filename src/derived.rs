@@ -5,6 +5,7 @@
 
 use crate::context::Context;
 use crate::draw::DrawScratch;
+use crate::fragment::deferred::Queue;
 use crate::fragment::{FragmentInputs, FragmentPath};
 use crate::raster::{var, ClipRect};
 use crate::state::lighting::{ColorControl, ShadeModel};
@@ -25,7 +26,10 @@ pub struct Derived {
     pub vp_offset: [f32; 3],
     pub flat: bool,
     pub two_side: bool,
+    /// Draw-time scratch buffers (not derived state; kept here to be reused).
     pub scratch: DrawScratch,
+    /// Spans waiting to be rendered (`fragment::deferred`); not derived state either.
+    pub queue: Queue,
 }
 
 impl Default for ClipRect {

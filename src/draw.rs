@@ -11,9 +11,14 @@
 //! colour of Table 2.12's provoking vertex whatever the split.
 
 use crate::context::Context;
-use crate::fragment::{FragmentPath, FragmentSink};
-use crate::raster::{self, WinVertex};
+use crate::derived::Derived;
+use crate::fragment::clear::ClearOp;
+use crate::fragment::deferred::ExportTarget;
+use crate::fragment::FragmentSink;
+use crate::framebuffer::{ClientFormat, CopyError};
+use crate::raster::{self, SpanSink, WinVertex};
 use crate::state::polygon::PolygonFill;
+use crate::state::State;
 use crate::tnl::{clip, slot, ClipVertex};
 use crate::vertex::{Primitive, VertexIn};
 
@@ -106,10 +111,24 @@ pub struct DrawScratch {
     segs: Vec<(usize, usize)>,
     poly_in: Vec<ClipVertex>,
     poly_out: Vec<ClipVertex>,
+    /// Window vertices of the polygon being drawn.
+    win: Vec<WinVertex>,
+}
+
+/// What drawing a primitive reads besides its vertices (borrowed apart from the sink, which
+/// holds the framebuffer or the deferred queue).
+struct DrawEnv<'a> {
+    st: &'a State,
+    d: &'a Derived,
+    depth_bits: u32,
 }
 
 impl Context {
     /// Draw one batch of vertices of one primitive type.
+    ///
+    /// Spans go to the fragment path directly, or, when rendering is deferred (the default,
+    /// see `fragment::deferred`), into the queue that renders them by bands on several
+    /// threads when the framebuffer is next needed ([`Context::flush_deferred`]).
     pub(crate) fn draw_batch(&mut self, prim: Primitive, verts: &[VertexIn]) {
         self.validate();
         if verts.is_empty() || self.fb.width() == 0 || self.fb.height() == 0 {
@@ -117,202 +136,257 @@ impl Context {
         }
         let Some(path) = self.derived.fragment.take() else { return };
         let mut sc = std::mem::take(&mut self.derived.scratch);
+        let mut queue = std::mem::take(&mut self.derived.queue);
         sc.clip_verts.clear();
         if let Some(tnl) = &self.derived.tnl {
             tnl.run(&self.st, verts, &mut sc.clip_verts);
         }
+        let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
+        let env = DrawEnv { st: &self.st, d: &self.derived, depth_bits: self.fb.depth_bits() };
+        let mut direct;
+        let sink: &mut dyn SpanSink = if queue.deferring() {
+            queue.begin_batch(&path, self.fb.width(), self.fb.height());
+            &mut queue
+        } else {
+            direct = FragmentSink::new(&path, &mut self.fb);
+            &mut direct
+        };
         match prim {
-            Primitive::Points => self.draw_points(&mut sc, &path),
+            Primitive::Points => draw_points(&env, &sc, sink),
             Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
                 sc.segs.clear();
                 decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
-                self.draw_lines(&mut sc, &path);
+                draw_lines(&env, &sc, sink);
             }
             _ => {
                 sc.tris.clear();
-                let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
                 decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
-                self.draw_tris(&mut sc, &path);
+                draw_tris(&env, &mut sc, sink);
             }
         }
+        if queue.full() {
+            queue.flush(&mut self.fb);
+        }
+        self.derived.queue = queue;
         self.derived.scratch = sc;
         self.derived.fragment = Some(path);
     }
 
-    /// Clip coordinates → window coordinates, with the varyings packed for one face.
-    fn to_window(&self, v: &ClipVertex, back: bool, flat_src: Option<&ClipVertex>) -> WinVertex {
-        let d = &self.derived;
-        let [x, y, z, w] = v.clip;
-        let iw = 1.0 / w;
-        let mut out = WinVertex {
-            x: (x * iw) * d.vp_scale[0] + d.vp_offset[0],
-            y: (y * iw) * d.vp_scale[1] + d.vp_offset[1],
-            z: (z * iw) * d.vp_scale[2] + d.vp_offset[2],
-            inv_w: iw,
-            ..WinVertex::default()
+    /// Render every deferred span into the framebuffer. Everything that reads or writes the
+    /// framebuffer other than drawing calls this first.
+    pub(crate) fn flush_deferred(&mut self) {
+        self.derived.queue.flush(&mut self.fb);
+    }
+
+    /// Copy the colour buffer into a client buffer ([`crate::framebuffer::Framebuffer::export`]'s layout and
+    /// errors). Deferred spans are rendered first, each band copied as soon as it is done
+    /// (while it is in the cache, and on the band's thread).
+    pub fn export_color(&mut self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        let stride = match self.fb.client_rows(out.len(), fmt, row_length) {
+            Ok(s) => s,
+            Err(e) => {
+                self.flush_deferred();
+                return Err(e);
+            }
         };
-        let csrc = flat_src.unwrap_or(v);
-        let (c, s) = if back { (slot::BACK, slot::BACK_SPEC) } else { (slot::FRONT, slot::FRONT_SPEC) };
-        out.var[raster::var::COLOR..raster::var::COLOR + 4].copy_from_slice(&csrc.attr[c..c + 4]);
-        out.var[raster::var::SPEC..raster::var::SPEC + 4].copy_from_slice(&csrc.attr[s..s + 4]);
-        out.var[raster::var::FOG] = v.attr[slot::FOG];
-        let nt = d.n_tex_units;
-        out.var[raster::var::TEX..raster::var::TEX + 4 * nt]
-            .copy_from_slice(&v.attr[slot::TEX..slot::TEX + 4 * nt]);
-        out
+        if self.derived.queue.is_empty() {
+            return self.fb.export(out, fmt, row_length, y_up);
+        }
+        let target = ExportTarget { out, fmt, stride, y_up };
+        self.derived.queue.flush_with(&mut self.fb, Some(target));
+        Ok(())
     }
 
-    fn draw_points(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
-        let d = &self.derived;
-        let (mask, size, n_var, rect) = (d.user_clip_mask, self.st.point.draw_size(), d.n_var, d.clip_rect);
-        for i in 0..sc.clip_verts.len() {
-            let v = sc.clip_verts[i];
-            if !clip::point_visible(&v, mask) {
-                continue;
-            }
-            let wv = self.to_window(&v, false, None);
-            let mut sink = FragmentSink::new(path, &mut self.fb);
-            raster::point::rasterize_point(&wv, size, n_var, &rect, &mut sink);
-        }
-    }
-
-    fn draw_lines(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
-        let d = &self.derived;
-        let (mask, width, n_var, rect, flat) = (d.user_clip_mask, self.st.line.draw_width(), d.n_var, d.clip_rect, d.flat);
-        for k in 0..sc.segs.len() {
-            let (ia, ib) = sc.segs[k];
-            let (a, b) = (sc.clip_verts[ia], sc.clip_verts[ib]);
-            let Some((a, b)) = clip::clip_line(&a, &b, mask) else { continue };
-            let provoking = sc.clip_verts[ib];
-            let fs = flat.then_some(&provoking);
-            let (wa, wb) = (self.to_window(&a, false, fs), self.to_window(&b, false, fs));
-            let mut sink = FragmentSink::new(path, &mut self.fb);
-            raster::line::rasterize_line(&wa, &wb, width, n_var, &rect, &mut sink);
-        }
-    }
-
-    fn draw_tris(&mut self, sc: &mut DrawScratch, path: &FragmentPath) {
-        let mask = self.derived.user_clip_mask;
-        for k in 0..sc.tris.len() {
-            let t = sc.tris[k];
-            let vs = t.v.map(|i| sc.clip_verts[i]);
-            let provoking = sc.clip_verts[t.provoking];
-            let codes = vs.map(|v| clip::outcode(&v));
-            if codes[0] & codes[1] & codes[2] & 0x3f != 0 {
-                continue; // all outside one plane
-            }
-            if codes[0] | codes[1] | codes[2] == 0 {
-                let mut vs = vs;
-                for (v, e) in vs.iter_mut().zip(t.boundary) {
-                    v.edge &= e;
-                }
-                self.draw_polygon(&vs, &provoking, path);
-                continue;
-            }
-            sc.poly_in.clear();
-            for (v, e) in vs.iter().zip(t.boundary) {
-                let mut v = *v;
-                v.edge &= e;
-                sc.poly_in.push(v);
-            }
-            sc.poly_out.clear();
-            clip::clip_polygon(&sc.poly_in, mask, &mut sc.poly_out);
-            let n = sc.poly_out.len();
-            if n < 3 {
-                continue;
-            }
-            let out = std::mem::take(&mut sc.poly_out);
-            self.draw_polygon(&out, &provoking, path);
-            sc.poly_out = out;
-        }
-    }
-
-    /// A convex polygon in clip space (inside the view volume): facing, culling, polygon
-    /// mode, then triangles fanned from vertex 0.
-    fn draw_polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, path: &FragmentPath) {
-        let n = poly.len();
-        // Facing from the snapped window-space area of the whole polygon.
-        let front_win: Vec<WinVertex> = poly.iter().map(|v| self.to_window(v, false, None)).collect();
-        let mut area = 0.0;
-        for i in 1..n - 1 {
-            area += raster::triangle::snapped_area(&[front_win[0], front_win[i], front_win[i + 1]]);
-        }
-        if area == 0.0 || !area.is_finite() {
+    /// glClear's colour, depth and stencil part: into the queue when drawing is deferred (so
+    /// it is applied band by band, in order with the spans), otherwise now.
+    pub(crate) fn clear_buffers(&mut self, op: ClearOp) {
+        if op.is_noop() {
             return;
         }
-        let d = &self.derived;
-        let ccw = area > 0.0;
-        let _ = ccw;
-        let front = self.st.polygon.front_face.is_front(area);
-        if self.st.enables.cull_face && self.st.polygon.cull_face_mode.culls(front) {
-            return;
-        }
-        let back_colors = !front && d.two_side;
-        let flat = d.flat;
-        let fs = flat.then_some(provoking);
-        let win: Vec<WinVertex> = if back_colors || flat {
-            poly.iter().map(|v| self.to_window(v, back_colors, fs)).collect()
+        if self.derived.queue.deferring() {
+            self.derived.queue.record_clear(op, self.fb.width(), self.fb.height());
         } else {
-            front_win
-        };
-        let mode = self.st.polygon.mode(front);
-        let d = &self.derived;
-        let rect = d.clip_rect;
-        let n_var = d.n_var;
-        match mode {
-            PolygonFill::Fill => {
-                let params = self.tri_params(front, self.st.enables.polygon_offset_fill);
-                let mut sink = FragmentSink::new(path, &mut self.fb);
-                for i in 1..n - 1 {
-                    raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, &mut sink);
+            crate::fragment::clear::apply(&mut self.fb.view_mut(), &op);
+        }
+    }
+
+    /// Threads that render deferred spans (`GLEMU_THREADS` sets the default): 1 renders
+    /// them on the calling thread, 0 renders every span when it is produced (no deferral).
+    /// The pixels are the same for every value.
+    pub fn set_render_threads(&mut self, threads: usize) {
+        self.flush_deferred();
+        self.derived.queue.set_threads(threads);
+    }
+}
+
+/// Window position (x, y, z, 1/w) of a clip-space vertex; varyings zero.
+fn win_pos(d: &Derived, v: &ClipVertex) -> WinVertex {
+    let [x, y, z, w] = v.clip;
+    let iw = 1.0 / w;
+    WinVertex {
+        x: (x * iw) * d.vp_scale[0] + d.vp_offset[0],
+        y: (y * iw) * d.vp_scale[1] + d.vp_offset[1],
+        z: (z * iw) * d.vp_scale[2] + d.vp_offset[2],
+        inv_w: iw,
+        ..WinVertex::default()
+    }
+}
+
+/// The varyings of `v` packed for one face; colours from `flat_src` when flat shading.
+fn win_vars(d: &Derived, out: &mut WinVertex, v: &ClipVertex, back: bool, flat_src: Option<&ClipVertex>) {
+    let csrc = flat_src.unwrap_or(v);
+    let (c, s) = if back { (slot::BACK, slot::BACK_SPEC) } else { (slot::FRONT, slot::FRONT_SPEC) };
+    out.var[raster::var::COLOR..raster::var::COLOR + 4].copy_from_slice(&csrc.attr[c..c + 4]);
+    out.var[raster::var::SPEC..raster::var::SPEC + 4].copy_from_slice(&csrc.attr[s..s + 4]);
+    out.var[raster::var::FOG] = v.attr[slot::FOG];
+    let nt = d.n_tex_units;
+    out.var[raster::var::TEX..raster::var::TEX + 4 * nt].copy_from_slice(&v.attr[slot::TEX..slot::TEX + 4 * nt]);
+}
+
+/// Clip coordinates → window coordinates, with the varyings packed for one face.
+fn to_window(d: &Derived, v: &ClipVertex, back: bool, flat_src: Option<&ClipVertex>) -> WinVertex {
+    let mut out = win_pos(d, v);
+    win_vars(d, &mut out, v, back, flat_src);
+    out
+}
+
+fn draw_points(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
+    let d = env.d;
+    let (mask, size, n_var, rect) = (d.user_clip_mask, env.st.point.draw_size(), d.n_var, d.clip_rect);
+    for v in &sc.clip_verts {
+        if !clip::point_visible(v, mask) {
+            continue;
+        }
+        let wv = to_window(d, v, false, None);
+        raster::point::rasterize_point(&wv, size, n_var, &rect, sink);
+    }
+}
+
+fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
+    let d = env.d;
+    let (mask, width, n_var, rect, flat) = (d.user_clip_mask, env.st.line.draw_width(), d.n_var, d.clip_rect, d.flat);
+    for &(ia, ib) in &sc.segs {
+        let (a, b) = (&sc.clip_verts[ia], &sc.clip_verts[ib]);
+        let Some((a, b)) = clip::clip_line(a, b, mask) else { continue };
+        let provoking = &sc.clip_verts[ib];
+        let fs = flat.then_some(provoking);
+        let (wa, wb) = (to_window(d, &a, false, fs), to_window(d, &b, false, fs));
+        raster::line::rasterize_line(&wa, &wb, width, n_var, &rect, sink);
+    }
+}
+
+fn draw_tris(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
+    let mask = env.d.user_clip_mask;
+    for k in 0..sc.tris.len() {
+        let t = sc.tris[k];
+        let vs = t.v.map(|i| &sc.clip_verts[i]);
+        let provoking = &sc.clip_verts[t.provoking];
+        let codes = vs.map(clip::outcode);
+        if codes[0] & codes[1] & codes[2] & 0x3f != 0 {
+            continue; // all outside one plane
+        }
+        if codes[0] | codes[1] | codes[2] == 0 {
+            let edge = [vs[0].edge & t.boundary[0], vs[1].edge & t.boundary[1], vs[2].edge & t.boundary[2]];
+            draw_polygon(env, &mut sc.win, 3, |i| vs[i], |i| edge[i], provoking, sink);
+            continue;
+        }
+        sc.poly_in.clear();
+        for (v, e) in vs.iter().zip(t.boundary) {
+            let mut v = **v;
+            v.edge &= e;
+            sc.poly_in.push(v);
+        }
+        sc.poly_out.clear();
+        clip::clip_polygon(&sc.poly_in, mask, &mut sc.poly_out);
+        if sc.poly_out.len() < 3 {
+            continue;
+        }
+        let out = &sc.poly_out;
+        draw_polygon(env, &mut sc.win, out.len(), |i| &out[i], |i| out[i].edge, provoking, sink);
+    }
+}
+
+/// A convex polygon in clip space (inside the view volume) of `n` vertices `vert(i)` with
+/// edge flags `edge(i)`: facing, culling, polygon mode, then triangles fanned from vertex 0.
+/// Each window position is computed once; the varyings are packed when the face (and so
+/// the colours) is known.
+#[allow(clippy::too_many_arguments)]
+fn draw_polygon<'v>(
+    env: &DrawEnv,
+    win: &mut Vec<WinVertex>,
+    n: usize,
+    vert: impl Fn(usize) -> &'v ClipVertex,
+    edge: impl Fn(usize) -> bool,
+    provoking: &ClipVertex,
+    sink: &mut dyn SpanSink,
+) {
+    let (st, d) = (env.st, env.d);
+    win.clear();
+    win.extend((0..n).map(|i| win_pos(d, vert(i))));
+    // Facing from the snapped window-space area of the whole polygon.
+    let mut area = 0.0;
+    for i in 1..n - 1 {
+        area += raster::triangle::snapped_area(&[win[0], win[i], win[i + 1]]);
+    }
+    if area == 0.0 || !area.is_finite() {
+        return;
+    }
+    let front = st.polygon.front_face.is_front(area);
+    if st.enables.cull_face && st.polygon.cull_face_mode.culls(front) {
+        return;
+    }
+    let back_colors = !front && d.two_side;
+    let fs = d.flat.then_some(provoking);
+    for (i, w) in win.iter_mut().enumerate() {
+        win_vars(d, w, vert(i), back_colors, fs);
+    }
+    let mode = st.polygon.mode(front);
+    let rect = d.clip_rect;
+    let n_var = d.n_var;
+    match mode {
+        PolygonFill::Fill => {
+            let params = tri_params(env, front, st.enables.polygon_offset_fill);
+            for i in 1..n - 1 {
+                raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, sink);
+            }
+        }
+        PolygonFill::Line | PolygonFill::Point => {
+            let (is_line, offset_on) = match mode {
+                PolygonFill::Line => (true, st.enables.polygon_offset_line),
+                _ => (false, st.enables.polygon_offset_point),
+            };
+            // Polygon offset (§3.5.5) moves the edges and vertices by the polygon's offset.
+            if offset_on {
+                let off = raster::triangle::PolygonOffset { factor: st.polygon.offset_factor, units: st.polygon.offset_units };
+                let o = raster::triangle::polygon_offset(&[win[0], win[1], win[2]], off, env.depth_bits);
+                for v in win.iter_mut() {
+                    v.z = (v.z + o).clamp(0.0, 1.0);
                 }
             }
-            PolygonFill::Line | PolygonFill::Point => {
-                let (is_line, offset_on) = match mode {
-                    PolygonFill::Line => (true, self.st.enables.polygon_offset_line),
-                    _ => (false, self.st.enables.polygon_offset_point),
-                };
-                // Polygon offset (§3.5.5) moves the edges and vertices by the polygon's offset.
-                let mut win = win;
-                if offset_on {
-                    let off = raster::triangle::PolygonOffset {
-                        factor: self.st.polygon.offset_factor,
-                        units: self.st.polygon.offset_units,
-                    };
-                    let o = raster::triangle::polygon_offset(&[win[0], win[1], win[2]], off, self.fb.depth_bits());
-                    for v in win.iter_mut() {
-                        v.z = (v.z + o).clamp(0.0, 1.0);
-                    }
+            let width = st.line.draw_width();
+            let size = st.point.draw_size();
+            for i in 0..n {
+                if !edge(i) {
+                    continue;
                 }
-                let width = self.st.line.draw_width();
-                let size = self.st.point.draw_size();
-                let mut sink = FragmentSink::new(path, &mut self.fb);
-                for i in 0..n {
-                    if !poly[i].edge {
-                        continue;
-                    }
-                    if is_line {
-                        let j = (i + 1) % n;
-                        raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, &mut sink);
-                    } else {
-                        raster::point::rasterize_point(&win[i], size, n_var, &rect, &mut sink);
-                    }
+                if is_line {
+                    let j = (i + 1) % n;
+                    raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, sink);
+                } else {
+                    raster::point::rasterize_point(&win[i], size, n_var, &rect, sink);
                 }
             }
         }
     }
+}
 
-    fn tri_params(&self, front: bool, offset_on: bool) -> raster::triangle::TriParams {
-        let p = &self.st.polygon;
-        raster::triangle::TriParams {
-            n_var: self.derived.n_var,
-            offset: offset_on.then_some(raster::triangle::PolygonOffset {
-                factor: p.offset_factor,
-                units: p.offset_units,
-            }),
-            depth_bits: self.fb.depth_bits(),
-            front_facing: front,
-        }
+fn tri_params(env: &DrawEnv, front: bool, offset_on: bool) -> raster::triangle::TriParams {
+    let p = &env.st.polygon;
+    raster::triangle::TriParams {
+        n_var: env.d.n_var,
+        offset: offset_on.then_some(raster::triangle::PolygonOffset { factor: p.offset_factor, units: p.offset_units }),
+        depth_bits: env.depth_bits,
+        front_facing: front,
     }
 }
 

@@ -381,7 +381,9 @@ pub enum CopyError {
 }
 
 impl Framebuffer {
-    fn client_rows(&self, len: usize, fmt: ClientFormat, row_length: usize) -> Result<usize, CopyError> {
+    /// The byte stride of a client buffer of `len` bytes, `row_length` pixels per row,
+    /// checked to hold this framebuffer's rows.
+    pub fn client_rows(&self, len: usize, fmt: ClientFormat, row_length: usize) -> Result<usize, CopyError> {
         if row_length < self.w as usize {
             return Err(CopyError::RowLength);
         }
@@ -399,7 +401,19 @@ impl Framebuffer {
 
     /// Copy the colour buffer into a client buffer of `fmt`, `row_length` pixels per row.
     /// With `y_up` (the OSMesa default) memory row 0 is the bottom row; otherwise the top.
+    ///
+    /// Speed: one tight loop per row with the format fixed at compile time (each pixel a
+    /// fixed-size store, no per-pixel format test); when rows are contiguous on both sides
+    /// (`y_up`, `row_length` = width) the whole buffer is one loop. [`Self::export_reference`]
+    /// is the per-pixel version the tests compare it with.
     pub fn export(&self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        let stride = self.client_rows(out.len(), fmt, row_length)?;
+        export_block(&self.color, self.w as usize, out, fmt, stride, y_up);
+        Ok(())
+    }
+
+    /// The per-pixel reference for [`Self::export`] (same result, one format test per pixel).
+    pub fn export_reference(&self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
         let stride = self.client_rows(out.len(), fmt, row_length)?;
         let bpp = fmt.bytes_per_pixel();
         let (w, h) = (self.w as usize, self.h as usize);
@@ -413,7 +427,57 @@ impl Framebuffer {
         }
         Ok(())
     }
+}
 
+/// Export rows of colour (`color`: whole rows of `w` pixels, bottom row first) into `out`,
+/// the client memory of exactly those rows: with `y_up` its first memory row is the bottom
+/// row, otherwise the top one; rows are `stride` bytes apart (the last may be cut after its
+/// `w` pixels). [`Framebuffer::export`] is this over the whole buffer; deferred rendering
+/// (`fragment::deferred`) calls it band by band while each band is in the cache.
+pub fn export_block(color: &[u32], w: usize, out: &mut [u8], fmt: ClientFormat, stride: usize, y_up: bool) {
+    let h = if w == 0 { 0 } else { color.len() / w };
+    match fmt {
+        ClientFormat::Rgba => export_as::<4>(color, w, h, out, stride, y_up, |p| p.to_le_bytes()),
+        ClientFormat::Bgra => export_as::<4>(color, w, h, out, stride, y_up, |p| {
+            // [r, g, b, a] → [b, g, r, a]: swap bytes 0 and 2.
+            ((p & 0xff00_ff00) | ((p >> 16) & 0xff) | ((p & 0xff) << 16)).to_le_bytes()
+        }),
+        ClientFormat::Argb => export_as::<4>(color, w, h, out, stride, y_up, |p| p.rotate_left(8).to_le_bytes()),
+        ClientFormat::Rgb => export_as::<3>(color, w, h, out, stride, y_up, |p| {
+            let [r, g, b, _] = p.to_le_bytes();
+            [r, g, b]
+        }),
+        ClientFormat::Bgr => export_as::<3>(color, w, h, out, stride, y_up, |p| {
+            let [r, g, b, _] = p.to_le_bytes();
+            [b, g, r]
+        }),
+        ClientFormat::Rgb565 => export_as::<2>(color, w, h, out, stride, y_up, |p| {
+            let mut o = [0u8; 2];
+            ClientFormat::Rgb565.encode(unpack_rgba(p), &mut o);
+            o
+        }),
+    }
+}
+
+#[inline(always)]
+fn export_as<const BPP: usize>(color: &[u32], w: usize, h: usize, out: &mut [u8], stride: usize, y_up: bool, enc: impl Fn(u32) -> [u8; BPP]) {
+    let convert = |src: &[u32], dst: &mut [u8]| {
+        for (p, d) in src.iter().zip(dst.chunks_exact_mut(BPP)) {
+            let d: &mut [u8; BPP] = d.try_into().unwrap();
+            *d = enc(*p);
+        }
+    };
+    if y_up && stride == w * BPP {
+        convert(&color[..w * h], &mut out[..w * h * BPP]);
+        return;
+    }
+    for y in 0..h {
+        let my = if y_up { y } else { h - 1 - y };
+        convert(&color[y * w..(y + 1) * w], &mut out[my * stride..my * stride + w * BPP]);
+    }
+}
+
+impl Framebuffer {
     /// Copy a client buffer into the colour buffer (formats without alpha give alpha 255),
     /// quantised to the colour format.
     pub fn import(&mut self, src: &[u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
@@ -540,6 +604,29 @@ mod tests {
                             }
                         }
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fast_export_matches_reference_for_every_format_and_layout() {
+        let mut fb = Framebuffer::new(7, 5, cfg());
+        let mut s = 0x1234_5678u32;
+        for p in fb.color.iter_mut() {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            *p = s;
+        }
+        for fmt in [ClientFormat::Rgba, ClientFormat::Bgra, ClientFormat::Argb, ClientFormat::Rgb, ClientFormat::Bgr, ClientFormat::Rgb565] {
+            for y_up in [true, false] {
+                for rl in [7, 9] {
+                    let n = rl * 5 * fmt.bytes_per_pixel();
+                    let (mut a, mut b) = (vec![0xA5u8; n], vec![0xA5u8; n]);
+                    fb.export(&mut a, fmt, rl, y_up).unwrap();
+                    fb.export_reference(&mut b, fmt, rl, y_up).unwrap();
+                    assert_eq!(a, b, "{fmt:?} y_up={y_up} row_length={rl}");
                 }
             }
         }

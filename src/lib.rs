@@ -9,6 +9,7 @@
 //!     ─► raster/: triangles, lines, points → spans with plane equations
 //!     ─► fragment/: the fragment path chosen when state changed (derived.rs):
 //!        fog, scissor, alpha, stencil, depth, blend, colour mask → framebuffer.rs
+//!  glAccum ─► accum.rs: the accumulation buffer's ops (float or Mesa-exact SNORM16)
 //! ```
 //!
 //! The safe entry point is [`Context`]; the C ABI in `capi/osmesa` only adapts to it.
@@ -30,6 +31,7 @@
 //! assert_eq!(ctx.framebuffer().pixel(2, 2), Some([0, 0, 0, 255]));
 //! ```
 
+pub mod accum;
 pub mod api;
 pub mod command;
 pub mod context;

@@ -57,6 +57,8 @@ pub struct RenderJob<'a> {
     /// LP_NUM_THREADS for llvmpipe; `None` inherits the caller's.
     pub lp_threads: Option<u32>,
     pub timeout: Duration,
+    /// Extra environment variables for the child (e.g. GLEMU_ACCUM=mesa).
+    pub env: Vec<(String, String)>,
 }
 
 impl<'a> RenderJob<'a> {
@@ -70,6 +72,7 @@ impl<'a> RenderJob<'a> {
             accum_bits: 0,
             lp_threads: None,
             timeout: Duration::from_secs(180),
+            env: Vec::new(),
         }
     }
 }
@@ -188,6 +191,9 @@ pub fn render(imp: Impl, render_bin: &Path, job: &RenderJob) -> Result<Rendered,
         .arg(job.height.to_string());
     cmd.arg("--out").arg(&job.out);
     cmd.arg("--accum-bits").arg(job.accum_bits.to_string());
+    for (k, v) in &job.env {
+        cmd.env(k, v);
+    }
     if let Some((frames, warmup)) = job.frames {
         cmd.arg("--frames")
             .arg(frames.to_string())

@@ -201,6 +201,9 @@ impl Context {
         };
         let st = &self.st;
         let fb = &mut self.fb;
+        // Colour, depth and stencil are cleared now or, when drawing is deferred, in the
+        // queue's order (`fragment::deferred`); see `Context::clear_buffers`.
+        let mut op = clear::ClearOp::new(rect);
         if mask & gl::COLOR_BUFFER_BIT != 0 && st.color.draws() {
             let v = crate::framebuffer::pack_rgba(convert::unorm8x4(st.color.clear_color));
             let v = fb.color_format().quantize().apply(v);
@@ -210,41 +213,51 @@ impl Context {
                     m |= 0xff << (8 * i);
                 }
             }
-            clear::color(fb, rect, v, m);
+            op.color = Some((v, m));
         }
         if mask & gl::DEPTH_BUFFER_BIT != 0 && st.depth.write && fb.has_depth() {
             // Rounded to nearest like fragment depths, from the f64 (exact for 32 bits).
             let v = (st.depth.clear.clamp(0.0, 1.0) * fb.depth_max() as f64).round_ties_even() as u32;
-            clear::depth(fb, rect, v);
+            op.depth = Some(v);
         }
         if mask & gl::STENCIL_BUFFER_BIT != 0 && fb.has_stencil() {
             let max = fb.stencil_max();
             // Clears use the front write mask (§4.2.2).
-            clear::stencil(fb, rect, st.stencil.clear as u8 & max, st.stencil.front.write_mask as u8 & max);
+            op.stencil = Some((st.stencil.clear as u8 & max, st.stencil.front.write_mask as u8 & max));
         }
         if mask & gl::ACCUM_BUFFER_BIT != 0 {
-            clear::accum(fb, rect, st.accum_clear);
+            clear::accum(fb, rect, self.config.accum_mode.clear_value(st.accum_clear));
         }
+        self.clear_buffers(op);
         Ok(())
     }
 
-    /// glClearAccum: clamped to [-1, 1] when specified (§4.2.3).
+    /// glClearAccum: clamped to [-1, 1] when specified (§4.2.3). NaN becomes 0, or −1 in Mesa
+    /// accumulation mode, as Mesa's clamp gives it (probed: glGet reads −1).
     pub(crate) fn clear_accum(&mut self, c: [f32; 4]) -> GlResult {
-        self.st.accum_clear = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(-1.0, 1.0) });
+        let nan = if self.config.accum_mode == crate::accum::AccumMode::Mesa { -1.0 } else { 0.0 };
+        self.st.accum_clear = c.map(|v| if v.is_nan() { nan } else { v.clamp(-1.0, 1.0) });
         Ok(())
     }
 
-    /// glAccum (§4.2.4): validated here; the operations themselves are not implemented yet.
-    pub(crate) fn accum(&mut self, op: u32, _value: f32) -> GlResult {
-        if !matches!(op, gl::ACCUM | gl::LOAD | gl::RETURN | gl::MULT | gl::ADD) {
-            return Err(GlError::InvalidEnum);
-        }
+    /// glAccum (§4.2.4): INVALID_ENUM for an unknown op, then INVALID_OPERATION without an
+    /// accumulation buffer (inside glBegin/glEnd the command table refuses it). The op runs
+    /// over the scissor box when the scissor test is on; the work is in `crate::accum`.
+    pub(crate) fn accum(&mut self, op: u32, value: f32) -> GlResult {
+        let op = crate::accum::AccumOp::from_gl(op).ok_or(GlError::InvalidEnum)?;
         if !self.fb.has_accum() {
             return Err(GlError::InvalidOperation);
         }
-        // The accumulation operations arrive with the accumulation-buffer issue. Until then
-        // report INVALID_OPERATION rather than silently doing nothing.
-        Err(GlError::InvalidOperation)
+        let rect = if self.st.enables.scissor_test {
+            self.st.scissor.rect()
+        } else {
+            crate::raster::ClipRect { x0: 0, y0: 0, x1: self.fb.width() as i32, y1: self.fb.height() as i32 }
+        };
+        let target = crate::accum::ReturnTarget { color_mask: self.st.color.color_mask, draws: self.st.color.draws() };
+        // Deferred drawing must land in the colour buffer before it is read or written.
+        self.flush_deferred();
+        crate::accum::apply(&mut self.fb, self.config.accum_mode, op, value, rect, target);
+        Ok(())
     }
 
     /// glPixelStore{i,f} (§3.6.1, §4.3.2): integer parameters round a float argument to the
@@ -287,10 +300,12 @@ mod tests {
     use crate::state::fragment::{BlendFactor, CompareFunc, FogMode, StencilOp};
 
     fn ctx(accum: u32) -> Context {
-        Context::new(ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: accum }, 4, 4)
+        Context::new(ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: accum, ..Default::default() }, 4, 4)
     }
     fn run(c: &mut Context, cmd: Cmd) -> u32 {
         c.execute(cmd);
+        // The tests read `c.fb` directly: render what the command queued (clears).
+        c.flush_deferred();
         c.get_error()
     }
 
@@ -386,12 +401,17 @@ mod tests {
     }
 
     #[test]
-    fn accum_is_validated_but_not_yet_implemented() {
+    fn accum_validation() {
         let mut c = ctx(0);
         assert_eq!(run(&mut c, Cmd::Accum(gl::LOAD, 1.0)), gl::INVALID_OPERATION, "no accumulation buffer");
+        assert_eq!(run(&mut c, Cmd::Accum(gl::ONE, 1.0)), gl::INVALID_ENUM, "the op is checked first, as Mesa");
         let mut c = ctx(16);
         assert_eq!(run(&mut c, Cmd::Accum(gl::ONE, 1.0)), gl::INVALID_ENUM);
-        assert_eq!(run(&mut c, Cmd::Accum(gl::RETURN, 1.0)), gl::INVALID_OPERATION, "ops not implemented yet");
+        assert_eq!(run(&mut c, Cmd::Accum(gl::RETURN, 1.0)), gl::NO_ERROR);
+        run(&mut c, Cmd::Begin(gl::POINTS));
+        assert_eq!(run(&mut c, Cmd::Accum(gl::RETURN, 1.0)), gl::INVALID_OPERATION, "inside glBegin/glEnd");
+        run(&mut c, Cmd::End);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
     }
 
     #[test]

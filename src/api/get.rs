@@ -109,7 +109,7 @@ impl Context {
             gl::DEPTH_BITS => Got::int(fbc.depth_bits as i64),
             gl::STENCIL_BITS => Got::int(fbc.stencil_bits as i64),
             gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS | gl::ACCUM_ALPHA_BITS => {
-                Got::int(if fbc.accum_bits > 0 { 16 } else { 0 })
+                Got::int(if fbc.accum_bits > 0 { self.config.accum_mode.channel_bits() as i64 } else { 0 })
             }
             gl::ACCUM_CLEAR_VALUE => Got::color(&self.st.accum_clear),
             gl::AUX_BUFFERS | gl::SAMPLE_BUFFERS | gl::SAMPLES => Got::int(0),

@@ -113,8 +113,10 @@ impl Context {
         }
     }
 
-    /// glFlush / glFinish: all rendering is done when a command returns, so both only
-    /// check they are not inside glBegin/glEnd; the C layer then copies to the client buffer.
+    /// glFlush / glFinish: every command's effect is visible to whatever reads the
+    /// framebuffer next (deferred spans are rendered first, see `fragment::deferred`), so
+    /// both only check they are not inside glBegin/glEnd; the C layer then copies to the
+    /// client buffer ([`Context::export_color`], which renders pending spans with the copy).
     pub fn finish(&mut self) -> bool {
         if self.in_begin() {
             self.record(GlError::InvalidOperation);

@@ -129,6 +129,7 @@ impl Context {
     /// writes nothing.
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
+        self.flush_deferred();
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);
         }
@@ -193,7 +194,7 @@ mod tests {
     /// A 4×3 context whose pixel (x, y) is (10x, 20y, 200, 100 + x + y); depth x·y·1000,
     /// stencil 16y + x.
     fn ctx() -> Context {
-        let mut c = Context::new(ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 }, 4, 3);
+        let mut c = Context::new(ContextConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0, ..Default::default() }, 4, 3);
         for y in 0..3u32 {
             for x in 0..4u32 {
                 let i = c.fb.index(x, y);
@@ -294,7 +295,7 @@ mod tests {
         assert_eq!(c.get_error(), gl::INVALID_OPERATION);
         c.read_pixels(0, 0, 4, 3, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
         assert_eq!(c.get_error(), gl::INVALID_OPERATION, "too-short buffer");
-        let mut none = Context::new(ContextConfig { depth_bits: 0, stencil_bits: 0, accum_bits: 0 }, 2, 2);
+        let mut none = Context::new(ContextConfig { depth_bits: 0, stencil_bits: 0, accum_bits: 0, ..Default::default() }, 2, 2);
         none.read_pixels(0, 0, 1, 1, gl::DEPTH_COMPONENT, gl::FLOAT, &mut out);
         assert_eq!(none.get_error(), gl::INVALID_OPERATION);
         none.read_pixels(0, 0, 1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut out);

@@ -1,7 +1,7 @@
 //! glClear's buffer fills (§4.2.3): each limited to a rectangle (the scissor box when the
 //! scissor test is on) and to the colour / depth / stencil write masks.
 
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{FbView, Framebuffer};
 use crate::raster::ClipRect;
 
 /// `r` intersected with the framebuffer, as (x0, y0, x1, y1) in pixels; None when empty.
@@ -20,32 +20,85 @@ fn fill<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize), f: im
     }
 }
 
-/// Colour: `value` (RGBA8 packed) where `mask` has bits, the old value elsewhere.
-pub fn color(fb: &mut Framebuffer, r: ClipRect, value: u32, mask: u32) {
-    let Some(b) = bounds(fb, r) else { return };
-    if mask == 0 {
+/// `fill` for a value written whole (no mask): plain stores, and one run over the buffer
+/// when the rectangle spans whole rows (the usual full-window clear).
+fn fill_value<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize), value: T) {
+    let (x0, y0, x1, y1) = b;
+    if x0 == 0 && x1 == w {
+        buf[y0 * w..y1 * w].fill(value);
+    } else {
+        for y in y0..y1 {
+            buf[y * w + x0..y * w + x1].fill(value);
+        }
+    }
+}
+
+/// The colour, depth and stencil part of one glClear, decided (values, masks, rectangle)
+/// when the command runs and applied then or later, band by band (`fragment::deferred`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClearOp {
+    pub rect: ClipRect,
+    /// RGBA8 value and the bits it replaces (none when the mask is 0).
+    pub color: Option<(u32, u32)>,
+    /// Fixed-point depth (none when the depth mask is off or there is no depth buffer).
+    pub depth: Option<u32>,
+    /// Value and write mask, both masked to the buffer's bits (none when the mask is 0).
+    pub stencil: Option<(u8, u8)>,
+}
+
+impl ClearOp {
+    pub fn new(rect: ClipRect) -> ClearOp {
+        ClearOp { rect, color: None, depth: None, stencil: None }
+    }
+    /// Whether applying it changes nothing.
+    pub fn is_noop(&self) -> bool {
+        self.rect.is_empty() || (self.color.is_none() && self.depth.is_none() && self.stencil.is_none())
+    }
+}
+
+/// Apply `op` to the rows `view` holds (the whole buffer for [`Framebuffer::view_mut`]).
+pub fn apply(view: &mut FbView, op: &ClearOp) {
+    let w = view.width as usize;
+    let rows = ClipRect { x0: 0, y0: view.y0 as i32, x1: w as i32, y1: (view.y0 + view.rows) as i32 };
+    let r = op.rect.intersect(&rows);
+    if r.is_empty() {
         return;
     }
-    let w = fb.width() as usize;
-    fill(&mut fb.color, w, b, |old| (value & mask) | (old & !mask));
+    let y0 = view.y0 as i32;
+    let b = (r.x0 as usize, (r.y0 - y0) as usize, r.x1 as usize, (r.y1 - y0) as usize);
+    match op.color {
+        Some((value, u32::MAX)) => fill_value(view.color, w, b, value),
+        Some((value, mask)) if mask != 0 => fill(view.color, w, b, |old| (value & mask) | (old & !mask)),
+        _ => {}
+    }
+    if let Some(value) = op.depth {
+        if !view.depth.is_empty() {
+            fill_value(view.depth, w, b, value);
+        }
+    }
+    if !view.stencil.is_empty() {
+        match op.stencil {
+            // Every bit written: the old value does not matter.
+            Some((value, u8::MAX)) => fill_value(view.stencil, w, b, value),
+            Some((value, m)) if m != 0 => fill(view.stencil, w, b, |old| (value & m) | (old & !m)),
+            _ => {}
+        }
+    }
+}
+
+/// Colour: `value` (RGBA8 packed) where `mask` has bits, the old value elsewhere.
+pub fn color(fb: &mut Framebuffer, r: ClipRect, value: u32, mask: u32) {
+    apply(&mut fb.view_mut(), &ClearOp { color: Some((value, mask)), ..ClearOp::new(r) });
 }
 
 /// Depth: `value` in the buffer's fixed point (callers skip this when the depth mask is off).
 pub fn depth(fb: &mut Framebuffer, r: ClipRect, value: u32) {
-    let Some(b) = bounds(fb, r) else { return };
-    let w = fb.width() as usize;
-    if fb.has_depth() {
-        fill(&mut fb.depth, w, b, |_| value);
-    }
+    apply(&mut fb.view_mut(), &ClearOp { depth: Some(value), ..ClearOp::new(r) });
 }
 
 /// Stencil: `value` through `write_mask` (both already masked to the buffer's bits).
 pub fn stencil(fb: &mut Framebuffer, r: ClipRect, value: u8, write_mask: u8) {
-    let Some(b) = bounds(fb, r) else { return };
-    let w = fb.width() as usize;
-    if fb.has_stencil() && write_mask != 0 {
-        fill(&mut fb.stencil, w, b, |old| (value & write_mask) | (old & !write_mask));
-    }
+    apply(&mut fb.view_mut(), &ClearOp { stencil: Some((value, write_mask)), ..ClearOp::new(r) });
 }
 
 /// Accumulation buffer: every pixel of the rectangle set to `value`.
@@ -56,6 +109,58 @@ pub fn accum(fb: &mut Framebuffer, r: ClipRect, value: [f32; 4]) {
         for y in y0..y1 {
             for px in a[4 * (y * w + x0)..4 * (y * w + x1)].chunks_exact_mut(4) {
                 px.copy_from_slice(&value);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::FbConfig;
+
+    /// The whole-value fills give what the masked read-modify-write gives.
+    #[test]
+    fn fast_fills_match_masked_fills() {
+        for (stencil_bits, rect) in [(8, ClipRect { x0: 0, y0: 0, x1: 9, y1: 5 }), (8, ClipRect { x0: 2, y0: 1, x1: 7, y1: 4 }), (4, ClipRect { x0: -3, y0: 2, x1: 99, y1: 99 })] {
+            let mut fb = Framebuffer::new(9, 5, FbConfig { depth_bits: 24, stencil_bits, accum_bits: 0 });
+            for (i, p) in fb.color.iter_mut().enumerate() {
+                *p = (i as u32).wrapping_mul(0x9E37_79B9);
+            }
+            let max = fb.stencil_max();
+            for (i, s) in fb.stencil.iter_mut().enumerate() {
+                *s = (i as u8).wrapping_mul(37) & max;
+            }
+            let mut want = fb.clone();
+            color(&mut fb, rect, 0x1122_3344, u32::MAX);
+            stencil(&mut fb, rect, 0x5 & want.stencil_max(), want.stencil_max());
+            depth(&mut fb, rect, 77);
+            let (w, b) = (want.width() as usize, bounds(&want, rect).unwrap());
+            fill(&mut want.color, w, b, |old| (0x1122_3344 & u32::MAX) | (old & !u32::MAX));
+            let (v, m) = (0x5 & want.stencil_max(), want.stencil_max());
+            fill(&mut want.stencil, w, b, |old| (v & m) | (old & !m));
+            fill(&mut want.depth, w, b, |_| 77);
+            assert_eq!((&fb.color, &fb.stencil, &fb.depth), (&want.color, &want.stencil, &want.depth), "{rect:?}");
+        }
+    }
+
+    /// A clear applied band by band gives what it gives on the whole buffer.
+    #[test]
+    fn banded_clear_matches_whole_clear() {
+        let mut fb = Framebuffer::new(7, 9, FbConfig { depth_bits: 16, stencil_bits: 8, accum_bits: 0 });
+        for (i, p) in fb.color.iter_mut().enumerate() {
+            *p = (i as u32).wrapping_mul(0x0101_0107);
+        }
+        for rect in [ClipRect { x0: 1, y0: 2, x1: 6, y1: 8 }, ClipRect { x0: -5, y0: -5, x1: 50, y1: 50 }] {
+            for mask in [u32::MAX, 0x00ff_00ff] {
+                let op = ClearOp { rect, color: Some((0xdead_beef, mask)), depth: Some(99), stencil: Some((3, 0x0f)) };
+                let mut whole = fb.clone();
+                apply(&mut whole.view_mut(), &op);
+                let mut banded = fb.clone();
+                for mut band in banded.bands_mut(2) {
+                    apply(&mut band, &op);
+                }
+                assert_eq!((&whole.color, &whole.depth, &whole.stencil), (&banded.color, &banded.depth, &banded.stencil));
             }
         }
     }

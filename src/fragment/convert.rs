@@ -46,6 +46,29 @@ pub fn depth_fixed(z: f32, max: f64) -> u32 {
     (v + 4_503_599_627_370_496.0).to_bits() as u32
 }
 
+/// The largest `max` [`depth_fixed_narrow`] handles: 2^24 − 1 (16- and 24-bit buffers).
+pub const NARROW_MAX: u32 = (1 << 24) - 1;
+
+/// [`depth_fixed`] for buffers of at most 24 bits (`maxf` = 2^bits − 1 ≤ [`NARROW_MAX`], exact
+/// in f32), all in f32 so it vectorises four wide: the f32 product v = sat01(z)·max is at
+/// most max (so the f64 `min` is a no-op), and rounding it to an integer, ties to even, is
+/// that of v + 2^23 for v < 2^23, while v ≥ 2^23 is already an integer in f32.
+/// Same result as `depth_fixed` for every z (tested below).
+#[inline(always)]
+pub fn depth_fixed_narrow(z: f32, maxf: f32) -> u32 {
+    const TWO23: f32 = 8_388_608.0;
+    let v = sat01(z) * maxf;
+    // Read the integers from the bits instead of converting (a float → int conversion with
+    // Rust's saturating semantics does not vectorise): below 2^23 the rounded sum
+    // v + 2^23 has bits 0x4B00_0000 + round(v) (a carry into the exponent at round(v) = 2^23
+    // gives the same); from 2^23 on, v's own bits are 0x4B00_0000 + (v − 2^23).
+    if v < TWO23 {
+        (v + TWO23).to_bits().wrapping_sub(0x4B00_0000)
+    } else {
+        v.to_bits().wrapping_sub(0x4A80_0000)
+    }
+}
+
 /// A depth-buffer value back to [0, 1] (glReadPixels of DEPTH_COMPONENT as FLOAT).
 #[inline]
 pub fn depth_float(d: u32, max: u32) -> f32 {
@@ -95,5 +118,29 @@ mod tests {
             }
         }
         assert_eq!(depth_float(65535, 65535), 1.0);
+    }
+
+    #[test]
+    fn narrow_depth_conversion_equals_the_general_one() {
+        let check = |z: f32| {
+            for max in [65535u32, NARROW_MAX] {
+                assert_eq!(depth_fixed_narrow(z, max as f32), depth_fixed(z, max as f64), "{z:e} of {max}");
+            }
+        };
+        for z in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0, 1.0, 2.0, -1.0, f32::MIN_POSITIVE, 0.5, 0.25] {
+            check(z);
+        }
+        // Every f32 in [0, 1] with the low mantissa bits stepped (2^21 values, all exponents).
+        let (lo, hi) = (0u32, 1.0f32.to_bits());
+        for b in (lo..=hi).step_by(509) {
+            check(f32::from_bits(b));
+        }
+        // Densely around every rounding tie of the 16- and 24-bit scales near the top.
+        for k in (0..4096u32).map(|i| NARROW_MAX - i) {
+            let z = (k as f32 + 0.5) / NARROW_MAX as f32;
+            for d in -3i32..=3 {
+                check(f32::from_bits((z.to_bits() as i32 + d) as u32));
+            }
+        }
     }
 }

@@ -20,6 +20,15 @@
 //! same op functions with runtime enums; the tests in `tests.rs` prove every specialised
 //! combination gives the same pixels as the general path.
 //!
+//! The loops are written to vectorise: the chunk keeps colour as one array per channel,
+//! shading runs on every pixel of the chunk (dead ones too) and the depth test and the
+//! replace-mode colour write select instead of branching. The common opaque state (LESS or
+//! LEQUAL depth test with writes, ≤ 24-bit depth, no alpha / stencil / fog / blending, all
+//! channels written) has one fused stage doing depth, shading and write in two loops, built
+//! for SSE2 and, chosen at run time when the CPU has it, AVX2 — the same IEEE operations in
+//! the same order (Rust never contracts into FMA), so the same bits. Spans may be rendered
+//! immediately or recorded and rendered later by bands on several threads (`deferred.rs`).
+//!
 //! ## Precision
 //! Colour math in f32 until the write; conversion to unorm8 rounds ties to even and
 //! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `blend.rs`).
@@ -29,12 +38,14 @@
 pub mod blend;
 pub mod clear;
 pub mod convert;
+pub mod deferred;
 pub mod fog;
 mod general;
 mod stages;
 pub mod stencil;
 #[cfg(test)]
 mod tests;
+mod workers;
 
 use crate::framebuffer::{FbView, Framebuffer, Quantize};
 use crate::raster::{Plane, Planes, SpanSink};
@@ -139,6 +150,12 @@ impl FragmentPath {
         let imp = Impl::Staged(stages::Stages::select(&k));
         FragmentPath { k, imp }
     }
+    /// The specialised path without the AVX2 variants (the tests check both builds).
+    pub fn new_sse2(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+        let k = Consts::new(st, fb, inp);
+        let imp = Impl::Staged(stages::Stages::select_simd(&k, false));
+        FragmentPath { k, imp }
+    }
     /// The general (reference) path: every op decided per pixel from [`Consts`].
     pub fn general(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         FragmentPath { k: Consts::new(st, fb, inp), imp: Impl::General }
@@ -180,31 +197,46 @@ pub(crate) fn texture_hook(_k: &Consts, _planes: &Planes, _xc: f32, _yc: f32, _w
 pub struct FragmentSink<'a> {
     path: &'a FragmentPath,
     view: FbView<'a>,
+    /// The stages' scratch chunk, reused from span to span.
+    chunk: Box<stages::Chunk>,
 }
 
 impl<'a> FragmentSink<'a> {
     /// A sink writing to the whole framebuffer.
     pub fn new(path: &'a FragmentPath, fb: &'a mut Framebuffer) -> FragmentSink<'a> {
-        FragmentSink { path, view: fb.view_mut() }
+        FragmentSink::with_view(path, fb.view_mut())
     }
     /// A sink writing to one band of rows (see [`Framebuffer::bands_mut`]); spans outside
     /// the band are ignored.
     pub fn with_view(path: &'a FragmentPath, view: FbView<'a>) -> FragmentSink<'a> {
-        FragmentSink { path, view }
+        FragmentSink { path, view, chunk: Box::new(stages::Chunk::new()) }
     }
 }
 
 impl SpanSink for FragmentSink<'_> {
     fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {
-        let Some(off) = self.view.row_offset(y) else { return };
+        self.path.span(&mut self.view, &mut self.chunk, planes, y, x0, x1);
+    }
+}
+
+impl FragmentPath {
+    /// Run the path on pixels x0..x1 of row y (clipped to `view`; rows outside it ignored).
+    #[inline]
+    pub(crate) fn span(&self, view: &mut FbView, chunk: &mut stages::Chunk, planes: &Planes, y: i32, x0: i32, x1: i32) {
+        let Some(off) = view.row_offset(y) else { return };
         let x0 = x0.max(0);
-        let x1 = x1.min(self.view.width as i32);
+        let x1 = x1.min(view.width as i32);
         if x0 >= x1 {
             return;
         }
-        match &self.path.imp {
-            Impl::Staged(s) => s.run(&self.path.k, planes, &mut self.view, off, y, x0, x1),
-            Impl::General => general::span(&self.path.k, planes, &mut self.view, off, y, x0, x1),
+        match &self.imp {
+            Impl::Staged(s) => s.run(&self.k, planes, view, chunk, off, y, x0, x1),
+            Impl::General => general::span(&self.k, planes, view, off, y, x0, x1),
         }
+    }
+
+    /// Whether `o` renders exactly like `self` (same constants, same kind of path).
+    pub fn same_as(&self, o: &FragmentPath) -> bool {
+        self.k == o.k && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General))
     }
 }

@@ -8,7 +8,7 @@
 //! runtime-parameterised variant of the same stage.
 
 use super::blend::{self, BlendK};
-use super::convert::{depth_fixed, unorm8x4};
+use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
 use super::fog::{self, FogK};
 use super::{eval, row_part, texture_hook, Consts, CHUNK};
 use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
@@ -67,21 +67,32 @@ pub(crate) fn frag_depth(p: &Planes, r: &Rows, xc: f32, max: f64) -> u32 {
     depth_fixed(eval(&p.z, xc, r.z), max)
 }
 
-/// One chunk of a span: pixels x0 .. x0 + n of row y.
+/// One chunk of a span: pixels x0 .. x0 + n of row y. The colour is kept as one array per
+/// channel (structure of arrays) so that the stage loops vectorise. It lives in the
+/// [`super::FragmentSink`] and is reused from span to span; the stages write every
+/// `rgba[..][..n]` and `alive[..n]` before they read them.
 pub(crate) struct Chunk {
     pub x0: i32,
     pub n: usize,
     pub alive: [bool; CHUNK],
-    pub rgba: [[f32; 4]; CHUNK],
+    pub rgba: [[f32; CHUNK]; 4],
 }
 
 impl Chunk {
+    pub fn new() -> Chunk {
+        Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4] }
+    }
     #[inline(always)]
     fn xc(&self, i: usize) -> f32 {
         (self.x0 + i as i32) as f32 + 0.5
     }
+    /// `n`, known to the compiler to be at most [`CHUNK`] (no bounds checks in the loops).
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.n.min(CHUNK)
+    }
     fn any_alive(&self) -> bool {
-        self.alive[..self.n].iter().any(|&a| a)
+        self.alive[..self.len()].iter().fold(false, |a, &b| a | b)
     }
 }
 
@@ -93,39 +104,59 @@ type AlphaFn = fn(&Consts, &mut Chunk);
 type ZsFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize);
 type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
 
-/// FOG: 0 = off, 1 + FogMode discriminant.
+/// Shades every pixel of the chunk, dead or alive (no branch per pixel, so the loop
+/// vectorises; the colour of a dead pixel is never written). FOG: 0 = off, 1 + FogMode
+/// discriminant.
 fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     let mode = if FOG == 0 { None } else { Some(FogMode::from_u8(FOG - 1)) };
     let fk = k.fog.as_ref().unwrap_or(&FOG_NONE);
-    for i in 0..c.n {
-        if c.alive[i] {
-            c.rgba[i] = shade_pixel(k, p, r, c.xc(i), SPEC, mode, fk);
-        }
+    let n = c.len();
+    let x0 = c.x0;
+    let [cr, cg, cb, ca] = &mut c.rgba;
+    for i in 0..n {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        let [r_, g_, b_, a_] = shade_pixel(k, p, r, xc, SPEC, mode, fk);
+        cr[i] = r_;
+        cg[i] = g_;
+        cb[i] = b_;
+        ca[i] = a_;
     }
 }
 
 fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
     let f = CompareFunc::from_u8(F);
     let reference = k.alpha.map_or(0.0, |a| a.1);
-    for i in 0..c.n {
-        c.alive[i] &= f.test(c.rgba[i][3], reference);
+    let n = c.len();
+    for i in 0..n {
+        c.alive[i] &= f.test(c.rgba[3][i], reference);
     }
 }
 
-fn depth<const F: u8, const WRITE: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], _s: &mut [u8], _face: usize) {
+/// Depth test for buffers of up to 24 bits (`NARROW`, see [`depth_fixed_narrow`]) or 32.
+/// Branch-free: the stored value is rewritten with itself where the test fails.
+fn depth<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+    depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
+}
+
+#[inline(always)]
+fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], _s: &mut [u8], _face: usize) {
     let f = CompareFunc::from_u8(F);
     let max = k.depth.map_or(0.0, |d| d.max);
-    for i in 0..c.n {
-        if c.alive[i] {
-            let z = frag_depth(p, r, c.xc(i), max);
-            if f.test(z, d[i]) {
-                if WRITE {
-                    d[i] = z;
-                }
-            } else {
-                c.alive[i] = false;
-            }
+    let maxf = max as f32;
+    let n = c.len();
+    let x0 = c.x0;
+    let d = &mut d[..n];
+    let alive = &mut c.alive[..n];
+    for i in 0..n {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        let zw = eval(&p.z, xc, r.z);
+        let z = if NARROW { depth_fixed_narrow(zw, maxf) } else { depth_fixed(zw, max) };
+        let old = d[i];
+        let pass = alive[i] & f.test(z, old);
+        if WRITE {
+            d[i] = if pass { z } else { old };
         }
+        alive[i] = pass;
     }
 }
 
@@ -196,22 +227,95 @@ fn fixed_blend(b: u8, color: [u8; 4]) -> BlendK {
     BlendK { src_rgb: s, dst_rgb: d, src_alpha: s, dst_alpha: d, eq_rgb: BlendEquation::Add, eq_alpha: BlendEquation::Add, color }
 }
 
+/// Colour write (blend, mask, quantisation). The replace modes are branch-free (dead
+/// pixels keep their value); blending stays per live pixel (its factors are not cheap).
 fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
     let bk = match (B, &k.blend) {
         (mode::GENERAL, Some(b)) => *b,
         _ => fixed_blend(B, k.blend.map_or([0; 4], |b| b.color)),
     };
     let (m, q) = (k.color_mask, k.quant);
-    for i in 0..c.n {
+    let n = c.len();
+    let row = &mut row[..n];
+    let [cr, cg, cb, ca] = &c.rgba;
+    if B == mode::REPLACE {
+        for i in 0..n {
+            let old = row[i];
+            let v = pack_rgba(unorm8x4([cr[i], cg[i], cb[i], ca[i]]));
+            let v = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
+            row[i] = if c.alive[i] { v } else { old };
+        }
+        return;
+    }
+    for i in 0..n {
         if c.alive[i] {
-            let s = unorm8x4(c.rgba[i]);
-            let v = if B == mode::REPLACE { pack_rgba(s) } else { pack_rgba(blend::blend(&bk, s, unpack_rgba(row[i]))) };
-            row[i] = q.apply(if MASKED { (v & m) | (row[i] & !m) } else { v });
+            let old = row[i];
+            let s = unorm8x4([cr[i], cg[i], cb[i], ca[i]]);
+            let v = pack_rgba(blend::blend(&bk, s, unpack_rgba(old)));
+            row[i] = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
         }
     }
 }
 
 fn write_none(_: &Consts, _: &Chunk, _: &mut [u32]) {}
+
+/// (consts, planes, rows, chunk, depth row, colour row)
+type FusedFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u32]);
+
+/// The common opaque path in one stage: the depth test of [`depth`] (≤ 24 bits, depth
+/// writes on), then shading and an unmasked, unblended colour write in a single loop (the
+/// colour never goes through the chunk). The same operations as the separate stages, so
+/// the same pixels (the equivalence tests cover it like every other path).
+fn fused<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    fused_body::<F, SPEC>(k, p, r, c, d, row)
+}
+
+/// [`fused`] compiled for AVX2 (eight pixels per instruction instead of four). Rust never
+/// contracts a·b + c into a fused multiply-add and the other operations are exact IEEE ones,
+/// so the results are bit-identical to the SSE2 build; `Stages::select` picks it only
+/// when the CPU has AVX2.
+#[cfg(target_arch = "x86_64")]
+fn fused_avx2<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    #[target_feature(enable = "avx2")]
+    fn inner<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+        fused_body::<F, SPEC>(k, p, r, c, d, row)
+    }
+    // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
+    unsafe { inner::<F, SPEC>(k, p, r, c, d, row) }
+}
+
+/// Whether the AVX2 variants may be chosen: the CPU has AVX2 (the tests also turn it off to
+/// check the SSE2 build against the general path).
+fn use_avx2(allow: bool) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        allow && std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = allow;
+        false
+    }
+}
+
+#[inline(always)]
+fn fused_body<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    depth_body::<F, true, true>(k, p, r, c, d, &mut [], 0);
+    if !c.any_alive() {
+        return;
+    }
+    let q = k.quant;
+    let n = c.len();
+    let x0 = c.x0;
+    let row = &mut row[..n];
+    let alive = &c.alive[..n];
+    for i in 0..n {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        let v = q.apply(pack_rgba(unorm8x4(shade_pixel(k, p, r, xc, SPEC, None, &FOG_NONE))));
+        let old = row[i];
+        row[i] = if alive[i] { v } else { old };
+    }
+}
 
 /// The stage functions chosen for one state.
 #[derive(Clone, Copy)]
@@ -220,6 +324,8 @@ pub(crate) struct Stages {
     alpha: Option<AlphaFn>,
     zs: Option<ZsFn>,
     write: WriteFn,
+    /// Replaces all the above for the common opaque state (see [`fused`]).
+    fused: Option<FusedFn>,
     early_z: bool,
     names: [&'static str; 4],
 }
@@ -236,6 +342,11 @@ impl Stages {
     }
 
     pub fn select(k: &Consts) -> Stages {
+        Stages::select_simd(k, true)
+    }
+
+    /// [`Stages::select`], with the AVX2 variants allowed or not.
+    pub fn select_simd(k: &Consts, allow_avx2: bool) -> Stages {
         let fog = k.fog.map_or(0, |f| 1 + f.mode as u8);
         let shade: ShadeFn = match (k.color_sum, fog) {
             (false, 0) => shade::<false, 0>,
@@ -263,23 +374,10 @@ impl Stages {
             Some(stencil_depth)
         } else {
             k.depth.and_then(|d| -> Option<ZsFn> {
-                Some(match (d.func, d.write) {
-                    (CompareFunc::Always, false) => return None,
-                    (CompareFunc::Never, _) => depth::<0, false>,
-                    (CompareFunc::Less, false) => depth::<1, false>,
-                    (CompareFunc::Less, true) => depth::<1, true>,
-                    (CompareFunc::Equal, false) => depth::<2, false>,
-                    (CompareFunc::Equal, true) => depth::<2, true>,
-                    (CompareFunc::Lequal, false) => depth::<3, false>,
-                    (CompareFunc::Lequal, true) => depth::<3, true>,
-                    (CompareFunc::Greater, false) => depth::<4, false>,
-                    (CompareFunc::Greater, true) => depth::<4, true>,
-                    (CompareFunc::Notequal, false) => depth::<5, false>,
-                    (CompareFunc::Notequal, true) => depth::<5, true>,
-                    (CompareFunc::Gequal, false) => depth::<6, false>,
-                    (CompareFunc::Gequal, true) => depth::<6, true>,
-                    (CompareFunc::Always, true) => depth::<7, true>,
-                })
+                if d.func == CompareFunc::Always && !d.write {
+                    return None;
+                }
+                Some(if d.max <= NARROW_MAX as f64 { depth_fn::<true>(d.func, d.write) } else { depth_fn::<false>(d.func, d.write) })
             })
         };
         let bmode = match &k.blend {
@@ -314,14 +412,24 @@ impl Stages {
                 _ => "blend-fixed",
             },
         ];
-        Stages { shade: needs_color.then_some(shade), alpha, zs, write, early_z: alpha.is_none(), names }
+        // The fused path: plain depth test that writes (≤ 24 bits), no alpha or stencil
+        // test, no fog, no blending, every colour channel written.
+        let plain = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
+        let fused: Option<FusedFn> = match (k.depth, plain) {
+            (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => fused_fn(d.func, k.color_sum, use_avx2(allow_avx2)),
+            _ => None,
+        };
+        let mut names = names;
+        if fused.is_some() {
+            names = [if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" }, "shade", "depth", "write"];
+        }
+        Stages { shade: needs_color.then_some(shade), alpha, zs, write, fused, early_z: alpha.is_none(), names }
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub fn run(&self, k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
+    pub fn run(&self, k: &Consts, p: &Planes, fb: &mut FbView, c: &mut Chunk, off: usize, y: i32, x0: i32, x1: i32) {
         let r = Rows::new(p, y);
         let face = if p.front_facing { 0 } else { 1 };
-        let mut c = Chunk { x0, n: 0, alive: [true; CHUNK], rgba: [[0.0; 4]; CHUNK] };
         let mut x = x0;
         while x < x1 {
             let n = ((x1 - x) as usize).min(CHUNK);
@@ -334,29 +442,76 @@ impl Stages {
                 if fb.stencil.is_empty() { &mut [] } else { &mut fb.stencil[o..o + n] },
             );
             x += n as i32;
+            if let Some(f) = self.fused {
+                f(k, p, &r, c, drow, &mut fb.color[o..o + n]);
+                continue;
+            }
             if self.early_z {
                 if let Some(zs) = self.zs {
-                    zs(k, p, &r, &mut c, drow, srow, face);
+                    zs(k, p, &r, c, drow, srow, face);
                     if !c.any_alive() {
                         continue;
                     }
                 }
                 if let Some(sh) = self.shade {
-                    sh(k, p, &r, &mut c);
+                    sh(k, p, &r, c);
                 }
             } else {
                 if let Some(sh) = self.shade {
-                    sh(k, p, &r, &mut c);
+                    sh(k, p, &r, c);
                 }
                 if let Some(a) = self.alpha {
-                    a(k, &mut c);
+                    a(k, c);
                 }
                 if let Some(zs) = self.zs {
-                    zs(k, p, &r, &mut c, drow, srow, face);
+                    zs(k, p, &r, c, drow, srow, face);
                 }
             }
-            (self.write)(k, &c, &mut fb.color[o..o + n]);
+            (self.write)(k, c, &mut fb.color[o..o + n]);
         }
+    }
+}
+
+/// The fused instance for `func` (LESS and LEQUAL have one) and the colour sum.
+fn fused_fn(func: CompareFunc, spec: bool, avx2: bool) -> Option<FusedFn> {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        return match (func, spec) {
+            (CompareFunc::Less, false) => Some(fused_avx2::<1, false>),
+            (CompareFunc::Less, true) => Some(fused_avx2::<1, true>),
+            (CompareFunc::Lequal, false) => Some(fused_avx2::<3, false>),
+            (CompareFunc::Lequal, true) => Some(fused_avx2::<3, true>),
+            _ => None,
+        };
+    }
+    let _ = avx2;
+    match (func, spec) {
+        (CompareFunc::Less, false) => Some(fused::<1, false>),
+        (CompareFunc::Less, true) => Some(fused::<1, true>),
+        (CompareFunc::Lequal, false) => Some(fused::<3, false>),
+        (CompareFunc::Lequal, true) => Some(fused::<3, true>),
+        _ => None,
+    }
+}
+
+/// The depth stage instance for `func` and the write mask.
+fn depth_fn<const NARROW: bool>(func: CompareFunc, write: bool) -> ZsFn {
+    match (func, write) {
+        (CompareFunc::Never, _) => depth::<0, false, NARROW>,
+        (CompareFunc::Less, false) => depth::<1, false, NARROW>,
+        (CompareFunc::Less, true) => depth::<1, true, NARROW>,
+        (CompareFunc::Equal, false) => depth::<2, false, NARROW>,
+        (CompareFunc::Equal, true) => depth::<2, true, NARROW>,
+        (CompareFunc::Lequal, false) => depth::<3, false, NARROW>,
+        (CompareFunc::Lequal, true) => depth::<3, true, NARROW>,
+        (CompareFunc::Greater, false) => depth::<4, false, NARROW>,
+        (CompareFunc::Greater, true) => depth::<4, true, NARROW>,
+        (CompareFunc::Notequal, false) => depth::<5, false, NARROW>,
+        (CompareFunc::Notequal, true) => depth::<5, true, NARROW>,
+        (CompareFunc::Gequal, false) => depth::<6, false, NARROW>,
+        (CompareFunc::Gequal, true) => depth::<6, true, NARROW>,
+        (CompareFunc::Always, false) => depth::<7, false, NARROW>,
+        (CompareFunc::Always, true) => depth::<7, true, NARROW>,
     }
 }
 

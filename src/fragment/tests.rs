@@ -149,24 +149,69 @@ fn specialised_paths_match_general_path() {
             fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
         }
         let fast = FragmentPath::new(&st, &fb0, &inp);
+        let sse2 = FragmentPath::new_sse2(&st, &fb0, &inp);
         let general = FragmentPath::general(&st, &fb0, &inp);
         names.insert(fast.describe());
+        names.insert(sse2.describe());
         // Two overlapping primitives so the second sees the first's depth/stencil writes.
         let spans: Vec<(i32, i32, i32)> = (0..H as i32).map(|y| (y, y * 3 - 4, W as i32 - y)).collect();
         let (p1, p2) = (random_planes(&mut rng), random_planes(&mut rng));
-        let (mut a, mut b) = (fb0.clone(), fb0.clone());
+        let (mut a, mut b, mut c) = (fb0.clone(), fb0.clone(), fb0.clone());
         for p in [&p1, &p2] {
             draw(&fast, &mut a, p, &spans);
             draw(&general, &mut b, p, &spans);
+            draw(&sse2, &mut c, p, &spans);
         }
-        let ctx = format!("case {case}: {} state {:?}", fast.describe(), fast.k);
-        let first = |x: &[u32], y: &[u32]| x.iter().zip(y).position(|(p, q)| p != q);
-        assert_eq!(first(&a.color, &b.color), None, "colour differs, {ctx}");
-        assert_eq!(first(&a.depth, &b.depth), None, "depth differs, {ctx}");
-        assert_eq!(a.stencil.iter().zip(&b.stencil).position(|(p, q)| p != q), None, "stencil differs, {ctx}");
+        for (x, name) in [(&a, fast.describe()), (&c, sse2.describe())] {
+            let ctx = format!("case {case}: {name} state {:?}", fast.k);
+            let first = |x: &[u32], y: &[u32]| x.iter().zip(y).position(|(p, q)| p != q);
+            assert_eq!(first(&x.color, &b.color), None, "colour differs, {ctx}");
+            assert_eq!(first(&x.depth, &b.depth), None, "depth differs, {ctx}");
+            assert_eq!(x.stencil.iter().zip(&b.stencil).position(|(p, q)| p != q), None, "stencil differs, {ctx}");
+        }
     }
     // The random states reach many distinct stage combinations.
     assert!(names.len() > 40, "only {} combinations: {names:?}", names.len());
+}
+
+/// The fused opaque path (LESS / LEQUAL depth test with writes, 16 or 24 bits, optional
+/// colour sum, RGBA / RGB / 565 buffers), in its AVX2 and SSE2 builds, against the general path.
+#[test]
+fn fused_path_matches_general_path() {
+    let mut rng = Rng(0x5EED_F00D);
+    let mut seen = std::collections::BTreeSet::new();
+    for case in 0..400 {
+        let mut st = State::default();
+        st.enables.depth_test = true;
+        st.depth.func = if rng.bool() { CompareFunc::Less } else { CompareFunc::Lequal };
+        let inp = FragmentInputs { color_sum: rng.bool() };
+        let c = FbConfig { depth_bits: if case % 3 == 0 { 16 } else { 24 }, stencil_bits: 8, accum_bits: 0 };
+        let mut fb0 = filled_fb(&mut rng, c);
+        if case % 4 == 0 {
+            use crate::framebuffer::ColorFormat;
+            fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
+        }
+        let paths = [FragmentPath::new(&st, &fb0, &inp), FragmentPath::new_sse2(&st, &fb0, &inp)];
+        let general = FragmentPath::general(&st, &fb0, &inp);
+        // Spans of every length from 1 to W (vector bodies and scalar tails).
+        let spans: Vec<(i32, i32, i32)> = (0..H as i32).map(|y| (y, (case as i32 * 7 + y * 11) % W as i32, W as i32)).collect();
+        let (p1, p2) = (random_planes(&mut rng), random_planes(&mut rng));
+        let mut want = fb0.clone();
+        for p in [&p1, &p2] {
+            draw(&general, &mut want, p, &spans);
+        }
+        for path in &paths {
+            assert!(path.describe().contains("fused"), "{}", path.describe());
+            seen.insert(path.describe());
+            let mut got = fb0.clone();
+            for p in [&p1, &p2] {
+                draw(path, &mut got, p, &spans);
+            }
+            assert_eq!(got.color, want.color, "case {case}: {}", path.describe());
+            assert_eq!(got.depth, want.depth, "case {case}: {}", path.describe());
+        }
+    }
+    assert!(seen.iter().any(|n| n.contains("fused ")) && seen.len() >= 1, "{seen:?}");
 }
 
 /// A flat fragment source: colour `rgba`, depth `z`, w = 1.

@@ -52,8 +52,25 @@ pub fn in_range(v: f32) -> bool {
 /// `cvtps2dq` in the default rounding mode).
 #[inline]
 pub fn snap_tri(v: f32) -> i64 {
-    ((v - 0.5) * 256.0).round_ties_even() as i64
+    round_ties_even((v - 0.5) * 256.0) as i64
 }
+
+/// `f32::round_ties_even` without a libm call (baseline x86-64 has no rounding
+/// instruction): below 2^23 in magnitude, adding and removing ±2^23 rounds to an integer in
+/// the default rounding mode, ties to even; from 2^23 on every f32 is an integer already.
+/// The same value for every input (NaN stays NaN; the sign of a zero may differ, which the
+/// conversion to an integer ignores).
+#[inline(always)]
+fn round_ties_even(t: f32) -> f32 {
+    const M: f32 = 8_388_608.0;
+    if t.abs() < M {
+        let m = M.copysign(t);
+        (t + m) - m
+    } else {
+        t
+    }
+}
+
 
 /// Line/point snapping of an already offset value `t` (util_iround(256·t):
 /// `(int)(f + 0.5f)` for f ≥ 0, `(int)(f − 0.5f)` otherwise), for x, which is the same in
@@ -173,6 +190,28 @@ pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl F
         }
         if lo <= hi {
             f(py, lo as i32, hi as i32 + 1);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn round_ties_even_matches_std() {
+        let mut vals = vec![0.5f32, 1.5, 2.5, -0.5, -1.5, -2.5, 0.0, -0.0, 8_388_607.5, -8_388_607.5, 8_388_608.0, 1e9, -1e9];
+        vals.extend([f32::NAN, f32::INFINITY, f32::NEG_INFINITY, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
+        let mut s = 0x2545_F491u32;
+        for _ in 0..200_000 {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            vals.push(f32::from_bits(s));
+            vals.push((s % 2_000_000) as f32 / 8.0 - 125_000.0);
+        }
+        for v in vals {
+            let (a, b) = (super::round_ties_even(v), v.round_ties_even());
+            assert!(a == b || (a.is_nan() && b.is_nan()), "{v:e}: {a} vs {b}");
+            assert_eq!(a as i64, b as i64, "{v:e}");
         }
     }
 }

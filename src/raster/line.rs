@@ -214,6 +214,7 @@ pub fn rasterize_line(
     let Some(bounds) = edge::pixel_bounds(&q, clip) else { return };
     let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[3]), Edge::new(q[3], q[0])];
     let planes = line_planes(a, b, n_var);
+    sink.primitive(&planes);
     edge::for_each_span(&edges, bounds, |y, x0, x1| sink.span(&planes, y, x0, x1));
 }
 

@@ -91,8 +91,22 @@ impl Default for Planes {
 }
 
 /// Receives spans: fragments at pixels x0..x1 (exclusive) of row y.
+///
+/// A rasterizer calls `primitive` once with a primitive's planes, then `span` for each of
+/// its spans with those same planes (a sink that keeps spans for later, such as
+/// `fragment::deferred::Queue`, copies the planes once per primitive and relies on this).
+/// Triangles hand over their edges instead ([`SpanSink::edges`]).
 pub trait SpanSink {
+    fn primitive(&mut self, _planes: &Planes) {}
     fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32);
+    /// A convex primitive given by its edge functions and the pixel bounds of
+    /// [`edge::pixel_bounds`]: its spans are those of [`edge::for_each_span`]. The default
+    /// produces them now; a sink may keep the edges and produce them later, row range by
+    /// row range (the spans of each row do not depend on the others).
+    fn edges(&mut self, planes: &Planes, edges: &[edge::Edge], bounds: (i32, i32, i32, i32)) {
+        self.primitive(planes);
+        edge::for_each_span(edges, bounds, |y, x0, x1| self.span(planes, y, x0, x1));
+    }
 }
 
 /// The rectangle fragments may be produced in: x0 ≤ x < x1, y0 ≤ y < y1.

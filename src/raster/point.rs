@@ -59,6 +59,7 @@ pub fn rasterize_point(v: &WinVertex, size: f32, n_var: usize, clip: &ClipRect, 
         return;
     }
     let planes = point_planes(v, n_var);
+    sink.primitive(&planes);
     for y in y0..y1 {
         sink.span(&planes, y as i32, x0 as i32, x1 as i32);
     }

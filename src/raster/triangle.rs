@@ -77,7 +77,7 @@ pub fn rasterize(v: &[WinVertex; 3], p: &TriParams, clip: &ClipRect, sink: &mut 
     let Some(bounds) = edge::pixel_bounds(&pts, clip) else { return };
     let edges = [Edge::new(pts[0], pts[1]), Edge::new(pts[1], pts[2]), Edge::new(pts[2], pts[0])];
     let planes = triangle_planes(v, p);
-    edge::for_each_span(&edges, bounds, |y, x0, x1| sink.span(&planes, y, x0, x1));
+    sink.edges(&planes, &edges, bounds);
 }
 
 /// Gradients of a value over a triangle: (∂/∂x, ∂/∂y), computed relative to vertex 0.

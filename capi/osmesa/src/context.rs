@@ -99,7 +99,7 @@ impl Bound {
         // by the application during GL calls, while bound. `extent` spans exactly those
         // bytes and is checked not to wrap.
         let dst = unsafe { std::slice::from_raw_parts_mut(b.addr as *mut u8, len) };
-        let _ = self.gl.framebuffer().export(dst, b.format, row, self.y_up);
+        let _ = self.gl.export_color(dst, b.format, row, self.y_up);
     }
 
     /// Copy the client buffer into the framebuffer's colour.

@@ -17,6 +17,7 @@ use crate::boundary::{self, guard};
 use crate::context::{client_format, valid_format, ClientBuffer, OsContext};
 use crate::types::*;
 use glemu::gl_enums as gl;
+use glemu::accum::AccumMode;
 use glemu::ContextConfig;
 use std::ffi::CStr;
 
@@ -50,13 +51,21 @@ pub const OSMESA_COMPAT_PROFILE: GLint = 0x35;
 pub const OSMESA_CONTEXT_MAJOR_VERSION: GLint = 0x36;
 pub const OSMESA_CONTEXT_MINOR_VERSION: GLint = 0x37;
 
+/// glemu's own OSMesaCreateContextAttribs key (include/GL/glemu.h): how the accumulation
+/// buffer computes. Values: GLEMU_ACCUM_FLOAT (32-bit float channels, the default) or
+/// GLEMU_ACCUM_MESA (Mesa's SNORM16 arithmetic, bit-exact). See `glemu::accum`.
+pub const GLEMU_ACCUM_MODE: GLint = 0x7E00;
+pub const GLEMU_ACCUM_FLOAT: GLint = 0x7E01;
+pub const GLEMU_ACCUM_MESA: GLint = 0x7E02;
+
 /// Largest buffer OSMesaMakeCurrent accepts (the core's largest viewport).
 pub const MAX_SIZE: GLint = glemu::api::misc::MAX_VIEWPORT;
 
 /// The buffer sizes asked for → the core's configuration: depth 0 → none, ≤ 16 → 16,
 /// ≤ 24 → 24, else 32; any stencil → 8 bits; any accumulation → a 16-bit one (Mesa's
-/// storage whatever is asked). Negative sizes fail, as in Mesa.
-fn config(depth: GLint, stencil: GLint, accum: GLint) -> Option<ContextConfig> {
+/// storage whatever is asked; its arithmetic is `mode`, else the GLEMU_ACCUM environment
+/// variable, else float). Negative sizes fail, as in Mesa.
+fn config(depth: GLint, stencil: GLint, accum: GLint, mode: Option<AccumMode>) -> Option<ContextConfig> {
     if depth < 0 || stencil < 0 || accum < 0 {
         return None;
     }
@@ -70,6 +79,7 @@ fn config(depth: GLint, stencil: GLint, accum: GLint) -> Option<ContextConfig> {
         depth_bits,
         stencil_bits: if stencil > 0 { 8 } else { 0 },
         accum_bits: if accum > 0 { 16 } else { 0 },
+        accum_mode: mode.or_else(AccumMode::from_env).unwrap_or_default(),
     })
 }
 
@@ -94,18 +104,21 @@ pub extern "C" fn OSMesaCreateContextExt(
     accum_bits: GLint,
     _sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    guard(|| create(format, config(depth_bits, stencil_bits, accum_bits)))
+    guard(|| create(format, config(depth_bits, stencil_bits, accum_bits, None)))
 }
 
 /// # Safety
 /// `attrib_list` is NULL (all defaults) or a list of (key, value) `int` pairs ended by a
 /// 0 key. Defaults as Mesa: RGBA, no depth, stencil or accumulation buffer, compatibility
 /// profile version 1.0. A core profile, a version above 2.1 or an unknown key → NULL.
+/// glemu's own key GLEMU_ACCUM_MODE takes GLEMU_ACCUM_FLOAT or GLEMU_ACCUM_MESA (another
+/// value → NULL) and overrides the GLEMU_ACCUM environment variable.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _sharelist: OSMesaContext) -> OSMesaContext {
     guard(|| {
         let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 0, 0, 0);
         let (mut major, mut minor) = (1, 0);
+        let mut mode = None;
         let mut i = 0;
         while !attrib_list.is_null() {
             // SAFETY: the list is 0-terminated pairs; a key other than 0 has a value after it.
@@ -124,6 +137,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _
                 OSMESA_PROFILE => return std::ptr::null_mut(),
                 OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => major = value,
                 OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => minor = value,
+                GLEMU_ACCUM_MODE if value == GLEMU_ACCUM_FLOAT => mode = Some(AccumMode::Float),
+                GLEMU_ACCUM_MODE if value == GLEMU_ACCUM_MESA => mode = Some(AccumMode::Mesa),
                 _ => return std::ptr::null_mut(),
             }
             i += 2;
@@ -131,7 +146,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _
         if (major, minor) > (2, 1) {
             return std::ptr::null_mut();
         }
-        create(format, config(depth, stencil, accum))
+        create(format, config(depth, stencil, accum, mode))
     })
 }
 
@@ -301,7 +316,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
 ) -> GLboolean {
     let got = guard(|| {
         let ctx = boundary::lookup(c)?;
-        let b = ctx.lock();
+        let mut b = ctx.lock();
         b.buffer?;
         let fb = b.gl.framebuffer();
         if !fb.has_depth() || fb.depth.is_empty() {

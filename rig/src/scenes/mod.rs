@@ -7,6 +7,7 @@ use crate::gl::{self, types::GLenum, Gl};
 use crate::shapes::Mesh;
 use std::sync::OnceLock;
 
+pub mod accum;
 mod blend_stencil;
 mod clipping;
 mod lines_points;
@@ -70,8 +71,17 @@ pub const SCENES: &[Scene] = &[
     },
 ];
 
+/// Scenes that need an accumulation buffer (`--accum-bits 16`); rig/tests/accum.rs runs
+/// them, not the conformance table.
+pub const ACCUM_SCENES: &[Scene] = &[
+    Scene {
+        name: "accum_ops",
+        run: accum::accum_ops,
+    },
+];
+
 pub fn find(name: &str) -> Option<&'static Scene> {
-    SCENES.iter().find(|s| s.name == name)
+    SCENES.iter().chain(ACCUM_SCENES).find(|s| s.name == name)
 }
 
 pub fn names() -> Vec<&'static str> {

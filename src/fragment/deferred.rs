@@ -1,0 +1,547 @@
+//! Deferred fragment work: spans are recorded as primitives are rasterized and rendered
+//! later, band by band, on one or more threads.
+//!
+//! ## Why
+//! Fragments are cheap; reaching the depth and colour buffers is not: a 1024² frame's
+//! buffers are 8 MB, and consecutive spans of a triangle are a whole row apart, which the
+//! hardware prefetchers do not follow. Rendering the frame in bands of rows keeps one
+//! band's depth and colour (a few hundred KB) in the core's cache while every primitive
+//! touching it is drawn, and bands are independent, so two cores can share them.
+//!
+//! ## Why the pixels do not change
+//! A band is rendered by one thread, and within it the spans run in submission order, each
+//! with the fragment path (GL state) of its draw call and the planes its primitive had. Every
+//! pixel therefore sees the same fragments in the same order, with the same arithmetic, as
+//! when each span is rendered the moment it is produced; only the order *between* pixels
+//! changes, and no fragment op reads another pixel. `GLEMU_THREADS=0` (or
+//! [`Queue::set_threads`]`(0)`) renders immediately, and the tests compare 0, 1 and 2 threads.
+//!
+//! glClear's colour, depth and stencil fills join the queue the same way (one entry in each
+//! band they reach), so a frame's clear, its primitives and the copy to the client buffer
+//! ([`Queue::flush_with`]) happen band by band while the band is in the cache.
+//!
+//! ## When
+//! The queue is flushed before anything else touches the framebuffer: every command that
+//! is not known to leave the pixels alone (`Cmd::needs_framebuffer`: accumulation, …), pixel
+//! reads, the copy to the client buffer, resizing and the framebuffer accessors; and when it
+//! grows large. Work below [`PARALLEL_MIN_PIXELS`] fragments is rendered on the calling
+//! thread only: starting a thread costs more.
+
+use super::clear::{self, ClearOp};
+use super::stages::Chunk;
+use super::workers;
+use super::FragmentPath;
+use crate::framebuffer::{export_block, ClientFormat, FbView, Framebuffer};
+use crate::raster::edge::{self, Edge};
+use crate::raster::{var, Planes, SpanSink, MAX_VARYINGS};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// Fragments (estimated: clears count a tenth per pixel, triangles half their bounding box)
+/// below which a flush stays on the calling thread. Measured on the 2-vCPU development VM
+/// (small depth-tested triangles in a 512² buffer, best of 300 flushes, with thread start
+/// per flush): 62 K fragments 119 µs on one thread vs 152 µs on two, 104 K 197 vs 230,
+/// 120 K 250 vs 211, 200 K 296 vs 219, 600 K 879 vs 494. With parked helper threads
+/// (`workers.rs`) the crossover moves down to about 6·10⁴, but on the loaded VM the means
+/// still favour one thread up to ~10⁵, so the threshold stays there.
+pub const PARALLEL_MIN_PIXELS: usize = 100_000;
+
+/// Largest number of threads used.
+pub const MAX_THREADS: usize = 8;
+
+/// Queue limits: flushed at the end of a draw call once it holds this many spans.
+const MAX_SPANS: usize = 1 << 20;
+
+/// The thread count when `GLEMU_THREADS` is not set: the machine's parallelism (capped).
+fn default_threads() -> usize {
+    static T: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *T.get_or_init(|| {
+        match std::env::var("GLEMU_THREADS").ok().and_then(|v| v.trim().parse::<usize>().ok()) {
+            Some(n) => n.min(MAX_THREADS),
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()).min(MAX_THREADS),
+        }
+    })
+}
+
+/// log2 of the rows per band for a framebuffer `width` pixels wide: a power of two near
+/// 16 384 / width rows, i.e. about 128 KB of depth + colour per band (a fraction of the
+/// core's L2, and enough bands for two threads to share the work evenly).
+fn band_shift(width: u32) -> u32 {
+    (16_384 / width.max(1)).clamp(4, 256).ilog2()
+}
+
+/// `SpanRec::prim` of a clear: this bit, and the index of the [`ClearOp`].
+const CLEAR: u32 = 1 << 31;
+/// `SpanRec::prim` of a triangle kept as edges: this bit, and the index of the [`Poly`].
+const EDGES: u32 = 1 << 30;
+
+/// A triangle recorded as its edges (rasterized by the band's thread, rows of the band only).
+struct Poly {
+    edges: [Edge; 3],
+    bounds: (i32, i32, i32, i32),
+    prim: u32,
+}
+
+/// One recorded span: pixels x0..x1 of row y, of primitive `prim` (or a clear, see [`CLEAR`]).
+#[derive(Clone, Copy)]
+struct SpanRec {
+    y: i32,
+    x0: i32,
+    x1: i32,
+    prim: u32,
+}
+
+/// A primitive's planes and the fragment path of its draw call.
+struct Prim {
+    planes: Planes,
+    path: u32,
+}
+
+/// The deferred spans of the framebuffer (see the module note).
+pub struct Queue {
+    threads: usize,
+    paths: Vec<FragmentPath>,
+    prims: Vec<Prim>,
+    clears: Vec<ClearOp>,
+    polys: Vec<Poly>,
+    /// Spans by band, each in submission order.
+    bands: Vec<Vec<SpanRec>>,
+    /// Rows per band: 1 << shift.
+    shift: u32,
+    width: u32,
+    height: u32,
+    spans: usize,
+    pixels: usize,
+}
+
+impl Default for Queue {
+    fn default() -> Self {
+        Queue {
+            threads: default_threads(),
+            paths: Vec::new(),
+            prims: Vec::new(),
+            clears: Vec::new(),
+            polys: Vec::new(),
+            bands: Vec::new(),
+            shift: 0,
+            width: 0,
+            height: 0,
+            spans: 0,
+            pixels: 0,
+        }
+    }
+}
+
+impl Queue {
+    /// Whether spans are recorded (threads ≥ 1) or rendered when produced (0).
+    pub fn deferring(&self) -> bool {
+        self.threads > 0
+    }
+    /// Change the thread count (the caller flushes first).
+    pub fn set_threads(&mut self, threads: usize) {
+        debug_assert!(self.spans == 0);
+        self.threads = threads.min(MAX_THREADS);
+    }
+    pub fn is_empty(&self) -> bool {
+        self.spans == 0
+    }
+    /// Whether the queue should be flushed now to bound its memory.
+    pub fn full(&self) -> bool {
+        self.spans >= MAX_SPANS
+    }
+
+    /// Start recording a draw call's spans, drawn with `path` into a `w` × `h` framebuffer.
+    pub fn begin_batch(&mut self, path: &FragmentPath, w: u32, h: u32) {
+        self.begin(w, h);
+        if !self.paths.last().is_some_and(|p| p.same_as(path)) {
+            self.paths.push(path.clone());
+        }
+    }
+
+    /// Set the bands up for a `w` × `h` framebuffer when the queue is empty.
+    fn begin(&mut self, w: u32, h: u32) {
+        if self.spans == 0 {
+            self.paths.clear();
+            self.prims.clear();
+            self.clears.clear();
+            self.polys.clear();
+            if (w, h) != (self.width, self.height) || self.bands.is_empty() {
+                self.width = w;
+                self.height = h;
+                self.shift = band_shift(w);
+                let n = h.div_ceil(1 << self.shift) as usize;
+                self.bands.clear();
+                self.bands.resize_with(n, Vec::new);
+            }
+        }
+        debug_assert_eq!((w, h), (self.width, self.height), "resizing flushes the queue");
+    }
+
+    /// Record a clear of a `w` × `h` framebuffer: one entry in every band it reaches.
+    pub fn record_clear(&mut self, op: ClearOp, w: u32, h: u32) {
+        self.begin(w, h);
+        let r = op.rect.intersect(&crate::raster::ClipRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 });
+        if r.is_empty() {
+            return;
+        }
+        let id = CLEAR | self.clears.len() as u32;
+        self.clears.push(op);
+        for b in (r.y0 as u32 >> self.shift)..=((r.y1 - 1) as u32 >> self.shift) {
+            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
+            self.spans += 1;
+        }
+        // A fill costs about a tenth of a fragment per pixel.
+        self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / 10;
+    }
+
+    /// Render every recorded span into `fb` and empty the queue.
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.flush_with(fb, None);
+    }
+
+    /// [`Queue::flush`], copying each band into `export` once it is rendered (the whole
+    /// colour buffer is copied, as [`Framebuffer::export`] does).
+    pub fn flush_with(&mut self, fb: &mut Framebuffer, export: Option<ExportTarget>) {
+        if self.spans == 0 {
+            if let Some(e) = export {
+                let row_length = e.stride / e.fmt.bytes_per_pixel();
+                let _ = fb.export(e.out, e.fmt, row_length, e.y_up);
+            }
+            return;
+        }
+        debug_assert_eq!((fb.width(), fb.height()), (self.width, self.height));
+        let threads = if self.pixels >= PARALLEL_MIN_PIXELS { self.threads.max(1) } else { 1 };
+        let (w, h, rows) = (fb.width() as usize, fb.height() as usize, 1usize << self.shift);
+        let fmt = export.as_ref().map(|e| (e.fmt, e.stride, e.y_up));
+        let mut outs = match export {
+            Some(e) => band_slices(e.out, h, rows, e.stride, e.y_up).into_iter().map(Some).collect(),
+            None => Vec::new(),
+        };
+        outs.resize_with(h.div_ceil(rows), || None);
+        let jobs: Vec<Band> = fb.bands_mut(rows as u32).into_iter().zip(outs).map(|(view, out)| Band { view, out }).collect();
+        let work = Work { paths: &self.paths, prims: &self.prims, clears: &self.clears, polys: &self.polys, bands: &self.bands, rows, width: w, fmt };
+        if threads <= 1 || jobs.len() < 2 {
+            let mut chunk = Box::new(Chunk::new());
+            for (b, mut job) in jobs.into_iter().enumerate() {
+                work.band(b, &mut job, &mut chunk);
+            }
+        } else {
+            // Bands are handed out in order to whichever thread is free; each band is drawn
+            // by one thread, so the assignment does not change any pixel.
+            let jobs: Vec<Mutex<Option<Band>>> = jobs.into_iter().map(|j| Mutex::new(Some(j))).collect();
+            let views = &jobs;
+            let next = AtomicUsize::new(0);
+            let run = || {
+                let mut chunk = Box::new(Chunk::new());
+                loop {
+                    let b = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(slot) = views.get(b) else { break };
+                    let job = slot.lock().unwrap_or_else(|e| e.into_inner()).take();
+                    if let Some(mut job) = job {
+                        work.band(b, &mut job, &mut chunk);
+                    }
+                }
+            };
+            // A panic on a helper is raised again here, on the calling thread (the C
+            // boundary catches it there).
+            workers::run(threads.min(views.len()) - 1, &run);
+        }
+        for b in &mut self.bands {
+            b.clear();
+        }
+        self.paths.clear();
+        self.prims.clear();
+        self.clears.clear();
+        self.polys.clear();
+        self.spans = 0;
+        self.pixels = 0;
+    }
+}
+
+/// A client buffer the colour is copied into after rendering (see
+/// [`Framebuffer::export`] for the layout; `stride` already checked against the buffer).
+pub struct ExportTarget<'a> {
+    pub out: &'a mut [u8],
+    pub fmt: ClientFormat,
+    /// Bytes from one row to the next.
+    pub stride: usize,
+    pub y_up: bool,
+}
+
+/// The client memory of each band's rows (band order), disjoint: with `y_up` memory row y
+/// is GL row y, otherwise row h − 1 − y; the last band in memory keeps the rest.
+fn band_slices(mut out: &mut [u8], h: usize, rows: usize, stride: usize, y_up: bool) -> Vec<&mut [u8]> {
+    let nb = h.div_ceil(rows);
+    let mut v = Vec::with_capacity(nb);
+    for k in 0..nb {
+        let b = if y_up { k } else { nb - 1 - k };
+        let r = rows.min(h - b * rows);
+        let take = if k + 1 == nb { out.len() } else { (r * stride).min(out.len()) };
+        let (a, rest) = std::mem::take(&mut out).split_at_mut(take);
+        v.push(a);
+        out = rest;
+    }
+    if !y_up {
+        v.reverse();
+    }
+    v
+}
+
+/// One band's rows of the framebuffer and, when exporting, of the client buffer.
+struct Band<'a, 'b> {
+    view: FbView<'a>,
+    out: Option<&'b mut [u8]>,
+}
+
+/// What the band renderers share (read only).
+struct Work<'a> {
+    paths: &'a [FragmentPath],
+    prims: &'a [Prim],
+    clears: &'a [ClearOp],
+    polys: &'a [Poly],
+    bands: &'a [Vec<SpanRec>],
+    rows: usize,
+    width: usize,
+    /// Client format, stride and row order of the export, if any.
+    fmt: Option<(ClientFormat, usize, bool)>,
+}
+
+impl Work<'_> {
+    fn band(&self, b: usize, job: &mut Band, chunk: &mut Chunk) {
+        if let Some(spans) = self.bands.get(b) {
+            for s in spans {
+                if s.prim & CLEAR != 0 {
+                    clear::apply(&mut job.view, &self.clears[(s.prim & !CLEAR) as usize]);
+                    continue;
+                }
+                if s.prim & EDGES != 0 {
+                    // The triangle's spans in this band's rows, as the rasterizer would
+                    // have produced them.
+                    let poly = &self.polys[(s.prim & !EDGES) as usize];
+                    let prim = &self.prims[poly.prim as usize];
+                    let path = &self.paths[prim.path as usize];
+                    let (x0, y0, x1, y1) = poly.bounds;
+                    let band_y0 = (b * self.rows) as i32;
+                    let rows = (y0.max(band_y0), y1.min(band_y0 + self.rows as i32 - 1));
+                    let view = &mut job.view;
+                    edge::for_each_span(&poly.edges, (x0, rows.0, x1, rows.1), |y, sx0, sx1| {
+                        path.span(view, chunk, &prim.planes, y, sx0, sx1)
+                    });
+                    continue;
+                }
+                let prim = &self.prims[s.prim as usize];
+                self.paths[prim.path as usize].span(&mut job.view, chunk, &prim.planes, s.y, s.x0, s.x1);
+            }
+        }
+        if let (Some(out), Some((fmt, stride, y_up))) = (job.out.as_deref_mut(), self.fmt) {
+            export_block(job.view.color, self.width, out, fmt, stride, y_up);
+        }
+    }
+}
+
+/// Whether two primitives' planes give the same fragments: the same bits in every plane
+/// the fragment path can read (depth, 1/w, the varyings up to `n_var` and at least the
+/// colours and fog coordinate, which the shade stage reads). Debug builds check with it
+/// that every span comes with the planes of the last [`SpanSink::primitive`] call.
+fn same_planes(a: &Planes, b: &Planes) -> bool {
+    let bits = |p: &crate::raster::Plane| [p.a.to_bits(), p.b.to_bits(), p.c.to_bits()];
+    let n = a.n_var.max(var::FOG + 1).min(MAX_VARYINGS);
+    a.n_var == b.n_var
+        && a.front_facing == b.front_facing
+        && bits(&a.z) == bits(&b.z)
+        && bits(&a.inv_w) == bits(&b.inv_w)
+        && a.var[..n].iter().zip(&b.var[..n]).all(|(p, q)| bits(p) == bits(q))
+}
+
+impl SpanSink for Queue {
+    fn edges(&mut self, planes: &Planes, edges: &[Edge], bounds: (i32, i32, i32, i32)) {
+        let (Ok(edges), true) = (<[Edge; 3]>::try_from(edges), bounds.1 >= 0 && (bounds.3 as u32) < self.height) else {
+            // Not a triangle inside the buffer: its spans, now.
+            self.primitive(planes);
+            edge::for_each_span(edges, bounds, |y, x0, x1| self.span(planes, y, x0, x1));
+            return;
+        };
+        self.primitive(planes);
+        let id = EDGES | self.polys.len() as u32;
+        self.polys.push(Poly { edges, bounds, prim: (self.prims.len() - 1) as u32 });
+        let (x0, y0, x1, y1) = bounds;
+        for b in (y0 as u32 >> self.shift)..=(y1 as u32 >> self.shift) {
+            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
+            self.spans += 1;
+        }
+        // About half the bounding box is covered.
+        self.pixels += ((x1 - x0 + 1) as usize * (y1 - y0 + 1) as usize).div_ceil(2);
+    }
+
+    fn primitive(&mut self, planes: &Planes) {
+        let path = (self.paths.len() - 1) as u32;
+        self.prims.push(Prim { planes: planes.clone(), path });
+    }
+
+    fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {
+        debug_assert!(self.prims.last().is_some_and(|p| same_planes(&p.planes, planes)), "span without its primitive");
+        let _ = planes;
+        if y < 0 || y as u32 >= self.height {
+            return;
+        }
+        let (x0, x1) = (x0.max(0), x1.min(self.width as i32));
+        if x0 >= x1 {
+            return;
+        }
+        let prim = (self.prims.len() - 1) as u32;
+        self.bands[(y as u32 >> self.shift) as usize].push(SpanRec { y, x0, x1, prim });
+        self.spans += 1;
+        self.pixels += (x1 - x0) as usize;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gl_enums as gl;
+    use crate::{Cmd, Context, ContextConfig};
+
+    /// Deterministic pseudo-random numbers (xorshift32).
+    struct Rng(u32);
+    impl Rng {
+        fn f(&mut self, lo: f32, hi: f32) -> f32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            lo + (hi - lo) * (self.0 >> 8) as f32 / (1u32 << 24) as f32
+        }
+    }
+
+    /// A scene that exercises every kind of deferred work: many overlapping smooth
+    /// triangles (depth-tested, some blended, some stencilled, some flat), lines, points,
+    /// a polygon in GL_LINE mode, scissored parts, a clear in the middle, and perspective.
+    fn scene(c: &mut Context, w: i32, h: i32) {
+        let mut r = Rng(0x1234_5678);
+        c.submit(Cmd::Viewport(0, 0, w, h));
+        c.submit(Cmd::ClearColor([0.1, 0.2, 0.3, 0.4]));
+        c.submit(Cmd::Clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT));
+        c.submit(Cmd::MatrixMode(gl::PROJECTION));
+        c.submit(Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]));
+        c.submit(Cmd::MatrixMode(gl::MODELVIEW));
+        c.submit(Cmd::Enable(gl::DEPTH_TEST));
+        for pass in 0..6 {
+            match pass {
+                1 => {
+                    // A clear between draws (the queue must keep the order).
+                    c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
+                    c.submit(Cmd::Enable(gl::BLEND));
+                    c.submit(Cmd::BlendFuncSeparate(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA, gl::ONE, gl::ZERO));
+                }
+                2 => {
+                    c.submit(Cmd::Disable(gl::BLEND));
+                    c.submit(Cmd::Enable(gl::STENCIL_TEST));
+                    c.submit(Cmd::StencilFuncSeparate(gl::FRONT_AND_BACK, gl::ALWAYS, 1, 0xff));
+                    c.submit(Cmd::StencilOpSeparate(gl::FRONT_AND_BACK, gl::KEEP, gl::INCR, gl::INCR));
+                    c.submit(Cmd::ShadeModel(gl::FLAT));
+                }
+                3 => {
+                    c.submit(Cmd::Disable(gl::STENCIL_TEST));
+                    c.submit(Cmd::ShadeModel(gl::SMOOTH));
+                    c.submit(Cmd::Enable(gl::SCISSOR_TEST));
+                    c.submit(Cmd::Scissor(w / 5, h / 4, w / 2, h / 2));
+                    c.submit(Cmd::DepthFunc(gl::LEQUAL));
+                }
+                4 => {
+                    c.submit(Cmd::Disable(gl::SCISSOR_TEST));
+                    c.submit(Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::LINE));
+                }
+                5 => c.submit(Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::FILL)),
+                _ => {}
+            }
+            c.submit(Cmd::Begin(gl::TRIANGLES));
+            for _ in 0..150 {
+                c.submit(Cmd::Color([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.2, 1.0)]));
+                let (cx, cy, cz) = (r.f(-2.5, 2.5), r.f(-2.5, 2.5), r.f(-8.0, -1.5));
+                c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
+                c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
+                c.submit(Cmd::Color([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.2, 1.0)]));
+                c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
+            }
+            c.submit(Cmd::End);
+            c.submit(Cmd::PointSize(3.0));
+            c.submit(Cmd::Begin(gl::POINTS));
+            for _ in 0..20 {
+                c.submit(Cmd::Vertex([r.f(-3.0, 3.0), r.f(-3.0, 3.0), r.f(-6.0, -1.5), 1.0]));
+            }
+            c.submit(Cmd::End);
+            c.submit(Cmd::Begin(gl::LINE_STRIP));
+            for _ in 0..10 {
+                c.submit(Cmd::Vertex([r.f(-3.0, 3.0), r.f(-3.0, 3.0), r.f(-6.0, -1.5), 1.0]));
+            }
+            c.submit(Cmd::End);
+        }
+    }
+
+    /// Renders `scene` with `threads` (0 = no deferral) and returns colour, depth, stencil
+    /// and the client-buffer copy (y-down, padded rows, so band slicing is exercised).
+    fn render(threads: usize, w: u32, h: u32) -> (Vec<u32>, Vec<u32>, Vec<u8>, Vec<u8>, usize) {
+        let mut c = Context::new(ContextConfig::default(), w, h);
+        c.set_render_threads(threads);
+        scene(&mut c, w as i32, h as i32);
+        let pending = c.derived.queue.pixels;
+        assert_eq!(pending == 0, threads == 0, "spans are deferred exactly when threads > 0");
+        let row_length = w as usize + 3;
+        let mut client = vec![0xAAu8; row_length * 4 * h as usize];
+        c.export_color(&mut client, ClientFormat::Rgba, row_length, false).unwrap();
+        let fb = c.framebuffer();
+        (fb.color.clone(), fb.depth.clone(), fb.stencil.clone(), client, pending)
+    }
+
+    #[test]
+    fn every_thread_count_gives_the_pixels_of_immediate_rendering() {
+        // 197 × 133: bands of 64 rows → 3 bands, the last one short; 420 × 70: 32-row bands.
+        for (w, h) in [(197, 133), (420, 70)] {
+            let want = render(0, w, h);
+            // The direct copy of the immediate rendering is the reference for the fused one.
+            let mut direct = vec![0xAAu8; (w as usize + 3) * 4 * h as usize];
+            let mut fb = Framebuffer::new(w, h, Default::default());
+            fb.color = want.0.clone();
+            fb.export(&mut direct, ClientFormat::Rgba, w as usize + 3, false).unwrap();
+            assert_eq!(want.3, direct);
+            for threads in [1, 2, 3] {
+                let got = render(threads, w, h);
+                assert!(got.4 >= PARALLEL_MIN_PIXELS, "the scene must be large enough to use threads ({})", got.4);
+                assert!(got.0 == want.0, "colour differs with {threads} threads at {w}×{h}");
+                assert!(got.1 == want.1, "depth differs with {threads} threads at {w}×{h}");
+                assert!(got.2 == want.2, "stencil differs with {threads} threads at {w}×{h}");
+                assert!(got.3 == want.3, "client copy differs with {threads} threads at {w}×{h}");
+            }
+        }
+    }
+
+    #[test]
+    fn band_slices_cover_the_client_rows_once() {
+        for y_up in [true, false] {
+            let (h, rows, stride, w4) = (11usize, 4usize, 10usize, 8usize);
+            let mut buf = vec![0u8; (h - 1) * stride + w4];
+            let n = buf.len();
+            let slices = band_slices(&mut buf, h, rows, stride, y_up);
+            assert_eq!(slices.len(), 3);
+            assert_eq!(slices.iter().map(|s| s.len()).sum::<usize>(), n);
+            for (b, s) in slices.into_iter().enumerate() {
+                s.fill(b as u8 + 1);
+            }
+            for y in 0..h {
+                let my = if y_up { y } else { h - 1 - y };
+                assert_eq!(buf[my * stride], (y / rows) as u8 + 1, "row {y} y_up={y_up}");
+            }
+        }
+    }
+
+    #[test]
+    fn small_flushes_stay_on_the_calling_thread_and_threads_are_capped() {
+        let mut q = Queue::default();
+        q.set_threads(99);
+        assert_eq!(q.threads, MAX_THREADS);
+        q.set_threads(0);
+        assert!(!q.deferring());
+        assert_eq!(band_shift(1024), 4);
+        assert_eq!(band_shift(1), 8);
+        assert_eq!(band_shift(100_000), 2);
+    }
+}

@@ -1,0 +1,187 @@
+//! Helper threads kept for the deferred renderer (`deferred.rs`).
+//!
+//! Starting and joining a thread for every flush costs 25–80 µs on the development VM
+//! (measured: `std::thread::scope` spawn + join of an empty closure, best 26 µs, mean
+//! 63–80 µs), a few percent of a 512² frame. Helpers started once and parked on a condition
+//! variable between flushes are woken instead.
+//!
+//! [`run`] lends a borrowed closure to the helpers, so its lifetime is erased when it is
+//! handed over; that is sound because `run` does not return, or unwind, before every helper
+//! has reported that it finished with the closure (the wait is in a guard's `Drop`, and no
+//! step of it can panic).
+
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+
+/// A borrowed task with its lifetime erased (see the module note).
+#[derive(Clone, Copy)]
+struct Task(*const (dyn Fn() + Sync + 'static));
+// SAFETY: the pointee is `Sync` and outlives every use (see the module note).
+unsafe impl Send for Task {}
+
+#[derive(Default)]
+struct Slot {
+    task: Option<Task>,
+    /// Set by the helper when it finished the task (`Some(panicked)`), cleared by `run`.
+    done: Option<bool>,
+}
+
+struct Helper {
+    shared: Arc<(Mutex<Slot>, Condvar)>,
+}
+
+fn lock(m: &Mutex<Slot>) -> MutexGuard<'_, Slot> {
+    // A helper never panics while holding the lock; ignore poisoning rather than panic.
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+impl Helper {
+    fn spawn() -> Option<Helper> {
+        let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
+        let theirs = shared.clone();
+        std::thread::Builder::new()
+            .name("glemu-raster".into())
+            .spawn(move || loop {
+                let (m, cv) = &*theirs;
+                let task = {
+                    let mut s = lock(m);
+                    loop {
+                        if let Some(t) = s.task.take() {
+                            break t;
+                        }
+                        s = cv.wait(s).unwrap_or_else(|e| e.into_inner());
+                    }
+                };
+                // SAFETY: `run` keeps the closure alive until `done` is set below.
+                let r = catch_unwind(AssertUnwindSafe(|| unsafe { (*task.0)() }));
+                let mut s = lock(m);
+                s.done = Some(r.is_err());
+                cv.notify_all();
+            })
+            .ok()?;
+        Some(Helper { shared })
+    }
+
+    fn start(&self, t: Task) {
+        let (m, cv) = &*self.shared;
+        let mut s = lock(m);
+        s.done = None;
+        s.task = Some(t);
+        cv.notify_all();
+    }
+
+    /// Wait until the task given to `start` is finished; whether it panicked.
+    fn wait(&self) -> bool {
+        let (m, cv) = &*self.shared;
+        let mut s = lock(m);
+        loop {
+            if let Some(p) = s.done.take() {
+                return p;
+            }
+            s = cv.wait(s).unwrap_or_else(|e| e.into_inner());
+        }
+    }
+}
+
+/// Parked helpers (shared by every context in the process).
+static IDLE: Mutex<Vec<Helper>> = Mutex::new(Vec::new());
+
+/// Waits for the started helpers when dropped, also while unwinding.
+struct Join<'a> {
+    helpers: &'a [Helper],
+    panicked: bool,
+}
+
+impl Join<'_> {
+    /// Wait for every helper; whether one panicked.
+    fn finish(&mut self) -> bool {
+        for h in std::mem::take(&mut self.helpers) {
+            self.panicked |= h.wait();
+        }
+        self.panicked
+    }
+}
+
+impl Drop for Join<'_> {
+    fn drop(&mut self) {
+        self.finish();
+    }
+}
+
+/// Run `f` on the calling thread and on up to `extra` helper threads at the same time;
+/// returns when every one of them has returned. Fewer helpers run when threads cannot be
+/// started. A panic in any of them is raised again here, after all have finished.
+pub fn run(extra: usize, f: &(dyn Fn() + Sync)) {
+    let mut helpers: Vec<Helper> = {
+        let mut idle = IDLE.lock().unwrap_or_else(|e| e.into_inner());
+        let keep = idle.len().saturating_sub(extra);
+        idle.split_off(keep)
+    };
+    while helpers.len() < extra {
+        match Helper::spawn() {
+            Some(h) => helpers.push(h),
+            None => break,
+        }
+    }
+    // SAFETY (lifetime erasure): `join` below waits for every helper before this function
+    // returns or unwinds, so `f` outlives their use of it.
+    let task = Task(unsafe { std::mem::transmute::<*const (dyn Fn() + Sync + '_), *const (dyn Fn() + Sync + 'static)>(f) });
+    let mut join = Join { helpers: &helpers, panicked: false };
+    for h in join.helpers {
+        h.start(task);
+    }
+    let mine = catch_unwind(AssertUnwindSafe(f));
+    let helper_panicked = join.finish();
+    drop(join);
+    IDLE.lock().unwrap_or_else(|e| e.into_inner()).extend(helpers);
+    if let Err(p) = mine {
+        resume_unwind(p);
+    }
+    if helper_panicked {
+        panic!("a glemu render helper panicked");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn every_thread_runs_the_task_and_helpers_are_reused() {
+        for round in 0..50 {
+            let n = AtomicUsize::new(0);
+            let extra = round % 3;
+            run(extra, &|| {
+                n.fetch_add(1, Ordering::Relaxed);
+            });
+            assert_eq!(n.load(Ordering::Relaxed), extra + 1, "round {round}");
+        }
+        // Helpers went back to the pool (other tests may hold some at the same time).
+        assert!(!IDLE.lock().unwrap().is_empty());
+    }
+
+    #[test]
+    fn a_panicking_helper_is_reported_after_all_finished() {
+        let n = AtomicUsize::new(0);
+        let first = AtomicUsize::new(0);
+        let r = catch_unwind(AssertUnwindSafe(|| {
+            run(1, &|| {
+                // Exactly one of the two threads panics; the other counts.
+                if first.fetch_add(1, Ordering::SeqCst) == 0 {
+                    panic!("boom");
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+                n.fetch_add(1, Ordering::SeqCst);
+            })
+        }));
+        assert!(r.is_err(), "the panic is raised on the calling thread");
+        assert_eq!(n.load(Ordering::SeqCst), 1, "the other thread finished first");
+        // The pool still works.
+        let m = AtomicUsize::new(0);
+        run(1, &|| {
+            m.fetch_add(1, Ordering::SeqCst);
+        });
+        assert_eq!(m.load(Ordering::SeqCst), 2);
+    }
+}
