@@ -725,7 +725,6 @@ fn read_ppm(path: &Path) -> Result<Picture, String> {
 }
 
 #[test]
-#[ignore = "needs xvfb, xauth and freeglut3-dev (apt-get install xvfb xauth freeglut3-dev)"]
 fn same_pictures_as_freeglut_on_llvmpipe() {
     let mut cases: Vec<(String, Vec<String>)> = [
         "sphere",
@@ -778,7 +777,6 @@ fn same_pictures_as_freeglut_on_llvmpipe() {
 /// libglut.so.3.12) run unchanged on our libglut through LD_LIBRARY_PATH, and give the same
 /// pictures as when built against our header.
 #[test]
-#[ignore = "needs freeglut3-dev (apt-get install freeglut3-dev)"]
 fn freeglut_built_binaries_run_on_our_glut() {
     for (prog, args) in [
         ("glut_text", vec![]),
