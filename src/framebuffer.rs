@@ -435,7 +435,7 @@ impl Framebuffer {
 /// `w` pixels). [`Framebuffer::export`] is this over the whole buffer; deferred rendering
 /// (`fragment::deferred`) calls it band by band while each band is in the cache.
 pub fn export_block(color: &[u32], w: usize, out: &mut [u8], fmt: ClientFormat, stride: usize, y_up: bool) {
-    let h = if w == 0 { 0 } else { color.len() / w };
+    let h = color.len().checked_div(w).unwrap_or(0);
     match fmt {
         ClientFormat::Rgba => export_as::<4>(color, w, h, out, stride, y_up, |p| p.to_le_bytes()),
         ClientFormat::Bgra => export_as::<4>(color, w, h, out, stride, y_up, |p| {

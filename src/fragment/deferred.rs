@@ -345,7 +345,7 @@ impl Work<'_> {
 /// that every span comes with the planes of the last [`SpanSink::primitive`] call.
 fn same_planes(a: &Planes, b: &Planes) -> bool {
     let bits = |p: &crate::raster::Plane| [p.a.to_bits(), p.b.to_bits(), p.c.to_bits()];
-    let n = a.n_var.max(var::FOG + 1).min(MAX_VARYINGS);
+    let n = a.n_var.clamp(var::FOG + 1, MAX_VARYINGS);
     a.n_var == b.n_var
         && a.front_facing == b.front_facing
         && bits(&a.z) == bits(&b.z)

@@ -11,7 +11,7 @@ use super::blend::{self, BlendK};
 use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
 use super::fog::{self, FogK};
 use super::{eval, row_part, texture_hook, Consts, CHUNK};
-use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
+use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat, FbView};
 use crate::raster::{var, Planes};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
 
@@ -266,8 +266,9 @@ type FusedFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u32]);
 /// writes on), then shading and an unmasked, unblended colour write in a single loop (the
 /// colour never goes through the chunk). The same operations as the separate stages, so
 /// the same pixels (the equivalence tests cover it like every other path).
-fn fused<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    fused_body::<F, SPEC>(k, p, r, c, d, row)
+/// `QUANT`: the colour format needs quantisation (RGB, 565); RGBA8 skips the identity.
+fn fused<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
 }
 
 /// [`fused`] compiled for AVX2 (eight pixels per instruction instead of four). Rust never
@@ -275,13 +276,13 @@ fn fused<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mu
 /// so the results are bit-identical to the SSE2 build; `Stages::select` picks it only
 /// when the CPU has AVX2.
 #[cfg(target_arch = "x86_64")]
-fn fused_avx2<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+fn fused_avx2<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
     #[target_feature(enable = "avx2")]
-    fn inner<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-        fused_body::<F, SPEC>(k, p, r, c, d, row)
+    fn inner<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+        fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
     }
     // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
-    unsafe { inner::<F, SPEC>(k, p, r, c, d, row) }
+    unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
 }
 
 /// Whether the AVX2 variants may be chosen: the CPU has AVX2 (the tests also turn it off to
@@ -299,7 +300,7 @@ fn use_avx2(allow: bool) -> bool {
 }
 
 #[inline(always)]
-fn fused_body<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+fn fused_body<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
     depth_body::<F, true, true>(k, p, r, c, d, &mut [], 0);
     if !c.any_alive() {
         return;
@@ -311,7 +312,8 @@ fn fused_body<const F: u8, const SPEC: bool>(k: &Consts, p: &Planes, r: &Rows, c
     let alive = &c.alive[..n];
     for i in 0..n {
         let xc = (x0 + i as i32) as f32 + 0.5;
-        let v = q.apply(pack_rgba(unorm8x4(shade_pixel(k, p, r, xc, SPEC, None, &FOG_NONE))));
+        let v = pack_rgba(unorm8x4(shade_pixel(k, p, r, xc, SPEC, None, &FOG_NONE)));
+        let v = if QUANT { q.apply(v) } else { v };
         let old = row[i];
         row[i] = if alive[i] { v } else { old };
     }
@@ -416,7 +418,10 @@ impl Stages {
         // test, no fog, no blending, every colour channel written.
         let plain = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
         let fused: Option<FusedFn> = match (k.depth, plain) {
-            (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => fused_fn(d.func, k.color_sum, use_avx2(allow_avx2)),
+            (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
+                let quant = k.quant != ColorFormat::Rgba8.quantize();
+                fused_fn(d.func, k.color_sum, quant, use_avx2(allow_avx2))
+            }
             _ => None,
         };
         let mut names = names;
@@ -472,26 +477,30 @@ impl Stages {
     }
 }
 
-/// The fused instance for `func` (LESS and LEQUAL have one) and the colour sum.
-fn fused_fn(func: CompareFunc, spec: bool, avx2: bool) -> Option<FusedFn> {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        return match (func, spec) {
-            (CompareFunc::Less, false) => Some(fused_avx2::<1, false>),
-            (CompareFunc::Less, true) => Some(fused_avx2::<1, true>),
-            (CompareFunc::Lequal, false) => Some(fused_avx2::<3, false>),
-            (CompareFunc::Lequal, true) => Some(fused_avx2::<3, true>),
-            _ => None,
+/// The fused instance for `func` (LESS and LEQUAL have one), the colour sum and whether
+/// writes are quantised.
+fn fused_fn(func: CompareFunc, spec: bool, quant: bool, avx2: bool) -> Option<FusedFn> {
+    macro_rules! pick {
+        ($f:ident) => {
+            match (func, spec, quant) {
+                (CompareFunc::Less, false, false) => Some($f::<1, false, false>),
+                (CompareFunc::Less, false, true) => Some($f::<1, false, true>),
+                (CompareFunc::Less, true, false) => Some($f::<1, true, false>),
+                (CompareFunc::Less, true, true) => Some($f::<1, true, true>),
+                (CompareFunc::Lequal, false, false) => Some($f::<3, false, false>),
+                (CompareFunc::Lequal, false, true) => Some($f::<3, false, true>),
+                (CompareFunc::Lequal, true, false) => Some($f::<3, true, false>),
+                (CompareFunc::Lequal, true, true) => Some($f::<3, true, true>),
+                _ => None,
+            }
         };
     }
-    let _ = avx2;
-    match (func, spec) {
-        (CompareFunc::Less, false) => Some(fused::<1, false>),
-        (CompareFunc::Less, true) => Some(fused::<1, true>),
-        (CompareFunc::Lequal, false) => Some(fused::<3, false>),
-        (CompareFunc::Lequal, true) => Some(fused::<3, true>),
-        _ => None,
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        return pick!(fused_avx2);
     }
+    let _ = avx2;
+    pick!(fused)
 }
 
 /// The depth stage instance for `func` and the write mask.
