@@ -101,6 +101,12 @@ pub enum Cmd {
     DrawBuffer(u32),
     ReadBuffer(u32),
     ActiveTexture(u32),
+    /// glRasterPos: object coordinates (x, y, z, w).
+    RasterPos([f32; 4]),
+    /// glWindowPos: window coordinates (x, y, z).
+    WindowPos([f32; 3]),
+    /// glBitmap with its bits already unpacked (`Context::bitmap` makes it).
+    Bitmap(std::rc::Rc<crate::raster::bitmap::BitmapImage>),
 }
 
 impl Cmd {
@@ -190,6 +196,10 @@ impl Cmd {
                 | Cmd::DrawBuffer(_)
                 | Cmd::ReadBuffer(_)
                 | Cmd::ActiveTexture(_)
+                | Cmd::RasterPos(_)
+                | Cmd::WindowPos(_)
+                // Bitmaps are drawn through the queue like primitives.
+                | Cmd::Bitmap(_)
         )
     }
 }
@@ -301,6 +311,9 @@ impl Context {
             Cmd::DrawBuffer(b) => self.draw_buffer(b),
             Cmd::ReadBuffer(b) => self.read_buffer(b),
             Cmd::ActiveTexture(t) => self.active_texture(t),
+            Cmd::RasterPos(v) => self.raster_pos(v),
+            Cmd::WindowPos(p) => self.window_pos(p),
+            Cmd::Bitmap(img) => self.draw_bitmap(&img),
         }
     }
 }

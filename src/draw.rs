@@ -172,6 +172,31 @@ impl Context {
         self.derived.fragment = Some(path);
     }
 
+    /// Run `emit` with the span sink draws use (the deferred queue or the fragment path
+    /// directly) and the derived state, for drawing that is not a vertex batch (glBitmap).
+    pub(crate) fn draw_spans(&mut self, emit: impl FnOnce(&Derived, &mut dyn SpanSink)) {
+        self.validate();
+        if self.fb.width() == 0 || self.fb.height() == 0 {
+            return;
+        }
+        let Some(path) = self.derived.fragment.take() else { return };
+        let mut queue = std::mem::take(&mut self.derived.queue);
+        let mut direct;
+        let sink: &mut dyn SpanSink = if queue.deferring() {
+            queue.begin_batch(&path, self.fb.width(), self.fb.height());
+            &mut queue
+        } else {
+            direct = FragmentSink::new(&path, &mut self.fb);
+            &mut direct
+        };
+        emit(&self.derived, sink);
+        if queue.full() {
+            queue.flush(&mut self.fb);
+        }
+        self.derived.queue = queue;
+        self.derived.fragment = Some(path);
+    }
+
     /// Render every deferred span into the framebuffer. Everything that reads or writes the
     /// framebuffer other than drawing calls this first.
     pub(crate) fn flush_deferred(&mut self) {

@@ -9,6 +9,8 @@
 //!     ─► raster/: triangles, lines, points → spans with plane equations
 //!     ─► fragment/: the fragment path chosen when state changed (derived.rs):
 //!        fog, scissor, alpha, stencil, depth, blend, colour mask → framebuffer.rs
+//!  glRasterPos ─► api/raster_pos.rs: one vertex through tnl/, clip test, viewport
+//!  glBitmap ─► raster/bitmap.rs: set bits at the raster position → spans → fragment/
 //!  glAccum ─► accum.rs: the accumulation buffer's ops (float or Mesa-exact SNORM16)
 //! ```
 //!

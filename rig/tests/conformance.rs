@@ -138,6 +138,7 @@ scene_tests!(
     paths_list,
     polygon_modes,
     quad_split,
+    bitmaps,
 );
 
 #[test]

@@ -12,3 +12,4 @@ pub mod misc;
 pub mod params;
 pub mod pixels;
 pub mod polygon;
+pub mod raster_pos;

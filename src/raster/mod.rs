@@ -11,6 +11,7 @@
 //! Only spans inside the given [`ClipRect`] are produced: the framebuffer bounds, the scissor
 //! box when enabled and, when rendering in bands on several threads, the band.
 
+pub mod bitmap;
 pub mod edge;
 pub mod line;
 pub mod point;

@@ -10,8 +10,8 @@
 //! cells: 8×13 (GLUT_BITMAP_8_BY_13, and the 10- and 12-point Times/Helvetica, advance 8,
 //! height 14, origin 3 rows below the baseline, as freeglut's 8×13) and 9×15 (the others:
 //! advance 9, height 16, origin 4). Bitmap characters are drawn with glBitmap at the current
-//! raster position, as in freeglut: on an implementation without glBitmap/glRasterPos they
-//! leave nothing (glemu before it implements them).
+//! raster position, as in freeglut (on glemu and on Mesa alike; tests/programs.rs compares
+//! the two).
 
 use crate::boundary::guard;
 use crate::gl::{self, *};

@@ -582,10 +582,10 @@ fn defaults_size_and_file_name() {
     assert!(covered(&p) > MIN_COVERED);
 }
 
-/// Bitmap text is drawn with glBitmap: on Mesa the text shows (in both fonts' rows); on
-/// glemu, which has no glBitmap yet, the program still runs and writes its frame.
+/// Bitmap text is drawn with glBitmap at glRasterPos2i: the text shows on Mesa (in both fonts'
+/// rows), and glemu's frame matches Mesa's.
 #[test]
-fn bitmap_text_draws_on_mesa_and_runs_on_glemu() {
+fn bitmap_text_matches_mesa() {
     let (mesa, r) = must(render("glut_text", &[], Lib::Llvmpipe, "glut_text"));
     assert!(
         r.stderr
@@ -593,18 +593,35 @@ fn bitmap_text_draws_on_mesa_and_runs_on_glemu() {
         "{}",
         r.stderr
     );
-    let bg = mesa.pixel(0, 0);
-    let ink_rows = |y0: u32, y1: u32| {
+    let ink_rows = |p: &Picture, y0: u32, y1: u32| {
+        let bg = p.pixel(0, 0);
         (y0..y1)
-            .flat_map(|y| (0..mesa.width).map(move |x| (x, y)))
-            .filter(|&(x, y)| mesa.pixel(x, y) != bg)
+            .flat_map(|y| (0..p.width).map(move |x| (x, y)))
+            .filter(|&(x, y)| p.pixel(x, y) != bg)
             .count()
     };
     // Rows are top-down: the 8×13 line stands at y = 60 (row 39 from the top), the 9×15 one at 30.
-    assert!(ink_rows(27, 41) > 100, "no 8x13 text on llvmpipe");
-    assert!(ink_rows(55, 74) > 100, "no 9x15 text on llvmpipe");
-    let (ours, _) = must(render("glut_text", &[], Lib::Glemu, "glut_text"));
+    assert!(ink_rows(&mesa, 27, 41) > 100, "no 8x13 text on llvmpipe");
+    assert!(ink_rows(&mesa, 55, 74) > 100, "no 9x15 text on llvmpipe");
+    let (ours, r) = must(render("glut_text", &[], Lib::Glemu, "glut_text"));
+    assert!(
+        r.stderr
+            .contains("8x13 width 8 height 14 length 40; stroke width 105"),
+        "{}",
+        r.stderr
+    );
     assert_eq!((ours.width, ours.height), (200, 100));
+    assert!(ink_rows(&ours, 27, 41) > 100, "no 8x13 text on glemu");
+    assert!(ink_rows(&ours, 55, 74) > 100, "no 9x15 text on glemu");
+    check_pair("glut_text", &ours, &mesa);
+    // No interpolation is involved (every fragment is the raster colour at an integer
+    // position), so nothing but identical pictures is right.
+    let d = compare(&ours, &mesa).unwrap();
+    assert!(
+        d.identical(),
+        "glut_text differs from llvmpipe: {}",
+        figures(&d)
+    );
 }
 
 // ---------------------------------------------------------------------------------------------

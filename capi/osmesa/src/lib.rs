@@ -52,6 +52,7 @@ pub use gl::lighting::*;
 pub use gl::lists::*;
 pub use gl::pixels::*;
 pub use gl::raster::*;
+pub use gl::rasterpos::*;
 pub use gl::state::*;
 pub use gl::transform::*;
 pub use gl::unsupported::*;

@@ -11,7 +11,10 @@ fn without_a_current_context_calls_do_nothing() {
     glClearColor(1.0, 0.0, 0.0, 1.0);
     glClear(gl::COLOR_BUFFER_BIT);
     glEnable(0xdead); // would be INVALID_ENUM with a context
-    glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, null()); // unsupported: INVALID_OPERATION with one
+    glPassThrough(1.0); // unsupported: INVALID_OPERATION with one
+    // SAFETY: NULL bitmap.
+    unsafe { glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, null()) };
+    glRasterPos2f(1.0, 1.0);
     glBegin(gl::TRIANGLES);
     glVertex3f(0.0, 0.0, 0.0);
     glEnd();
@@ -195,7 +198,7 @@ fn create_context_rejects_what_mesa_rejects() {
 #[test]
 fn unsupported_functions_record_invalid_operation() {
     let _s = Session::rgba(2, 2, 0);
-    glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, null());
+    glPassThrough(1.0);
     assert_eq!(glGetError(), gl::INVALID_OPERATION);
     assert_eq!(glGetError(), 0);
     assert_eq!(glRenderMode(0x1C00), 0);
@@ -204,6 +207,26 @@ fn unsupported_functions_record_invalid_operation() {
     assert_eq!(glGetError(), gl::INVALID_OPERATION);
     assert_eq!(glCreateProgram(), 0);
     assert_eq!(glGetError(), gl::INVALID_OPERATION);
+}
+
+/// A NULL bitmap draws nothing and still moves the raster position; NULL vectors are ignored.
+#[test]
+fn null_bitmap_moves_the_raster_position() {
+    let s = Session::rgba(4, 4, 0);
+    glWindowPos2i(1, 1);
+    // SAFETY: NULL is what is being tested (documented as drawing nothing).
+    unsafe {
+        glBitmap(3, 3, 0.0, 0.0, 2.0, 1.0, null());
+        glRasterPos3fv(null());
+        glWindowPos2dv(null());
+    }
+    let mut p = [0.0f32; 4];
+    // SAFETY: room for four floats.
+    unsafe { glGetFloatv(gl::CURRENT_RASTER_POSITION, p.as_mut_ptr()) };
+    assert_eq!(p, [3.0, 2.0, 0.0, 1.0]);
+    assert_eq!(glGetError(), 0);
+    glFinish();
+    assert!(s.buf.iter().all(|&b| b == 0), "nothing drawn");
 }
 
 #[test]

@@ -12,10 +12,14 @@
 //! target/bench/frames/, and the table shows how close glemu's picture is to llvmpipe's, so a
 //! fast but wrong renderer is visible.
 //!
+//! Scenes of `ACCUM_SCENES` (the antialiasing frames `aa8`, `aa32`) get a 16-bit accumulation
+//! buffer: `glemu-bench --scenes aa8,aa32 --impls glemu,llvmpipe2`.
+//!
 //! Build glemu's library in the same profile first: cargo build --release -p glemu-osmesa -p glemu-rig
 
 use glemu_rig::compare::compare;
 use glemu_rig::impls::{self, Impl, RenderJob, Rendered};
+use glemu_rig::scenes;
 use std::path::{Path, PathBuf};
 
 #[derive(Clone, Copy)]
@@ -188,6 +192,12 @@ fn main() {
                     let mut job = RenderJob::new(scene, size, size, out);
                     job.frames = Some((opts.frames, opts.warmup));
                     job.lp_threads = v.threads;
+                    if scenes::ACCUM_SCENES
+                        .iter()
+                        .any(|s| s.name == scene.as_str())
+                    {
+                        job.accum_bits = 16;
+                    }
                     match impls::render(v.imp, &render_bin, &job) {
                         Ok(r) if !r.renderer.contains(v.imp.renderer_tag()) => {
                             cell.error = Some(format!(

@@ -22,7 +22,13 @@ type Placed<'a> = (&'a Mesh, [f32; 4], [f32; 3], &'a [(f32, [f32; 3])]);
 fn lit(g: &Gl, w: i32, h: i32, shade: gl::types::GLenum) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 0.0]);
     perspective(g, 50.0, w as f64 / h as f64, 1.0, 15.0);
-    let m = meshes();
+    setup(g, shade);
+    draw_objects(g);
+}
+
+/// The light, lighting model and toggles of the scene (the modelview must be the identity:
+/// the light is placed in eye space).
+pub(super) fn setup(g: &Gl, shade: gl::types::GLenum) {
     unsafe {
         light(g, gl::LIGHT0, gl::POSITION, [0.0, 0.0, 10.0, 1.0]);
         g.LightModelfv(gl::LIGHT_MODEL_AMBIENT, [0.2f32, 0.2, 0.2, 1.0].as_ptr());
@@ -30,7 +36,14 @@ fn lit(g: &Gl, w: i32, h: i32, shade: gl::types::GLenum) {
         g.Enable(gl::LIGHT0);
         g.Enable(gl::DEPTH_TEST);
         g.ShadeModel(shade);
+    }
+}
 
+/// The four objects, each with its material; leaves the modelview matrix as it found it.
+pub(super) fn draw_objects(g: &Gl) {
+    let m = meshes();
+    unsafe {
+        g.PushMatrix();
         // Nonintegral offsets keep vertices off exact pixel centres.
         g.Translatef(0.0137, -0.1213, -5.0);
         g.Rotatef(30.0, 1.0, 0.0, 0.0);
@@ -71,5 +84,6 @@ fn lit(g: &Gl, w: i32, h: i32, shade: gl::types::GLenum) {
             mesh.draw_arrays(g);
             g.PopMatrix();
         }
+        g.PopMatrix();
     }
 }

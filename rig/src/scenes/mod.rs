@@ -7,7 +7,9 @@ use crate::gl::{self, types::GLenum, Gl};
 use crate::shapes::Mesh;
 use std::sync::OnceLock;
 
+mod aa;
 pub mod accum;
+mod bitmaps;
 mod blend_stencil;
 mod clipping;
 mod lines_points;
@@ -69,14 +71,27 @@ pub const SCENES: &[Scene] = &[
         name: "quad_split",
         run: quads::quad_split,
     },
+    Scene {
+        name: "bitmaps",
+        run: bitmaps::bitmaps,
+    },
 ];
 
 /// Scenes that need an accumulation buffer (`--accum-bits 16`); rig/tests/accum.rs runs
-/// them, not the conformance table.
+/// `accum_ops`, not the conformance table; `aa8` / `aa32` are the antialiasing benchmark
+/// frames of glemu-bench (`--scenes aa8,aa32`).
 pub const ACCUM_SCENES: &[Scene] = &[
     Scene {
         name: "accum_ops",
         run: accum::accum_ops,
+    },
+    Scene {
+        name: "aa8",
+        run: aa::aa8,
+    },
+    Scene {
+        name: "aa32",
+        run: aa::aa32,
     },
 ];
 

@@ -7,6 +7,7 @@ pub mod lighting;
 pub mod lists;
 pub mod pixels;
 pub mod raster;
+pub mod rasterpos;
 pub mod state;
 pub mod transform;
 pub mod unsupported;

@@ -36,7 +36,7 @@ int main(void)
     glFlush();
     printf("proc=%d,%d,%d,%d\n", buf[44], buf[45], buf[46], buf[47]);
 
-    glBitmap(0, 0, 0.0f, 0.0f, 0.0f, 0.0f, NULL);
+    glPassThrough(1.0f); /* feedback: not implemented */
     printf("unsupported=0x%x\n", glGetError());
     printf("error=0x%x\n", glGetError());
     OSMesaDestroyContext(ctx);
