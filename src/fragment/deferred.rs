@@ -95,6 +95,8 @@ struct SpanRec {
 struct Prim {
     planes: Planes,
     path: u32,
+    /// The triangle's colour when provably constant (`FragmentPath::flat_color`).
+    flat: Option<u32>,
 }
 
 /// The deferred spans of the framebuffer (see the module note).
@@ -324,18 +326,28 @@ impl Work<'_> {
                     let band_y0 = (b * self.rows) as i32;
                     let rows = (y0.max(band_y0), y1.min(band_y0 + self.rows as i32 - 1));
                     let view = &mut job.view;
+                    chunk.flat = prim.flat;
                     edge::for_each_span(&poly.edges, (x0, rows.0, x1, rows.1), |y, sx0, sx1| {
                         path.span(view, chunk, &prim.planes, y, sx0, sx1)
                     });
                     continue;
                 }
                 let prim = &self.prims[s.prim as usize];
+                chunk.flat = prim.flat;
                 self.paths[prim.path as usize].span(&mut job.view, chunk, &prim.planes, s.y, s.x0, s.x1);
             }
         }
         if let (Some(out), Some((fmt, stride, y_up))) = (job.out.as_deref_mut(), self.fmt) {
             export_block(job.view.color, self.width, out, fmt, stride, y_up);
         }
+    }
+}
+
+impl Queue {
+    /// Mark the last primitive (a triangle with these `bounds`) of constant colour if it is.
+    fn set_flat(&mut self, planes: &Planes, bounds: (i32, i32, i32, i32)) {
+        let (Some(prim), Some(path)) = (self.prims.last_mut(), self.paths.last()) else { return };
+        prim.flat = path.flat_color(planes, bounds);
     }
 }
 
@@ -358,10 +370,12 @@ impl SpanSink for Queue {
         let (Ok(edges), true) = (<[Edge; 3]>::try_from(edges), bounds.1 >= 0 && (bounds.3 as u32) < self.height) else {
             // Not a triangle inside the buffer: its spans, now.
             self.primitive(planes);
+            self.set_flat(planes, bounds);
             edge::for_each_span(edges, bounds, |y, x0, x1| self.span(planes, y, x0, x1));
             return;
         };
         self.primitive(planes);
+        self.set_flat(planes, bounds);
         let id = EDGES | self.polys.len() as u32;
         self.polys.push(Poly { edges, bounds, prim: (self.prims.len() - 1) as u32 });
         let (x0, y0, x1, y1) = bounds;
@@ -375,7 +389,7 @@ impl SpanSink for Queue {
 
     fn primitive(&mut self, planes: &Planes) {
         let path = (self.paths.len() - 1) as u32;
-        self.prims.push(Prim { planes: planes.clone(), path });
+        self.prims.push(Prim { planes: planes.clone(), path, flat: None });
     }
 
     fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {

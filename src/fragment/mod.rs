@@ -40,6 +40,7 @@ pub mod clear;
 pub mod convert;
 pub mod deferred;
 pub mod fog;
+mod flat;
 mod general;
 mod stages;
 pub mod stencil;
@@ -54,6 +55,10 @@ use crate::state::State;
 use blend::BlendK;
 use fog::FogK;
 use stencil::StencilK;
+
+/// Rows × 8-pixel steps of a triangle's bounding box from which the constant-colour proof
+/// is tried (see [`FragmentPath::flat_color`]; measured on the aa8/aa32 scenes).
+const FLAT_MIN_STEPS: i64 = 16;
 
 /// Pixels processed per stage call.
 pub const CHUNK: usize = 64;
@@ -167,6 +172,27 @@ impl FragmentPath {
             || k.depth.is_some_and(|d| d.write)
             || k.stencil.is_some_and(|s| s.iter().any(|f| f.write_mask != 0))
     }
+    /// Whether primitives of constant colour have their own path, and if so whether the
+    /// colour sum is part of the colour ([`flat::constant_color`] proves for that).
+    pub(crate) fn flat_spec(&self) -> Option<bool> {
+        match &self.imp {
+            Impl::Staged(s) if s.has_flat() => Some(self.k.color_sum),
+            _ => None,
+        }
+    }
+    /// The constant colour of a triangle with `planes` and pixel `bounds`, when this path
+    /// has a constant-colour variant and every fragment provably gets that colour.
+    ///
+    /// Small triangles are not tried: the proof costs about as much as shading a few dozen
+    /// pixels (a row of up to 8 is one vector step), so it pays only from [`FLAT_MIN_STEPS`].
+    pub(crate) fn flat_color(&self, planes: &Planes, bounds: (i32, i32, i32, i32)) -> Option<u32> {
+        let (x0, y0, x1, y1) = bounds;
+        let steps = (y1 as i64 - y0 as i64 + 1) * ((x1 as i64 - x0 as i64 + 8) / 8);
+        if steps < FLAT_MIN_STEPS {
+            return None;
+        }
+        self.flat_spec().and_then(|spec| flat::constant_color(planes, bounds, spec))
+    }
     /// A short name of the chosen stages (for tests and debugging).
     pub fn describe(&self) -> String {
         match &self.imp {
@@ -214,6 +240,14 @@ impl<'a> FragmentSink<'a> {
 }
 
 impl SpanSink for FragmentSink<'_> {
+    fn primitive(&mut self, _planes: &Planes) {
+        self.chunk.flat = None;
+    }
+    fn edges(&mut self, planes: &Planes, edges: &[crate::raster::edge::Edge], bounds: (i32, i32, i32, i32)) {
+        self.chunk.flat = self.path.flat_color(planes, bounds);
+        crate::raster::edge::for_each_span(edges, bounds, |y, x0, x1| self.span(planes, y, x0, x1));
+        self.chunk.flat = None;
+    }
     fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {
         self.path.span(&mut self.view, &mut self.chunk, planes, y, x0, x1);
     }

@@ -76,11 +76,14 @@ pub(crate) struct Chunk {
     pub n: usize,
     pub alive: [bool; CHUNK],
     pub rgba: [[f32; CHUNK]; 4],
+    /// The current primitive's colour when it is provably constant (`flat.rs`), packed
+    /// RGBA8 before quantisation; set per primitive by the sinks, None otherwise.
+    pub flat: Option<u32>,
 }
 
 impl Chunk {
     pub fn new() -> Chunk {
-        Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4] }
+        Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4], flat: None }
     }
     #[inline(always)]
     fn xc(&self, i: usize) -> f32 {
@@ -319,6 +322,46 @@ fn fused_body<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
     }
 }
 
+/// (consts, planes, z row part, packed colour, chunk, depth row, colour row)
+type FusedFlatFn = fn(&Consts, &Planes, f32, u32, &mut Chunk, &mut [u32], &mut [u32]);
+
+/// [`fused`] for a primitive of constant colour `v` ([`super::flat`] proved every fragment
+/// gets it): the same depth test, then `v` written where it passed — no 1/w, no colour planes.
+fn fused_flat<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn fused_flat_avx2<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    #[target_feature(enable = "avx2")]
+    fn inner<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+        fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
+    }
+    // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
+    unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
+}
+
+#[inline(always)]
+fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    let f = CompareFunc::from_u8(F);
+    let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
+    let v = if QUANT { k.quant.apply(v) } else { v };
+    let n = c.len();
+    let x0 = c.x0;
+    let d = &mut d[..n];
+    let row = &mut row[..n];
+    // The depth loop of `depth_body` (same operations), with the colour write folded in.
+    for i in 0..n {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        let z = depth_fixed_narrow(eval(&p.z, xc, rz), maxf);
+        let old = d[i];
+        let pass = f.test(z, old);
+        d[i] = if pass { z } else { old };
+        let oc = row[i];
+        row[i] = if pass { v } else { oc };
+    }
+}
+
 /// The stage functions chosen for one state.
 #[derive(Clone, Copy)]
 pub(crate) struct Stages {
@@ -328,6 +371,8 @@ pub(crate) struct Stages {
     write: WriteFn,
     /// Replaces all the above for the common opaque state (see [`fused`]).
     fused: Option<FusedFn>,
+    /// With `fused`: its variant for primitives of constant colour (see [`fused_flat`]).
+    fused_flat: Option<FusedFlatFn>,
     early_z: bool,
     names: [&'static str; 4],
 }
@@ -424,15 +469,34 @@ impl Stages {
             }
             _ => None,
         };
+        let fused_flat = if fused.is_some() { k.depth.and_then(|d| fused_flat_fn(d.func, k.quant != ColorFormat::Rgba8.quantize(), use_avx2(allow_avx2))) } else { None };
         let mut names = names;
         if fused.is_some() {
             names = [if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" }, "shade", "depth", "write"];
         }
-        Stages { shade: needs_color.then_some(shade), alpha, zs, write, fused, early_z: alpha.is_none(), names }
+        Stages { shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, early_z: alpha.is_none(), names }
+    }
+
+    /// Whether primitives of constant colour have their own path.
+    pub fn has_flat(&self) -> bool {
+        self.fused_flat.is_some()
     }
 
     #[allow(clippy::too_many_arguments)]
     pub fn run(&self, k: &Consts, p: &Planes, fb: &mut FbView, c: &mut Chunk, off: usize, y: i32, x0: i32, x1: i32) {
+        if let (Some(v), Some(ff)) = (c.flat, self.fused_flat) {
+            let rz = row_part(&p.z, y as f32 + 0.5);
+            let mut x = x0;
+            while x < x1 {
+                let n = ((x1 - x) as usize).min(CHUNK);
+                c.x0 = x;
+                c.n = n;
+                let o = off + x as usize;
+                x += n as i32;
+                ff(k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
+            }
+            return;
+        }
         let r = Rows::new(p, y);
         let face = if p.front_facing { 0 } else { 1 };
         let mut x = x0;
@@ -501,6 +565,27 @@ fn fused_fn(func: CompareFunc, spec: bool, quant: bool, avx2: bool) -> Option<Fu
     }
     let _ = avx2;
     pick!(fused)
+}
+
+/// The constant-colour fused instance for `func` (LESS, LEQUAL) and quantisation.
+fn fused_flat_fn(func: CompareFunc, quant: bool, avx2: bool) -> Option<FusedFlatFn> {
+    macro_rules! pick {
+        ($f:ident) => {
+            match (func, quant) {
+                (CompareFunc::Less, false) => Some($f::<1, false>),
+                (CompareFunc::Less, true) => Some($f::<1, true>),
+                (CompareFunc::Lequal, false) => Some($f::<3, false>),
+                (CompareFunc::Lequal, true) => Some($f::<3, true>),
+                _ => None,
+            }
+        };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        return pick!(fused_flat_avx2);
+    }
+    let _ = avx2;
+    pick!(fused_flat)
 }
 
 /// The depth stage instance for `func` and the write mask.

@@ -473,3 +473,67 @@ fn rgb565_and_rgb_buffers_quantise_writes() {
     one_pixel(&st, &mut fb, &flat([1.0; 4], 0.5), FragmentInputs::default());
     assert_eq!(unpack_rgba(fb.color[0]), [255; 4]);
 }
+
+/// Flat-shaded perspective triangles (every vertex carries the provoking colour, 1/w
+/// varies): the constant-colour fused variant (taken when `flat.rs` proves the colour
+/// constant) gives the pixels of the general path, which shades every fragment. Colours on
+/// and near unorm8 rounding ties are included, so the refusals are exercised too.
+#[test]
+fn constant_colour_triangles_match_general_path() {
+    use crate::raster::triangle::{rasterize, TriParams};
+    use crate::raster::{ClipRect, WinVertex};
+    let mut rng = Rng(0xF1A7_C0DE);
+    let (mut flat_tris, mut refused) = (0, 0);
+    let clip = ClipRect { x0: 0, y0: 0, x1: W as i32, y1: H as i32 };
+    for case in 0..300 {
+        let mut st = State::default();
+        st.enables.depth_test = true;
+        st.depth.func = if rng.bool() { CompareFunc::Less } else { CompareFunc::Lequal };
+        let inp = FragmentInputs { color_sum: case % 3 == 0 };
+        let mut fb0 = filled_fb(&mut rng, cfg());
+        if case % 4 == 0 {
+            use crate::framebuffer::ColorFormat;
+            fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
+        }
+        let colour = |r: &mut Rng| match r.below(12) {
+            // On a tie (k + ½)/255, a few ulps off one, or anywhere (also outside [0, 1]).
+            0 => (r.below(255) as f32 + 0.5) / 255.0,
+            1 => f32::from_bits(((r.below(255) as f32 + 0.5) / 255.0).to_bits().wrapping_add(r.below(9) as u32).wrapping_sub(4)),
+            _ => r.f(-0.1, 1.1),
+        };
+        let tris: Vec<[WinVertex; 3]> = (0..4)
+            .map(|_| {
+                let mut c = [0.0f32; 8];
+                c.iter_mut().for_each(|v| *v = colour(&mut rng));
+                [0, 1, 2].map(|_| {
+                    let mut v = WinVertex { x: rng.f(-10.0, W as f32 + 10.0), y: rng.f(-3.0, H as f32 + 3.0), z: rng.f(0.0, 1.0), ..Default::default() };
+                    v.inv_w = rng.f(0.3, 1.0);
+                    v.var[..8].copy_from_slice(&c);
+                    v
+                })
+            })
+            .collect();
+        let p = TriParams { n_var: 12, ..Default::default() };
+        let general = FragmentPath::general(&st, &fb0, &inp);
+        let mut want = fb0.clone();
+        for t in &tris {
+            rasterize(t, &p, &clip, &mut FragmentSink::new(&general, &mut want));
+        }
+        for path in [FragmentPath::new(&st, &fb0, &inp), FragmentPath::new_sse2(&st, &fb0, &inp)] {
+            assert!(path.flat_spec().is_some(), "{}", path.describe());
+            let mut got = fb0.clone();
+            for t in &tris {
+                let planes = crate::raster::triangle::triangle_planes(t, &p);
+                match path.flat_color(&planes, (0, 0, W as i32 - 1, H as i32 - 1)) {
+                    Some(_) => flat_tris += 1,
+                    None => refused += 1,
+                }
+                rasterize(t, &p, &clip, &mut FragmentSink::new(&path, &mut got));
+            }
+            assert_eq!(got.color, want.color, "case {case}: {}", path.describe());
+            assert_eq!(got.depth, want.depth, "case {case}: {}", path.describe());
+        }
+    }
+    // Most triangles take the constant path; the ties are refused.
+    assert!(flat_tris > 900 && refused > 300, "{flat_tris} constant, {refused} refused");
+}

@@ -113,11 +113,33 @@ impl TnlSetup {
     }
 
     /// Transform and light `input`, replacing the contents of `out`.
+    ///
+    /// Vertex reuse: a vertex's result depends only on its inputs, and indexed draws (and
+    /// meshes drawn as triangle lists) repeat vertices. With lighting on — where the work
+    /// is — a small direct-mapped cache keyed by the input's bits gives a repeated vertex a
+    /// copy of the first one's result: the same bits as computing it again.
     pub fn run(&self, _st: &State, input: &[VertexIn], out: &mut Vec<ClipVertex>) {
         out.clear();
         out.reserve(input.len());
-        for v in input {
-            out.push(self.vertex(v));
+        if self.light.is_none() || input.len() < 6 {
+            for v in input {
+                out.push(self.vertex(v));
+            }
+            return;
+        }
+        const SLOTS: usize = 128;
+        // Index into `input` / `out` of the vertex last stored in each slot.
+        let mut slot = [u32::MAX; SLOTS];
+        for (i, v) in input.iter().enumerate() {
+            let h = vertex_hash(v) as usize % SLOTS;
+            let j = slot[h] as usize;
+            if j < i && same_bits(&input[j], v) {
+                let cv = out[j];
+                out.push(cv);
+            } else {
+                slot[h] = i as u32;
+                out.push(self.vertex(v));
+            }
         }
     }
 
@@ -153,6 +175,25 @@ impl TnlSetup {
         self.tex.apply(v, eye, normal, &mut a[slot::TEX..slot::COUNT]);
         cv
     }
+}
+
+/// Whether `a` and `b` have the same bits in every input of [`TnlSetup::vertex`] (floats
+/// compared as bits: -0 ≠ +0 and a NaN equals itself, so equal means identical computations).
+/// The position comes first: different vertices differ there almost always.
+#[inline]
+fn same_bits(a: &VertexIn, b: &VertexIn) -> bool {
+    let eq = |x: &[f32], y: &[f32]| x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+    eq(&a.pos, &b.pos)
+        && eq(&a.normal, &b.normal)
+        && eq(&a.color, &b.color)
+        && a.tex.iter().zip(&b.tex).all(|(p, q)| eq(p, q))
+        && a.edge == b.edge
+}
+
+/// Slot hash of a vertex: its position and normal bits, FNV-style.
+#[inline]
+fn vertex_hash(v: &VertexIn) -> u32 {
+    v.pos.iter().chain(&v.normal).fold(0x811C_9DC5u32, |h, x| (h ^ x.to_bits()).wrapping_mul(0x0100_0193))
 }
 
 #[cfg(test)]
@@ -201,6 +242,34 @@ mod tests {
         assert_eq!(&v.attr[slot::TEX + 4..slot::TEX + 8], &[5.0, 6.0, 7.0, 8.0]);
         assert!(!v.edge);
         assert!(!t.lit());
+    }
+
+    /// Repeated vertices (as indexed draws give) are served from the reuse cache: the
+    /// results equal vertex-by-vertex computation bit for bit, -0/+0 and NaN included.
+    #[test]
+    fn reused_vertices_match_computed_ones() {
+        let mut st = State::default();
+        st.enables.lighting = true;
+        st.enables.light[0] = true;
+        let mv = Mat4::from_rotation_x(0.3) * Mat4::from_translation(Vec3::new(0.1, 0.0, -4.0));
+        let t = TnlSetup::new(&st, &mv, &crate::matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap());
+        let mut base: Vec<VertexIn> = (0..40).map(|i| {
+            let mut v = vert([i as f32 * 0.1, (i * 7 % 5) as f32 * 0.2, 0.3, 1.0]);
+            v.normal = [0.0, (i as f32).sin(), (i as f32).cos()];
+            v
+        }).collect();
+        base[3].pos[2] = -0.0;
+        base[4].pos[2] = 0.0;
+        base[5].normal[0] = f32::NAN;
+        let input: Vec<VertexIn> = (0..600).map(|k| base[(k * 13 + k / 7) % base.len()]).collect();
+        let mut got = Vec::new();
+        t.run(&st, &input, &mut got);
+        let want: Vec<ClipVertex> = input.iter().map(|v| t.vertex(v)).collect();
+        let bits = |c: &ClipVertex| (c.clip.map(f32::to_bits), c.user.map(f32::to_bits), c.attr.map(f32::to_bits), c.edge);
+        assert_eq!(got.len(), want.len());
+        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(bits(g), bits(w), "vertex {i}");
+        }
     }
 
     #[test]

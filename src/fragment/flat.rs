@@ -1,0 +1,159 @@
+//! Constant-colour primitives: proving, once per triangle, that every fragment gets the same
+//! RGBA8 colour, so that the fused opaque path can skip 1/w and the colour planes.
+//!
+//! ## Why a proof and not "the shade model is flat"
+//! A flat-shaded triangle's vertices all carry the provoking colour c, but its colour planes
+//! hold c/w (perspective-correct interpolation, §3.5.1), and the shade stage computes
+//! (C(x, y) · 1/W(x, y)) in f32 per pixel: c up to a few ulps, not c. Writing unorm8(c)
+//! instead would change a pixel whenever c·255 lies within those ulps of a rounding tie. So
+//! instead of assuming, [`constant_color`] bounds the f32 result over the triangle's pixel
+//! rectangle and returns the colour only when the whole interval quantises to one value per
+//! channel; otherwise the primitive takes the per-pixel path. Pixels never change; it also
+//! catches smooth triangles whose colours happen to be equal.
+//!
+//! ## The bound, per channel (u = 2⁻²⁴, the f32 unit roundoff)
+//! - The planes' real values C_r = a·x + b·y + c, W_r (f32 coefficients, exact arithmetic)
+//!   are linear; their ratio is linear-fractional, monotone along every segment where W_r > 0,
+//!   so over the rectangle of pixel centres its extremes are at the four corners.
+//! - The f32 evaluation fl(fl(a·xc) + fl(fl(b·yc) + c)) is off by at most
+//!   3u·(|a·xc| + |b·yc| + |c|) (we use 4u, plus an absolute term for underflow), at most
+//!   3u·(|a|·max|xc| + |b|·max|yc| + |c|) over the rectangle.
+//! - Then |C/W − C_r/W_r| ≤ (E_C + |r|·E_W) / (W_min − E_W), and the two roundings of
+//!   C · fl(1/W) add 2u relatively (we use 3u); the colour sum adds one more rounding.
+//! - unorm8 (clamp, ×255, round) is monotone, so equal results at the interval's ends mean
+//!   one result for every value in it.
+//!
+//! The texturing hook is a no-op today; when it is not, a textured path must not use this.
+
+use super::convert::unorm8;
+use crate::framebuffer::pack_rgba;
+use crate::raster::{var, Plane, Planes};
+
+const U: f64 = 1.0 / 16_777_216.0;
+
+/// Real-valued plane at a pixel centre.
+#[inline]
+fn at(p: &Plane, x: f64, y: f64) -> f64 {
+    p.a as f64 * x + p.b as f64 * y + p.c as f64
+}
+
+/// The bound on the error of the plane's f32 evaluation at every pixel centre with
+/// |xc| ≤ `mx`, |yc| ≤ `my`.
+#[inline]
+fn err(p: &Plane, mx: f64, my: f64) -> f64 {
+    4.0 * U * ((p.a as f64).abs() * mx + (p.b as f64).abs() * my + (p.c as f64).abs()) + 1e-36
+}
+
+/// 1/w at the corners of the pixel-centre rectangle: the real plane value's reciprocal at
+/// each corner, the largest error bound E_W and the smallest value W_min.
+struct WCorners {
+    inv: [f64; 4],
+    e_w: f64,
+    w_min: f64,
+}
+
+/// Over the bounding rectangle, not the triangle: W may reach 0 beyond the triangle when
+/// 1/w varies a lot, and such primitives are refused (they take the per-pixel path).
+fn w_corners(w: &Plane, corners: &[(f64, f64); 4], m: (f64, f64)) -> Option<WCorners> {
+    let mut wc = WCorners { inv: [0.0; 4], e_w: err(w, m.0, m.1), w_min: f64::INFINITY };
+    for (k, &(x, y)) in corners.iter().enumerate() {
+        let wv = at(w, x, y);
+        if !(wv > 0.0 && wv.is_finite()) {
+            return None;
+        }
+        wc.inv[k] = 1.0 / wv;
+        wc.w_min = wc.w_min.min(wv);
+    }
+    // Keep W well away from 0 (the bound below needs W − E_W > 0; ½ leaves no doubt).
+    (wc.e_w < 0.5 * wc.w_min).then_some(wc)
+}
+
+/// The interval holding the f32 value fl(P · fl(1/W)) at every pixel centre of the
+/// rectangle, or None when anything is not finite.
+fn ratio_range(p: &Plane, w: &WCorners, corners: &[(f64, f64); 4], m: (f64, f64)) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (k, &(x, y)) in corners.iter().enumerate() {
+        // P·(1/W) in f64 instead of P/W: off by 2⁻⁵², inside the 1e-12 slack below.
+        let r = at(p, x, y) * w.inv[k];
+        lo = lo.min(r);
+        hi = hi.max(r);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let r = lo.abs().max(hi.abs());
+    let d = (err(p, m.0, m.1) + r * w.e_w) / (w.w_min - w.e_w);
+    let slack = d + 3.0 * U * (r + d) + 1e-12 * r;
+    Some((lo - slack, hi + slack))
+}
+
+/// `v` as f32, rounded down (`up` false) or up, so that the interval stays inside.
+fn to_f32(v: f64, up: bool) -> f32 {
+    let f = v as f32;
+    match (up, (f as f64) < v, (f as f64) > v) {
+        (true, true, _) => f.next_up(),
+        (false, _, true) => f.next_down(),
+        _ => f,
+    }
+}
+
+/// The packed RGBA8 colour every pixel centre of `bounds` (inclusive pixel rectangle, as
+/// `edge::pixel_bounds` gives) gets from the shade stage without fog or textures, with the
+/// colour sum when `spec` — or None when it is not provably one colour.
+pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
+    let (x0, y0, x1, y1) = bounds;
+    let (xa, xb) = (x0 as f64 + 0.5, x1 as f64 + 0.5);
+    let (ya, yb) = (y0 as f64 + 0.5, y1 as f64 + 0.5);
+    // Beyond 2^23 the pixel-centre coordinates are not exact in f32.
+    if xa.abs().max(xb.abs()).max(ya.abs()).max(yb.abs()) >= 4_194_304.0 {
+        return None;
+    }
+    let corners = [(xa, ya), (xb, ya), (xa, yb), (xb, yb)];
+    let m = (xa.abs().max(xb.abs()), ya.abs().max(yb.abs()));
+    let w = w_corners(&p.inv_w, &corners, m)?;
+    let mut out = [0u8; 4];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (mut lo, mut hi) = ratio_range(&p.var[var::COLOR + i], &w, &corners, m)?;
+        if spec && i < 3 {
+            let (slo, shi) = ratio_range(&p.var[var::SPEC + i], &w, &corners, m)?;
+            let m = lo.abs().max(hi.abs()) + slo.abs().max(shi.abs());
+            lo = lo + slo - 2.0 * U * m;
+            hi = hi + shi + 2.0 * U * m;
+        }
+        let (a, b) = (unorm8(to_f32(lo, false)), unorm8(to_f32(hi, true)));
+        if a != b {
+            return None;
+        }
+        *o = a;
+    }
+    Some(pack_rgba(out))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn planes(c: f32, w: [f32; 3]) -> Planes {
+        use crate::raster::triangle::{triangle_planes, TriParams};
+        use crate::raster::WinVertex;
+        let mut v = [(3.0, 2.0), (60.0, 9.0), (20.0, 50.0)].map(|(x, y)| WinVertex { x, y, ..Default::default() });
+        for (k, vv) in v.iter_mut().enumerate() {
+            vv.inv_w = w[k];
+            vv.var[..4].fill(c);
+        }
+        triangle_planes(&v, &TriParams { n_var: 12, ..Default::default() })
+    }
+
+    #[test]
+    fn flat_perspective_colour_is_found_and_ties_are_refused() {
+        let b = (3, 2, 60, 50);
+        let p = planes(0.2, [1.0, 0.6, 0.4]);
+        assert_eq!(constant_color(&p, b, false), Some(pack_rgba([unorm8(0.2); 4])));
+        // 0.5/255·(2k+1) sits on a rounding tie: perturbed by ulps, so not provably constant.
+        let tie = 127.5f32 / 255.0;
+        assert_eq!(constant_color(&planes(tie, [1.0, 0.6, 0.4]), b, false), None);
+        // W reaching 0 (here beyond the triangle, in its bounding rectangle) or NaN: refused.
+        assert_eq!(constant_color(&planes(0.3, [1.0, 0.0, 0.05]), b, false), None);
+        assert_eq!(constant_color(&planes(f32::NAN, [1.0, 0.2, 0.05]), b, false), None);
+    }
+}
