@@ -69,7 +69,8 @@ fn w_corners(w: &Plane, corners: &[(f64, f64); 4], m: (f64, f64)) -> Option<WCor
 }
 
 /// The interval holding the f32 value fl(P · fl(1/W)) at every pixel centre of the
-/// rectangle, or None when anything is not finite.
+/// rectangle, or None when anything is not finite ([`ratio_ranges`] does four at once).
+#[cfg(test)]
 fn ratio_range(p: &Plane, w: &WCorners, corners: &[(f64, f64); 4], m: (f64, f64)) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for (k, &(x, y)) in corners.iter().enumerate() {
@@ -100,11 +101,78 @@ fn to_f32(v: f64, up: bool) -> f32 {
 /// The packed RGBA8 colour every pixel centre of `bounds` (inclusive pixel rectangle, as
 /// `edge::pixel_bounds` gives) gets from the shade stage without fog or textures, with the
 /// colour sum when `spec` — or None when it is not provably one colour.
+///
+/// The four channels go through [`ratio_ranges`] side by side (the same operations per
+/// channel as one [`ratio_range`] each, so the same intervals, without a branch per
+/// channel).
 pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
     let (x0, y0, x1, y1) = bounds;
     let (xa, xb) = (x0 as f64 + 0.5, x1 as f64 + 0.5);
     let (ya, yb) = (y0 as f64 + 0.5, y1 as f64 + 0.5);
     // Beyond 2^23 the pixel-centre coordinates are not exact in f32.
+    if xa.abs().max(xb.abs()).max(ya.abs()).max(yb.abs()) >= 4_194_304.0 {
+        return None;
+    }
+    let corners = [(xa, ya), (xb, ya), (xa, yb), (xb, yb)];
+    let m = (xa.abs().max(xb.abs()), ya.abs().max(yb.abs()));
+    let w = w_corners(&p.inv_w, &corners, m)?;
+    let (mut lo, mut hi, ok) = ratio_ranges(&p.var[var::COLOR..var::COLOR + 4], &w, &corners, m);
+    if !ok.iter().all(|&o| o) {
+        return None;
+    }
+    if spec {
+        // The secondary colour's alpha is not added (its slot is computed and ignored).
+        let (slo, shi, sok) = ratio_ranges(&p.var[var::SPEC..var::SPEC + 4], &w, &corners, m);
+        if !sok[..3].iter().all(|&o| o) {
+            return None;
+        }
+        for i in 0..3 {
+            let m = lo[i].abs().max(hi[i].abs()) + slo[i].abs().max(shi[i].abs());
+            lo[i] = lo[i] + slo[i] - 2.0 * U * m;
+            hi[i] = hi[i] + shi[i] + 2.0 * U * m;
+        }
+    }
+    let a: [u8; 4] = std::array::from_fn(|i| unorm8(to_f32(lo[i], false)));
+    let b: [u8; 4] = std::array::from_fn(|i| unorm8(to_f32(hi[i], true)));
+    (a == b).then(|| pack_rgba(a))
+}
+
+/// [`ratio_range`] of four planes at once: (lo, hi, finite) per plane.
+#[inline]
+fn ratio_ranges(p: &[Plane], w: &WCorners, corners: &[(f64, f64); 4], m: (f64, f64)) -> ([f64; 4], [f64; 4], [bool; 4]) {
+    let pa: [f64; 4] = std::array::from_fn(|i| p[i].a as f64);
+    let pb: [f64; 4] = std::array::from_fn(|i| p[i].b as f64);
+    let pc: [f64; 4] = std::array::from_fn(|i| p[i].c as f64);
+    let (mut lo, mut hi) = ([f64::INFINITY; 4], [f64::NEG_INFINITY; 4]);
+    for (k, &(x, y)) in corners.iter().enumerate() {
+        for i in 0..4 {
+            // As `at(p, x, y) * w.inv[k]`.
+            let r = (pa[i] * x + pb[i] * y + pc[i]) * w.inv[k];
+            lo[i] = lo[i].min(r);
+            hi[i] = hi[i].max(r);
+        }
+    }
+    let mut ok = [false; 4];
+    for i in 0..4 {
+        ok[i] = lo[i].is_finite() && hi[i].is_finite();
+        let r = lo[i].abs().max(hi[i].abs());
+        // As `err(p, m.0, m.1)`.
+        let e = 4.0 * U * (pa[i].abs() * m.0 + pb[i].abs() * m.1 + pc[i].abs()) + 1e-36;
+        let d = (e + r * w.e_w) / (w.w_min - w.e_w);
+        let slack = d + 3.0 * U * (r + d) + 1e-12 * r;
+        lo[i] -= slack;
+        hi[i] += slack;
+    }
+    (lo, hi, ok)
+}
+
+/// The single-plane form [`constant_color`] was written with, kept as the reference its
+/// tests compare with.
+#[cfg(test)]
+fn constant_color_ref(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
+    let (x0, y0, x1, y1) = bounds;
+    let (xa, xb) = (x0 as f64 + 0.5, x1 as f64 + 0.5);
+    let (ya, yb) = (y0 as f64 + 0.5, y1 as f64 + 0.5);
     if xa.abs().max(xb.abs()).max(ya.abs()).max(yb.abs()) >= 4_194_304.0 {
         return None;
     }
@@ -155,5 +223,61 @@ mod tests {
         // W reaching 0 (here beyond the triangle, in its bounding rectangle) or NaN: refused.
         assert_eq!(constant_color(&planes(0.3, [1.0, 0.0, 0.05]), b, false), None);
         assert_eq!(constant_color(&planes(f32::NAN, [1.0, 0.2, 0.05]), b, false), None);
+    }
+
+    /// The four-channel form decides exactly as the per-channel reference: random
+    /// triangles' planes (flat and smooth colours, values near rounding ties, secondary
+    /// colour on and off, w from near 0 to large, NaN and huge values, rectangles large and
+    /// small).
+    #[test]
+    fn four_channels_at_once_match_per_channel_reference() {
+        use crate::raster::triangle::{triangle_planes, TriParams};
+        use crate::raster::WinVertex;
+        let mut s = 0x1234_5678_9abc_def1u64;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut found, mut refused) = (0, 0);
+        for i in 0..40_000 {
+            let scale = [4.0, 60.0, 600.0, 5.0e6][i % 4];
+            let mut v = [0; 3].map(|_| WinVertex { x: (rnd() * scale) as f32, y: (rnd() * scale) as f32, ..Default::default() });
+            let flat: [f32; 8] = std::array::from_fn(|_| match (rnd() * 5.0) as u32 {
+                0 => (rnd() * 255.0).round() as f32 / 255.0,
+                1 => ((rnd() * 255.0).floor() as f32 + 0.5) / 255.0,
+                // A few ulps from a tie: decided by how tight the bound is.
+                4 => {
+                    let t = ((rnd() * 255.0).floor() as f32 + 0.5) / 255.0;
+                    f32::from_bits((t.to_bits() as i64 + (rnd() * 129.0) as i64 - 64) as u32)
+                }
+                2 => rnd() as f32,
+                _ => (rnd() * 3.0 - 1.0) as f32,
+            });
+            let smooth = i % 5 == 0;
+            for vv in v.iter_mut() {
+                vv.inv_w = match i % 7 {
+                    0 => (rnd() * 1e-3) as f32,
+                    1 => (rnd() * 100.0) as f32,
+                    _ => (0.2 + rnd()) as f32,
+                };
+                for k in 0..8 {
+                    vv.var[k] = if smooth { rnd() as f32 } else { flat[k] } * vv.inv_w;
+                }
+            }
+            if i % 997 == 0 {
+                v[1].var[(i / 997) % 8] = if i % 2 == 0 { f32::NAN } else { f32::INFINITY };
+            }
+            let p = triangle_planes(&v, &TriParams { n_var: 12, ..Default::default() });
+            let (xs, ys) = (v.map(|v| v.x as i32), v.map(|v| v.y as i32));
+            let b = (*xs.iter().min().unwrap(), *ys.iter().min().unwrap(), *xs.iter().max().unwrap(), *ys.iter().max().unwrap());
+            for spec in [false, true] {
+                let got = constant_color(&p, b, spec);
+                assert_eq!(got, constant_color_ref(&p, b, spec), "{v:?} {b:?} {spec}");
+                if got.is_some() { found += 1 } else { refused += 1 }
+            }
+        }
+        assert!(found > 3_000 && refused > 10_000, "both outcomes occur: {found} {refused}");
     }
 }
