@@ -19,48 +19,28 @@ fn window_pos<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::WindowPos([x, y, z])
 }
 
-/// `name(c0, c1, …)` and `namev(const T *v)`.
-macro_rules! pos {
-    ($f:ident, $fv:ident, $t:ty, $n:literal, [$($a:ident),+], $make:ident) => {
-        #[no_mangle]
-        pub extern "C" fn $f($($a: $t),+) {
-            with_gl(|c| c.submit($make(&[$($a),+])));
-        }
-        /// # Safety
-        /// `v` is NULL (the call is ignored) or points to the components.
-        #[no_mangle]
-        pub unsafe extern "C" fn $fv(v: *const $t) {
-            with_gl(|c| {
-                // SAFETY: the function's contract.
-                if let Some(v) = unsafe { ptr::read::<$t, $n>(v) } {
-                    c.submit($make(&v));
-                }
-            });
-        }
-    };
-}
 
-pos!(glRasterPos2s, glRasterPos2sv, GLshort, 2, [x, y], raster_pos);
-pos!(glRasterPos2i, glRasterPos2iv, GLint, 2, [x, y], raster_pos);
-pos!(glRasterPos2f, glRasterPos2fv, GLfloat, 2, [x, y], raster_pos);
-pos!(glRasterPos2d, glRasterPos2dv, GLdouble, 2, [x, y], raster_pos);
-pos!(glRasterPos3s, glRasterPos3sv, GLshort, 3, [x, y, z], raster_pos);
-pos!(glRasterPos3i, glRasterPos3iv, GLint, 3, [x, y, z], raster_pos);
-pos!(glRasterPos3f, glRasterPos3fv, GLfloat, 3, [x, y, z], raster_pos);
-pos!(glRasterPos3d, glRasterPos3dv, GLdouble, 3, [x, y, z], raster_pos);
-pos!(glRasterPos4s, glRasterPos4sv, GLshort, 4, [x, y, z, w], raster_pos);
-pos!(glRasterPos4i, glRasterPos4iv, GLint, 4, [x, y, z, w], raster_pos);
-pos!(glRasterPos4f, glRasterPos4fv, GLfloat, 4, [x, y, z, w], raster_pos);
-pos!(glRasterPos4d, glRasterPos4dv, GLdouble, 4, [x, y, z, w], raster_pos);
+attr!(glRasterPos2s, glRasterPos2sv, GLshort, 2, [x, y], raster_pos);
+attr!(glRasterPos2i, glRasterPos2iv, GLint, 2, [x, y], raster_pos);
+attr!(glRasterPos2f, glRasterPos2fv, GLfloat, 2, [x, y], raster_pos);
+attr!(glRasterPos2d, glRasterPos2dv, GLdouble, 2, [x, y], raster_pos);
+attr!(glRasterPos3s, glRasterPos3sv, GLshort, 3, [x, y, z], raster_pos);
+attr!(glRasterPos3i, glRasterPos3iv, GLint, 3, [x, y, z], raster_pos);
+attr!(glRasterPos3f, glRasterPos3fv, GLfloat, 3, [x, y, z], raster_pos);
+attr!(glRasterPos3d, glRasterPos3dv, GLdouble, 3, [x, y, z], raster_pos);
+attr!(glRasterPos4s, glRasterPos4sv, GLshort, 4, [x, y, z, w], raster_pos);
+attr!(glRasterPos4i, glRasterPos4iv, GLint, 4, [x, y, z, w], raster_pos);
+attr!(glRasterPos4f, glRasterPos4fv, GLfloat, 4, [x, y, z, w], raster_pos);
+attr!(glRasterPos4d, glRasterPos4dv, GLdouble, 4, [x, y, z, w], raster_pos);
 
-pos!(glWindowPos2s, glWindowPos2sv, GLshort, 2, [x, y], window_pos);
-pos!(glWindowPos2i, glWindowPos2iv, GLint, 2, [x, y], window_pos);
-pos!(glWindowPos2f, glWindowPos2fv, GLfloat, 2, [x, y], window_pos);
-pos!(glWindowPos2d, glWindowPos2dv, GLdouble, 2, [x, y], window_pos);
-pos!(glWindowPos3s, glWindowPos3sv, GLshort, 3, [x, y, z], window_pos);
-pos!(glWindowPos3i, glWindowPos3iv, GLint, 3, [x, y, z], window_pos);
-pos!(glWindowPos3f, glWindowPos3fv, GLfloat, 3, [x, y, z], window_pos);
-pos!(glWindowPos3d, glWindowPos3dv, GLdouble, 3, [x, y, z], window_pos);
+attr!(glWindowPos2s, glWindowPos2sv, GLshort, 2, [x, y], window_pos);
+attr!(glWindowPos2i, glWindowPos2iv, GLint, 2, [x, y], window_pos);
+attr!(glWindowPos2f, glWindowPos2fv, GLfloat, 2, [x, y], window_pos);
+attr!(glWindowPos2d, glWindowPos2dv, GLdouble, 2, [x, y], window_pos);
+attr!(glWindowPos3s, glWindowPos3sv, GLshort, 3, [x, y, z], window_pos);
+attr!(glWindowPos3i, glWindowPos3iv, GLint, 3, [x, y, z], window_pos);
+attr!(glWindowPos3f, glWindowPos3fv, GLfloat, 3, [x, y, z], window_pos);
+attr!(glWindowPos3d, glWindowPos3dv, GLdouble, 3, [x, y, z], window_pos);
 
 /// # Safety
 /// `bitmap` is NULL or holds the bitmap as laid out by the GL_UNPACK_* state (§3.6.1,

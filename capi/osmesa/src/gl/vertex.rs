@@ -28,26 +28,6 @@ fn tex0<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::TexCoord(gl::TEXTURE0, ptr::raw(v, ORIGIN))
 }
 
-/// `name(c0, c1, …)` and `namev(const T *v)` of one attribute.
-macro_rules! attr {
-    ($f:ident, $fv:ident, $t:ty, $n:literal, [$($a:ident),+], $make:ident) => {
-        #[no_mangle]
-        pub extern "C" fn $f($($a: $t),+) {
-            with_gl(|c| c.submit($make(&[$($a),+])));
-        }
-        /// # Safety
-        /// `v` is NULL (the call is ignored) or points to the components.
-        #[no_mangle]
-        pub unsafe extern "C" fn $fv(v: *const $t) {
-            with_gl(|c| {
-                // SAFETY: the function's contract.
-                if let Some(v) = unsafe { ptr::read::<$t, $n>(v) } {
-                    c.submit($make(&v));
-                }
-            });
-        }
-    };
-}
 
 /// glMultiTexCoord{n}{t}[v] and the ARB aliases.
 macro_rules! mtex {
