@@ -24,6 +24,9 @@
 #[path = "support/harness.rs"]
 mod harness;
 
+/// This file's folder under target/ (libraries, binaries, pictures).
+const OUT_SUBDIR: &str = "glut-effects";
+
 use glemu_rig::compare::compare;
 use glemu_rig::picture::Picture;
 use harness::*;

@@ -22,355 +22,37 @@
 //! edge pixels whose coverage flips on a rounding difference).
 //! `cargo test -p glemu-glut --test programs -- --nocapture` prints the figures.
 
-use glemu_rig::compare::{compare, write_side_by_side, Diff};
-use glemu_rig::impls::{self, MESA_OSMESA};
+use glemu_rig::compare::{compare, write_side_by_side};
+use harness::*;
 use glemu_rig::picture::Picture;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
-use std::time::{Duration, Instant};
 
-const GOAL_WITHIN2_PCT: f64 = 99.9;
-const GOAL_MEAN_ABS: f64 = 0.25;
+#[path = "support/harness.rs"]
+mod harness;
+
+/// This file's folder under target/ (libraries, binaries, pictures).
+const OUT_SUBDIR: &str = "glut-programs";
+
 /// A picture differing from its background in fewer than this fraction of pixels drew
 /// (nearly) nothing: comparing it would prove nothing.
-const MIN_COVERED: f64 = 0.03;
+const MIN_COVERED_PROGRAMS: f64 = 0.03;
 /// The same for wire shapes: one-pixel lines of a small polyhedron in a 200×200 window
 /// cover about 1 % of it.
 const MIN_COVERED_WIRE: f64 = 0.005;
-const CFLAGS: [&str; 5] = ["-std=c89", "-pedantic", "-Wall", "-Wextra", "-Werror"];
-const RUN_TIMEOUT: Duration = Duration::from_secs(120);
-
-fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .expect("repo root")
-}
-
-fn exe() -> PathBuf {
-    std::env::current_exe().expect("current_exe")
-}
-
-fn out_dir() -> PathBuf {
-    impls::target_dir(&exe()).join("glut-programs")
-}
-
-fn must<T>(r: Result<T, String>) -> T {
-    r.unwrap_or_else(|e| panic!("{e}"))
-}
-
-/// Newest non-symlink `libglut.so` in target/<profile>/ or its deps/.
-fn find_libglut(profile: &Path) -> Result<PathBuf, String> {
-    let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
-    for dir in [profile.to_path_buf(), profile.join("deps")] {
-        for e in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
-            let name = e.file_name().to_string_lossy().into_owned();
-            let is_lib =
-                name == "libglut.so" || (name.starts_with("libglut-") && name.ends_with(".so"));
-            if !is_lib || e.path().is_symlink() {
-                continue;
-            }
-            let t = e
-                .metadata()
-                .and_then(|m| m.modified())
-                .unwrap_or(std::time::UNIX_EPOCH);
-            if best.as_ref().is_none_or(|(bt, _)| t > *bt) {
-                best = Some((t, e.path()));
-            }
-        }
-    }
-    best.map(|(_, p)| p).ok_or_else(|| {
-        format!(
-            "libglut.so not found in {} (cargo build -p glemu-glut)",
-            profile.display()
-        )
-    })
-}
-
-fn link_all(dir: &Path, target: &Path, names: &[&str]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for name in names {
-        let link = dir.join(name);
-        if std::fs::read_link(&link).is_ok_and(|t| t == target) {
-            continue;
-        }
-        let tmp = dir.join(format!(".{name}.{}", std::process::id()));
-        let _ = std::fs::remove_file(&tmp);
-        std::os::unix::fs::symlink(target, &tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
-        std::fs::rename(&tmp, &link).map_err(|e| format!("{}: {e}", link.display()))?;
-    }
-    Ok(())
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-enum Lib {
-    Glemu,
-    Llvmpipe,
-}
-
-impl Lib {
-    fn name(self) -> &'static str {
-        match self {
-            Lib::Glemu => "glemu",
-            Lib::Llvmpipe => "llvmpipe",
-        }
-    }
-}
-
-/// The two library folders, made once per test process.
-fn lib_dir(lib: Lib) -> Result<PathBuf, String> {
-    static DIRS: Mutex<Option<Result<(PathBuf, PathBuf), String>>> = Mutex::new(None);
-    let mut g = DIRS.lock().unwrap_or_else(|e| e.into_inner());
-    let dirs = g.get_or_insert_with(|| {
-        let profile = impls::profile_dir(&exe());
-        let glut = find_libglut(&profile)?
-            .canonicalize()
-            .map_err(|e| e.to_string())?;
-        let osmesa = impls::find_glemu_so(&profile)?
-            .canonicalize()
-            .map_err(|e| e.to_string())?;
-        let glemu = out_dir().join("glemu-lib");
-        let mesa = out_dir().join("mesa-lib");
-        // libglut.so.3.12: the soname of Debian 12's freeglut, which binaries built against
-        // it record.
-        link_all(
-            &glemu,
-            &glut,
-            &["libglut.so.3", "libglut.so", "libglut.so.3.12"],
-        )?;
-        link_all(
-            &glemu,
-            &osmesa,
-            &[
-                "libOSMesa.so.8",
-                "libOSMesa.so",
-                "libGL.so.1",
-                "libGL.so",
-                "libOpenGL.so.0",
-            ],
-        )?;
-        link_all(&mesa, &glut, &["libglut.so.3", "libglut.so.3.12"])?;
-        link_all(
-            &mesa,
-            Path::new(MESA_OSMESA),
-            &["libGL.so.1", "libOpenGL.so.0"],
-        )?;
-        Ok((glemu, mesa))
-    });
-    let (glemu, mesa) = dirs.clone()?;
-    Ok(match lib {
-        Lib::Glemu => glemu,
-        Lib::Llvmpipe => mesa,
-    })
-}
-
-fn cc() -> String {
-    std::env::var("CC").unwrap_or_else(|_| "cc".to_string())
-}
-
-fn run_tool(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let out = cmd
-        .output()
-        .map_err(|e| format!("{what}: cannot run {cmd:?}: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{what} failed ({}):\n{cmd:?}\n{}{}",
-            out.status,
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(())
-}
-
-/// Compiles and links examples/glut/<prog>.c once per test process, checking from the
-/// compiler's dependency list that our GL/glut.h and GL/gl.h were the headers read.
-fn binary(prog: &str) -> Result<PathBuf, String> {
-    static BUILT: Mutex<Option<HashMap<String, Result<PathBuf, String>>>> = Mutex::new(None);
-    let mut g = BUILT.lock().unwrap_or_else(|e| e.into_inner());
-    let cache = g.get_or_insert_with(HashMap::new);
-    if let Some(r) = cache.get(prog) {
-        return r.clone();
-    }
-    let r = (|| {
-        let bin_dir = out_dir().join("bin");
-        std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
-        let bin = bin_dir.join(prog);
-        let tmp = bin_dir.join(format!(".{prog}.{}", std::process::id()));
-        let dep = bin_dir.join(format!("{prog}.d"));
-        let src = repo_root().join("examples/glut").join(format!("{prog}.c"));
-        let mut cmd = Command::new(cc());
-        cmd.args(CFLAGS)
-            .arg(&src)
-            .arg(format!("-I{}", repo_root().join("include").display()))
-            .arg("-MD")
-            .arg("-MF")
-            .arg(&dep)
-            .arg(format!("-L{}", lib_dir(Lib::Glemu)?.display()))
-            .args(["-lglut", "-lGLU", "-lGL", "-lm", "-o"])
-            .arg(&tmp);
-        run_tool(&mut cmd, &format!("building {prog}.c"))?;
-        let deps = std::fs::read_to_string(&dep).map_err(|e| e.to_string())?;
-        for h in ["glut.h", "gl.h"] {
-            let ours = repo_root().join("include/GL").join(h).display().to_string();
-            if !deps.contains(&ours) || deps.contains(&format!("/usr/include/GL/{h}")) {
-                return Err(format!(
-                    "{prog}.c did not read {ours} alone; dependencies:\n{deps}"
-                ));
-            }
-        }
-        std::fs::rename(&tmp, &bin).map_err(|e| e.to_string())?;
-        Ok(bin)
-    })();
-    cache.insert(prog.to_string(), r.clone());
-    r
-}
-
-struct Run {
-    stderr: String,
-}
-
-/// Runs `bin args` on `lib` with the extra environment `env` (GLEMU_GLUT_OUT is set by the
-/// caller); checks exit status 0 and the renderer.
-fn run(
-    prog: &str,
-    args: &[&str],
-    lib: Lib,
-    env: &[(&str, String)],
-    cwd: Option<&Path>,
-) -> Result<Run, String> {
-    run_bin(&binary(prog)?, prog, args, lib, env, cwd)
-}
-
-fn run_bin(
-    bin: &Path,
-    prog: &str,
-    args: &[&str],
-    lib: Lib,
-    env: &[(&str, String)],
-    cwd: Option<&Path>,
-) -> Result<Run, String> {
-    let mut cmd = Command::new(bin);
-    cmd.args(args)
-        .env_remove("LD_LIBRARY_PATH")
-        .env_remove("LD_PRELOAD")
-        .env_remove("GALLIUM_DRIVER")
-        .env_remove("GLEMU_GLUT_FRAMES")
-        .env_remove("GLEMU_GLUT_OUT")
-        .env_remove("GLEMU_GLUT_KEYS")
-        .env_remove("GLEMU_GLUT_FRAME_MS")
-        .env("LD_LIBRARY_PATH", lib_dir(lib)?);
-    if lib == Lib::Llvmpipe {
-        cmd.env("GALLIUM_DRIVER", "llvmpipe");
-    }
-    for (k, v) in env {
-        cmd.env(k, v);
-    }
-    if let Some(d) = cwd {
-        cmd.current_dir(d);
-    }
-    cmd.stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let what = format!("{prog} {args:?} on {}", lib.name());
-    let mut child = cmd.spawn().map_err(|e| format!("{what}: spawn: {e}"))?;
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait().map_err(|e| e.to_string())? {
-            Some(s) => break s,
-            None if start.elapsed() > RUN_TIMEOUT => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!("{what}: timed out"));
-            }
-            None => std::thread::sleep(Duration::from_millis(5)),
-        }
-    };
-    let out = child.wait_with_output().map_err(|e| e.to_string())?;
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    if !status.success() {
-        return Err(format!("{what}: exit {status}:\n{stderr}"));
-    }
-    let renderer = stderr
-        .lines()
-        .find_map(|l| l.strip_prefix("renderer: "))
-        .ok_or_else(|| format!("{what}: no `renderer:` line:\n{stderr}"))?;
-    let ok = match lib {
-        Lib::Glemu => renderer.contains("glemu"),
-        Lib::Llvmpipe => renderer.contains("llvmpipe") && !renderer.contains("glemu"),
-    };
-    if !ok {
-        return Err(format!(
-            "{what}: loaded the wrong GL: GL_RENDERER {renderer:?}"
-        ));
-    }
-    Ok(Run { stderr })
-}
-
-fn picture_path(label: &str) -> PathBuf {
-    out_dir().join("out").join(format!("{label}.png"))
-}
-
-/// Runs `prog` on `lib`, one frame, and loads its picture.
-fn render(prog: &str, args: &[&str], lib: Lib, label: &str) -> Result<(Picture, Run), String> {
-    let path = picture_path(&format!("{label}-{}", lib.name()));
-    let _ = std::fs::remove_file(&path);
-    let r = run(
-        prog,
-        args,
-        lib,
-        &[("GLEMU_GLUT_OUT", path.display().to_string())],
-        None,
-    )?;
-    Ok((Picture::load_png(&path)?, r))
-}
-
-fn figures(d: &Diff) -> String {
-    format!(
-        "{:.3}% within ±2, mean {:.4}/255, max {}, {} pixels off by >8",
-        d.within2_pct, d.mean_abs, d.max, d.over8
-    )
-}
-
-/// Fraction of pixels that differ from the top-left pixel (the clear colour).
-fn covered(p: &Picture) -> f64 {
-    let bg = p.pixel(0, 0);
-    let n = p.rgba.chunks_exact(4).filter(|px| *px != bg).count();
-    n as f64 / (p.width as f64 * p.height as f64)
-}
 
 /// glemu's picture must meet the goal against llvmpipe's, which must show a drawn scene.
-fn check_pair(label: &str, ours: &Picture, mesa: &Picture) {
-    let c = covered(mesa);
-    let min = if label.contains("wire") {
-        MIN_COVERED_WIRE
-    } else {
-        MIN_COVERED
-    };
-    assert!(
-        c > min,
-        "{label}: llvmpipe picture covers only {:.1}% of pixels",
-        100.0 * c
-    );
-    let d = compare(ours, mesa).unwrap_or_else(|e| panic!("{label}: {e}"));
-    println!("{label}: glemu vs llvmpipe: {}", figures(&d));
-    if d.within2_pct < GOAL_WITHIN2_PCT || d.mean_abs > GOAL_MEAN_ABS {
-        let path = out_dir().join(format!("{label}-vs-llvmpipe.png"));
-        write_side_by_side(ours, mesa, &path).expect("write difference picture");
-        panic!(
-            "{label} misses the goal (≥{GOAL_WITHIN2_PCT}% within ±2, mean ≤{GOAL_MEAN_ABS}/255): {}; see {}",
-            figures(&d),
-            path.display()
-        );
-    }
+fn check_program_pair(label: &str, ours: &Picture, mesa: &Picture) {
+    let min = if label.contains("wire") { MIN_COVERED_WIRE } else { MIN_COVERED_PROGRAMS };
+    check_pair_min(label, ours, mesa, min);
 }
 
 fn compare_program(prog: &str, args: &[&str], label: &str) {
-    let (mesa, _) = must(render(prog, args, Lib::Llvmpipe, label));
-    let (ours, _) = must(render(prog, args, Lib::Glemu, label));
-    check_pair(label, &ours, &mesa);
+    let (mesa, _) = must(render(prog, args, Lib::Llvmpipe, &[], label));
+    let (ours, _) = must(render(prog, args, Lib::Glemu, &[], label));
+    check_program_pair(label, &ours, &mesa);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -442,8 +124,8 @@ fn lit_spheres_match_mesa() {
 #[test]
 fn exit_from_display_leaves_the_frame() {
     for lib in [Lib::Glemu, Lib::Llvmpipe] {
-        let (normal, _) = must(render("glut_lit", &[], lib, "glut_lit-normal"));
-        let (exited, _) = must(render("glut_lit", &["exit"], lib, "glut_lit-exit"));
+        let (normal, _) = must(render("glut_lit", &[], lib, &[], "glut_lit-normal"));
+        let (exited, _) = must(render("glut_lit", &["exit"], lib, &[], "glut_lit-exit"));
         let d = compare(&exited, &normal).unwrap();
         assert!(
             d.identical(),
@@ -517,7 +199,7 @@ fn scripted_input_drives_frames_on_both() {
             ("GLEMU_GLUT_KEYS", script.to_string()),
             ("GLEMU_GLUT_FRAMES", "8".to_string()),
         ];
-        let r = must(run(
+        let r = must(run_in(
             "glut_keys",
             &["-geometry", "160x120+3+4", "extra"],
             lib,
@@ -565,7 +247,7 @@ fn scripted_input_drives_frames_on_both() {
         .zip(&pictures[&Lib::Llvmpipe])
         .enumerate()
     {
-        check_pair(&format!("glut_keys frame {k}"), ours, mesa);
+        check_program_pair(&format!("glut_keys frame {k}"), ours, mesa);
     }
 }
 
@@ -576,17 +258,17 @@ fn defaults_size_and_file_name() {
     let dir = out_dir().join("cwd-defaults");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    must(run("glut_keys", &[], Lib::Glemu, &[], Some(&dir)));
+    must(run_in("glut_keys", &[], Lib::Glemu, &[], Some(&dir)));
     let p = must(Picture::load_png(&dir.join("glut_keys.png")));
     assert_eq!((p.width, p.height), (300, 300));
-    assert!(covered(&p) > MIN_COVERED);
+    assert!(covered(&p) > MIN_COVERED_PROGRAMS);
 }
 
 /// Bitmap text is drawn with glBitmap at glRasterPos2i: the text shows on Mesa (in both fonts'
 /// rows), and glemu's frame matches Mesa's.
 #[test]
 fn bitmap_text_matches_mesa() {
-    let (mesa, r) = must(render("glut_text", &[], Lib::Llvmpipe, "glut_text"));
+    let (mesa, r) = must(render("glut_text", &[], Lib::Llvmpipe, &[], "glut_text"));
     assert!(
         r.stderr
             .contains("8x13 width 8 height 14 length 40; stroke width 105"),
@@ -603,7 +285,7 @@ fn bitmap_text_matches_mesa() {
     // Rows are top-down: the 8×13 line stands at y = 60 (row 39 from the top), the 9×15 one at 30.
     assert!(ink_rows(&mesa, 27, 41) > 100, "no 8x13 text on llvmpipe");
     assert!(ink_rows(&mesa, 55, 74) > 100, "no 9x15 text on llvmpipe");
-    let (ours, r) = must(render("glut_text", &[], Lib::Glemu, "glut_text"));
+    let (ours, r) = must(render("glut_text", &[], Lib::Glemu, &[], "glut_text"));
     assert!(
         r.stderr
             .contains("8x13 width 8 height 14 length 40; stroke width 105"),
@@ -613,7 +295,7 @@ fn bitmap_text_matches_mesa() {
     assert_eq!((ours.width, ours.height), (200, 100));
     assert!(ink_rows(&ours, 27, 41) > 100, "no 8x13 text on glemu");
     assert!(ink_rows(&ours, 55, 74) > 100, "no 9x15 text on glemu");
-    check_pair("glut_text", &ours, &mesa);
+    check_program_pair("glut_text", &ours, &mesa);
     // No interpolation is involved (every fragment is the raster colour at an integer
     // position), so nothing but identical pictures is right.
     let d = compare(&ours, &mesa).unwrap();
@@ -769,7 +451,7 @@ fn same_pictures_as_freeglut_on_llvmpipe() {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let label = format!("fg-{prog}-{}", args.join("-"));
         let reference = must(freeglut_render(prog, &args, &label));
-        let (ours, _) = must(render(prog, &args, Lib::Llvmpipe, &label));
+        let (ours, _) = must(render(prog, &args, Lib::Llvmpipe, &[], &label));
         // Our PNGs are RGB (no GLUT_ALPHA): alpha 255, as the PPM read back.
         let d = compare(&ours, &reference).unwrap();
         println!(
@@ -808,7 +490,7 @@ fn freeglut_built_binaries_run_on_our_glut() {
             let env = [("GLEMU_GLUT_OUT", path.display().to_string())];
             must(run_bin(&bin, prog, &args, lib, &env, None));
             let theirs = must(Picture::load_png(&path));
-            let (ours, _) = must(render(prog, &args, lib, &format!("dropin-ref-{prog}")));
+            let (ours, _) = must(render(prog, &args, lib, &[], &format!("dropin-ref-{prog}")));
             let d = compare(&theirs, &ours).unwrap();
             println!(
                 "{label}: freeglut-built vs our-header-built: {}",
@@ -834,7 +516,7 @@ fn windows_keep_their_own_callbacks_and_files() {
             ("GLEMU_GLUT_OUT", pattern.display().to_string()),
             ("GLEMU_GLUT_FRAMES", "10".to_string()),
         ];
-        let r = must(run("glut_windows", &[], lib, &env, None));
+        let r = must(run("glut_windows", &[], lib, &env));
         for line in [
             "menu items 2",
             "windows 1 2 3, current after destroy 0",

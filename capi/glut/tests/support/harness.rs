@@ -1,6 +1,6 @@
-//! Building and running the GLUT C programs of examples/glut/ over glemu and over Mesa, for
-//! tests/effects.rs (the same scheme as tests/programs.rs, in its own folder
-//! target/glut-effects/ so the two test binaries can run at once):
+//! Building and running the GLUT C programs of examples/glut/ over glemu and over Mesa, shared by
+//! tests/programs.rs and tests/effects.rs. Each names its own folder under target/
+//! (`OUT_SUBDIR`: glut-programs/, glut-effects/) so the two test binaries can run at once:
 //! - `glemu-lib/`: libglut.so.3 (and libglut.so) → our libglut; libOSMesa.so.8, libOSMesa.so,
 //!   libGL.so.1, libGL.so and libOpenGL.so.0 → glemu's libOSMesa.so. Programs link here.
 //! - `mesa-lib/`: libglut.so.3 → our libglut; libGL.so.1 and libOpenGL.so.0 → Mesa's
@@ -37,12 +37,13 @@ pub fn repo_root() -> PathBuf {
         .expect("repo root")
 }
 
-fn exe() -> PathBuf {
+pub fn exe() -> PathBuf {
     std::env::current_exe().expect("current_exe")
 }
 
+/// target/<OUT_SUBDIR>/: each test file that includes this module names its own folder.
 pub fn out_dir() -> PathBuf {
-    impls::target_dir(&exe()).join("glut-effects")
+    impls::target_dir(&exe()).join(super::OUT_SUBDIR)
 }
 
 pub fn must<T>(r: Result<T, String>) -> T {
@@ -217,13 +218,29 @@ pub fn plain_binary(prog: &str) -> Result<PathBuf, String> {
     build(prog, true)
 }
 
+/// The strictly built binary of examples/glut/<prog>.c.
+pub fn binary(prog: &str) -> Result<PathBuf, String> {
+    build(prog, false)
+}
+
 pub struct Run {
     pub stderr: String,
 }
 
 /// Runs the strictly built `prog args` on `lib` with the extra environment `env`.
 pub fn run(prog: &str, args: &[&str], lib: Lib, env: &[(&str, String)]) -> Result<Run, String> {
-    run_bin(&build(prog, false)?, prog, args, lib, env)
+    run_bin(&build(prog, false)?, prog, args, lib, env, None)
+}
+
+/// The same in the working directory `cwd` (where a program without GLEMU_GLUT_OUT writes).
+pub fn run_in(
+    prog: &str,
+    args: &[&str],
+    lib: Lib,
+    env: &[(&str, String)],
+    cwd: Option<&Path>,
+) -> Result<Run, String> {
+    run_bin(&build(prog, false)?, prog, args, lib, env, cwd)
 }
 
 /// The same with the plainly built binary.
@@ -233,15 +250,18 @@ pub fn run_plain(
     lib: Lib,
     env: &[(&str, String)],
 ) -> Result<Run, String> {
-    run_bin(&build(prog, true)?, prog, args, lib, env)
+    run_bin(&build(prog, true)?, prog, args, lib, env, None)
 }
 
-fn run_bin(
+/// Runs `bin args` on `lib` with the extra environment `env`; checks exit status 0 and that
+/// GL_RENDERER names the GL asked for.
+pub fn run_bin(
     bin: &Path,
     prog: &str,
     args: &[&str],
     lib: Lib,
     env: &[(&str, String)],
+    cwd: Option<&Path>,
 ) -> Result<Run, String> {
     let mut cmd = Command::new(bin);
     cmd.args(args);
@@ -267,6 +287,9 @@ fn run_bin(
     }
     for (k, v) in env {
         cmd.env(k, v);
+    }
+    if let Some(d) = cwd {
+        cmd.current_dir(d);
     }
     cmd.stdin(Stdio::null())
         .stdout(Stdio::piped())
@@ -343,9 +366,14 @@ pub fn covered(p: &Picture) -> f64 {
 
 /// glemu's picture must meet the goal against llvmpipe's, which must show a drawn scene.
 pub fn check_pair(label: &str, ours: &Picture, mesa: &Picture) -> Diff {
+    check_pair_min(label, ours, mesa, MIN_COVERED)
+}
+
+/// [`check_pair`] with the least fraction `min` of pixels llvmpipe's picture must cover.
+pub fn check_pair_min(label: &str, ours: &Picture, mesa: &Picture, min: f64) -> Diff {
     let c = covered(mesa);
     assert!(
-        c > MIN_COVERED,
+        c > min,
         "{label}: llvmpipe picture covers only {:.1}% of pixels",
         100.0 * c
     );
