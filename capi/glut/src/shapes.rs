@@ -613,18 +613,25 @@ pub fn cone(base: f32, height: f32, slices: i32, stacks: i32, wire: bool) {
         );
     } else {
         let mut idx: Vec<u16> = Vec::with_capacity((sl + 1) * 2 * (st + 1));
-        for j in 0..sl {
-            idx.extend([0, (j + 1) as u16]);
-        }
-        idx.extend([0, 1]);
-        for i in 0..st {
-            let off = 1 + (i + 1) * sl;
-            for j in 0..sl {
-                idx.extend([(off + j) as u16, (off + j + sl) as u16]);
-            }
-            idx.extend([off as u16, (off + sl) as u16]);
-        }
+        bottom_and_side_strips(sl, st, &mut idx);
         draw_solid(&m.verts, &m.norms, None, Some(&idx), st + 1, (sl + 1) * 2);
+    }
+}
+
+/// Strip indices shared by the solid cone and cylinder (freeglut's order): the bottom cap as a
+/// strip around the centre vertex 0, then one strip per stack between consecutive side rings
+/// (rings of `sl` vertices starting at 1 + sl).
+fn bottom_and_side_strips(sl: usize, st: usize, idx: &mut Vec<u16>) {
+    for j in 0..sl {
+        idx.extend([0, (j + 1) as u16]);
+    }
+    idx.extend([0, 1]);
+    for i in 0..st {
+        let off = 1 + (i + 1) * sl;
+        for j in 0..sl {
+            idx.extend([(off + j) as u16, (off + j + sl) as u16]);
+        }
+        idx.extend([off as u16, (off + sl) as u16]);
     }
 }
 
@@ -683,17 +690,7 @@ pub fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32, wire: bool) 
         );
     } else {
         let mut idx: Vec<u16> = Vec::with_capacity((sl + 1) * 2 * (st + 2));
-        for j in 0..sl {
-            idx.extend([0, (j + 1) as u16]);
-        }
-        idx.extend([0, 1]);
-        for i in 0..st {
-            let off = 1 + (i + 1) * sl;
-            for j in 0..sl {
-                idx.extend([(off + j) as u16, (off + j + sl) as u16]);
-            }
-            idx.extend([off as u16, (off + sl) as u16]);
-        }
+        bottom_and_side_strips(sl, st, &mut idx);
         let off = 1 + (st + 2) * sl;
         for j in 0..sl {
             idx.extend([(off + j) as u16, last]);
