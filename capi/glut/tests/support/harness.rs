@@ -125,7 +125,9 @@ pub fn lib_dir(lib: Lib) -> Result<PathBuf, String> {
             .canonicalize()
             .map_err(|e| e.to_string())?;
         let (glemu, mesa) = (out_dir().join("glemu-lib"), out_dir().join("mesa-lib"));
-        link_all(&glemu, &glut, &["libglut.so.3", "libglut.so"])?;
+        // libglut.so.3.12: the soname of Debian 12's freeglut, which binaries built against
+        // it record; the link lets them run unchanged on our libglut.
+        link_all(&glemu, &glut, &["libglut.so.3", "libglut.so", "libglut.so.3.12"])?;
         link_all(
             &glemu,
             &osmesa,
@@ -137,7 +139,7 @@ pub fn lib_dir(lib: Lib) -> Result<PathBuf, String> {
                 "libOpenGL.so.0",
             ],
         )?;
-        link_all(&mesa, &glut, &["libglut.so.3"])?;
+        link_all(&mesa, &glut, &["libglut.so.3", "libglut.so.3.12"])?;
         link_all(
             &mesa,
             Path::new(MESA_OSMESA),
