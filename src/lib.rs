@@ -48,6 +48,7 @@ pub mod gl_enums;
 pub mod matrix;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod tnl;
 pub mod vertex;
 

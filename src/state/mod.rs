@@ -12,6 +12,9 @@ pub mod get;
 pub mod hint;
 pub mod lighting;
 pub mod polygon;
+pub mod texenv;
+pub mod texgen;
+pub mod texunit;
 pub mod transform;
 pub mod viewport;
 
@@ -53,8 +56,10 @@ pub struct State {
     pub accum_clear: [f32; 4],
     /// GL_LIST_BIT.
     pub list_base: u32,
-    /// GL_TEXTURE_BIT (so far only the active unit).
+    /// GL_TEXTURE_BIT: the active unit (glActiveTexture) and every unit's bindings,
+    /// environment and texgen.
     pub active_texture: usize,
+    pub texunits: [texunit::TexUnitState; MAX_TEXTURE_UNITS],
 }
 
 /// Client state (glPushClientAttrib): pixel store and vertex arrays.

@@ -1,0 +1,3 @@
+//! (being written) glTexEnv state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TexEnvState {}

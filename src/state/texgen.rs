@@ -1,0 +1,3 @@
+//! (being written) glTexGen state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TexGenState {}

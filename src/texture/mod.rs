@@ -1,0 +1,161 @@
+//! Textures (§3.8): objects and their images, completeness, sampling, cube maps.
+//!
+//! ```text
+//!  glTexImage* ─► unpack.rs (client pixels, any format/type, unpack state) ─► Level (RGBA8)
+//!  object.rs: TextureTable (names, default objects), TextureObject (params, levels, faces),
+//!             completeness (§3.8.10) ─► sample::Sampler (built at validate time)
+//!  fragment stage: (s, t, r)/q and derivatives per pixel ─► Sampler::sample ─► texenv
+//! ```
+//!
+//! ## Storage
+//! Every image is stored as RGBA8 texels (`u32`, R in the low byte, as the framebuffer),
+//! already converted to RGBA by the base-format rule of Table 3.20 (ALPHA → (0,0,0,A),
+//! LUMINANCE → (L,L,L,1), LUMINANCE_ALPHA → (L,L,L,A), INTENSITY → (I,I,I,I), RGB →
+//! (R,G,B,1)); the texture environment still sees the base format, which decides which
+//! components it uses. Internal formats with more than 8 bits per component are stored
+//! with 8 (§3.8.1 lets an implementation choose the resolution; GetTexLevelParameter reports
+//! the sizes actually kept).
+//!
+//! Levels are `Arc<Level>`: a Sampler holds the levels it samples, so a draw still waiting in
+//! the deferred queue keeps the images it was issued with; glTexSubImage uses
+//! `Arc::make_mut` (copy only when such a draw exists), glTexImage replaces the Arc.
+
+pub mod cube;
+pub mod format;
+pub mod mipmap;
+pub mod object;
+pub mod sample;
+pub mod unpack;
+
+use std::sync::Arc;
+
+/// The kind of a texture object (its binding point). Proxy targets are handled by the API.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Target {
+    T1D,
+    T2D,
+    Cube,
+}
+
+impl Target {
+    pub const ALL: [Target; 3] = [Target::T1D, Target::T2D, Target::Cube];
+    /// Index into per-unit binding arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+    /// Number of faces (6 for cube maps).
+    pub fn faces(self) -> usize {
+        if self == Target::Cube {
+            6
+        } else {
+            1
+        }
+    }
+}
+
+/// Base internal format (Table 3.15), which the texture environment looks at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BaseFormat {
+    Alpha,
+    Luminance,
+    LuminanceAlpha,
+    Intensity,
+    Rgb,
+    Rgba,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Wrap {
+    Repeat,
+    Clamp,
+    ClampToEdge,
+    ClampToBorder,
+    MirroredRepeat,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Filter {
+    Nearest,
+    Linear,
+    NearestMipmapNearest,
+    LinearMipmapNearest,
+    NearestMipmapLinear,
+    LinearMipmapLinear,
+}
+
+impl Filter {
+    pub fn is_mipmap(self) -> bool {
+        !matches!(self, Filter::Nearest | Filter::Linear)
+    }
+}
+
+/// Texture object parameters (Table 6.24 / §3.8.4), GL initial values by `Default`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    pub min_filter: Filter,
+    pub mag_filter: Filter,
+    /// S, T, R.
+    pub wrap: [Wrap; 3],
+    /// Clamped to [0, 1] when specified.
+    pub border_color: [f32; 4],
+    pub priority: f32,
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: u32,
+    pub max_level: u32,
+    pub lod_bias: f32,
+    pub generate_mipmap: bool,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            min_filter: Filter::NearestMipmapLinear,
+            mag_filter: Filter::Linear,
+            wrap: [Wrap::Repeat; 3],
+            border_color: [0.0; 4],
+            priority: 1.0,
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+            lod_bias: 0.0,
+            generate_mipmap: false,
+        }
+    }
+}
+
+/// One mipmap level of one face.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Level {
+    /// Width and height as specified, borders included (GL's TEXTURE_WIDTH/HEIGHT).
+    /// 1D textures have height 1 (+ 0 border rows).
+    pub width: u32,
+    pub height: u32,
+    /// 0 or 1.
+    pub border: u32,
+    /// The internalformat argument as given (GL's TEXTURE_INTERNAL_FORMAT).
+    pub internal_format: i32,
+    pub base: BaseFormat,
+    /// `width × height` RGBA8 texels (border included), row-major, row 0 at t = 0.
+    /// For 1D textures with a border the one row holds the border texels at both ends.
+    pub texels: Vec<u32>,
+}
+
+impl Level {
+    /// Width without borders (w_t of §3.8.7).
+    pub fn inner_width(&self) -> u32 {
+        self.width - 2 * self.border
+    }
+    /// Height without borders (1 for 1D textures).
+    pub fn inner_height(&self) -> u32 {
+        if self.height <= 1 {
+            1
+        } else {
+            self.height - 2 * self.border
+        }
+    }
+}
+
+/// Levels shared between an object and the samplers built from it.
+pub type LevelRef = Arc<Level>;
