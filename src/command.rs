@@ -101,12 +101,30 @@ pub enum Cmd {
     DrawBuffer(u32),
     ReadBuffer(u32),
     ActiveTexture(u32),
+    /// glTexGen*(coord, pname, …); `vector`: a …v form (only those take the planes).
+    /// The eye plane is transformed when the command executes (`api::texgen`).
+    TexGen { coord: u32, pname: u32, p: P4, vector: bool },
+    /// glTexEnv*(target, pname, …); `vector`: a …v form (only those take the colour).
+    TexEnv { target: u32, pname: u32, p: P4, vector: bool },
     /// glRasterPos: object coordinates (x, y, z, w).
     RasterPos([f32; 4]),
     /// glWindowPos: window coordinates (x, y, z).
     WindowPos([f32; 3]),
     /// glBitmap with its bits already unpacked (`Context::bitmap` makes it).
     Bitmap(std::rc::Rc<crate::raster::bitmap::BitmapImage>),
+    // --- textures (api/texture.rs)
+    /// glBindTexture(target, name).
+    BindTexture(u32, u32),
+    /// glTexParameter(target, pname, value(s), vector form?).
+    TexParameter(u32, u32, P4, bool),
+    /// glPrioritizeTextures: (name, priority) pairs.
+    PrioritizeTextures(Vec<(u32, f32)>),
+    /// glTexImage1D/2D with the client pixels already unpacked (`Context::tex_image`).
+    TexImage(std::rc::Rc<crate::api::texture::TexImage>),
+    /// glTexSubImage1D/2D with the pixels already unpacked (`Context::tex_sub_image`).
+    TexSubImage(std::rc::Rc<crate::api::texture::TexSubImage>),
+    /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
+    CopyTex(crate::api::texture::CopyTex),
 }
 
 impl Cmd {
@@ -196,10 +214,18 @@ impl Cmd {
                 | Cmd::DrawBuffer(_)
                 | Cmd::ReadBuffer(_)
                 | Cmd::ActiveTexture(_)
+                | Cmd::TexGen { .. }
+                | Cmd::TexEnv { .. }
                 | Cmd::RasterPos(_)
                 | Cmd::WindowPos(_)
                 // Bitmaps are drawn through the queue like primitives.
                 | Cmd::Bitmap(_)
+                // Texture state and images: queued draws keep their own Arc'd levels.
+                | Cmd::BindTexture(..)
+                | Cmd::TexParameter(..)
+                | Cmd::PrioritizeTextures(_)
+                | Cmd::TexImage(_)
+                | Cmd::TexSubImage(_)
         )
     }
 }
@@ -311,9 +337,17 @@ impl Context {
             Cmd::DrawBuffer(b) => self.draw_buffer(b),
             Cmd::ReadBuffer(b) => self.read_buffer(b),
             Cmd::ActiveTexture(t) => self.active_texture(t),
+            Cmd::TexGen { coord, pname, p, vector } => self.tex_gen(coord, pname, p, vector),
+            Cmd::TexEnv { target, pname, p, vector } => self.tex_env(target, pname, p, vector),
             Cmd::RasterPos(v) => self.raster_pos(v),
             Cmd::WindowPos(p) => self.window_pos(p),
             Cmd::Bitmap(img) => self.draw_bitmap(&img),
+            Cmd::BindTexture(t, name) => self.bind_texture(t, name),
+            Cmd::TexParameter(t, pname, p, v) => self.tex_parameter(t, pname, p, v),
+            Cmd::PrioritizeTextures(p) => self.prioritize_textures(&p),
+            Cmd::TexImage(img) => self.exec_tex_image(&img),
+            Cmd::TexSubImage(s) => self.exec_tex_sub_image(&s),
+            Cmd::CopyTex(c) => self.exec_copy_tex(&c),
         }
     }
 }

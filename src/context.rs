@@ -37,6 +37,8 @@ pub struct Context {
     pub(crate) fb: Framebuffer,
     pub(crate) asm: Assembler,
     pub(crate) lists: DisplayLists,
+    /// Texture objects (names, default objects, proxies).
+    pub(crate) textures: crate::texture::object::TextureTable,
     pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
     pub(crate) error: Option<GlError>,
@@ -64,6 +66,7 @@ impl Context {
             fb: Framebuffer::new(width, height, fbc),
             asm: Assembler::default(),
             lists: DisplayLists::default(),
+            textures: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             error: None,

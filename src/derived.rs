@@ -18,6 +18,8 @@ pub struct Derived {
     /// Varyings the rasterizer interpolates (a prefix of the `raster::var` layout).
     pub n_var: usize,
     pub n_tex_units: usize,
+    /// Bit u: texture unit u textures (its coordinates are computed and interpolated).
+    pub tex_mask: u8,
     pub clip_rect: ClipRect,
     /// Bit i set when user clip plane i is enabled.
     pub user_clip_mask: u8,
@@ -47,9 +49,12 @@ impl Context {
         self.dirty = false;
         let st = &self.st;
         let d = &mut self.derived;
-        d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top()));
+        let tex_matrices = std::array::from_fn(|u| *self.mats.texture[u].top());
+        // Texture coordinates are computed only for the units that texture.
+        let (tex, tex_mask) = crate::texture::units::resolve(st, &self.textures);
+        d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, tex_mask));
         let separate = st.enables.lighting && st.lighting.model.color_control == ColorControl::SeparateSpecular;
-        let inputs = FragmentInputs { color_sum: separate };
+        let inputs = FragmentInputs { color_sum: separate, tex };
         d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
         d.user_clip_mask = st
             .enables
@@ -63,7 +68,9 @@ impl Context {
         d.vp_offset = [v.x as f32 + v.w as f32 / 2.0, v.y as f32 + v.h as f32 / 2.0, (n + f) / 2.0];
         d.flat = st.lighting.shade_model == ShadeModel::Flat;
         d.two_side = st.enables.lighting && st.lighting.model.two_side;
-        d.n_tex_units = 0;
+        // Varyings up to the highest unit that textures.
+        d.n_tex_units = (u8::BITS - tex_mask.leading_zeros()) as usize;
+        d.tex_mask = tex_mask;
         d.n_var = if d.n_tex_units > 0 {
             var::TEX + 4 * d.n_tex_units
         } else if st.enables.fog {

@@ -40,6 +40,7 @@ pub mod context;
 pub mod convert;
 pub mod derived;
 pub mod draw;
+pub mod envmap;
 pub mod error;
 pub mod fragment;
 pub mod framebuffer;

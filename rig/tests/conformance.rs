@@ -3,7 +3,7 @@
 //! llvmpipe-vs-softpipe is printed beside it as Mesa's own noise floor.
 //!
 //! Pictures: target/conformance/frames/<scene>-<impl>.png; on a failed comparison also
-//! target/conformance/<scene>-llvmpipe.png = "glemu | llvmpipe | difference ×16";
+//! target/conformance/<scene>-<reference>.png = "glemu | llvmpipe | difference ×16";
 //! a per-scene figure table in target/conformance/<scene>.md.
 //! Run with `cargo test -p glemu-rig --test conformance -- --nocapture` to see the tables.
 //!
@@ -28,6 +28,14 @@ const GOAL_MEAN_ABS: f64 = 0.25;
 /// A scene whose reference picture differs from its clear colour in fewer than 5 % of pixels
 /// draws (nearly) nothing: the rig or the scene is broken, not glemu.
 const MIN_COVERED: f64 = 0.05;
+
+/// Scenes where llvmpipe departs from the spec and softpipe follows it: glemu follows the
+/// spec, so it is held to the goal against softpipe there (and llvmpipe is shown beside).
+/// Each entry says why (tests/README.md, divergences).
+const SOFTPIPE_REFERENCE: &[(&str, &str)] = &[(
+    "cube_seams",
+    "§3.8.7: cube faces are filtered with the application's wrap mode (REPEAT here); llvmpipe always clamps cube maps to the edge",
+)];
 
 fn out_dir() -> PathBuf {
     impls::target_dir(Path::new(RENDER)).join("conformance")
@@ -104,12 +112,20 @@ fn conformance(scene: &str) {
         Err(e) => panic!("{e}"),
     };
     let glemu = glemu.expect("rendered");
+    let (d, reference, llvm) = match SOFTPIPE_REFERENCE.iter().find(|(s, _)| *s == scene) {
+        Some((_, why)) => {
+            let vs_soft = compare(&glemu.picture, &soft.picture).expect("same size");
+            println!("{}\n(reference: softpipe — {why})\n", row("glemu vs softpipe", &vs_soft));
+            (vs_soft, "softpipe", soft)
+        }
+        None => (d, "llvmpipe", llvm),
+    };
     let pass = d.within2_pct >= GOAL_WITHIN2_PCT && d.mean_abs <= GOAL_MEAN_ABS;
     if !pass {
-        let path = out_dir().join(format!("{scene}-llvmpipe.png"));
+        let path = out_dir().join(format!("{scene}-{reference}.png"));
         write_side_by_side(&glemu.picture, &llvm.picture, &path).expect("write difference picture");
         panic!(
-            "{scene}: glemu vs llvmpipe misses the goal (≥{GOAL_WITHIN2_PCT}% within ±2, mean ≤{GOAL_MEAN_ABS}/255): \
+            "{scene}: glemu vs {reference} misses the goal (≥{GOAL_WITHIN2_PCT}% within ±2, mean ≤{GOAL_MEAN_ABS}/255): \
              {:.3}% within ±2, mean {:.4}/255, {} pixels off by >8; see {}",
             d.within2_pct,
             d.mean_abs,
@@ -139,6 +155,17 @@ scene_tests!(
     polygon_modes,
     quad_split,
     bitmaps,
+    tex_filters,
+    tex_env_formats,
+    tex_combine,
+    texgen_stripes,
+    cube_reflect,
+    sphere_map,
+    cube_normal,
+    cube_dynamic,
+    mirror_ortho,
+    cube_seams,
+    cube_seamless,
 );
 
 #[test]

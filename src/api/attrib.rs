@@ -14,6 +14,8 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 pub struct SavedAttrib {
     mask: u32,
     st: Box<State>,
+    /// GL_TEXTURE_BIT: the parameters of every bound texture object, by (target, name).
+    textures: Vec<(crate::texture::Target, u32, crate::texture::Params)>,
 }
 
 pub struct SavedClientAttrib {
@@ -124,21 +126,67 @@ fn restore(mask: u32, cur: &mut State, s: State) {
     }
     if on(gl::TEXTURE_BIT) {
         cur.active_texture = s.active_texture;
+        // Every unit's environment and texgen (Tables 6.27, 6.29); the TEXTURE_xD and
+        // TEXTURE_GEN_x enables are restored with the enables above.
+        for (c, saved) in cur.texunits.iter_mut().zip(&s.texunits) {
+            c.env = saved.env.clone();
+            c.gen = saved.gen.clone();
+            // The bound texture names (the objects' parameters: `restore_texture_params`).
+            c.bound = saved.bound;
+        }
     }
 }
 
 impl Context {
+    /// The parameters of the objects bound on every unit and target (glPushAttrib's
+    /// TEXTURE_BIT saves them, §6.1.14 / Table 6.24).
+    fn saved_texture_params(&self) -> Vec<(crate::texture::Target, u32, crate::texture::Params)> {
+        let mut v = Vec::new();
+        for u in &self.st.texunits {
+            for t in crate::texture::Target::ALL {
+                let name = u.bound[t.index()];
+                if let Some(o) = self.textures.get(name, t) {
+                    if !v.iter().any(|(t2, n2, _)| *t2 == t && *n2 == name) {
+                        v.push((t, name, o.params.clone()));
+                    }
+                }
+            }
+        }
+        v
+    }
+
+    /// Put saved parameters back on the objects that still exist. A restored binding whose
+    /// object was deleted meanwhile binds a fresh object of that name (as glBindTexture
+    /// would), or the default object if the name now has another target.
+    fn restore_texture_params(&mut self, saved: &[(crate::texture::Target, u32, crate::texture::Params)]) {
+        for (t, name, p) in saved {
+            if let Some(o) = self.textures.get_mut(*name, *t) {
+                o.params = p.clone();
+            }
+        }
+        for u in self.st.texunits.iter_mut() {
+            for t in crate::texture::Target::ALL {
+                let b = &mut u.bound[t.index()];
+                if self.textures.get(*b, t).is_none() && self.textures.bind(*b, t).is_err() {
+                    *b = 0;
+                }
+            }
+        }
+    }
+
     pub(crate) fn push_attrib(&mut self, mask: u32) -> GlResult {
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
             return Err(GlError::StackOverflow);
         }
-        self.attrib_stack.push(SavedAttrib { mask, st: Box::new(self.st.clone()) });
+        let textures = if mask & gl::TEXTURE_BIT != 0 { self.saved_texture_params() } else { Vec::new() };
+        self.attrib_stack.push(SavedAttrib { mask, st: Box::new(self.st.clone()), textures });
         Ok(())
     }
 
     pub(crate) fn pop_attrib(&mut self) -> GlResult {
         let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
         restore(saved.mask, &mut self.st, *saved.st);
+        self.restore_texture_params(&saved.textures);
         self.dirty = true;
         Ok(())
     }

@@ -100,7 +100,10 @@ impl Context {
             gl::EDGE_FLAG_ARRAY_STRIDE => array(&a.edge, 2),
             gl::CLIENT_ACTIVE_TEXTURE => Got::enum_(gl::TEXTURE0 + a.client_active_texture as u32),
             gl::ACTIVE_TEXTURE => Got::enum_(gl::TEXTURE0 + unit as u32),
-            gl::MAX_TEXTURE_UNITS => Got::int(MAX_TEXTURE_UNITS as i64),
+            gl::MAX_TEXTURE_UNITS | gl::MAX_TEXTURE_COORDS | gl::MAX_TEXTURE_IMAGE_UNITS => {
+                Got::int(MAX_TEXTURE_UNITS as i64)
+            }
+            gl::MAX_TEXTURE_LOD_BIAS => Got::float(crate::state::texenv::MAX_TEXTURE_LOD_BIAS),
             gl::LIST_BASE => Got::int(self.st.list_base as i64),
             gl::LIST_INDEX => Got::int(self.lists.index() as i64),
             gl::LIST_MODE => Got::enum_(self.lists.mode()),
@@ -127,6 +130,10 @@ impl Context {
             gl::POLYGON_SMOOTH_HINT => Got::enum_(self.st.hint.polygon_smooth),
             gl::FOG_HINT => Got::enum_(self.st.hint.fog),
             gl::GENERATE_MIPMAP_HINT => Got::enum_(self.st.hint.generate_mipmap),
+            gl::TEXTURE_BINDING_1D => Got::int(self.st.texunits[unit].bound[crate::texture::Target::T1D.index()] as i64),
+            gl::TEXTURE_BINDING_2D => Got::int(self.st.texunits[unit].bound[crate::texture::Target::T2D.index()] as i64),
+            gl::TEXTURE_BINDING_CUBE_MAP => Got::int(self.st.texunits[unit].bound[crate::texture::Target::Cube.index()] as i64),
+            gl::MAX_TEXTURE_SIZE | gl::MAX_CUBE_MAP_TEXTURE_SIZE => Got::int(crate::texture::object::MAX_TEXTURE_SIZE as i64),
             _ => return None,
         })
     }

@@ -13,3 +13,6 @@ pub mod params;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texture;
+pub mod texenv;
+pub mod texgen;

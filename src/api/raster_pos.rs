@@ -50,9 +50,11 @@ impl Context {
         let cur = &self.st.current;
         let input = VertexIn { pos: v, normal: cur.normal, color: cur.color, tex: cur.tex, edge: true };
         let mut out = Vec::with_capacity(1);
-        if let Some(tnl) = &self.derived.tnl {
-            tnl.run(&self.st, &[input], &mut out);
-        }
+        // Every unit's coordinates (the draw-time setup computes only the units that
+        // texture; the raster position keeps all of them, as Mesa does).
+        let tex_matrices = std::array::from_fn(|u| *self.mats.texture[u].top());
+        let tnl = crate::tnl::transform::TnlSetup::new(&self.st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, 0xF);
+        tnl.run(&self.st, &[input], &mut out);
         let Some(cv) = out.first() else { return Ok(()) };
         if clip::outcode(cv) != 0 {
             self.st.current.raster.valid = false;

@@ -23,7 +23,7 @@
 //! - unorm8 (clamp, ×255, round) is monotone, so equal results at the interval's ends mean
 //!   one result for every value in it.
 //!
-//! The texturing hook is a no-op today; when it is not, a textured path must not use this.
+//! Textured paths never use this (`Stages::select` gives them no constant-colour variant).
 
 use super::convert::unorm8;
 use crate::framebuffer::pack_rgba;

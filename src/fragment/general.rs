@@ -4,7 +4,7 @@
 
 use super::blend;
 use super::convert::unorm8x4;
-use super::stages::{frag_depth, shade_pixel, Rows};
+use super::stages::{frag_depth, shade_pixel, shade_tex, Chunk, Rows};
 use super::Consts;
 use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
 use crate::raster::Planes;
@@ -15,10 +15,20 @@ pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, 
     let face = if p.front_facing { 0 } else { 1 };
     let no_fog = super::fog::FogK::new(&Default::default());
     let fk = k.fog.as_ref().unwrap_or(&no_fog);
+    // Textured fragments are shaded one at a time through a one-pixel chunk.
+    let mut chunk = k.tex.is_some().then(|| Box::new(Chunk::new()));
     for x in x0..x1 {
         let i = off + x as usize;
         let xc = x as f32 + 0.5;
-        let rgba = shade_pixel(k, p, &r, xc, k.color_sum, k.fog.map(|f| f.mode), fk);
+        let rgba = match chunk.as_deref_mut() {
+            Some(c) => {
+                c.x0 = x;
+                c.n = 1;
+                shade_tex(k, p, &r, c);
+                [c.rgba[0][0], c.rgba[1][0], c.rgba[2][0], c.rgba[3][0]]
+            }
+            None => shade_pixel(k, p, &r, xc, k.color_sum, k.fog.map(|f| f.mode), fk),
+        };
         // Alpha test (§4.1.4).
         if let Some((func, reference)) = k.alpha {
             if !func.test(rgba[3], reference) {

@@ -2,7 +2,7 @@
 //!
 //! ## Order (spec order; scissor and pixel ownership are the rasterizer's clip rectangle)
 //! ```text
-//!  colour = var·w (perspective-correct) ─► texturing (hook, textures issue) ─► colour sum
+//!  colour = var·w (perspective-correct) ─► texturing (texturing.rs) ─► colour sum
 //!  ─► fog ─► alpha test ─► stencil test ─► depth test (+ stencil ops) ─► blend ─► colour mask
 //!  ─► RGBA8 write (quantised to RGB / RGB565 buffers, see `framebuffer.rs`)
 //! ```
@@ -44,6 +44,7 @@ mod flat;
 mod general;
 mod stages;
 pub mod stencil;
+pub mod texturing;
 #[cfg(test)]
 mod tests;
 mod workers;
@@ -64,11 +65,13 @@ const FLAT_MIN_STEPS: i64 = 16;
 pub const CHUNK: usize = 64;
 
 /// What the fragment stage needs that is not in [`State`] groups it owns.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct FragmentInputs {
     /// Add the secondary colour (SPEC slot) to the primary: GL_COLOR_SUM, or lighting with
     /// GL_SEPARATE_SPECULAR_COLOR (§3.9). The lead's derived-state code sets it.
     pub color_sum: bool,
+    /// The enabled texture units with complete textures (None: no texturing).
+    pub tex: Option<texturing::TexRef>,
 }
 
 /// Depth test constants (present only when the test is enabled and a depth buffer exists).
@@ -85,6 +88,8 @@ pub struct DepthK {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Consts {
     pub color_sum: bool,
+    /// Texturing (None when no unit is enabled with a complete texture).
+    pub tex: Option<texturing::TexRef>,
     pub fog: Option<FogK>,
     /// Alpha test function and reference (clamped to [0, 1]).
     pub alpha: Option<(CompareFunc, f32)>,
@@ -131,7 +136,7 @@ impl Consts {
             }
         }
         let quant = fb.color_format().quantize();
-        Consts { color_sum: inp.color_sum, fog, alpha, stencil, depth, blend, color_mask, quant }
+        Consts { color_sum: inp.color_sum, tex: inp.tex.clone(), fog, alpha, stencil, depth, blend, color_mask, quant }
     }
 }
 
@@ -212,12 +217,6 @@ pub(crate) fn eval(p: &Plane, xc: f32, row: f32) -> f32 {
 pub(crate) fn row_part(p: &Plane, yc: f32) -> f32 {
     p.b * yc + p.c
 }
-
-/// Texturing hook (§3.8.13, texture environments): called with the interpolated primary
-/// colour before the colour sum. The textures issue replaces this no-op; it will need the
-/// TEX slots of `planes`, `w` and the bound textures (through [`Consts`]).
-#[inline(always)]
-pub(crate) fn texture_hook(_k: &Consts, _planes: &Planes, _xc: f32, _yc: f32, _w: f32, _rgba: &mut [f32; 4]) {}
 
 /// Receives the rasterizer's spans and runs the fragment path on them.
 pub struct FragmentSink<'a> {

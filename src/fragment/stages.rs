@@ -10,13 +10,15 @@
 use super::blend::{self, BlendK};
 use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
 use super::fog::{self, FogK};
-use super::{eval, row_part, texture_hook, Consts, CHUNK};
+use super::texturing::{self, TexScratch};
+use super::{eval, row_part, Consts, CHUNK};
 use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat, FbView};
 use crate::raster::{var, Planes};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
 
 /// Row parts (b·yc + c) of every plane a span needs.
 pub(crate) struct Rows {
+    pub y: i32,
     pub yc: f32,
     pub z: f32,
     pub inv_w: f32,
@@ -32,12 +34,12 @@ impl Rows {
         for (i, c) in col.iter_mut().enumerate() {
             *c = row_part(&p.var[var::COLOR + i], yc);
         }
-        Rows { yc, z: row_part(&p.z, yc), inv_w: row_part(&p.inv_w, yc), col, fog: row_part(&p.var[var::FOG], yc) }
+        Rows { y, yc, z: row_part(&p.z, yc), inv_w: row_part(&p.inv_w, yc), col, fog: row_part(&p.var[var::FOG], yc) }
     }
 }
 
-/// Colour of one fragment: primary colour (perspective-correct), texturing hook, colour sum,
-/// clamp to [0, 1] (§3.9), fog.
+/// Colour of one untextured fragment: primary colour (perspective-correct), colour sum,
+/// clamp to [0, 1] (§3.9), fog. (Textured fragments are shaded by chunk: [`shade_tex`].)
 #[inline(always)]
 pub(crate) fn shade_pixel(k: &Consts, p: &Planes, r: &Rows, xc: f32, color_sum: bool, fog_mode: Option<FogMode>, fk: &FogK) -> [f32; 4] {
     let w = 1.0 / eval(&p.inv_w, xc, r.inv_w);
@@ -45,7 +47,6 @@ pub(crate) fn shade_pixel(k: &Consts, p: &Planes, r: &Rows, xc: f32, color_sum: 
     for (i, ci) in c.iter_mut().enumerate() {
         *ci = eval(&p.var[var::COLOR + i], xc, r.col[i]) * w;
     }
-    texture_hook(k, p, xc, r.yc, w, &mut c);
     if color_sum {
         for (i, ci) in c.iter_mut().enumerate().take(3) {
             *ci += eval(&p.var[var::SPEC + i], xc, r.col[4 + i]) * w;
@@ -79,11 +80,13 @@ pub(crate) struct Chunk {
     /// The current primitive's colour when it is provably constant (`flat.rs`), packed
     /// RGBA8 before quantisation; set per primitive by the sinks, None otherwise.
     pub flat: Option<u32>,
+    /// The texturing stage's scratch (coordinates, texels, combiner arguments).
+    pub tex: Box<TexScratch>,
 }
 
 impl Chunk {
     pub fn new() -> Chunk {
-        Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4], flat: None }
+        Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4], flat: None, tex: TexScratch::new() }
     }
     #[inline(always)]
     fn xc(&self, i: usize) -> f32 {
@@ -123,6 +126,59 @@ fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &
         cg[i] = g_;
         cb[i] = b_;
         ca[i] = a_;
+    }
+}
+
+/// Shading with texturing (§3.8–3.10), one chunk at a time: the primary colour of every
+/// pixel, the texture units (`texturing::apply`), then the colour sum, the clamp and fog as
+/// in [`shade_pixel`]. Which of those run is decided once per chunk, not per pixel.
+pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+    let Some(tk) = &k.tex else { return shade_untextured(k, p, r, c) };
+    let n = c.len();
+    let x0 = c.x0;
+    let mut w = [0.0f32; CHUNK];
+    for (i, wi) in w.iter_mut().enumerate().take(n) {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        *wi = 1.0 / eval(&p.inv_w, xc, r.inv_w);
+        for ch in 0..4 {
+            c.rgba[ch][i] = eval(&p.var[var::COLOR + ch], xc, r.col[ch]) * *wi;
+        }
+    }
+    texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex);
+    if k.color_sum {
+        for i in 0..n {
+            let xc = (x0 + i as i32) as f32 + 0.5;
+            for ch in 0..3 {
+                c.rgba[ch][i] += eval(&p.var[var::SPEC + ch], xc, r.col[4 + ch]) * w[i];
+            }
+        }
+    }
+    for ch in c.rgba.iter_mut() {
+        for v in ch[..n].iter_mut() {
+            *v = super::convert::sat01(*v);
+        }
+    }
+    if let Some(fk) = &k.fog {
+        for i in 0..n {
+            let xc = (x0 + i as i32) as f32 + 0.5;
+            let fc = eval(&p.var[var::FOG], xc, r.fog) * w[i];
+            let mut px = [c.rgba[0][i], c.rgba[1][i], c.rgba[2][i], c.rgba[3][i]];
+            fog::apply(fk, fog::factor(fk.mode, fk, fc), &mut px);
+            for ch in 0..4 {
+                c.rgba[ch][i] = px[ch];
+            }
+        }
+    }
+}
+
+/// [`shade_tex`]'s fallback when there is nothing to texture with (never selected so).
+fn shade_untextured(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+    let fk = k.fog.as_ref().unwrap_or(&FOG_NONE);
+    for i in 0..c.len() {
+        let px = shade_pixel(k, p, r, c.xc(i), k.color_sum, k.fog.map(|f| f.mode), fk);
+        for ch in 0..4 {
+            c.rgba[ch][i] = px[ch];
+        }
     }
 }
 
@@ -362,9 +418,26 @@ fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
     }
 }
 
+/// The direct textured write ([`texturing::TexK::is_direct`]): where the depth / stencil
+/// stage let the fragment live, the texel is the colour (quantised to the buffer's format).
+fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
+    let Some(tk) = &k.tex else { return };
+    let mut t = [0u32; CHUNK];
+    texturing::sample_direct(&tk.0, p, c.x0, r.y, c.len(), &mut c.tex, &mut t);
+    let q = k.quant;
+    let n = c.len();
+    let row = &mut row[..n];
+    for i in 0..n {
+        let old = row[i];
+        row[i] = if c.alive[i] { q.apply(t[i]) } else { old };
+    }
+}
+
 /// The stage functions chosen for one state.
 #[derive(Clone, Copy)]
 pub(crate) struct Stages {
+    /// Texels written as they are (no shading, no blending, every channel written).
+    direct: bool,
     shade: Option<ShadeFn>,
     alpha: Option<AlphaFn>,
     zs: Option<ZsFn>,
@@ -447,9 +520,16 @@ impl Stages {
             (_, _, false) => write::<{ mode::GENERAL }, false>,
             (_, _, true) => write::<{ mode::GENERAL }, true>,
         };
+        let textured = k.tex.is_some();
+        let shade: ShadeFn = if textured { shade_tex } else { shade };
         let needs_color = k.color_mask != 0 || alpha.is_some();
         let names = [
-            if needs_color { if fog > 0 { "shade+fog" } else { "shade" } } else { "-" },
+            match (needs_color, textured, fog > 0) {
+                (false, _, _) => "-",
+                (true, true, _) => "shade+tex",
+                (true, false, true) => "shade+fog",
+                (true, false, false) => "shade",
+            },
             if alpha.is_some() { "alpha" } else { "-" },
             if k.stencil.is_some() { "stencil+depth" } else if zs.is_some() { "depth" } else { "-" },
             match (k.color_mask == 0, bmode) {
@@ -461,7 +541,7 @@ impl Stages {
         ];
         // The fused path: plain depth test that writes (≤ 24 bits), no alpha or stencil
         // test, no fog, no blending, every colour channel written.
-        let plain = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
+        let plain = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked && !textured;
         let fused: Option<FusedFn> = match (k.depth, plain) {
             (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
                 let quant = k.quant != ColorFormat::Rgba8.quantize();
@@ -474,7 +554,12 @@ impl Stages {
         if fused.is_some() {
             names = [if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" }, "shade", "depth", "write"];
         }
-        Stages { shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, early_z: alpha.is_none(), names }
+        let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == mode::REPLACE && !masked;
+        if direct {
+            names[0] = "texel-direct";
+            names[3] = "write";
+        }
+        Stages { direct, shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, early_z: alpha.is_none(), names }
     }
 
     /// Whether primitives of constant colour have their own path.
@@ -513,6 +598,16 @@ impl Stages {
             x += n as i32;
             if let Some(f) = self.fused {
                 f(k, p, &r, c, drow, &mut fb.color[o..o + n]);
+                continue;
+            }
+            if self.direct {
+                if let Some(zs) = self.zs {
+                    zs(k, p, &r, c, drow, srow, face);
+                    if !c.any_alive() {
+                        continue;
+                    }
+                }
+                write_direct(k, p, &r, c, &mut fb.color[o..o + n]);
                 continue;
             }
             if self.early_z {

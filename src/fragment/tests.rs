@@ -126,7 +126,7 @@ fn random_state(rng: &mut Rng) -> (State, FragmentInputs) {
     f.start = rng.f(-1.0, 3.0);
     f.end = f.start + rng.pick(&[0.0, 1.0, 8.0]);
     f.color = [rng.f(0.0, 1.0), rng.f(0.0, 1.0), rng.f(0.0, 1.0), 1.0];
-    (st, FragmentInputs { color_sum: rng.bool() })
+    (st, FragmentInputs { color_sum: rng.bool(), ..Default::default() })
 }
 
 fn draw(path: &FragmentPath, fb: &mut Framebuffer, planes: &Planes, spans: &[(i32, i32, i32)]) {
@@ -184,7 +184,7 @@ fn fused_path_matches_general_path() {
         let mut st = State::default();
         st.enables.depth_test = true;
         st.depth.func = if rng.bool() { CompareFunc::Less } else { CompareFunc::Lequal };
-        let inp = FragmentInputs { color_sum: rng.bool() };
+        let inp = FragmentInputs { color_sum: rng.bool(), ..Default::default() };
         let c = FbConfig { depth_bits: if case % 3 == 0 { 16 } else { 24 }, stencil_bits: 8, accum_bits: 0 };
         let mut fb0 = filled_fb(&mut rng, c);
         if case % 4 == 0 {
@@ -374,7 +374,7 @@ fn fog_alpha_test_and_colour_sum() {
     }
     p.n_var = 8;
     let mut fb = Framebuffer::new(1, 1, cfg());
-    one_pixel(&st, &mut fb, &p, FragmentInputs { color_sum: true });
+    one_pixel(&st, &mut fb, &p, FragmentInputs { color_sum: true, ..Default::default() });
     assert_eq!(unpack_rgba(fb.color[0]), [191, 191, 255, 128]);
     // Alpha test GREATER 0.5: alpha 0.5 fails, 0.6 passes.
     st.enables.alpha_test = true;
@@ -489,7 +489,7 @@ fn constant_colour_triangles_match_general_path() {
         let mut st = State::default();
         st.enables.depth_test = true;
         st.depth.func = if rng.bool() { CompareFunc::Less } else { CompareFunc::Lequal };
-        let inp = FragmentInputs { color_sum: case % 3 == 0 };
+        let inp = FragmentInputs { color_sum: case % 3 == 0, ..Default::default() };
         let mut fb0 = filled_fb(&mut rng, cfg());
         if case % 4 == 0 {
             use crate::framebuffer::ColorFormat;

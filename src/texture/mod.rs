@@ -25,6 +25,7 @@ pub mod format;
 pub mod mipmap;
 pub mod object;
 pub mod sample;
+pub mod units;
 pub mod unpack;
 
 use std::sync::Arc;

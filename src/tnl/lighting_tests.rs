@@ -29,7 +29,7 @@ fn lit_state() -> State {
 }
 
 fn run_mv(st: &State, mv: Mat4, v: VertexIn) -> [f32; slot::COUNT] {
-    let t = TnlSetup::new(st, &mv, &Mat4::IDENTITY);
+    let t = TnlSetup::new(st, &mv, &Mat4::IDENTITY, &[Mat4::IDENTITY; crate::state::MAX_TEXTURE_UNITS], 0xF);
     let mut out = Vec::new();
     t.run(st, &[v], &mut out);
     out[0].attr

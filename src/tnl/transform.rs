@@ -24,7 +24,7 @@
 use super::lighting::{LightSetup, LitInput};
 use super::texgen::TexSetup;
 use super::{slot, ClipVertex};
-use crate::state::{State, MAX_CLIP_PLANES};
+use crate::state::{State, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
 use crate::vertex::VertexIn;
 use glam::{Mat4, Vec3, Vec4};
 
@@ -59,7 +59,15 @@ fn clamp01(c: [f32; 4]) -> [f32; 4] {
 }
 
 impl TnlSetup {
-    pub fn new(st: &State, modelview: &Mat4, projection: &Mat4) -> TnlSetup {
+    /// `tex_matrices`: the top of each unit's texture matrix stack; `units_mask`: bit u set
+    /// when unit u's coordinates are used (the others may pass through unchanged).
+    pub fn new(
+        st: &State,
+        modelview: &Mat4,
+        projection: &Mat4,
+        tex_matrices: &[Mat4; MAX_TEXTURE_UNITS],
+        units_mask: u8,
+    ) -> TnlSetup {
         let inv = crate::matrix::inverse(modelview).unwrap_or(Mat4::IDENTITY);
         let normal_cols = [inv.x_axis.truncate(), inv.y_axis.truncate(), inv.z_axis.truncate()];
         let normal_mode = if st.enables.normalize {
@@ -73,7 +81,7 @@ impl TnlSetup {
             NormalMode::AsIs
         };
         let light = st.enables.lighting.then(|| LightSetup::new(st));
-        let tex = TexSetup::new(st);
+        let tex = TexSetup::new(st, tex_matrices, units_mask);
         let mut user_mask = 0u8;
         let mut planes = [[0.0f32; 4]; MAX_CLIP_PLANES];
         for i in 0..MAX_CLIP_PLANES {
@@ -224,7 +232,7 @@ mod tests {
         st.transform.clip_planes[2] = [0.0, 1.0, 0.0, 0.0]; // disabled
         let mv = Mat4::from_translation(Vec3::new(1.0, 0.0, -4.0));
         let proj = crate::matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
-        let t = TnlSetup::new(&st, &mv, &proj);
+        let t = TnlSetup::new(&st, &mv, &proj, &[Mat4::IDENTITY; MAX_TEXTURE_UNITS], 0xF);
         assert_eq!(t.user_mask, 0b10);
         let mut out = Vec::new();
         t.run(&st, &[vert([-2.0, 1.0, 0.0, 1.0])], &mut out);
@@ -252,7 +260,7 @@ mod tests {
         st.enables.lighting = true;
         st.enables.light[0] = true;
         let mv = Mat4::from_rotation_x(0.3) * Mat4::from_translation(Vec3::new(0.1, 0.0, -4.0));
-        let t = TnlSetup::new(&st, &mv, &crate::matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap());
+        let t = TnlSetup::new(&st, &mv, &crate::matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap(), &[Mat4::IDENTITY; MAX_TEXTURE_UNITS], 0xF);
         let mut base: Vec<VertexIn> = (0..40).map(|i| {
             let mut v = vert([i as f32 * 0.1, (i * 7 % 5) as f32 * 0.2, 0.3, 1.0]);
             v.normal = [0.0, (i as f32).sin(), (i as f32).cos()];
@@ -278,7 +286,7 @@ mod tests {
         st.enables.lighting = true;
         st.enables.light[0] = true;
         let mv = Mat4::from_scale(Vec3::new(1.0, 1.0, 0.0));
-        let t = TnlSetup::new(&st, &mv, &Mat4::IDENTITY);
+        let t = TnlSetup::new(&st, &mv, &Mat4::IDENTITY, &[Mat4::IDENTITY; MAX_TEXTURE_UNITS], 0xF);
         let mut out = Vec::new();
         t.run(&st, &[vert([0.0, 0.0, 0.0, 1.0])], &mut out);
         // Mesa falls back to the identity inverse: the normal is used as given.

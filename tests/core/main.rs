@@ -5,6 +5,10 @@
 mod errors;
 mod lists;
 mod queries;
+mod texenv;
+mod texgen;
+mod textures;
+mod texturing;
 
 use glemu::{Cmd, Context, ContextConfig};
 

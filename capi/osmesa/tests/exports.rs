@@ -1,5 +1,5 @@
-//! (a) Every function gl.h and osmesa.h declare is exported by the built libOSMesa.so,
-//! nothing else is, the soname is libOSMesa.so.8, and OSMesaGetProcAddress knows every
+//! (a) Every function gl.h, osmesa.h and glemu_envmap.h declare is exported by the built
+//! libOSMesa.so, nothing else is, the soname is libOSMesa.so.8, and OSMesaGetProcAddress knows every
 //! function (at the address of the export itself).
 
 use std::collections::BTreeSet;
@@ -23,6 +23,21 @@ fn declared(header: &str) -> BTreeSet<String> {
         let name: String = t.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
         if (name.starts_with("gl") || name.starts_with("OSMesa")) && t[name.len()..].trim_start().starts_with('(') {
             names.insert(name);
+        }
+    }
+    names
+}
+
+/// Names of the functions glemu_envmap.h declares (`GLEMU_ENVMAP_API int name(`).
+fn declared_envmap() -> BTreeSet<String> {
+    let text = std::fs::read_to_string(root().join("include/GL/glemu_envmap.h")).unwrap();
+    let mut names = BTreeSet::new();
+    for decl in text.split("GLEMU_ENVMAP_API").skip(1) {
+        let mut words = decl.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).filter(|w| !w.is_empty());
+        if words.next() == Some("int") {
+            if let Some(name) = words.next() {
+                names.insert(name.to_string());
+            }
         }
     }
     names
@@ -63,12 +78,29 @@ fn headers_declare_what_the_function_list_says() {
     assert_eq!(gl.len(), 619);
     assert_eq!(gl, listed);
     assert_eq!(declared("include/GL/osmesa.h").len(), 13);
+    let envmap: Vec<String> = declared_envmap().into_iter().collect();
+    assert_eq!(
+        envmap,
+        [
+            "glemuCubeToLatLong",
+            "glemuCubeToParaboloid",
+            "glemuCubeToSphere",
+            "glemuGlossy",
+            "glemuIrradianceBruteForce",
+            "glemuIrradianceSH9",
+            "glemuLatLongToCube",
+            "glemuParaboloidToCube",
+            "glemuSphereToCube",
+        ]
+    );
+    assert!(declared("include/GL/glemu_envmap.h").is_empty(), "no GLAPIENTRY in glemu_envmap.h");
 }
 
 #[test]
 fn shared_library_exports_every_declared_function_and_nothing_else() {
     let mut want = declared("include/GL/gl.h");
     want.extend(declared("include/GL/osmesa.h"));
+    want.extend(declared_envmap());
     let have = exported();
     let missing: Vec<_> = want.difference(&have).collect();
     let extra: Vec<_> = have.difference(&want).collect();

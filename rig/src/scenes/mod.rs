@@ -18,6 +18,8 @@ mod paths;
 mod polygon_modes;
 mod quads;
 mod spot;
+pub mod envmaps;
+pub mod textures;
 
 pub type SceneFn = fn(&Gl, i32, i32);
 
@@ -75,6 +77,24 @@ pub const SCENES: &[Scene] = &[
         name: "bitmaps",
         run: bitmaps::bitmaps,
     },
+    Scene { name: "tex_filters", run: textures::tex_filters },
+    Scene { name: "tex_env_formats", run: textures::tex_env_formats },
+    Scene { name: "tex_combine", run: textures::tex_combine },
+    Scene { name: "texgen_stripes", run: textures::texgen_stripes },
+    Scene { name: "cube_reflect", run: envmaps::cube_reflect },
+    Scene { name: "sphere_map", run: envmaps::sphere_map },
+    Scene { name: "cube_normal", run: envmaps::cube_normal },
+    Scene { name: "cube_dynamic", run: envmaps::cube_dynamic },
+    Scene { name: "mirror_ortho", run: envmaps::mirror_ortho },
+    Scene { name: "cube_seams", run: envmaps::cube_seams },
+    Scene { name: "cube_seamless", run: envmaps::cube_seamless },
+];
+
+/// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).
+pub const BENCH_SCENES: &[Scene] = &[
+    Scene { name: "bench_reflect", run: envmaps::bench_reflect },
+    Scene { name: "bench_spheremap", run: envmaps::bench_spheremap },
+    Scene { name: "bench_bilinear", run: envmaps::bench_bilinear },
 ];
 
 /// Scenes that need an accumulation buffer (`--accum-bits 16`); rig/tests/accum.rs runs
@@ -96,7 +116,7 @@ pub const ACCUM_SCENES: &[Scene] = &[
 ];
 
 pub fn find(name: &str) -> Option<&'static Scene> {
-    SCENES.iter().chain(ACCUM_SCENES).find(|s| s.name == name)
+    SCENES.iter().chain(ACCUM_SCENES).chain(BENCH_SCENES).find(|s| s.name == name)
 }
 
 pub fn names() -> Vec<&'static str> {

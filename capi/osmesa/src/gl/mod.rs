@@ -31,6 +31,8 @@ pub mod pixels;
 pub mod raster;
 pub mod rasterpos;
 pub mod state;
+pub mod texenv;
+pub mod texture;
 pub mod transform;
 pub mod unsupported;
 pub mod vertex;

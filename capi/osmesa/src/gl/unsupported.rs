@@ -6,18 +6,7 @@ use crate::types::*;
 
 crate::unsupported! {
     // GL_VERSION_1_0
-    fn glTexParameterf(GLenum, GLenum, GLfloat);
-    fn glTexParameterfv(GLenum, GLenum, *const GLfloat);
-    fn glTexParameteri(GLenum, GLenum, GLint);
-    fn glTexParameteriv(GLenum, GLenum, *const GLint);
-    fn glTexImage1D(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, *const c_void);
-    fn glTexImage2D(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, *const c_void);
     fn glLogicOp(GLenum);
-    fn glGetTexImage(GLenum, GLint, GLenum, GLenum, *mut c_void);
-    fn glGetTexParameterfv(GLenum, GLenum, *mut GLfloat);
-    fn glGetTexParameteriv(GLenum, GLenum, *mut GLint);
-    fn glGetTexLevelParameterfv(GLenum, GLint, GLenum, *mut GLfloat);
-    fn glGetTexLevelParameteriv(GLenum, GLint, GLenum, *mut GLint);
     fn glIndexd(GLdouble);
     fn glIndexdv(*const GLdouble);
     fn glIndexf(GLfloat);
@@ -28,16 +17,6 @@ crate::unsupported! {
     fn glIndexsv(*const GLshort);
     fn glLineStipple(GLint, GLushort);
     fn glPolygonStipple(*const GLubyte);
-    fn glTexEnvf(GLenum, GLenum, GLfloat);
-    fn glTexEnvfv(GLenum, GLenum, *const GLfloat);
-    fn glTexEnvi(GLenum, GLenum, GLint);
-    fn glTexEnviv(GLenum, GLenum, *const GLint);
-    fn glTexGend(GLenum, GLenum, GLdouble);
-    fn glTexGendv(GLenum, GLenum, *const GLdouble);
-    fn glTexGenf(GLenum, GLenum, GLfloat);
-    fn glTexGenfv(GLenum, GLenum, *const GLfloat);
-    fn glTexGeni(GLenum, GLenum, GLint);
-    fn glTexGeniv(GLenum, GLenum, *const GLint);
     fn glFeedbackBuffer(GLsizei, GLenum, *mut GLfloat);
     fn glSelectBuffer(GLsizei, *mut GLuint);
     fn glRenderMode(GLenum) -> GLint;
@@ -83,25 +62,8 @@ crate::unsupported! {
     fn glGetPixelMapuiv(GLenum, *mut GLuint);
     fn glGetPixelMapusv(GLenum, *mut GLushort);
     fn glGetPolygonStipple(*mut GLubyte);
-    fn glGetTexEnvfv(GLenum, GLenum, *mut GLfloat);
-    fn glGetTexEnviv(GLenum, GLenum, *mut GLint);
-    fn glGetTexGendv(GLenum, GLenum, *mut GLdouble);
-    fn glGetTexGenfv(GLenum, GLenum, *mut GLfloat);
-    fn glGetTexGeniv(GLenum, GLenum, *mut GLint);
     // GL_VERSION_1_1
-    fn glCopyTexImage1D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLint);
-    fn glCopyTexImage2D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLsizei, GLint);
-    fn glCopyTexSubImage1D(GLenum, GLint, GLint, GLint, GLint, GLsizei);
-    fn glCopyTexSubImage2D(GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei, GLsizei);
-    fn glTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLenum, *const c_void);
-    fn glTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, *const c_void);
-    fn glBindTexture(GLenum, GLuint);
-    fn glDeleteTextures(GLsizei, *const GLuint);
-    fn glGenTextures(GLsizei, *mut GLuint);
-    fn glIsTexture(GLuint) -> GLboolean;
     fn glIndexPointer(GLenum, GLsizei, *const c_void);
-    fn glAreTexturesResident(GLsizei, *const GLuint, *mut GLboolean) -> GLboolean;
-    fn glPrioritizeTextures(GLsizei, *const GLuint, *const GLfloat);
     fn glIndexub(GLubyte);
     fn glIndexubv(*const GLubyte);
     // GL_VERSION_1_2

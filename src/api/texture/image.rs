@@ -1,0 +1,282 @@
+//! glTexImage / glTexSubImage / glCopyTex*: validation, unpacked pixels → levels,
+//! GENERATE_MIPMAP (see the parent module's notes on display lists).
+
+use super::{check_level, image_target, CopyTex, ImageTarget, Pixels, TexImage, TexSubImage};
+use crate::context::Context;
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::texture::format::{self, client_format};
+use crate::texture::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::texture::{mipmap, unpack, Level, Target};
+use std::rc::Rc;
+use std::sync::Arc;
+
+
+/// The size checks of glTexImage / glCopyTexImage: Err for an invalid value, Ok(false) when
+/// the image is valid but larger than we support at that level (a proxy reads zeros then;
+/// a real target gets INVALID_VALUE).
+fn check_size(t: ImageTarget, level: usize, w: i32, h: i32, border: i32) -> GlResult<bool> {
+    if border != 0 && border != 1 {
+        return Err(GlError::InvalidValue);
+    }
+    let cube = matches!(t, ImageTarget::Object { target: Target::Cube, .. } | ImageTarget::Proxy(Target::Cube));
+    if w < 2 * border || h < 2 * border || w < 0 || h < 0 {
+        return Err(GlError::InvalidValue);
+    }
+    if cube && w != h {
+        return Err(GlError::InvalidValue);
+    }
+    let max = (MAX_TEXTURE_SIZE >> level) as i64 + 2 * border as i64;
+    Ok(w as i64 <= max && h as i64 <= max)
+}
+
+impl TexImage {
+    /// Every check that needs no context state, in Mesa's order; Ok(fits) as `check_size`.
+    fn validate(&self) -> GlResult<(ImageTarget, usize, crate::texture::BaseFormat, bool)> {
+        let t = image_target(self.target, self.dims, true)?;
+        let level = check_level(self.level)?;
+        let base = format::base_format(self.internal_format)?;
+        let fits = check_size(t, level, self.width, self.height, self.border)?;
+        client_format(self.format, self.ty)?;
+        Ok((t, level, base, fits))
+    }
+}
+
+/// Raw RGBA8 → stored texels of the level's base format.
+fn to_level(raw: &[u32], base: crate::texture::BaseFormat) -> GlResult<Vec<u32>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(raw.len()).map_err(|_| GlError::OutOfMemory)?;
+    v.extend(raw.iter().map(|&p| unpack::to_base(p, base)));
+    Ok(v)
+}
+
+/// A level's stored height: 1 for 1D images (no border rows).
+fn stored_height(dims: u8, h: i32) -> u32 {
+    if dims == 1 {
+        1
+    } else {
+        h as u32
+    }
+}
+
+/// GENERATE_MIPMAP: rebuild levels base+1..=q of `face` from the base level.
+fn regenerate(obj: &mut TextureObject, face: usize) {
+    let b = obj.params.base_level as usize;
+    let Some(base) = obj.level(face, b).cloned() else { return };
+    let max = obj.params.max_level as usize;
+    for (k, l) in mipmap::generate(&base).into_iter().enumerate() {
+        let lv = b + 1 + k;
+        if lv > max || lv >= MAX_LEVELS {
+            break;
+        }
+        obj.faces[face][lv] = Some(Arc::new(l));
+    }
+}
+
+impl Context {
+    pub(crate) fn exec_tex_image(&mut self, img: &TexImage) -> GlResult {
+        let (t, level, base, fits) = img.validate()?;
+        let height = stored_height(img.dims, img.height);
+        let header = |texels| Level {
+            width: img.width as u32,
+            height,
+            border: img.border as u32,
+            internal_format: img.internal_format,
+            base,
+            texels,
+        };
+        match t {
+            ImageTarget::Proxy(pt) => {
+                let slot = &mut self.textures.proxies[pt.index()].faces[0][level];
+                *slot = if fits { Some(Arc::new(header(Vec::new()))) } else { None };
+                Ok(())
+            }
+            ImageTarget::Object { target, face } => {
+                if !fits {
+                    return Err(GlError::InvalidValue);
+                }
+                let n = img.width as usize * height as usize;
+                let texels = match &img.pixels {
+                    Pixels::Short => return Err(GlError::InvalidOperation),
+                    Pixels::Invalid => return Err(GlError::InvalidOperation),
+                    Pixels::Data(raw) if raw.len() == n => to_level(raw, base)?,
+                    Pixels::Data(_) => return Err(GlError::InvalidOperation),
+                    Pixels::Null => {
+                        let mut v = Vec::new();
+                        v.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
+                        v.resize(n, unpack::to_base(0, base));
+                        v
+                    }
+                };
+                let o = self.bound_mut(target)?;
+                o.faces[face][level] = Some(Arc::new(header(texels)));
+                if o.params.generate_mipmap && level == o.params.base_level as usize {
+                    regenerate(o, face);
+                }
+                self.dirty = true;
+                Ok(())
+            }
+        }
+    }
+
+    /// Check a sub-rectangle against the level: (level, stored x0, stored y0).
+    #[allow(clippy::too_many_arguments)]
+    fn sub_region(&mut self, target: Target, face: usize, level: usize, xo: i32, yo: i32, w: i32, h: i32, dims: u8) -> GlResult<(usize, usize)> {
+        let o = self.bound_mut(target)?;
+        let l = o.level(face, level).ok_or(GlError::InvalidOperation)?;
+        let b = l.border as i64;
+        let (lw, lh) = (l.width as i64, l.height as i64);
+        let (xo, w) = (xo as i64, w as i64);
+        if w < 0 || h < 0 || xo < -b || xo + w > lw - b {
+            return Err(GlError::InvalidValue);
+        }
+        if dims == 1 {
+            return Ok(((xo + b) as usize, 0));
+        }
+        let (yo, h) = (yo as i64, h as i64);
+        if yo < -b || yo + h > lh - b {
+            return Err(GlError::InvalidValue);
+        }
+        Ok(((xo + b) as usize, (yo + b) as usize))
+    }
+
+    /// Write raw texels into a defined level (TexSubImage, CopyTexSubImage).
+    #[allow(clippy::too_many_arguments)]
+    fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32]) -> GlResult {
+        let o = self.bound_mut(target)?;
+        let slot = o.faces[face][level].as_mut().ok_or(GlError::InvalidOperation)?;
+        // Copies only when a queued draw still holds this level.
+        let l = Arc::make_mut(slot);
+        let (lw, base) = (l.width as usize, l.base);
+        for j in 0..h {
+            for i in 0..w {
+                l.texels[(y0 + j) * lw + x0 + i] = unpack::to_base(raw[j * w + i], base);
+            }
+        }
+        if o.params.generate_mipmap && level == o.params.base_level as usize {
+            regenerate(o, face);
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn exec_tex_sub_image(&mut self, s: &TexSubImage) -> GlResult {
+        let ImageTarget::Object { target, face } = image_target(s.target, s.dims, false)? else { unreachable!() };
+        let level = check_level(s.level)?;
+        client_format(s.format, s.ty)?;
+        let h = if s.dims == 1 { 1 } else { s.height };
+        let (x0, y0) = self.sub_region(target, face, level, s.xoffset, s.yoffset, s.width, h, s.dims)?;
+        let raw = match &s.pixels {
+            Pixels::Data(raw) => raw,
+            Pixels::Null => return Ok(()),
+            _ => return Err(GlError::InvalidOperation),
+        };
+        if raw.len() != s.width as usize * h as usize {
+            return Err(GlError::InvalidOperation);
+        }
+        self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw)
+    }
+
+    /// The colour buffer rectangle at window (x, y), bottom row first; pixels outside the
+    /// framebuffer read 0. The deferred queue was flushed (CopyTex* need the framebuffer).
+    fn read_color_rect(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
+        let mut v = Vec::new();
+        v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
+        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
+        for j in 0..h as i64 {
+            for i in 0..w as i64 {
+                let (px, py) = (x as i64 + i, y as i64 + j);
+                v.push(if px >= 0 && py >= 0 && px < fw && py < fh { self.fb.color[(py * fw + px) as usize] } else { 0 });
+            }
+        }
+        Ok(v)
+    }
+
+    pub(crate) fn exec_copy_tex(&mut self, c: &CopyTex) -> GlResult {
+        let ImageTarget::Object { target, face } = image_target(c.target, c.dims, false)? else { unreachable!() };
+        let level = check_level(c.level)?;
+        let h = if c.dims == 1 { 1 } else { c.height };
+        if c.sub {
+            let (x0, y0) = self.sub_region(target, face, level, c.xoffset, c.yoffset, c.width, h, c.dims)?;
+            let raw = self.read_color_rect(c.x, c.y, c.width as usize, h as usize)?;
+            return self.write_sub(target, face, level, x0, y0, c.width as usize, h as usize, &raw);
+        }
+        if (1..=4).contains(&c.internal_format) {
+            return Err(GlError::InvalidEnum);
+        }
+        format::base_format(c.internal_format)?;
+        let h2 = if c.dims == 1 { 2 * c.border } else { c.height };
+        if !check_size(ImageTarget::Object { target, face }, level, c.width, h2, c.border)? {
+            return Err(GlError::InvalidValue);
+        }
+        let raw = self.read_color_rect(c.x, c.y, c.width as usize, h as usize)?;
+        let img = TexImage {
+            dims: c.dims,
+            target: c.target,
+            level: c.level,
+            internal_format: c.internal_format,
+            width: c.width,
+            height: h2.max(1),
+            border: c.border,
+            format: gl::RGBA,
+            ty: gl::UNSIGNED_BYTE,
+            pixels: Pixels::Data(raw),
+        };
+        self.exec_tex_image(&img)
+    }
+
+    // ----- API entry points that build commands
+
+    /// Unpack client pixels for an image command; `Invalid` when the format/type is bad.
+    fn unpack_pixels(&self, w: i32, h: i32, format: u32, ty: u32, data: Option<&[u8]>) -> Pixels {
+        let Ok(cf) = client_format(format, ty) else { return Pixels::Invalid };
+        match data {
+            None => Pixels::Null,
+            Some(d) => match unpack::unpack(d, w, h, &cf, &self.client.pixel.unpack) {
+                Some(v) => Pixels::Data(v),
+                None => Pixels::Short,
+            },
+        }
+    }
+
+    /// The bytes of client memory glTexImage / glTexSubImage read for a `width` × `height`
+    /// image (height 1 for 1D) under the current unpack state; None for a bad format/type,
+    /// negative sizes or overflow (the C layer then passes an empty slice).
+    pub fn tex_image_unpack_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
+        unpack::required_len(&self.client.pixel.unpack, width, height, format, ty)
+    }
+
+    /// glTexImage1D (`height` ignored: pass 1) and glTexImage2D. `data` None is a NULL
+    /// pointer; otherwise it must hold [`unpack::required_len`] bytes.
+    #[allow(clippy::too_many_arguments)]
+    pub fn tex_image(&mut self, dims: u8, target: u32, level: i32, internal_format: i32, width: i32, height: i32, border: i32, format: u32, ty: u32, data: Option<&[u8]>) {
+        let height = if dims == 1 { 2 * border.clamp(0, 1) } else { height };
+        let mut img = TexImage { dims, target, level, internal_format, width, height, border, format, ty, pixels: Pixels::Invalid };
+        // Unpack only what could be stored (this also bounds the allocation).
+        let ok = matches!(img.validate(), Ok((ImageTarget::Object { .. }, _, _, true)));
+        if ok {
+            let rows = if dims == 1 { 1 } else { height };
+            img.pixels = self.unpack_pixels(width, rows, format, ty, data);
+        }
+        let proxy = matches!(image_target(target, dims, true), Ok(ImageTarget::Proxy(_)));
+        let cmd = crate::Cmd::TexImage(Rc::new(img));
+        if proxy {
+            self.execute(cmd);
+        } else {
+            self.submit(cmd);
+        }
+    }
+
+    /// glTexSubImage1D (yoffset 0, height 1) and glTexSubImage2D.
+    #[allow(clippy::too_many_arguments)]
+    pub fn tex_sub_image(&mut self, dims: u8, target: u32, level: i32, xoffset: i32, yoffset: i32, width: i32, height: i32, format: u32, ty: u32, data: Option<&[u8]>) {
+        let height = if dims == 1 { 1 } else { height };
+        // Larger than any level can be: not unpacked (the command then fails its checks).
+        let limit = MAX_TEXTURE_SIZE as i32 + 2;
+        let small = (0..=limit).contains(&width) && (0..=limit).contains(&height);
+        let pixels = if small { self.unpack_pixels(width, height, format, ty, data) } else { Pixels::Invalid };
+        let s = TexSubImage { dims, target, level, xoffset, yoffset, width, height, format, ty, pixels };
+        self.submit(crate::Cmd::TexSubImage(Rc::new(s)));
+    }
+
+}

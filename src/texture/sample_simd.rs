@@ -1,0 +1,344 @@
+//! SSE2 kernel for the common case: 2D, LINEAR for both filters (no λ), border 0, wrap
+//! REPEAT on a power-of-two texture or CLAMP_TO_EDGE on both axes. Four fragments per step:
+//! coordinates, wrap, 8.8 fixed-point weights in SSE registers; the 16 texel loads are
+//! scalar (SSE2 has no gather); the three lerps run on 16-bit lanes (two pixels × four
+//! channels per register). The arithmetic is the scalar path's (`linear` in sample.rs)
+//! operation for operation — same float ops, cvtps2dq = round-half-even like `fixed8`,
+//! same lerp formula — so results are bit-identical (test `simd_matches_scalar`). An AVX2
+//! variant (eight per step, vpgatherdd loads) is chosen at run time when the CPU has it.
+
+// Kernels index several parallel per-fragment arrays by one index.
+#![allow(clippy::needless_range_loop)]
+
+use super::*;
+use std::arch::x86_64::*;
+
+/// `REP`: REPEAT (power of two) on S and T; otherwise CLAMP_TO_EDGE on both. A [`LevelFn`].
+pub(super) fn level_bilinear<const REP: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n4 = n & !3;
+    // SAFETY: SSE2 is part of the x86_64 baseline; the body only reads in-bounds memory.
+    unsafe { body::<REP>(l, c, n4, out) };
+    for i in n4..n {
+        out[i] = if REP {
+            linear::<REPEAT, REPEAT, true, true>(l, bc, c.s[i], c.t[i])
+        } else {
+            linear::<EDGE, EDGE, true, true>(l, bc, c.s[i], c.t[i])
+        };
+    }
+}
+
+/// (i0, i1, weight) for four coordinates along an axis of `n` texels.
+#[inline(always)]
+unsafe fn axis<const REP: bool>(s: __m128, n: i32, nf: f32) -> (__m128i, __m128i, __m128i) {
+    let nfv = _mm_set1_ps(nf);
+    let u = if REP {
+        // frac(s): ⌊s⌋ via truncation and a correction; |s| ≥ 2^23 (integers), ±Inf and NaN → 0.
+        let abs = _mm_and_ps(s, _mm_castsi128_ps(_mm_set1_epi32(0x7FFF_FFFF)));
+        let ok = _mm_cmplt_ps(abs, _mm_set1_ps(8_388_608.0));
+        let t = _mm_cvtepi32_ps(_mm_cvttps_epi32(s));
+        let t = _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, s), _mm_set1_ps(1.0)));
+        _mm_mul_ps(_mm_and_ps(_mm_sub_ps(s, t), ok), nfv)
+    } else {
+        // max first: maxps returns its second operand for NaN, as f32::max drops NaN.
+        _mm_min_ps(_mm_max_ps(_mm_mul_ps(s, nfv), _mm_set1_ps(0.5)), _mm_set1_ps(nf - 0.5))
+    };
+    let v = _mm_sub_epi32(_mm_cvtps_epi32(_mm_mul_ps(u, _mm_set1_ps(256.0))), _mm_set1_epi32(128));
+    let i0 = _mm_srai_epi32(v, 8);
+    let w = _mm_and_si128(v, _mm_set1_epi32(255));
+    if REP {
+        let m = _mm_set1_epi32(n - 1);
+        (_mm_and_si128(i0, m), _mm_and_si128(_mm_add_epi32(i0, _mm_set1_epi32(1)), m), w)
+    } else {
+        // i1 = i0 + 1 where i0 < n − 1 (cmplt gives −1 there).
+        let i1 = _mm_sub_epi32(i0, _mm_cmplt_epi32(i0, _mm_set1_epi32(n - 1)));
+        (i0, i1, w)
+    }
+}
+
+/// Per-pixel weights [w0 ×4, w1 ×4] and [w2 ×4, w3 ×4] as 16-bit lanes.
+#[inline(always)]
+unsafe fn spread_w(w: __m128i) -> (__m128i, __m128i) {
+    let p = _mm_packs_epi32(w, w);
+    let p = _mm_unpacklo_epi16(p, p);
+    (_mm_unpacklo_epi32(p, p), _mm_unpackhi_epi32(p, p))
+}
+
+#[inline(always)]
+unsafe fn lerp16(a: __m128i, b: __m128i, w: __m128i) -> __m128i {
+    let iw = _mm_sub_epi16(_mm_set1_epi16(256), w);
+    let r = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, iw), _mm_mullo_epi16(b, w)), _mm_set1_epi16(128));
+    _mm_srli_epi16(r, 8)
+}
+
+#[inline(always)]
+unsafe fn store(v: __m128i) -> [i32; 4] {
+    let mut a = [0i32; 4];
+    _mm_storeu_si128(a.as_mut_ptr() as *mut __m128i, v);
+    a
+}
+
+unsafe fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u32; CHUNK]) {
+    let tex: &[u32] = &l.texels.texels;
+    let z = _mm_setzero_si128();
+    let mut q = 0;
+    while q < n4 {
+        let s = _mm_loadu_ps(c.s[q..q + 4].as_ptr());
+        let t = _mm_loadu_ps(c.t[q..q + 4].as_ptr());
+        let (i0, i1, ws) = axis::<REP>(s, l.w, l.wf);
+        let (j0, j1, wt) = axis::<REP>(t, l.h, l.hf);
+        let (i0, i1, j0, j1) = (store(i0), store(i1), store(j0), store(j1));
+        let mut tx = [[0u32; 4]; 4];
+        for p in 0..4 {
+            let r0 = l.origin + j0[p] as isize * l.stride;
+            let r1 = l.origin + j1[p] as isize * l.stride;
+            let g = |idx: isize| tex.get(idx as usize).copied().unwrap_or(0);
+            tx[0][p] = g(r0 + i0[p] as isize);
+            tx[1][p] = g(r0 + i1[p] as isize);
+            tx[2][p] = g(r1 + i0[p] as isize);
+            tx[3][p] = g(r1 + i1[p] as isize);
+        }
+        let ld = |k: usize| _mm_loadu_si128(tx[k].as_ptr() as *const __m128i);
+        let (t00, t10, t01, t11) = (ld(0), ld(1), ld(2), ld(3));
+        let (wsl, wsh) = spread_w(ws);
+        let (wtl, wth) = spread_w(wt);
+        let lo = |v| _mm_unpacklo_epi8(v, z);
+        let hi = |v| _mm_unpackhi_epi8(v, z);
+        let rl = lerp16(lerp16(lo(t00), lo(t10), wsl), lerp16(lo(t01), lo(t11), wsl), wtl);
+        let rh = lerp16(lerp16(hi(t00), hi(t10), wsh), lerp16(hi(t01), hi(t11), wsh), wth);
+        _mm_storeu_si128(out[q..q + 4].as_mut_ptr() as *mut __m128i, _mm_packus_epi16(rl, rh));
+        q += 4;
+    }
+}
+
+// ---- AVX2: eight fragments per step, texels by vpgatherdd ----
+
+/// Whether the AVX2 level function may be chosen (checked once per Sampler::new).
+pub(super) fn have_avx2() -> bool {
+    std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// [`level_bilinear`] for CPUs with AVX2: the same operations eight lanes wide, so the
+/// same results (test `simd_matches_scalar` runs both). Selected only when [`have_avx2`].
+pub(super) fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n8 = n & !7;
+    // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
+    unsafe { body_avx2::<REP, NPOT>(l, c, n8, out) };
+    for i in n8..n {
+        out[i] = if REP && NPOT {
+            linear::<REPEAT, REPEAT, false, true>(l, bc, c.s[i], c.t[i])
+        } else if REP {
+            linear::<REPEAT, REPEAT, true, true>(l, bc, c.s[i], c.t[i])
+        } else {
+            linear::<EDGE, EDGE, true, true>(l, bc, c.s[i], c.t[i])
+        };
+    }
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> (__m256i, __m256i, __m256i) {
+    let nfv = _mm256_set1_ps(nf);
+    let u = if REP {
+        let abs = _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFF_FFFF)));
+        let ok = _mm256_cmp_ps::<_CMP_LT_OQ>(abs, _mm256_set1_ps(8_388_608.0));
+        let t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(s));
+        let t = _mm256_sub_ps(t, _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(t, s), _mm256_set1_ps(1.0)));
+        _mm256_mul_ps(_mm256_and_ps(_mm256_sub_ps(s, t), ok), nfv)
+    } else {
+        _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(s, nfv), _mm256_set1_ps(0.5)), _mm256_set1_ps(nf - 0.5))
+    };
+    let v = _mm256_sub_epi32(_mm256_cvtps_epi32(_mm256_mul_ps(u, _mm256_set1_ps(256.0))), _mm256_set1_epi32(128));
+    let i0 = _mm256_srai_epi32::<8>(v);
+    let w = _mm256_and_si256(v, _mm256_set1_epi32(255));
+    if REP && NPOT {
+        let i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
+        (rep8(i0, n), rep8(i1, n), w)
+    } else if REP {
+        let m = _mm256_set1_epi32(n - 1);
+        (_mm256_and_si256(i0, m), _mm256_and_si256(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), m), w)
+    } else {
+        (i0, _mm256_min_epi32(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), _mm256_set1_epi32(n - 1)), w)
+    }
+}
+
+/// `rep::<false>` eight wide: i < 0 → i + n, then i ≥ n → i − n.
+#[target_feature(enable = "avx2")]
+unsafe fn rep8(i: __m256i, n: i32) -> __m256i {
+    let nv = _mm256_set1_epi32(n);
+    let i = _mm256_add_epi32(i, _mm256_and_si256(nv, _mm256_cmpgt_epi32(_mm256_setzero_si256(), i)));
+    _mm256_sub_epi32(i, _mm256_and_si256(nv, _mm256_cmpgt_epi32(i, _mm256_set1_epi32(n - 1))))
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn spread_w8(w: __m256i) -> (__m256i, __m256i) {
+    let p = _mm256_packs_epi32(w, w);
+    let p = _mm256_unpacklo_epi16(p, p);
+    (_mm256_unpacklo_epi32(p, p), _mm256_unpackhi_epi32(p, p))
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
+    let iw = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+    let r = _mm256_add_epi16(_mm256_add_epi16(_mm256_mullo_epi16(a, iw), _mm256_mullo_epi16(b, w)), _mm256_set1_epi16(128));
+    _mm256_srli_epi16::<8>(r)
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
+    let tex: &[u32] = &l.texels.texels;
+    if tex.is_empty() {
+        return;
+    }
+    let base = tex.as_ptr() as *const i32;
+    // Clamp every index into the image (they already are; this makes the gather safe by
+    // construction).
+    let last = _mm256_set1_epi32(tex.len() as i32 - 1);
+    let zero = _mm256_setzero_si256();
+    let (stride, origin) = (_mm256_set1_epi32(l.stride as i32), _mm256_set1_epi32(l.origin as i32));
+    let mut q = 0;
+    while q < n8 {
+        let s = _mm256_loadu_ps(c.s[q..q + 8].as_ptr());
+        let t = _mm256_loadu_ps(c.t[q..q + 8].as_ptr());
+        let (i0, i1, ws) = axis8::<REP, NPOT>(s, l.w, l.wf);
+        let (j0, j1, wt) = axis8::<REP, NPOT>(t, l.h, l.hf);
+        let r0 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j0, stride));
+        let r1 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j1, stride));
+        let g = |r: __m256i, i: __m256i| {
+            let idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(r, i), zero), last);
+            _mm256_i32gather_epi32::<4>(base, idx)
+        };
+        let (t00, t10, t01, t11) = (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1));
+        let (wsl, wsh) = spread_w8(ws);
+        let (wtl, wth) = spread_w8(wt);
+        let lo = |v| _mm256_unpacklo_epi8(v, zero);
+        let hi = |v| _mm256_unpackhi_epi8(v, zero);
+        let rl = lerp16x(lerp16x(lo(t00), lo(t10), wsl), lerp16x(lo(t01), lo(t11), wsl), wtl);
+        let rh = lerp16x(lerp16x(hi(t00), hi(t10), wsh), lerp16x(hi(t01), hi(t11), wsh), wth);
+        _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(rl, rh));
+        q += 8;
+    }
+}
+
+/// NEAREST for 2D, border 0, REPEAT (power of two) or CLAMP_TO_EDGE on both axes, eight
+/// per step with AVX2 (the scalar `nearest`'s operations: frac, ×n, truncate, mask/clamp).
+pub(super) fn level_nearest_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n8 = n & !7;
+    // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
+    unsafe { near_avx2::<REP, NPOT>(l, c, n8, out) };
+    for i in n8..n {
+        out[i] = if REP && NPOT {
+            nearest::<REPEAT, REPEAT, false, true>(l, bc, c.s[i], c.t[i])
+        } else if REP {
+            nearest::<REPEAT, REPEAT, true, true>(l, bc, c.s[i], c.t[i])
+        } else {
+            nearest::<EDGE, EDGE, true, true>(l, bc, c.s[i], c.t[i])
+        };
+    }
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn near_axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> __m256i {
+    let nfv = _mm256_set1_ps(nf);
+    if REP {
+        let abs = _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFF_FFFF)));
+        let ok = _mm256_cmp_ps::<_CMP_LT_OQ>(abs, _mm256_set1_ps(8_388_608.0));
+        let t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(s));
+        let t = _mm256_sub_ps(t, _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(t, s), _mm256_set1_ps(1.0)));
+        let u = _mm256_mul_ps(_mm256_and_ps(_mm256_sub_ps(s, t), ok), nfv);
+        if NPOT {
+            rep8(_mm256_cvttps_epi32(u), n)
+        } else {
+            _mm256_and_si256(_mm256_cvttps_epi32(u), _mm256_set1_epi32(n - 1))
+        }
+    } else {
+        let u = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(s, nfv), _mm256_setzero_ps()), _mm256_set1_ps(nf - 1.0));
+        _mm256_cvttps_epi32(u)
+    }
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn near_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
+    let tex: &[u32] = &l.texels.texels;
+    if tex.is_empty() {
+        return;
+    }
+    let base = tex.as_ptr() as *const i32;
+    let last = _mm256_set1_epi32(tex.len() as i32 - 1);
+    let (stride, origin) = (_mm256_set1_epi32(l.stride as i32), _mm256_set1_epi32(l.origin as i32));
+    let mut q = 0;
+    while q < n8 {
+        let i = near_axis8::<REP, NPOT>(_mm256_loadu_ps(c.s[q..q + 8].as_ptr()), l.w, l.wf);
+        let j = near_axis8::<REP, NPOT>(_mm256_loadu_ps(c.t[q..q + 8].as_ptr()), l.h, l.hf);
+        let idx = _mm256_add_epi32(_mm256_add_epi32(origin, _mm256_mullo_epi32(j, stride)), i);
+        let idx = _mm256_min_epi32(_mm256_max_epi32(idx, _mm256_setzero_si256()), last);
+        _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_i32gather_epi32::<4>(base, idx));
+        q += 8;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::level;
+    use super::*;
+    use crate::texture::Params;
+
+    #[test]
+    fn simd_matches_scalar() {
+        let mut seed = 0x1234_5678_9abc_def0u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let special = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e30, -0.0, 0.0, 1.0, -1e-10, 8388609.0];
+        for (w, h, wrap) in [(1u32, 1u32, Wrap::Repeat), (4, 2, Wrap::Repeat), (16, 64, Wrap::Repeat), (5, 3, Wrap::Repeat), (7, 1, Wrap::Repeat), (1, 1, Wrap::ClampToEdge), (5, 3, Wrap::ClampToEdge), (64, 16, Wrap::ClampToEdge)] {
+            let pot = w.is_power_of_two() && h.is_power_of_two();
+            let tex = level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
+            let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
+            let k = Sampler::new(Target::T2D, &p, vec![vec![tex]], false);
+            let inner = k.inner();
+            for round in 0..200 {
+                let mut c = TexCoords::default();
+                for i in 0..CHUNK {
+                    let r = rnd();
+                    let f = |r: u64| ((r >> 40) as f32 / (1u64 << 24) as f32) * 6.0 - 3.0;
+                    c.s[i] = if round % 10 == 0 { special[(r % 10) as usize] } else { f(r) };
+                    c.t[i] = if round % 10 == 1 { special[(r >> 8) as usize % 10] } else { f(rnd()) };
+                }
+                let n = CHUNK - (round % 11);
+                let l0 = &inner.faces[0][0];
+                // Variants: (function, linear?, repeat?, for power-of-two sizes only?).
+                let mut fns: Vec<(LevelFn, bool, bool, bool)> = vec![(level_bilinear::<true>, true, true, true), (level_bilinear::<false>, true, false, false)];
+                if have_avx2() {
+                    fns.extend([
+                        (level_bilinear_avx2::<true, false> as LevelFn, true, true, true),
+                        (level_bilinear_avx2::<true, true>, true, true, false),
+                        (level_bilinear_avx2::<false, false>, true, false, false),
+                        (level_nearest_avx2::<true, false>, false, true, true),
+                        (level_nearest_avx2::<true, true>, false, true, false),
+                        (level_nearest_avx2::<false, false>, false, false, false),
+                    ]);
+                }
+                for (v, &(f, lin, rep, pot_only)) in fns.iter().enumerate() {
+                if rep != (wrap == Wrap::Repeat) || (pot_only && !pot) {
+                    continue;
+                }
+                let mut fast = [0u32; CHUNK];
+                f(l0, 0, &c, n, &mut fast);
+                for i in 0..n {
+                    let (s, t) = (c.s[i], c.t[i]);
+                    let slow = match (lin, rep, pot) {
+                        (true, true, true) => linear::<REPEAT, REPEAT, true, true>(l0, 0, s, t),
+                        (true, true, false) => linear::<REPEAT, REPEAT, false, true>(l0, 0, s, t),
+                        (true, false, _) => linear::<EDGE, EDGE, true, true>(l0, 0, s, t),
+                        (false, true, true) => nearest::<REPEAT, REPEAT, true, true>(l0, 0, s, t),
+                        (false, true, false) => nearest::<REPEAT, REPEAT, false, true>(l0, 0, s, t),
+                        (false, false, _) => nearest::<EDGE, EDGE, true, true>(l0, 0, s, t),
+                    };
+                    assert_eq!(fast[i], slow, "variant {v}: {w}x{h} {wrap:?} s {} t {}", c.s[i], c.t[i]);
+                }
+                }
+            }
+        }
+    }
+}
