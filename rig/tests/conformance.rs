@@ -166,6 +166,8 @@ scene_tests!(
     mirror_ortho,
     cube_seams,
     cube_seamless,
+    irradiance,
+    paraboloid,
 );
 
 #[test]

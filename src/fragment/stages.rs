@@ -41,7 +41,7 @@ impl Rows {
 /// Colour of one untextured fragment: primary colour (perspective-correct), colour sum,
 /// clamp to [0, 1] (§3.9), fog. (Textured fragments are shaded by chunk: [`shade_tex`].)
 #[inline(always)]
-pub(crate) fn shade_pixel(k: &Consts, p: &Planes, r: &Rows, xc: f32, color_sum: bool, fog_mode: Option<FogMode>, fk: &FogK) -> [f32; 4] {
+pub(crate) fn shade_pixel(_k: &Consts, p: &Planes, r: &Rows, xc: f32, color_sum: bool, fog_mode: Option<FogMode>, fk: &FogK) -> [f32; 4] {
     let w = 1.0 / eval(&p.inv_w, xc, r.inv_w);
     let mut c = [0.0f32; 4];
     for (i, ci) in c.iter_mut().enumerate() {

@@ -264,89 +264,6 @@ fn unorm(t: u32, ch: usize) -> f32 {
     ((t >> (8 * ch)) & 0xff) as f32 * (1.0 / 255.0)
 }
 
-/// Argument `j` of combiner half `h` (RGB: channels 0..3, alpha: channel 3) into `out`.
-#[allow(clippy::too_many_arguments)]
-fn fetch_arg(h: &Combiner, j: usize, rgb: bool, k: &TexK, ui: usize, env: &CombineK, prev: &[[f32; CHUNK]; 4], s: &TexScratch, n: usize, out: &mut [[f32; CHUNK]; 4]) {
-    let chans = if rgb { 0..3 } else { 3..4 };
-    let op = h.operand[j];
-    // The source channel each output channel reads (colour, or alpha replicated).
-    let src_ch = |ch: usize| match op {
-        Operand::Color | Operand::OneMinusColor => ch,
-        Operand::Alpha | Operand::OneMinusAlpha => 3,
-    };
-    let invert = matches!(op, Operand::OneMinusColor | Operand::OneMinusAlpha);
-    for ch in chans {
-        let sc = src_ch(ch);
-        let o = &mut out[ch];
-        match h.src[j] {
-            Src::Texture => {
-                let t = &s.texels[ui];
-                for i in 0..n {
-                    o[i] = unorm(t[i], sc);
-                }
-            }
-            Src::TextureOf(Some(other)) => {
-                let t = &s.texels[other];
-                for i in 0..n {
-                    o[i] = unorm(t[i], sc);
-                }
-            }
-            Src::TextureOf(None) => o[..n].fill(0.0),
-            Src::Constant => o[..n].fill(env.constant[sc]),
-            Src::Primary => o[..n].copy_from_slice(&s.primary[sc][..n]),
-            Src::Previous => o[..n].copy_from_slice(&prev[sc][..n]),
-        }
-        if invert {
-            for v in o[..n].iter_mut() {
-                *v = 1.0 - *v;
-            }
-        }
-    }
-    let _ = k;
-}
-
-/// Apply combiner half `h` to `prev` (its RGB or alpha channels).
-fn combine_half(h: &Combiner, rgb: bool, k: &TexK, ui: usize, env: &CombineK, prev: &mut [[f32; CHUNK]; 4], s: &mut TexScratch, n: usize) {
-    let mut args = std::mem::replace(&mut s.args, [[[0.0; CHUNK]; 4]; 3]);
-    for (j, a) in args.iter_mut().enumerate().take(h.op.args()) {
-        fetch_arg(h, j, rgb, k, ui, env, prev, s, n, a);
-    }
-    let chans = if rgb { 0..3 } else { 3..4 };
-    let sc = h.scale;
-    let [a0, a1, a2] = &args;
-    match h.op {
-        Op::Dot3Rgb | Op::Dot3Rgba => {
-            let mut d = [0.0f32; CHUNK];
-            for (i, di) in d.iter_mut().enumerate().take(n) {
-                let mut acc = 0.0;
-                for ch in 0..3 {
-                    acc += (a0[ch][i] - 0.5) * (a1[ch][i] - 0.5);
-                }
-                *di = (4.0 * acc * sc).clamp(0.0, 1.0);
-            }
-            let last = if h.op == Op::Dot3Rgba { 4 } else { 3 };
-            for o in prev.iter_mut().take(last) {
-                o[..n].copy_from_slice(&d[..n]);
-            }
-        }
-        op => {
-            for ch in chans {
-                let (x, y, z, o) = (&a0[ch], &a1[ch], &a2[ch], &mut prev[ch]);
-                match op {
-                    Op::Replace => (0..n).for_each(|i| o[i] = (x[i] * sc).clamp(0.0, 1.0)),
-                    Op::Modulate => (0..n).for_each(|i| o[i] = (x[i] * y[i] * sc).clamp(0.0, 1.0)),
-                    Op::Add => (0..n).for_each(|i| o[i] = ((x[i] + y[i]) * sc).clamp(0.0, 1.0)),
-                    Op::AddSigned => (0..n).for_each(|i| o[i] = ((x[i] + y[i] - 0.5) * sc).clamp(0.0, 1.0)),
-                    Op::Subtract => (0..n).for_each(|i| o[i] = ((x[i] - y[i]) * sc).clamp(0.0, 1.0)),
-                    Op::Interpolate => (0..n).for_each(|i| o[i] = ((x[i] * z[i] + y[i] * (1.0 - z[i])) * sc).clamp(0.0, 1.0)),
-                    Op::Dot3Rgb | Op::Dot3Rgba => unreachable!(),
-                }
-            }
-        }
-    }
-    s.args = args;
-}
-
 impl TexK {
     /// Whether the result is the single unit's texel itself: one unit whose environment
     /// replaces both colour and alpha by the texture (REPLACE on a format with alpha, or the
@@ -367,6 +284,131 @@ pub(crate) fn sample_direct(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, s: 
     u.sampler.sample(&s.coords, n, u.bias, out);
 }
 
+/// What a combiner argument may read besides the previous colour.
+struct Inputs<'a> {
+    /// Every enabled unit's texels; `ui` is this unit's index.
+    texels: &'a [[u32; CHUNK]; crate::state::MAX_TEXTURE_UNITS],
+    ui: usize,
+    primary: &'a [[f32; CHUNK]; 4],
+    constant: [f32; 4],
+}
+
+/// Argument `j` of combiner half `h` (RGB: channels 0..3, alpha: channel 3) into `out`.
+fn fetch_arg(h: &Combiner, j: usize, rgb: bool, inp: &Inputs, prev: &[[f32; CHUNK]; 4], n: usize, out: &mut [[f32; CHUNK]; 4]) {
+    let chans = if rgb { 0..3 } else { 3..4 };
+    let op = h.operand[j];
+    // The source channel each output channel reads (colour, or alpha replicated).
+    let src_ch = |ch: usize| match op {
+        Operand::Color | Operand::OneMinusColor => ch,
+        Operand::Alpha | Operand::OneMinusAlpha => 3,
+    };
+    let invert = matches!(op, Operand::OneMinusColor | Operand::OneMinusAlpha);
+    for ch in chans {
+        let sc = src_ch(ch);
+        let o = &mut out[ch][..n];
+        match h.src[j] {
+            Src::Texture | Src::TextureOf(Some(_)) => {
+                let unit = if let Src::TextureOf(Some(u)) = h.src[j] { u } else { inp.ui };
+                let t = &inp.texels[unit][..n];
+                for i in 0..n {
+                    o[i] = unorm(t[i], sc);
+                }
+            }
+            Src::TextureOf(None) => o.fill(0.0),
+            Src::Constant => o.fill(inp.constant[sc]),
+            Src::Primary => o.copy_from_slice(&inp.primary[sc][..n]),
+            Src::Previous => o.copy_from_slice(&prev[sc][..n]),
+        }
+        if invert {
+            for v in o.iter_mut() {
+                *v = 1.0 - *v;
+            }
+        }
+    }
+}
+
+/// Apply combiner half `h` to `prev` (its RGB or alpha channels; DOT3_RGBA writes all four).
+/// The arguments are all fetched before anything is written, so an RGB half may read the
+/// previous alpha; run the RGB half first: the alpha half reads only channel 3, which the RGB
+/// half leaves alone (except DOT3_RGBA, after which there is no alpha half).
+fn combine_half(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK]; 4], args: &mut [[[f32; CHUNK]; 4]; 3], n: usize) {
+    let n = n.min(CHUNK);
+    if combine_common(h, rgb, inp, prev, n) {
+        return;
+    }
+    for (j, a) in args.iter_mut().enumerate().take(h.op.args()) {
+        fetch_arg(h, j, rgb, inp, prev, n, a);
+    }
+    let chans = if rgb { 0..3 } else { 3..4 };
+    let sc = h.scale;
+    let [a0, a1, a2] = &*args;
+    match h.op {
+        Op::Dot3Rgb | Op::Dot3Rgba => {
+            let mut d = [0.0f32; CHUNK];
+            for (i, di) in d.iter_mut().enumerate().take(n) {
+                let mut acc = 0.0;
+                for ch in 0..3 {
+                    acc += (a0[ch][i] - 0.5) * (a1[ch][i] - 0.5);
+                }
+                *di = (4.0 * acc * sc).clamp(0.0, 1.0);
+            }
+            let last = if h.op == Op::Dot3Rgba { 4 } else { 3 };
+            for o in prev.iter_mut().take(last) {
+                o[..n].copy_from_slice(&d[..n]);
+            }
+        }
+        op => {
+            for ch in chans {
+                let (x, y, z, o) = (&a0[ch][..n], &a1[ch][..n], &a2[ch][..n], &mut prev[ch][..n]);
+                match op {
+                    Op::Replace => (0..n).for_each(|i| o[i] = (x[i] * sc).clamp(0.0, 1.0)),
+                    Op::Modulate => (0..n).for_each(|i| o[i] = (x[i] * y[i] * sc).clamp(0.0, 1.0)),
+                    Op::Add => (0..n).for_each(|i| o[i] = ((x[i] + y[i]) * sc).clamp(0.0, 1.0)),
+                    Op::AddSigned => (0..n).for_each(|i| o[i] = ((x[i] + y[i] - 0.5) * sc).clamp(0.0, 1.0)),
+                    Op::Subtract => (0..n).for_each(|i| o[i] = ((x[i] - y[i]) * sc).clamp(0.0, 1.0)),
+                    Op::Interpolate => (0..n).for_each(|i| o[i] = ((x[i] * z[i] + y[i] * (1.0 - z[i])) * sc).clamp(0.0, 1.0)),
+                    Op::Dot3Rgb | Op::Dot3Rgba => unreachable!(),
+                }
+            }
+        }
+    }
+}
+
+/// REPLACE(texture) and MODULATE(previous, texture) with plain operands — the classic
+/// REPLACE and MODULATE — computed in place without argument arrays: the same operations on
+/// the same values as the general code, so the same bits. False if `h` is not one of them.
+fn combine_common(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK]; 4], n: usize) -> bool {
+    let plain = if rgb { Operand::Color } else { Operand::Alpha };
+    let chans = if rgb { 0..3 } else { 3..4 };
+    let t = &inp.texels[inp.ui][..n];
+    let sc = h.scale;
+    match (h.op, h.src[0], h.src[1]) {
+        (Op::Replace, Src::Texture, _) if h.operand[0] == plain => {
+            for ch in chans {
+                let o = &mut prev[ch][..n];
+                (0..n).for_each(|i| o[i] = (unorm(t[i], ch) * sc).clamp(0.0, 1.0));
+            }
+            true
+        }
+        (Op::Modulate, Src::Previous, Src::Texture) if h.operand[0] == plain && h.operand[1] == plain => {
+            for ch in chans {
+                let o = &mut prev[ch][..n];
+                (0..n).for_each(|i| o[i] = (o[i] * unorm(t[i], ch) * sc).clamp(0.0, 1.0));
+            }
+            true
+        }
+        _ => false,
+    }
+}
+
+/// One unit's environment on `rgba` (both halves, RGB first).
+fn combine_unit(env: &CombineK, inp: &Inputs, rgba: &mut [[f32; CHUNK]; 4], args: &mut [[[f32; CHUNK]; 4]; 3], n: usize) {
+    combine_half(&env.rgb, true, inp, rgba, args, n);
+    if env.rgb.op != Op::Dot3Rgba {
+        combine_half(&env.alpha, false, inp, rgba, args, n);
+    }
+}
+
 /// Texture fragments x0 .. x0 + n of row y whose interpolated primary colours are in `rgba`,
 /// leaving the colour after the last enabled unit's environment there.
 pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut [[f32; CHUNK]; 4], s: &mut TexScratch) {
@@ -375,21 +417,11 @@ pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut 
     }
     for (ui, u) in k.units.iter().enumerate() {
         fill_coords(u, p, x0, y, n, &mut s.coords);
-        let mut out = [0u32; CHUNK];
-        u.sampler.sample(&s.coords, n, u.bias, &mut out);
-        s.texels[ui] = out;
+        u.sampler.sample(&s.coords, n, u.bias, &mut s.texels[ui]);
     }
     for (ui, u) in k.units.iter().enumerate() {
-        let env = u.env;
-        let dot3rgba = env.rgb.op == Op::Dot3Rgba;
-        // Both halves read the arguments before either writes: compute RGB into a copy.
-        let mut next = *rgba;
-        combine_half(&env.rgb, true, k, ui, &env, &mut next, s, n);
-        if !dot3rgba {
-            combine_half(&env.alpha, false, k, ui, &env, rgba, s, n);
-            next[3] = rgba[3];
-        }
-        *rgba = next;
+        let inp = Inputs { texels: &s.texels, ui, primary: &s.primary, constant: u.env.constant };
+        combine_unit(&u.env, &inp, rgba, &mut s.args, n);
     }
 }
 
@@ -398,7 +430,6 @@ mod tests {
     use super::*;
 
     fn eval_one(env: CombineK, prev: [f32; 4], tex: [u8; 4], primary: [f32; 4]) -> [f32; 4] {
-        let k = TexK { units: vec![], needs_primary: true };
         let mut s = TexScratch::new();
         s.texels[0][0] = u32::from_le_bytes(tex);
         let mut rgba = [[0.0; CHUNK]; 4];
@@ -406,13 +437,9 @@ mod tests {
             rgba[ch][0] = prev[ch];
             s.primary[ch][0] = primary[ch];
         }
-        let mut next = rgba;
-        combine_half(&env.rgb, true, &k, 0, &env, &mut next, &mut s, 1);
-        if env.rgb.op != Op::Dot3Rgba {
-            combine_half(&env.alpha, false, &k, 0, &env, &mut rgba, &mut s, 1);
-            next[3] = rgba[3];
-        }
-        [next[0][0], next[1][0], next[2][0], next[3][0]]
+        let inp = Inputs { texels: &s.texels, ui: 0, primary: &s.primary, constant: env.constant };
+        combine_unit(&env, &inp, &mut rgba, &mut s.args, 1);
+        [rgba[0][0], rgba[1][0], rgba[2][0], rgba[3][0]]
     }
 
     fn close(a: [f32; 4], b: [f32; 4]) -> bool {

@@ -204,3 +204,68 @@ mod tests {
         assert!(((s1 - s0) / h - ds).abs() < 1e-4 && ((t1 - t0) / h - dt).abs() < 1e-4);
     }
 }
+
+/// [`project`] for fragments 0..n of a chunk at once, written without branches so the loop
+/// vectorises: the same comparisons (ties: Z, then Y, then X; a face is negative only when
+/// its major component is < 0), the same products and the same NaN rule, hence the same
+/// faces and coordinates bit for bit (tested against `project`).
+pub fn project_chunk(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [f32], t: &mut [f32]) {
+    let n = x.len().min(y.len()).min(z.len()).min(face.len()).min(s.len()).min(t.len());
+    for i in 0..n {
+        let (rx, ry, rz) = (x[i], y[i], z[i]);
+        let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+        let zm = az >= ay && az >= ax;
+        let ym = !zm && ay >= ax;
+        let ma = if zm { rz } else if ym { ry } else { rx };
+        let neg = ma < 0.0;
+        // Table 3.19 per major axis and sign.
+        let sc = if zm {
+            if neg { -rx } else { rx }
+        } else if ym {
+            rx
+        } else if neg {
+            rz
+        } else {
+            -rz
+        };
+        let tc = if ym {
+            if neg { -rz } else { rz }
+        } else {
+            -ry
+        };
+        let axis = if zm { 2u8 } else if ym { 1 } else { 0 };
+        face[i] = 2 * axis + neg as u8;
+        let inv = 1.0 / ma.abs();
+        let (fs, ft) = (0.5 * (sc * inv + 1.0), 0.5 * (tc * inv + 1.0));
+        s[i] = if fs.is_nan() { 0.5 } else { fs };
+        t[i] = if ft.is_nan() { 0.5 } else { ft };
+    }
+}
+
+#[cfg(test)]
+mod chunk_tests {
+    use super::*;
+
+    /// Every interesting component value (ties, ±0, NaN, ±Inf, huge and tiny) in every
+    /// combination: the chunk projection gives `project`'s bits.
+    #[test]
+    fn project_chunk_matches_project() {
+        let vals = [0.0f32, -0.0, 1.0, -1.0, 0.5, -0.5, 2.0, -3.0, 1e30, -1e-30, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 0.7071, -0.7071];
+        let mut rs = Vec::new();
+        for &a in &vals {
+            for &b in &vals {
+                for &c in &vals {
+                    rs.push([a, b, c]);
+                }
+            }
+        }
+        let (x, y, z): (Vec<f32>, Vec<f32>, Vec<f32>) = (rs.iter().map(|r| r[0]).collect(), rs.iter().map(|r| r[1]).collect(), rs.iter().map(|r| r[2]).collect());
+        let mut face = vec![0u8; rs.len()];
+        let (mut s, mut t) = (vec![0f32; rs.len()], vec![0f32; rs.len()]);
+        project_chunk(&x, &y, &z, &mut face, &mut s, &mut t);
+        for (i, r) in rs.iter().enumerate() {
+            let (f, ps, pt) = project(*r);
+            assert_eq!((face[i] as usize, s[i].to_bits(), t[i].to_bits()), (f, ps.to_bits(), pt.to_bits()), "{r:?}");
+        }
+    }
+}

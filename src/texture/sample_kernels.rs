@@ -142,10 +142,10 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
     let mut fc = TexCoords::default();
     let mut face = [0u8; CHUNK];
     let mut lam = [0f32; CHUNK];
+    cube::project_chunk(&c.s[..n], &c.t[..n], &c.r[..n], &mut face[..n], &mut fc.s[..n], &mut fc.t[..n]);
     for i in 0..n {
         let r = [c.s[i], c.t[i], c.r[i]];
-        let (f, s, t) = cube::project(r);
-        (face[i], fc.s[i], fc.t[i]) = (f as u8, s, t);
+        let f = face[i] as usize;
         if LOD {
             let (sx, tx) = cube::face_derivative(f, r, [c.dx[0][i], c.dx[1][i], c.dx[2][i]]);
             let (sy, ty) = cube::face_derivative(f, r, [c.dy[0][i], c.dy[1][i], c.dy[2][i]]);
@@ -153,26 +153,66 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
             lam[i] = lambda(k, rho2, bias);
         }
     }
-    // One face for the whole chunk (a sky box quad, say): the 2D level functions. With
-    // seamless filtering only where no footprint leaves the face: u = s·n within
-    // [½, n − ½] on the level, where CLAMP_TO_EDGE's clamp does nothing and the seamless
-    // fetch would stay on the face — the same texels and weights.
+    // One face for the whole chunk (a sky box quad, say): the 2D level functions.
     let f0 = face[0];
     if n > 0 && face[..n].iter().all(|&f| f == f0) {
-        let mm = |v: &[f32]| v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-        let ((s0, s1), (t0, t1)) = (mm(&fc.s[..n]), mm(&fc.t[..n]));
-        let levels = &k.faces[f0 as usize];
-        let inside = |d: usize| {
-            let nf = levels[d].wf;
-            !SEAM || (s0 * nf >= 0.5 && s1 * nf <= nf - 0.5 && t0 * nf >= 0.5 && t1 * nf <= nf - 0.5)
-        };
-        if whole_chunk(k, f0 as usize, &lam[..n], &fc, n, out, inside) {
+        if face_batch(k, f0 as usize, &fc, &lam, n, out, SEAM) {
             return;
         }
+        for i in 0..n {
+            out[i] = filtered::<WS, WT, POT, true, SEAM>(k, face[i] as usize, lam[i], fc.s[i], fc.t[i]);
+        }
+        return;
     }
+    // Several faces (a curved mirror): the fragments of each face gathered into a batch of
+    // their own, sampled by the 2D level functions, and scattered back — the same texels and
+    // weights as one fragment at a time.
+    let mut idx = [[0u8; CHUNK]; 6];
+    let mut cnt = [0usize; 6];
     for i in 0..n {
-        out[i] = filtered::<WS, WT, POT, true, SEAM>(k, face[i] as usize, lam[i], fc.s[i], fc.t[i]);
+        let f = face[i] as usize;
+        idx[f][cnt[f]] = i as u8;
+        cnt[f] += 1;
     }
+    let mut sub = TexCoords::default();
+    let mut sl = [0f32; CHUNK];
+    let mut so = [0u32; CHUNK];
+    for f in 0..6 {
+        let m = cnt[f];
+        if m == 0 {
+            continue;
+        }
+        let ix = &idx[f][..m];
+        for (j, &i) in ix.iter().enumerate() {
+            let i = i as usize;
+            (sub.s[j], sub.t[j], sl[j]) = (fc.s[i], fc.t[i], lam[i]);
+        }
+        if face_batch(k, f, &sub, &sl, m, &mut so, SEAM) {
+            for (j, &i) in ix.iter().enumerate() {
+                out[i as usize] = so[j];
+            }
+        } else {
+            for &i in ix {
+                let i = i as usize;
+                out[i] = filtered::<WS, WT, POT, true, SEAM>(k, f, lam[i], fc.s[i], fc.t[i]);
+            }
+        }
+    }
+}
+
+/// Fragments 0..n all on face `f` (face coordinates in `fc`) through [`whole_chunk`]; with
+/// seamless filtering only when no footprint leaves the face: u = s·n within [½, n − ½] on
+/// every level used, where CLAMP_TO_EDGE's clamp does nothing and the seamless fetch would
+/// stay on the face — the same texels and weights. False: not done, sample one by one.
+fn face_batch(k: &Inner, f: usize, fc: &TexCoords, lam: &[f32; CHUNK], n: usize, out: &mut [u32; CHUNK], seam: bool) -> bool {
+    let mm = |v: &[f32]| v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let ((s0, s1), (t0, t1)) = (mm(&fc.s[..n]), mm(&fc.t[..n]));
+    let levels = &k.faces[f];
+    let inside = |d: usize| {
+        let nf = levels[d].wf;
+        !seam || (s0 * nf >= 0.5 && s1 * nf <= nf - 0.5 && t0 * nf >= 0.5 && t1 * nf <= nf - 0.5)
+    };
+    whole_chunk(k, f, &lam[..n], fc, n, out, inside)
 }
 
 /// Seamless LINEAR on cube face `f`, level `d`: texels past an edge come from the adjacent

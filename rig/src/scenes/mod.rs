@@ -19,6 +19,7 @@ mod polygon_modes;
 mod quads;
 mod spot;
 pub mod envmaps;
+mod irradiance;
 pub mod textures;
 
 pub type SceneFn = fn(&Gl, i32, i32);
@@ -88,6 +89,8 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "mirror_ortho", run: envmaps::mirror_ortho },
     Scene { name: "cube_seams", run: envmaps::cube_seams },
     Scene { name: "cube_seamless", run: envmaps::cube_seamless },
+    Scene { name: "irradiance", run: irradiance::irradiance },
+    Scene { name: "paraboloid", run: irradiance::paraboloid },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).
