@@ -11,7 +11,7 @@
  * The environment is a sky (a gradient, with a warm sun) above a checkered
  * ground. Texels outside the ball's disc repeat its rim.
  *
- *   l  toggles lighting (REPLACE-like look when off: MODULATE by white)
+ *   l  toggles lighting (off: MODULATE by white, the bare sphere map)
  *   Esc quits
  *
  * Written for glemu's headless GLUT tests (capi/glut/tests/textures.rs).

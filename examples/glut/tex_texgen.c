@@ -49,6 +49,7 @@ static void init(void)
     GLfloat specular[] = { 0.5f, 0.5f, 0.5f, 1.0f };
     GLfloat shininess[] = { 30.0f };
     GLfloat light_position[] = { 1.0f, 1.5f, 2.0f, 0.0f };
+    GLfloat ambient[] = { 0.35f, 0.35f, 0.35f, 1.0f };
 
     glClearColor(0.1f, 0.12f, 0.15f, 0.0f);
     glEnable(GL_DEPTH_TEST);
@@ -69,6 +70,7 @@ static void init(void)
     glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
     glMaterialfv(GL_FRONT, GL_SHININESS, shininess);
     glLightfv(GL_LIGHT0, GL_POSITION, light_position);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     glEnable(GL_NORMALIZE);
@@ -95,10 +97,10 @@ static void display(void)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glPushMatrix();
     glTranslatef(0.011f, -0.17f, 0.0f);
-    glRotatef(35.0f, 0.0f, 0.0f, 1.0f);
-    glRotatef(-50.0f, 0.0f, 1.0f, 0.0f);
-    glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
-    glutSolidTeapot(1.6);
+    glRotatef(15.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(-30.0f, 0.0f, 1.0f, 0.0f);
+    glRotatef(10.0f, 0.0f, 0.0f, 1.0f);
+    glutSolidTeapot(1.4);
     glPopMatrix();
     glFlush();
     fprintf(stderr, "tex_texgen: %s, %s plane\n",

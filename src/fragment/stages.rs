@@ -19,7 +19,6 @@ use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
 /// Row parts (b·yc + c) of every plane a span needs.
 pub(crate) struct Rows {
     pub y: i32,
-    pub yc: f32,
     pub z: f32,
     pub inv_w: f32,
     pub col: [f32; 8],
@@ -34,7 +33,7 @@ impl Rows {
         for (i, c) in col.iter_mut().enumerate() {
             *c = row_part(&p.var[var::COLOR + i], yc);
         }
-        Rows { y, yc, z: row_part(&p.z, yc), inv_w: row_part(&p.inv_w, yc), col, fog: row_part(&p.var[var::FOG], yc) }
+        Rows { y, z: row_part(&p.z, yc), inv_w: row_part(&p.inv_w, yc), col, fog: row_part(&p.var[var::FOG], yc) }
     }
 }
 

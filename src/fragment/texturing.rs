@@ -223,14 +223,24 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
     let n = n.min(CHUNK);
     // Row parts first, then one multiply-add per coordinate and pixel (the loops vectorise).
     let [ps, pt, pr, pq] = [&p.var[base], &p.var[base + 1], &p.var[base + 2], &p.var[base + 3]];
-    let (rs, rt, rr, rq) = (ps.b * yc + ps.c, pt.b * yc + pt.c, pr.b * yc + pr.c, pq.b * yc + pq.c);
+    let (rs, rt, rq) = (ps.b * yc + ps.c, pt.b * yc + pt.c, pq.b * yc + pq.c);
     let xf = x0 as f32 + 0.5;
     if cube {
+        let rr = pr.b * yc + pr.c;
         for i in 0..n {
             let x = xf + i as f32;
             c.s[i] = ps.a * x + rs;
             c.t[i] = pt.a * x + rt;
             c.r[i] = pr.a * x + rr;
+        }
+    } else if pq.a == 0.0 && pq.b == 0.0 {
+        // q/w constant over the primitive (no perspective, q = 1: most 2D drawing): one
+        // reciprocal for the row. 1D and 2D sampling never read r.
+        let iq = 1.0 / rq;
+        for i in 0..n {
+            let x = xf + i as f32;
+            c.s[i] = (ps.a * x + rs) * iq;
+            c.t[i] = (pt.a * x + rt) * iq;
         }
     } else {
         for i in 0..n {
@@ -238,7 +248,6 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
             let iq = 1.0 / (pq.a * x + rq);
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;
-            c.r[i] = (pr.a * x + rr) * iq;
         }
     }
     if !u.sampler.needs_derivatives() {
