@@ -176,50 +176,94 @@ pub fn apply_with_threads(
     target: ReturnTarget,
     threads: usize,
 ) {
-    // Mesa skips these; in float mode they change nothing either (x + 0 = x, x · 1 = x).
-    let noop = match op {
-        AccumOp::Add | AccumOp::Accum => value == 0.0,
-        AccumOp::Mult => value == 1.0,
-        AccumOp::Load => false,
-        AccumOp::Return => !target.draws,
-    };
-    if noop {
-        return;
+    let Some(k) = RowOp::new(mode, op, value, target, fb.color_format()) else { return };
+    Rows::new(fb, rect, threads).each(|a, c| k.row(a, c));
+}
+
+/// One glAccum operation, ready to run on any rows: the kernel and its constants are chosen
+/// once ([`RowOp::new`]); [`RowOp::row`] runs it on one row's part of the rectangle. Whole
+/// rectangles go through [`apply`]; deferred drawing (`fragment::deferred`) runs the op band
+/// by band in order with the spans, so the buffers stay in the cache between passes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RowOp {
+    mode: AccumMode,
+    op: AccumOp,
+    value: f32,
+    /// Per-byte colour mask of RETURN (0xff: keep the byte).
+    keep: [u8; 4],
+    format: ColorFormat,
+}
+
+impl RowOp {
+    /// None when the op changes nothing: ADD 0, ACCUM 0 and MULT 1 (Mesa skips these; in float
+    /// mode they change nothing either), RETURN with nothing to draw to.
+    pub fn new(mode: AccumMode, op: AccumOp, value: f32, target: ReturnTarget, format: ColorFormat) -> Option<RowOp> {
+        let noop = match op {
+            AccumOp::Add | AccumOp::Accum => value == 0.0,
+            AccumOp::Mult => value == 1.0,
+            AccumOp::Load => false,
+            AccumOp::Return => !target.draws,
+        };
+        if noop {
+            return None;
+        }
+        // Per-byte colour mask; RGB8 stores alpha 255 always, so RETURN leaves alpha alone.
+        let mut keep = [0u8; 4];
+        for (k, on) in target.color_mask.iter().enumerate() {
+            keep[k] = if *on { 0 } else { 0xff };
+        }
+        if format == ColorFormat::Rgb8 {
+            keep[3] = 0xff;
+        }
+        Some(RowOp { mode, op, value, keep, format })
     }
-    let format = fb.color_format();
-    let q = format.quantize();
-    // Per-byte colour mask; RGB8 stores alpha 255 always, so RETURN leaves alpha alone.
-    let mut keep = [0u8; 4];
-    for (k, on) in target.color_mask.iter().enumerate() {
-        keep[k] = if *on { 0 } else { 0xff };
+
+    /// Whether the op writes the colour buffer (RETURN) rather than only reading it.
+    pub fn writes_color(&self) -> bool {
+        self.op == AccumOp::Return
     }
-    if format == ColorFormat::Rgb8 {
-        keep[3] = 0xff;
-    }
-    let rows = Rows::new(fb, rect, threads);
-    let scale = value * 32767.0;
-    if format == ColorFormat::Rgb565 {
-        let mask = !u32::from_le_bytes(keep);
-        return rows.each(|a, c| rgb565::row(mode, op, value, a, c, mask, q));
-    }
-    use kernels::*;
-    let all = keep == [0; 4];
-    match (mode, op) {
-        (AccumMode::Float, AccumOp::Load) => rows.each(|a, c| float_load(a, c, value)),
-        (AccumMode::Float, AccumOp::Accum) => rows.each(|a, c| float_accum(a, c, value)),
-        (AccumMode::Float, AccumOp::Mult) => rows.each(|a, _| float_mult(a, value)),
-        (AccumMode::Float, AccumOp::Add) => rows.each(|a, _| float_add(a, value)),
-        (AccumMode::Mesa, AccumOp::Load) => rows.each(|a, c| mesa_load(a, c, scale)),
-        (AccumMode::Mesa, AccumOp::Accum) => rows.each(|a, c| mesa_accum(a, c, scale)),
-        (AccumMode::Mesa, AccumOp::Mult) => rows.each(|a, _| mesa_mult(a, value)),
-        (AccumMode::Mesa, AccumOp::Add) => rows.each(|a, _| mesa_add(a, s16(scale))),
-        (_, AccumOp::Return) => {
-            let s = if mode == AccumMode::Mesa { value / 32767.0 } else { value };
-            if all {
-                rows.each(|a, c| ret_all(a, c, s))
-            } else {
-                rows.each(|a, c| ret_masked(a, c, s, keep))
+
+    /// Run on one row: `a` the accumulation channels and `c` the colour pixels of the same
+    /// pixels (4 floats per pixel).
+    #[inline]
+    pub fn row(&self, a: &mut [f32], c: &mut [u32]) {
+        use kernels::*;
+        let (mode, op, value) = (self.mode, self.op, self.value);
+        if self.format == ColorFormat::Rgb565 {
+            let mask = !u32::from_le_bytes(self.keep);
+            return rgb565::row(mode, op, value, a, c, mask, self.format.quantize());
+        }
+        let scale = value * 32767.0;
+        match (mode, op) {
+            (AccumMode::Float, AccumOp::Load) => float_load(a, c, value),
+            (AccumMode::Float, AccumOp::Accum) => float_accum(a, c, value),
+            (AccumMode::Float, AccumOp::Mult) => float_mult(a, value),
+            (AccumMode::Float, AccumOp::Add) => float_add(a, value),
+            (AccumMode::Mesa, AccumOp::Load) => mesa_load(a, c, scale),
+            (AccumMode::Mesa, AccumOp::Accum) => mesa_accum(a, c, scale),
+            (AccumMode::Mesa, AccumOp::Mult) => mesa_mult(a, value),
+            (AccumMode::Mesa, AccumOp::Add) => mesa_add(a, s16(scale)),
+            (_, AccumOp::Return) => {
+                let s = if mode == AccumMode::Mesa { value / 32767.0 } else { value };
+                if self.keep == [0; 4] {
+                    ret_all(a, c, s)
+                } else {
+                    ret_masked(a, c, s, self.keep)
+                }
             }
+        }
+    }
+
+    /// Run on the rows of `rect` that a view of rows `y0 .. y0 + rows` (width `w`) holds.
+    pub fn rows(&self, rect: &ClipRect, acc: &mut [f32], color: &mut [u32], w: usize, y0: u32, rows: u32) {
+        let band = ClipRect { x0: 0, y0: y0 as i32, x1: w as i32, y1: (y0 + rows) as i32 };
+        let r = rect.intersect(&band);
+        if r.is_empty() || acc.len() < 4 * w * rows as usize || color.len() < w * rows as usize {
+            return;
+        }
+        let (x0, x1) = (r.x0 as usize, r.x1 as usize);
+        for y in (r.y0 - y0 as i32) as usize..(r.y1 - y0 as i32) as usize {
+            self.row(&mut acc[4 * (y * w + x0)..4 * (y * w + x1)], &mut color[y * w + x0..y * w + x1]);
         }
     }
 }

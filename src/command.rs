@@ -204,10 +204,10 @@ impl Cmd {
                 | Cmd::Scissor(..)
                 | Cmd::Fog(..)
                 | Cmd::Hint(..)
-                // Colour, depth and stencil clears join the queue; the accumulation
-                // buffer is not drawn to.
+                // Clears (accumulation buffer included) and glAccum join the queue.
                 | Cmd::Clear(_)
                 | Cmd::ClearAccum(_)
+                | Cmd::Accum(..)
                 | Cmd::ListBase(_)
                 | Cmd::PushAttrib(_)
                 | Cmd::PopAttrib

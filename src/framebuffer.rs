@@ -242,6 +242,7 @@ impl Framebuffer {
             color: &mut self.color,
             depth: &mut self.depth,
             stencil: &mut self.stencil,
+            accum: self.accum.as_deref_mut().unwrap_or(&mut []),
         }
     }
 
@@ -254,6 +255,7 @@ impl Framebuffer {
         let mut colors = self.color.chunks_mut(n);
         let mut depths = self.depth.chunks_mut(n);
         let mut stencils = self.stencil.chunks_mut(n);
+        let mut accums = self.accum.as_deref_mut().unwrap_or(&mut []).chunks_mut(4 * n);
         let mut out = Vec::new();
         let mut y0 = 0;
         while y0 < self.h {
@@ -265,6 +267,7 @@ impl Framebuffer {
                 color: colors.next().unwrap_or(&mut []),
                 depth: depths.next().unwrap_or(&mut []),
                 stencil: stencils.next().unwrap_or(&mut []),
+                accum: accums.next().unwrap_or(&mut []),
             });
             y0 += rows;
         }
@@ -281,6 +284,8 @@ pub struct FbView<'a> {
     pub color: &'a mut [u32],
     pub depth: &'a mut [u32],
     pub stencil: &'a mut [u8],
+    /// Four channels per pixel; empty without an accumulation buffer.
+    pub accum: &'a mut [f32],
 }
 
 impl FbView<'_> {

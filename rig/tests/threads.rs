@@ -3,6 +3,8 @@
 //! produced), 1 (recorded, rendered by bands on the calling thread) and 2 (bands shared by
 //! two threads), compared byte for byte. The size is odd so the last band is a short one,
 //! and large enough that the lit scenes pass the threshold for using a second thread.
+//! The accumulation scenes run too, in both accumulation modes: glAccum and the accumulation
+//! clear join the deferred queue, so an accumulated frame is rendered band by band.
 //!
 //! Needs target/<profile>/(deps/)libOSMesa.so from package glemu-osmesa (a dev-dependency).
 
@@ -23,11 +25,18 @@ fn out(scene: &str, threads: &str) -> PathBuf {
 #[test]
 fn every_scene_is_identical_with_0_1_and_2_threads() {
     let mut checked = 0;
-    for scene in scenes::names() {
+    let plain = scenes::names().into_iter().map(|s| (s, None));
+    let accum = scenes::ACCUM_SCENES.iter().flat_map(|s| [(s.name, Some("float")), (s.name, Some("mesa"))]);
+    for (scene, accum_mode) in plain.chain(accum) {
         let mut pictures = Vec::new();
         for threads in ["0", "1", "2"] {
-            let mut job = RenderJob::new(scene, W, H, out(scene, threads));
+            let tag = format!("{threads}{}", accum_mode.map_or(String::new(), |m| format!("-{m}")));
+            let mut job = RenderJob::new(scene, W, H, out(scene, &tag));
             job.env.push(("GLEMU_THREADS".into(), threads.into()));
+            if let Some(m) = accum_mode {
+                job.accum_bits = 16;
+                job.env.push(("GLEMU_ACCUM".into(), m.into()));
+            }
             let r = impls::render(Impl::Glemu, Path::new(RENDER), &job)
                 .unwrap_or_else(|e| panic!("{scene} with GLEMU_THREADS={threads}: {e}"));
             assert!(r.renderer.contains("glemu"), "{scene}: renderer {:?}", r.renderer);
@@ -44,7 +53,7 @@ fn every_scene_is_identical_with_0_1_and_2_threads() {
             assert_eq!(
                 first.map(|i| (i / 4 % W as usize, i / 4 / W as usize)),
                 None,
-                "{scene}: GLEMU_THREADS={threads} differs from immediate rendering at this pixel"
+                "{scene} ({accum_mode:?}): GLEMU_THREADS={threads} differs from immediate rendering at this pixel"
             );
         }
         checked += 1;

@@ -20,11 +20,12 @@ fn run(c: &mut Context, cmds: &[Cmd]) {
 }
 
 fn fill(c: &mut Context, rgba: [u8; 4]) {
-    c.fb.color.fill(pack_rgba(rgba));
+    c.framebuffer_mut().color.fill(pack_rgba(rgba));
 }
 
-fn px(c: &Context, x: u32, y: u32) -> [u8; 4] {
-    c.fb.pixel(x, y).unwrap()
+/// A pixel after every deferred op (glAccum joins the deferred queue).
+fn px(c: &mut Context, x: u32, y: u32) -> [u8; 4] {
+    c.framebuffer().pixel(x, y).unwrap()
 }
 
 /// One 1×1 Mesa-mode sequence: colour `rgba`, then `cmds`; the pixel afterwards.
@@ -32,7 +33,7 @@ fn mesa1(rgba: [u8; 4], cmds: &[Cmd]) -> [u8; 4] {
     let mut c = ctx(AccumMode::Mesa, 1, 1);
     fill(&mut c, rgba);
     run(&mut c, cmds);
-    px(&c, 0, 0)
+    px(&mut c, 0, 0)
 }
 
 use Cmd::{Accum as A, Clear, ClearAccum};
@@ -112,41 +113,41 @@ fn float_mode_keeps_what_mesa_wraps() {
     let mut c = ctx(AccumMode::Float, 1, 1);
     fill(&mut c, [255; 4]);
     run(&mut c, &[A(gl::LOAD, 1.0), A(gl::ACCUM, 1.0)]);
-    assert_eq!(c.fb.accum.as_ref().unwrap()[..4], [2.0; 4]);
+    assert_eq!(c.accum_buffer().unwrap()[..4], [2.0; 4]);
     run(&mut c, &[A(gl::RETURN, 1.0)]);
-    assert_eq!(px(&c, 0, 0), [255; 4], "2.0 clamps to 1 on RETURN; Mesa mode wraps to black");
+    assert_eq!(px(&mut c, 0, 0), [255; 4], "2.0 clamps to 1 on RETURN; Mesa mode wraps to black");
     run(&mut c, &[A(gl::RETURN, 0.5)]);
-    assert_eq!(px(&c, 0, 0), [255; 4]);
+    assert_eq!(px(&mut c, 0, 0), [255; 4]);
     // ClearAccum(0.5) returns 128 (0.5·255 = 127.5 → 128, half to even) where Mesa gives 127.
     run(&mut c, &[ClearAccum([0.5; 4]), Clear(ACB), A(gl::RETURN, 1.0)]);
-    assert_eq!(px(&c, 0, 0), [128; 4]);
+    assert_eq!(px(&mut c, 0, 0), [128; 4]);
 }
 
 #[test]
 fn float_ops_follow_the_spec() {
     let mut c = ctx(AccumMode::Float, 2, 1);
-    c.fb.color[0] = pack_rgba([51, 102, 204, 255]);
-    c.fb.color[1] = pack_rgba([0, 255, 17, 34]);
-    let acc = |c: &Context| c.fb.accum.as_ref().unwrap().clone();
+    c.framebuffer_mut().color[0] = pack_rgba([51, 102, 204, 255]);
+    c.framebuffer_mut().color[1] = pack_rgba([0, 255, 17, 34]);
+    let acc = |c: &mut Context| c.accum_buffer().unwrap().clone();
     let k = |v: u8| v as f32 * (1.0 / 255.0);
     run(&mut c, &[A(gl::LOAD, 0.5)]);
-    assert_eq!(acc(&c)[..4], [k(51) * 0.5, k(102) * 0.5, k(204) * 0.5, 0.5]);
+    assert_eq!(acc(&mut c)[..4], [k(51) * 0.5, k(102) * 0.5, k(204) * 0.5, 0.5]);
     run(&mut c, &[A(gl::ACCUM, 0.25)]);
-    assert_eq!(acc(&c)[4..], [0.0, 0.75, k(17) * 0.5 + k(17) * 0.25, k(34) * 0.5 + k(34) * 0.25]);
+    assert_eq!(acc(&mut c)[4..], [0.0, 0.75, k(17) * 0.5 + k(17) * 0.25, k(34) * 0.5 + k(34) * 0.25]);
     run(&mut c, &[A(gl::MULT, -2.0)]);
-    assert_eq!(acc(&c)[5], -1.5);
+    assert_eq!(acc(&mut c)[5], -1.5);
     run(&mut c, &[A(gl::ADD, 2.0)]);
-    assert_eq!(acc(&c)[5], 0.5);
-    assert_eq!(acc(&c)[4], 2.0);
+    assert_eq!(acc(&mut c)[5], 0.5);
+    assert_eq!(acc(&mut c)[4], 2.0);
     // RETURN: ×value, clamp to [0, 1], round to nearest.
     run(&mut c, &[A(gl::RETURN, 1.0)]);
-    let a = acc(&c);
+    let a = acc(&mut c);
     let want: Vec<u8> = a[..4].iter().map(|&v| (v.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8).collect();
-    assert_eq!(px(&c, 0, 0)[..], want[..]);
-    assert_eq!(px(&c, 1, 0)[..2], [255, 128]);
+    assert_eq!(px(&mut c, 0, 0)[..], want[..]);
+    assert_eq!(px(&mut c, 1, 0)[..2], [255, 128]);
     // RETURN −1: everything positive clamps to 0.
     run(&mut c, &[A(gl::RETURN, -1.0)]);
-    assert_eq!(px(&c, 1, 0), [0; 4]);
+    assert_eq!(px(&mut c, 1, 0), [0; 4]);
 }
 
 #[test]
@@ -155,14 +156,14 @@ fn scissor_limits_every_op() {
         let mut c = ctx(mode, 5, 4);
         fill(&mut c, [200, 100, 50, 25]);
         run(&mut c, &[ClearAccum([0.25; 4]), Clear(ACB)]);
-        let before = c.fb.accum.clone().unwrap();
+        let before = c.accum_buffer().unwrap().clone();
         run(&mut c, &[Cmd::Scissor(1, 1, 3, 2), Cmd::Enable(gl::SCISSOR_TEST)]);
         for op in [A(gl::LOAD, 1.0), A(gl::ACCUM, 0.5), A(gl::MULT, 0.5), A(gl::ADD, 0.125)] {
             run(&mut c, &[op]);
         }
         fill(&mut c, [1, 2, 3, 4]);
         run(&mut c, &[A(gl::RETURN, 1.0)]);
-        let after = c.fb.accum.clone().unwrap();
+        let after = c.accum_buffer().unwrap().clone();
         for y in 0..4 {
             for x in 0..5 {
                 let inside = (1..4).contains(&x) && (1..3).contains(&y);
@@ -170,19 +171,19 @@ fn scissor_limits_every_op() {
                 let (a, b) = (&after[4 * i..4 * i + 4], &before[4 * i..4 * i + 4]);
                 if inside {
                     assert_ne!(a, b, "{mode:?} ({x},{y}) changed");
-                    assert_ne!(px(&c, x, y), [1, 2, 3, 4]);
+                    assert_ne!(px(&mut c, x, y), [1, 2, 3, 4]);
                 } else {
                     assert_eq!(a, b, "{mode:?} ({x},{y}) untouched");
-                    assert_eq!(px(&c, x, y), [1, 2, 3, 4]);
+                    assert_eq!(px(&mut c, x, y), [1, 2, 3, 4]);
                 }
             }
         }
         // An empty box does nothing (and does not fail).
         run(&mut c, &[Cmd::Scissor(2, 2, 0, 5), A(gl::LOAD, 1.0), A(gl::RETURN, 0.0)]);
-        assert_eq!(c.fb.accum.clone().unwrap(), after);
+        assert_eq!(c.accum_buffer().unwrap().clone(), after);
         // A box outside the buffer likewise.
         run(&mut c, &[Cmd::Scissor(-100, 50, 10, 10), A(gl::RETURN, 0.0)]);
-        assert_eq!(px(&c, 2, 2), px(&c, 1, 1));
+        assert_eq!(px(&mut c, 2, 2), px(&mut c, 1, 1));
     }
 }
 
@@ -193,11 +194,11 @@ fn return_honours_colour_mask_and_draw_buffer() {
         run(&mut c, &[ClearAccum([1.0, 0.0, 1.0, 0.0]), Clear(ACB)]);
         fill(&mut c, [10, 20, 30, 40]);
         run(&mut c, &[Cmd::ColorMask([true, false, false, true]), A(gl::RETURN, 1.0)]);
-        assert_eq!(px(&c, 2, 1), [255, 20, 30, 0], "{mode:?}");
+        assert_eq!(px(&mut c, 2, 1), [255, 20, 30, 0], "{mode:?}");
         run(&mut c, &[Cmd::ColorMask([true; 4]), Cmd::DrawBuffer(gl::NONE), A(gl::RETURN, 0.0)]);
-        assert_eq!(px(&c, 0, 0), [255, 20, 30, 0], "DrawBuffer(NONE): RETURN writes nothing");
+        assert_eq!(px(&mut c, 0, 0), [255, 20, 30, 0], "DrawBuffer(NONE): RETURN writes nothing");
         run(&mut c, &[Cmd::DrawBuffer(gl::FRONT), A(gl::RETURN, 0.0)]);
-        assert_eq!(px(&c, 0, 0), [0; 4]);
+        assert_eq!(px(&mut c, 0, 0), [0; 4]);
     }
 }
 
@@ -218,14 +219,14 @@ fn nan_and_inf_never_crash() {
     }
     // Float mode: NaN returns 0, +Inf 255, −Inf 0.
     let mut c = ctx(AccumMode::Float, 3, 1);
-    c.fb.accum.as_mut().unwrap()[..12].copy_from_slice(&[
+    c.accum_buffer().unwrap()[..12].copy_from_slice(&[
         f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 0.5, //
         -0.0, 1e30, -1e30, 1.0, //
         0.0, 0.0, 0.0, 0.0,
     ]);
     run(&mut c, &[A(gl::RETURN, 1.0)]);
-    assert_eq!(px(&c, 0, 0), [0, 255, 0, 128]);
-    assert_eq!(px(&c, 1, 0), [0, 255, 0, 255]);
+    assert_eq!(px(&mut c, 0, 0), [0, 255, 0, 128]);
+    assert_eq!(px(&mut c, 1, 0), [0, 255, 0, 255]);
 }
 
 /// A scalar model of the ops written from the module documentation, one channel at a time.
@@ -362,34 +363,34 @@ fn rgb565_reads_and_writes_its_own_bits() {
     let mut c = ctx(AccumMode::Float, 2, 1);
     c.set_color_format(ClientFormat::Rgb565.color_format());
     // Stored 565 pixel (1, 1, 31) reads as (1/31, 1/63, 1) in fixed point, alpha 1.
-    c.fb.color[0] = pack_rgba([8, 4, 255, 255]);
+    c.framebuffer_mut().color[0] = pack_rgba([8, 4, 255, 255]);
     run(&mut c, &[A(gl::LOAD, 1.0)]);
-    let a = c.fb.accum.clone().unwrap();
+    let a = c.accum_buffer().unwrap().clone();
     assert_eq!(a[..4], [1.0 / 31.0, 1.0 / 63.0, 1.0, 1.0]);
     // RETURN rounds to 5/6/5 bits (half to even) and re-expands as the buffer reads back:
     // 0.5·31 = 15.5 → 16 → 132; 0.5·63 = 31.5 → 32 → 130; alpha stays 255.
     run(&mut c, &[ClearAccum([0.5, 0.5, 0.0, 0.0]), Clear(ACB), A(gl::RETURN, 1.0)]);
-    assert_eq!(px(&c, 0, 0), [132, 130, 0, 255]);
+    assert_eq!(px(&mut c, 0, 0), [132, 130, 0, 255]);
     // RGB8: alpha reads 1 and stays 255.
     let mut c = ctx(AccumMode::Float, 1, 1);
     c.set_color_format(ClientFormat::Rgb.color_format());
     run(&mut c, &[Cmd::ClearColor([0.0; 4]), Clear(gl::COLOR_BUFFER_BIT), A(gl::LOAD, 0.5)]);
-    assert_eq!(c.fb.accum.as_ref().unwrap()[3], 0.5);
+    assert_eq!(c.accum_buffer().unwrap()[3], 0.5);
     run(&mut c, &[A(gl::RETURN, 0.0)]);
-    assert_eq!(px(&c, 0, 0), [0, 0, 0, 255]);
+    assert_eq!(px(&mut c, 0, 0), [0, 0, 0, 255]);
 }
 
 #[test]
 fn accum_bit_clear_uses_mode_and_scissor() {
     let mut c = ctx(AccumMode::Mesa, 3, 1);
     run(&mut c, &[ClearAccum([2.0, 0.5, -0.5, 0.0]), Cmd::Scissor(1, 0, 1, 1), Cmd::Enable(gl::SCISSOR_TEST), Clear(ACB)]);
-    assert_eq!(c.fb.accum.as_ref().unwrap()[..8], [0.0, 0.0, 0.0, 0.0, 32767.0, 16383.0, -16384.0, 0.0]);
+    assert_eq!(c.accum_buffer().unwrap()[..8], [0.0, 0.0, 0.0, 0.0, 32767.0, 16383.0, -16384.0, 0.0]);
     // NaN: Mesa's clamp yields −1 (probed: glGetFloatv reads −1.0, RETURN −1e9 gives 255);
     // float mode stores 0.
     run(&mut c, &[ClearAccum([f32::NAN, 0.5, 0.0, 0.0])]);
     assert_eq!(c.get(gl::ACCUM_CLEAR_VALUE).unwrap().values()[0], -1.0);
     run(&mut c, &[Clear(ACB), A(gl::RETURN, -1e9)]);
-    assert_eq!(px(&c, 1, 0)[0], 255);
+    assert_eq!(px(&mut c, 1, 0)[0], 255);
     let mut f = ctx(AccumMode::Float, 1, 1);
     run(&mut f, &[ClearAccum([f32::NAN, 0.5, 0.0, 0.0])]);
     assert_eq!(f.get(gl::ACCUM_CLEAR_VALUE).unwrap().values()[0], 0.0);
@@ -404,10 +405,10 @@ fn rgb565_mesa_mode_matches_probe() {
     let mut c = ctx(AccumMode::Mesa, 6, 1);
     c.set_color_format(ClientFormat::Rgb565.color_format());
     for (i, s) in stored.iter().enumerate() {
-        c.fb.color[i] = pack_rgba(*s);
+        c.framebuffer_mut().color[i] = pack_rgba(*s);
     }
     run(&mut c, &[A(gl::LOAD, 0.7), A(gl::ACCUM, 0.4), A(gl::RETURN, 1.1)]);
     for (i, want) in mesa.iter().enumerate() {
-        assert_eq!(px(&c, i as u32, 0), *want, "pixel {i}");
+        assert_eq!(px(&mut c, i as u32, 0), *want, "pixel {i}");
     }
 }

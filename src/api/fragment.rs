@@ -225,8 +225,8 @@ impl Context {
             // Clears use the front write mask (§4.2.2).
             op.stencil = Some((st.stencil.clear as u8 & max, st.stencil.front.write_mask as u8 & max));
         }
-        if mask & gl::ACCUM_BUFFER_BIT != 0 {
-            clear::accum(fb, rect, self.config.accum_mode.clear_value(st.accum_clear));
+        if mask & gl::ACCUM_BUFFER_BIT != 0 && fb.has_accum() {
+            op.accum = Some(self.config.accum_mode.clear_value(st.accum_clear));
         }
         self.clear_buffers(op);
         Ok(())
@@ -254,10 +254,25 @@ impl Context {
             crate::raster::ClipRect { x0: 0, y0: 0, x1: self.fb.width() as i32, y1: self.fb.height() as i32 }
         };
         let target = crate::accum::ReturnTarget { color_mask: self.st.color.color_mask, draws: self.st.color.draws() };
-        // Deferred drawing must land in the colour buffer before it is read or written.
-        self.flush_deferred();
-        crate::accum::apply(&mut self.fb, self.config.accum_mode, op, value, rect, target);
+        // With deferred drawing the op joins the queue: it then runs band by band after the
+        // band's earlier spans and clears, while the band is in the cache (an accumulated
+        // frame's passes never leave it). Otherwise it runs now on the whole rectangle.
+        if self.derived.queue.deferring() {
+            let mode = self.config.accum_mode;
+            if let Some(k) = crate::accum::RowOp::new(mode, op, value, target, self.fb.color_format()) {
+                self.derived.queue.record_accum(k, rect, self.fb.width(), self.fb.height());
+            }
+        } else {
+            crate::accum::apply(&mut self.fb, self.config.accum_mode, op, value, rect, target);
+        }
         Ok(())
+    }
+
+    /// The accumulation buffer's values, four per pixel, with every deferred glAccum and
+    /// clear applied (None without an accumulation buffer). For tests and tools.
+    pub fn accum_buffer(&mut self) -> Option<&mut Vec<f32>> {
+        self.flush_deferred();
+        self.fb.accum.as_mut()
     }
 
     /// glPixelStore{i,f} (§3.6.1, §4.3.2): integer parameters round a float argument to the

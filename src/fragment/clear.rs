@@ -1,15 +1,9 @@
 //! glClear's buffer fills (§4.2.3): each limited to a rectangle (the scissor box when the
-//! scissor test is on) and to the colour / depth / stencil write masks.
+//! scissor test is on) and to the colour / depth / stencil write masks; the accumulation
+//! buffer's fill too (GL_ACCUM_BUFFER_BIT), so that it stays in order with deferred glAccum.
 
 use crate::framebuffer::{FbView, Framebuffer};
 use crate::raster::ClipRect;
-
-/// `r` intersected with the framebuffer, as (x0, y0, x1, y1) in pixels; None when empty.
-fn bounds(fb: &Framebuffer, r: ClipRect) -> Option<(usize, usize, usize, usize)> {
-    let all = ClipRect { x0: 0, y0: 0, x1: fb.width() as i32, y1: fb.height() as i32 };
-    let c = r.intersect(&all);
-    (!c.is_empty()).then_some((c.x0 as usize, c.y0 as usize, c.x1 as usize, c.y1 as usize))
-}
 
 fn fill<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize), f: impl Fn(T) -> T) {
     let (x0, y0, x1, y1) = b;
@@ -44,15 +38,17 @@ pub struct ClearOp {
     pub depth: Option<u32>,
     /// Value and write mask, both masked to the buffer's bits (none when the mask is 0).
     pub stencil: Option<(u8, u8)>,
+    /// The accumulation value stored (GL_ACCUM_BUFFER_BIT; none without the bit or a buffer).
+    pub accum: Option<[f32; 4]>,
 }
 
 impl ClearOp {
     pub fn new(rect: ClipRect) -> ClearOp {
-        ClearOp { rect, color: None, depth: None, stencil: None }
+        ClearOp { rect, color: None, depth: None, stencil: None, accum: None }
     }
     /// Whether applying it changes nothing.
     pub fn is_noop(&self) -> bool {
-        self.rect.is_empty() || (self.color.is_none() && self.depth.is_none() && self.stencil.is_none())
+        self.rect.is_empty() || (self.color.is_none() && self.depth.is_none() && self.stencil.is_none() && self.accum.is_none())
     }
 }
 
@@ -74,6 +70,15 @@ pub fn apply(view: &mut FbView, op: &ClearOp) {
     if let Some(value) = op.depth {
         if !view.depth.is_empty() {
             fill_value(view.depth, w, b, value);
+        }
+    }
+    if let Some(value) = op.accum {
+        if view.accum.len() >= 4 * w * view.rows as usize {
+            for y in b.1..b.3 {
+                for px in view.accum[4 * (y * w + b.0)..4 * (y * w + b.2)].chunks_exact_mut(4) {
+                    px.copy_from_slice(&value);
+                }
+            }
         }
     }
     if !view.stencil.is_empty() {
@@ -101,22 +106,16 @@ pub fn stencil(fb: &mut Framebuffer, r: ClipRect, value: u8, write_mask: u8) {
     apply(&mut fb.view_mut(), &ClearOp { stencil: Some((value, write_mask)), ..ClearOp::new(r) });
 }
 
-/// Accumulation buffer: every pixel of the rectangle set to `value`.
-pub fn accum(fb: &mut Framebuffer, r: ClipRect, value: [f32; 4]) {
-    let Some((x0, y0, x1, y1)) = bounds(fb, r) else { return };
-    let w = fb.width() as usize;
-    if let Some(a) = fb.accum.as_mut() {
-        for y in y0..y1 {
-            for px in a[4 * (y * w + x0)..4 * (y * w + x1)].chunks_exact_mut(4) {
-                px.copy_from_slice(&value);
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `r` intersected with the framebuffer, as (x0, y0, x1, y1) in pixels; None when empty.
+    fn bounds(fb: &Framebuffer, r: ClipRect) -> Option<(usize, usize, usize, usize)> {
+        let all = ClipRect { x0: 0, y0: 0, x1: fb.width() as i32, y1: fb.height() as i32 };
+        let c = r.intersect(&all);
+        (!c.is_empty()).then_some((c.x0 as usize, c.y0 as usize, c.x1 as usize, c.y1 as usize))
+    }
     use crate::framebuffer::FbConfig;
 
     /// The whole-value fills give what the masked read-modify-write gives.
@@ -153,7 +152,7 @@ mod tests {
         }
         for rect in [ClipRect { x0: 1, y0: 2, x1: 6, y1: 8 }, ClipRect { x0: -5, y0: -5, x1: 50, y1: 50 }] {
             for mask in [u32::MAX, 0x00ff_00ff] {
-                let op = ClearOp { rect, color: Some((0xdead_beef, mask)), depth: Some(99), stencil: Some((3, 0x0f)) };
+                let op = ClearOp { rect, color: Some((0xdead_beef, mask)), depth: Some(99), stencil: Some((3, 0x0f)), accum: None };
                 let mut whole = fb.clone();
                 apply(&mut whole.view_mut(), &op);
                 let mut banded = fb.clone();

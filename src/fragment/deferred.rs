@@ -28,6 +28,8 @@
 //! thread only: starting a thread costs more.
 
 use super::clear::{self, ClearOp};
+use crate::accum::RowOp;
+use crate::raster::ClipRect;
 use super::stages::Chunk;
 use super::workers;
 use super::FragmentPath;
@@ -74,6 +76,8 @@ fn band_shift(width: u32) -> u32 {
 const CLEAR: u32 = 1 << 31;
 /// `SpanRec::prim` of a triangle kept as edges: this bit, and the index of the [`Poly`].
 const EDGES: u32 = 1 << 30;
+/// `SpanRec::prim` of a glAccum operation: this bit, and the index into `Queue::accums`.
+const ACCUM: u32 = 1 << 29;
 
 /// A triangle recorded as its edges (rasterized by the band's thread, rows of the band only).
 struct Poly {
@@ -105,6 +109,8 @@ pub struct Queue {
     paths: Vec<FragmentPath>,
     prims: Vec<Prim>,
     clears: Vec<ClearOp>,
+    /// glAccum operations and their rectangles (`crate::accum::RowOp`).
+    accums: Vec<(RowOp, ClipRect)>,
     polys: Vec<Poly>,
     /// Spans by band, each in submission order.
     bands: Vec<Vec<SpanRec>>,
@@ -123,6 +129,7 @@ impl Default for Queue {
             paths: Vec::new(),
             prims: Vec::new(),
             clears: Vec::new(),
+            accums: Vec::new(),
             polys: Vec::new(),
             bands: Vec::new(),
             shift: 0,
@@ -166,6 +173,7 @@ impl Queue {
             self.paths.clear();
             self.prims.clear();
             self.clears.clear();
+            self.accums.clear();
             self.polys.clear();
             if (w, h) != (self.width, self.height) || self.bands.is_empty() {
                 self.width = w;
@@ -196,6 +204,24 @@ impl Queue {
         self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / 10;
     }
 
+    /// Record a glAccum operation over `rect` of a `w` × `h` framebuffer: one entry in every
+    /// band it reaches, run in order with that band's spans and clears.
+    pub fn record_accum(&mut self, op: RowOp, rect: ClipRect, w: u32, h: u32) {
+        self.begin(w, h);
+        let r = rect.intersect(&ClipRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 });
+        if r.is_empty() {
+            return;
+        }
+        let id = ACCUM | self.accums.len() as u32;
+        self.accums.push((op, r));
+        for b in (r.y0 as u32 >> self.shift)..=((r.y1 - 1) as u32 >> self.shift) {
+            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
+            self.spans += 1;
+        }
+        // A pass over 16–20 bytes per pixel costs about a third of a fragment.
+        self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / 3;
+    }
+
     /// Render every recorded span into `fb` and empty the queue.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         self.flush_with(fb, None);
@@ -221,7 +247,7 @@ impl Queue {
         };
         outs.resize_with(h.div_ceil(rows), || None);
         let jobs: Vec<Band> = fb.bands_mut(rows as u32).into_iter().zip(outs).map(|(view, out)| Band { view, out }).collect();
-        let work = Work { paths: &self.paths, prims: &self.prims, clears: &self.clears, polys: &self.polys, bands: &self.bands, rows, width: w, fmt };
+        let work = Work { paths: &self.paths, prims: &self.prims, clears: &self.clears, accums: &self.accums, polys: &self.polys, bands: &self.bands, rows, width: w, fmt };
         if threads <= 1 || jobs.len() < 2 {
             let mut chunk = Box::new(Chunk::new());
             for (b, mut job) in jobs.into_iter().enumerate() {
@@ -254,6 +280,7 @@ impl Queue {
         self.paths.clear();
         self.prims.clear();
         self.clears.clear();
+        self.accums.clear();
         self.polys.clear();
         self.spans = 0;
         self.pixels = 0;
@@ -300,6 +327,7 @@ struct Work<'a> {
     paths: &'a [FragmentPath],
     prims: &'a [Prim],
     clears: &'a [ClearOp],
+    accums: &'a [(RowOp, ClipRect)],
     polys: &'a [Poly],
     bands: &'a [Vec<SpanRec>],
     rows: usize,
@@ -314,6 +342,12 @@ impl Work<'_> {
             for s in spans {
                 if s.prim & CLEAR != 0 {
                     clear::apply(&mut job.view, &self.clears[(s.prim & !CLEAR) as usize]);
+                    continue;
+                }
+                if s.prim & ACCUM != 0 {
+                    let (op, rect) = &self.accums[(s.prim & !ACCUM) as usize];
+                    let v = &mut job.view;
+                    op.rows(rect, v.accum, v.color, self.width, v.y0, v.rows);
                     continue;
                 }
                 if s.prim & EDGES != 0 {

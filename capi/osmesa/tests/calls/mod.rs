@@ -1,0 +1,780 @@
+//! A table of GL calls with random arguments, decoded from bytes, and a harness that runs a
+//! sequence of them on a fresh OSMesa context — shared by tests/proptest_calls.rs (bytes from
+//! proptest, so cases shrink) and fuzz/fuzz_targets/gl_calls.rs (bytes from libFuzzer).
+//!
+//! Every pointer handed to GL honours GL's contract (that is the application's side, not what
+//! is being tested): arrays point into [`Harness`] buffers large enough for any element index
+//! below [`ELEMS`] at any size/type/stride the table can produce, draw counts and indices stay
+//! below [`ELEMS`], and pixel buffers hold [`PIX`] bytes, more than any image the table can
+//! describe needs under any pixel-store setting it can make. Everything else — enums,
+//! sizes, orders, NaN/Inf/1e30 floats, singular matrices, unbalanced push/pop and
+//! begin/end — is arbitrary, valid or not.
+#![allow(dead_code)]
+
+use glemu::gl_enums as gl;
+use std::ffi::c_void;
+use std::ptr::{null, null_mut};
+use OSMesa::*;
+
+/// Framebuffer size of a run.
+pub const W: i32 = 16;
+pub const H: i32 = 16;
+/// Array elements (the largest index drawn is ELEMS - 1).
+pub const ELEMS: usize = 64;
+/// Bytes per array element: room for size 4 × GLdouble at a stride of up to 64.
+const ELEM_BYTES: usize = 64;
+/// Bytes of every pixel source/destination buffer. The table keeps images ≤ 20×20 texels,
+/// rows ≤ 32 pixels long (GL_*_ROW_LENGTH), ≤ 4 skipped rows/pixels, ≤ 16 bytes a pixel,
+/// alignment ≤ 8: (4 + 20) × (32 + 8) × 16 + 8 ≈ 15.4 KB, so 64 KB is ample.
+pub const PIX: usize = 64 * 1024;
+
+/// Reads argument bytes; past the end it yields zeros (so every input decodes).
+pub struct Src<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Src<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Src { data, pos: 0 }
+    }
+    pub fn done(&self) -> bool {
+        self.pos >= self.data.len()
+    }
+    pub fn u8(&mut self) -> u8 {
+        let b = self.data.get(self.pos).copied().unwrap_or(0);
+        self.pos += 1;
+        b
+    }
+    fn u32(&mut self) -> u32 {
+        u32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
+    }
+    /// One entry of `table`.
+    fn pick<T: Copy>(&mut self, table: &[T]) -> T {
+        table[self.u8() as usize % table.len()]
+    }
+    /// An integer in lo..=hi.
+    fn int(&mut self, lo: i32, hi: i32) -> i32 {
+        lo + (self.u8() as i32 % (hi - lo + 1))
+    }
+    /// A float: mostly ordinary values, sometimes NaN, ±Inf, ±1e30, ±0, denormals, or any
+    /// bit pattern.
+    fn f(&mut self) -> f32 {
+        match self.u8() % 16 {
+            0 => f32::NAN,
+            1 => f32::INFINITY,
+            2 => f32::NEG_INFINITY,
+            3 => 1e30,
+            4 => -1e30,
+            5 => 0.0,
+            6 => -0.0,
+            7 => 1e-40,
+            8 => f32::from_bits(self.u32()),
+            _ => (self.u8() as f32 - 128.0) / 32.0,
+        }
+    }
+    fn f4(&mut self) -> [f32; 4] {
+        [self.f(), self.f(), self.f(), self.f()]
+    }
+    /// A matrix: identity-ish, all zeros (singular), a rank-deficient one, or random entries.
+    fn mat(&mut self) -> [f32; 16] {
+        let mut m = [0.0; 16];
+        match self.u8() % 4 {
+            0 => {}
+            1 => {
+                m[0] = 1.0;
+                m[5] = 1.0; // rows 2 and 3 zero: singular
+            }
+            2 => {
+                for i in [0, 5, 10, 15] {
+                    m[i] = self.f();
+                }
+            }
+            _ => {
+                for v in &mut m {
+                    *v = self.f();
+                }
+            }
+        }
+        m
+    }
+}
+
+const BAD: u32 = 0xdead;
+
+const CAPS: &[u32] = &[
+    gl::ALPHA_TEST, gl::AUTO_NORMAL, gl::BLEND, gl::CLIP_PLANE0, gl::CLIP_PLANE0 + 5, gl::COLOR_MATERIAL,
+    gl::CULL_FACE, gl::DEPTH_TEST, gl::DITHER, gl::FOG, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7,
+    gl::LIGHTING, gl::LINE_SMOOTH, gl::LINE_STIPPLE, gl::COLOR_LOGIC_OP, gl::NORMALIZE, gl::POINT_SMOOTH,
+    gl::POLYGON_OFFSET_FILL, gl::POLYGON_OFFSET_LINE, gl::POLYGON_SMOOTH, gl::POLYGON_STIPPLE,
+    gl::SCISSOR_TEST, gl::STENCIL_TEST, gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP,
+    gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q, gl::RESCALE_NORMAL,
+    gl::COLOR_SUM, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
+];
+const FUNCS: &[u32] = &[
+    gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS, 0, BAD,
+];
+const BLEND_FACTORS: &[u32] = &[
+    gl::ZERO, gl::ONE, gl::SRC_COLOR, gl::ONE_MINUS_SRC_COLOR, gl::DST_COLOR, gl::ONE_MINUS_DST_COLOR,
+    gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA, gl::DST_ALPHA, gl::ONE_MINUS_DST_ALPHA, gl::SRC_ALPHA_SATURATE,
+    gl::CONSTANT_COLOR, gl::ONE_MINUS_CONSTANT_ALPHA, BAD,
+];
+const BLEND_EQS: &[u32] = &[gl::FUNC_ADD, gl::FUNC_SUBTRACT, gl::FUNC_REVERSE_SUBTRACT, gl::MIN, gl::MAX, BAD];
+const STENCIL_OPS: &[u32] =
+    &[gl::KEEP, gl::ZERO, gl::REPLACE, gl::INCR, gl::DECR, gl::INVERT, gl::INCR_WRAP, gl::DECR_WRAP, BAD];
+const TEX_TARGETS: &[u32] =
+    &[gl::TEXTURE_2D, gl::TEXTURE_2D, gl::TEXTURE_1D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP, gl::PROXY_TEXTURE_2D, BAD];
+const TEX_PARAMS: &[(u32, &[i32])] = &[
+    (gl::TEXTURE_MIN_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::NEAREST_MIPMAP_NEAREST as i32, gl::LINEAR_MIPMAP_LINEAR as i32, gl::LINEAR_MIPMAP_NEAREST as i32, 7]),
+    (gl::TEXTURE_MAG_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::LINEAR_MIPMAP_LINEAR as i32]),
+    (gl::TEXTURE_WRAP_S, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32, 3]),
+    (gl::TEXTURE_WRAP_T, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32]),
+    (gl::TEXTURE_WRAP_R, &[gl::REPEAT as i32, gl::CLAMP as i32]),
+    (gl::TEXTURE_BASE_LEVEL, &[0, 1, 3, -1, 1000]),
+    (gl::TEXTURE_MAX_LEVEL, &[0, 1, 2, 1000, -2]),
+    (gl::TEXTURE_MIN_LOD, &[-1000, 0, 2]),
+    (gl::TEXTURE_MAX_LOD, &[1000, 0, -3]),
+    (gl::GENERATE_MIPMAP, &[0, 1, 2]),
+    (gl::TEXTURE_PRIORITY, &[0, 1]),
+    (gl::DEPTH_TEXTURE_MODE, &[gl::LUMINANCE as i32, gl::ALPHA as i32, gl::INTENSITY as i32, 0]),
+    (gl::TEXTURE_COMPARE_MODE, &[0, gl::COMPARE_R_TO_TEXTURE as i32]),
+    (BAD, &[0, 1]),
+];
+const TEXENV_PARAMS: &[(u32, &[i32])] = &[
+    (gl::TEXTURE_ENV_MODE, &[gl::MODULATE as i32, gl::DECAL as i32, gl::BLEND as i32, gl::REPLACE as i32, gl::ADD as i32, gl::COMBINE as i32, 5]),
+    (gl::COMBINE_RGB, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::ADD as i32, gl::ADD_SIGNED as i32, gl::INTERPOLATE as i32, gl::SUBTRACT as i32, gl::DOT3_RGB as i32, gl::DOT3_RGBA as i32, 9]),
+    (gl::COMBINE_ALPHA, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::INTERPOLATE as i32, gl::DOT3_RGB as i32]),
+    (gl::SOURCE0_RGB, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PRIMARY_COLOR as i32, gl::PREVIOUS as i32, gl::TEXTURE0 as i32 + 1, 1]),
+    (gl::SOURCE1_ALPHA, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PREVIOUS as i32]),
+    (gl::OPERAND0_RGB, &[gl::SRC_COLOR as i32, gl::ONE_MINUS_SRC_COLOR as i32, gl::SRC_ALPHA as i32, 0]),
+    (gl::OPERAND2_ALPHA, &[gl::SRC_ALPHA as i32, gl::ONE_MINUS_SRC_ALPHA as i32, gl::SRC_COLOR as i32]),
+    (gl::RGB_SCALE, &[1, 2, 4, 3]),
+    (gl::ALPHA_SCALE, &[1, 2, 4, 0]),
+    (BAD, &[0]),
+];
+const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, BAD];
+const TEXGEN_COORDS: &[u32] = &[gl::S, gl::T, gl::R, gl::Q, BAD];
+const TEXGEN_MODES: &[i32] = &[
+    gl::OBJECT_LINEAR as i32, gl::EYE_LINEAR as i32, gl::SPHERE_MAP as i32, gl::NORMAL_MAP as i32,
+    gl::REFLECTION_MAP as i32, 0,
+];
+const LIGHTS: &[u32] = &[gl::LIGHT0, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7, gl::LIGHT0 + 8, BAD];
+const LIGHT_PARAMS: &[u32] = &[
+    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::POSITION, gl::SPOT_DIRECTION, gl::SPOT_EXPONENT,
+    gl::SPOT_CUTOFF, gl::CONSTANT_ATTENUATION, gl::LINEAR_ATTENUATION, gl::QUADRATIC_ATTENUATION, BAD,
+];
+const FACES: &[u32] = &[gl::FRONT, gl::BACK, gl::FRONT_AND_BACK, gl::LEFT, BAD];
+const MATERIAL_PARAMS: &[u32] = &[
+    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION, gl::SHININESS, gl::AMBIENT_AND_DIFFUSE,
+    gl::COLOR_INDEXES, BAD,
+];
+const LIGHT_MODEL: &[u32] = &[
+    gl::LIGHT_MODEL_AMBIENT, gl::LIGHT_MODEL_LOCAL_VIEWER, gl::LIGHT_MODEL_TWO_SIDE,
+    gl::LIGHT_MODEL_COLOR_CONTROL, BAD,
+];
+const PRIMS: &[u32] = &[
+    gl::POINTS, gl::LINES, gl::LINE_LOOP, gl::LINE_STRIP, gl::TRIANGLES, gl::TRIANGLE_STRIP,
+    gl::TRIANGLE_FAN, gl::QUADS, gl::QUAD_STRIP, gl::POLYGON, gl::TRIANGLES, gl::TRIANGLES, 10, BAD,
+];
+const MATRIX_MODES: &[u32] = &[gl::MODELVIEW, gl::PROJECTION, gl::TEXTURE, gl::COLOR, BAD];
+const ATTRIB_MASKS: &[u32] = &[
+    gl::ALL_ATTRIB_BITS, gl::ENABLE_BIT, gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::LIGHTING_BIT,
+    gl::TEXTURE_BIT, gl::TRANSFORM_BIT, gl::VIEWPORT_BIT, gl::CURRENT_BIT, gl::POLYGON_BIT, gl::PIXEL_MODE_BIT,
+    gl::STENCIL_BUFFER_BIT | gl::FOG_BIT, 0,
+];
+const ACCUM_OPS: &[u32] = &[gl::ACCUM, gl::LOAD, gl::RETURN, gl::MULT, gl::ADD, BAD];
+const CLEAR_MASKS: &[u32] = &[
+    gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::STENCIL_BUFFER_BIT, gl::ACCUM_BUFFER_BIT,
+    gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT, 0, 0x8,
+];
+const INTERNAL_FORMATS: &[i32] = &[
+    1, 2, 3, 4, gl::RGB as i32, gl::RGBA as i32, gl::ALPHA as i32, gl::LUMINANCE as i32,
+    gl::LUMINANCE_ALPHA as i32, gl::INTENSITY as i32, gl::RGB8 as i32, gl::RGBA8 as i32, gl::RGB5 as i32,
+    gl::RGBA4 as i32, gl::DEPTH_COMPONENT as i32, gl::ALPHA8 as i32, 0, 5, BAD as i32,
+];
+const FORMATS: &[u32] = &[
+    gl::RGBA, gl::RGB, gl::ALPHA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::BGRA, gl::BGR, gl::RED, gl::GREEN,
+    gl::BLUE, gl::COLOR_INDEX, gl::DEPTH_COMPONENT, gl::STENCIL_INDEX, 0, BAD,
+];
+const TYPES: &[u32] = &[
+    gl::UNSIGNED_BYTE, gl::UNSIGNED_BYTE, gl::BYTE, gl::UNSIGNED_SHORT, gl::SHORT, gl::INT, gl::UNSIGNED_INT,
+    gl::FLOAT, gl::UNSIGNED_SHORT_5_6_5, gl::UNSIGNED_SHORT_4_4_4_4, gl::UNSIGNED_SHORT_1_5_5_5_REV,
+    gl::UNSIGNED_INT_8_8_8_8, gl::UNSIGNED_INT_8_8_8_8_REV, gl::UNSIGNED_BYTE_3_3_2, gl::BITMAP, 0, BAD,
+];
+const STORE_PARAMS: &[(u32, &[i32])] = &[
+    (gl::UNPACK_ALIGNMENT, &[1, 2, 4, 8, 3, 0]),
+    (gl::PACK_ALIGNMENT, &[1, 2, 4, 8, 16]),
+    (gl::UNPACK_ROW_LENGTH, &[0, 5, 20, 32, -1]),
+    (gl::PACK_ROW_LENGTH, &[0, 7, 32, -4]),
+    (gl::UNPACK_SKIP_ROWS, &[0, 1, 4]),
+    (gl::UNPACK_SKIP_PIXELS, &[0, 3, 4]),
+    (gl::PACK_SKIP_ROWS, &[0, 2, 4]),
+    (gl::PACK_SKIP_PIXELS, &[0, 1, 4]),
+    (gl::UNPACK_SWAP_BYTES, &[0, 1]),
+    (gl::PACK_LSB_FIRST, &[0, 1]),
+    (BAD, &[0]),
+];
+const ARRAYS: &[u32] =
+    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, BAD];
+const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
+const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
+const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
+const FOG_PARAMS: &[(u32, &[i32])] = &[
+    (gl::FOG_MODE, &[gl::LINEAR as i32, gl::EXP as i32, gl::EXP2 as i32, 0]),
+    (gl::FOG_COORD_SRC, &[gl::FOG_COORD as i32, gl::FRAGMENT_DEPTH as i32, 1]),
+    (gl::FOG_START, &[0, -5, 1]),
+    (gl::FOG_END, &[0, 1, 100]),
+    (gl::FOG_DENSITY, &[-1, 0, 2]),
+    (BAD, &[0]),
+];
+
+/// One GL call of the table, arguments decoded.
+#[derive(Debug, Clone)]
+pub enum Call {
+    Enable(u32),
+    Disable(u32),
+    BlendFunc(u32, u32),
+    BlendEquation(u32),
+    BlendColor([f32; 4]),
+    DepthFunc(u32),
+    AlphaFunc(u32, f32),
+    StencilFunc(u32, i32, u32),
+    StencilOp(u32, u32, u32),
+    StencilMask(u32),
+    ColorMask([u8; 4]),
+    DepthMask(u8),
+    ShadeModel(u32),
+    CullFace(u32),
+    FrontFace(u32),
+    PolygonMode(u32, u32),
+    PolygonOffset(f32, f32),
+    LineWidth(f32),
+    PointSize(f32),
+    Hint(u32, u32),
+    Fogi(u32, i32),
+    Fogfv(u32, [f32; 4]),
+    TexParameteri(u32, u32, i32),
+    TexParameterf(u32, u32, f32),
+    TexEnvi(u32, u32, i32),
+    TexEnvfv(u32, u32, [f32; 4]),
+    TexGeni(u32, u32, i32),
+    TexGenfv(u32, u32, [f32; 4]),
+    Lightfv(u32, u32, [f32; 4]),
+    Materialfv(u32, u32, [f32; 4]),
+    LightModelfv(u32, [f32; 4]),
+    ColorMaterial(u32, u32),
+    Begin(u32),
+    End,
+    Vertex2f(f32, f32),
+    Vertex3f(f32, f32, f32),
+    Vertex4f([f32; 4]),
+    Normal3f(f32, f32, f32),
+    TexCoord2f(f32, f32),
+    TexCoord4f([f32; 4]),
+    MultiTexCoord2f(u32, f32, f32),
+    Color4f([f32; 4]),
+    Color4ub([u8; 4]),
+    EdgeFlag(u8),
+    Rectf([f32; 4]),
+    RasterPos3f(f32, f32, f32),
+    Bitmap(i32, i32, [f32; 4]),
+    EnableClientState(u32),
+    DisableClientState(u32),
+    VertexPointer(i32, u32, i32),
+    NormalPointer(u32, i32),
+    ColorPointer(i32, u32, i32),
+    TexCoordPointer(i32, u32, i32),
+    DrawArrays(u32, i32, i32),
+    DrawElements(u32, i32, u32),
+    ArrayElement(i32),
+    GenTextures(i32),
+    BindTexture(u32, u32),
+    DeleteTextures(u32),
+    TexImage2D { target: u32, level: i32, ifmt: i32, w: i32, h: i32, border: i32, fmt: u32, ty: u32, null: bool },
+    TexSubImage2D { target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, fmt: u32, ty: u32 },
+    CopyTexImage2D { target: u32, level: i32, ifmt: u32, x: i32, y: i32, w: i32, h: i32, border: i32 },
+    CopyTexSubImage2D { target: u32, level: i32, xo: i32, yo: i32, x: i32, y: i32, w: i32, h: i32 },
+    PixelStorei(u32, i32),
+    MatrixMode(u32),
+    LoadIdentity,
+    LoadMatrixf([f32; 16]),
+    MultMatrixf([f32; 16]),
+    Translatef(f32, f32, f32),
+    Rotatef([f32; 4]),
+    Scalef(f32, f32, f32),
+    Frustum([f32; 6]),
+    Ortho([f32; 6]),
+    Viewport(i32, i32, i32, i32),
+    Scissor(i32, i32, i32, i32),
+    DepthRange(f32, f32),
+    ClipPlane(u32, [f32; 4]),
+    PushMatrix,
+    PopMatrix,
+    PushAttrib(u32),
+    PopAttrib,
+    Clear(u32),
+    ClearColor([f32; 4]),
+    ClearDepth(f32),
+    ClearStencil(i32),
+    ClearAccum([f32; 4]),
+    Accum(u32, f32),
+    ReadPixels(i32, i32, i32, i32, u32, u32),
+    GenLists(i32),
+    NewList(u32, u32),
+    EndList,
+    CallList(u32),
+    DeleteLists(u32, i32),
+    GetError,
+    Finish,
+}
+
+/// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
+pub const OPS: u8 = 98;
+
+impl Call {
+    /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
+    pub fn decode(op: u8, s: &mut Src) -> Call {
+        use Call::*;
+        let f6 = |s: &mut Src| [s.f(), s.f(), s.f(), s.f(), s.f(), s.f()];
+        match op % OPS {
+            0 | 1 => Enable(s.pick(CAPS)),
+            2 => Disable(s.pick(CAPS)),
+            3 => BlendFunc(s.pick(BLEND_FACTORS), s.pick(BLEND_FACTORS)),
+            4 => BlendEquation(s.pick(BLEND_EQS)),
+            5 => BlendColor(s.f4()),
+            6 => DepthFunc(s.pick(FUNCS)),
+            7 => AlphaFunc(s.pick(FUNCS), s.f()),
+            8 => StencilFunc(s.pick(FUNCS), s.int(-1, 300), s.u8() as u32 * 0x0101_0101),
+            9 => StencilOp(s.pick(STENCIL_OPS), s.pick(STENCIL_OPS), s.pick(STENCIL_OPS)),
+            10 => StencilMask(s.u8() as u32),
+            11 => ColorMask([s.u8() & 1, s.u8() & 1, s.u8() & 1, s.u8() % 3]),
+            12 => DepthMask(s.u8() % 3),
+            13 => ShadeModel(s.pick(&[gl::FLAT, gl::SMOOTH, BAD])),
+            14 => CullFace(s.pick(FACES)),
+            15 => FrontFace(s.pick(&[gl::CW, gl::CCW, BAD])),
+            16 => PolygonMode(s.pick(FACES), s.pick(&[gl::POINT, gl::LINE, gl::FILL, BAD])),
+            17 => PolygonOffset(s.f(), s.f()),
+            18 => LineWidth(s.f()),
+            19 => PointSize(s.f()),
+            20 => Hint(
+                s.pick(&[gl::PERSPECTIVE_CORRECTION_HINT, gl::FOG_HINT, gl::GENERATE_MIPMAP_HINT, BAD]),
+                s.pick(&[gl::FASTEST, gl::NICEST, gl::DONT_CARE, BAD]),
+            ),
+            21 => {
+                let (p, vs) = s.pick(FOG_PARAMS);
+                Fogi(p, s.pick(vs))
+            }
+            22 => Fogfv(s.pick(&[gl::FOG_COLOR, gl::FOG_DENSITY, gl::FOG_START, gl::FOG_END, BAD]), s.f4()),
+            23 | 24 => {
+                let (p, vs) = s.pick(TEX_PARAMS);
+                TexParameteri(s.pick(TEX_TARGETS), p, s.pick(vs))
+            }
+            25 => TexParameterf(s.pick(TEX_TARGETS), s.pick(TEX_PARAMS).0, s.f()),
+            26 | 27 => {
+                let (p, vs) = s.pick(TEXENV_PARAMS);
+                TexEnvi(s.pick(TEXENV_TARGETS), p, s.pick(vs))
+            }
+            28 => TexEnvfv(s.pick(TEXENV_TARGETS), s.pick(&[gl::TEXTURE_ENV_COLOR, gl::TEXTURE_LOD_BIAS, BAD]), s.f4()),
+            29 => TexGeni(s.pick(TEXGEN_COORDS), s.pick(&[gl::TEXTURE_GEN_MODE, BAD]), s.pick(TEXGEN_MODES)),
+            30 => TexGenfv(s.pick(TEXGEN_COORDS), s.pick(&[gl::OBJECT_PLANE, gl::EYE_PLANE, gl::TEXTURE_GEN_MODE, BAD]), s.f4()),
+            31 | 32 => Lightfv(s.pick(LIGHTS), s.pick(LIGHT_PARAMS), s.f4()),
+            33 => Materialfv(s.pick(FACES), s.pick(MATERIAL_PARAMS), s.f4()),
+            34 => LightModelfv(s.pick(LIGHT_MODEL), s.f4()),
+            35 => ColorMaterial(s.pick(FACES), s.pick(MATERIAL_PARAMS)),
+            36..=38 => Begin(s.pick(PRIMS)),
+            39..=41 => End,
+            42 => Vertex2f(s.f(), s.f()),
+            43..=46 => Vertex3f(s.f(), s.f(), s.f()),
+            47 => Vertex4f(s.f4()),
+            48 => Normal3f(s.f(), s.f(), s.f()),
+            49 => TexCoord2f(s.f(), s.f()),
+            50 => TexCoord4f(s.f4()),
+            51 => MultiTexCoord2f(gl::TEXTURE0 + s.int(0, 8) as u32, s.f(), s.f()),
+            52 => Color4f(s.f4()),
+            53 => Color4ub([s.u8(), s.u8(), s.u8(), s.u8()]),
+            54 => EdgeFlag(s.u8() & 1),
+            55 => Rectf(s.f4()),
+            56 => RasterPos3f(s.f(), s.f(), s.f()),
+            57 => Bitmap(s.int(-1, 16), s.int(-1, 16), s.f4()),
+            58 => EnableClientState(s.pick(ARRAYS)),
+            59 => DisableClientState(s.pick(ARRAYS)),
+            60 => VertexPointer(s.int(1, 5), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            61 => NormalPointer(s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            62 => ColorPointer(s.int(2, 5), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            63 => TexCoordPointer(s.int(0, 5), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            64 | 65 => {
+                let first = s.int(-1, ELEMS as i32 - 1);
+                let count = s.int(-1, ELEMS as i32 - first.max(0));
+                DrawArrays(s.pick(PRIMS), first, count)
+            }
+            66 => DrawElements(s.pick(PRIMS), s.int(-1, ELEMS as i32), s.pick(INDEX_TYPES)),
+            67 => ArrayElement(s.int(-1, ELEMS as i32 - 1)),
+            68 => GenTextures(s.int(-1, 3)),
+            69 => BindTexture(s.pick(TEX_TARGETS), s.int(0, 6) as u32),
+            70 => DeleteTextures(s.int(0, 6) as u32),
+            71 | 72 => TexImage2D {
+                target: s.pick(TEX_TARGETS),
+                level: s.pick(&[0, 0, 0, 1, 2, 4, -1, 1000]),
+                ifmt: s.pick(INTERNAL_FORMATS),
+                w: s.pick(&[1, 2, 4, 4, 8, 16, 3, 5, 18, 0, -1]),
+                h: s.pick(&[1, 2, 4, 4, 8, 16, 3, 7, 18, 0, -2]),
+                border: s.pick(&[0, 0, 0, 1, 2]),
+                fmt: s.pick(FORMATS),
+                ty: s.pick(TYPES),
+                null: s.u8() % 8 == 0,
+            },
+            73 => TexSubImage2D {
+                target: s.pick(TEX_TARGETS),
+                level: s.pick(&[0, 0, 1, 5, -1]),
+                x: s.int(-2, 8),
+                y: s.int(-2, 8),
+                w: s.int(-1, 18),
+                h: s.int(-1, 18),
+                fmt: s.pick(FORMATS),
+                ty: s.pick(TYPES),
+            },
+            74 => CopyTexImage2D {
+                target: s.pick(TEX_TARGETS),
+                level: s.pick(&[0, 0, 1, -1, 1000]),
+                ifmt: s.pick(INTERNAL_FORMATS) as u32,
+                x: s.int(-4, 20),
+                y: s.int(-4, 20),
+                w: s.pick(&[1, 2, 4, 8, 16, 5, 0, -1]),
+                h: s.pick(&[1, 2, 4, 8, 16, 3, 0, -1]),
+                border: s.pick(&[0, 0, 1, 3]),
+            },
+            75 => CopyTexSubImage2D {
+                target: s.pick(TEX_TARGETS),
+                level: s.pick(&[0, 0, 1, -1]),
+                xo: s.int(-2, 8),
+                yo: s.int(-2, 8),
+                x: s.int(-4, 20),
+                y: s.int(-4, 20),
+                w: s.int(-1, 18),
+                h: s.int(-1, 18),
+            },
+            76 => {
+                let (p, vs) = s.pick(STORE_PARAMS);
+                PixelStorei(p, s.pick(vs))
+            }
+            77 => MatrixMode(s.pick(MATRIX_MODES)),
+            78 => LoadIdentity,
+            79 => LoadMatrixf(s.mat()),
+            80 => MultMatrixf(s.mat()),
+            81 => Translatef(s.f(), s.f(), s.f()),
+            82 => Rotatef(s.f4()),
+            83 => Scalef(s.f(), s.f(), s.f()),
+            84 => Frustum(f6(s)),
+            85 => Ortho(f6(s)),
+            86 => Viewport(s.int(-20, 20), s.int(-20, 20), s.pick(&[16, 8, 0, 1, -1, 100_000]), s.pick(&[16, 4, 0, -3, 100_000])),
+            87 => Scissor(s.int(-4, 20), s.int(-4, 20), s.int(-1, 20), s.int(-1, 20)),
+            88 => DepthRange(s.f(), s.f()),
+            89 => ClipPlane(gl::CLIP_PLANE0 + s.int(0, 6) as u32, s.f4()),
+            90 => [PushMatrix, PopMatrix, PushAttrib(s.pick(ATTRIB_MASKS)), PopAttrib][s.u8() as usize % 4].clone(),
+            91 => [Clear(s.pick(CLEAR_MASKS)), ClearColor(s.f4()), ClearDepth(s.f()), ClearStencil(s.int(-1, 300)), ClearAccum(s.f4())]
+                [s.u8() as usize % 5]
+                .clone(),
+            92 => Accum(s.pick(ACCUM_OPS), s.f()),
+            93 => ReadPixels(s.int(-4, 18), s.int(-4, 18), s.int(-1, 20), s.int(-1, 20), s.pick(FORMATS), s.pick(TYPES)),
+            94 => [GenLists(s.int(-1, 3)), EndList, DeleteLists(s.int(0, 4) as u32, s.int(-1, 3))][s.u8() as usize % 3].clone(),
+            95 => NewList(s.int(0, 4) as u32, s.pick(&[gl::COMPILE, gl::COMPILE_AND_EXECUTE, gl::COMPILE_AND_EXECUTE, BAD])),
+            96 => CallList(s.int(0, 5) as u32),
+            _ => [GetError, Finish][s.u8() as usize % 2].clone(),
+        }
+    }
+}
+
+/// Decode a whole input: opcode byte, then the call's argument bytes, until the input ends.
+pub fn decode_all(data: &[u8], max: usize) -> Vec<Call> {
+    let mut s = Src::new(data);
+    let mut calls = Vec::new();
+    while !s.done() && calls.len() < max {
+        let op = s.u8();
+        calls.push(Call::decode(op, &mut s));
+    }
+    calls
+}
+
+/// True for the values glGetError may return in GL 2.1.
+pub fn valid_error(e: u32) -> bool {
+    matches!(e, gl::NO_ERROR | gl::INVALID_ENUM | gl::INVALID_VALUE | gl::INVALID_OPERATION | gl::STACK_OVERFLOW | gl::STACK_UNDERFLOW | gl::OUT_OF_MEMORY | gl::TABLE_TOO_LARGE)
+}
+
+/// What a run leaves behind.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Outcome {
+    /// The colour buffer (client memory) after glFinish.
+    pub color: Vec<u8>,
+    /// Every glReadPixels destination, concatenated.
+    pub reads: Vec<u8>,
+    /// Every value glGetError returned, mid-sequence and at the end.
+    pub errors: Vec<u32>,
+    /// Set if an error code outside GL's list came back.
+    pub bad_error: Option<u32>,
+    /// glGetError right after the final one (must be NO_ERROR).
+    pub after: u32,
+}
+
+/// The buffers every pointer handed to GL points into (they outlive the context).
+pub struct Harness {
+    ctx: OSMesaContext,
+    color: Vec<u8>,
+    arrays: Vec<u8>,
+    idx8: Vec<u8>,
+    idx16: Vec<u16>,
+    idx32: Vec<u32>,
+    pixels: Vec<u8>,
+    read: Vec<u8>,
+    textures: Vec<u32>,
+    out: Outcome,
+    /// Skip the inputs of the known glemu bugs listed at [`known_bug`].
+    pub avoid_known_bugs: bool,
+}
+
+impl Harness {
+    /// A fresh RGBA context (depth 24, stencil 8, accum 16), current on a W×H buffer.
+    pub fn new() -> Harness {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, null_mut());
+        assert!(!ctx.is_null(), "OSMesaCreateContextExt");
+        // Deterministic contents: floats for the arrays (so GL_FLOAT pointers see ordinary
+        // vertices; other types reinterpret the bytes), a byte ramp for images.
+        let mut arrays = Vec::with_capacity(ELEMS * ELEM_BYTES + 64);
+        for i in 0..(ELEMS * ELEM_BYTES + 64) / 4 {
+            let v = ((i * 37 % 29) as f32 - 14.0) / 10.0;
+            arrays.extend_from_slice(&v.to_le_bytes());
+        }
+        let idx: Vec<usize> = (0..ELEMS).map(|i| (i * 7 + 3) % ELEMS).collect();
+        let mut h = Harness {
+            ctx,
+            color: vec![0x55; (W * H * 4) as usize],
+            arrays,
+            idx8: idx.iter().map(|&i| i as u8).collect(),
+            idx16: idx.iter().map(|&i| i as u16).collect(),
+            idx32: idx.iter().map(|&i| i as u32).collect(),
+            pixels: (0..PIX).map(|i| (i * 31 % 251) as u8).collect(),
+            read: vec![0; PIX],
+            textures: Vec::new(),
+            avoid_known_bugs: false,
+            out: Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 },
+        };
+        // SAFETY: the buffer holds W×H RGBA pixels and outlives the context (destroyed in
+        // `finish` / Drop before the Vec is freed).
+        let ok = unsafe { OSMesaMakeCurrent(h.ctx, h.color.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, W, H) };
+        assert_eq!(ok, 1, "OSMesaMakeCurrent");
+        h
+    }
+
+    fn error(&mut self) {
+        let e = glGetError();
+        if !valid_error(e) && self.out.bad_error.is_none() {
+            self.out.bad_error = Some(e);
+        }
+        self.out.errors.push(e);
+    }
+
+    fn arr(&self) -> *const c_void {
+        self.arrays.as_ptr().cast()
+    }
+
+    /// Make one call.
+    pub fn call(&mut self, c: &Call) {
+        use Call::*;
+        if self.avoid_known_bugs && known_bug(c) {
+            return;
+        }
+        // SAFETY (every unsafe call below): pointers are NULL or into this harness's buffers,
+        // which are large enough for what the call reads or writes (module note).
+        unsafe {
+            match *c {
+                Enable(x) => glEnable(x),
+                Disable(x) => glDisable(x),
+                BlendFunc(a, b) => glBlendFunc(a, b),
+                BlendEquation(a) => glBlendEquation(a),
+                BlendColor(v) => glBlendColor(v[0], v[1], v[2], v[3]),
+                DepthFunc(a) => glDepthFunc(a),
+                AlphaFunc(a, r) => glAlphaFunc(a, r),
+                StencilFunc(f, r, m) => glStencilFunc(f, r, m),
+                StencilOp(a, b, d) => glStencilOp(a, b, d),
+                StencilMask(m) => glStencilMask(m),
+                ColorMask(m) => glColorMask(m[0], m[1], m[2], m[3]),
+                DepthMask(m) => glDepthMask(m),
+                ShadeModel(m) => glShadeModel(m),
+                CullFace(m) => glCullFace(m),
+                FrontFace(m) => glFrontFace(m),
+                PolygonMode(f, m) => glPolygonMode(f, m),
+                PolygonOffset(a, b) => glPolygonOffset(a, b),
+                LineWidth(w) => glLineWidth(w),
+                PointSize(w) => glPointSize(w),
+                Hint(t, m) => glHint(t, m),
+                Fogi(p, v) => glFogi(p, v),
+                Fogfv(p, v) => glFogfv(p, v.as_ptr()),
+                TexParameteri(t, p, v) => glTexParameteri(t, p, v),
+                TexParameterf(t, p, v) => glTexParameterf(t, p, v),
+                TexEnvi(t, p, v) => glTexEnvi(t, p, v),
+                TexEnvfv(t, p, v) => glTexEnvfv(t, p, v.as_ptr()),
+                TexGeni(t, p, v) => glTexGeni(t, p, v),
+                TexGenfv(t, p, v) => glTexGenfv(t, p, v.as_ptr()),
+                Lightfv(l, p, v) => glLightfv(l, p, v.as_ptr()),
+                Materialfv(f, p, v) => glMaterialfv(f, p, v.as_ptr()),
+                LightModelfv(p, v) => glLightModelfv(p, v.as_ptr()),
+                ColorMaterial(f, m) => glColorMaterial(f, m),
+                Begin(m) => glBegin(m),
+                End => glEnd(),
+                Vertex2f(x, y) => glVertex2f(x, y),
+                Vertex3f(x, y, z) => glVertex3f(x, y, z),
+                Vertex4f(v) => glVertex4f(v[0], v[1], v[2], v[3]),
+                Normal3f(x, y, z) => glNormal3f(x, y, z),
+                TexCoord2f(s, t) => glTexCoord2f(s, t),
+                TexCoord4f(v) => glTexCoord4f(v[0], v[1], v[2], v[3]),
+                MultiTexCoord2f(u, s, t) => glMultiTexCoord2f(u, s, t),
+                Color4f(v) => glColor4f(v[0], v[1], v[2], v[3]),
+                Color4ub(v) => glColor4ub(v[0], v[1], v[2], v[3]),
+                EdgeFlag(f) => glEdgeFlag(f),
+                Rectf(v) => glRectf(v[0], v[1], v[2], v[3]),
+                RasterPos3f(x, y, z) => glRasterPos3f(x, y, z),
+                // ≤ 16×16 bits under any unpack setting of the table: < 1 KB.
+                Bitmap(w, h, v) => glBitmap(w, h, v[0], v[1], v[2], v[3], self.pixels.as_ptr()),
+                EnableClientState(a) => glEnableClientState(a),
+                DisableClientState(a) => glDisableClientState(a),
+                VertexPointer(n, t, st) => glVertexPointer(n, t, st, self.arr()),
+                NormalPointer(t, st) => glNormalPointer(t, st, self.arr()),
+                ColorPointer(n, t, st) => glColorPointer(n, t, st, self.arr()),
+                TexCoordPointer(n, t, st) => glTexCoordPointer(n, t, st, self.arr()),
+                DrawArrays(m, first, count) => glDrawArrays(m, first, count),
+                DrawElements(m, count, ty) => {
+                    let p: *const c_void = match ty {
+                        gl::UNSIGNED_BYTE => self.idx8.as_ptr().cast(),
+                        gl::UNSIGNED_SHORT => self.idx16.as_ptr().cast(),
+                        _ => self.idx32.as_ptr().cast(),
+                    };
+                    glDrawElements(m, count, ty, p)
+                }
+                ArrayElement(i) => glArrayElement(i),
+                GenTextures(n) => {
+                    let mut names = [0u32; 4];
+                    glGenTextures(n, names.as_mut_ptr());
+                    self.textures.extend(names.iter().take(n.max(0) as usize));
+                }
+                BindTexture(t, i) => glBindTexture(t, self.name(i)),
+                DeleteTextures(i) => {
+                    let n = [self.name(i)];
+                    glDeleteTextures(1, n.as_ptr())
+                }
+                TexImage2D { target, level, ifmt, w, h, border, fmt, ty, null: nul } => {
+                    let p = if nul { null() } else { self.pixels.as_ptr().cast() };
+                    glTexImage2D(target, level, ifmt, w, h, border, fmt, ty, p)
+                }
+                TexSubImage2D { target, level, x, y, w, h, fmt, ty } => {
+                    glTexSubImage2D(target, level, x, y, w, h, fmt, ty, self.pixels.as_ptr().cast())
+                }
+                CopyTexImage2D { target, level, ifmt, x, y, w, h, border } => {
+                    glCopyTexImage2D(target, level, ifmt, x, y, w, h, border)
+                }
+                CopyTexSubImage2D { target, level, xo, yo, x, y, w, h } => {
+                    glCopyTexSubImage2D(target, level, xo, yo, x, y, w, h)
+                }
+                PixelStorei(p, v) => glPixelStorei(p, v),
+                MatrixMode(m) => glMatrixMode(m),
+                LoadIdentity => glLoadIdentity(),
+                LoadMatrixf(m) => glLoadMatrixf(m.as_ptr()),
+                MultMatrixf(m) => glMultMatrixf(m.as_ptr()),
+                Translatef(x, y, z) => glTranslatef(x, y, z),
+                Rotatef(v) => glRotatef(v[0], v[1], v[2], v[3]),
+                Scalef(x, y, z) => glScalef(x, y, z),
+                Frustum(v) => glFrustum(v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64, v[4] as f64, v[5] as f64),
+                Ortho(v) => glOrtho(v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64, v[4] as f64, v[5] as f64),
+                Viewport(x, y, w, h) => glViewport(x, y, w, h),
+                Scissor(x, y, w, h) => glScissor(x, y, w, h),
+                DepthRange(n, f) => glDepthRange(n as f64, f as f64),
+                ClipPlane(p, v) => {
+                    let d = v.map(|x| x as f64);
+                    glClipPlane(p, d.as_ptr())
+                }
+                PushMatrix => glPushMatrix(),
+                PopMatrix => glPopMatrix(),
+                PushAttrib(m) => glPushAttrib(m),
+                PopAttrib => glPopAttrib(),
+                Clear(m) => glClear(m),
+                ClearColor(v) => glClearColor(v[0], v[1], v[2], v[3]),
+                ClearDepth(d) => glClearDepth(d as f64),
+                ClearStencil(s) => glClearStencil(s),
+                ClearAccum(v) => glClearAccum(v[0], v[1], v[2], v[3]),
+                Accum(op, v) => glAccum(op, v),
+                ReadPixels(x, y, w, h, f, t) => {
+                    self.read.fill(0xcc);
+                    glReadPixels(x, y, w, h, f, t, self.read.as_mut_ptr().cast());
+                    self.out.reads.extend_from_slice(&self.read[..16 * 1024]);
+                }
+                GenLists(n) => {
+                    glGenLists(n);
+                }
+                NewList(n, m) => glNewList(n, m),
+                EndList => glEndList(),
+                CallList(n) => glCallList(n),
+                DeleteLists(n, r) => glDeleteLists(n, r),
+                GetError => self.error(),
+                Finish => glFinish(),
+            }
+        }
+    }
+
+    /// Texture name `i`: 0, one generated here, or one never generated.
+    fn name(&self, i: u32) -> u32 {
+        match i {
+            0 => 0,
+            1..=4 => self.textures.get(i as usize - 1).copied().unwrap_or(i),
+            _ => 1000 + i,
+        }
+    }
+
+    /// glFinish, the final glGetError pair, then destroy the context.
+    pub fn finish(mut self) -> Outcome {
+        glFinish();
+        self.error();
+        self.out.after = glGetError();
+        OSMesaDestroyContext(self.ctx);
+        self.ctx = null_mut();
+        self.out.color = std::mem::take(&mut self.color);
+        std::mem::replace(&mut self.out, Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 })
+    }
+}
+
+impl Drop for Harness {
+    fn drop(&mut self) {
+        if !self.ctx.is_null() {
+            OSMesaDestroyContext(self.ctx);
+        }
+    }
+}
+
+/// Inputs that hit a known glemu bug (reported, with a minimal reproduction in
+/// tests/proptest_calls.rs):
+/// 1. glTexImage2D / glTexSubImage2D with width 0, height > 0 and pixels: `unpack` in
+///    src/texture/unpack.rs indexes rows of a zero-length source (panics whenever
+///    GL_UNPACK_ROW_LENGTH or GL_UNPACK_SKIP_* is non-zero).
+/// 2. A zero-sized level (width or height 0) specified while GL_GENERATE_MIPMAP is on:
+///    `next_level` in src/texture/mipmap.rs indexes the empty level's texels. (Skipped here
+///    for every zero-sized glTexImage2D / glCopyTexImage2D, whatever GL_GENERATE_MIPMAP is.)
+pub fn known_bug(c: &Call) -> bool {
+    match *c {
+        Call::TexImage2D { w, h, .. } => w == 0 || h == 0,
+        Call::CopyTexImage2D { w, h, .. } => w == 0 || h == 0,
+        Call::TexSubImage2D { w, h, .. } => w == 0 && h > 0,
+        _ => false,
+    }
+}
+
+/// Run `calls` on a fresh context.
+pub fn run(calls: &[Call]) -> Outcome {
+    run_with(calls, false)
+}
+
+/// Run `calls` on a fresh context, skipping [`known_bug`] inputs if asked.
+pub fn run_with(calls: &[Call], avoid_known_bugs: bool) -> Outcome {
+    let mut h = Harness::new();
+    h.avoid_known_bugs = avoid_known_bugs;
+    for c in calls {
+        h.call(c);
+    }
+    h.finish()
+}

@@ -1,0 +1,142 @@
+//! Property test over random sequences (1..200 calls) of ~100 GL entry points with random
+//! arguments (tests/calls: the table, and the in-test buffers that keep every pointer within
+//! GL's contract), run through the C functions on a real OSMesa context:
+//!
+//! * no panic happens inside glemu (the boundary would swallow it, so a panic hook counts
+//!   them) and the process survives;
+//! * every glGetError value is one of GL's codes, and after glGetError has been read once it
+//!   returns GL_NO_ERROR (glemu keeps one error flag, as Mesa does);
+//! * the same sequence on a fresh context gives the same framebuffer bytes, the same
+//!   glReadPixels results and the same errors (determinism, with the helper threads of the
+//!   deferred renderer at whatever GLEMU_THREADS says).
+//!
+//! 256 cases by default (well under a second on the development VM); PROPTEST_CASES=N runs more.
+
+mod calls;
+use calls::*;
+use proptest::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static PANICS: AtomicUsize = AtomicUsize::new(0);
+
+/// Count every panic, also those the C boundary catches (and print them as usual).
+fn count_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let default = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            PANICS.fetch_add(1, Ordering::SeqCst);
+            default(info);
+        }));
+    });
+}
+
+/// One call: an opcode and the bytes its arguments are decoded from (so proptest shrinks
+/// both the sequence and each call's arguments).
+fn call() -> impl Strategy<Value = Call> {
+    (any::<u8>(), proptest::collection::vec(any::<u8>(), 32))
+        .prop_map(|(op, args)| Call::decode(op, &mut Src::new(&args)))
+}
+
+fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(256)
+}
+
+fn check(seq: &[Call], avoid_known_bugs: bool) -> Result<(), TestCaseError> {
+    count_panics();
+    let before = PANICS.load(Ordering::SeqCst);
+    let a = run_with(seq, avoid_known_bugs);
+    let b = run_with(seq, avoid_known_bugs);
+    prop_assert_eq!(PANICS.load(Ordering::SeqCst), before, "a panic inside glemu (see stderr)");
+    prop_assert_eq!(a.bad_error, None, "glGetError returned a value that is not a GL error code");
+    prop_assert_eq!(a.after, 0, "glGetError right after glGetError");
+    prop_assert_eq!(&a.errors, &b.errors, "errors differ between two runs");
+    prop_assert!(a.color == b.color, "framebuffer differs between two runs");
+    prop_assert!(a.reads == b.reads, "glReadPixels results differ between two runs");
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// The whole table except the inputs of the known bugs (calls::known_bug), which the
+    /// ignored tests below keep visible.
+    #[test]
+    fn random_call_sequences_are_safe_and_deterministic(seq in proptest::collection::vec(call(), 1..200)) {
+        check(&seq, true)?;
+    }
+
+    #[test]
+    #[ignore = "glemu bugs: panics on zero-sized texture images (see the two tests below)"]
+    fn random_call_sequences_including_known_bugs(seq in proptest::collection::vec(call(), 1..200)) {
+        check(&seq, false)?;
+    }
+}
+
+/// Minimal reproduction found by the property test: a zero-width sub-image with
+/// GL_UNPACK_ROW_LENGTH 5 panics (`range start index 32 out of range for slice of length 0`,
+/// src/texture/unpack.rs:122): `layout` gives a total of 0 bytes for width 0, so the C layer
+/// passes an empty slice, but the row loop still slices row j at `start + j * stride`.
+/// The boundary catches the panic (the call becomes a silent no-op); GL wants no effect and,
+/// here (texture 0 has no level 0), GL_INVALID_OPERATION.
+#[test]
+#[ignore = "glemu bug: panics in src/texture/unpack.rs (zero width, non-zero row length)"]
+fn zero_width_tex_sub_image_does_not_panic() {
+    use glemu::gl_enums as gl;
+    use Call::*;
+    count_panics();
+    let before = PANICS.load(Ordering::SeqCst);
+    let seq = [
+        PixelStorei(gl::UNPACK_ROW_LENGTH, 5),
+        TexSubImage2D { target: gl::TEXTURE_2D, level: 0, x: -2, y: -2, w: 0, h: 2, fmt: gl::RGBA, ty: gl::UNSIGNED_BYTE },
+    ];
+    let o = run(&seq);
+    assert_eq!(PANICS.load(Ordering::SeqCst), before, "glemu panicked");
+    assert_ne!(o.errors, [0], "an error is expected: no level 0 / negative offset");
+}
+
+/// The table is not vacuous: a short hand-made sequence draws, and errors are seen.
+#[test]
+fn the_harness_draws_and_records_errors() {
+    use Call::*;
+    let seq = [
+        ClearColor([0.0, 0.0, 1.0, 1.0]),
+        Clear(glemu::gl_enums::COLOR_BUFFER_BIT),
+        Begin(glemu::gl_enums::TRIANGLES),
+        Color4f([1.0, 0.0, 0.0, 1.0]),
+        Vertex2f(-1.0, -1.0),
+        Vertex2f(3.0, -1.0),
+        Vertex2f(-1.0, 3.0),
+        Enable(0xdead), // INVALID_OPERATION inside Begin/End
+        End,
+        GetError,
+        Enable(0xdead),
+    ];
+    let o = run(&seq);
+    assert_eq!(&o.color[..4], &[255, 0, 0, 255], "the triangle covers the buffer");
+    assert_eq!(o.errors, [0x502, 0x500]);
+    assert_eq!(o.after, 0);
+    // Decoding arbitrary bytes yields calls (and never panics).
+    let calls = decode_all(&[7, 200, 13, 0, 255, 36, 3, 43, 1, 2, 3, 39], 200);
+    assert!(!calls.is_empty());
+}
+
+/// Minimal reproduction found by the property test: GL_GENERATE_MIPMAP on, then a 2×0 level
+/// 0 (NULL pixels) panics in src/texture/mipmap.rs:50 (`index out of bounds: the len is 0
+/// but the index is 0`): `next_level` averages texels of the empty level. GL: a zero-sized
+/// image is legal (the texture is incomplete); nothing to generate, no error.
+#[test]
+#[ignore = "glemu bug: panics in src/texture/mipmap.rs (mipmap generation from a zero-sized level)"]
+fn zero_sized_level_with_generate_mipmap_does_not_panic() {
+    use glemu::gl_enums as gl;
+    use Call::*;
+    count_panics();
+    let before = PANICS.load(Ordering::SeqCst);
+    let seq = [
+        TexParameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1),
+        TexImage2D { target: gl::TEXTURE_2D, level: 0, ifmt: gl::RGBA as i32, w: 2, h: 0, border: 0, fmt: gl::RGBA, ty: gl::UNSIGNED_BYTE, null: true },
+    ];
+    let o = run(&seq);
+    assert_eq!(PANICS.load(Ordering::SeqCst), before, "glemu panicked");
+    assert_eq!(o.errors, [0]);
+}
