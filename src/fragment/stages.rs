@@ -343,6 +343,17 @@ fn fused_avx2<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
     unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
 }
 
+/// [`fused`] compiled for AVX-512 (F, BW, VL; see [`fused_flat_avx512`]).
+#[cfg(target_arch = "x86_64")]
+fn fused_avx512<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+    fn inner<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+        fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
+    }
+    // SAFETY: selected only after `use_avx512` detected the features.
+    unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
+}
+
 /// Whether the AVX2 variants may be chosen: the CPU has AVX2 (the tests also turn it off to
 /// check the SSE2 build against the general path).
 fn use_avx2(allow: bool) -> bool {
@@ -394,6 +405,35 @@ fn fused_flat_avx2<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
     }
     // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
     unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
+}
+
+/// [`fused_flat`] compiled for AVX-512 (F, BW, VL): the loop's tail is handled with mask
+/// registers instead of AVX2's slow masked moves; the same IEEE operations, so the same bits.
+#[cfg(target_arch = "x86_64")]
+fn fused_flat_avx512<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+    fn inner<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+        fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
+    }
+    // SAFETY: selected only after `use_avx512` detected the features.
+    unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
+}
+
+/// Whether the AVX-512 variants may be chosen (with AVX2 allowed).
+fn use_avx512(allow: bool) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        allow
+            && std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512bw")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+            && std::env::var_os("GLEMU_NO_AVX512").is_none()
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = allow;
+        false
+    }
 }
 
 #[inline(always)]
@@ -551,7 +591,8 @@ impl Stages {
         let fused_flat = if fused.is_some() { k.depth.and_then(|d| fused_flat_fn(d.func, k.quant != ColorFormat::Rgba8.quantize(), use_avx2(allow_avx2))) } else { None };
         let mut names = names;
         if fused.is_some() {
-            names = [if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" }, "shade", "depth", "write"];
+            let isa = if use_avx512(allow_avx2) { "fused-avx512" } else if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" };
+            names = [isa, "shade", "depth", "write"];
         }
         let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == mode::REPLACE && !masked;
         if direct {
@@ -654,6 +695,10 @@ fn fused_fn(func: CompareFunc, spec: bool, quant: bool, avx2: bool) -> Option<Fu
         };
     }
     #[cfg(target_arch = "x86_64")]
+    if avx2 && use_avx512(true) {
+        return pick!(fused_avx512);
+    }
+    #[cfg(target_arch = "x86_64")]
     if avx2 {
         return pick!(fused_avx2);
     }
@@ -673,6 +718,10 @@ fn fused_flat_fn(func: CompareFunc, quant: bool, avx2: bool) -> Option<FusedFlat
                 _ => None,
             }
         };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if avx2 && use_avx512(true) {
+        return pick!(fused_flat_avx512);
     }
     #[cfg(target_arch = "x86_64")]
     if avx2 {

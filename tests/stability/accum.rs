@@ -265,20 +265,21 @@ fn return_under_colour_mask_and_scissor() {
                 let inside = (2..6).contains(&x) && (3..5).contains(&y);
                 let p = px(&mut c, x, y);
                 if inside {
-                    // (c + c) · ½ = c: both modes return the byte (Mesa's truncation
-                    // loses < 1/32767 per step, far below ½ LSB; 2 · 32767 · 200/255 does
-                    // not wrap since blue is 100 and red ≤ 150).
-                    assert_eq!(p, [(x * 30) as u8, 20, 100, 40], "{mode:?} ({x},{y})");
+                    // ACCUM read the cleared buffer: (c + clear) · ½, an integer byte for
+                    // red (15x + 5) and blue (65); Mesa's truncation loses < 2/32767, far
+                    // below ½ LSB, and nothing wraps (sums ≤ 160/255). Green and alpha
+                    // are masked: the clear colour stays.
+                    assert_eq!(p, [(x * 15 + 5) as u8, 20, 65, 40], "{mode:?} ({x},{y})");
                 } else {
                     assert_eq!(p, [10, 20, 30, 40], "{mode:?} ({x},{y})");
                 }
             }
         }
-        // Outside the box the accumulation buffer still holds the LOAD (c, not 2c).
+        // Outside the box the accumulation buffer still holds the LOAD (c, not c + clear).
         let acc = c.framebuffer().accum.clone().unwrap();
         let unit = if mode == AccumMode::Mesa { 32767.0 } else { 1.0 };
         let red = |x: u32, y: u32| acc[4 * (y * 8 + x) as usize] / unit;
         assert!((red(7, 0) - 210.0 / 255.0).abs() < 1e-4, "{}", red(7, 0));
-        assert!((red(5, 4) - 2.0 * 150.0 / 255.0).abs() < 1e-4, "{}", red(5, 4));
+        assert!((red(5, 4) - 160.0 / 255.0).abs() < 1e-4, "{}", red(5, 4));
     }
 }

@@ -207,7 +207,7 @@ fn lambda_columns(x0: f32) -> std::collections::BTreeMap<u32, Vec<usize>> {
     for y in 0..8 {
         for x in 0..32 {
             let p = px(&mut c, x, y);
-            if x as f32 + 0.5 < x0 {
+            if x as f32 + 0.5 < x0 || x as f32 + 0.5 > x0 + 32.0 {
                 assert_eq!(p, BLACK);
                 continue;
             }

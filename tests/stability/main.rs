@@ -106,13 +106,13 @@ pub fn setup_ortho(c: &mut Context, w: u32, h: u32) {
     ]);
 }
 
-/// A 256×256 NEAREST, CLAMP_TO_EDGE, REPLACE texture whose texel (i, j) is (i, j, 0, 255):
+/// A 256×256 NEAREST, CLAMP_TO_EDGE, REPLACE texture whose texel (i, j) is (i, j, 255, 255) (blue: never the black background):
 /// a pixel's red and green are ⌊256 s⌋ and ⌊256 t⌋ clamped (§3.8.8 NEAREST).
 pub fn ramp_texture(c: &mut Context) {
     let mut px = Vec::with_capacity(256 * 256 * 4);
     for j in 0..256u32 {
         for i in 0..256u32 {
-            px.extend_from_slice(&[i as u8, j as u8, 0, 255]);
+            px.extend_from_slice(&[i as u8, j as u8, 255, 255]);
         }
     }
     c.pixel_store(gl::UNPACK_ALIGNMENT, 1.0);

@@ -26,8 +26,9 @@ fn sphere_ref(e: [f64; 3], n: [f64; 3]) -> Option<(f64, f64)> {
 fn texel_of(s: f64) -> u8 {
     let f = s * 256.0;
     let fr = f - f.floor();
-    // Exact values (½) are exact in f32 too; others need a margin from the boundary.
-    assert!(!(0.0..256.0).contains(&f) || fr == 0.0 || (fr > 1e-3 && fr < 1.0 - 1e-3), "expected value {f} too close to a texel boundary");
+    // Exact values (½) are exact in f32 too; others need a margin from the boundary, except
+    // in the first and last texel, where the clamp gives the same texel on either side.
+    assert!(!(1.0..255.0).contains(&f) || fr == 0.0 || (fr > 1e-3 && fr < 1.0 - 1e-3), "expected value {f} too close to a texel boundary");
     ramp_index(s)
 }
 
@@ -59,18 +60,18 @@ fn reflection_towards_minus_z_is_the_rim_and_the_exact_singularity_is_the_centre
         let n = [th.cos(), 0.0, th.sin()];
         let (s, t) = sphere_ref([0.0, 0.0, -5.0], n).unwrap();
         let p = sphere_point([0.0, 0.0, -5.0], n.map(|x| x as f32));
-        assert_eq!(p, [texel_of(s), texel_of(t), 0, 255], "θ = {th}: s = {s}");
+        assert_eq!(p, [texel_of(s), texel_of(t), 255, 255], "θ = {th}: s = {s}");
     }
     assert_eq!(sphere_point([0.0, 0.0, -5.0], [1e-3f32.cos(), 0.0, 1e-3f32.sin()])[0], 255, "rim from above");
     assert_eq!(sphere_point([0.0, 0.0, -5.0], [1e-3f32.cos(), 0.0, -(1e-3f32.sin())])[0], 0, "rim from below");
     // θ = 0 exactly: r = (0, 0, −1), m = 0, the spec divides by zero. glemu: s = t = ½
     // (texel 128), never NaN; the same for n along y and for a vertex at the eye (u = 0).
     assert_eq!(sphere_ref([0.0, 0.0, -5.0], [1.0, 0.0, 0.0]), None);
-    assert_eq!(sphere_point([0.0, 0.0, -5.0], [1.0, 0.0, 0.0]), [128, 128, 0, 255]);
-    assert_eq!(sphere_point([0.0, 0.0, -5.0], [0.0, -1.0, 0.0]), [128, 128, 0, 255]);
-    assert_eq!(sphere_point([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]), [128, 128, 0, 255], "vertex at the eye");
+    assert_eq!(sphere_point([0.0, 0.0, -5.0], [1.0, 0.0, 0.0]), [128, 128, 255, 255]);
+    assert_eq!(sphere_point([0.0, 0.0, -5.0], [0.0, -1.0, 0.0]), [128, 128, 255, 255]);
+    assert_eq!(sphere_point([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]), [128, 128, 255, 255], "vertex at the eye");
     // The normal facing the eye on the axis is the map's centre, not a singularity.
-    assert_eq!(sphere_point([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]), [128, 128, 0, 255]);
+    assert_eq!(sphere_point([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]), [128, 128, 255, 255]);
 }
 
 #[test]
@@ -89,7 +90,7 @@ fn grazing_normals_match_the_formula() {
             let n = [n[0], n[1], n[2]];
             let (s, t) = sphere_ref(e, n).unwrap();
             let got = sphere_point(e.map(|x| x as f32), n.map(|x| x as f32));
-            assert_eq!(got, [texel_of(s), texel_of(t), 0, 255], "e {e:?} tilt {tilt}: s {s} t {t}");
+            assert_eq!(got, [texel_of(s), texel_of(t), 255, 255], "e {e:?} tilt {tilt}: s {s} t {t}");
         }
     }
 }
@@ -157,7 +158,7 @@ fn the_same_object_under_a_moving_eye_gets_different_coordinates() {
         });
         let (s, t) = sphere_ref([tx as f64, 0.0, -5.0], [0.0, 0.0, 1.0]).unwrap();
         let got = px(&mut c, (tx + 8.0) as u32, 8);
-        assert_eq!(got, [texel_of(s), texel_of(t), 0, 255], "tx {tx}: s {s}");
+        assert_eq!(got, [texel_of(s), texel_of(t), 255, 255], "tx {tx}: s {s}");
         seen.push(got[0]);
     }
     // tx = 0 sees the centre; ±x move s to either side; all five differ.

@@ -50,11 +50,11 @@ fn zero_length_normals() {
     // SPHERE_MAP: r = u; on the axis that is r = (0, 0, −1), the singularity: ½, ½.
     // Off the axis: s = ux/m + ½ with m = 2√(ux² + (uz + 1)²) → 0.98192 → texel 251.
     let s2 = texgen(&[gl::S, gl::T], gl::SPHERE_MAP);
-    assert_eq!(one_point(false, &s2, on_axis, zero), Some([128, 128, 0, 255]));
+    assert_eq!(one_point(false, &s2, on_axis, zero), Some([128, 128, 255, 255]));
     let u = [3.0 / 34f64.sqrt(), -5.0 / 34f64.sqrt()];
     let s = u[0] / (2.0 * (u[0] * u[0] + (u[1] + 1.0) * (u[1] + 1.0)).sqrt()) + 0.5;
     assert_eq!(ramp_index(s), 251, "{s}");
-    assert_eq!(one_point(false, &s2, off_axis, zero), Some([251, 128, 0, 255]));
+    assert_eq!(one_point(false, &s2, off_axis, zero), Some([251, 128, 255, 255]));
     // NORMALIZE of a zero normal: 0 · (1/0) = NaN in every component (Mesa's shader
     // normalize, what llvmpipe runs, does the same). NORMAL_MAP of (NaN, NaN, NaN): every
     // comparison fails, +X is chosen and the NaN face coordinates become ½ (cube.rs).
@@ -66,7 +66,7 @@ fn zero_length_normals() {
     // (sample.rs: the clamp drops NaN to the low end).
     let mut pre = s2.clone();
     pre.push(Cmd::Enable(gl::NORMALIZE));
-    assert_eq!(one_point(false, &pre, off_axis, zero), Some([0, 0, 0, 255]));
+    assert_eq!(one_point(false, &pre, off_axis, zero), Some([0, 0, 255, 255]));
 }
 
 #[test]
@@ -82,17 +82,17 @@ fn normalize_off_under_scaling() {
         one_point(false, &pre, [0.0, 0.0, -4.0 / scale[2], 1.0], n).unwrap()
     };
     // Uniform scale 2: n' = n/2 = (0.3, 0.24): texels 76, 61 — shortened, as the spec says.
-    assert_eq!(with(&[], [2.0; 3]), [76, 61, 0, 255]);
+    assert_eq!(with(&[], [2.0; 3]), [76, 61, 255, 255]);
     // NORMALIZE and RESCALE_NORMAL restore unit length: 0.6 → 153, 0.48 → 122.
-    assert_eq!(with(&[Cmd::Enable(gl::NORMALIZE)], [2.0; 3]), [153, 122, 0, 255]);
-    assert_eq!(with(&[Cmd::Enable(gl::RESCALE_NORMAL)], [2.0; 3]), [153, 122, 0, 255]);
+    assert_eq!(with(&[Cmd::Enable(gl::NORMALIZE)], [2.0; 3]), [153, 122, 255, 255]);
+    assert_eq!(with(&[Cmd::Enable(gl::RESCALE_NORMAL)], [2.0; 3]), [153, 122, 255, 255]);
     // Scale (1, 1, 4): n' = (0.6, 0.48, 0.16), length 0.7849; unnormalised s, t as given.
-    assert_eq!(with(&[], [1.0, 1.0, 4.0]), [153, 122, 0, 255]);
+    assert_eq!(with(&[], [1.0, 1.0, 4.0]), [153, 122, 255, 255]);
     // NORMALIZE: (0.7644, 0.6115) → 195, 156.
-    assert_eq!(with(&[Cmd::Enable(gl::NORMALIZE)], [1.0, 1.0, 4.0]), [195, 156, 0, 255]);
+    assert_eq!(with(&[Cmd::Enable(gl::NORMALIZE)], [1.0, 1.0, 4.0]), [195, 156, 255, 255]);
     // RESCALE_NORMAL is only right for uniform scales: f = 1/√(m31² + m32² + m33²) of M⁻¹
     // = 4, so n' = (2.4, 1.92, 0.64): s, t clamp to the last texel.
-    assert_eq!(with(&[Cmd::Enable(gl::RESCALE_NORMAL)], [1.0, 1.0, 4.0]), [255, 255, 0, 255]);
+    assert_eq!(with(&[Cmd::Enable(gl::RESCALE_NORMAL)], [1.0, 1.0, 4.0]), [255, 255, 255, 255]);
 }
 
 #[test]
@@ -123,20 +123,26 @@ fn nan_and_infinite_normals() {
     let (nan, inf) = (f32::NAN, f32::INFINITY);
     let pos = [1.0, 0.0, -5.0, 1.0];
     let s2n = texgen(&[gl::S, gl::T], gl::NORMAL_MAP);
-    // NORMAL_MAP passes the normal: NaN → texel 0 (NEAREST, CLAMP_TO_EDGE); a finite
-    // component still selects its texel; ±Inf clamp to the ends.
-    assert_eq!(one_point(false, &s2n, pos, [nan, 0.5, 0.0]), Some([0, 128, 0, 255]));
-    assert_eq!(one_point(false, &s2n, pos, [inf, -inf, 0.0]), Some([255, 0, 0, 255]));
-    // Cube NORMAL_MAP: the documented NaN / Inf face rule.
+    // The eye normal is n·M⁻¹ even for the identity, and 0·NaN = 0·Inf = NaN (IEEE), so one
+    // NaN or infinite component makes the others NaN too (a finite-only component survives
+    // only where its own term is the only non-zero one — never here).
+    let eye = |n: [f32; 3]| [1.0 * n[0] + 0.0 * n[1] + 0.0 * n[2], 0.0 * n[0] + 1.0 * n[1] + 0.0 * n[2], 0.0 * n[0] + 0.0 * n[1] + 1.0 * n[2]];
+    assert!(eye([nan, 0.5, 0.0]).iter().all(|x| x.is_nan()));
+    // NORMAL_MAP into the 2D ramp: NaN s and t → texel 0 (NEAREST, CLAMP_TO_EDGE).
+    assert_eq!(one_point(false, &s2n, pos, [nan, 0.5, 0.0]), Some([0, 0, 255, 255]));
+    assert_eq!(one_point(false, &s2n, pos, [inf, -inf, 0.0]), Some([0, 0, 255, 255]));
+    // A finite normal beside them still works: (0.25, 0.75) → 64, 192.
+    assert_eq!(one_point(false, &s2n, pos, [0.25, 0.75, 0.0]), Some([64, 192, 255, 255]));
+    // Cube NORMAL_MAP: the documented NaN / Inf face rule applied to the eye normal.
     for n in [[nan, 0.0, 1.0], [inf, 1.0, 0.0], [nan; 3], [0.0, -inf, inf]] {
-        assert_eq!(one_point(true, &gen3(gl::NORMAL_MAP), pos, n), Some(expected(n)), "{n:?}");
+        assert_eq!(one_point(true, &gen3(gl::NORMAL_MAP), pos, n), Some(expected(eye(n))), "{n:?}");
     }
     // SPHERE_MAP and REFLECTION_MAP with NaN / Inf normals: whatever the texel, the point
     // is drawn, deterministically (checked by `twice`) and with a texel of the map.
     let s2 = texgen(&[gl::S, gl::T], gl::SPHERE_MAP);
     for n in [[nan, 0.0, 0.0], [inf, 0.0, 0.0], [0.0, 0.0, -inf]] {
         let p = one_point(false, &s2, pos, n).expect("drawn");
-        assert_eq!((p[2], p[3]), (0, 255), "{n:?}: {p:?}");
+        assert_eq!((p[2], p[3]), (255, 255), "{n:?}: {p:?}");
         let p = one_point(true, &gen3(gl::REFLECTION_MAP), pos, n).expect("drawn");
         assert!((0..6).any(|f| (0..2).any(|i| (0..2).any(|j| texel(f, i, j) == p))), "{n:?}: {p:?}");
     }
