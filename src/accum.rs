@@ -54,6 +54,12 @@
 //! (`std::thread::scope`) takes in turn, so a thread the shared machine does not schedule
 //! leaves its bands to the others; the ops are per pixel, so banding cannot change a result
 //! (a test compares 1 thread with many). glemu-accum-bench measures the ops against Mesa.
+//!
+//! With deferred drawing (the default) glAccum does not run at once: [`RowOp`] joins the
+//! band queue of `fragment::deferred` like glClear, so an accumulated frame — clear, draw,
+//! ACCUM, eight or thirty-two times, then RETURN — is rendered band by band with the band's
+//! colour, depth and accumulation rows in the cache for all its passes (rig/tests/threads.rs
+//! checks the pixels equal immediate execution, both modes).
 
 mod kernels;
 mod rgb565;

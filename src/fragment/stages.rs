@@ -192,7 +192,27 @@ fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
 
 /// Depth test for buffers of up to 24 bits (`NARROW`, see [`depth_fixed_narrow`]) or 32.
 /// Branch-free: the stored value is rewritten with itself where the test fails.
-fn depth<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+/// `ISA`: 0 baseline (SSE2), 1 AVX2, 2 AVX-512 — the same operations, so the same bits;
+/// `Stages::select` picks the widest the CPU has.
+fn depth<const F: u8, const WRITE: bool, const NARROW: bool, const ISA: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn avx2<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+            depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
+        }
+        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+        fn avx512<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+            depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
+        }
+        // SAFETY: the ISA > 0 instances are selected only after run-time detection
+        // (`use_avx2`, `use_avx512`).
+        match ISA {
+            1 => return unsafe { avx2::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
+            2 => return unsafe { avx512::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
+            _ => {}
+        }
+    }
     depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
 }
 
@@ -536,7 +556,16 @@ impl Stages {
                 if d.func == CompareFunc::Always && !d.write {
                     return None;
                 }
-                Some(if d.max <= NARROW_MAX as f64 { depth_fn::<true>(d.func, d.write) } else { depth_fn::<false>(d.func, d.write) })
+                let narrow = d.max <= NARROW_MAX as f64;
+                let isa = if use_avx512(allow_avx2) { 2 } else if use_avx2(allow_avx2) { 1 } else { 0 };
+                Some(match (narrow, isa) {
+                    (true, 0) => depth_fn::<true, 0>(d.func, d.write),
+                    (true, 1) => depth_fn::<true, 1>(d.func, d.write),
+                    (true, _) => depth_fn::<true, 2>(d.func, d.write),
+                    (false, 0) => depth_fn::<false, 0>(d.func, d.write),
+                    (false, 1) => depth_fn::<false, 1>(d.func, d.write),
+                    (false, _) => depth_fn::<false, 2>(d.func, d.write),
+                })
             })
         };
         let bmode = match &k.blend {
@@ -732,23 +761,23 @@ fn fused_flat_fn(func: CompareFunc, quant: bool, avx2: bool) -> Option<FusedFlat
 }
 
 /// The depth stage instance for `func` and the write mask.
-fn depth_fn<const NARROW: bool>(func: CompareFunc, write: bool) -> ZsFn {
+fn depth_fn<const NARROW: bool, const ISA: u8>(func: CompareFunc, write: bool) -> ZsFn {
     match (func, write) {
-        (CompareFunc::Never, _) => depth::<0, false, NARROW>,
-        (CompareFunc::Less, false) => depth::<1, false, NARROW>,
-        (CompareFunc::Less, true) => depth::<1, true, NARROW>,
-        (CompareFunc::Equal, false) => depth::<2, false, NARROW>,
-        (CompareFunc::Equal, true) => depth::<2, true, NARROW>,
-        (CompareFunc::Lequal, false) => depth::<3, false, NARROW>,
-        (CompareFunc::Lequal, true) => depth::<3, true, NARROW>,
-        (CompareFunc::Greater, false) => depth::<4, false, NARROW>,
-        (CompareFunc::Greater, true) => depth::<4, true, NARROW>,
-        (CompareFunc::Notequal, false) => depth::<5, false, NARROW>,
-        (CompareFunc::Notequal, true) => depth::<5, true, NARROW>,
-        (CompareFunc::Gequal, false) => depth::<6, false, NARROW>,
-        (CompareFunc::Gequal, true) => depth::<6, true, NARROW>,
-        (CompareFunc::Always, false) => depth::<7, false, NARROW>,
-        (CompareFunc::Always, true) => depth::<7, true, NARROW>,
+        (CompareFunc::Never, _) => depth::<0, false, NARROW, ISA>,
+        (CompareFunc::Less, false) => depth::<1, false, NARROW, ISA>,
+        (CompareFunc::Less, true) => depth::<1, true, NARROW, ISA>,
+        (CompareFunc::Equal, false) => depth::<2, false, NARROW, ISA>,
+        (CompareFunc::Equal, true) => depth::<2, true, NARROW, ISA>,
+        (CompareFunc::Lequal, false) => depth::<3, false, NARROW, ISA>,
+        (CompareFunc::Lequal, true) => depth::<3, true, NARROW, ISA>,
+        (CompareFunc::Greater, false) => depth::<4, false, NARROW, ISA>,
+        (CompareFunc::Greater, true) => depth::<4, true, NARROW, ISA>,
+        (CompareFunc::Notequal, false) => depth::<5, false, NARROW, ISA>,
+        (CompareFunc::Notequal, true) => depth::<5, true, NARROW, ISA>,
+        (CompareFunc::Gequal, false) => depth::<6, false, NARROW, ISA>,
+        (CompareFunc::Gequal, true) => depth::<6, true, NARROW, ISA>,
+        (CompareFunc::Always, false) => depth::<7, false, NARROW, ISA>,
+        (CompareFunc::Always, true) => depth::<7, true, NARROW, ISA>,
     }
 }
 

@@ -119,19 +119,14 @@ pub(super) fn have_avx2() -> bool {
 
 /// [`level_bilinear`] for CPUs with AVX2: the same operations eight lanes wide, so the
 /// same results (test `simd_matches_scalar` runs both). Selected only when [`have_avx2`].
-pub(super) fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
-    let n8 = n & !7;
+///
+/// The last partial step of eight runs in SIMD too: lanes n.. of the chunk hold whatever
+/// coordinates are there (every index is clamped into the image, so any value is safe) and
+/// their results, written to `out[n..]`, are never read.
+pub(super) fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n8 = ((n + 7) & !7).min(CHUNK);
     // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
     unsafe { body_avx2::<REP, NPOT>(l, c, n8, out) };
-    for i in n8..n {
-        out[i] = if REP && NPOT {
-            linear::<REPEAT, REPEAT, false, true>(l, bc, c.s[i], c.t[i])
-        } else if REP {
-            linear::<REPEAT, REPEAT, true, true>(l, bc, c.s[i], c.t[i])
-        } else {
-            linear::<EDGE, EDGE, true, true>(l, bc, c.s[i], c.t[i])
-        };
-    }
 }
 
 #[target_feature(enable = "avx2")]
@@ -220,19 +215,11 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
 
 /// NEAREST for 2D, border 0, REPEAT (power of two) or CLAMP_TO_EDGE on both axes, eight
 /// per step with AVX2 (the scalar `nearest`'s operations: frac, ×n, truncate, mask/clamp).
-pub(super) fn level_nearest_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
-    let n8 = n & !7;
+/// As [`level_bilinear_avx2`], the last partial step of eight in SIMD too.
+pub(super) fn level_nearest_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n8 = ((n + 7) & !7).min(CHUNK);
     // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
     unsafe { near_avx2::<REP, NPOT>(l, c, n8, out) };
-    for i in n8..n {
-        out[i] = if REP && NPOT {
-            nearest::<REPEAT, REPEAT, false, true>(l, bc, c.s[i], c.t[i])
-        } else if REP {
-            nearest::<REPEAT, REPEAT, true, true>(l, bc, c.s[i], c.t[i])
-        } else {
-            nearest::<EDGE, EDGE, true, true>(l, bc, c.s[i], c.t[i])
-        };
-    }
 }
 
 #[target_feature(enable = "avx2")]

@@ -187,14 +187,18 @@ fn a_thousand_accum_passes_drift_and_banding() {
     for k in 0..256 {
         let want = model(AccumMode::Mesa, k as u8, &ops);
         assert_eq!(px(&mut c, k as u32, 0), [want; 4], "mesa k = {k}");
-        drift.push(k as i32 - want as i32);
+        drift.push(k - want as i32);
     }
     assert!(drift.iter().all(|&d| (0..=8).contains(&d)), "{drift:?}");
     let max = *drift.iter().max().unwrap();
     let flat = (1..256).filter(|&k| model(AccumMode::Mesa, k as u8, &ops) == model(AccumMode::Mesa, k as u8 - 1, &ops)).count();
     eprintln!("1000 passes, Mesa: drift 0..={max} LSB (mean {:.2}); {flat} of 255 ramp steps flattened (bands)", drift.iter().sum::<i32>() as f64 / 256.0);
     assert!(max >= 4, "truncation drift is visible: {max}");
-    assert!(flat > 0, "a ramp loses steps: banding");
+    // Banding: each pass adds an integer 0..=32 units of 1/32767 (trunc of c · 32.767), so
+    // the 256 input levels come back as only 33 output levels, 7.8 LSB apart.
+    let levels: std::collections::BTreeSet<u8> = (0..256).map(|k| model(AccumMode::Mesa, k as u8, &ops)).collect();
+    assert_eq!(levels.len(), 33, "{levels:?}");
+    assert_eq!(flat, 255 - 32);
     // Deterministic: a second run gives the same bytes.
     let (mut c2, _) = run_mode(AccumMode::Mesa);
     assert!(snapshot(&mut c) == snapshot(&mut c2));
@@ -220,6 +224,30 @@ fn nan_and_infinite_values_for_every_op() {
         });
         let want = if mode == AccumMode::Mesa { 255 } else { 0 }; // −1 · −1 = 1 in Mesa mode
         assert_eq!(px(&mut c, 0, 0), [want; 4], "{mode:?}");
+    }
+}
+
+#[test]
+fn nan_and_inf_agree_with_llvmpipe_in_mesa_mode() {
+    // Probed on llvmpipe (Mesa 22.3.6, 16-bit accumulation, colours 0, 64, 200, 255; a C
+    // program reading back with glReadPixels): the bytes of each sequence; no GL error.
+    use Op::*;
+    let inf = f32::INFINITY;
+    let probed: [(&[Op], [u8; 4]); 8] = [
+        (&[Load(f32::NAN), Return(1.0)], [0, 0, 0, 0]),
+        (&[Load(0.5), Accum(inf), Return(1.0)], [0, 32, 100, 127]),
+        (&[Load(0.5), Mult(f32::NAN), Return(1.0)], [0, 0, 0, 0]),
+        (&[Load(0.5), Add(-inf), Return(1.0)], [0, 32, 100, 127]),
+        (&[Load(0.5), Return(inf)], [0, 255, 255, 255]),
+        (&[Load(0.5), Return(f32::NAN)], [0, 0, 0, 0]),
+        (&[Load(1.0), Mult(3e38), Return(1.0)], [0, 0, 0, 0]),
+        (&[Load(-1.0), Mult(-0.0), Return(inf)], [0, 0, 0, 0]),
+    ];
+    for (ops, want) in probed {
+        for (i, &k) in KS.iter().enumerate() {
+            assert_eq!(model(AccumMode::Mesa, k, ops), want[i], "model, k = {k}: {ops:?}");
+        }
+        check(AccumMode::Mesa, ops);
     }
 }
 

@@ -171,6 +171,10 @@ fn linear_seams_break_without_seamless_and_are_continuous_with_it() {
             assert!((a[k] as i32 - b[k] as i32).abs() <= 1, "ε {eps}: {a:?} vs {b:?}");
         }
         assert!((a[0] as i32 - 128).abs() <= 1 && a[1] == 0 && (a[2] as i32 - 128).abs() <= 1, "{a:?}");
+        // glemu: (128, 0, 128) on both sides. llvmpipe (probed, both ε): (127, 0, 128) on the
+        // +Z side, (128, 0, 127) on the +X side — 1 LSB apart, its 8-bit weight rounding
+        // (sample.rs, finding 9: seamless edges within 1 LSB of llvmpipe).
+        assert_eq!((a, b), ([128, 0, 128, 255], [128, 0, 128, 255]), "ε {eps}");
     }
 }
 
@@ -227,11 +231,13 @@ fn lambda_at_a_face_edge() {
     // Edge between 2×2 quads (window x = 16): every quad lies on one face: level 0 throughout.
     let between = lambda_columns(0.0);
     assert!(between.is_empty(), "{between:?}");
-    // Edge inside a quad (x = 15: pixels 14 and 15 share a quad, 14 on +Z, 15 on +X): the
-    // quad differences coordinates of two faces (s ≈ 1 on +Z, ≈ 0 on +X): a jump of a whole
-    // face, λ ≈ log2(8) = 3 — the coarsest level, a visible line. The spec leaves
-    // derivatives across faces undefined.
+    // Edge inside a quad (x = 15: pixels 14 and 15 share a quad, 14 on +Z, 15 on +X).
+    // Differencing the face coordinates of two faces would see s jump by a whole face
+    // (≈ 1 on +Z, ≈ 0 on +X): λ ≈ log2(8) = 3, a line of the coarsest level. glemu
+    // differentiates the direction (dr/dx, dr/dy over the quad) and projects that onto
+    // each fragment's own face (the chain rule of Table 3.19's division, texture/cube.rs
+    // `face_derivative`): λ stays continuous and the line does not appear. The spec leaves
+    // derivatives across faces to the implementation.
     let inside = lambda_columns(-1.0);
-    eprintln!("lambda_at_a_face_edge: columns off level 0 with the edge inside a quad: {inside:?}");
-    assert!(inside.keys().all(|&x| x == 14 || x == 15), "{inside:?}");
+    assert!(inside.is_empty(), "{inside:?}");
 }

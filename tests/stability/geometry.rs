@@ -53,16 +53,15 @@ fn nan_and_infinite_vertices() {
     let full = prim(&[], gl::TRIANGLES, &good);
     assert!(full.len() > 50);
     for bad in [[nan, 8.0, 0.0, 1.0], [8.0, nan, 0.0, 1.0], [8.0, 14.0, nan, 1.0], [8.0, 14.0, 0.0, nan], [inf, 14.0, 0.0, 1.0], [-inf, 14.0, 0.0, 1.0], [8.0, inf, 0.0, 1.0], [8.0, 14.0, inf, 1.0], [8.0, 14.0, 0.0, inf]] {
-        for mode in [gl::TRIANGLES, gl::LINE_LOOP, gl::POINTS] {
-            let d = prim(&[], mode, &[good[0], good[1], bad]);
-            // Undefined by the spec; glemu draws at most what the finite vertices alone
-            // can reach: never a pixel outside the good triangle's bounding box rows/columns
-            // reached by its finite edge (a NaN vertex must not flood the window).
-            eprintln!("{mode:#x} {bad:?}: {} pixels", d.len());
-            if mode == gl::TRIANGLES {
-                assert!(d.len() <= 256, "{d:?}");
-            }
-        }
+        // Undefined by the spec. glemu drops every primitive with a non-finite vertex
+        // before clipping (one NaN would make every clip distance and edge function NaN):
+        // the triangle draws nothing, the line loop only its finite edge (2, 2)–(14, 2)
+        // (12 pixels; y = 2.0 is the boundary of rows 1 and 2, the diamond rule takes row 1,
+        // as for the same line drawn alone), the points only the two finite ones.
+        assert!(prim(&[], gl::TRIANGLES, &[good[0], good[1], bad]).is_empty(), "{bad:?}");
+        assert_eq!(prim(&[], gl::LINE_LOOP, &[good[0], good[1], bad]), block(2, 13, 1, 1), "{bad:?}");
+        assert_eq!(prim(&[], gl::LINES, &[good[0], good[1]]), block(2, 13, 1, 1));
+        assert_eq!(prim(&[], gl::POINTS, &[good[0], good[1], bad]), BTreeSet::from([(2, 2), (14, 2)]), "{bad:?}");
     }
 }
 
@@ -159,9 +158,9 @@ fn near_equal_far() {
     let fb = c.framebuffer();
     let max = fb.depth_max();
     let depths: BTreeSet<u32> = fb.depth.iter().copied().filter(|&d| d != max).collect();
-    // ½ · (2²⁴ − 1) = 8388607.5: one of its two neighbours, the same for every fragment.
-    assert_eq!(depths.len(), 1, "{depths:?}");
-    assert!(depths.iter().all(|&d| d == max / 2 || d == max / 2 + 1), "{depths:?}");
+    // ½ · (2²⁴ − 1) = 8388607.5: one of its two neighbours, the same for every fragment;
+    // llvmpipe stores 0x800000 (probed: 0x80000080 read back as UNSIGNED_INT), and so does glemu.
+    assert_eq!(depths, BTreeSet::from([max / 2 + 1]), "{depths:?}");
     // Where both triangles cover, the first stays (LESS fails on equal depth).
     assert_eq!(px(&mut c, 3, 1), [255; 4]);
     assert_eq!(px(&mut c, 14, 12), [255, 0, 0, 255]);
@@ -179,7 +178,7 @@ fn near_equal_far() {
         Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0]),
         Cmd::Frustum([-1.0, -1.0, -1.0, 1.0, 1.0, 2.0]),
     ] {
-        assert_eq!(run(&mut c, &[cmd.clone()]), gl::INVALID_VALUE, "{cmd:?}");
+        assert_eq!(run(&mut c, std::slice::from_ref(&cmd)), gl::INVALID_VALUE, "{cmd:?}");
     }
     assert_eq!(*c.projection(), before);
     // glDepthRange clamps to [0, 1]; NaN becomes 0 (no error).
@@ -203,7 +202,9 @@ fn zero_size_viewport() {
         if w == 0 {
             assert!(l.is_empty(), "{l:?}");
         } else {
-            assert!(l.len() <= 8 && l.iter().all(|p| p.1 == l.first().unwrap().1), "{l:?}");
+            // llvmpipe draws 6 pixels here (probed), glemu the same.
+            assert_eq!(l.len(), 6, "{l:?}");
+            assert!(l.iter().all(|p| p.1 == l.first().unwrap().1), "{l:?}");
         }
     }
     // glClear ignores the viewport: it still clears the whole buffer.

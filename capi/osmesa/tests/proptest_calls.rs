@@ -17,18 +17,35 @@ use calls::*;
 use proptest::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-static PANICS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// Panics on this (test) thread.
+    static PANICS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+/// Panics on glemu's renderer helper threads ("glemu-raster", src/fragment/workers.rs),
+/// which work for whichever thread flushed.
+static HELPER_PANICS: AtomicUsize = AtomicUsize::new(0);
 
-/// Count every panic, also those the C boundary catches (and print them as usual).
+/// Count every panic, also those the C boundary catches (and print them as usual). Test
+/// threads count their own, so the deliberately panicking ignored tests, when run, do
+/// not disturb the others.
 fn count_panics() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let default = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            PANICS.fetch_add(1, Ordering::SeqCst);
+            if std::thread::current().name().is_some_and(|n| n.starts_with("glemu")) {
+                HELPER_PANICS.fetch_add(1, Ordering::SeqCst);
+            } else {
+                PANICS.with(|p| p.set(p.get() + 1));
+            }
             default(info);
         }));
     });
+}
+
+/// Panics so far (this thread's and the helpers').
+fn panics() -> usize {
+    PANICS.with(|p| p.get()) + HELPER_PANICS.load(Ordering::SeqCst)
 }
 
 /// One call: an opcode and the bytes its arguments are decoded from (so proptest shrinks
@@ -44,10 +61,10 @@ fn cases() -> u32 {
 
 fn check(seq: &[Call], avoid_known_bugs: bool) -> Result<(), TestCaseError> {
     count_panics();
-    let before = PANICS.load(Ordering::SeqCst);
+    let before = panics();
     let a = run_with(seq, avoid_known_bugs);
     let b = run_with(seq, avoid_known_bugs);
-    prop_assert_eq!(PANICS.load(Ordering::SeqCst), before, "a panic inside glemu (see stderr)");
+    prop_assert_eq!(panics(), before, "a panic inside glemu (see stderr)");
     prop_assert_eq!(a.bad_error, None, "glGetError returned a value that is not a GL error code");
     prop_assert_eq!(a.after, 0, "glGetError right after glGetError");
     prop_assert_eq!(&a.errors, &b.errors, "errors differ between two runs");
@@ -85,13 +102,13 @@ fn zero_width_tex_sub_image_does_not_panic() {
     use glemu::gl_enums as gl;
     use Call::*;
     count_panics();
-    let before = PANICS.load(Ordering::SeqCst);
+    let before = panics();
     let seq = [
         PixelStorei(gl::UNPACK_ROW_LENGTH, 5),
         TexSubImage2D { target: gl::TEXTURE_2D, level: 0, x: -2, y: -2, w: 0, h: 2, fmt: gl::RGBA, ty: gl::UNSIGNED_BYTE },
     ];
     let o = run(&seq);
-    assert_eq!(PANICS.load(Ordering::SeqCst), before, "glemu panicked");
+    assert_eq!(panics(), before, "glemu panicked");
     assert_ne!(o.errors, [0], "an error is expected: no level 0 / negative offset");
 }
 
@@ -131,12 +148,43 @@ fn zero_sized_level_with_generate_mipmap_does_not_panic() {
     use glemu::gl_enums as gl;
     use Call::*;
     count_panics();
-    let before = PANICS.load(Ordering::SeqCst);
+    let before = panics();
     let seq = [
         TexParameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1),
         TexImage2D { target: gl::TEXTURE_2D, level: 0, ifmt: gl::RGBA as i32, w: 2, h: 0, border: 0, fmt: gl::RGBA, ty: gl::UNSIGNED_BYTE, null: true },
     ];
     let o = run(&seq);
-    assert_eq!(PANICS.load(Ordering::SeqCst), before, "glemu panicked");
+    assert_eq!(panics(), before, "glemu panicked");
     assert_eq!(o.errors, [0]);
+}
+
+/// The random sequences reach the pixels: over 200 pseudo-random sequences of 150 calls
+/// (a fixed LCG, so the figure is reproducible) a good share changes the colour buffer
+/// from its fill, and both errors and NO_ERROR are seen. Measured when written: 106/200
+/// changed the buffer (the rest end inside glBegin or a glNewList, behind a zero colour
+/// mask or viewport, or with NaN matrices); the bound leaves room for table changes.
+#[test]
+fn random_sequences_are_not_vacuous() {
+    let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut byte = || {
+        x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (x >> 33) as u8
+    };
+    let (mut drawn, mut errors, mut clean) = (0, 0, 0);
+    for _ in 0..200 {
+        let seq: Vec<Call> = (0..150)
+            .map(|_| {
+                let op = byte();
+                let args: Vec<u8> = (0..32).map(|_| byte()).collect();
+                Call::decode(op, &mut Src::new(&args))
+            })
+            .collect();
+        let o = run_with(&seq, true);
+        drawn += usize::from(o.color.iter().any(|&b| b != 0x55));
+        errors += o.errors.iter().filter(|&&e| e != 0).count();
+        clean += o.errors.iter().filter(|&&e| e == 0).count();
+    }
+    println!("{drawn}/200 sequences changed the colour buffer; glGetError: {errors} errors, {clean} NO_ERROR");
+    assert!(drawn >= 80, "only {drawn}/200 sequences changed the colour buffer");
+    assert!(errors > 0 && clean > 0, "errors {errors}, NO_ERROR {clean}");
 }

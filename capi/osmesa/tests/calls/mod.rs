@@ -57,10 +57,10 @@ impl<'a> Src<'a> {
     fn int(&mut self, lo: i32, hi: i32) -> i32 {
         lo + (self.u8() as i32 % (hi - lo + 1))
     }
-    /// A float: mostly ordinary values, sometimes NaN, ±Inf, ±1e30, ±0, denormals, or any
-    /// bit pattern.
+    /// A float: mostly (23 in 32) ordinary values in [-4, 4), else NaN, ±Inf, ±1e30, ±0, a
+    /// denormal, or any bit pattern.
     fn f(&mut self) -> f32 {
-        match self.u8() % 16 {
+        match self.u8() % 32 {
             0 => f32::NAN,
             1 => f32::INFINITY,
             2 => f32::NEG_INFINITY,
@@ -329,7 +329,7 @@ pub enum Call {
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 98;
+pub const OPS: u8 = 104;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -479,7 +479,17 @@ impl Call {
             94 => [GenLists(s.int(-1, 3)), EndList, DeleteLists(s.int(0, 4) as u32, s.int(-1, 3))][s.u8() as usize % 3].clone(),
             95 => NewList(s.int(0, 4) as u32, s.pick(&[gl::COMPILE, gl::COMPILE_AND_EXECUTE, gl::COMPILE_AND_EXECUTE, BAD])),
             96 => CallList(s.int(0, 5) as u32),
-            _ => [GetError, Finish][s.u8() as usize % 2].clone(),
+            97 => [GetError, Finish][s.u8() as usize % 2].clone(),
+            // Weight towards what ends a list or a primitive and what reaches the pixels, so
+            // that sequences do not spend most of their length compiling or inside glBegin.
+            98 | 99 => EndList,
+            100 => End,
+            101 => Clear(s.pick(CLEAR_MASKS)),
+            102 => Rectf([s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0]),
+            _ => {
+                let first = s.int(0, 8);
+                DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
+            }
         }
     }
 }
