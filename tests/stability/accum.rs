@@ -224,6 +224,18 @@ fn nan_and_infinite_values_for_every_op() {
         });
         let want = if mode == AccumMode::Mesa { 255 } else { 0 }; // −1 · −1 = 1 in Mesa mode
         assert_eq!(px(&mut c, 0, 0), [want; 4], "{mode:?}");
+        // The stored clear value as glGet reports it: finite (Mesa: −1).
+        let got: Vec<f32> = c.get(gl::ACCUM_CLEAR_VALUE).unwrap().to_floats().collect();
+        assert_eq!(got, vec![if mode == AccumMode::Mesa { -1.0 } else { 0.0 }; 4], "{mode:?}");
+        // Float mode keeps a NaN LOAD in the accumulation buffer (values outside [−1, 1]
+        // are undefined and kept); RETURN turns it into 0, so it never reaches a pixel.
+        let mut c = actx(mode, 2, 1);
+        c.framebuffer_mut().color.fill(pack_rgba([200; 4]));
+        ok(&mut c, &[Cmd::Accum(gl::LOAD, f32::NAN)]);
+        let nan_stored = c.framebuffer().accum.as_ref().unwrap().iter().all(|a| a.is_nan());
+        assert_eq!(nan_stored, mode == AccumMode::Float, "{mode:?}");
+        ok(&mut c, &[Cmd::Accum(gl::RETURN, 1.0)]);
+        assert_eq!(px(&mut c, 1, 0), [0; 4]);
     }
 }
 
