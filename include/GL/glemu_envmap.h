@@ -53,6 +53,7 @@ extern "C" {
 #define GLEMU_ENVMAP_TOO_LARGE    (-3) /* a size above the limit, or too much work */
 #define GLEMU_ENVMAP_BAD_VALUE    (-4) /* supersample outside 1..16, exponent NaN or < 0 */
 #define GLEMU_ENVMAP_INTERNAL     (-5) /* a bug in glemu, caught */
+#define GLEMU_ENVMAP_NO_CONTEXT   (-6) /* glemuCaptureCube without a current context */
 
 #define GLEMU_ENVMAP_MAX_SIZE      16384
 #define GLEMU_ENVMAP_MAX_SUPERSAMPLE 16
@@ -105,6 +106,22 @@ GLEMU_ENVMAP_API int glemuIrradianceSH9(int face_size, const float *const faces[
  * +infinity (mirror). At most 2^34 texel pairs. */
 GLEMU_ENVMAP_API int glemuGlossy(int face_size, const float *const faces[6],
                                  int out_size, float exponent, float *const out[6]);
+
+/* Make a cube map from the scene (the lecture's "texture creation from scene"): with a
+ * current OSMesa context whose buffer is at least face_size x face_size, for each face
+ * +X, -X, +Y, -Y, +Z, -Z in turn set the viewport to face_size^2, the projection to
+ * glFrustum(-znear, znear, -znear, znear, znear, zfar) (90 degrees) and the modelview to
+ * the face's view from center[3] (window x along the face's s, window y along t, as
+ * Table 3.19 orients it), call draw(user), and read the face back as RGBA floats into
+ * faces[f] (face_size^2 * 4 floats, first row t = 0, ready for glTexImage2D). draw should
+ * clear what it needs and may push/multiply/pop the modelview but not replace it; it may
+ * call any gl* function. The viewport, matrix mode, both matrices and the pack pixel-store
+ * state are restored afterwards. Returns 0, or -1 (NULL center, draw or faces), -2 (size
+ * <= 0), -3 (size above 16384 or above the current buffer), -4 (znear <= 0 or zfar <=
+ * znear or not finite), GLEMU_ENVMAP_NO_CONTEXT (no current context). */
+GLEMU_ENVMAP_API int glemuCaptureCube(const float center[3], int face_size, float znear,
+                                      float zfar, void (*draw)(void *user), void *user,
+                                      float *const faces[6]);
 
 #ifdef __cplusplus
 }

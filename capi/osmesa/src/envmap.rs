@@ -6,7 +6,7 @@
 //! overlap, and on error nothing is written. Work limits (below) bound every call's time. A panic becomes GLEMU_ENVMAP_INTERNAL
 //! through [`crate::boundary::guard`].
 
-use glemu::envmap::{self, CubeMap, DualParaboloid, EnvImage, LatLongMap, SphereMap};
+use glemu::envmap::{self, CubeMap, DualParaboloid, EnvImage, Face, LatLongMap, SphereMap};
 use std::os::raw::{c_float, c_int};
 
 pub const OK: c_int = 0;
@@ -344,4 +344,89 @@ mod tests {
         assert_eq!(floats(u32::MAX, u32::MAX), Err(TOO_LARGE), "(2^32)² × 4 overflows usize");
         assert_eq!(floats(3, 2), Ok(24));
     }
+}
+
+/// No current context (glemuCaptureCube).
+pub const NO_CONTEXT: c_int = -6;
+
+/// glemuCaptureCube: the six faces of a cube map made from the scene (the C face of
+/// `glemu::envmap::capture_cube`). Only GL calls, each through its own exported entry point,
+/// so `draw` may call any gl* function (no lock is held while it runs).
+///
+/// # Safety
+/// See include/GL/glemu_envmap.h: `faces` six writable face_size² RGBA float faces; `draw`
+/// a function the caller provides.
+#[no_mangle]
+pub unsafe extern "C" fn glemuCaptureCube(
+    center: *const c_float,
+    face_size: c_int,
+    znear: c_float,
+    zfar: c_float,
+    draw: Option<unsafe extern "C" fn(*mut std::ffi::c_void)>,
+    user: *mut std::ffi::c_void,
+    faces: *const *mut c_float,
+) -> c_int {
+    use crate::gl::{pixels, state, transform};
+    use glemu::gl_enums as gl;
+    let checked = run(|| {
+        check_ptr(center)?;
+        let n = size(face_size)?;
+        let Some(_) = draw else { return Err(NULL_POINTER) };
+        if !(znear > 0.0 && zfar > znear && zfar.is_finite()) {
+            return Err(BAD_VALUE);
+        }
+        // SAFETY: the header's contract.
+        unsafe { out_cube_ok(faces, n)? };
+        let (mut w, mut h) = (0, 0);
+        // SAFETY: valid out pointers.
+        unsafe {
+            if crate::osmesa::OSMesaGetCurrentContext().is_null() {
+                return Err(NO_CONTEXT);
+            }
+            crate::osmesa::OSMesaGetIntegerv(0x20, &mut w);
+            crate::osmesa::OSMesaGetIntegerv(0x21, &mut h);
+        }
+        if w < face_size || h < face_size {
+            return Err(TOO_LARGE);
+        }
+        Ok(())
+    });
+    if checked != OK {
+        return checked;
+    }
+    let (Some(draw), n) = (draw, face_size) else { return NULL_POINTER };
+    // SAFETY: checked above (non-null, six writable faces).
+    let c = unsafe { std::ptr::read(center as *const [c_float; 3]) };
+    let outs: [*mut c_float; 6] = unsafe { std::ptr::read(faces as *const [*mut c_float; 6]) };
+    let (near, far) = (znear as f64, zfar as f64);
+    state::glPushAttrib(gl::VIEWPORT_BIT | gl::TRANSFORM_BIT);
+    state::glPushClientAttrib(gl::CLIENT_PIXEL_STORE_BIT);
+    for (pname, v) in [(gl::PACK_ALIGNMENT, 4), (gl::PACK_ROW_LENGTH, 0), (gl::PACK_SKIP_ROWS, 0), (gl::PACK_SKIP_PIXELS, 0), (gl::PACK_SWAP_BYTES, 0)] {
+        pixels::glPixelStorei(pname, v);
+    }
+    transform::glMatrixMode(gl::PROJECTION);
+    transform::glPushMatrix();
+    transform::glMatrixMode(gl::MODELVIEW);
+    transform::glPushMatrix();
+    for (face, out) in Face::ALL.iter().zip(outs) {
+        transform::glViewport(0, 0, n, n);
+        transform::glMatrixMode(gl::PROJECTION);
+        transform::glLoadIdentity();
+        transform::glFrustum(-near, near, -near, near, near, far);
+        transform::glMatrixMode(gl::MODELVIEW);
+        let m = envmap::capture::face_view_matrix(*face, c);
+        // SAFETY: a 16-float matrix of our own.
+        unsafe { transform::glLoadMatrixf(m.as_ptr()) };
+        // SAFETY: the caller's function with the caller's pointer.
+        unsafe { draw(user) };
+        // SAFETY: `out` holds n² RGBA floats (checked).
+        unsafe { pixels::glReadPixels(0, 0, n, n, gl::RGBA, gl::FLOAT, out as *mut std::ffi::c_void) };
+    }
+    transform::glMatrixMode(gl::MODELVIEW);
+    transform::glPopMatrix();
+    transform::glMatrixMode(gl::PROJECTION);
+    transform::glPopMatrix();
+    state::glPopClientAttrib();
+    state::glPopAttrib();
+    OK
 }

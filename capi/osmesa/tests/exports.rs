@@ -82,6 +82,7 @@ fn headers_declare_what_the_function_list_says() {
     assert_eq!(
         envmap,
         [
+            "glemuCaptureCube",
             "glemuCubeToLatLong",
             "glemuCubeToParaboloid",
             "glemuCubeToSphere",
