@@ -13,6 +13,8 @@
 //! - `cargo build --release -p glemu-osmesa -p glemu-rig && target/release/glemu-bench` — speed
 //!   table of glemu vs llvmpipe; JSON in target/bench/core.json.
 //! - `glemu-diff A.png B.png [OUT.png]` — the comparison figures for any two pictures.
+//! - `target/release/glemu-report --out DIR [--quick]` — static HTML conformance report (pictures,
+//!   heat maps, figures, benchmark table, stability matrix) in DIR/index.html.
 
 #[allow(clippy::all, non_upper_case_globals, non_snake_case, unused)]
 pub mod gl {
@@ -22,5 +24,6 @@ pub mod gl {
 pub mod compare;
 pub mod impls;
 pub mod picture;
+pub mod report;
 pub mod scenes;
 pub mod shapes;

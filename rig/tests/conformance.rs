@@ -12,7 +12,7 @@
 
 use glemu_rig::compare::{compare, write_side_by_side, Diff, TABLE_HEADER};
 use glemu_rig::impls::{self, Impl, RenderJob, Rendered};
-use glemu_rig::scenes;
+use glemu_rig::scenes::{self, SOFTPIPE_REFERENCE};
 use std::path::{Path, PathBuf};
 
 const RENDER: &str = env!("CARGO_BIN_EXE_glemu-render");
@@ -28,14 +28,6 @@ const GOAL_MEAN_ABS: f64 = 0.25;
 /// A scene whose reference picture differs from its clear colour in fewer than 5 % of pixels
 /// draws (nearly) nothing: the rig or the scene is broken, not glemu.
 const MIN_COVERED: f64 = 0.05;
-
-/// Scenes where llvmpipe departs from the spec and softpipe follows it: glemu follows the
-/// spec, so it is held to the goal against softpipe there (and llvmpipe is shown beside).
-/// Each entry says why (tests/README.md, divergences).
-const SOFTPIPE_REFERENCE: &[(&str, &str)] = &[(
-    "cube_seams",
-    "§3.8.7: cube faces are filtered with the application's wrap mode (REPEAT here); llvmpipe always clamps cube maps to the edge",
-)];
 
 fn out_dir() -> PathBuf {
     impls::target_dir(Path::new(RENDER)).join("conformance")

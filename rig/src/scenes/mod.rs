@@ -118,6 +118,14 @@ pub const ACCUM_SCENES: &[Scene] = &[
     },
 ];
 
+/// Scenes where llvmpipe departs from the spec and softpipe follows it: glemu follows the
+/// spec, so softpipe is its reference there (rig/tests/conformance.rs, glemu-report); every
+/// other scene's reference is llvmpipe. Each entry says why (tests/README.md, divergences).
+pub const SOFTPIPE_REFERENCE: &[(&str, &str)] = &[(
+    "cube_seams",
+    "§3.8.7: cube faces are filtered with the application's wrap mode (REPEAT here); llvmpipe always clamps cube maps to the edge",
+)];
+
 pub fn find(name: &str) -> Option<&'static Scene> {
     SCENES.iter().chain(ACCUM_SCENES).chain(BENCH_SCENES).find(|s| s.name == name)
 }
