@@ -47,8 +47,11 @@ pub fn next_level(l: &Level) -> Level {
     for &(r0, r1) in &ty {
         for &(c0, c1) in &tx {
             // Horizontal pairs first, then vertical, each rounding half up.
-            let top = avg(t[r0 * sw + c0], t[r0 * sw + c1]);
-            let bottom = avg(t[r1 * sw + c0], t[r1 * sw + c1]);
+            // `generate` never passes an image too small for its taps; a direct caller with
+            // one gets 0 texels there rather than a panic.
+            let at = |r: usize, c: usize| t.get(r * sw + c).copied().unwrap_or(0);
+            let top = avg(at(r0, c0), at(r0, c1));
+            let bottom = avg(at(r1, c0), at(r1, c1));
             texels.push(avg(top, bottom));
         }
     }
@@ -56,8 +59,16 @@ pub fn next_level(l: &Level) -> Level {
 }
 
 /// Every level below `level` down to 1×1 (inner size), in order.
+/// An empty image (zero width or height, or no texels stored: a zero-size or proxy-like
+/// level) has no levels below it.
 pub fn generate(level: &Level) -> Vec<Level> {
     let mut out: Vec<Level> = Vec::new();
+    let empty = |l: &Level| {
+        l.width < 2 * l.border + 1 || l.height == 0 || (l.height > 1 && l.height < 2 * l.border + 1) || l.texels.len() < l.width as usize * l.height as usize
+    };
+    if empty(level) {
+        return out;
+    }
     loop {
         let src = out.last().unwrap_or(level);
         let h = if src.height == 1 { 1 } else { src.inner_height() };
@@ -77,6 +88,16 @@ mod tests {
 
     fn level(w: u32, h: u32, border: u32, texels: Vec<u32>) -> Level {
         Level { width: w, height: h, border, internal_format: gl::RGBA as i32, base: BaseFormat::Rgba, texels }
+    }
+
+    /// Zero-size images (w × 0, or a border-1 image of inner width 0, as the proptest over
+    /// the C ABI found with GENERATE_MIPMAP on) generate nothing and never panic.
+    #[test]
+    fn empty_images_have_no_levels() {
+        assert!(generate(&level(2, 0, 0, vec![])).is_empty());
+        assert!(generate(&level(2, 4, 1, vec![0; 8])).is_empty());
+        assert!(generate(&level(4, 4, 0, vec![])).is_empty(), "no texels stored");
+        assert_eq!(next_level(&level(2, 4, 1, vec![])).texels.len(), 3 * 3);
     }
 
     #[test]

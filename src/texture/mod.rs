@@ -146,14 +146,14 @@ pub struct Level {
 impl Level {
     /// Width without borders (w_t of §3.8.7).
     pub fn inner_width(&self) -> u32 {
-        self.width - 2 * self.border
+        self.width.saturating_sub(2 * self.border)
     }
     /// Height without borders (1 for 1D textures).
     pub fn inner_height(&self) -> u32 {
         if self.height <= 1 {
             1
         } else {
-            self.height - 2 * self.border
+            self.height.saturating_sub(2 * self.border)
         }
     }
 }
