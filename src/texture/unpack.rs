@@ -103,6 +103,10 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
         return None;
     }
     let (w, h) = (w as usize, h as usize);
+    if w == 0 || h == 0 {
+        // Nothing to read (the row loop below would slice rows the layout does not have).
+        return Some(Vec::new());
+    }
     let mut out = Vec::new();
     out.try_reserve_exact(w.checked_mul(h)?).ok()?;
     let s = cf.ty.size();

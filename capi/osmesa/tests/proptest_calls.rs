@@ -76,28 +76,18 @@ fn check(seq: &[Call], avoid_known_bugs: bool) -> Result<(), TestCaseError> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
-    /// The whole table except the inputs of the known bugs (calls::known_bug), which the
-    /// ignored tests below keep visible.
+    /// The whole call table (calls::known_bug is empty now: the bugs it filtered are fixed).
     #[test]
     fn random_call_sequences_are_safe_and_deterministic(seq in proptest::collection::vec(call(), 1..200)) {
-        check(&seq, true)?;
-    }
-
-    #[test]
-    #[ignore = "glemu bugs: panics on zero-sized texture images (see the two tests below)"]
-    fn random_call_sequences_including_known_bugs(seq in proptest::collection::vec(call(), 1..200)) {
         check(&seq, false)?;
     }
 }
 
-/// Minimal reproduction found by the property test: a zero-width sub-image with
-/// GL_UNPACK_ROW_LENGTH 5 panics (`range start index 32 out of range for slice of length 0`,
-/// src/texture/unpack.rs:122): `layout` gives a total of 0 bytes for width 0, so the C layer
-/// passes an empty slice, but the row loop still slices row j at `start + j * stride`.
-/// The boundary catches the panic (the call becomes a silent no-op); GL wants no effect and,
-/// here (texture 0 has no level 0), GL_INVALID_OPERATION.
+/// Regression (found by the property test): a zero-width sub-image with GL_UNPACK_ROW_LENGTH
+/// 5 panicked in src/texture/unpack.rs (`layout` gives 0 bytes for width 0, the row loop
+/// still sliced row j); the boundary turned it into a silent no-op. Fixed: nothing is read,
+/// and the call's own checks give the error (texture 0 has no level 0, a negative offset).
 #[test]
-#[ignore = "glemu bug: panics in src/texture/unpack.rs (zero width, non-zero row length)"]
 fn zero_width_tex_sub_image_does_not_panic() {
     use glemu::gl_enums as gl;
     use Call::*;
@@ -138,12 +128,11 @@ fn the_harness_draws_and_records_errors() {
     assert!(!calls.is_empty());
 }
 
-/// Minimal reproduction found by the property test: GL_GENERATE_MIPMAP on, then a 2×0 level
-/// 0 (NULL pixels) panics in src/texture/mipmap.rs:50 (`index out of bounds: the len is 0
-/// but the index is 0`): `next_level` averages texels of the empty level. GL: a zero-sized
-/// image is legal (the texture is incomplete); nothing to generate, no error.
+/// Regression (found by the property test, fixed in c6f2f65): GL_GENERATE_MIPMAP on, then a
+/// 2×0 level 0 (NULL pixels) panicked in src/texture/mipmap.rs (`next_level` averaged
+/// texels of the empty level). GL: a zero-sized image is legal (the texture is
+/// incomplete); nothing to generate, no error.
 #[test]
-#[ignore = "glemu bug: panics in src/texture/mipmap.rs (mipmap generation from a zero-sized level)"]
 fn zero_sized_level_with_generate_mipmap_does_not_panic() {
     use glemu::gl_enums as gl;
     use Call::*;
@@ -152,6 +141,22 @@ fn zero_sized_level_with_generate_mipmap_does_not_panic() {
     let seq = [
         TexParameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1),
         TexImage2D { target: gl::TEXTURE_2D, level: 0, ifmt: gl::RGBA as i32, w: 2, h: 0, border: 0, fmt: gl::RGBA, ty: gl::UNSIGNED_BYTE, null: true },
+    ];
+    let o = run(&seq);
+    assert_eq!(panics(), before, "glemu panicked");
+    assert_eq!(o.errors, [0]);
+}
+
+/// Regression, the same from glCopyTexImage2D: a 2×4 copy with border 1 has inner width 0.
+#[test]
+fn copy_of_zero_inner_width_with_generate_mipmap_does_not_panic() {
+    use glemu::gl_enums as gl;
+    use Call::*;
+    count_panics();
+    let before = panics();
+    let seq = [
+        TexParameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1),
+        CopyTexImage2D { target: gl::TEXTURE_2D, level: 0, ifmt: gl::RGB, x: -4, y: -4, w: 2, h: 4, border: 1 },
     ];
     let o = run(&seq);
     assert_eq!(panics(), before, "glemu panicked");

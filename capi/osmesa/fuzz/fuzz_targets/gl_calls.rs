@@ -62,8 +62,14 @@ fn main() {
             vec![p.to_path_buf()]
         };
         for p in paths {
-            one(&std::fs::read(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display())));
-            n += 1;
+            // A running fuzzer may delete corpus files meanwhile: skip those.
+            match std::fs::read(&p) {
+                Ok(data) => {
+                    one(&data);
+                    n += 1;
+                }
+                Err(e) => eprintln!("skipped {}: {e}", p.display()),
+            }
         }
     }
     println!("{n} inputs passed");

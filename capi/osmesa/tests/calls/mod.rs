@@ -228,7 +228,9 @@ const FOG_PARAMS: &[(u32, &[i32])] = &[
     (BAD, &[0]),
 ];
 
-/// One GL call of the table, arguments decoded.
+/// One GL call of the table, arguments decoded (variants are named after the GL functions,
+/// hence `Call::CallList`).
+#[allow(clippy::enum_variant_names)]
 #[derive(Debug, Clone)]
 pub enum Call {
     Enable(u32),
@@ -421,7 +423,7 @@ impl Call {
                 border: s.pick(&[0, 0, 0, 1, 2]),
                 fmt: s.pick(FORMATS),
                 ty: s.pick(TYPES),
-                null: s.u8() % 8 == 0,
+                null: s.u8() < 32, // one in eight: NULL pixels
             },
             73 => TexSubImage2D {
                 target: s.pick(TEX_TARGETS),
@@ -539,7 +541,16 @@ pub struct Harness {
     out: Outcome,
     /// Skip the inputs of the known glemu bugs listed at [`known_bug`].
     pub avoid_known_bugs: bool,
+    /// glCallList calls still allowed in this run (see [`CALL_LISTS`]).
+    call_lists_left: u32,
 }
+
+/// glCallList calls per run. GL bounds nesting (GL_MAX_LIST_NESTING, 64 in glemu) but not
+/// branching: a list that calls itself twice takes 2^64 steps to run, in glemu as in Mesa
+/// (the application's problem, not a bug). With at most two glCallList per sequence, a list
+/// body holding both can only be reached by a third call, so recursion stays linear (≤ 64
+/// levels of one self-call) and every run stays short.
+pub const CALL_LISTS: u32 = 2;
 
 impl Harness {
     /// A fresh RGBA context (depth 24, stencil 8, accum 16), current on a W×H buffer.
@@ -565,6 +576,7 @@ impl Harness {
             read: vec![0; PIX],
             textures: Vec::new(),
             avoid_known_bugs: false,
+            call_lists_left: CALL_LISTS,
             out: Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 },
         };
         // SAFETY: the buffer holds W×H RGBA pixels and outlives the context (destroyed in
@@ -720,7 +732,12 @@ impl Harness {
                 }
                 NewList(n, m) => glNewList(n, m),
                 EndList => glEndList(),
-                CallList(n) => glCallList(n),
+                CallList(n) => {
+                    if self.call_lists_left > 0 {
+                        self.call_lists_left -= 1;
+                        glCallList(n)
+                    }
+                }
                 DeleteLists(n, r) => glDeleteLists(n, r),
                 GetError => self.error(),
                 Finish => glFinish(),
@@ -757,21 +774,11 @@ impl Drop for Harness {
     }
 }
 
-/// Inputs that hit a known glemu bug (reported, with a minimal reproduction in
-/// tests/proptest_calls.rs):
-/// 1. glTexImage2D / glTexSubImage2D with width 0, height > 0 and pixels: `unpack` in
-///    src/texture/unpack.rs indexes rows of a zero-length source (panics whenever
-///    GL_UNPACK_ROW_LENGTH or GL_UNPACK_SKIP_* is non-zero).
-/// 2. A zero-sized level (width or height 0) specified while GL_GENERATE_MIPMAP is on:
-///    `next_level` in src/texture/mipmap.rs indexes the empty level's texels. (Skipped here
-///    for every zero-sized glTexImage2D / glCopyTexImage2D, whatever GL_GENERATE_MIPMAP is.)
-pub fn known_bug(c: &Call) -> bool {
-    match *c {
-        Call::TexImage2D { w, h, .. } => w == 0 || h == 0,
-        Call::CopyTexImage2D { w, h, .. } => w == 0 || h == 0,
-        Call::TexSubImage2D { w, h, .. } => w == 0 && h > 0,
-        _ => false,
-    }
+/// Inputs that hit a known, unfixed glemu bug (none now: the zero-width unpack panic of
+/// src/texture/unpack.rs, reported by the property test, is fixed and kept as a regression
+/// test in tests/proptest_calls.rs). Sequences with such inputs are skipped when asked.
+pub fn known_bug(_c: &Call) -> bool {
+    false
 }
 
 /// Run `calls` on a fresh context.
