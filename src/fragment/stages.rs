@@ -486,9 +486,18 @@ fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]
     let q = k.quant;
     let n = c.len();
     let row = &mut row[..n];
-    for i in 0..n {
-        let old = row[i];
-        row[i] = if c.alive[i] { q.apply(t[i]) } else { old };
+    let alive = &c.alive[..n];
+    if q == ColorFormat::Rgba8.quantize() {
+        // RGBA8 buffers keep every bit: no quantisation.
+        for i in 0..n {
+            let old = row[i];
+            row[i] = if alive[i] { t[i] } else { old };
+        }
+    } else {
+        for i in 0..n {
+            let old = row[i];
+            row[i] = if alive[i] { q.apply(t[i]) } else { old };
+        }
     }
 }
 

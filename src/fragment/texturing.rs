@@ -214,6 +214,17 @@ fn coords_at(p: &Planes, base: usize, cube: bool, x: f32, y: f32) -> [f32; 3] {
     }
 }
 
+/// 0, 1, 2, … as floats: a pixel's offset in its chunk without an integer conversion.
+static IOTA: [f32; CHUNK] = {
+    let mut a = [0.0f32; CHUNK];
+    let mut i = 0;
+    while i < CHUNK {
+        a[i] = i as f32;
+        i += 1;
+    }
+    a
+};
+
 /// Fill `c` with unit `u`'s coordinates for pixels x0 .. x0 + n of row y (and their
 /// derivatives when the sampler needs them).
 fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoords) {
@@ -228,7 +239,7 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
     if cube {
         let rr = pr.b * yc + pr.c;
         for i in 0..n {
-            let x = xf + i as f32;
+            let x = xf + IOTA[i];
             c.s[i] = ps.a * x + rs;
             c.t[i] = pt.a * x + rt;
             c.r[i] = pr.a * x + rr;
@@ -238,13 +249,13 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
         // reciprocal for the row. 1D and 2D sampling never read r.
         let iq = 1.0 / rq;
         for i in 0..n {
-            let x = xf + i as f32;
+            let x = xf + IOTA[i];
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;
         }
     } else {
         for i in 0..n {
-            let x = xf + i as f32;
+            let x = xf + IOTA[i];
             let iq = 1.0 / (pq.a * x + rq);
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;

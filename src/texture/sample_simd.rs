@@ -177,6 +177,39 @@ unsafe fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
     _mm256_srli_epi16::<8>(r)
 }
 
+/// When all eight fragments use the same two texel rows (`r0`, `r1` equal across lanes) and
+/// their columns i0, i1 lie in a window of eight starting at the smallest i0 (no wrap between
+/// them), the texel indices of that window in both rows and the window's first column;
+/// None otherwise (or if a window would reach past the image's storage).
+#[target_feature(enable = "avx2")]
+unsafe fn window8(r0: __m256i, r1: __m256i, i0: __m256i, i1: __m256i, len: usize) -> Option<(usize, usize, __m256i)> {
+    let same = |v: __m256i| {
+        let first = _mm256_permutevar8x32_epi32(v, _mm256_setzero_si256());
+        _mm256_movemask_epi8(_mm256_cmpeq_epi32(v, first)) == -1
+    };
+    if !same(r0) || !same(r1) {
+        return None;
+    }
+    let a = store8(i0);
+    let b = store8(i1);
+    let lo = a.iter().chain(&b).copied().min().unwrap_or(0);
+    let hi = a.iter().chain(&b).copied().max().unwrap_or(0);
+    if lo < 0 || hi - lo >= 8 {
+        return None;
+    }
+    let (r0, r1) = (_mm256_extract_epi32::<0>(r0), _mm256_extract_epi32::<0>(r1));
+    let (a0, a1) = (r0 as i64 + lo as i64, r1 as i64 + lo as i64);
+    let ok = |a: i64| a >= 0 && a as usize + 8 <= len;
+    (ok(a0) && ok(a1)).then(|| (a0 as usize, a1 as usize, _mm256_set1_epi32(lo)))
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn store8(v: __m256i) -> [i32; 8] {
+    let mut a = [0i32; 8];
+    _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, v);
+    a
+}
+
 #[target_feature(enable = "avx2")]
 unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
@@ -201,7 +234,24 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
             let idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(r, i), zero), last);
             _mm256_i32gather_epi32::<4>(base, idx)
         };
-        let (t00, t10, t01, t11) = (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1));
+        let (t00, t10, t01, t11) = match window8(r0, r1, i0, i1, tex.len()) {
+            // The eight fragments read one row pair and at most eight neighbouring columns
+            // (a magnified or axis-aligned span): load those texels once and pick each
+            // fragment's with a permute instead of four gathers — the same texels.
+            Some((a0, a1, lo)) => {
+                // SAFETY: `window8` checked a0 + 8 and a1 + 8 ≤ tex.len().
+                let row0 = _mm256_loadu_si256(tex.as_ptr().add(a0) as *const __m256i);
+                let row1 = _mm256_loadu_si256(tex.as_ptr().add(a1) as *const __m256i);
+                let (k0, k1) = (_mm256_sub_epi32(i0, lo), _mm256_sub_epi32(i1, lo));
+                (
+                    _mm256_permutevar8x32_epi32(row0, k0),
+                    _mm256_permutevar8x32_epi32(row0, k1),
+                    _mm256_permutevar8x32_epi32(row1, k0),
+                    _mm256_permutevar8x32_epi32(row1, k1),
+                )
+            }
+            None => (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1)),
+        };
         let (wsl, wsh) = spread_w8(ws);
         let (wtl, wth) = spread_w8(wt);
         let lo = |v| _mm256_unpacklo_epi8(v, zero);
@@ -267,6 +317,53 @@ mod tests {
     use super::super::tests::level;
     use super::*;
     use crate::texture::Params;
+
+    /// Magnified rows (constant t, s in small steps: the permute window of `window8`), also
+    /// across the REPEAT wrap and the image's last row, equal the scalar filter.
+    #[test]
+    fn window_path_matches_scalar() {
+        if !have_avx2() {
+            return;
+        }
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (8, 4, Wrap::Repeat), (12, 5, Wrap::Repeat), (16, 16, Wrap::ClampToEdge), (9, 3, Wrap::ClampToEdge)] {
+            let tex = level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
+            let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
+            let k = Sampler::new(Target::T2D, &p, vec![vec![tex]], false);
+            let l0 = &k.inner().faces[0][0];
+            let pot = w.is_power_of_two() && h.is_power_of_two();
+            for round in 0..400 {
+                let mut c = TexCoords::default();
+                let s0 = (rnd() % 4000) as f32 / 1000.0 - 2.0;
+                let ds = (rnd() % 100) as f32 / (400.0 * w as f32);
+                let t = if round % 7 == 0 { 1.0 - 0.1 / h as f32 } else { (rnd() % 4000) as f32 / 1000.0 - 2.0 };
+                for i in 0..CHUNK {
+                    c.s[i] = s0 + ds * i as f32;
+                    c.t[i] = t;
+                }
+                let mut got = [0u32; CHUNK];
+                match (wrap, pot) {
+                    (Wrap::Repeat, true) => level_bilinear_avx2::<true, false>(l0, 0, &c, CHUNK, &mut got),
+                    (Wrap::Repeat, false) => level_bilinear_avx2::<true, true>(l0, 0, &c, CHUNK, &mut got),
+                    _ => level_bilinear_avx2::<false, false>(l0, 0, &c, CHUNK, &mut got),
+                }
+                for i in 0..CHUNK {
+                    let want = match (wrap, pot) {
+                        (Wrap::Repeat, true) => linear::<REPEAT, REPEAT, true, true>(l0, 0, c.s[i], c.t[i]),
+                        (Wrap::Repeat, false) => linear::<REPEAT, REPEAT, false, true>(l0, 0, c.s[i], c.t[i]),
+                        _ => linear::<EDGE, EDGE, true, true>(l0, 0, c.s[i], c.t[i]),
+                    };
+                    assert_eq!(got[i], want, "{w}×{h} {wrap:?} s={} t={}", c.s[i], c.t[i]);
+                }
+            }
+        }
+    }
 
     #[test]
     fn simd_matches_scalar() {
