@@ -160,11 +160,7 @@ pub fn cube_reflect(g: &Gl, w: i32, h: i32) {
         env_cube(g, NAME_BASE + 41, 32, gl::NEAREST, gl::NEAREST, false);
         lit_white(g);
         g.TexEnvi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-        g.PushMatrix();
-        g.Translatef(1.05, 0.2, 0.3);
-        g.Rotatef(70.0, 1.0, 0.2, 0.0);
-        m.fine_torus.draw_arrays(g);
-        g.PopMatrix();
+        placed(g, &m.fine_torus, [1.05, 0.2, 0.3], 70.0, [1.0, 0.2, 0.0]);
         g.Disable(gl::LIGHTING);
 
         env_cube(g, NAME_BASE + 42, 64, gl::LINEAR_MIPMAP_LINEAR, gl::LINEAR, true);
@@ -191,16 +187,8 @@ pub fn sphere_map(g: &Gl, w: i32, h: i32) {
         g.Enable(gl::TEXTURE_2D);
         texgen_all(g, gl::SPHERE_MAP, &[gl::S, gl::T]);
         g.Translatef(0.013, -0.019, -6.0);
-        g.PushMatrix();
-        g.Translatef(-0.95, 0.1, 0.0);
-        g.Rotatef(30.0, 0.0, 1.0, 0.0);
-        m.fine_sphere.draw_arrays(g);
-        g.PopMatrix();
-        g.PushMatrix();
-        g.Translatef(1.0, -0.1, 0.0);
-        g.Rotatef(60.0, 1.0, 0.0, 0.0);
-        m.fine_torus.draw_arrays(g);
-        g.PopMatrix();
+        placed(g, &m.fine_sphere, [-0.95, 0.1, 0.0], 30.0, [0.0, 1.0, 0.0]);
+        placed(g, &m.fine_torus, [1.0, -0.1, 0.0], 60.0, [1.0, 0.0, 0.0]);
     }
     reset_units(g);
 }
@@ -224,16 +212,8 @@ pub fn cube_normal(g: &Gl, w: i32, h: i32) {
         texgen_all(g, gl::NORMAL_MAP, &[gl::S, gl::T, gl::R]);
         g.TexEnvi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
         g.Translatef(0.007, 0.013, -6.0);
-        g.PushMatrix();
-        g.Translatef(-1.0, 0.0, 0.0);
-        g.Rotatef(25.0, 1.0, 1.0, 0.0);
-        m.fine_sphere.draw_arrays(g);
-        g.PopMatrix();
-        g.PushMatrix();
-        g.Translatef(1.05, 0.0, 0.0);
-        g.Rotatef(55.0, 1.0, 0.3, 0.0);
-        m.fine_torus.draw_arrays(g);
-        g.PopMatrix();
+        placed(g, &m.fine_sphere, [-1.0, 0.0, 0.0], 25.0, [1.0, 1.0, 0.0]);
+        placed(g, &m.fine_torus, [1.05, 0.0, 0.0], 55.0, [1.0, 0.3, 0.0]);
     }
     reset_units(g);
 }
@@ -299,6 +279,18 @@ pub fn cube_dynamic(g: &Gl, w: i32, h: i32) {
         m.fine_sphere.draw_arrays(g);
     }
     reset_units(g);
+}
+
+/// Draws `mesh` translated to `at` and rotated by `angle` degrees about `axis` (in that
+/// order), leaving the modelview as it was.
+fn placed(g: &Gl, mesh: &crate::shapes::Mesh, at: [f32; 3], angle: f32, axis: [f32; 3]) {
+    unsafe {
+        g.PushMatrix();
+        g.Translatef(at[0], at[1], at[2]);
+        g.Rotatef(angle, axis[0], axis[1], axis[2]);
+        mesh.draw_arrays(g);
+        g.PopMatrix();
+    }
 }
 
 /// A modelview looking from the origin along `dir` with `up`.
@@ -479,16 +471,8 @@ fn seams(g: &Gl, w: i32, h: i32, seamless: bool) {
         texgen_all(g, gl::REFLECTION_MAP, &[gl::S, gl::T, gl::R]);
         g.TexEnvi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
         g.Translatef(0.013, 0.017, -5.0);
-        g.PushMatrix();
-        g.Translatef(-0.9, 0.0, 0.0);
-        g.Rotatef(20.0, 1.0, 1.0, 0.0);
-        m.fine_sphere.draw_arrays(g);
-        g.PopMatrix();
-        g.PushMatrix();
-        g.Translatef(1.0, 0.0, 0.0);
-        g.Rotatef(30.0, 1.0, 0.4, 0.0);
-        m.cube.draw_arrays(g);
-        g.PopMatrix();
+        placed(g, &m.fine_sphere, [-0.9, 0.0, 0.0], 20.0, [1.0, 1.0, 0.0]);
+        placed(g, &m.cube, [1.0, 0.0, 0.0], 30.0, [1.0, 0.4, 0.0]);
         g.Disable(TEXTURE_CUBE_MAP_SEAMLESS);
     }
     reset_units(g);
