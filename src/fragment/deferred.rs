@@ -189,37 +189,40 @@ impl Queue {
 
     /// Record a clear of a `w` × `h` framebuffer: one entry in every band it reaches.
     pub fn record_clear(&mut self, op: ClearOp, w: u32, h: u32) {
-        self.begin(w, h);
-        let r = op.rect.intersect(&crate::raster::ClipRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 });
-        if r.is_empty() {
-            return;
-        }
+        let rect = op.rect;
         let id = CLEAR | self.clears.len() as u32;
-        self.clears.push(op);
-        for b in (r.y0 as u32 >> self.shift)..=((r.y1 - 1) as u32 >> self.shift) {
-            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
-            self.spans += 1;
-        }
         // A fill costs about a tenth of a fragment per pixel.
-        self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / 10;
+        if self.record_rect(rect, id, 10, w, h) {
+            self.clears.push(op);
+        }
     }
 
     /// Record a glAccum operation over `rect` of a `w` × `h` framebuffer: one entry in every
     /// band it reaches, run in order with that band's spans and clears.
     pub fn record_accum(&mut self, op: RowOp, rect: ClipRect, w: u32, h: u32) {
+        let id = ACCUM | self.accums.len() as u32;
+        // A pass over 16–20 bytes per pixel costs about a third of a fragment.
+        if self.record_rect(rect, id, 3, w, h) {
+            // `RowOp::rows` clips it to each band.
+            self.accums.push((op, rect));
+        }
+    }
+
+    /// One entry `id` in every band `rect` (clipped to the `w` × `h` framebuffer) reaches,
+    /// counting its pixels as 1/`cost_div` fragment each; false (nothing recorded) when the
+    /// clipped rectangle is empty.
+    fn record_rect(&mut self, rect: ClipRect, id: u32, cost_div: usize, w: u32, h: u32) -> bool {
         self.begin(w, h);
         let r = rect.intersect(&ClipRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 });
         if r.is_empty() {
-            return;
+            return false;
         }
-        let id = ACCUM | self.accums.len() as u32;
-        self.accums.push((op, r));
         for b in (r.y0 as u32 >> self.shift)..=((r.y1 - 1) as u32 >> self.shift) {
             self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
             self.spans += 1;
         }
-        // A pass over 16–20 bytes per pixel costs about a third of a fragment.
-        self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / 3;
+        self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / cost_div;
+        true
     }
 
     /// Render every recorded span into `fb` and empty the queue.

@@ -132,7 +132,6 @@ fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &
 /// pixel, the texture units (`texturing::apply`), then the colour sum, the clamp and fog as
 /// in [`shade_pixel`]. Which of those run is decided once per chunk, not per pixel.
 pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-    let Some(tk) = &k.tex else { return shade_untextured(k, p, r, c) };
     let n = c.len();
     let x0 = c.x0;
     let mut w = [0.0f32; CHUNK];
@@ -143,7 +142,9 @@ pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
             c.rgba[ch][i] = eval(&p.var[var::COLOR + ch], xc, r.col[ch]) * *wi;
         }
     }
-    texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex);
+    if let Some(tk) = &k.tex {
+        texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex);
+    }
     if k.color_sum {
         for i in 0..n {
             let xc = (x0 + i as i32) as f32 + 0.5;
@@ -166,17 +167,6 @@ pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
             for ch in 0..4 {
                 c.rgba[ch][i] = px[ch];
             }
-        }
-    }
-}
-
-/// [`shade_tex`]'s fallback when there is nothing to texture with (never selected so).
-fn shade_untextured(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-    let fk = k.fog.as_ref().unwrap_or(&FOG_NONE);
-    for i in 0..c.len() {
-        let px = shade_pixel(k, p, r, c.xc(i), k.color_sum, k.fog.map(|f| f.mode), fk);
-        for ch in 0..4 {
-            c.rgba[ch][i] = px[ch];
         }
     }
 }

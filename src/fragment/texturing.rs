@@ -568,3 +568,46 @@ mod tests {
         assert!(close(eval_one(env, prev, tex, prim), [d, d, d, prim[3]]));
     }
 }
+
+#[cfg(test)]
+mod path_tests {
+    use super::*;
+    use crate::fragment::{FragmentInputs, FragmentPath};
+    use crate::framebuffer::{FbConfig, Framebuffer};
+    use crate::state::State;
+    use crate::texture::{Filter, Level, Params};
+
+    fn unit(unit: usize, base: BaseFormat, mode: ClassicMode) -> UnitK {
+        let level = Arc::new(Level { width: 2, height: 2, border: 0, internal_format: 0x1908, base, texels: vec![0xff00_00ff; 4] });
+        let params = Params { min_filter: Filter::Nearest, mag_filter: Filter::Nearest, ..Params::default() };
+        let sampler = Sampler::new(Target::T2D, &params, vec![vec![level]], false);
+        UnitK { unit, target: Target::T2D, sampler, env: CombineK::classic(mode, base, [0.0; 4]), bias: 0.0 }
+    }
+
+    fn path(st: &State, units: Vec<UnitK>) -> String {
+        let fb = Framebuffer::new(4, 4, FbConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
+        let tex = Some(TexRef(Arc::new(TexK { units, needs_primary: false })));
+        FragmentPath::new(st, &fb, &FragmentInputs { color_sum: false, tex }).describe()
+    }
+
+    /// The direct texel path is chosen exactly when the texel is the colour (one unit,
+    /// REPLACE of a format with alpha, nothing after it), so tests/core's comparison of it
+    /// with the float path compares two different paths.
+    #[test]
+    fn direct_path_is_chosen_only_when_the_texel_is_the_colour() {
+        let st = State::default();
+        assert!(path(&st, vec![unit(0, BaseFormat::Rgba, ClassicMode::Replace)]).contains("texel-direct"));
+        assert!(path(&st, vec![unit(0, BaseFormat::LuminanceAlpha, ClassicMode::Replace)]).contains("texel-direct"));
+        for units in [
+            vec![unit(0, BaseFormat::Rgb, ClassicMode::Replace)],
+            vec![unit(0, BaseFormat::Rgba, ClassicMode::Modulate)],
+            vec![unit(0, BaseFormat::Rgba, ClassicMode::Replace), unit(1, BaseFormat::Rgba, ClassicMode::Replace)],
+        ] {
+            let d = path(&st, units);
+            assert!(d.contains("shade+tex") && !d.contains("direct"), "{d}");
+        }
+        let mut fog = State::default();
+        fog.enables.fog = true;
+        assert!(!path(&fog, vec![unit(0, BaseFormat::Rgba, ClassicMode::Replace)]).contains("direct"), "fog follows the texel");
+    }
+}
