@@ -84,6 +84,8 @@ pub struct Rendered {
     pub version: String,
     pub picture: Picture,
     pub frames_ms: Vec<f64>,
+    /// The child's `glGetError after scene …` line, if the scene left a GL error.
+    pub gl_error: Option<String>,
 }
 
 /// target/<profile>/ for a binary living in it (or in its deps/).
@@ -224,6 +226,10 @@ pub fn render(imp: Impl, render_bin: &Path, job: &RenderJob) -> Result<Rendered,
         .unwrap_or_default()
         .to_string();
     let frames_ms = stdout.lines().find_map(parse_frames_ms).unwrap_or_default();
+    let gl_error = stderr
+        .lines()
+        .find(|l| l.contains("glGetError after scene"))
+        .map(str::to_string);
     let picture = if job.out.extension().is_some_and(|e| e == "png") {
         Picture::load_png(&job.out)?
     } else {
@@ -234,11 +240,15 @@ pub fn render(imp: Impl, render_bin: &Path, job: &RenderJob) -> Result<Rendered,
         version,
         picture,
         frames_ms,
+        gl_error,
     })
 }
 
 /// Run `cmd` with its output captured, killing it after `timeout`.
-pub fn run_with_timeout(mut cmd: Command, timeout: Duration) -> Result<std::process::Output, String> {
+pub fn run_with_timeout(
+    mut cmd: Command,
+    timeout: Duration,
+) -> Result<std::process::Output, String> {
     cmd.stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());

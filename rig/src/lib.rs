@@ -21,6 +21,7 @@ pub mod gl {
     include!(concat!(env!("OUT_DIR"), "/gl_bindings.rs"));
 }
 
+pub mod chart;
 pub mod compare;
 pub mod impls;
 pub mod picture;

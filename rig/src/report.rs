@@ -1,6 +1,6 @@
 //! Pieces of the static HTML conformance report (`glemu-report`): which picture a scene is
 //! judged against, the difference heat map, HTML escaping, a converter for the Markdown pipe
-//! tables of tests/README.md, and a reader for the JSON glemu-bench writes. No dependencies:
+//! tables of tests/README.md, and a reader for the JSON glemu-bench and glemu-startup write. No dependencies:
 //! the report must build wherever the rig builds.
 
 use crate::impls::Impl;
@@ -131,8 +131,9 @@ pub fn markdown_section(md: &str, heading: &str) -> Option<String> {
     Some(body.join("\n"))
 }
 
-/// Markdown of paragraphs and pipe tables (all tests/README.md sections use) to HTML: a table
-/// is a header row, a separator row and body rows; other runs of lines become paragraphs.
+/// Markdown of headings, paragraphs and pipe tables (all tests/README.md sections and
+/// glemu-chart's chart.md use) to HTML: a table is a header row, a separator row and body rows;
+/// a `#`… heading becomes an h4; other runs of lines become paragraphs.
 pub fn markdown_to_html(md: &str) -> String {
     let mut html = String::new();
     let lines: Vec<&str> = md.lines().collect();
@@ -165,7 +166,12 @@ pub fn markdown_to_html(md: &str) -> String {
             html += "</tbody></table>\n";
             continue;
         }
-        if l.is_empty() {
+        let level = l.chars().take_while(|&c| c == '#').count();
+        if level > 0 && l[level..].starts_with(' ') {
+            // Headings inside a section or file shown in the page: one level, below its h3s.
+            flush(&mut para, &mut html);
+            html += &format!("<h4>{}</h4>\n", inline_md(l[level..].trim()));
+        } else if l.is_empty() {
             flush(&mut para, &mut html);
         } else {
             para.push(l);
@@ -380,7 +386,7 @@ pub fn bench_table_html(json: &Json) -> Result<String, String> {
         html += &format!(
             "<tr><td>{}</td><td>{size}²</td><td>{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{ratio}</td></tr>\n",
             esc(scene),
-            esc(imp),
+            esc(r.get("label").and_then(Json::str).unwrap_or(imp)),
             esc(r.get("renderer").and_then(Json::str).unwrap_or("")),
             error.unwrap_or_default(),
             fmt(ms(r, "median_ms")),
@@ -403,6 +409,72 @@ pub fn bench_table_html(json: &Json) -> Result<String, String> {
     Ok(html)
 }
 
+/// An HTML table of a `glemu-startup` JSON file (`"kind":"process"`): one row per
+/// implementation, whole-process median/min/max ms, its in-process frame and glemu's ratio.
+pub fn process_table_html(json: &Json) -> Result<String, String> {
+    let results = json.get("results").ok_or("no \"results\" array")?.arr();
+    let ms = |r: &Json, k: &str| r.get(k).and_then(Json::num);
+    let fmt = |x: Option<f64>| x.map_or("–".to_string(), |x| format!("{x:.1}"));
+    let glemu = results
+        .iter()
+        .find(|r| r.get("impl").and_then(Json::str) == Some("glemu"))
+        .and_then(|r| ms(r, "median_ms"));
+    let mut html = String::from(
+        "<table class=\"process\">\n<thead><tr><th>implementation</th><th>GL_RENDERER</th>\
+         <th>whole process median ms</th><th>min ms</th><th>max ms</th>\
+         <th>its one frame, in process, median ms</th><th>glemu / this</th></tr></thead>\n<tbody>\n",
+    );
+    for r in results {
+        let imp = r.get("impl").and_then(Json::str).unwrap_or("?");
+        let label = r.get("label").and_then(Json::str).unwrap_or(imp);
+        let ratio = match (glemu, ms(r, "median_ms")) {
+            (Some(g), Some(t)) if imp != "glemu" && imp != "baseline" && t > 0.0 => {
+                format!("{:.2}×", g / t)
+            }
+            _ => "–".into(),
+        };
+        let error = r
+            .get("error")
+            .and_then(Json::str)
+            .map(|e| format!(" <em>error: {}</em>", esc(e)));
+        html += &format!(
+            "<tr><td>{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{ratio}</td></tr>\n",
+            esc(label),
+            esc(r.get("renderer").and_then(Json::str).unwrap_or("")),
+            error.unwrap_or_default(),
+            fmt(ms(r, "median_ms")),
+            fmt(ms(r, "min_ms")),
+            fmt(ms(r, "max_ms")),
+            fmt(ms(r, "frame_median_ms")),
+        );
+    }
+    html += "</tbody></table>\n";
+    let n = |k: &str| {
+        json.get(k)
+            .map(|v| match v {
+                Json::Num(x) => x.to_string(),
+                Json::Str(s) => esc(s),
+                _ => "?".into(),
+            })
+            .unwrap_or_else(|| "?".into())
+    };
+    html += &format!(
+        "<p>One <code>glemu-render</code> process per run drawing <code>{}</code> once at {}² (start, library load, context, one frame + glFinish, glReadPixels, exit), {} runs per row, order rotating; a ratio below 1 means glemu's process is faster.</p>\n",
+        n("scene"),
+        n("size"),
+        n("runs")
+    );
+    Ok(html)
+}
+
+/// The table for any glemu-bench or glemu-startup JSON, chosen by its `"kind"`.
+pub fn bench_json_html(json: &Json) -> Result<String, String> {
+    match json.get("kind").and_then(Json::str) {
+        Some("process") => process_table_html(json),
+        _ => bench_table_html(json),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -420,6 +492,11 @@ mod tests {
         );
         assert_eq!(h.matches("<tr>").count(), 2);
         assert!(h.ends_with("<p>after</p>\n"), "{h}");
+        let h = markdown_to_html("# Pareto `front`\ntext\n#not a heading");
+        assert_eq!(
+            h,
+            "<h4>Pareto <code>front</code></h4>\n<p>text #not a heading</p>\n"
+        );
     }
 
     #[test]
@@ -450,6 +527,27 @@ mod tests {
         assert!(h.contains("<td>0.50×</td>"), "{h}");
         assert!(h.contains("error: x"), "{h}");
         assert!(parse_json("{\"a\":1,}").is_err());
+    }
+
+    #[test]
+    fn json_of_glemu_startup_shape() {
+        let j = parse_json(
+            r#"{"kind":"process","scene":"lit_smooth","size":256,"runs":3,"results":[
+               {"impl":"glemu","label":"glemu","median_ms":20.0,"min_ms":19.0,"max_ms":25.0,"frame_median_ms":2.0,"error":null},
+               {"impl":"llvmpipe2","label":"llvmpipe LP_NUM_THREADS=2","median_ms":80.0,"error":null},
+               {"impl":"baseline","label":"baseline","median_ms":2.0,"error":null}]}"#,
+        )
+        .unwrap();
+        let h = bench_json_html(&j).unwrap();
+        assert!(h.starts_with("<table class=\"process\">"), "{h}");
+        assert!(h.contains("<td>llvmpipe LP_NUM_THREADS=2</td>"), "{h}");
+        assert!(h.contains("<td>0.25×</td>"), "{h}");
+        assert_eq!(
+            h.matches("×</td>").count(),
+            1,
+            "no ratio for glemu or the baseline: {h}"
+        );
+        assert!(h.contains("<code>lit_smooth</code> once at 256²"), "{h}");
     }
 
     #[test]

@@ -1,19 +1,28 @@
-//! glemu-bench: side-by-side speed of glemu and llvmpipe on the core scenes.
+//! glemu-bench: side-by-side speed of glemu, llvmpipe and softpipe on the core scenes.
 //!
 //! usage: glemu-bench [--scenes lit_smooth,lit_flat] [--sizes 512,1024] [--rounds 3]
-//!                    [--frames 10] [--warmup 3] [--impls glemu,llvmpipe2,llvmpipe0]
+//!                    [--frames 10] [--warmup 3] [--impls glemu,llvmpipe2,llvmpipe0,softpipe]
+//!                    [--name core]
+//!
+//! Implementations (`--impls`, default all four): glemu; Mesa llvmpipe with LP_NUM_THREADS=2
+//! (`llvmpipe2`) and =0 (`llvmpipe0`, rasterising on the calling thread); Mesa softpipe
+//! (`softpipe`, GALLIUM_DRIVER=softpipe).
 //!
 //! For every scene and size, each round runs every implementation once (the order rotates from
 //! round to round, so slow drift of the shared machine hits all of them alike): a child
 //! `glemu-render` renders `warmup` untimed and `frames` timed frames, each ending in glFinish.
 //! Rounds × frames timed frames per cell (default 30). Prints a Markdown table of median/min/max
-//! milliseconds per frame and the glemu/llvmpipe ratios; writes all frame times to
-//! target/bench/core.json. Progress goes to stderr. The last frames are kept as raw RGBA under
+//! milliseconds per frame and the glemu/other ratios, and writes it to target/bench/<name>.md;
+//! writes all frame times to target/bench/<name>.json (name `core` unless `--name`). Progress
+//! goes to stderr. The last frames are kept as raw RGBA under
 //! target/bench/frames/, and the table shows how close glemu's picture is to llvmpipe's, so a
 //! fast but wrong renderer is visible.
 //!
 //! Scenes of `ACCUM_SCENES` (the antialiasing frames `aa8`, `aa32`) get a 16-bit accumulation
 //! buffer: `glemu-bench --scenes aa8,aa32 --impls glemu,llvmpipe2`.
+//!
+//! Whole-process time of a one-frame program (where Mesa's JIT start-up counts) is
+//! `glemu-startup`'s, not this program's.
 //!
 //! Build glemu's library in the same profile first: cargo build --release -p glemu-osmesa -p glemu-rig
 
@@ -30,7 +39,7 @@ struct Variant {
     threads: Option<u32>,
 }
 
-const VARIANTS: [Variant; 3] = [
+const VARIANTS: [Variant; 4] = [
     Variant {
         key: "glemu",
         label: "glemu",
@@ -49,6 +58,12 @@ const VARIANTS: [Variant; 3] = [
         imp: Impl::Llvmpipe,
         threads: Some(0),
     },
+    Variant {
+        key: "softpipe",
+        label: "softpipe",
+        imp: Impl::Softpipe,
+        threads: None,
+    },
 ];
 
 struct Opts {
@@ -58,6 +73,7 @@ struct Opts {
     frames: usize,
     warmup: usize,
     variants: Vec<Variant>,
+    name: String,
 }
 
 fn list(v: Option<String>) -> Vec<String> {
@@ -76,6 +92,7 @@ fn parse() -> Result<Opts, String> {
         frames: 10,
         warmup: 3,
         variants: VARIANTS.to_vec(),
+        name: "core".into(),
     };
     let mut it = std::env::args().skip(1);
     let num = |v: Option<String>| {
@@ -98,13 +115,17 @@ fn parse() -> Result<Opts, String> {
                 o.variants = list(it.next())
                     .iter()
                     .map(|k| {
-                        VARIANTS
-                            .iter()
-                            .copied()
-                            .find(|v| v.key == k)
-                            .ok_or(format!("unknown impl {k} (glemu, llvmpipe2, llvmpipe0)"))
+                        VARIANTS.iter().copied().find(|v| v.key == k).ok_or(format!(
+                            "unknown impl {k} (glemu, llvmpipe2, llvmpipe0, softpipe)"
+                        ))
                     })
                     .collect::<Result<_, _>>()?
+            }
+            "--name" => {
+                o.name = it
+                    .next()
+                    .filter(|n| !n.is_empty() && !n.contains('/'))
+                    .ok_or("--name needs a file name")?
             }
             other => return Err(format!("unknown argument {other}")),
         }
@@ -220,11 +241,16 @@ fn main() {
             }
         }
     }
-    print_table(&cells, &opts);
-    let json = write_json(&cells, &opts, &bench_dir);
-    match json {
-        Ok(p) => eprintln!("wrote {}", p.display()),
-        Err(e) => eprintln!("glemu-bench: {e}"),
+    let md = markdown_table(&cells, &opts);
+    println!("\n{md}");
+    for written in [
+        write_markdown(&md, &opts, &bench_dir),
+        write_json(&cells, &opts, &bench_dir),
+    ] {
+        match written {
+            Ok(p) => eprintln!("wrote {}", p.display()),
+            Err(e) => eprintln!("glemu-bench: {e}"),
+        }
     }
     if cells.iter().any(|c| c.error.is_some()) {
         std::process::exit(1);
@@ -239,26 +265,39 @@ fn fmt_stats(c: &Cell) -> String {
     }
 }
 
-fn print_table(cells: &[Cell], opts: &Opts) {
+/// glemu's picture against the first llvmpipe variant's: % of pixels within 2 LSB.
+fn agreement(group: &[Cell], opts: &Opts) -> Option<Result<f64, String>> {
+    let gi = opts.variants.iter().position(|v| v.imp == Impl::Glemu)?;
+    let li = opts.variants.iter().position(|v| v.imp == Impl::Llvmpipe)?;
+    let (g, l) = (group[gi].last.as_ref()?, group[li].last.as_ref()?);
+    Some(compare(&g.picture, &l.picture).map(|d| d.within2_pct))
+}
+
+/// The Markdown table: one row per scene and size, a column per implementation, then
+/// glemu's median over every other implementation's, then the picture agreement.
+fn markdown_table(cells: &[Cell], opts: &Opts) -> String {
     let nv = opts.variants.len();
     let mut head = String::from("| scene | size |");
     for v in &opts.variants {
         head += &format!(" {} ms median (min–max) |", v.label);
     }
     let glemu_idx = opts.variants.iter().position(|v| v.imp == Impl::Glemu);
-    let llvm: Vec<usize> = (0..nv)
-        .filter(|&i| opts.variants[i].imp == Impl::Llvmpipe)
+    let others: Vec<usize> = (0..nv)
+        .filter(|&i| opts.variants[i].imp != Impl::Glemu)
         .collect();
+    let has_llvm = opts.variants.iter().any(|v| v.imp == Impl::Llvmpipe);
     if glemu_idx.is_some() {
-        for &i in &llvm {
+        for &i in &others {
             head += &format!(" glemu / {} |", opts.variants[i].key);
         }
-        if !llvm.is_empty() {
+        if has_llvm {
             head += " glemu vs llvmpipe ≤2 LSB |";
         }
     }
-    println!("\n{head}");
-    println!("|{}", "---|".repeat(head.matches('|').count() - 1));
+    let mut md = format!(
+        "{head}\n|{}\n",
+        "---|".repeat(head.matches('|').count() - 1)
+    );
     for group in cells.chunks(nv) {
         let mut line = format!("| {} | {}² |", group[0].scene, group[0].size);
         for c in group {
@@ -266,29 +305,34 @@ fn print_table(cells: &[Cell], opts: &Opts) {
         }
         if let Some(gi) = glemu_idx {
             let g = &group[gi];
-            for &i in &llvm {
+            for &i in &others {
                 match (g.stats(), group[i].stats()) {
-                    (Some((gm, ..)), Some((lm, ..))) => line += &format!(" {:.2}× |", gm / lm),
+                    (Some((gm, ..)), Some((om, ..))) => line += &format!(" {:.2}× |", gm / om),
                     _ => line += " – |",
                 }
             }
-            if let (Some(gr), Some(lr)) =
-                (&g.last, llvm.first().and_then(|&i| group[i].last.as_ref()))
-            {
-                match compare(&gr.picture, &lr.picture) {
-                    Ok(d) => line += &format!(" {:.3}% |", d.within2_pct),
-                    Err(e) => line += &format!(" {e} |"),
-                }
-            } else if !llvm.is_empty() {
-                line += " – |";
+            match agreement(group, opts) {
+                Some(Ok(p)) => line += &format!(" {p:.3}% |"),
+                Some(Err(e)) => line += &format!(" {e} |"),
+                None if has_llvm => line += " – |",
+                None => {}
             }
         }
-        println!("{line}");
+        md += &line;
+        md.push('\n');
     }
-    println!(
-        "\n{} rounds × {} timed frames (+{} warm-up per round) per cell; ratio < 1 means glemu is faster.",
+    md += &format!(
+        "\n{} rounds × {} timed frames (+{} warm-up per round) per cell; ratio < 1 means glemu is faster.\n",
         opts.rounds, opts.frames, opts.warmup
     );
+    md
+}
+
+fn write_markdown(md: &str, opts: &Opts, dir: &Path) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join(format!("{}.md", opts.name));
+    std::fs::write(&path, md).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
 }
 
 fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String> {
@@ -298,7 +342,13 @@ fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String
             .replace('\n', "\\n")
     };
     let mut rows = Vec::new();
-    for c in cells {
+    let nv = opts.variants.len();
+    for (k, c) in cells.iter().enumerate() {
+        let group = &cells[k - k % nv..k - k % nv + nv];
+        let within2 = match (c.variant.imp, agreement(group, opts)) {
+            (Impl::Glemu, Some(Ok(p))) => format!("{p:.4}"),
+            _ => "null".into(),
+        };
         let (med, min, max) = c.stats().unwrap_or((f64::NAN, f64::NAN, f64::NAN));
         let num = |x: f64| {
             if x.is_finite() {
@@ -309,7 +359,7 @@ fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String
         };
         let frames: Vec<String> = c.frames_ms.iter().map(|&x| num(x)).collect();
         rows.push(format!(
-            "    {{\"scene\":\"{}\",\"size\":{},\"impl\":\"{}\",\"lp_num_threads\":{},\"renderer\":\"{}\",\"median_ms\":{},\"min_ms\":{},\"max_ms\":{},\"error\":{},\"frames_ms\":[{}]}}",
+            "    {{\"scene\":\"{}\",\"size\":{},\"impl\":\"{}\",\"lp_num_threads\":{},\"renderer\":\"{}\",\"median_ms\":{},\"min_ms\":{},\"max_ms\":{},\"error\":{},\"label\":\"{}\",\"glemu_vs_llvmpipe_within2_pct\":{},\"frames_ms\":[{}]}}",
             esc(&c.scene),
             c.size,
             c.variant.key,
@@ -319,18 +369,21 @@ fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String
             num(min),
             num(max),
             c.error.as_ref().map_or("null".into(), |e| format!("\"{}\"", esc(e))),
+            esc(c.variant.label),
+            within2,
             frames.join(",")
         ));
     }
     let json = format!(
-        "{{\n  \"rounds\":{},\"frames_per_round\":{},\"warmup_per_round\":{},\n  \"results\":[\n{}\n  ]\n}}\n",
+        "{{\n  \"kind\":\"frames\",\"name\":\"{}\",\"rounds\":{},\"frames_per_round\":{},\"warmup_per_round\":{},\n  \"results\":[\n{}\n  ]\n}}\n",
+        esc(&opts.name),
         opts.rounds,
         opts.frames,
         opts.warmup,
         rows.join(",\n")
     );
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let path = dir.join("core.json");
+    let path = dir.join(format!("{}.json", opts.name));
     std::fs::write(&path, json).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
 }

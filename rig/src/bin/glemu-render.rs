@@ -99,7 +99,7 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args = parse_args()?;
-    let scene = scenes::find(&args.scene).ok_or_else(|| {
+    let scene = scenes::resolve(&args.scene).ok_or_else(|| {
         format!(
             "unknown scene {:?}; scenes: {}",
             args.scene,
@@ -150,13 +150,13 @@ fn run() -> Result<(), String> {
         let mut times = Vec::new();
         match args.frames {
             None => {
-                (scene.run)(&g, w, h);
+                scene(&g, w, h);
                 g.Finish();
             }
             Some(n) => {
                 for i in 0..args.warmup + n {
                     let t0 = Instant::now();
-                    (scene.run)(&g, w, h);
+                    scene(&g, w, h);
                     g.Finish();
                     if i >= args.warmup {
                         times.push(t0.elapsed().as_secs_f64() * 1e3);

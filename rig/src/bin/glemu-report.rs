@@ -10,9 +10,15 @@
 //! itself; this program adds DIR/img/<scene>-diff.png, the per-pixel largest channel difference
 //! of glemu against the scene's reference (llvmpipe, or softpipe for `SOFTPIPE_REFERENCE`) on the
 //! ramp of `report::heat_colour`, and DIR/index.html with the pictures, the figures of
-//! `compare::compare`, the renderer strings seen, the benchmark table of the newest glemu-bench
-//! run (target/bench/*.json) and the stability matrix of tests/README.md (compiled in, converted
-//! from Markdown). Every link is relative and the CSS is inline, so DIR opens from file://.
+//! `compare::compare`, the renderer strings seen, the benchmark tables of glemu-bench and
+//! glemu-startup (every target/bench/*.json as a table, the .md and .json copied to DIR/bench/
+//! and linked), the speed-against-accuracy chart of glemu-chart (target/chart/chart.png and
+//! chart.svg copied to DIR/chart/, its chart.md Pareto table converted; or the instruction to
+//! run glemu-chart), and the stability matrix of tests/README.md (compiled in, converted from
+//! Markdown) followed by the pictures of its cases: every `scenes::stability` scene through the
+//! three implementations, with glemu's difference from llvmpipe — pictures, not assertions (Mesa
+//! may differ on undefined cases), but each must render with no GL error.
+//! Every link is relative and the CSS is inline, so DIR opens from file://.
 //! `--quick` renders at 64² (what rig/tests/report.rs runs); the default is 256².
 //! A failed render is reported in its row and makes the exit status 1; the page is still written.
 //!
@@ -22,6 +28,7 @@
 use glemu_rig::compare::{compare, Diff};
 use glemu_rig::impls::{self, Impl, RenderJob, Rendered};
 use glemu_rig::report::{self, esc, HEAT_LEGEND};
+use glemu_rig::scenes::stability::{self, CASES};
 use glemu_rig::scenes::{ACCUM_SCENES, SCENES};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -34,7 +41,9 @@ table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding
 vertical-align:top;text-align:left}th{background:#eee}img{image-rendering:pixelated;\
 background:#888;display:block}table.fig td{text-align:right}table.fig td:first-child{text-align:left}\
 .err{color:#b00;white-space:pre-wrap}.sw{display:inline-block;width:1em;height:1em;\
-border:1px solid #666;vertical-align:middle;margin:0 .3em 0 1em}code{background:#f3f3f3}";
+border:1px solid #666;vertical-align:middle;margin:0 .3em 0 1em}code{background:#f3f3f3}\
+tr.stab th{max-width:22em;font-weight:normal}tr.stab th small{display:block;margin-top:.3em}\
+img.chart{max-width:100%;background:#fff}";
 
 struct Opts {
     out: PathBuf,
@@ -68,21 +77,30 @@ fn parse() -> Result<Opts, String> {
 /// One scene's results.
 struct Row {
     scene: &'static str,
-    accum: bool,
+    accum_bits: u32,
     renders: Vec<(Impl, Result<Rendered, String>)>,
     /// (glemu vs reference, softpipe vs llvmpipe)
     figures: (Option<Diff>, Option<Diff>),
     error: Vec<String>,
 }
 
-fn render(imp: Impl, bin: &Path, scene: &str, accum: bool, o: &Opts) -> Result<Rendered, String> {
+fn render(
+    imp: Impl,
+    bin: &Path,
+    scene: &str,
+    accum_bits: u32,
+    o: &Opts,
+) -> Result<Rendered, String> {
     let out = o
         .out
         .join("img")
         .join(format!("{scene}-{}.png", imp.name()));
     let mut job = RenderJob::new(scene, o.size, o.size, out);
-    job.accum_bits = if accum { 16 } else { 0 };
+    job.accum_bits = accum_bits;
     let r = impls::render(imp, bin, &job)?;
+    if let (Some(e), true) = (&r.gl_error, scene.starts_with("stab_")) {
+        return Err(format!("{}: {e}", imp.name()));
+    }
     if !r.renderer.contains(imp.renderer_tag()) {
         return Err(format!(
             "{}: GL_RENDERER {:?} does not name {}",
@@ -102,10 +120,10 @@ fn render(imp: Impl, bin: &Path, scene: &str, accum: bool, o: &Opts) -> Result<R
     Ok(r)
 }
 
-fn run_scene(scene: &'static str, accum: bool, bin: &Path, o: &Opts) -> Row {
+fn run_scene(scene: &'static str, accum_bits: u32, bin: &Path, o: &Opts) -> Row {
     let renders: Vec<_> = Impl::ALL
         .into_iter()
-        .map(|i| (i, render(i, bin, scene, accum, o)))
+        .map(|i| (i, render(i, bin, scene, accum_bits, o)))
         .collect();
     let pic = |i: Impl| {
         renders
@@ -135,7 +153,7 @@ fn run_scene(scene: &'static str, accum: bool, bin: &Path, o: &Opts) -> Row {
     };
     Row {
         scene,
-        accum,
+        accum_bits,
         renders,
         figures: (ours, mesa),
         error,
@@ -162,9 +180,21 @@ fn picture_cell(file: &str, alt: &str, shown: u32) -> String {
 fn scene_row(r: &Row, size: u32) -> String {
     let shown = size.clamp(128, 256);
     let (reference, why) = report::reference(r.scene);
-    let mut h = format!("<tr class=\"scene\" id=\"scene-{0}\"><th>{0}", r.scene);
-    if r.accum {
-        h += "<br><small>accumulation buffer 16 bits; glemu in its default float mode</small>";
+    let case = CASES.iter().find(|c| c.scene == r.scene);
+    let (class, id) = if case.is_some() {
+        ("stab", "stab")
+    } else {
+        ("scene", "scene")
+    };
+    let mut h = format!("<tr class=\"{class}\" id=\"{id}-{0}\"><th>{0}", r.scene);
+    if let Some(c) = case {
+        h += &format!("<br><small class=\"shows\">{}</small>", esc(c.shows));
+    }
+    if r.accum_bits > 0 {
+        h += &format!(
+            "<br><small>accumulation buffer {} bits; glemu in its default float mode</small>",
+            r.accum_bits
+        );
     }
     if let Some(why) = why {
         h += &format!("<br><small>reference: softpipe — {}</small>", esc(why));
@@ -200,8 +230,22 @@ fn scene_row(r: &Row, size: u32) -> String {
     h + "</td></tr>\n"
 }
 
-/// Every glemu-bench JSON in target/bench/, as HTML, or the instruction to run it.
-fn bench_section(target: &Path) -> String {
+/// Copies `src` to `out_dir/name`; the relative link to it, or the error.
+fn copy_in(src: &Path, out: &Path, sub: &str) -> Result<String, String> {
+    let name = src
+        .file_name()
+        .ok_or("no file name")?
+        .to_string_lossy()
+        .into_owned();
+    let dir = out.join(sub);
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::copy(src, dir.join(&name)).map_err(|e| format!("{}: {e}", src.display()))?;
+    Ok(format!("{sub}/{name}"))
+}
+
+/// Every glemu-bench / glemu-startup JSON in target/bench/ as a table (the .md and .json
+/// copied to DIR/bench/ and linked), or the instruction to run them.
+fn bench_section(target: &Path, out: &Path) -> String {
     let dir = target.join("bench");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .map(|d| {
@@ -214,26 +258,77 @@ fn bench_section(target: &Path) -> String {
     files.sort();
     if files.is_empty() {
         return format!(
-            "<p>No benchmark results in <code>{}</code>: run glemu-bench (<code>cargo build --release -p glemu-osmesa -p glemu-rig &amp;&amp; target/release/glemu-bench</code>) and generate the report again.</p>\n",
+            "<p>No benchmark results in <code>{}</code>: run glemu-bench and glemu-startup (<code>cargo build --release -p glemu-osmesa -p glemu-rig &amp;&amp; target/release/glemu-bench &amp;&amp; target/release/glemu-startup</code>) and generate the report again.</p>\n",
             esc(&dir.display().to_string())
         );
     }
     let mut h = String::new();
     for f in files {
         h += &format!("<h3><code>{}</code></h3>\n", esc(&f.display().to_string()));
-        let table = std::fs::read_to_string(&f)
-            .map_err(|e| e.to_string())
+        let text = std::fs::read_to_string(&f).map_err(|e| e.to_string());
+        let table = text
             .and_then(|t| report::parse_json(&t))
-            .and_then(|j| report::bench_table_html(&j));
+            .and_then(|j| report::bench_json_html(&j));
         match table {
             Ok(t) => h += &t,
-            Err(e) => h += &format!("<p class=\"err\">not a glemu-bench file: {}</p>\n", esc(&e)),
+            Err(e) => {
+                h += &format!("<p class=\"err\">not a glemu-bench file: {}</p>\n", esc(&e));
+                continue;
+            }
         }
+        let mut links = Vec::new();
+        for src in [f.with_extension("md"), f.clone()] {
+            if !src.exists() {
+                continue;
+            }
+            match copy_in(&src, out, "bench") {
+                Ok(l) => links.push(format!("<a href=\"{0}\">{0}</a>", esc(&l))),
+                Err(e) => links.push(format!("<span class=\"err\">{}</span>", esc(&e))),
+            }
+        }
+        h += &format!("<p class=\"files\">Files: {}</p>\n", links.join(" · "));
     }
     h
 }
 
-fn page(rows: &[Row], o: &Opts, target: &Path, secs: f64) -> String {
+/// The chart of glemu-chart (target/chart/): its PNG (linking the SVG) copied into DIR/chart/
+/// and its chart.md Pareto table, or the instruction to run glemu-chart.
+fn chart_section(target: &Path, out: &Path) -> String {
+    let dir = target.join("chart");
+    let png = dir.join("chart.png");
+    if !png.exists() {
+        return format!(
+            "<p class=\"nochart\">No chart in <code>{}</code>: run glemu-chart (<code>cargo build --release -p glemu-osmesa -p glemu-rig &amp;&amp; target/release/glemu-chart</code>) and generate the report again.</p>\n",
+            esc(&dir.display().to_string())
+        );
+    }
+    let mut h = String::new();
+    let img = match copy_in(&png, out, "chart") {
+        Ok(l) => l,
+        Err(e) => return format!("<p class=\"err\">{}</p>\n", esc(&e)),
+    };
+    let svg = dir.join("chart.svg");
+    let link = if svg.exists() {
+        copy_in(&svg, out, "chart").ok()
+    } else {
+        None
+    };
+    let pic = format!("<img class=\"chart\" src=\"{img}\" alt=\"time per frame against error\">");
+    h += &match &link {
+        Some(l) => format!("<p><a href=\"{l}\">{pic}</a><br><a href=\"{l}\">chart.svg</a></p>\n"),
+        None => format!("<p>{pic}</p>\n"),
+    };
+    match std::fs::read_to_string(dir.join("chart.md")) {
+        Ok(md) => {
+            h += "<h3>Pareto front (chart.md)</h3>\n";
+            h += &report::markdown_to_html(&md);
+        }
+        Err(e) => h += &format!("<p class=\"err\">chart.md: {}</p>\n", esc(&e.to_string())),
+    }
+    h
+}
+
+fn page(rows: &[Row], stab: &[Row], o: &Opts, target: &Path, secs: f64) -> String {
     let mut h = format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>glemu conformance report</title>\n<style>{CSS}</style></head><body>\n\
          <h1>glemu conformance report</h1>\n<p>glemu {} · every conformance scene at {}×{} through glemu, Mesa llvmpipe and Mesa softpipe \
@@ -273,15 +368,26 @@ fn page(rows: &[Row], o: &Opts, target: &Path, secs: f64) -> String {
     for r in rows {
         h += &scene_row(r, o.size);
     }
-    h += "</tbody></table>\n<h2>Speed (glemu-bench)</h2>\n";
-    h += &bench_section(target);
+    h += "</tbody></table>\n<h2>Speed (glemu-bench, glemu-startup)</h2>\n";
+    h += &bench_section(target, &o.out);
+    h += "<h2>Speed against accuracy (glemu-chart)</h2>\n";
+    h += &chart_section(target, &o.out);
     h += "<h2>Stability matrix</h2>\n<p>From tests/README.md; the cases are asserted by <code>cargo test -p glemu --test stability</code>.</p>\n";
     h += &report::markdown_section(TESTS_README, "## Stability matrix")
         .map(|md| report::markdown_to_html(&md))
         .unwrap_or_else(|| {
             "<p class=\"err\">tests/README.md has no “## Stability matrix” section.</p>".into()
         });
-    h + "</body></html>\n"
+    h += "<h3 id=\"stability-pictures\">Stability pictures</h3>\n<p>Each case family of the matrix drawn \
+          through the three implementations (<code>rig/src/scenes/stability.rs</code>). These are pictures, not \
+          conformance assertions: most cases are undefined or unspecified and Mesa may legitimately differ \
+          (the matrix says where); each must render without a GL error. The heat map is glemu against llvmpipe.</p>\n\
+          <table class=\"stability\">\n<thead><tr><th>case</th><th>glemu</th><th>llvmpipe</th><th>softpipe</th>\
+          <th>|glemu − llvmpipe|</th><th>figures</th></tr></thead>\n<tbody>\n";
+    for r in stab {
+        h += &scene_row(r, o.size);
+    }
+    h + "</tbody></table>\n</body></html>\n"
 }
 
 fn main() {
@@ -299,10 +405,15 @@ fn main() {
         std::process::exit(2);
     }
     let start = Instant::now();
-    let all: Vec<(&'static str, bool)> = SCENES
+    let all: Vec<(&'static str, u32)> = SCENES
         .iter()
-        .map(|s| (s.name, false))
-        .chain(ACCUM_SCENES.iter().map(|s| (s.name, true)))
+        .map(|s| (s.name, 0))
+        .chain(ACCUM_SCENES.iter().map(|s| (s.name, 16)))
+        .chain(
+            CASES
+                .iter()
+                .map(|c| (c.scene, stability::accum_bits(c.scene))),
+        )
         .collect();
     let mut rows = Vec::new();
     for (k, &(scene, accum)) in all.iter().enumerate() {
@@ -323,8 +434,10 @@ fn main() {
         }
         rows.push(row);
     }
+    let stab = rows.split_off(rows.len() - CASES.len());
     let html = page(
         &rows,
+        &stab,
         &o,
         &impls::target_dir(&exe),
         start.elapsed().as_secs_f64(),
@@ -339,7 +452,7 @@ fn main() {
         index.display(),
         start.elapsed().as_secs_f64()
     );
-    if rows.iter().any(|r| !r.error.is_empty()) {
+    if rows.iter().chain(&stab).any(|r| !r.error.is_empty()) {
         std::process::exit(1);
     }
 }

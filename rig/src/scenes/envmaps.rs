@@ -436,7 +436,7 @@ pub fn bench_bilinear(g: &Gl, w: i32, h: i32) {
 }
 
 /// GL 3.2 / ARB_seamless_cube_map (not in the GL 2.1 bindings); glemu and Mesa 22 accept it.
-const TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;
+pub const TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;
 
 /// The seam scenes: a sphere and a cube reflecting a coarse 8² LINEAR cube map (the face
 /// edges are a few pixels wide on screen). `cube_seams`: the faces keep the default REPEAT

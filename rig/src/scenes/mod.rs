@@ -18,8 +18,10 @@ mod paths;
 mod polygon_modes;
 mod quads;
 mod spot;
+pub mod chart;
 pub mod envmaps;
 mod irradiance;
+pub mod stability;
 pub mod textures;
 
 pub type SceneFn = fn(&Gl, i32, i32);
@@ -127,7 +129,25 @@ pub const SOFTPIPE_REFERENCE: &[(&str, &str)] = &[(
 )];
 
 pub fn find(name: &str) -> Option<&'static Scene> {
-    SCENES.iter().chain(ACCUM_SCENES).chain(BENCH_SCENES).find(|s| s.name == name)
+    SCENES
+        .iter()
+        .chain(ACCUM_SCENES)
+        .chain(BENCH_SCENES)
+        .chain(stability::STABILITY_SCENES)
+        .find(|s| s.name == name)
+}
+
+/// A scene to run: a table entry, or a parametrised one (`chart::scene`, e.g.
+/// `chart_aa:r2:16`) built from its name.
+pub type Runner = Box<dyn Fn(&Gl, i32, i32)>;
+
+/// The scene called `name`, from the tables or from its parameters.
+pub fn resolve(name: &str) -> Option<Runner> {
+    if let Some(s) = find(name) {
+        let f = s.run;
+        return Some(Box::new(move |g: &Gl, w: i32, h: i32| f(g, w, h)));
+    }
+    chart::scene(name)
 }
 
 pub fn names() -> Vec<&'static str> {
