@@ -11,7 +11,10 @@
 //!   --size 256 256 --out x.png` (run with `env -u LD_LIBRARY_PATH GALLIUM_DRIVER=softpipe` for
 //!   Mesa); `--list` names the scenes.
 //! - `cargo build --release -p glemu-osmesa -p glemu-rig && target/release/glemu-bench` — speed
-//!   table of glemu vs llvmpipe; JSON in target/bench/core.json.
+//!   table of glemu vs llvmpipe (LP_NUM_THREADS=2 and 0) and softpipe; Markdown and JSON in
+//!   target/bench/; `glemu-startup` — whole-process time of a one-frame program.
+//! - `target/release/glemu-chart [--quick]` — the speed-against-accuracy chart (`chart`):
+//!   target/chart/chart.{png,svg,json,md}.
 //! - `glemu-diff A.png B.png [OUT.png]` — the comparison figures for any two pictures.
 //! - `target/release/glemu-report --out DIR [--quick]` — static HTML conformance report (pictures,
 //!   heat maps, figures, benchmark table, stability matrix) in DIR/index.html.

@@ -365,8 +365,20 @@ fn quick_report_is_complete() {
     match chromium() {
         Some(b) => {
             let mut c = Command::new(b);
-            c.args(["--headless", "--disable-gpu", "--no-sandbox", "--dump-dom"])
-                .arg(format!("file://{}", dir.join("index.html").display()));
+            // Root in a container needs --no-sandbox; the machine's network is closed, so
+            // Chromium's background connections are switched off; a fresh profile each run.
+            c.args([
+                "--headless",
+                "--disable-gpu",
+                "--no-sandbox",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                "--no-first-run",
+                "--dump-dom",
+            ])
+            .arg(format!("--user-data-dir={}", dir.join("chromium-profile").display()))
+            .arg(format!("file://{}", dir.join("index.html").display()));
             let o = impls::run_with_timeout(c, Duration::from_secs(60)).expect("run chromium");
             let dom = String::from_utf8_lossy(&o.stdout);
             assert!(

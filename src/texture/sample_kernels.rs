@@ -130,6 +130,38 @@ fn whole_chunk(k: &Inner, face: usize, lam: &[f32], c: &TexCoords, n: usize, out
     true
 }
 
+/// The cube kernel's per-chunk arrays, kept per thread: built fresh (zeroed) for every
+/// 64-fragment chunk they cost a 5 KB memset each time, ~6 % of a reflection frame. Every
+/// element a chunk reads below `n` is written first; lanes past `n` may hold an earlier
+/// chunk's values, which the level functions read only as clamped, ignored SIMD lanes.
+struct CubeScratch {
+    fc: TexCoords,
+    sub: TexCoords,
+    face: [u8; CHUNK],
+    lam: [f32; CHUNK],
+    idx: [[u8; CHUNK]; 6],
+    sl: [f32; CHUNK],
+    so: [u32; CHUNK],
+}
+
+impl Default for CubeScratch {
+    fn default() -> Self {
+        CubeScratch {
+            fc: TexCoords::default(),
+            sub: TexCoords::default(),
+            face: [0; CHUNK],
+            lam: [0.0; CHUNK],
+            idx: [[0; CHUNK]; 6],
+            sl: [0.0; CHUNK],
+            so: [0; CHUNK],
+        }
+    }
+}
+
+thread_local! {
+    static CUBE_SCRATCH: std::cell::RefCell<Box<CubeScratch>> = std::cell::RefCell::new(Box::default());
+}
+
 /// Cube maps: face selection per fragment, λ from the face-coordinate derivatives.
 fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const LOD: bool>(
     k: &Inner,
@@ -138,25 +170,41 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
     bias: f32,
     out: &mut [u32; CHUNK],
 ) {
+    let mut run = |sc: &mut CubeScratch| cube_chunk::<WS, WT, POT, SEAM, LOD>(k, c, n, bias, out, sc);
+    // The thread's scratch; a fresh one if it is somehow in use (never re-entered today).
+    let done = CUBE_SCRATCH.try_with(|cell| cell.try_borrow_mut().map(|mut g| run(&mut g)).is_ok()).unwrap_or(false);
+    if !done {
+        run(&mut CubeScratch::default());
+    }
+}
+
+fn cube_chunk<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const LOD: bool>(
+    k: &Inner,
+    c: &TexCoords,
+    n: usize,
+    bias: f32,
+    out: &mut [u32; CHUNK],
+    sc: &mut CubeScratch,
+) {
     let size = k.faces[0][0].wf;
-    let mut fc = TexCoords::default();
-    let mut face = [0u8; CHUNK];
-    let mut lam = [0f32; CHUNK];
+    let CubeScratch { fc, sub, face, lam, idx, sl, so } = sc;
     cube::project_chunk(&c.s[..n], &c.t[..n], &c.r[..n], &mut face[..n], &mut fc.s[..n], &mut fc.t[..n]);
     for i in 0..n {
-        let r = [c.s[i], c.t[i], c.r[i]];
-        let f = face[i] as usize;
         if LOD {
+            let r = [c.s[i], c.t[i], c.r[i]];
+            let f = face[i] as usize;
             let (sx, tx) = cube::face_derivative(f, r, [c.dx[0][i], c.dx[1][i], c.dx[2][i]]);
             let (sy, ty) = cube::face_derivative(f, r, [c.dy[0][i], c.dy[1][i], c.dy[2][i]]);
             let rho2 = ((sx * sx + tx * tx).max(sy * sy + ty * ty)) * (size * size);
             lam[i] = lambda(k, rho2, bias);
+        } else {
+            lam[i] = 0.0;
         }
     }
     // One face for the whole chunk (a sky box quad, say): the 2D level functions.
     let f0 = face[0];
     if n > 0 && face[..n].iter().all(|&f| f == f0) {
-        if face_batch(k, f0 as usize, &fc, &lam, n, out, SEAM) {
+        if face_batch(k, f0 as usize, fc, lam, n, out, SEAM, LOD) {
             return;
         }
         for i in 0..n {
@@ -167,16 +215,12 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
     // Several faces (a curved mirror): the fragments of each face gathered into a batch of
     // their own, sampled by the 2D level functions, and scattered back — the same texels and
     // weights as one fragment at a time.
-    let mut idx = [[0u8; CHUNK]; 6];
     let mut cnt = [0usize; 6];
     for i in 0..n {
         let f = face[i] as usize;
         idx[f][cnt[f]] = i as u8;
         cnt[f] += 1;
     }
-    let mut sub = TexCoords::default();
-    let mut sl = [0f32; CHUNK];
-    let mut so = [0u32; CHUNK];
     for f in 0..6 {
         let m = cnt[f];
         if m == 0 {
@@ -187,7 +231,7 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
             let i = i as usize;
             (sub.s[j], sub.t[j], sl[j]) = (fc.s[i], fc.t[i], lam[i]);
         }
-        if face_batch(k, f, &sub, &sl, m, &mut so, SEAM) {
+        if face_batch(k, f, sub, sl, m, so, SEAM, LOD) {
             for (j, &i) in ix.iter().enumerate() {
                 out[i as usize] = so[j];
             }
@@ -204,14 +248,25 @@ fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const L
 /// seamless filtering only when no footprint leaves the face: u = s·n within [½, n − ½] on
 /// every level used, where CLAMP_TO_EDGE's clamp does nothing and the seamless fetch would
 /// stay on the face — the same texels and weights. False: not done, sample one by one.
-fn face_batch(k: &Inner, f: usize, fc: &TexCoords, lam: &[f32; CHUNK], n: usize, out: &mut [u32; CHUNK], seam: bool) -> bool {
-    let mm = |v: &[f32]| v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-    let ((s0, s1), (t0, t1)) = (mm(&fc.s[..n]), mm(&fc.t[..n]));
+fn face_batch(k: &Inner, f: usize, fc: &TexCoords, lam: &[f32; CHUNK], n: usize, out: &mut [u32; CHUNK], seam: bool, lod: bool) -> bool {
     let levels = &k.faces[f];
+    // The footprint's bounds matter only to seamless filtering.
+    let mm = |v: &[f32]| v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let bounds = seam.then(|| (mm(&fc.s[..n]), mm(&fc.t[..n])));
     let inside = |d: usize| {
+        let Some(((s0, s1), (t0, t1))) = bounds else { return true };
         let nf = levels[d].wf;
-        !seam || (s0 * nf >= 0.5 && s1 * nf <= nf - 0.5 && t0 * nf >= 0.5 && t1 * nf <= nf - 0.5)
+        s0 * nf >= 0.5 && s1 * nf <= nf - 0.5 && t0 * nf >= 0.5 && t1 * nf <= nf - 0.5
     };
+    if !lod {
+        // No λ (MIN = MAG, no mipmaps): level 0 with that filter, what `whole_chunk` does
+        // with every λ = 0, without its scan.
+        if !inside(0) {
+            return false;
+        }
+        (if k.mag == Filter::Linear { k.lin } else { k.near })(&levels[0], k.border, fc, n, out);
+        return true;
+    }
     whole_chunk(k, f, &lam[..n], fc, n, out, inside)
 }
 
