@@ -21,8 +21,11 @@
 //! is at (256·px, −256·py). In floats, a point at GL y has lp-frame y′ = −y (gallium's y − H);
 //! llvmpipe's snapping formulas apply to y′ unchanged, and the result is then moved by +256.
 //!
-//! Spans are found per row analytically: each edge bounds the row's run from one side, found
-//! by one exact integer division, so coverage costs O(rows) and not O(pixels).
+//! Spans are found per row analytically: each edge bounds the row's run from one side at
+//! ⌊n/d⌋ for a numerator n linear in the row. The first row divides; every next row steps
+//! the quotient and remainder by the constant ⌊Δn/d⌋, Δn mod d with one carry, so a row
+//! costs a few additions per edge (64-bit division is tens of cycles), the same integers as
+//! dividing each row (tested), and coverage costs O(rows), not O(pixels).
 
 use super::ClipRect;
 
@@ -163,9 +166,93 @@ fn ceil_div(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
+/// One edge's bound on the runs of successive rows (see the module note).
+#[derive(Clone, Copy, Default)]
+struct Walk {
+    /// 1: bounds the run from above (x ≤ q); −1: from below (x ≥ q + 1); 0: horizontal,
+    /// the whole row is inside while k > 0.
+    side: i8,
+    /// ⌊n/d⌋ and n mod d for this row (or k, for a horizontal edge, in `q`).
+    q: i64,
+    r: i64,
+    /// Per row: n changes by Δn = qs·d + rs (0 ≤ rs < d).
+    qs: i64,
+    rs: i64,
+    d: i64,
+}
+
+impl Walk {
+    fn new(e: &Edge, py: i32) -> Walk {
+        // Along the row: E(px) = k − d·px with k = c − dcdy·256·py; the next row's k is
+        // k − dcdy·256.
+        let k = e.c + e.dcdy * (-(py as i64) * ONE);
+        let dk = -e.dcdy * ONE;
+        let d = e.dcdx * ONE;
+        // d > 0: k − d·px > 0 ⇔ px ≤ ⌊(k − 1)/d⌋; d < 0: k + |d|·px > 0 ⇔ px ≥ ⌊−k/|d|⌋ + 1.
+        let (side, n, dn, d) = match d.signum() {
+            0 => return Walk { side: 0, q: k, qs: dk, ..Walk::default() },
+            1 => (1, k - 1, dk, d),
+            _ => (-1, -k, -dk, -d),
+        };
+        Walk { side, q: n.div_euclid(d), r: n.rem_euclid(d), qs: dn.div_euclid(d), rs: dn.rem_euclid(d), d }
+    }
+
+    #[inline]
+    fn step(&mut self) {
+        self.q += self.qs;
+        if self.side != 0 {
+            self.r += self.rs;
+            if self.r >= self.d {
+                self.r -= self.d;
+                self.q += 1;
+            }
+        }
+    }
+}
+
 /// Call `f(y, x0, x1)` (x1 exclusive) for the covered run of every row of GL pixels in
 /// `bounds` (inclusive, from [`pixel_bounds`]). Convex polygons have one run per row.
-pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
+pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), f: impl FnMut(i32, i32, i32)) {
+    let (_, by0, _, by1) = bounds;
+    if by0 > by1 {
+        return;
+    }
+    match edges {
+        [a, b, c] => walk_rows([a, b, c].map(|e| Walk::new(e, by0)), bounds, f),
+        [a, b, c, d] => walk_rows([a, b, c, d].map(|e| Walk::new(e, by0)), bounds, f),
+        _ => for_each_span_dividing(edges, bounds, f),
+    }
+}
+
+/// The rows of `bounds` bounded by `N` edge walks (a fixed `N` keeps them in registers).
+#[inline]
+fn walk_rows<const N: usize>(mut walks: [Walk; N], bounds: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
+    let (bx0, by0, bx1, by1) = bounds;
+    for py in by0..=by1 {
+        let (mut lo, mut hi) = (bx0 as i64, bx1 as i64);
+        for w in &walks {
+            match w.side {
+                1 => hi = hi.min(w.q),
+                -1 => lo = lo.max(w.q + 1),
+                _ => {
+                    if w.q <= 0 {
+                        hi = lo - 1;
+                    }
+                }
+            }
+        }
+        if lo <= hi {
+            f(py, lo as i32, hi as i32 + 1);
+        }
+        for w in &mut walks {
+            w.step();
+        }
+    }
+}
+
+/// [`for_each_span`] with one division per edge and row: the definition the stepping
+/// reproduces (used for edge lists other than triangles and quads).
+fn for_each_span_dividing(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
     let (bx0, by0, bx1, by1) = bounds;
     for py in by0..=by1 {
         let y = -(py as i64) * ONE;
@@ -196,6 +283,40 @@ pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), mut f: impl F
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
+    /// Stepping gives the runs of dividing each row, for random triangles and quads of every
+    /// size and orientation (horizontal and vertical edges, slivers, far off-screen), over
+    /// full bounds and partial row ranges (the bands of the deferred queue).
+    #[test]
+    fn stepping_equals_dividing() {
+        let mut s = 0x1234_5678u32;
+        let mut rnd = |m: i64| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s as i64 % (2 * m + 1)) - m
+        };
+        for case in 0..20_000 {
+            let scale = [4, 64, 2048, 1 << 18][case % 4];
+            let mut pts: Vec<Fx> = (0..3 + case % 2).map(|_| Fx { x: rnd(scale), y: rnd(scale) }).collect();
+            if case % 7 == 0 {
+                pts[1].y = pts[0].y; // a horizontal edge
+            }
+            if case % 11 == 0 {
+                pts[2].x = pts[1].x; // a vertical one
+            }
+            let edges: Vec<Edge> = (0..pts.len()).map(|i| Edge::new(pts[i], pts[(i + 1) % pts.len()])).collect();
+            let (x0, x1) = (rnd(scale / 256 + 4) as i32, rnd(scale / 256 + 4) as i32);
+            let (y0, y1) = (rnd(scale / 256 + 4) as i32, rnd(scale / 256 + 4) as i32);
+            let bounds = (x0.min(x1), y0.min(y1), x0.max(x1), y0.max(y1));
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for_each_span(&edges, bounds, |y, l, h| a.push((y, l, h)));
+            for_each_span_dividing(&edges, bounds, |y, l, h| b.push((y, l, h)));
+            assert_eq!(a, b, "case {case}: {pts:?} in {bounds:?}");
+        }
+    }
+
     #[test]
     fn round_ties_even_matches_std() {
         let mut vals = vec![0.5f32, 1.5, 2.5, -0.5, -1.5, -2.5, 0.0, -0.0, 8_388_607.5, -8_388_607.5, 8_388_608.0, 1e9, -1e9];
