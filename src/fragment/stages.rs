@@ -478,10 +478,15 @@ fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]
     let row = &mut row[..n];
     let alive = &c.alive[..n];
     if q == ColorFormat::Rgba8.quantize() {
-        // RGBA8 buffers keep every bit: no quantisation.
-        for i in 0..n {
-            let old = row[i];
-            row[i] = if alive[i] { t[i] } else { old };
+        // RGBA8 buffers keep every bit: no quantisation. Every fragment alive (no depth or
+        // stencil test, or all passed): a plain copy; else a select the compiler vectorises.
+        if alive.iter().fold(true, |a, &b| a & b) {
+            row.copy_from_slice(&t[..n]);
+        } else {
+            for ((o, &v), &a) in row.iter_mut().zip(&t[..n]).zip(alive) {
+                let m = 0u32.wrapping_sub(a as u32);
+                *o = (v & m) | (*o & !m);
+            }
         }
     } else {
         for i in 0..n {

@@ -63,10 +63,11 @@ unsafe fn spread_w(w: __m128i) -> (__m128i, __m128i) {
     (_mm_unpacklo_epi32(p, p), _mm_unpackhi_epi32(p, p))
 }
 
+/// [`lerp16x`] four pixels wide: one multiply, the same bits.
 #[inline(always)]
 unsafe fn lerp16(a: __m128i, b: __m128i, w: __m128i) -> __m128i {
-    let iw = _mm_sub_epi16(_mm_set1_epi16(256), w);
-    let r = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, iw), _mm_mullo_epi16(b, w)), _mm_set1_epi16(128));
+    let d = _mm_mullo_epi16(_mm_sub_epi16(b, a), w);
+    let r = _mm_add_epi16(_mm_add_epi16(_mm_slli_epi16(a, 8), d), _mm_set1_epi16(128));
     _mm_srli_epi16(r, 8)
 }
 
@@ -125,8 +126,17 @@ pub(super) fn have_avx2() -> bool {
 /// their results, written to `out[n..]`, are never read.
 pub(super) fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
     let n8 = ((n + 7) & !7).min(CHUNK);
+    // A row of an axis-aligned quad (2D drawing, sprites, text, the fill benchmark) has one
+    // t for the whole chunk: its rows and weight are then computed once. Lanes n..n8 are
+    // never read, so they may take that t too.
     // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
-    unsafe { body_avx2::<REP, NPOT>(l, c, n8, out) };
+    unsafe {
+        if n > 0 && one_t_avx2(c, n.min(CHUNK)) {
+            body_avx2::<REP, NPOT, true>(l, c, n8, out)
+        } else {
+            body_avx2::<REP, NPOT, false>(l, c, n8, out)
+        }
+    };
 }
 
 #[target_feature(enable = "avx2")]
@@ -170,48 +180,73 @@ unsafe fn spread_w8(w: __m256i) -> (__m256i, __m256i) {
     (_mm256_unpacklo_epi32(p, p), _mm256_unpackhi_epi32(p, p))
 }
 
+/// (a·(256 − w) + b·w + 128) >> 8 per 16-bit lane (a, b ≤ 255, w ≤ 255) as
+/// (256·a + (b − a)·w + 128) >> 8 with one multiply: the sum is the same integer, in
+/// [128, 65408], so computing it modulo 2^16 (mullo's low half of the signed product)
+/// loses nothing and the logical shift gives the same bits (test `lerp_one_multiply`).
 #[target_feature(enable = "avx2")]
 unsafe fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
-    let iw = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
-    let r = _mm256_add_epi16(_mm256_add_epi16(_mm256_mullo_epi16(a, iw), _mm256_mullo_epi16(b, w)), _mm256_set1_epi16(128));
+    let d = _mm256_mullo_epi16(_mm256_sub_epi16(b, a), w);
+    let r = _mm256_add_epi16(_mm256_add_epi16(_mm256_slli_epi16::<8>(a), d), _mm256_set1_epi16(128));
     _mm256_srli_epi16::<8>(r)
 }
 
-/// When all eight fragments use the same two texel rows (`r0`, `r1` equal across lanes) and
-/// their columns i0, i1 lie in a window of eight starting at the smallest i0 (no wrap between
-/// them), the texel indices of that window in both rows and the window's first column;
-/// None otherwise (or if a window would reach past the image's storage).
+/// Given that all eight fragments use the same two texel rows (`j0`, `j1` equal across
+/// lanes, rows starting at origin + j·stride): when their columns i0, i1 lie in a window of
+/// eight starting at the smallest i0 (no wrap between them), the texel indices of that
+/// window in both rows and the window's first column; None otherwise (or if a window would
+/// reach past the image's storage).
 #[target_feature(enable = "avx2")]
-unsafe fn window8(r0: __m256i, r1: __m256i, i0: __m256i, i1: __m256i, len: usize) -> Option<(usize, usize, __m256i)> {
-    let same = |v: __m256i| {
-        let first = _mm256_permutevar8x32_epi32(v, _mm256_setzero_si256());
-        _mm256_movemask_epi8(_mm256_cmpeq_epi32(v, first)) == -1
-    };
-    if !same(r0) || !same(r1) {
-        return None;
-    }
-    let a = store8(i0);
-    let b = store8(i1);
-    let lo = a.iter().chain(&b).copied().min().unwrap_or(0);
-    let hi = a.iter().chain(&b).copied().max().unwrap_or(0);
+unsafe fn window8(j0: __m256i, j1: __m256i, i0: __m256i, i1: __m256i, origin: i64, stride: i64, len: usize) -> Option<(usize, usize, __m256i)> {
+    let lo = hmin8(_mm256_min_epi32(i0, i1));
+    let hi = hmax8(_mm256_max_epi32(i0, i1));
     if lo < 0 || hi - lo >= 8 {
         return None;
     }
-    let (r0, r1) = (_mm256_extract_epi32::<0>(r0), _mm256_extract_epi32::<0>(r1));
-    let (a0, a1) = (r0 as i64 + lo as i64, r1 as i64 + lo as i64);
+    let row = |j: __m256i| origin + _mm256_cvtsi256_si32(j) as i64 * stride;
+    let (a0, a1) = (row(j0) + lo as i64, row(j1) + lo as i64);
     let ok = |a: i64| a >= 0 && a as usize + 8 <= len;
     (ok(a0) && ok(a1)).then(|| (a0 as usize, a1 as usize, _mm256_set1_epi32(lo)))
 }
 
+/// The smallest of eight lanes.
 #[target_feature(enable = "avx2")]
-unsafe fn store8(v: __m256i) -> [i32; 8] {
-    let mut a = [0i32; 8];
-    _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, v);
-    a
+unsafe fn hmin8(v: __m256i) -> i32 {
+    let m = _mm256_min_epi32(v, _mm256_permute2x128_si256::<1>(v, v));
+    let m = _mm256_min_epi32(m, _mm256_shuffle_epi32::<0b01_00_11_10>(m));
+    let m = _mm256_min_epi32(m, _mm256_shuffle_epi32::<0b10_11_00_01>(m));
+    _mm256_cvtsi256_si32(m)
 }
 
+/// The largest of eight lanes.
 #[target_feature(enable = "avx2")]
-unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
+unsafe fn hmax8(v: __m256i) -> i32 {
+    let m = _mm256_max_epi32(v, _mm256_permute2x128_si256::<1>(v, v));
+    let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b01_00_11_10>(m));
+    let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b10_11_00_01>(m));
+    _mm256_cvtsi256_si32(m)
+}
+
+
+/// Whether t of fragments 0..n all have fragment 0's bits.
+#[target_feature(enable = "avx2")]
+unsafe fn one_t_avx2(c: &TexCoords, n: usize) -> bool {
+    let t0 = c.t[0].to_bits();
+    let first = _mm256_set1_epi32(t0 as i32);
+    let mut acc = _mm256_set1_epi32(-1);
+    let n8 = n & !7;
+    let mut q = 0;
+    while q < n8 {
+        let v = _mm256_loadu_si256(c.t[q..q + 8].as_ptr() as *const __m256i);
+        acc = _mm256_and_si256(acc, _mm256_cmpeq_epi32(v, first));
+        q += 8;
+    }
+    _mm256_movemask_epi8(acc) == -1 && c.t[n8..n].iter().all(|v| v.to_bits() == t0)
+}
+
+/// `ONE_T`: every fragment of the chunk has the t of fragment 0.
+#[target_feature(enable = "avx2")]
+unsafe fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
     if tex.is_empty() {
         return;
@@ -222,19 +257,25 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
     let last = _mm256_set1_epi32(tex.len() as i32 - 1);
     let zero = _mm256_setzero_si256();
     let (stride, origin) = (_mm256_set1_epi32(l.stride as i32), _mm256_set1_epi32(l.origin as i32));
+    let row_t = axis8::<REP, NPOT>(_mm256_set1_ps(c.t[0]), l.h, l.hf);
+    let row_w = spread_w8(row_t.2);
     let mut q = 0;
     while q < n8 {
         let s = _mm256_loadu_ps(c.s[q..q + 8].as_ptr());
-        let t = _mm256_loadu_ps(c.t[q..q + 8].as_ptr());
         let (i0, i1, ws) = axis8::<REP, NPOT>(s, l.w, l.wf);
-        let (j0, j1, wt) = axis8::<REP, NPOT>(t, l.h, l.hf);
-        let r0 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j0, stride));
-        let r1 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j1, stride));
+        let ((j0, j1, _), (wtl, wth)) = if ONE_T {
+            (row_t, row_w)
+        } else {
+            let t = axis8::<REP, NPOT>(_mm256_loadu_ps(c.t[q..q + 8].as_ptr()), l.h, l.hf);
+            (t, spread_w8(t.2))
+        };
         let g = |r: __m256i, i: __m256i| {
             let idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(r, i), zero), last);
             _mm256_i32gather_epi32::<4>(base, idx)
         };
-        let (t00, t10, t01, t11) = match window8(r0, r1, i0, i1, tex.len()) {
+        let rows_same = ONE_T || (same8(j0) && same8(j1));
+        let window = if rows_same { window8(j0, j1, i0, i1, l.origin as i64, l.stride as i64, tex.len()) } else { None };
+        let (t00, t10, t01, t11) = match window {
             // The eight fragments read one row pair and at most eight neighbouring columns
             // (a magnified or axis-aligned span): load those texels once and pick each
             // fragment's with a permute instead of four gathers — the same texels.
@@ -250,10 +291,13 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
                     _mm256_permutevar8x32_epi32(row1, k1),
                 )
             }
-            None => (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1)),
+            None => {
+                let r0 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j0, stride));
+                let r1 = _mm256_add_epi32(origin, _mm256_mullo_epi32(j1, stride));
+                (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+            }
         };
         let (wsl, wsh) = spread_w8(ws);
-        let (wtl, wth) = spread_w8(wt);
         let lo = |v| _mm256_unpacklo_epi8(v, zero);
         let hi = |v| _mm256_unpackhi_epi8(v, zero);
         let rl = lerp16x(lerp16x(lo(t00), lo(t10), wsl), lerp16x(lo(t01), lo(t11), wsl), wtl);
@@ -261,6 +305,13 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
         _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(rl, rh));
         q += 8;
     }
+}
+
+/// Whether all eight lanes equal lane 0.
+#[target_feature(enable = "avx2")]
+unsafe fn same8(v: __m256i) -> bool {
+    let first = _mm256_permutevar8x32_epi32(v, _mm256_setzero_si256());
+    _mm256_movemask_epi8(_mm256_cmpeq_epi32(v, first)) == -1
 }
 
 /// NEAREST for 2D, border 0, REPEAT (power of two) or CLAMP_TO_EDGE on both axes, eight
@@ -317,6 +368,71 @@ mod tests {
     use super::super::tests::level;
     use super::*;
     use crate::texture::Params;
+
+    /// The one-multiply lerp equals the two-multiply formula for every a, b, w.
+    #[test]
+    fn lerp_one_multiply() {
+        let reference = |a: u16, b: u16, w: u16| ((a as u32 * (256 - w as u32) + b as u32 * w as u32 + 128) >> 8) as u16;
+        for w in 0..256u16 {
+            for a in 0..256u16 {
+                let av = [a; 8];
+                let bs: [u16; 256] = std::array::from_fn(|b| b as u16);
+                for chunk in bs.chunks(8) {
+                    // SAFETY: SSE2 is baseline on x86_64.
+                    let got: [u16; 8] = unsafe {
+                        let r = lerp16(
+                            _mm_loadu_si128(av.as_ptr() as *const __m128i),
+                            _mm_loadu_si128(chunk.as_ptr() as *const __m128i),
+                            _mm_set1_epi16(w as i16),
+                        );
+                        std::mem::transmute(r)
+                    };
+                    for k in 0..8 {
+                        assert_eq!(got[k], reference(a, chunk[k], w), "a {a} b {} w {w}", chunk[k]);
+                    }
+                }
+            }
+        }
+        if have_avx2() {
+            for w in [0u16, 1, 127, 128, 200, 255] {
+                let a: [u16; 16] = std::array::from_fn(|k| (k as u16 * 17) % 256);
+                let b: [u16; 16] = std::array::from_fn(|k| 255 - (k as u16 * 29) % 256);
+                // SAFETY: AVX2 checked.
+                let got: [u16; 16] = unsafe {
+                    std::mem::transmute(lerp16x(
+                        _mm256_loadu_si256(a.as_ptr() as *const __m256i),
+                        _mm256_loadu_si256(b.as_ptr() as *const __m256i),
+                        _mm256_set1_epi16(w as i16),
+                    ))
+                };
+                for k in 0..16 {
+                    assert_eq!(got[k], reference(a[k], b[k], w));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn horizontal_min_and_max_of_eight_lanes() {
+        if !have_avx2() {
+            return println!("SKIPPED: no AVX2 on this CPU");
+        }
+        let mut s = 0x9E37_79B9u32;
+        for _ in 0..10_000 {
+            let v: [i32; 8] = std::array::from_fn(|_| {
+                s ^= s << 13;
+                s ^= s >> 17;
+                s ^= s << 5;
+                s as i32 >> (s % 24)
+            });
+            // SAFETY: AVX2 checked above.
+            let (lo, hi) = unsafe {
+                let x = _mm256_loadu_si256(v.as_ptr() as *const __m256i);
+                (hmin8(x), hmax8(x))
+            };
+            assert_eq!((lo, hi), (*v.iter().min().unwrap(), *v.iter().max().unwrap()), "{v:?}");
+        }
+    }
 
     /// Magnified rows (constant t, s in small steps: the permute window of `window8`), also
     /// across the REPEAT wrap and the image's last row, equal the scalar filter.
