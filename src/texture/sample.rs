@@ -534,6 +534,10 @@ use kernels::{seamless_linear, select_kernel};
 #[path = "sample_simd.rs"]
 mod simd;
 
+#[cfg(target_arch = "x86_64")]
+#[path = "sample_simd512.rs"]
+mod simd512;
+
 #[cfg(test)]
 #[path = "sample_ref.rs"]
 pub(crate) mod reference;

@@ -374,6 +374,14 @@ pub(super) fn select_kernel(target: Target, needs: bool, mag_lin: bool, ws: u8, 
                 lin = simd::level_bilinear::<false>;
             }
         }
+        if simd512::have_avx512() {
+            match (ws, wt) {
+                (REPEAT, REPEAT) if pot => lin = simd512::level_bilinear_avx512::<true, false>,
+                (REPEAT, REPEAT) => lin = simd512::level_bilinear_avx512::<true, true>,
+                (EDGE, EDGE) => lin = simd512::level_bilinear_avx512::<false, false>,
+                _ => {}
+            }
+        }
     }
     let _ = (border0, &mut lin, &mut near);
     let kernel: Kernel = match target {

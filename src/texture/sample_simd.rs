@@ -464,10 +464,16 @@ mod tests {
                     c.t[i] = t;
                 }
                 let mut got = [0u32; CHUNK];
-                match (wrap, pot) {
-                    (Wrap::Repeat, true) => level_bilinear_avx2::<true, false>(l0, 0, &c, CHUNK, &mut got),
-                    (Wrap::Repeat, false) => level_bilinear_avx2::<true, true>(l0, 0, &c, CHUNK, &mut got),
-                    _ => level_bilinear_avx2::<false, false>(l0, 0, &c, CHUNK, &mut got),
+                // Even rounds the AVX2 function, odd ones the AVX-512 one where the CPU has it.
+                let wide = round % 2 == 1 && super::super::simd512::have_avx512();
+                use super::super::simd512::level_bilinear_avx512 as b512;
+                match (wrap, pot, wide) {
+                    (Wrap::Repeat, true, false) => level_bilinear_avx2::<true, false>(l0, 0, &c, CHUNK, &mut got),
+                    (Wrap::Repeat, false, false) => level_bilinear_avx2::<true, true>(l0, 0, &c, CHUNK, &mut got),
+                    (_, _, false) => level_bilinear_avx2::<false, false>(l0, 0, &c, CHUNK, &mut got),
+                    (Wrap::Repeat, true, true) => b512::<true, false>(l0, 0, &c, CHUNK, &mut got),
+                    (Wrap::Repeat, false, true) => b512::<true, true>(l0, 0, &c, CHUNK, &mut got),
+                    (_, _, true) => b512::<false, false>(l0, 0, &c, CHUNK, &mut got),
                 }
                 for i in 0..CHUNK {
                     let want = match (wrap, pot) {
@@ -517,6 +523,14 @@ mod tests {
                         (level_nearest_avx2::<true, false>, false, true, true),
                         (level_nearest_avx2::<true, true>, false, true, false),
                         (level_nearest_avx2::<false, false>, false, false, false),
+                    ]);
+                }
+                if super::super::simd512::have_avx512() {
+                    use super::super::simd512::level_bilinear_avx512;
+                    fns.extend([
+                        (level_bilinear_avx512::<true, false> as LevelFn, true, true, true),
+                        (level_bilinear_avx512::<true, true>, true, true, false),
+                        (level_bilinear_avx512::<false, false>, true, false, false),
                     ]);
                 }
                 for (v, &(f, lin, rep, pot_only)) in fns.iter().enumerate() {
