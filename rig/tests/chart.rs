@@ -54,6 +54,9 @@ fn quick_chart_is_complete_and_consistent() {
         assert!(md.contains(&format!("### {}", fam.title())), "chart.md lacks {}", fam.title());
     }
     assert_eq!(md.matches("Pareto front").count(), 4);
+    // The antialiasing truth's estimated error is far below the errors it judges: a tenth of
+    // the smallest AA RMSE charted (16 passes), so the ordering of settings is not noise.
+    let truth_rmse: f64 = md.split("AA_TRUTH_RMSE ").nth(1).and_then(|r| r.split_whitespace().next()).and_then(|v| v.parse().ok()).expect("AA_TRUTH_RMSE in chart.md");
 
     // Points: (setting, impl) → (rmse, series, param).
     let json = std::fs::read_to_string(dir.join("chart.json")).expect("chart.json");
@@ -88,6 +91,7 @@ fn quick_chart_is_complete_and_consistent() {
         for imp in ["glemu", "llvmpipe", "softpipe"] {
             let e = |n: u32| pts[&(format!("chart_aa:{pattern}:{n}"), imp.to_string())];
             assert!(e(1) > e(4) && e(4) > e(16), "{pattern} {imp}: {} {} {}", e(1), e(4), e(16));
+            assert!(truth_rmse < e(16) / 10.0, "truth error {truth_rmse} vs {pattern} {imp} 16 passes {}", e(16));
         }
     }
     for method in ["brute force", "SH9"] {
@@ -96,7 +100,7 @@ fn quick_chart_is_complete_and_consistent() {
     }
 
     // The written figures are the metric of the saved frames against an independent truth.
-    let aa_truth = metrics::Truth::from_bottom_up(64, 64, aa::truth(64, 64, 32), None);
+    let aa_truth = metrics::Truth::from_bottom_up(64, 64, aa::truth(64, 64, aa::TRUTH_SIDE), None);
     let (rgb, mask) = env::truth(64, 64);
     let env_truth = metrics::Truth::from_bottom_up(64, 64, rgb, Some(mask));
     for (setting, truth) in [("chart_aa:r2:4", &aa_truth), ("chart_env:sphere:64:linear:64", &env_truth)] {

@@ -297,6 +297,7 @@ mod tests {
             s ^= s << 5;
             (s as i64 % (2 * m + 1)) - m
         };
+        let mut runs = 0;
         for case in 0..20_000 {
             let scale = [4, 64, 2048, 1 << 18][case % 4];
             let mut pts: Vec<Fx> = (0..3 + case % 2).map(|_| Fx { x: rnd(scale), y: rnd(scale) }).collect();
@@ -314,7 +315,11 @@ mod tests {
             for_each_span(&edges, bounds, |y, l, h| a.push((y, l, h)));
             for_each_span_dividing(&edges, bounds, |y, l, h| b.push((y, l, h)));
             assert_eq!(a, b, "case {case}: {pts:?} in {bounds:?}");
+            runs += a.len();
         }
+        // Half the polygons are wound inside-out and the smallest are sub-pixel: no runs.
+        // The rest must give plenty, or the comparison proved nothing.
+        assert!(runs > 100_000, "only {runs} runs compared");
     }
 
     #[test]

@@ -458,24 +458,38 @@ mod tests {
                 let mut c = TexCoords::default();
                 let s0 = (rnd() % 4000) as f32 / 1000.0 - 2.0;
                 let ds = (rnd() % 100) as f32 / (400.0 * w as f32);
-                let t = if round % 7 == 0 { 1.0 - 0.1 / h as f32 } else { (rnd() % 4000) as f32 / 1000.0 - 2.0 };
-                for i in 0..CHUNK {
+                // Special t (one value for the chunk: the ONE_T paths) every few rounds.
+                let special = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -1e-10, 1.0, 0.0, -0.0, 1e30];
+                let t = if round % 7 == 0 {
+                    1.0 - 0.1 / h as f32
+                } else if round % 5 == 0 {
+                    special[(round / 5) % special.len()]
+                } else {
+                    (rnd() % 4000) as f32 / 1000.0 - 2.0
+                };
+                // Partial chunks too: lanes past n keep an earlier round's coordinates.
+                let n = CHUNK - round % 11;
+                for i in 0..n {
                     c.s[i] = s0 + ds * i as f32;
                     c.t[i] = t;
+                }
+                for i in n..CHUNK {
+                    c.s[i] = rnd() as f32;
+                    c.t[i] = rnd() as f32 - 1e9;
                 }
                 let mut got = [0u32; CHUNK];
                 // Even rounds the AVX2 function, odd ones the AVX-512 one where the CPU has it.
                 let wide = round % 2 == 1 && super::super::simd512::have_avx512();
                 use super::super::simd512::level_bilinear_avx512 as b512;
                 match (wrap, pot, wide) {
-                    (Wrap::Repeat, true, false) => level_bilinear_avx2::<true, false>(l0, 0, &c, CHUNK, &mut got),
-                    (Wrap::Repeat, false, false) => level_bilinear_avx2::<true, true>(l0, 0, &c, CHUNK, &mut got),
-                    (_, _, false) => level_bilinear_avx2::<false, false>(l0, 0, &c, CHUNK, &mut got),
-                    (Wrap::Repeat, true, true) => b512::<true, false>(l0, 0, &c, CHUNK, &mut got),
-                    (Wrap::Repeat, false, true) => b512::<true, true>(l0, 0, &c, CHUNK, &mut got),
-                    (_, _, true) => b512::<false, false>(l0, 0, &c, CHUNK, &mut got),
+                    (Wrap::Repeat, true, false) => level_bilinear_avx2::<true, false>(l0, 0, &c, n, &mut got),
+                    (Wrap::Repeat, false, false) => level_bilinear_avx2::<true, true>(l0, 0, &c, n, &mut got),
+                    (_, _, false) => level_bilinear_avx2::<false, false>(l0, 0, &c, n, &mut got),
+                    (Wrap::Repeat, true, true) => b512::<true, false>(l0, 0, &c, n, &mut got),
+                    (Wrap::Repeat, false, true) => b512::<true, true>(l0, 0, &c, n, &mut got),
+                    (_, _, true) => b512::<false, false>(l0, 0, &c, n, &mut got),
                 }
-                for i in 0..CHUNK {
+                for i in 0..n {
                     let want = match (wrap, pot) {
                         (Wrap::Repeat, true) => linear::<REPEAT, REPEAT, true, true>(l0, 0, c.s[i], c.t[i]),
                         (Wrap::Repeat, false) => linear::<REPEAT, REPEAT, false, true>(l0, 0, c.s[i], c.t[i]),

@@ -2,7 +2,8 @@
 //! border 0, REPEAT or CLAMP_TO_EDGE on both axes): sixteen fragments per step, the AVX2
 //! operations lane for lane (the same float ops, cvtps2dq round-half-even, the one-multiply
 //! lerp on 16-bit lanes, packs and unpacks per 128-bit lane as there), so the same bits
-//! (tests `avx512_matches_scalar` and the window test run it against the scalar filter).
+//! (tests `simd_matches_scalar` and `window_path_matches_scalar` in sample_simd.rs run it
+//! against the scalar filter).
 //! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
 //! loads those texels once and permutes; otherwise four gathers. Chosen at run time when the
 //! CPU has AVX-512F/BW and GLEMU_NO_AVX512 is unset.

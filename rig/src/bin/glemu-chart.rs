@@ -147,7 +147,15 @@ fn run() -> Result<(), String> {
     let t_start = Instant::now();
 
     eprintln!("glemu-chart: truths at {size}² …");
-    let aa_truth = metrics::Truth::from_bottom_up(size, size, aa::truth(size, size, 32), None);
+    let aa_truth = metrics::Truth::from_bottom_up(size, size, aa::truth(size, size, aa::TRUTH_SIDE), None);
+    // The truth's own error, estimated: the RMSE between half and full sample density.
+    let coarse = aa::truth(size, size, aa::TRUTH_SIDE / 2);
+    let truth_err = {
+        let fine = aa::truth(size, size, aa::TRUTH_SIDE);
+        let sum: f64 = fine.iter().zip(&coarse).flat_map(|(a, b)| (0..3).map(move |k| (a[k] as f64 - b[k] as f64).powi(2))).sum();
+        (sum / (3 * fine.len()) as f64).sqrt()
+    };
+    eprintln!("glemu-chart: antialiasing truth {0}² samples per pixel; RMSE({1}², {0}²) = {truth_err:.6}", aa::TRUTH_SIDE, aa::TRUTH_SIDE / 2);
     let (env_rgb, env_mask) = env::truth(size, size);
     let env_truth = metrics::Truth::from_bottom_up(size, size, env_rgb, Some(env_mask));
     aa_truth.picture().save(&out.join("truth-aa.png"))?;
@@ -225,6 +233,11 @@ fn run() -> Result<(), String> {
         points.len(),
         t_start.elapsed().as_secs_f64()
     );
+    md.push_str(&format!(
+        "The antialiasing truth takes {0}² stratified samples per pixel; the RMSE between the {1}² and the {0}² estimates is AA_TRUTH_RMSE {truth_err:.6} (the {0}² truth's own error is about half that).\n\n",
+        aa::TRUTH_SIDE,
+        aa::TRUTH_SIDE / 2
+    ));
     md.push_str(&chart::to_markdown(&points));
     write("chart.md", &md)?;
     chart::plot::write(&points, &out.join("chart.png"), &out.join("chart.svg"))?;

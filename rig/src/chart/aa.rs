@@ -7,13 +7,18 @@
 //! than any sample set), a thin red bar at 7°, a thinner near-vertical green bar and a blue
 //! square at 30°. Because nothing is lit, interpolated or textured, the exact picture is
 //! coverage alone: the truth is the box filter of the card over each pixel, estimated with
-//! 32 × 32 = 1024 stratified samples per pixel by point-in-triangle tests (independent of
-//! the GL pipeline; estimation error ≤ 1/1024 of a colour step per edge pixel, far below the
-//! 1/255 quantum of the pictures compared with it).
+//! `TRUTH_SIDE`² = 4096 stratified samples per pixel by point-in-triangle tests (independent
+//! of the GL pipeline). A straight edge through a pixel can be off by up to one row of
+//! samples, 1/64 of the colour step; glemu-chart measures the estimate's error as the RMSE
+//! between the 32² and the 64² estimates (the 64² one's is about half that) and writes it
+//! to chart.md, and the chart test requires it far below the antialiasing errors charted.
 
 use super::jitter::Pattern;
 use crate::gl::{self, Gl};
 use crate::scenes::begin_frame;
+
+/// Samples per pixel side of the truth.
+pub const TRUTH_SIDE: u32 = 64;
 
 /// The background colour.
 pub const BACKGROUND: [f32; 3] = [0.1, 0.1, 0.1];

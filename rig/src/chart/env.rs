@@ -14,7 +14,7 @@
 //! through the pixel, intersected with the exact sphere; at each hit the exact reflection
 //! vector r = u − 2 (n·u) n (u the unit view direction, n the exact normal) looks up the
 //! analytic environment itself, and the pixel is the mean. Only pixels whose 16 rays all
-//! hit the sphere of radius `MASK_RADIUS` (same centre) are scored, so the polygonal
+//! hit the sphere of radius `MASK_RADIUS` = 0.85 (same centre) are scored, so the polygonal
 //! silhouette of a coarse tessellation does not count as an environment-map error.
 
 use crate::gl::{self, types::GLenum, Gl};
@@ -26,7 +26,11 @@ use glemu::envmap::{maps::paraboloid_texture_matrix, CubeMap, DualParaboloid, En
 
 pub const FOVY_DEG: f64 = 40.0;
 pub const CENTRE: [f64; 3] = [0.011, 0.007, -3.2];
-pub const MASK_RADIUS: f64 = 0.9;
+/// Inside the silhouette of the coarsest tessellation charted (8 slices × 4 stacks, the
+/// pole towards the eye): its outline is the equatorial octagon, whose edge midpoints lie at
+/// cos 22.5° = 0.924 and subtend atan(0.924 / 3.2) = 16.1°; the 0.85 sphere's rim subtends
+/// asin(0.85 / 3.2) = 15.4°, so every scored ray meets the polygons.
+pub const MASK_RADIUS: f64 = 0.85;
 
 /// The environment as an `EnvMap` (linear 0–1).
 pub struct Analytic;
