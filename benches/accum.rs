@@ -13,7 +13,8 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use glemu::accum::{apply, apply_with_threads, default_threads, AccumMode, AccumOp, ReturnTarget};
 use glemu::framebuffer::{FbConfig, Framebuffer};
 use glemu::raster::ClipRect;
-use std::time::Duration;
+
+mod common;
 
 const S: u32 = 1024;
 
@@ -76,12 +77,6 @@ fn bench_accum(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
 
-criterion_group! { name = benches; config = config(); targets = bench_accum }
+criterion_group! { name = benches; config = common::config(); targets = bench_accum }
 criterion_main!(benches);

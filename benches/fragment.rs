@@ -16,7 +16,8 @@ use glemu::state::State;
 use glemu::texture::sample::Sampler;
 use glemu::texture::{BaseFormat, Filter, Level, Params, Target, Wrap};
 use std::sync::Arc;
-use std::time::Duration;
+
+mod common;
 
 const S: u32 = 256;
 
@@ -154,12 +155,6 @@ fn bench_fragment(cr: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
 
-criterion_group! { name = benches; config = config(); targets = bench_fragment }
+criterion_group! { name = benches; config = common::config(); targets = bench_fragment }
 criterion_main!(benches);

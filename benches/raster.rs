@@ -11,7 +11,8 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use glemu::raster::edge::Edge;
 use glemu::raster::triangle::{rasterize, TriParams};
 use glemu::raster::{var, ClipRect, Planes, SpanSink, WinVertex};
-use std::time::Duration;
+
+mod common;
 
 const BATCH: usize = 256;
 const CLIP: ClipRect = ClipRect { x0: 0, y0: 0, x1: 1024, y1: 1024 };
@@ -113,12 +114,6 @@ fn bench_raster(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
 
-criterion_group! { name = benches; config = config(); targets = bench_raster }
+criterion_group! { name = benches; config = common::config(); targets = bench_raster }
 criterion_main!(benches);

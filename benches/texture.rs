@@ -13,7 +13,8 @@ use glemu::texture::mipmap;
 use glemu::texture::sample::{Sampler, TexCoords, CHUNK};
 use glemu::texture::{BaseFormat, Filter, Level, LevelRef, Params, Target, Wrap};
 use std::sync::Arc;
-use std::time::Duration;
+
+mod common;
 
 const S: u32 = 256;
 
@@ -77,12 +78,6 @@ fn bench_texture(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
 
-criterion_group! { name = benches; config = config(); targets = bench_texture }
+criterion_group! { name = benches; config = common::config(); targets = bench_texture }
 criterion_main!(benches);

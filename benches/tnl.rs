@@ -9,7 +9,8 @@ use glemu::state::{State, MAX_TEXTURE_UNITS};
 use glemu::tnl::transform::TnlSetup;
 use glemu::tnl::ClipVertex;
 use glemu::vertex::VertexIn;
-use std::time::Duration;
+
+mod common;
 
 const N: usize = 1024;
 
@@ -84,12 +85,6 @@ fn bench_tnl(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
 
-criterion_group! { name = benches; config = config(); targets = bench_tnl }
+criterion_group! { name = benches; config = common::config(); targets = bench_tnl }
 criterion_main!(benches);

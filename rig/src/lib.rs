@@ -27,6 +27,7 @@ pub mod gl {
 pub mod chart;
 pub mod compare;
 pub mod impls;
+pub mod json;
 pub mod picture;
 pub mod report;
 pub mod scenes;

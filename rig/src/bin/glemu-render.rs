@@ -76,19 +76,6 @@ fn parse_args() -> Result<Args, String> {
     })
 }
 
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
 
 fn main() {
     if let Err(e) = run() {
@@ -191,8 +178,8 @@ fn run() -> Result<(), String> {
             let ms: Vec<String> = times.iter().map(|t| format!("{t:.4}")).collect();
             println!(
                 "{{\"scene\":{},\"width\":{w},\"height\":{h},\"renderer\":{},\"warmup\":{},\"frames_ms\":[{}]}}",
-                json_str(&args.scene),
-                json_str(&renderer),
+                glemu_rig::json::string(&args.scene),
+                glemu_rig::json::string(&renderer),
                 args.warmup,
                 ms.join(",")
             );

@@ -144,7 +144,7 @@ fn levels(img: EnvImage, mip: bool) -> Vec<EnvImage> {
 }
 
 /// Alpha 1 inside a paraboloid image's disc, 0 outside (the mask of each pass).
-fn disc_alpha(mut img: EnvImage) -> EnvImage {
+pub fn disc_alpha(mut img: EnvImage) -> EnvImage {
     let n = img.width as f32;
     for y in 0..img.height {
         for x in 0..img.width {

@@ -82,19 +82,6 @@ pub struct Point {
     pub err: Errors,
 }
 
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
 
 /// All points as a JSON array.
 pub fn to_json(points: &[Point]) -> String {
@@ -103,11 +90,11 @@ pub fn to_json(points: &[Point]) -> String {
         .map(|p| {
             format!(
                 "{{\"family\":{},\"series\":{},\"param\":{},\"setting\":{},\"impl\":{},\"ms\":{:.4},\"min_ms\":{:.4},\"max_ms\":{:.4},\"rmse\":{:.6},\"max_err\":{:.6},\"perceptual\":{:.6},\"pixels\":{}}}",
-                json_str(p.family.key()),
-                json_str(&p.series),
+                crate::json::string(p.family.key()),
+                crate::json::string(&p.series),
                 p.param,
-                json_str(&p.setting),
-                json_str(&p.imp),
+                crate::json::string(&p.setting),
+                crate::json::string(&p.imp),
                 p.ms,
                 p.min_ms,
                 p.max_ms,

@@ -36,18 +36,7 @@ fn maps() -> &'static Maps {
         let src = env_cube(32);
         let p = envmap::conversions::cube_to_paraboloid(&env_cube(64), 128, 2);
         // Alpha 1 inside the paraboloid's disc, 0 outside (the mask of each pass).
-        let mask = |mut img: EnvImage| {
-            let n = img.width as f32;
-            for y in 0..img.height {
-                for x in 0..img.width {
-                    let (u, v) = (2.0 * (x as f32 + 0.5) / n - 1.0, 2.0 * (y as f32 + 0.5) / n - 1.0);
-                    let mut c = img.texel(x, y);
-                    c[3] = if u * u + v * v <= 1.0 { 1.0 } else { 0.0 };
-                    img.set(x, y, c);
-                }
-            }
-            img
-        };
+        let mask = crate::chart::env::disc_alpha;
         Maps {
             sh9: envmap::sh9::irradiance_sh9(&src, 16),
             brute: envmap::irradiance::irradiance_brute_force(&src, 16),
