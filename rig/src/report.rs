@@ -379,10 +379,7 @@ pub fn bench_table_html(json: &Json) -> Result<String, String> {
             (Some(g), Some(t)) if imp != "glemu" && t > 0.0 => format!("{:.2}×", g / t),
             _ => "–".into(),
         };
-        let error = r
-            .get("error")
-            .and_then(Json::str)
-            .map(|e| format!(" <em>error: {}</em>", esc(e)));
+        let error = error_note(r);
         html += &format!(
             "<tr><td>{}</td><td>{size}²</td><td>{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{ratio}</td></tr>\n",
             esc(scene),
@@ -433,10 +430,7 @@ pub fn process_table_html(json: &Json) -> Result<String, String> {
             }
             _ => "–".into(),
         };
-        let error = r
-            .get("error")
-            .and_then(Json::str)
-            .map(|e| format!(" <em>error: {}</em>", esc(e)));
+        let error = error_note(r);
         html += &format!(
             "<tr><td>{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{ratio}</td></tr>\n",
             esc(label),
@@ -574,4 +568,9 @@ mod tests {
             ]
         );
     }
+}
+
+/// A row's `error` field as an HTML note (` <em>error: …</em>`), if it has one.
+fn error_note(r: &Json) -> Option<String> {
+    r.get("error").and_then(Json::str).map(|e| format!(" <em>error: {}</em>", esc(e)))
 }

@@ -52,25 +52,6 @@ fn compare_program(prog: &str, args: &[&str], label: &str) -> (Picture, Picture,
     (ours, mesa, run)
 }
 
-/// Percent of pixels that differ between two pictures of the same program.
-fn changed_pct(a: &Picture, b: &Picture) -> f64 {
-    let n = a
-        .rgba
-        .chunks_exact(4)
-        .zip(b.rgba.chunks_exact(4))
-        .filter(|(p, q)| p != q)
-        .count();
-    100.0 * n as f64 / (a.width as f64 * a.height as f64)
-}
-
-/// Distinct colours in a picture: a multi-pass average has many more than one pass.
-fn colours(p: &Picture) -> usize {
-    let mut v: Vec<&[u8]> = p.rgba.chunks_exact(4).collect();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
-}
-
 /// The averaging must be visible: `multi` differs from the single pass `single` in a
 /// range of pixels typical of the effect, and has more colours.
 fn assert_effect(label: &str, single: &Picture, multi: &Picture, pct: (f64, f64)) {
@@ -304,18 +285,10 @@ fn soft_shadows_match_mesa() {
 #[test]
 fn classic_programs_build_unchanged_and_take_keys() {
     for prog in EFFECTS {
-        let src =
-            std::fs::read_to_string(repo_root().join(format!("examples/glut/{prog}.c"))).unwrap();
-        for needle in [
-            "GLUT_SINGLE | GLUT_RGB | GLUT_ACCUM | GLUT_DEPTH",
-            "glutReshapeFunc(reshape)",
-            "glutDisplayFunc(display)",
-            "glutKeyboardFunc(keyboard)",
-            "glutMainLoop()",
-        ] {
-            assert!(src.contains(needle), "{prog}.c has no {needle:?}");
-        }
-        must(plain_binary(prog));
+        assert_classic_source(
+            prog,
+            &["GLUT_SINGLE | GLUT_RGB | GLUT_ACCUM | GLUT_DEPTH", "glutReshapeFunc(reshape)", "glutDisplayFunc(display)", "glutKeyboardFunc(keyboard)", "glutMainLoop()"],
+        );
     }
     let mut frames_by_lib = Vec::new();
     for lib in [Lib::Llvmpipe, Lib::Glemu] {

@@ -69,25 +69,6 @@ const PROGRAMS: [(&str, &str, &[&str]); 5] = [
     ),
 ];
 
-/// Percent of pixels that differ between two pictures of the same program.
-fn changed_pct(a: &Picture, b: &Picture) -> f64 {
-    let n = a
-        .rgba
-        .chunks_exact(4)
-        .zip(b.rgba.chunks_exact(4))
-        .filter(|(p, q)| p != q)
-        .count();
-    100.0 * n as f64 / (a.width as f64 * a.height as f64)
-}
-
-/// Distinct colours in a picture.
-fn colours(p: &Picture) -> usize {
-    let mut v: Vec<&[u8]> = p.rgba.chunks_exact(4).collect();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
-}
-
 /// Runs `prog` with the key script `keys` on `lib`; returns one picture per frame and checks
 /// the frame's stderr lines, in order, and that no extra frame was written.
 fn frames(prog: &str, keys: &str, lines: &[&str], lib: Lib) -> Vec<Picture> {
@@ -201,18 +182,9 @@ fn tex_multi_matches_mesa() {
 #[test]
 fn texture_programs_build_unchanged() {
     for (prog, ..) in PROGRAMS {
-        let src =
-            std::fs::read_to_string(repo_root().join(format!("examples/glut/{prog}.c"))).unwrap();
-        for needle in [
-            "#include <GL/glut.h>",
-            "gluPerspective",
-            "glutReshapeFunc(reshape)",
-            "glutDisplayFunc(display)",
-            "glutKeyboardFunc(keyboard)",
-            "glutMainLoop()",
-        ] {
-            assert!(src.contains(needle), "{prog}.c has no {needle:?}");
-        }
-        must(plain_binary(prog));
+        assert_classic_source(
+            prog,
+            &["#include <GL/glut.h>", "gluPerspective", "glutReshapeFunc(reshape)", "glutDisplayFunc(display)", "glutKeyboardFunc(keyboard)", "glutMainLoop()"],
+        );
     }
 }

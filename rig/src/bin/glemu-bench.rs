@@ -336,10 +336,10 @@ fn write_markdown(md: &str, opts: &Opts, dir: &Path) -> Result<PathBuf, String> 
 }
 
 fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String> {
+    // The inside of a JSON string literal (the format strings below supply the quotes).
     let esc = |s: &str| {
-        s.replace('\\', "\\\\")
-            .replace('"', "\\\"")
-            .replace('\n', "\\n")
+        let q = glemu_rig::json::string(s);
+        q[1..q.len() - 1].to_string()
     };
     let mut rows = Vec::new();
     let nv = opts.variants.len();

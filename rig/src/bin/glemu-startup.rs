@@ -319,10 +319,10 @@ fn markdown(rows: &[Row], o: &Opts) -> String {
 }
 
 fn json(rows: &[Row], o: &Opts) -> String {
+    // The inside of a JSON string literal (the format strings below supply the quotes).
     let esc = |s: &str| {
-        s.replace('\\', "\\\\")
-            .replace('"', "\\\"")
-            .replace('\n', "\\n")
+        let q = glemu_rig::json::string(s);
+        q[1..q.len() - 1].to_string()
     };
     let num = |x: Option<f64>| {
         x.filter(|x| x.is_finite())

@@ -18,7 +18,7 @@
 //! silhouette of a coarse tessellation does not count as an environment-map error.
 
 use crate::gl::{self, types::GLenum, Gl};
-use crate::scenes::envmaps::env;
+use crate::scenes::envmaps::{env, texgen_all};
 use crate::scenes::textures::{image_2d, reset_units, texture, NAME_BASE};
 use crate::scenes::{begin_frame, perspective, Runner};
 use crate::shapes::Mesh;
@@ -174,16 +174,8 @@ fn filters_and_wrap(g: &Gl, target: GLenum, f: Filter, wrap: GLenum) {
     }
 }
 
-fn texgen(g: &Gl, mode: GLenum, coords: &[(GLenum, GLenum)]) {
-    unsafe {
-        for &(c, cap) in coords {
-            g.TexGeni(c, gl::TEXTURE_GEN_MODE, mode as i32);
-            g.Enable(cap);
-        }
-    }
-}
 
-const STR: [(GLenum, GLenum); 3] = [(gl::S, gl::TEXTURE_GEN_S), (gl::T, gl::TEXTURE_GEN_T), (gl::R, gl::TEXTURE_GEN_R)];
+const STR: [GLenum; 3] = [gl::S, gl::T, gl::R];
 
 /// The chart scene `chart_env:<map>:<size>:<filter>:<slices>`: the maps are built here, once
 /// per process; the frame uploads them the first time and then only draws.
@@ -225,7 +217,7 @@ pub fn scene(kind: MapKind, size: u32, filter: Filter, slices: usize) -> Option<
                         g.Enable(crate::scenes::envmaps::TEXTURE_CUBE_MAP_SEAMLESS);
                     }
                     g.Enable(gl::TEXTURE_CUBE_MAP);
-                    texgen(g, gl::REFLECTION_MAP, &STR);
+                    texgen_all(g, gl::REFLECTION_MAP, &STR);
                     mesh.draw_arrays(g);
                     g.Disable(crate::scenes::envmaps::TEXTURE_CUBE_MAP_SEAMLESS);
                 }
@@ -235,7 +227,7 @@ pub fn scene(kind: MapKind, size: u32, filter: Filter, slices: usize) -> Option<
                         filters_and_wrap(g, gl::TEXTURE_2D, filter, gl::CLAMP_TO_EDGE);
                     });
                     g.Enable(gl::TEXTURE_2D);
-                    texgen(g, gl::SPHERE_MAP, &STR[..2]);
+                    texgen_all(g, gl::SPHERE_MAP, &STR[..2]);
                     mesh.draw_arrays(g);
                 }
                 MapKind::Paraboloid => {
@@ -243,7 +235,7 @@ pub fn scene(kind: MapKind, size: u32, filter: Filter, slices: usize) -> Option<
                     g.Enable(gl::ALPHA_TEST);
                     g.AlphaFunc(gl::GREATER, 0.5);
                     g.Enable(gl::TEXTURE_2D);
-                    texgen(g, gl::REFLECTION_MAP, &STR);
+                    texgen_all(g, gl::REFLECTION_MAP, &STR);
                     for (k, front) in [true, false].into_iter().enumerate() {
                         texture(g, gl::TEXTURE_2D, name + 1 + k as u32, |g| {
                             upload(g, gl::TEXTURE_2D, &images[k]);

@@ -112,7 +112,8 @@ fn env_sphere_map(g: &Gl, name: u32, size: usize) {
     });
 }
 
-fn texgen_all(g: &Gl, mode: GLenum, coords: &[GLenum]) {
+/// glTexGen `mode` on `coords` (S, T, R, Q) and their enables.
+pub fn texgen_all(g: &Gl, mode: GLenum, coords: &[GLenum]) {
     unsafe {
         for &c in coords {
             g.TexGeni(c, gl::TEXTURE_GEN_MODE, mode as i32);

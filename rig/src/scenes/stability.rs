@@ -13,7 +13,7 @@ mod maps;
 mod planes;
 
 use super::Scene;
-use crate::gl::{self, types::GLenum, Gl};
+use crate::gl::{self, Gl};
 use maps::{cube_seams, cube_ties, sphere_map, texgen_normals};
 use planes::{accum, geometry, shadows, viewport};
 
@@ -174,18 +174,8 @@ pub(super) fn ortho(g: &Gl, r: f64) {
     }
 }
 
-pub(super) fn texgen(g: &Gl, mode: GLenum, coords: &[GLenum]) {
-    unsafe {
-        for &c in coords {
-            g.TexGeni(c, gl::TEXTURE_GEN_MODE, mode as i32);
-            g.Enable(match c {
-                gl::S => gl::TEXTURE_GEN_S,
-                gl::T => gl::TEXTURE_GEN_T,
-                _ => gl::TEXTURE_GEN_R,
-            });
-        }
-    }
-}
+pub(super) use super::envmaps::texgen_all as texgen;
+
 /// Quad (x0, y0)–(x1, y1) at z with constant normal n.
 pub(super) unsafe fn quad(g: &Gl, x0: f32, y0: f32, x1: f32, y1: f32, z: f32) {
     g.Begin(gl::QUADS);

@@ -392,3 +392,27 @@ pub fn check_pair_min(label: &str, ours: &Picture, mesa: &Picture, min: f64) -> 
     }
     d
 }
+
+/// Percentage of pixels that differ between two pictures of the same size.
+pub fn changed_pct(a: &Picture, b: &Picture) -> f64 {
+    let n = a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)).filter(|(p, q)| p != q).count();
+    100.0 * n as f64 / (a.width as f64 * a.height as f64)
+}
+
+/// Distinct colours in a picture (a multi-pass average has many more than one pass).
+pub fn colours(p: &Picture) -> usize {
+    let mut v: Vec<&[u8]> = p.rgba.chunks_exact(4).collect();
+    v.sort_unstable();
+    v.dedup();
+    v.len()
+}
+
+/// The example `prog` is written like the textbook programs (its source has every one of
+/// `needles`) and builds unchanged with `cc prog.c -lglut -lGLU -lGL -lm`.
+pub fn assert_classic_source(prog: &str, needles: &[&str]) {
+    let src = std::fs::read_to_string(repo_root().join(format!("examples/glut/{prog}.c"))).unwrap();
+    for needle in needles {
+        assert!(src.contains(needle), "{prog}.c has no {needle:?}");
+    }
+    must(plain_binary(prog));
+}
