@@ -113,6 +113,8 @@ pub struct DrawScratch {
     poly_out: Vec<ClipVertex>,
     /// Window vertices of the polygon being drawn.
     win: Vec<WinVertex>,
+    /// `clip::outcode` of every vertex of `clip_verts` (triangles share vertices).
+    codes: Vec<u8>,
 }
 
 /// What drawing a primitive reads besides its vertices (borrowed apart from the sink, which
@@ -164,9 +166,7 @@ impl Context {
                 draw_tris(&env, &mut sc, sink);
             }
         }
-        if queue.full() {
-            queue.flush(&mut self.fb);
-        }
+        queue.kick(&mut self.fb);
         self.derived.queue = queue;
         self.derived.scratch = sc;
         self.derived.fragment = Some(path);
@@ -190,9 +190,7 @@ impl Context {
             &mut direct
         };
         emit(&self.derived, sink);
-        if queue.full() {
-            queue.flush(&mut self.fb);
-        }
+        queue.kick(&mut self.fb);
         self.derived.queue = queue;
         self.derived.fragment = Some(path);
     }
@@ -302,11 +300,13 @@ fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
 
 fn draw_tris(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
     let mask = env.d.user_clip_mask;
+    sc.codes.clear();
+    sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
     for k in 0..sc.tris.len() {
         let t = sc.tris[k];
         let vs = t.v.map(|i| &sc.clip_verts[i]);
         let provoking = &sc.clip_verts[t.provoking];
-        let codes = vs.map(clip::outcode);
+        let codes = t.v.map(|i| sc.codes[i]);
         if codes[0] & codes[1] & codes[2] & 0x3f != 0 {
             continue; // all outside one plane
         }

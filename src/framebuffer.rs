@@ -246,6 +246,29 @@ impl Framebuffer {
         }
     }
 
+    /// Move the pixel storage out (colour, depth, stencil, accumulation), leaving empty
+    /// vectors; the size, formats and `has_accum` stay. While it is out nothing may read or
+    /// write the pixels (the deferred queue's background batch owns them, `overlap.rs`);
+    /// [`Framebuffer::put_pixels`] brings it back.
+    pub fn take_pixels(&mut self) -> Pixels {
+        Pixels {
+            color: std::mem::take(&mut self.color),
+            depth: std::mem::take(&mut self.depth),
+            stencil: std::mem::take(&mut self.stencil),
+            accum: self.accum.as_mut().map(std::mem::take).unwrap_or_default(),
+        }
+    }
+
+    /// Put back what [`Framebuffer::take_pixels`] took.
+    pub fn put_pixels(&mut self, p: Pixels) {
+        self.color = p.color;
+        self.depth = p.depth;
+        self.stencil = p.stencil;
+        if let Some(a) = self.accum.as_mut() {
+            *a = p.accum;
+        }
+    }
+
     /// Split into horizontal bands of `rows_per_band` rows (the last may be shorter), each
     /// borrowing contiguous slices, for rendering bands on several threads.
     pub fn bands_mut(&mut self, rows_per_band: u32) -> Vec<FbView<'_>> {
@@ -273,6 +296,16 @@ impl Framebuffer {
         }
         out
     }
+}
+
+/// A framebuffer's pixel storage, moved out ([`Framebuffer::take_pixels`]); `accum` is
+/// empty without an accumulation buffer.
+#[derive(Debug, Default)]
+pub struct Pixels {
+    pub color: Vec<u32>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+    pub accum: Vec<f32>,
 }
 
 /// Rows `y0 .. y0 + rows` of a framebuffer, borrowed mutably. `depth` / `stencil` are

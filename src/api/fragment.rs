@@ -261,6 +261,7 @@ impl Context {
             let mode = self.config.accum_mode;
             if let Some(k) = crate::accum::RowOp::new(mode, op, value, target, self.fb.color_format()) {
                 self.derived.queue.record_accum(k, rect, self.fb.width(), self.fb.height());
+                self.derived.queue.kick(&mut self.fb);
             }
         } else {
             crate::accum::apply(&mut self.fb, self.config.accum_mode, op, value, rect, target);

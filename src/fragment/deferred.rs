@@ -26,6 +26,11 @@
 //! reads, the copy to the client buffer, resizing and the framebuffer accessors; and when it
 //! grows large. Work below [`PARALLEL_MIN_PIXELS`] fragments is rendered on the calling
 //! thread only: starting a thread costs more.
+//!
+//! With two or more threads, what a draw call or glAccum leaves recorded is also handed to
+//! a helper as a background batch while the caller records the next ones (`overlap.rs`):
+//! the vertex work of one draw call then runs alongside the fragment work of the previous
+//! ones, in the same band order.
 
 use super::clear::{self, ClearOp};
 use crate::accum::RowOp;
@@ -35,9 +40,12 @@ use super::workers;
 use super::FragmentPath;
 use crate::framebuffer::{export_block, ClientFormat, FbView, Framebuffer};
 use crate::raster::edge::{self, Edge};
-use crate::raster::{var, Planes, SpanSink, MAX_VARYINGS};
+use crate::raster::{var, Plane, Planes, SpanSink, MAX_VARYINGS};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
+
+mod overlap;
+use overlap::InFlight;
 
 /// Fragments (estimated: clears count a tenth per pixel, triangles half their bounding box)
 /// below which a flush stays on the calling thread. Measured on the 2-vCPU development VM
@@ -95,25 +103,105 @@ struct SpanRec {
     prim: u32,
 }
 
-/// A primitive's planes and the fragment path of its draw call.
+/// A primitive's planes and the fragment path of its draw call. The planes are stored
+/// compactly in [`Recorded::planes`]: depth, 1/w and the varyings up to the last one that
+/// is not all zero (`n` of them; the rest of a [`Planes`] is zeros, and comes back as
+/// zeros — [`Recorded::load_planes`] rebuilds the very same struct). A full `Planes` is
+/// 30 planes (360 bytes); a lit, flat-shaded triangle needs 11, and copying and later
+/// reading a few hundred bytes per triangle was a measurable part of small-triangle frames.
 struct Prim {
-    planes: Planes,
+    /// Index of its depth plane in `Recorded::planes`.
+    at: u32,
+    /// Varying planes stored.
+    n: u8,
+    n_var: u8,
+    front_facing: bool,
     path: u32,
     /// The triangle's colour when provably constant (`FragmentPath::flat_color`).
     flat: Option<u32>,
 }
 
-/// The deferred spans of the framebuffer (see the module note).
-pub struct Queue {
-    threads: usize,
+/// What a queue records between flushes: moved as a whole to a background batch
+/// (`overlap.rs`), and its emptied vectors reused.
+#[derive(Default)]
+pub(super) struct Recorded {
     paths: Vec<FragmentPath>,
     prims: Vec<Prim>,
     clears: Vec<ClearOp>,
     /// glAccum operations and their rectangles (`crate::accum::RowOp`).
     accums: Vec<(RowOp, ClipRect)>,
     polys: Vec<Poly>,
+    /// Every primitive's planes (see [`Prim`]).
+    planes: Vec<Plane>,
     /// Spans by band, each in submission order.
     bands: Vec<Vec<SpanRec>>,
+}
+
+impl Recorded {
+    /// Empty every vector, keeping the allocations and the band count.
+    pub(super) fn clear(&mut self) {
+        for b in &mut self.bands {
+            b.clear();
+        }
+        self.paths.clear();
+        self.prims.clear();
+        self.clears.clear();
+        self.accums.clear();
+        self.polys.clear();
+        self.planes.clear();
+    }
+
+    /// Record primitive `planes` for `path`.
+    fn push_prim(&mut self, planes: &Planes, path: u32) {
+        let n_var = planes.n_var.min(MAX_VARYINGS);
+        // Trailing all-zero varyings (bit for bit: −0.0 is kept) are not stored.
+        let zero = |p: &Plane| p.a.to_bits() | p.b.to_bits() | p.c.to_bits() == 0;
+        let n = planes.var.iter().rposition(|p| !zero(p)).map_or(0, |i| i + 1);
+        let at = self.planes.len() as u32;
+        self.planes.push(planes.z);
+        self.planes.push(planes.inv_w);
+        self.planes.extend_from_slice(&planes.var[..n]);
+        self.prims.push(Prim { at, n: n as u8, n_var: n_var as u8, front_facing: planes.front_facing, path, flat: None });
+    }
+
+    /// Primitive `i`'s planes into `out`, whose varyings past `*loaded` were left as they
+    /// were by the last call (`*loaded` counts the varyings that may be nonzero): the same
+    /// struct as recorded.
+    fn load_planes(&self, i: usize, out: &mut Planes, loaded: &mut usize) {
+        let p = &self.prims[i];
+        let (at, n) = (p.at as usize, p.n as usize);
+        let src = &self.planes[at..at + 2 + n];
+        out.z = src[0];
+        out.inv_w = src[1];
+        out.var[..n].copy_from_slice(&src[2..]);
+        if *loaded > n {
+            out.var[n..*loaded].fill(Plane::default());
+        }
+        *loaded = n;
+        out.n_var = p.n_var as usize;
+        out.front_facing = p.front_facing;
+    }
+}
+
+/// The deferred spans of the framebuffer (see the module note).
+pub struct Queue {
+    threads: usize,
+    /// What was recorded since the last flush or background dispatch.
+    rec: Recorded,
+    /// The vectors of the last finished background batch, emptied, for the next dispatch.
+    spare: Option<Recorded>,
+    /// The batch rendering in the background, if any (`overlap.rs`).
+    in_flight: Option<InFlight>,
+    /// Background batches dispatched since the last flush (for the tests).
+    pub(super) dispatched: usize,
+    /// Fragments (estimated) dispatched to the background since the last flush.
+    pub(super) dispatched_pixels: usize,
+    /// Recorded work from which a background batch is dispatched (`overlap.rs`; the tests
+    /// lower it to get several batches out of a small scene).
+    pub(super) overlap_min: usize,
+    /// Whether a kick waits for an unfinished batch instead of recording on (the tests
+    /// set it to get batches back to back deterministically).
+    pub(super) overlap_wait: bool,
     /// Rows per band: 1 << shift.
     shift: u32,
     width: u32,
@@ -126,12 +214,13 @@ impl Default for Queue {
     fn default() -> Self {
         Queue {
             threads: default_threads(),
-            paths: Vec::new(),
-            prims: Vec::new(),
-            clears: Vec::new(),
-            accums: Vec::new(),
-            polys: Vec::new(),
-            bands: Vec::new(),
+            rec: Recorded::default(),
+            spare: None,
+            in_flight: None,
+            dispatched: 0,
+            dispatched_pixels: 0,
+            overlap_min: overlap::OVERLAP_MIN_PIXELS,
+            overlap_wait: false,
             shift: 0,
             width: 0,
             height: 0,
@@ -151,8 +240,9 @@ impl Queue {
         debug_assert!(self.spans == 0);
         self.threads = threads.min(MAX_THREADS);
     }
+    /// Nothing recorded and nothing rendering in the background.
     pub fn is_empty(&self) -> bool {
-        self.spans == 0
+        self.spans == 0 && self.in_flight.is_none()
     }
     /// Whether the queue should be flushed now to bound its memory.
     pub fn full(&self) -> bool {
@@ -162,26 +252,25 @@ impl Queue {
     /// Start recording a draw call's spans, drawn with `path` into a `w` × `h` framebuffer.
     pub fn begin_batch(&mut self, path: &FragmentPath, w: u32, h: u32) {
         self.begin(w, h);
-        if !self.paths.last().is_some_and(|p| p.same_as(path)) {
-            self.paths.push(path.clone());
+        if !self.rec.paths.last().is_some_and(|p| p.same_as(path)) {
+            self.rec.paths.push(path.clone());
         }
     }
 
     /// Set the bands up for a `w` × `h` framebuffer when the queue is empty.
     fn begin(&mut self, w: u32, h: u32) {
         if self.spans == 0 {
-            self.paths.clear();
-            self.prims.clear();
-            self.clears.clear();
-            self.accums.clear();
-            self.polys.clear();
-            if (w, h) != (self.width, self.height) || self.bands.is_empty() {
+            self.rec.clear();
+            if (w, h) != (self.width, self.height) {
                 self.width = w;
                 self.height = h;
                 self.shift = band_shift(w);
-                let n = h.div_ceil(1 << self.shift) as usize;
-                self.bands.clear();
-                self.bands.resize_with(n, Vec::new);
+            }
+            // The band count of this size (a reused `spare` may come from another size).
+            let n = h.div_ceil(1 << self.shift) as usize;
+            if self.rec.bands.len() != n {
+                self.rec.bands.clear();
+                self.rec.bands.resize_with(n, Vec::new);
             }
         }
         debug_assert_eq!((w, h), (self.width, self.height), "resizing flushes the queue");
@@ -190,21 +279,21 @@ impl Queue {
     /// Record a clear of a `w` × `h` framebuffer: one entry in every band it reaches.
     pub fn record_clear(&mut self, op: ClearOp, w: u32, h: u32) {
         let rect = op.rect;
-        let id = CLEAR | self.clears.len() as u32;
+        let id = CLEAR | self.rec.clears.len() as u32;
         // A fill costs about a tenth of a fragment per pixel.
         if self.record_rect(rect, id, 10, w, h) {
-            self.clears.push(op);
+            self.rec.clears.push(op);
         }
     }
 
     /// Record a glAccum operation over `rect` of a `w` × `h` framebuffer: one entry in every
     /// band it reaches, run in order with that band's spans and clears.
     pub fn record_accum(&mut self, op: RowOp, rect: ClipRect, w: u32, h: u32) {
-        let id = ACCUM | self.accums.len() as u32;
+        let id = ACCUM | self.rec.accums.len() as u32;
         // A pass over 16–20 bytes per pixel costs about a third of a fragment.
         if self.record_rect(rect, id, 3, w, h) {
             // `RowOp::rows` clips it to each band.
-            self.accums.push((op, rect));
+            self.rec.accums.push((op, rect));
         }
     }
 
@@ -218,7 +307,7 @@ impl Queue {
             return false;
         }
         for b in (r.y0 as u32 >> self.shift)..=((r.y1 - 1) as u32 >> self.shift) {
-            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
+            self.rec.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
             self.spans += 1;
         }
         self.pixels += (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize / cost_div;
@@ -233,6 +322,9 @@ impl Queue {
     /// [`Queue::flush`], copying each band into `export` once it is rendered (the whole
     /// colour buffer is copied, as [`Framebuffer::export`] does).
     pub fn flush_with(&mut self, fb: &mut Framebuffer, export: Option<ExportTarget>) {
+        self.finish_in_flight(fb);
+        self.dispatched = 0;
+        self.dispatched_pixels = 0;
         if self.spans == 0 {
             if let Some(e) = export {
                 let row_length = e.stride / e.fmt.bytes_per_pixel();
@@ -250,7 +342,7 @@ impl Queue {
         };
         outs.resize_with(h.div_ceil(rows), || None);
         let jobs: Vec<Band> = fb.bands_mut(rows as u32).into_iter().zip(outs).map(|(view, out)| Band { view, out }).collect();
-        let work = Work { paths: &self.paths, prims: &self.prims, clears: &self.clears, accums: &self.accums, polys: &self.polys, bands: &self.bands, rows, width: w, fmt };
+        let work = Work { rec: &self.rec, rows, width: w, fmt };
         if threads <= 1 || jobs.len() < 2 {
             let mut chunk = Box::new(Chunk::new());
             for (b, mut job) in jobs.into_iter().enumerate() {
@@ -277,14 +369,7 @@ impl Queue {
             // boundary catches it there).
             workers::run(threads.min(views.len()) - 1, &run);
         }
-        for b in &mut self.bands {
-            b.clear();
-        }
-        self.paths.clear();
-        self.prims.clear();
-        self.clears.clear();
-        self.accums.clear();
-        self.polys.clear();
+        self.rec.clear();
         self.spans = 0;
         self.pixels = 0;
     }
@@ -320,35 +405,39 @@ fn band_slices(mut out: &mut [u8], h: usize, rows: usize, stride: usize, y_up: b
 }
 
 /// One band's rows of the framebuffer and, when exporting, of the client buffer.
-struct Band<'a, 'b> {
-    view: FbView<'a>,
-    out: Option<&'b mut [u8]>,
+pub(super) struct Band<'a, 'b> {
+    pub(super) view: FbView<'a>,
+    pub(super) out: Option<&'b mut [u8]>,
 }
 
 /// What the band renderers share (read only).
-struct Work<'a> {
-    paths: &'a [FragmentPath],
-    prims: &'a [Prim],
-    clears: &'a [ClearOp],
-    accums: &'a [(RowOp, ClipRect)],
-    polys: &'a [Poly],
-    bands: &'a [Vec<SpanRec>],
-    rows: usize,
-    width: usize,
+pub(super) struct Work<'a> {
+    pub(super) rec: &'a Recorded,
+    pub(super) rows: usize,
+    pub(super) width: usize,
     /// Client format, stride and row order of the export, if any.
-    fmt: Option<(ClientFormat, usize, bool)>,
+    pub(super) fmt: Option<(ClientFormat, usize, bool)>,
 }
 
 impl Work<'_> {
-    fn band(&self, b: usize, job: &mut Band, chunk: &mut Chunk) {
-        if let Some(spans) = self.bands.get(b) {
+    pub(super) fn band(&self, b: usize, job: &mut Band, chunk: &mut Chunk) {
+        // The planes of primitive `cur` (see `Recorded::load_planes`).
+        let mut planes = Planes::default();
+        let (mut cur, mut loaded) = (usize::MAX, MAX_VARYINGS);
+        let mut load = |i: usize, planes: &mut Planes| {
+            if i != cur {
+                self.rec.load_planes(i, planes, &mut loaded);
+                cur = i;
+            }
+        };
+        if let Some(spans) = self.rec.bands.get(b) {
             for s in spans {
                 if s.prim & CLEAR != 0 {
-                    clear::apply(&mut job.view, &self.clears[(s.prim & !CLEAR) as usize]);
+                    clear::apply(&mut job.view, &self.rec.clears[(s.prim & !CLEAR) as usize]);
                     continue;
                 }
                 if s.prim & ACCUM != 0 {
-                    let (op, rect) = &self.accums[(s.prim & !ACCUM) as usize];
+                    let (op, rect) = &self.rec.accums[(s.prim & !ACCUM) as usize];
                     let v = &mut job.view;
                     op.rows(rect, v.accum, v.color, self.width, v.y0, v.rows);
                     continue;
@@ -356,22 +445,32 @@ impl Work<'_> {
                 if s.prim & EDGES != 0 {
                     // The triangle's spans in this band's rows, as the rasterizer would
                     // have produced them.
-                    let poly = &self.polys[(s.prim & !EDGES) as usize];
-                    let prim = &self.prims[poly.prim as usize];
-                    let path = &self.paths[prim.path as usize];
+                    let poly = &self.rec.polys[(s.prim & !EDGES) as usize];
+                    let prim = &self.rec.prims[poly.prim as usize];
+                    let path = &self.rec.paths[prim.path as usize];
                     let (x0, y0, x1, y1) = poly.bounds;
                     let band_y0 = (b * self.rows) as i32;
                     let rows = (y0.max(band_y0), y1.min(band_y0 + self.rows as i32 - 1));
                     let view = &mut job.view;
+                    let bounds = (x0, rows.0, x1, rows.1);
+                    if let (Some(v), Some((flat_poly, k))) = (prim.flat, path.flat_poly()) {
+                        // Only the depth plane is needed.
+                        let z = &self.rec.planes[prim.at as usize];
+                        flat_poly(k, z, v, &poly.edges, bounds, view);
+                        continue;
+                    }
                     chunk.flat = prim.flat;
-                    edge::for_each_span(&poly.edges, (x0, rows.0, x1, rows.1), |y, sx0, sx1| {
-                        path.span(view, chunk, &prim.planes, y, sx0, sx1)
+                    load(poly.prim as usize, &mut planes);
+                    let planes = &planes;
+                    edge::for_each_span(&poly.edges, bounds, |y, sx0, sx1| {
+                        path.span(view, chunk, planes, y, sx0, sx1)
                     });
                     continue;
                 }
-                let prim = &self.prims[s.prim as usize];
+                let prim = &self.rec.prims[s.prim as usize];
                 chunk.flat = prim.flat;
-                self.paths[prim.path as usize].span(&mut job.view, chunk, &prim.planes, s.y, s.x0, s.x1);
+                load(s.prim as usize, &mut planes);
+                self.rec.paths[prim.path as usize].span(&mut job.view, chunk, &planes, s.y, s.x0, s.x1);
             }
         }
         if let (Some(out), Some((fmt, stride, y_up))) = (job.out.as_deref_mut(), self.fmt) {
@@ -383,7 +482,7 @@ impl Work<'_> {
 impl Queue {
     /// Mark the last primitive (a triangle with these `bounds`) of constant colour if it is.
     fn set_flat(&mut self, planes: &Planes, bounds: (i32, i32, i32, i32)) {
-        let (Some(prim), Some(path)) = (self.prims.last_mut(), self.paths.last()) else { return };
+        let (Some(prim), Some(path)) = (self.rec.prims.last_mut(), self.rec.paths.last()) else { return };
         prim.flat = path.flat_color(planes, bounds);
     }
 }
@@ -413,11 +512,11 @@ impl SpanSink for Queue {
         };
         self.primitive(planes);
         self.set_flat(planes, bounds);
-        let id = EDGES | self.polys.len() as u32;
-        self.polys.push(Poly { edges, bounds, prim: (self.prims.len() - 1) as u32 });
+        let id = EDGES | self.rec.polys.len() as u32;
+        self.rec.polys.push(Poly { edges, bounds, prim: (self.rec.prims.len() - 1) as u32 });
         let (x0, y0, x1, y1) = bounds;
         for b in (y0 as u32 >> self.shift)..=(y1 as u32 >> self.shift) {
-            self.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
+            self.rec.bands[b as usize].push(SpanRec { y: 0, x0: 0, x1: 0, prim: id });
             self.spans += 1;
         }
         // About half the bounding box is covered.
@@ -425,12 +524,22 @@ impl SpanSink for Queue {
     }
 
     fn primitive(&mut self, planes: &Planes) {
-        let path = (self.paths.len() - 1) as u32;
-        self.prims.push(Prim { planes: planes.clone(), path, flat: None });
+        let path = (self.rec.paths.len() - 1) as u32;
+        self.rec.push_prim(planes, path);
     }
 
     fn span(&mut self, planes: &Planes, y: i32, x0: i32, x1: i32) {
-        debug_assert!(self.prims.last().is_some_and(|p| same_planes(&p.planes, planes)), "span without its primitive");
+        debug_assert!(
+            {
+                let mut last = Planes::default();
+                let n = self.rec.prims.len();
+                n > 0 && {
+                    self.rec.load_planes(n - 1, &mut last, &mut MAX_VARYINGS.clone());
+                    same_planes(&last, planes)
+                }
+            },
+            "span without its primitive"
+        );
         let _ = planes;
         if y < 0 || y as u32 >= self.height {
             return;
@@ -439,8 +548,8 @@ impl SpanSink for Queue {
         if x0 >= x1 {
             return;
         }
-        let prim = (self.prims.len() - 1) as u32;
-        self.bands[(y as u32 >> self.shift) as usize].push(SpanRec { y, x0, x1, prim });
+        let prim = (self.rec.prims.len() - 1) as u32;
+        self.rec.bands[(y as u32 >> self.shift) as usize].push(SpanRec { y, x0, x1, prim });
         self.spans += 1;
         self.pixels += (x1 - x0) as usize;
     }
@@ -475,7 +584,7 @@ mod tests {
         c.submit(Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]));
         c.submit(Cmd::MatrixMode(gl::MODELVIEW));
         c.submit(Cmd::Enable(gl::DEPTH_TEST));
-        for pass in 0..6 {
+        for pass in 0..7 {
             match pass {
                 1 => {
                     // A clear between draws (the queue must keep the order).
@@ -502,6 +611,12 @@ mod tests {
                     c.submit(Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::LINE));
                 }
                 5 => c.submit(Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::FILL)),
+                6 => {
+                    // Flat shading on the plain opaque path: constant-colour triangles
+                    // (`flat_simd`'s whole-triangle path when deferred on AVX-512).
+                    c.submit(Cmd::ShadeModel(gl::FLAT));
+                    c.submit(Cmd::DepthFunc(gl::LESS));
+                }
                 _ => {}
             }
             c.submit(Cmd::Begin(gl::TRIANGLES));
@@ -530,17 +645,23 @@ mod tests {
 
     /// Renders `scene` with `threads` (0 = no deferral) and returns colour, depth, stencil
     /// and the client-buffer copy (y-down, padded rows, so band slicing is exercised).
-    fn render(threads: usize, w: u32, h: u32) -> (Vec<u32>, Vec<u32>, Vec<u8>, Vec<u8>, usize) {
+    fn render(threads: usize, w: u32, h: u32) -> (Vec<u32>, Vec<u32>, Vec<u8>, Vec<u8>, usize, usize) {
         let mut c = Context::new(ContextConfig::default(), w, h);
         c.set_render_threads(threads);
+        // Batches from 20 000 estimated fragments: several in this scene, back to back
+        // with 2 threads (each kick waits for the last batch), as the timing gives with 3.
+        c.derived.queue.overlap_min = 20_000;
+        c.derived.queue.overlap_wait = threads == 2;
         scene(&mut c, w as i32, h as i32);
-        let pending = c.derived.queue.pixels;
+        // Recorded since the last flush: still queued, or handed to a helper (overlap.rs).
+        let q = &c.derived.queue;
+        let (pending, batches) = (q.pixels + q.dispatched_pixels, q.dispatched);
         assert_eq!(pending == 0, threads == 0, "spans are deferred exactly when threads > 0");
         let row_length = w as usize + 3;
         let mut client = vec![0xAAu8; row_length * 4 * h as usize];
         c.export_color(&mut client, ClientFormat::Rgba, row_length, false).unwrap();
         let fb = c.framebuffer();
-        (fb.color.clone(), fb.depth.clone(), fb.stencil.clone(), client, pending)
+        (fb.color.clone(), fb.depth.clone(), fb.stencil.clone(), client, pending, batches)
     }
 
     #[test]
@@ -555,14 +676,69 @@ mod tests {
             fb.export(&mut direct, ClientFormat::Rgba, w as usize + 3, false).unwrap();
             assert_eq!(want.3, direct);
             for threads in [1, 2, 3] {
+                #[cfg(target_arch = "x86_64")]
+                let before = crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed);
                 let got = render(threads, w, h);
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512bw") && std::arch::is_x86_feature_detected!("avx512vl") && std::env::var_os("GLEMU_NO_AVX512").is_none() {
+                    assert!(crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");
+                }
                 assert!(got.4 >= PARALLEL_MIN_PIXELS, "the scene must be large enough to use threads ({})", got.4);
+                // Two or more threads render batches in the background while recording
+                // goes on.
+                let batches = match threads {
+                    1 => 0,
+                    2 => 2,
+                    _ => 1,
+                };
+                assert!(if batches == 0 { got.5 == 0 } else { got.5 >= batches }, "{} background batches with {threads} threads", got.5);
                 assert!(got.0 == want.0, "colour differs with {threads} threads at {w}×{h}");
                 assert!(got.1 == want.1, "depth differs with {threads} threads at {w}×{h}");
                 assert!(got.2 == want.2, "stencil differs with {threads} threads at {w}×{h}");
                 assert!(got.3 == want.3, "client copy differs with {threads} threads at {w}×{h}");
             }
         }
+    }
+
+    /// Compact planes come back as the very struct recorded, in any order of loads (each
+    /// load clears what the previous, longer one left).
+    #[test]
+    fn compact_planes_round_trip() {
+        let bits = |p: &Planes| {
+            let f = |q: &Plane| [q.a.to_bits(), q.b.to_bits(), q.c.to_bits()];
+            (f(&p.z), f(&p.inv_w), p.var.iter().map(f).collect::<Vec<_>>(), p.n_var, p.front_facing)
+        };
+        let mut r = Rng(0x9e37_79b9);
+        let mut rec = Recorded::default();
+        let mut all = Vec::new();
+        for i in 0..200 {
+            let mut p = Planes { n_var: i % 29, front_facing: i % 3 == 0, ..Planes::default() };
+            p.z = Plane { a: r.f(-1.0, 1.0), b: r.f(-1.0, 1.0), c: r.f(0.0, 1.0) };
+            p.inv_w = Plane { a: 0.0, b: r.f(0.0, 2.0), c: 1.0 };
+            let last = (r.f(0.0, 28.99)) as usize;
+            for (k, v) in p.var.iter_mut().enumerate().take(last) {
+                *v = match k % 4 {
+                    0 => Plane::default(),
+                    1 => Plane { a: -0.0, b: 0.0, c: 0.0 },
+                    _ => Plane { a: r.f(-9.0, 9.0), b: r.f(-9.0, 9.0), c: r.f(-9.0, 9.0) },
+                };
+            }
+            rec.push_prim(&p, 0);
+            all.push(p);
+        }
+        let mut out = Planes::default();
+        let mut loaded = MAX_VARYINGS;
+        let mut order: Vec<usize> = (0..all.len()).collect();
+        order.extend((0..all.len()).rev().step_by(3));
+        for i in order {
+            rec.load_planes(i, &mut out, &mut loaded);
+            assert_eq!(bits(&out), bits(&all[i]), "primitive {i}");
+        }
+        // Only up to the last varying with a nonzero bit is stored.
+        let nonzero = |q: &Plane| q.a.to_bits() != 0 || q.b.to_bits() != 0 || q.c.to_bits() != 0;
+        let want: usize = all.iter().map(|p| 2 + (0..MAX_VARYINGS).filter(|&k| nonzero(&p.var[k])).max().map_or(0, |k| k + 1)).sum();
+        assert_eq!(rec.planes.len(), want);
+        assert!(want < all.len() * (2 + MAX_VARYINGS) * 2 / 3);
     }
 
     #[test]

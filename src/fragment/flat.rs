@@ -54,6 +54,7 @@ struct WCorners {
 
 /// Over the bounding rectangle, not the triangle: W may reach 0 beyond the triangle when
 /// 1/w varies a lot, and such primitives are refused (they take the per-pixel path).
+#[inline(always)]
 fn w_corners(w: &Plane, corners: &[(f64, f64); 4], m: (f64, f64)) -> Option<WCorners> {
     let mut wc = WCorners { inv: [0.0; 4], e_w: err(w, m.0, m.1), w_min: f64::INFINITY };
     for (k, &(x, y)) in corners.iter().enumerate() {
@@ -89,6 +90,7 @@ fn ratio_range(p: &Plane, w: &WCorners, corners: &[(f64, f64); 4], m: (f64, f64)
 }
 
 /// `v` as f32, rounded down (`up` false) or up, so that the interval stays inside.
+#[inline(always)]
 fn to_f32(v: f64, up: bool) -> f32 {
     let f = v as f32;
     match (up, (f as f64) < v, (f as f64) > v) {
@@ -106,6 +108,32 @@ fn to_f32(v: f64, up: bool) -> f32 {
 /// channel as one [`ratio_range`] each, so the same intervals, without a branch per
 /// channel).
 pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: the CPU has AVX2 (checked once, `avx2`).
+        return unsafe { constant_color_avx2(p, bounds, spec) };
+    }
+    constant_color_body(p, bounds, spec)
+}
+
+/// Whether the AVX2 build of the proof may run.
+#[cfg(target_arch = "x86_64")]
+fn avx2() -> bool {
+    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVX2.get_or_init(|| std::arch::is_x86_feature_detected!("avx2"))
+}
+
+/// [`constant_color`] compiled for AVX2: the four channels' f64 arithmetic in one register.
+/// The same IEEE operations (Rust never contracts them into fused multiply-adds), so the
+/// same decisions.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn constant_color_avx2(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
+    constant_color_body(p, bounds, spec)
+}
+
+#[inline(always)]
+fn constant_color_body(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
     let (x0, y0, x1, y1) = bounds;
     let (xa, xb) = (x0 as f64 + 0.5, x1 as f64 + 0.5);
     let (ya, yb) = (y0 as f64 + 0.5, y1 as f64 + 0.5);
@@ -132,13 +160,19 @@ pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: boo
             hi[i] = hi[i] + shi[i] + 2.0 * U * m;
         }
     }
-    let a: [u8; 4] = std::array::from_fn(|i| unorm8(to_f32(lo[i], false)));
-    let b: [u8; 4] = std::array::from_fn(|i| unorm8(to_f32(hi[i], true)));
-    (a == b).then(|| pack_rgba(a))
+    let mut a = [0u8; 4];
+    for i in 0..4 {
+        let (l, h) = (unorm8(to_f32(lo[i], false)), unorm8(to_f32(hi[i], true)));
+        if l != h {
+            return None;
+        }
+        a[i] = l;
+    }
+    Some(pack_rgba(a))
 }
 
 /// [`ratio_range`] of four planes at once: (lo, hi, finite) per plane.
-#[inline]
+#[inline(always)]
 fn ratio_ranges(p: &[Plane], w: &WCorners, corners: &[(f64, f64); 4], m: (f64, f64)) -> ([f64; 4], [f64; 4], [bool; 4]) {
     let pa: [f64; 4] = std::array::from_fn(|i| p[i].a as f64);
     let pb: [f64; 4] = std::array::from_fn(|i| p[i].b as f64);

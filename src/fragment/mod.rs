@@ -41,6 +41,12 @@ pub mod convert;
 pub mod deferred;
 pub mod fog;
 mod flat;
+#[cfg(target_arch = "x86_64")]
+mod flat_simd;
+#[cfg(target_arch = "x86_64")]
+mod depth_simd;
+#[cfg(target_arch = "x86_64")]
+mod write_simd;
 mod general;
 mod stages;
 pub mod stencil;
@@ -265,6 +271,16 @@ impl FragmentPath {
         match &self.imp {
             Impl::Staged(s) => s.run(&self.k, planes, view, chunk, off, y, x0, x1),
             Impl::General => general::span(&self.k, planes, view, off, y, x0, x1),
+        }
+    }
+
+    /// The whole-triangle constant-colour path with this path's constants, if it has one:
+    /// for a triangle whose colour `flat_color` proved constant, the same pixels as its
+    /// spans through [`FragmentPath::span`].
+    pub(crate) fn flat_poly(&self) -> Option<(stages::FlatPolyFn, &Consts)> {
+        match &self.imp {
+            Impl::Staged(s) => s.flat_poly().map(|f| (f, &self.k)),
+            Impl::General => None,
         }
     }
 

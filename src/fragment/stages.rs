@@ -12,6 +12,8 @@ use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
 use super::fog::{self, FogK};
 use super::texturing::{self, TexScratch};
 use super::{eval, row_part, Consts, CHUNK};
+#[cfg(target_arch = "x86_64")]
+use super::flat_simd::fused_flat_avx512;
 use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat, FbView};
 use crate::raster::{var, Planes};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
@@ -96,8 +98,16 @@ impl Chunk {
     fn len(&self) -> usize {
         self.n.min(CHUNK)
     }
+    /// Eight flags per step (the byte-wise fold was a tenth of a short-span frame's
+    /// stage time).
     fn any_alive(&self) -> bool {
-        self.alive[..self.len()].iter().fold(false, |a, &b| a | b)
+        let a = &self.alive[..self.len()];
+        let mut words = a.chunks_exact(8);
+        let mut any = 0u64;
+        for w in &mut words {
+            any |= u64::from_ne_bytes(std::array::from_fn(|i| w[i] as u8));
+        }
+        any != 0 || words.remainder().iter().any(|&b| b)
     }
 }
 
@@ -106,7 +116,8 @@ const FOG_NONE: FogK = FogK { mode: FogMode::Exp, density: 0.0, end: 0.0, scale:
 type ShadeFn = fn(&Consts, &Planes, &Rows, &mut Chunk);
 type AlphaFn = fn(&Consts, &mut Chunk);
 /// (consts, planes, rows, chunk, depth row, stencil row, face: 0 front / 1 back)
-type ZsFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize);
+/// Returns whether any fragment of the chunk is still alive.
+type ZsFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
 type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
 
 /// Shades every pixel of the chunk, dead or alive (no branch per pixel, so the loop
@@ -131,19 +142,37 @@ fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &
 /// Shading with texturing (§3.8–3.10), one chunk at a time: the primary colour of every
 /// pixel, the texture units (`texturing::apply`), then the colour sum, the clamp and fog as
 /// in [`shade_pixel`]. Which of those run is decided once per chunk, not per pixel.
+/// Compiled twice: for the baseline and for AVX-512 ([`texturing::wide`]); the same float
+/// operations lane for lane (Rust never contracts a·b + c into an FMA), so the same bits.
 pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+    #[cfg(target_arch = "x86_64")]
+    if texturing::wide() {
+        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+            shade_tex_body(k, p, r, c)
+        }
+        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
+        return unsafe { avx512(k, p, r, c) };
+    }
+    shade_tex_body(k, p, r, c)
+}
+
+#[inline(always)]
+fn shade_tex_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     let n = c.len();
     let x0 = c.x0;
     let mut w = [0.0f32; CHUNK];
-    for (i, wi) in w.iter_mut().enumerate().take(n) {
+    // Whole blocks of 16 lanes (`texturing::lanes16`); lanes n.. are never read.
+    texturing::lanes16!(n, i, {
         let xc = (x0 + i as i32) as f32 + 0.5;
-        *wi = 1.0 / eval(&p.inv_w, xc, r.inv_w);
+        w[i] = 1.0 / eval(&p.inv_w, xc, r.inv_w);
         for ch in 0..4 {
-            c.rgba[ch][i] = eval(&p.var[var::COLOR + ch], xc, r.col[ch]) * *wi;
+            c.rgba[ch][i] = eval(&p.var[var::COLOR + ch], xc, r.col[ch]) * w[i];
         }
-    }
+    });
     if let Some(tk) = &k.tex {
-        texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex);
+        // w[i] = 1/(1/w) in lanes 0.. (whole blocks of 16), which `apply` may reuse.
+        texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex, Some(&w));
     }
     if k.color_sum {
         for i in 0..n {
@@ -154,9 +183,9 @@ pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
         }
     }
     for ch in c.rgba.iter_mut() {
-        for v in ch[..n].iter_mut() {
-            *v = super::convert::sat01(*v);
-        }
+        texturing::lanes16!(n, i, {
+            ch[i] = super::convert::sat01(ch[i]);
+        });
     }
     if let Some(fk) = &k.fog {
         for i in 0..n {
@@ -184,21 +213,23 @@ fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
 /// Branch-free: the stored value is rewritten with itself where the test fails.
 /// `ISA`: 0 baseline (SSE2), 1 AVX2, 2 AVX-512 — the same operations, so the same bits;
 /// `Stages::select` picks the widest the CPU has.
-fn depth<const F: u8, const WRITE: bool, const NARROW: bool, const ISA: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+fn depth<const F: u8, const WRITE: bool, const NARROW: bool, const ISA: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         #[target_feature(enable = "avx2")]
-        fn avx2<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+        fn avx2<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
             depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
         }
         #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-        fn avx512<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+        fn avx512<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
             depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
         }
         // SAFETY: the ISA > 0 instances are selected only after run-time detection
         // (`use_avx2`, `use_avx512`).
         match ISA {
             1 => return unsafe { avx2::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
+            // ≤ 24 bits: by hand, masked (`depth_simd.rs`).
+            2 if NARROW => return super::depth_simd::depth_avx512::<F, WRITE>(k, p, r, c, d),
             2 => return unsafe { avx512::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
             _ => {}
         }
@@ -207,7 +238,7 @@ fn depth<const F: u8, const WRITE: bool, const NARROW: bool, const ISA: u8>(k: &
 }
 
 #[inline(always)]
-fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], _s: &mut [u8], _face: usize) {
+fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], _s: &mut [u8], _face: usize) -> bool {
     let f = CompareFunc::from_u8(F);
     let max = k.depth.map_or(0.0, |d| d.max);
     let maxf = max as f32;
@@ -215,6 +246,7 @@ fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p:
     let x0 = c.x0;
     let d = &mut d[..n];
     let alive = &mut c.alive[..n];
+    let mut any = false;
     for i in 0..n {
         let xc = (x0 + i as i32) as f32 + 0.5;
         let zw = eval(&p.z, xc, r.z);
@@ -225,12 +257,19 @@ fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p:
             d[i] = if pass { z } else { old };
         }
         alive[i] = pass;
+        any |= pass;
     }
+    any
 }
 
 /// Stencil test, then the depth test if enabled, then the stencil update (§4.1.5–4.1.6).
 /// Runtime stencil state (the face is chosen per span): the stencil path is the general one.
-pub(crate) fn stencil_depth(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+pub(crate) fn stencil_depth(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
+    stencil_depth_body(k, p, r, c, d, s, face);
+    c.any_alive()
+}
+
+fn stencil_depth_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
     let Some(faces) = &k.stencil else { return };
     let sk = &faces[face];
     match k.depth {
@@ -353,7 +392,7 @@ fn fused_avx2<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
     unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
 }
 
-/// [`fused`] compiled for AVX-512 (F, BW, VL; see [`fused_flat_avx512`]).
+/// [`fused`] compiled for AVX-512 (F, BW, VL).
 #[cfg(target_arch = "x86_64")]
 fn fused_avx512<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
     #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
@@ -380,8 +419,7 @@ fn use_avx2(allow: bool) -> bool {
 
 #[inline(always)]
 fn fused_body<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    depth_body::<F, true, true>(k, p, r, c, d, &mut [], 0);
-    if !c.any_alive() {
+    if !depth_body::<F, true, true>(k, p, r, c, d, &mut [], 0) {
         return;
     }
     let q = k.quant;
@@ -397,6 +435,10 @@ fn fused_body<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
         row[i] = if alive[i] { v } else { old };
     }
 }
+
+/// (consts, depth plane, packed colour, edges, pixel bounds, band): a constant-colour
+/// triangle's spans in the band's rows, through the fused constant-colour path.
+pub(crate) type FlatPolyFn = fn(&Consts, &crate::raster::Plane, u32, &[crate::raster::edge::Edge; 3], (i32, i32, i32, i32), &mut FbView);
 
 /// (consts, planes, z row part, packed colour, chunk, depth row, colour row)
 type FusedFlatFn = fn(&Consts, &Planes, f32, u32, &mut Chunk, &mut [u32], &mut [u32]);
@@ -414,18 +456,6 @@ fn fused_flat_avx2<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
         fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
     }
     // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
-    unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
-}
-
-/// [`fused_flat`] compiled for AVX-512 (F, BW, VL): the loop's tail is handled with mask
-/// registers instead of AVX2's slow masked moves; the same IEEE operations, so the same bits.
-#[cfg(target_arch = "x86_64")]
-fn fused_flat_avx512<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-    fn inner<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-        fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
-    }
-    // SAFETY: selected only after `use_avx512` detected the features.
     unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
 }
 
@@ -469,7 +499,22 @@ fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
 
 /// The direct textured write ([`texturing::TexK::is_direct`]): where the depth / stencil
 /// stage let the fragment live, the texel is the colour (quantised to the buffer's format).
+/// Compiled for AVX-512 as well, as [`shade_tex`] (the same bits).
 fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
+    #[cfg(target_arch = "x86_64")]
+    if texturing::wide() {
+        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
+            write_direct_body(k, p, r, c, row)
+        }
+        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
+        return unsafe { avx512(k, p, r, c, row) };
+    }
+    write_direct_body(k, p, r, c, row)
+}
+
+#[inline(always)]
+fn write_direct_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
     let Some(tk) = &k.tex else { return };
     let mut t = [0u32; CHUNK];
     texturing::sample_direct(&tk.0, p, c.x0, r.y, c.len(), &mut c.tex, &mut t);
@@ -509,6 +554,8 @@ pub(crate) struct Stages {
     fused: Option<FusedFn>,
     /// With `fused`: its variant for primitives of constant colour (see [`fused_flat`]).
     fused_flat: Option<FusedFlatFn>,
+    /// With `fused_flat`: the same for a whole triangle at once (AVX-512 CPUs).
+    flat_poly: Option<FlatPolyFn>,
     early_z: bool,
     names: [&'static str; 4],
 }
@@ -592,6 +639,18 @@ impl Stages {
             (_, _, false) => write::<{ mode::GENERAL }, false>,
             (_, _, true) => write::<{ mode::GENERAL }, true>,
         };
+        // REPLACE by hand on AVX-512 (`write_simd.rs`): masked tails.
+        #[cfg(target_arch = "x86_64")]
+        let write: WriteFn = match (k.color_mask == 0, bmode, masked) {
+            (false, mode::REPLACE, m) if use_avx2(allow_avx2) && use_avx512(true) => {
+                if m {
+                    super::write_simd::write_replace_avx512::<true>
+                } else {
+                    super::write_simd::write_replace_avx512::<false>
+                }
+            }
+            _ => write,
+        };
         let textured = k.tex.is_some();
         let shade: ShadeFn = if textured { shade_tex } else { shade };
         let needs_color = k.color_mask != 0 || alpha.is_some();
@@ -632,7 +691,20 @@ impl Stages {
             names[0] = "texel-direct";
             names[3] = "write";
         }
-        Stages { direct, shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, early_z: alpha.is_none(), names }
+        #[cfg(target_arch = "x86_64")]
+        let flat_poly = match (fused_flat.is_some() && use_avx2(allow_avx2) && use_avx512(true), k.depth) {
+            (true, Some(d)) => super::flat_simd::flat_poly_fn(d.func, k.quant != ColorFormat::Rgba8.quantize()),
+            _ => None,
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let flat_poly = None;
+        Stages { direct, shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, flat_poly, early_z: alpha.is_none(), names }
+    }
+
+    /// The whole-triangle form of the constant-colour path, when there is one (see
+    /// `flat_simd::flat_poly_avx512`).
+    pub fn flat_poly(&self) -> Option<FlatPolyFn> {
+        self.flat_poly
     }
 
     /// Whether primitives of constant colour have their own path.
@@ -675,8 +747,7 @@ impl Stages {
             }
             if self.direct {
                 if let Some(zs) = self.zs {
-                    zs(k, p, &r, c, drow, srow, face);
-                    if !c.any_alive() {
+                    if !zs(k, p, &r, c, drow, srow, face) {
                         continue;
                     }
                 }
@@ -685,8 +756,7 @@ impl Stages {
             }
             if self.early_z {
                 if let Some(zs) = self.zs {
-                    zs(k, p, &r, c, drow, srow, face);
-                    if !c.any_alive() {
+                    if !zs(k, p, &r, c, drow, srow, face) {
                         continue;
                     }
                 }
@@ -701,7 +771,7 @@ impl Stages {
                     a(k, c);
                 }
                 if let Some(zs) = self.zs {
-                    zs(k, p, &r, c, drow, srow, face);
+                    let _ = zs(k, p, &r, c, drow, srow, face);
                 }
             }
             (self.write)(k, c, &mut fb.color[o..o + n]);

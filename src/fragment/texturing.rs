@@ -225,9 +225,59 @@ static IOTA: [f32; CHUNK] = {
     a
 };
 
+/// `lanes16!(n, i, { … })`: the body for i in 0..n rounded up to whole blocks of 16 lanes
+/// (≤ CHUNK; lanes n.. compute values nobody reads). Each block is straight-line code of
+/// sixteen lanes — one AVX-512 register, four SSE ones — with no scalar remainder (a
+/// small triangle's span is often shorter than an unrolled vector loop, which left it all to
+/// the remainder); the early exit keeps the block loop itself from being vectorised (with
+/// gathers, across blocks).
+macro_rules! lanes16 {
+    ($n:expr, $i:ident, $body:block) => {
+        for b in 0..CHUNK / 16 {
+            if 16 * b >= $n {
+                break;
+            }
+            #[allow(clippy::needless_range_loop)]
+            for $i in 16 * b..16 * b + 16 $body
+        }
+    };
+}
+pub(crate) use lanes16;
+
+/// Whether the fragment stage's textured paths run their AVX-512 instances (`shade_tex`
+/// and `write_direct` in stages.rs, which inline everything here): the CPU has AVX-512
+/// F/BW/VL and AVX2 and GLEMU_NO_AVX512 is unset. Checked once, then one relaxed load.
+pub(crate) fn wide() -> bool {
+    use std::sync::atomic::{AtomicU8, Ordering};
+    static WIDE: AtomicU8 = AtomicU8::new(0);
+    match WIDE.load(Ordering::Relaxed) {
+        1 => false,
+        2 => true,
+        _ => {
+            #[cfg(target_arch = "x86_64")]
+            let yes = std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512bw")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+                && std::arch::is_x86_feature_detected!("avx2")
+                && std::env::var_os("GLEMU_NO_AVX512").is_none();
+            #[cfg(not(target_arch = "x86_64"))]
+            let yes = false;
+            WIDE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
+            yes
+        }
+    }
+}
+
 /// Fill `c` with unit `u`'s coordinates for pixels x0 .. x0 + n of row y (and their
 /// derivatives when the sampler needs them).
-fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoords) {
+#[inline(always)]
+///
+/// `inv_w`: the chunk's 1/(1/w) per pixel as the shading computed it (`shade_tex`, lanes in
+/// whole blocks of 16), if any. When the unit's q/w plane is the 1/w plane bit for bit (q = 1
+/// at every vertex: the plane of q·(1/w) is that of 1/w) and the pixel centres are exact in
+/// both forms (|x0| < 2^22), 1/(q/w) is that value — the same division of the same operands
+/// — and is taken instead of dividing again.
+fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoords, inv_w: Option<&[f32; CHUNK]>) {
     let base = var::TEX + 4 * u.unit;
     let cube = u.target == Target::Cube;
     let yc = y as f32 + 0.5;
@@ -236,30 +286,38 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
     let [ps, pt, pr, pq] = [&p.var[base], &p.var[base + 1], &p.var[base + 2], &p.var[base + 3]];
     let (rs, rt, rq) = (ps.b * yc + ps.c, pt.b * yc + pt.c, pq.b * yc + pq.c);
     let xf = x0 as f32 + 0.5;
+    // Whole blocks of 16 (`lanes16`): lanes n.. get the planes' values there, which the
+    // samplers read only as ignored SIMD lanes.
     if cube {
         let rr = pr.b * yc + pr.c;
-        for i in 0..n {
+        lanes16!(n, i, {
             let x = xf + IOTA[i];
             c.s[i] = ps.a * x + rs;
             c.t[i] = pt.a * x + rt;
             c.r[i] = pr.a * x + rr;
-        }
+        });
     } else if pq.a == 0.0 && pq.b == 0.0 {
         // q/w constant over the primitive (no perspective, q = 1: most 2D drawing): one
         // reciprocal for the row. 1D and 2D sampling never read r.
         let iq = 1.0 / rq;
-        for i in 0..n {
+        lanes16!(n, i, {
             let x = xf + IOTA[i];
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;
-        }
+        });
+    } else if let Some(w) = inv_w.filter(|_| same_bits(pq, &p.inv_w) && x0.unsigned_abs() < 1 << 22) {
+        lanes16!(n, i, {
+            let x = xf + IOTA[i];
+            c.s[i] = (ps.a * x + rs) * w[i];
+            c.t[i] = (pt.a * x + rt) * w[i];
+        });
     } else {
-        for i in 0..n {
+        lanes16!(n, i, {
             let x = xf + IOTA[i];
             let iq = 1.0 / (pq.a * x + rq);
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;
-        }
+        });
     }
     if !u.sampler.needs_derivatives() {
         return;
@@ -277,6 +335,11 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
             c.dy[k][i] = v01[k] - v00[k];
         }
     }
+}
+
+/// Whether two planes have the same coefficients bit for bit (== would equate ±0).
+fn same_bits(a: &crate::raster::Plane, b: &crate::raster::Plane) -> bool {
+    [a.a, a.b, a.c].map(f32::to_bits) == [b.a, b.b, b.c].map(f32::to_bits)
 }
 
 #[inline(always)]
@@ -298,9 +361,10 @@ impl TexK {
 
 /// The direct path's texels ([`TexK::is_direct`]): unit 0's samples of fragments
 /// x0 .. x0 + n of row y into `out`.
+#[inline(always)]
 pub(crate) fn sample_direct(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, s: &mut TexScratch, out: &mut [u32; CHUNK]) {
     let u = &k.units[0];
-    fill_coords(u, p, x0, y, n, &mut s.coords);
+    fill_coords(u, p, x0, y, n, &mut s.coords, None);
     u.sampler.sample(&s.coords, n, u.bias, out);
 }
 
@@ -314,6 +378,7 @@ struct Inputs<'a> {
 }
 
 /// Argument `j` of combiner half `h` (RGB: channels 0..3, alpha: channel 3) into `out`.
+#[inline(always)]
 fn fetch_arg(h: &Combiner, j: usize, rgb: bool, inp: &Inputs, prev: &[[f32; CHUNK]; 4], n: usize, out: &mut [[f32; CHUNK]; 4]) {
     let chans = if rgb { 0..3 } else { 3..4 };
     let op = h.operand[j];
@@ -351,6 +416,7 @@ fn fetch_arg(h: &Combiner, j: usize, rgb: bool, inp: &Inputs, prev: &[[f32; CHUN
 /// The arguments are all fetched before anything is written, so an RGB half may read the
 /// previous alpha; run the RGB half first: the alpha half reads only channel 3, which the RGB
 /// half leaves alone (except DOT3_RGBA, after which there is no alpha half).
+#[inline(always)]
 fn combine_half(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK]; 4], args: &mut [[[f32; CHUNK]; 4]; 3], n: usize) {
     let n = n.min(CHUNK);
     if combine_common(h, rgb, inp, prev, n) {
@@ -397,23 +463,25 @@ fn combine_half(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK];
 /// REPLACE(texture) and MODULATE(previous, texture) with plain operands — the classic
 /// REPLACE and MODULATE — computed in place without argument arrays: the same operations on
 /// the same values as the general code, so the same bits. False if `h` is not one of them.
+#[inline(always)]
 fn combine_common(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK]; 4], n: usize) -> bool {
     let plain = if rgb { Operand::Color } else { Operand::Alpha };
     let chans = if rgb { 0..3 } else { 3..4 };
-    let t = &inp.texels[inp.ui][..n];
+    let t = &inp.texels[inp.ui];
     let sc = h.scale;
+    // Whole blocks of 16 (`lanes16`); lanes n.. are never read.
     match (h.op, h.src[0], h.src[1]) {
         (Op::Replace, Src::Texture, _) if h.operand[0] == plain => {
             for ch in chans {
-                let o = &mut prev[ch][..n];
-                (0..n).for_each(|i| o[i] = (unorm(t[i], ch) * sc).clamp(0.0, 1.0));
+                let o = &mut prev[ch];
+                lanes16!(n, i, { o[i] = (unorm(t[i], ch) * sc).clamp(0.0, 1.0) });
             }
             true
         }
         (Op::Modulate, Src::Previous, Src::Texture) if h.operand[0] == plain && h.operand[1] == plain => {
             for ch in chans {
-                let o = &mut prev[ch][..n];
-                (0..n).for_each(|i| o[i] = (o[i] * unorm(t[i], ch) * sc).clamp(0.0, 1.0));
+                let o = &mut prev[ch];
+                lanes16!(n, i, { o[i] = (o[i] * unorm(t[i], ch) * sc).clamp(0.0, 1.0) });
             }
             true
         }
@@ -422,6 +490,7 @@ fn combine_common(h: &Combiner, rgb: bool, inp: &Inputs, prev: &mut [[f32; CHUNK
 }
 
 /// One unit's environment on `rgba` (both halves, RGB first).
+#[inline(always)]
 fn combine_unit(env: &CombineK, inp: &Inputs, rgba: &mut [[f32; CHUNK]; 4], args: &mut [[[f32; CHUNK]; 4]; 3], n: usize) {
     combine_half(&env.rgb, true, inp, rgba, args, n);
     if env.rgb.op != Op::Dot3Rgba {
@@ -431,12 +500,15 @@ fn combine_unit(env: &CombineK, inp: &Inputs, rgba: &mut [[f32; CHUNK]; 4], args
 
 /// Texture fragments x0 .. x0 + n of row y whose interpolated primary colours are in `rgba`,
 /// leaving the colour after the last enabled unit's environment there.
-pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut [[f32; CHUNK]; 4], s: &mut TexScratch) {
+#[inline(always)]
+/// `inv_w`: see [`fill_coords`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut [[f32; CHUNK]; 4], s: &mut TexScratch, inv_w: Option<&[f32; CHUNK]>) {
     if k.needs_primary {
         s.primary = *rgba;
     }
     for (ui, u) in k.units.iter().enumerate() {
-        fill_coords(u, p, x0, y, n, &mut s.coords);
+        fill_coords(u, p, x0, y, n, &mut s.coords, inv_w);
         u.sampler.sample(&s.coords, n, u.bias, &mut s.texels[ui]);
     }
     for (ui, u) in k.units.iter().enumerate() {

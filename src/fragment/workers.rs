@@ -9,6 +9,10 @@
 //! handed over; that is sound because `run` does not return, or unwind, before every helper
 //! has reported that it finished with the closure (the wait is in a guard's `Drop`, and no
 //! step of it can panic).
+//!
+//! [`spawn`] gives an owned task to one helper and returns at once (the deferred queue's
+//! background batches, `deferred/overlap.rs`); the [`Detached`] handle keeps the task alive
+//! and waits for the helper (in `wait`, or when dropped) before it lets go of it.
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
@@ -142,6 +146,53 @@ pub fn run(extra: usize, f: &(dyn Fn() + Sync)) {
     }
 }
 
+/// A task running on one helper thread, started by [`spawn`]. The helper is waited for
+/// (and goes back to the pool) by [`Detached::wait`] or when the handle is dropped.
+pub struct Detached {
+    helper: Option<Helper>,
+    /// The task, alive until the helper has finished with it (see `finish`).
+    _task: Arc<dyn Fn() + Send + Sync>,
+}
+
+/// Run `f` once on a helper thread and return without waiting; None (and `f` not run)
+/// when no thread can be started.
+pub fn spawn(f: Arc<dyn Fn() + Send + Sync>) -> Option<Detached> {
+    let parked = IDLE.lock().unwrap_or_else(|e| e.into_inner()).pop();
+    let helper = parked.or_else(Helper::spawn)?;
+    let p: *const (dyn Fn() + Send + Sync) = Arc::as_ptr(&f);
+    // SAFETY (lifetime erasure): the `Detached` below owns an `Arc` of the task and waits
+    // for the helper before dropping it (`finish`, also run by `Drop`).
+    let task = Task(unsafe { std::mem::transmute::<*const (dyn Fn() + Send + Sync + '_), *const (dyn Fn() + Sync + 'static)>(p) });
+    helper.start(task);
+    Some(Detached { helper: Some(helper), _task: f })
+}
+
+impl Detached {
+    /// Wait for the task; whether it panicked.
+    pub fn wait(mut self) -> bool {
+        self.finish()
+    }
+
+    /// Whether the task has returned (then `wait` does not block).
+    pub fn is_finished(&self) -> bool {
+        self.helper.as_ref().is_none_or(|h| lock(&h.shared.0).done.is_some())
+    }
+
+    fn finish(&mut self) -> bool {
+        let Some(h) = self.helper.take() else { return false };
+        let panicked = h.wait();
+        IDLE.lock().unwrap_or_else(|e| e.into_inner()).push(h);
+        panicked
+    }
+}
+
+impl Drop for Detached {
+    fn drop(&mut self) {
+        // Before the fields (the task) are dropped.
+        self.finish();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -159,6 +210,31 @@ mod tests {
         }
         // Helpers went back to the pool (other tests may hold some at the same time).
         assert!(!IDLE.lock().unwrap().is_empty());
+    }
+
+    #[test]
+    fn a_spawned_task_runs_once_and_its_panic_is_reported() {
+        let n = Arc::new(AtomicUsize::new(0));
+        let m = n.clone();
+        let d = spawn(Arc::new(move || {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+            m.fetch_add(1, Ordering::SeqCst);
+        }))
+        .expect("a helper thread");
+        assert!(!d.is_finished(), "still sleeping");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        assert!(d.is_finished(), "returned");
+        assert!(!d.wait(), "no panic");
+        assert_eq!(n.load(Ordering::SeqCst), 1, "ran once, finished before wait returned");
+        let d = spawn(Arc::new(|| panic!("boom"))).expect("a helper thread");
+        assert!(d.wait(), "the panic is reported");
+        // Dropping the handle waits too.
+        let k = n.clone();
+        drop(spawn(Arc::new(move || {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+            k.fetch_add(1, Ordering::SeqCst);
+        })));
+        assert_eq!(n.load(Ordering::SeqCst), 2);
     }
 
     #[test]

@@ -167,18 +167,25 @@ fn ceil_div(a: i64, b: i64) -> i64 {
 }
 
 /// One edge's bound on the runs of successive rows (see the module note).
-#[derive(Clone, Copy, Default)]
+///
+/// The row loop is branch-free: which side an edge bounds is fixed per triangle but not
+/// predictable from one small triangle to the next, and the carry of the stepped remainder
+/// is data-dependent, so both are selects (`cmov`) rather than jumps.
+#[derive(Clone, Copy)]
 struct Walk {
-    /// 1: bounds the run from above (x ≤ q); −1: from below (x ≥ q + 1); 0: horizontal,
-    /// the whole row is inside while k > 0.
-    side: i8,
-    /// ⌊n/d⌋ and n mod d for this row (or k, for a horizontal edge, in `q`).
+    /// ⌊n/d⌋ for this row, or k for a horizontal edge.
     q: i64,
+    /// n mod d for this row (0 for a horizontal edge).
     r: i64,
-    /// Per row: n changes by Δn = qs·d + rs (0 ≤ rs < d).
+    /// Per row: n changes by Δn = qs·d + rs (0 ≤ rs < d); a horizontal edge's k by qs.
     qs: i64,
     rs: i64,
+    /// The divisor; i64::MAX for a horizontal edge, so that its remainder never carries.
     d: i64,
+    /// Bounds the run from above: x ≤ q.
+    upper: bool,
+    /// Bounds it from below: x ≥ q + 1.
+    lower: bool,
 }
 
 impl Walk {
@@ -189,29 +196,30 @@ impl Walk {
         let dk = -e.dcdy * ONE;
         let d = e.dcdx * ONE;
         // d > 0: k − d·px > 0 ⇔ px ≤ ⌊(k − 1)/d⌋; d < 0: k + |d|·px > 0 ⇔ px ≥ ⌊−k/|d|⌋ + 1.
-        let (side, n, dn, d) = match d.signum() {
-            0 => return Walk { side: 0, q: k, qs: dk, ..Walk::default() },
-            1 => (1, k - 1, dk, d),
-            _ => (-1, -k, -dk, -d),
+        let (upper, n, dn, d) = match d.signum() {
+            // Horizontal: the whole row is inside while k > 0.
+            0 => return Walk { q: k, r: 0, qs: dk, rs: 0, d: i64::MAX, upper: false, lower: false },
+            1 => (true, k - 1, dk, d),
+            _ => (false, -k, -dk, -d),
         };
-        Walk { side, q: n.div_euclid(d), r: n.rem_euclid(d), qs: dn.div_euclid(d), rs: dn.rem_euclid(d), d }
+        Walk { q: n.div_euclid(d), r: n.rem_euclid(d), qs: dn.div_euclid(d), rs: dn.rem_euclid(d), d, upper, lower: !upper }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step(&mut self) {
-        self.q += self.qs;
-        if self.side != 0 {
-            self.r += self.rs;
-            if self.r >= self.d {
-                self.r -= self.d;
-                self.q += 1;
-            }
-        }
+        // r + rs < 2d: at most one carry.
+        let r = self.r + self.rs;
+        let carry = r >= self.d;
+        self.r = if carry { r - self.d } else { r };
+        self.q += self.qs + carry as i64;
     }
 }
 
 /// Call `f(y, x0, x1)` (x1 exclusive) for the covered run of every row of GL pixels in
 /// `bounds` (inclusive, from [`pixel_bounds`]). Convex polygons have one run per row.
+/// Always inlined: `f` then inlines into the row loop, also in callers compiled for wider
+/// vector units (`fragment::flat_simd`).
+#[inline(always)]
 pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), f: impl FnMut(i32, i32, i32)) {
     let (_, by0, _, by1) = bounds;
     if by0 > by1 {
@@ -225,21 +233,16 @@ pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), f: impl FnMut
 }
 
 /// The rows of `bounds` bounded by `N` edge walks (a fixed `N` keeps them in registers).
-#[inline]
+#[inline(always)]
 fn walk_rows<const N: usize>(mut walks: [Walk; N], bounds: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
     let (bx0, by0, bx1, by1) = bounds;
     for py in by0..=by1 {
         let (mut lo, mut hi) = (bx0 as i64, bx1 as i64);
         for w in &walks {
-            match w.side {
-                1 => hi = hi.min(w.q),
-                -1 => lo = lo.max(w.q + 1),
-                _ => {
-                    if w.q <= 0 {
-                        hi = lo - 1;
-                    }
-                }
-            }
+            let horizontal_out = !(w.upper | w.lower) & (w.q <= 0);
+            hi = if w.upper { hi.min(w.q) } else { hi };
+            lo = if w.lower { lo.max(w.q + 1) } else { lo };
+            hi = if horizontal_out { i64::MIN } else { hi };
         }
         if lo <= hi {
             f(py, lo as i32, hi as i32 + 1);

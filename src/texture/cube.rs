@@ -210,6 +210,14 @@ mod tests {
 /// its major component is < 0), the same products and the same NaN rule, hence the same
 /// faces and coordinates bit for bit (tested against `project`).
 pub fn project_chunk(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [f32], t: &mut [f32]) {
+    project_chunk_body(x, y, z, face, s, t)
+}
+
+/// [`project_chunk`] inlined into its caller, so that a caller compiled for AVX2 or
+/// AVX-512 (the cube kernels' `#[target_feature]` instances) vectorises it at that width:
+/// the same operations lane for lane (Rust never fuses a·b + c), so the same bits.
+#[inline(always)]
+pub(crate) fn project_chunk_body(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [f32], t: &mut [f32]) {
     let n = x.len().min(y.len()).min(z.len()).min(face.len()).min(s.len()).min(t.len());
     for i in 0..n {
         let (rx, ry, rz) = (x[i], y[i], z[i]);

@@ -210,3 +210,126 @@ fn cube_lambda_matches_llvmpipe_probe() {
         assert_eq!(got, WANT, "|ma| = {ma}");
     }
 }
+
+/// The cube kernel's AVX2 and AVX-512 instances (wider projection; compress / expand face
+/// batches) give the baseline instance's bits, and without λ each fragment is the scalar
+/// per-fragment filter on `cube::project`'s face: random directions over several faces,
+/// special components (±0, ties, NaN, ±Inf), partial chunks with stale lanes past n,
+/// seamless or not, with and without mipmaps, REPEAT or CLAMP_TO_EDGE, sizes 1 to 16 and
+/// one NPOT size. Without mipmaps and seamless filtering the AVX-512 instance samples all
+/// faces in one pass (`Inner::joint`): the test requires that it was chosen there.
+#[test]
+fn cube_kernel_instances_match_baseline_and_per_fragment() {
+    use super::cube_kernel::{k_cube, ISA_AVX2, ISA_AVX512, ISA_BASE};
+    let mut seed = 0x2545_F491_4F6C_DD1Du64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let unit = |r: u64| (r >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0;
+    let special = [0.0f32, -0.0, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e-30];
+    let avx2 = std::arch::is_x86_feature_detected!("avx2");
+    // As the kernel selection: AVX-512 unless GLEMU_NO_AVX512.
+    let avx512 = avx2 && super::simd512::have_avx512() && std::arch::is_x86_feature_detected!("avx512vl");
+    let (mut compared, mut joint_cases) = (0usize, 0usize);
+    for case in 0..240 {
+        let size = [1u32, 2, 3, 4, 8, 16][case % 6];
+        let (seamless, mip) = (case / 6 % 2 == 1, case / 12 % 2 == 1);
+        let repeat = case / 24 % 2 == 1;
+        let pot = size.is_power_of_two();
+        let chain = |rnd: &mut dyn FnMut() -> u64| {
+            let mut v = vec![];
+            let mut k = size;
+            loop {
+                v.push(level(k, k, 0, (0..k * k).map(|_| rnd() as u32).collect()));
+                if k == 1 || !mip {
+                    break v;
+                }
+                k /= 2;
+            }
+        };
+        let faces: Vec<Vec<LevelRef>> = (0..6).map(|_| chain(&mut rnd)).collect();
+        let wrap = if repeat { Wrap::Repeat } else { Wrap::ClampToEdge };
+        let min = if mip { Filter::LinearMipmapLinear } else { Filter::Linear };
+        let sm = Sampler::new(Target::Cube, &params(min, Filter::Linear, wrap), faces, seamless);
+        let k = sm.inner();
+        if avx512 && !mip && !seamless {
+            assert!(k.joint.is_some(), "size {size} repeat {repeat}");
+            joint_cases += 1;
+        }
+        let mut c = TexCoords::default();
+        for round in 0..20 {
+            let n = 1 + (rnd() % CHUNK as u64) as usize;
+            // Lanes past n keep stale values (as the fragment stage leaves them).
+            for i in 0..CHUNK {
+                let r = rnd();
+                let mut comp = |sh: u32| if (r >> sh) & 15 == 0 { special[((r >> (sh + 4)) % 10) as usize] } else { unit(rnd()) };
+                (c.s[i], c.t[i], c.r[i]) = (comp(0), comp(8), comp(16));
+                if round % 4 == 0 {
+                    // Clustered: one or two faces per chunk.
+                    (c.s[i], c.t[i], c.r[i]) = (0.6 + 0.5 * unit(r), 0.3 * unit(r >> 3), 0.7 + 0.4 * unit(r >> 6));
+                }
+                for a in 0..3 {
+                    c.dx[a][i] = unit(rnd()) / size as f32;
+                    c.dy[a][i] = unit(rnd()) / size as f32;
+                }
+            }
+            // (isa, output) of every instance this CPU runs, for (repeat, seamless, mip).
+            macro_rules! run {
+                ($ws:ident, $seam:tt, $lod:tt) => {
+                    run!($ws, true, $seam, $lod)
+                };
+                ($ws:ident, $pot:tt, $seam:tt, $lod:tt) => {{
+                    let mut outs = vec![];
+                    let mut go = |f: fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK])| {
+                        let mut o = [0u32; CHUNK];
+                        f(k, &c, n, 0.0, &mut o);
+                        outs.push(o);
+                    };
+                    go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_BASE>);
+                    if avx2 {
+                        go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_AVX2>);
+                    }
+                    if avx512 {
+                        go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_AVX512>);
+                    }
+                    outs
+                }};
+            }
+            // Seamless filtering ignores the wrap modes (CLAMP_TO_EDGE instances).
+            let outs = match (repeat && !seamless, seamless, mip) {
+                (true, _, false) if pot => run!(REPEAT, false, false),
+                (true, _, true) if pot => run!(REPEAT, false, true),
+                (true, _, false) => run!(REPEAT, false, false, false),
+                (true, _, true) => run!(REPEAT, false, false, true),
+                (false, false, false) => run!(EDGE, false, false),
+                (false, false, true) => run!(EDGE, false, true),
+                (false, true, false) => run!(EDGE, true, false),
+                (false, true, true) => run!(EDGE, true, true),
+            };
+            for (v, o) in outs.iter().enumerate().skip(1) {
+                assert_eq!(&o[..n], &outs[0][..n], "instance {v}: size {size} seamless {seamless} mip {mip} repeat {repeat}");
+                compared += n;
+            }
+            if !mip && !seamless {
+                for i in 0..n {
+                    let (f, s, t) = cube::project([c.s[i], c.t[i], c.r[i]]);
+                    let want = match (repeat, pot) {
+                        (true, true) => filtered::<REPEAT, REPEAT, true, true, false>(k, f, 0.0, s, t),
+                        (true, false) => filtered::<REPEAT, REPEAT, false, true, false>(k, f, 0.0, s, t),
+                        _ => filtered::<EDGE, EDGE, true, true, false>(k, f, 0.0, s, t),
+                    };
+                    assert_eq!(outs[0][i], want, "per fragment: size {size} repeat {repeat} r {:?}", [c.s[i], c.t[i], c.r[i]]);
+                }
+            }
+        }
+    }
+    if avx2 {
+        assert!(compared > 100_000, "{compared}");
+    }
+    if avx512 {
+        assert!(joint_cases > 20, "{joint_cases}");
+    }
+}

@@ -10,17 +10,24 @@
 //!   functions when every fragment takes the same path (all magnified, or all on the same
 //!   mip level(s)), else per fragment: magnify/minify, level(s), weight.
 //! - `k_cube`: project (s, t, r) to (face, s, t) (cube.rs), face-coordinate derivatives,
-//!   then per fragment as `k_lod`; `SEAM` selects seamless LINEAR fetches.
+//!   then per fragment as `k_lod`; `SEAM` selects seamless LINEAR fetches. Its body is
+//!   compiled three times (baseline, AVX2, AVX-512: the same float operations, so the same
+//!   bits) and the CPU's instance chosen; the AVX-512 one batches faces by compress/expand
+//!   and, for LINEAR without λ, samples a chunk on several faces in one pass (`joint`).
 //!
 //! Texels are filtered in 8.8 fixed point exactly as llvmpipe does (below), four channels
 //! at once in the 16-bit lanes of a u64 (SWAR: `spread`/`lerp`/`pack`). 2D LINEAR and
 //! NEAREST with REPEAT (power of two) or CLAMP_TO_EDGE and no border have SSE2/AVX2 level
-//! functions (sample_simd.rs; AVX2 chosen at run time), bit-identical to the scalar ones.
+//! functions (sample_simd.rs; AVX2 chosen at run time; LINEAR also AVX-512,
+//! sample_simd512.rs), bit-identical to the scalar ones.
 //!
-//! Throughput (one core, shared machine, `sample_bench.rs`): bilinear ≈ 270–300 M/s,
-//! NEAREST ≈ 700 M/s, LINEAR_MIPMAP_LINEAR minified ≈ 60–90 M/s, cube LINEAR ≈ 45 M/s.
+//! Throughput (one core, shared machine, `sample_bench.rs`, Zen 4 with AVX-512): bilinear
+//! ≈ 370–500 M/s (a sphere's varying t: ≈ 320–360), NEAREST ≈ 550 M/s, LINEAR_MIPMAP_LINEAR
+//! minified ≈ 75 M/s, cube LINEAR ≈ 300 M/s (a sphere's reflection vectors: ≈ 190).
 //!
-//! Files: sample_ref.rs (f64 reference), sample_tests.rs, sample_fuzz.rs, cube_tests.rs.
+//! Files: sample_kernels.rs (kernels, selection), sample_cube.rs (the cube kernel),
+//! sample_simd.rs / sample_simd512.rs (level functions), sample_ref.rs (f64 reference),
+//! sample_tests.rs, sample_fuzz.rs, cube_tests.rs, sample_bench.rs.
 //!
 //! ## Coordinates, and what NaN/Inf do
 //! Per axis (u = s·w, w = inner width): REPEAT and MIRRORED_REPEAT reduce s to [0, 1] in
@@ -173,11 +180,17 @@ pub(crate) struct Inner {
     /// fragment of a chunk takes the same level).
     near: LevelFn,
     lin: LevelFn,
+    /// Cube maps sampled with LINEAR on level 0 only (no λ, not seamless) on AVX-512 CPUs:
+    /// the bilinear of a chunk's fragments on several faces in one pass, and the faces'
+    /// element offsets it needs (`simd512::cube_offsets`; sample_kernels.rs).
+    joint: Option<(JointFn, [i64; 6])>,
 }
 
 type Kernel = fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK]);
 /// (level, border colour, coordinates, n, out)
 type LevelFn = fn(&Lvl, u32, &TexCoords, usize, &mut [u32; CHUNK]);
+/// (faces, their element offsets, each fragment's face, face coordinates, n, out)
+type JointFn = fn(&[Vec<Lvl>], &[i64; 6], &[u8; CHUNK], &TexCoords, usize, &mut [u32; CHUNK]);
 
 /// A complete texture ready to be sampled (built when state is validated).
 #[derive(Clone)]
@@ -222,6 +235,7 @@ impl Sampler {
         let needs = min.is_mipmap() || min != mag;
         let border0 = faces[0][0].b == 0;
         let (kernel, near, lin) = select_kernel(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0);
+        let joint = select_joint(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0, &faces);
         let inner = Inner {
             target,
             base,
@@ -236,6 +250,7 @@ impl Sampler {
             kernel,
             near,
             lin,
+            joint,
         };
         Sampler { inner: Arc::new(inner) }
     }
@@ -528,7 +543,10 @@ fn filtered<const WS: u8, const WT: u8, const POT: bool, const D2: bool, const S
 
 #[path = "sample_kernels.rs"]
 mod kernels;
-use kernels::{seamless_linear, select_kernel};
+#[path = "sample_cube.rs"]
+mod cube_kernel;
+use cube_kernel::seamless_linear;
+use kernels::{select_joint, select_kernel};
 
 #[cfg(target_arch = "x86_64")]
 #[path = "sample_simd.rs"]

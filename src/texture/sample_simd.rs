@@ -511,7 +511,24 @@ mod tests {
             seed
         };
         let special = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e30, -0.0, 0.0, 1.0, -1e-10, 8388609.0];
-        for (w, h, wrap) in [(1u32, 1u32, Wrap::Repeat), (4, 2, Wrap::Repeat), (16, 64, Wrap::Repeat), (5, 3, Wrap::Repeat), (7, 1, Wrap::Repeat), (1, 1, Wrap::ClampToEdge), (5, 3, Wrap::ClampToEdge), (64, 16, Wrap::ClampToEdge)] {
+        // 1- and 2-texel-wide levels: the AVX-512 pair gathers' right texel is the fixed-up
+        // one (REPEAT's wrap, CLAMP_TO_EDGE's i1 = i0) in half or all of the lanes.
+        let sizes = [
+            (1u32, 1u32, Wrap::Repeat),
+            (4, 2, Wrap::Repeat),
+            (16, 64, Wrap::Repeat),
+            (5, 3, Wrap::Repeat),
+            (7, 1, Wrap::Repeat),
+            (1, 8, Wrap::Repeat),
+            (2, 4, Wrap::Repeat),
+            (3, 5, Wrap::Repeat),
+            (1, 1, Wrap::ClampToEdge),
+            (5, 3, Wrap::ClampToEdge),
+            (64, 16, Wrap::ClampToEdge),
+            (1, 4, Wrap::ClampToEdge),
+            (2, 3, Wrap::ClampToEdge),
+        ];
+        for (w, h, wrap) in sizes {
             let pot = w.is_power_of_two() && h.is_power_of_two();
             let tex = level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
             let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
@@ -524,6 +541,12 @@ mod tests {
                     let f = |r: u64| ((r >> 40) as f32 / (1u64 << 24) as f32) * 6.0 - 3.0;
                     c.s[i] = if round % 10 == 0 { special[(r % 10) as usize] } else { f(r) };
                     c.t[i] = if round % 10 == 1 { special[(r >> 8) as usize % 10] } else { f(rnd()) };
+                    if round % 10 == 2 {
+                        // Around the last column and row (the storage's last texel; REPEAT's
+                        // wrap): u within a texel of w − ½.
+                        let near = |r: u64, n: u32| ((r >> 40) % 3) as f32 - ((r >> 20) % 1000) as f32 / (1000.0 * n as f32);
+                        (c.s[i], c.t[i]) = (near(r, w), near(r >> 3, h));
+                    }
                 }
                 let n = CHUNK - (round % 11);
                 let l0 = &inner.faces[0][0];

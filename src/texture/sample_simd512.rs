@@ -1,12 +1,17 @@
 //! AVX-512 (F + BW) bilinear for the same case as `simd::level_bilinear_avx2` (2D, LINEAR,
 //! border 0, REPEAT or CLAMP_TO_EDGE on both axes): sixteen fragments per step, the AVX2
-//! operations lane for lane (the same float ops, cvtps2dq round-half-even, the one-multiply
-//! lerp on 16-bit lanes, packs and unpacks per 128-bit lane as there), so the same bits
-//! (tests `simd_matches_scalar` and `window_path_matches_scalar` in sample_simd.rs run it
-//! against the scalar filter).
+//! kernel's coordinates lane for lane (the same float ops, cvtps2dq round-half-even) and
+//! its lerp in fewer operations (`lerp`: a + mulhrs(b − a, 128·w), an exact identity), so
+//! the same bits (tests `simd_matches_scalar` and `window_path_matches_scalar` in
+//! sample_simd.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
 //! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
-//! loads those texels once and permutes; otherwise four gathers. Chosen at run time when the
-//! CPU has AVX-512F/BW and GLEMU_NO_AVX512 is unset.
+//! loads those texels once and permutes; otherwise each row's texel pairs (i0, i0 + 1) come
+//! from two 64-bit gathers of eight — half the elements of 32-bit gathers, which is what
+//! costs on Zen 4 — with a masked 32-bit gather for the lanes whose right texel is not the
+//! next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
+//! plain gathers when a pair could reach past the storage. `cube_bilinear_avx512` does the
+//! same for a cube chunk's fragments on several faces in one pass. Chosen at run time when
+//! the CPU has AVX-512F/BW and GLEMU_NO_AVX512 is unset.
 
 use super::*;
 use std::arch::x86_64::*;
@@ -77,19 +82,37 @@ unsafe fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) 
     }
 }
 
+/// Per-pixel weights (0..=255 in 32-bit lanes) as [`lerp`] takes them on the channel
+/// halves of [`bilerp`]: 128·w in both 16-bit halves of the pixel's lane.
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn spread_w16(w: __m512i) -> (__m512i, __m512i) {
-    let p = _mm512_packs_epi32(w, w);
-    let p = _mm512_unpacklo_epi16(p, p);
-    (_mm512_unpacklo_epi32(p, p), _mm512_unpackhi_epi32(p, p))
+unsafe fn w128(w: __m512i) -> __m512i {
+    let w = _mm512_slli_epi32::<7>(w);
+    _mm512_or_si512(w, _mm512_slli_epi32::<16>(w))
 }
 
-/// The one-multiply lerp of `simd::lerp16x`, 32 lanes.
+/// Bilinear of sixteen pixels' four texels with weights from [`w128`]: the channels split
+/// by masks and shifts into R, B (even bytes) and G, A (odd bytes) on 16-bit lanes — the
+/// lerps are per channel, so the same values as unpacking bytes, without the shuffles that
+/// bound this loop on Zen 4 — lerped s first then t (llvmpipe's order), and joined again.
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn lerp(a: __m512i, b: __m512i, w: __m512i) -> __m512i {
-    let d = _mm512_mullo_epi16(_mm512_sub_epi16(b, a), w);
-    let r = _mm512_add_epi16(_mm512_add_epi16(_mm512_slli_epi16::<8>(a), d), _mm512_set1_epi16(128));
-    _mm512_srli_epi16::<8>(r)
+unsafe fn bilerp(t00: __m512i, t10: __m512i, t01: __m512i, t11: __m512i, ws: __m512i, wt: __m512i) -> __m512i {
+    let m = _mm512_set1_epi32(0x00FF_00FF);
+    let ev = |v: __m512i| _mm512_and_si512(v, m);
+    let od = |v: __m512i| _mm512_and_si512(_mm512_srli_epi32::<8>(v), m);
+    let re = lerp(lerp(ev(t00), ev(t10), ws), lerp(ev(t01), ev(t11), ws), wt);
+    let ro = lerp(lerp(od(t00), od(t10), ws), lerp(od(t01), od(t11), ws), wt);
+    // Every channel result is ≤ 255: the halves do not overlap.
+    _mm512_or_si512(re, _mm512_slli_epi32::<8>(ro))
+}
+
+/// The lerp of `simd::lerp16x`, (a·256 + (b − a)·w + 128) >> 8, 32 lanes, in three
+/// operations: a + mulhrs(b − a, 128·w) (`w128` = 128·w, from [`w128`]). Exact:
+/// a·256 is a multiple of 256, so the value is a + ⌊((b − a)·w + 128) / 256⌋, and vpmulhrsw
+/// gives ⌊(x·y + 2^14) / 2^15⌋ = ⌊((b − a)·w + 128) / 256⌋ for y = 128·w (the product fits
+/// its 32 bits; test `lerp_mulhrs_is_exact` checks every a, b, w).
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
+    _mm512_add_epi16(a, _mm512_mulhrs_epi16(_mm512_sub_epi16(b, a), w128))
 }
 
 /// The sixteen-column window of `simd::window8`: (first texel of each row, first column)
@@ -106,6 +129,19 @@ unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, len: usize) -> Op
     (ok(a0) && ok(a1)).then_some((a0 as usize, a1 as usize, lo))
 }
 
+/// Texels a and a + 1 for the sixteen indices `a` (each in [0, len − 2]) by two 64-bit
+/// gathers of eight pairs — half the elements of two 32-bit gathers, which is what costs on
+/// Zen 4 — split into (tex[a], tex[a + 1]) vectors by two permutes.
+#[target_feature(enable = "avx512f")]
+unsafe fn pairs(a: __m512i, base: *const i32) -> (__m512i, __m512i) {
+    let b = base as *const i64;
+    let g0 = _mm512_i32gather_epi64::<4>(_mm512_castsi512_si256(a), b);
+    let g1 = _mm512_i32gather_epi64::<4>(_mm512_extracti64x4_epi64::<1>(a), b);
+    let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+    (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+}
+
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
@@ -114,19 +150,20 @@ unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c:
     }
     let base = tex.as_ptr() as *const i32;
     let last = _mm512_set1_epi32(tex.len() as i32 - 1);
+    let pair_last = _mm512_set1_epi32(tex.len() as i32 - 2);
     let zero = _mm512_setzero_si512();
     let (stride, origin) = (_mm512_set1_epi32(l.stride as i32), _mm512_set1_epi32(l.origin as i32));
     let row_t = axis16::<REP, NPOT>(_mm512_set1_ps(c.t[0]), l.h, l.hf);
-    let row_w = spread_w16(row_t.2);
+    let row_w = w128(row_t.2);
     let mut q = 0;
     while q < n16 {
         let s = _mm512_loadu_ps(c.s[q..q + 16].as_ptr());
         let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
-        let ((j0, j1, _), (wtl, wth)) = if ONE_T {
+        let ((j0, j1, _), wt) = if ONE_T {
             (row_t, row_w)
         } else {
             let t = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
-            (t, spread_w16(t.2))
+            (t, w128(t.2))
         };
         let same = |v: __m512i| _mm512_cmpeq_epi32_mask(v, _mm512_permutexvar_epi32(zero, v)) == 0xFFFF;
         let window = if ONE_T || (same(j0) && same(j1)) {
@@ -156,15 +193,174 @@ unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c:
                 };
                 let r0 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j0, stride));
                 let r1 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j1, stride));
-                (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+                let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
+                // Pairs (i0, i0 + 1) need both texels inside the storage: a in [0, len − 2].
+                let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, pair_last);
+                if out_of(a0) | out_of(a1) == 0 {
+                    let (mut t00, mut t10) = pairs(a0, base);
+                    let (mut t01, mut t11) = pairs(a1, base);
+                    // Lanes whose right texel is not the next one (i0 = w − 1: REPEAT's wrap to
+                    // column 0, CLAMP_TO_EDGE's i1 = i0; a 1-texel-wide level): that texel by
+                    // a masked gather, clamped as `g` does.
+                    let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
+                    if fix != 0 {
+                        let idx = |r: __m512i| _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i1), zero), last);
+                        t10 = _mm512_mask_i32gather_epi32::<4>(t10, fix, idx(r0), base);
+                        t11 = _mm512_mask_i32gather_epi32::<4>(t11, fix, idx(r1), base);
+                    }
+                    let _ = (&mut t00, &mut t01);
+                    (t00, t10, t01, t11)
+                } else {
+                    (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+                }
             }
         };
-        let (wsl, wsh) = spread_w16(ws);
-        let lo = |v| _mm512_unpacklo_epi8(v, zero);
-        let hi = |v| _mm512_unpackhi_epi8(v, zero);
-        let rl = lerp(lerp(lo(t00), lo(t10), wsl), lerp(lo(t01), lo(t11), wsl), wtl);
-        let rh = lerp(lerp(hi(t00), hi(t10), wsh), lerp(hi(t01), hi(t11), wsh), wth);
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, _mm512_packus_epi16(rl, rh));
+        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, bilerp(t00, t10, t01, t11, w128(ws), wt));
         q += 16;
+    }
+}
+
+/// The faces of a cube map's level 0 as one texel space for [`cube_bilinear_avx512`]: face
+/// f's texel i is element `off[f] + i` counted from face 0's first texel (u32 elements, so
+/// 64-bit: the faces may lie in different heaps). Some when every face has the same layout
+/// (size, stride, origin, storage length).
+pub(super) fn cube_offsets(faces: &[Vec<Lvl>]) -> Option<[i64; 6]> {
+    let l0 = faces.first()?.first()?;
+    let len = l0.texels.texels.len();
+    if faces.len() != 6 || len == 0 || len > i32::MAX as usize {
+        return None;
+    }
+    let base = l0.texels.texels.as_ptr() as i64;
+    let mut off = [0i64; 6];
+    for (f, o) in faces.iter().zip(off.iter_mut()) {
+        let l = f.first()?;
+        if (l.w, l.h, l.stride, l.origin, l.texels.texels.len()) != (l0.w, l0.h, l0.stride, l0.origin, len) {
+            return None;
+        }
+        // Texels are u32 (4-byte aligned): the byte distance is a multiple of 4.
+        *o = (l.texels.texels.as_ptr() as i64).wrapping_sub(base) / 4;
+    }
+    Some(off)
+}
+
+/// Bilinear on cube face coordinates (s, t) with each fragment's own face (`face`), level 0
+/// of every face, sixteen fragments per step whatever their faces — instead of a batch per
+/// face, whose last blocks are partly empty. The same texels and weights as
+/// [`level_bilinear_avx512`] on each face: the same axis, lerp and pair gathers; the gathers
+/// take 64-bit element numbers, the face's offset (`cube_offsets`) plus the in-face index
+/// once that index is known to lie inside the face's storage (else the face's clamped
+/// index, as in `body`), so that each reads its own face's texels.
+pub(super) fn cube_bilinear_avx512<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let n16 = ((n + 15) & !15).min(CHUNK);
+    // SAFETY: chosen only after `have_avx512` (sample_kernels.rs); `off` comes from
+    // `cube_offsets` on these faces. Lanes n..n16 hold stale faces (0..5) and coordinates:
+    // every index is clamped into its face, and their results are never read.
+    unsafe { cube_body::<REP, NPOT>(faces, off, face, c, n16, out) }
+}
+
+/// 64-bit element numbers (two halves of eight) of in-face indices `a` on faces with
+/// element offsets `fo`.
+#[target_feature(enable = "avx512f")]
+unsafe fn wide(a: __m512i, fo: (__m512i, __m512i)) -> (__m512i, __m512i) {
+    (
+        _mm512_add_epi64(_mm512_cvtepi32_epi64(_mm512_castsi512_si256(a)), fo.0),
+        _mm512_add_epi64(_mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64::<1>(a)), fo.1),
+    )
+}
+
+/// [`pairs`] at 64-bit element numbers.
+#[target_feature(enable = "avx512f")]
+unsafe fn pairs_wide(ix: (__m512i, __m512i), base: *const i32) -> (__m512i, __m512i) {
+    let b = base as *const i64;
+    let (g0, g1) = (_mm512_i64gather_epi64::<4>(ix.0, b), _mm512_i64gather_epi64::<4>(ix.1, b));
+    let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+    (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+}
+
+/// Texels at 64-bit element numbers for the lanes of `mask`, `src`'s elsewhere.
+#[target_feature(enable = "avx512f")]
+unsafe fn gather_wide(src: __m512i, mask: u16, ix: (__m512i, __m512i), base: *const i32) -> __m512i {
+    let lo = _mm512_mask_i64gather_epi32::<4>(_mm512_castsi512_si256(src), mask as u8, ix.0, base);
+    let hi = _mm512_mask_i64gather_epi32::<4>(_mm512_extracti64x4_epi64::<1>(src), (mask >> 8) as u8, ix.1, base);
+    _mm512_inserti64x4::<1>(_mm512_castsi256_si512(lo), hi)
+}
+
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn cube_body<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
+    let l = &faces[0][0];
+    let tex: &[u32] = &l.texels.texels;
+    if tex.is_empty() {
+        return;
+    }
+    let base = tex.as_ptr() as *const i32;
+    let last = _mm512_set1_epi32(tex.len() as i32 - 1);
+    let pair_last = _mm512_set1_epi32(tex.len() as i32 - 2);
+    let zero = _mm512_setzero_si512();
+    let offs = _mm512_setr_epi64(off[0], off[1], off[2], off[3], off[4], off[5], 0, 0);
+    let (stride, origin) = (_mm512_set1_epi32(l.stride as i32), _mm512_set1_epi32(l.origin as i32));
+    let mut q = 0;
+    while q < n16 {
+        let s = _mm512_loadu_ps(c.s[q..q + 16].as_ptr());
+        let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
+        let (j0, j1, wt) = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
+        let wt = w128(wt);
+        // Each lane's face offset (only 0..5 are ever stored; 6 and 7 would read 0: face 0).
+        let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[q + k..q + k + 8].as_ptr() as *const __m128i));
+        let fo = (_mm512_permutexvar_epi64(fb(0), offs), _mm512_permutexvar_epi64(fb(8), offs));
+        let r0 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j0, stride));
+        let r1 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j1, stride));
+        let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
+        let clamped = |r: __m512i, i: __m512i| wide(_mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last), fo);
+        let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, pair_last);
+        let (t00, t10, t01, t11) = if out_of(a0) | out_of(a1) == 0 {
+            let (t00, mut t10) = pairs_wide(wide(a0, fo), base);
+            let (t01, mut t11) = pairs_wide(wide(a1, fo), base);
+            // Lanes whose right texel is not the next one (as in `body`).
+            let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
+            if fix != 0 {
+                t10 = gather_wide(t10, fix, clamped(r0, i1), base);
+                t11 = gather_wide(t11, fix, clamped(r1, i1), base);
+            }
+            (t00, t10, t01, t11)
+        } else {
+            let g = |r: __m512i, i: __m512i| gather_wide(zero, 0xFFFF, clamped(r, i), base);
+            (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+        };
+        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, bilerp(t00, t10, t01, t11, w128(ws), wt));
+        q += 16;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`lerp`] equals llvmpipe's formula for every a, b (0..=255) and w (0..=255).
+    #[test]
+    fn lerp_mulhrs_is_exact() {
+        if !have_avx512() {
+            return println!("SKIPPED: no AVX-512 on this CPU");
+        }
+        // a·256 + (b − a)·w + 128 = a·(256 − w) + b·w + 128 ≥ 0: no overflow in i32.
+        let reference = |a: u16, b: u16, w: u16| ((a as i32 * 256 + (b as i32 - a as i32) * w as i32 + 128) >> 8) as u16 & 0xFF;
+        let mut checked = 0;
+        for w in 0..256u16 {
+            for a in 0..256u16 {
+                for b0 in (0..256u16).step_by(32) {
+                    let b: [u16; 32] = std::array::from_fn(|k| b0 + k as u16);
+                    // SAFETY: AVX-512 F/BW checked above.
+                    let got: [u16; 32] = unsafe {
+                        let wv = _mm512_set1_epi16((w << 7) as i16);
+                        std::mem::transmute(lerp(_mm512_set1_epi16(a as i16), _mm512_loadu_si512(b.as_ptr() as *const _), wv))
+                    };
+                    for k in 0..32 {
+                        assert_eq!(got[k], reference(a, b[k], w), "a {a} b {} w {w}", b[k]);
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 1 << 24);
     }
 }

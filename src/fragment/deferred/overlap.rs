@@ -1,0 +1,228 @@
+//! Background batches: rendering what was recorded while the caller records more.
+//!
+//! ## Why
+//! The vertex work of a draw call (transform, lighting, clipping, triangle setup) runs on the
+//! calling thread as it records spans. With everything rendered at the flush, the helper
+//! thread idles during all of it: in the 8-pass antialiased 512² frame that is about 40 % of
+//! the frame (perf: the calling thread 64 % of the samples, the helper 36 %). So at the end
+//! of a draw call or glAccum that leaves enough recorded work ([`Queue::kick`]), the queue
+//! hands it to a helper as a *batch* and goes on recording; at the next such point the
+//! caller first takes the batch's unclaimed bands itself (from the same counter), then
+//! hands over what it recorded meanwhile — or, when the helper is still on its last band,
+//! goes on recording instead of waiting for it (on a loaded machine the helper may not
+//! even be running). A flush finishes the batch in flight the same way, waiting if it must,
+//! before it renders the rest.
+//!
+//! ## Why the pixels do not change
+//! Batches are rendered one after another (one is dispatched only when the previous one has
+//! finished), each as a flush renders it: every band's entries in submission order, each
+//! band by one thread. Every pixel therefore sees the same fragments in the same order with
+//! the same arithmetic. The deferred tests compare 0, 1, 2 and 3 threads with batches in
+//! flight.
+//!
+//! ## Ownership of the pixels
+//! The framebuffer's pixel storage moves out of it ([`Framebuffer::take_pixels`]) into the
+//! batch in flight and is put back when the batch has finished. Everything that reads or
+//! writes pixels flushes the queue first (the invariant of the deferred queue), and the
+//! flush finishes the batch, so nothing sees the storage while it is out; a mistake there
+//! would find empty buffers (a panic the C boundary catches), not shared memory. The
+//! batch's threads write band rows through pointers into that storage: each band is
+//! claimed once, from an atomic counter, and bands are disjoint row ranges, so no element
+//! is ever reachable from two threads; the storage is not touched otherwise until every
+//! thread has finished with it (the helper waited for, the caller's part returned).
+
+use super::{Band, Queue, Recorded, Work};
+#[cfg(doc)]
+use super::PARALLEL_MIN_PIXELS;
+use crate::fragment::stages::Chunk;
+use crate::fragment::workers;
+use crate::framebuffer::{FbView, Framebuffer, Pixels};
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
+/// Recorded work (estimated fragments, as [`Queue`] counts them) from which a batch is
+/// handed to a helper. Each hand-over costs a wake-up and a wait (futex calls and the
+/// scheduler's latency, tens of µs on the 2-vCPU VM): at [`PARALLEL_MIN_PIXELS`] (10⁵) the
+/// 32-pass 512² antialiased frame made ~2 800 context switches and took ~20 % more CPU and
+/// wall time than at 5·10⁵ (~750 switches; measured with `perf stat`, three alternating
+/// rounds); 10⁶ overlapped too little. About one batch per pass of that frame.
+pub(super) const OVERLAP_MIN_PIXELS: usize = 500_000;
+
+/// Start and length of one buffer of the storage in flight.
+#[derive(Clone, Copy)]
+struct RawBuf<T>(*mut T, usize);
+
+impl<T> RawBuf<T> {
+    fn of(v: &mut [T]) -> RawBuf<T> {
+        RawBuf(v.as_mut_ptr(), v.len())
+    }
+
+    /// Elements `start .. start + n` (clipped to the buffer; empty past its end).
+    ///
+    /// # Safety
+    /// The buffer is alive for `'a` and no other reference to these elements exists then.
+    unsafe fn part<'a>(self, start: usize, n: usize) -> &'a mut [T] {
+        if start >= self.1 {
+            return &mut [];
+        }
+        // SAFETY: inside the buffer (start < len, n clipped); exclusive by the caller's promise.
+        unsafe { std::slice::from_raw_parts_mut(self.0.add(start), n.min(self.1 - start)) }
+    }
+}
+
+/// The storage of a batch in flight (see the module note).
+struct Raw {
+    color: RawBuf<u32>,
+    depth: RawBuf<u32>,
+    stencil: RawBuf<u8>,
+    accum: RawBuf<f32>,
+}
+
+// SAFETY: the pointers are only turned into slices of disjoint bands, one thread per band
+// (module note); the element types are plain data.
+unsafe impl Send for Raw {}
+unsafe impl Sync for Raw {}
+
+impl Raw {
+    fn of(p: &mut Pixels) -> Raw {
+        Raw { color: RawBuf::of(&mut p.color), depth: RawBuf::of(&mut p.depth), stencil: RawBuf::of(&mut p.stencil), accum: RawBuf::of(&mut p.accum) }
+    }
+
+    /// Band `b` (rows b·rows .. of a `w` × `h` buffer), as `Framebuffer::bands_mut` cuts it.
+    ///
+    /// # Safety
+    /// Band `b` is held by one thread at a time and the storage outlives the view.
+    unsafe fn band<'a>(&self, b: usize, rows: usize, w: usize, h: usize) -> FbView<'a> {
+        let y0 = b * rows;
+        let r = rows.min(h.saturating_sub(y0));
+        let (s, n) = (y0 * w, r * w);
+        // SAFETY: the caller's promise; bands do not overlap.
+        unsafe {
+            FbView {
+                y0: y0 as u32,
+                rows: r as u32,
+                width: w as u32,
+                color: self.color.part(s, n),
+                depth: self.depth.part(s, n),
+                stencil: self.stencil.part(s, n),
+                accum: self.accum.part(4 * s, 4 * n),
+            }
+        }
+    }
+}
+
+/// What the threads of a batch share.
+struct Shared {
+    rec: Recorded,
+    raw: Raw,
+    rows: usize,
+    width: usize,
+    height: usize,
+    /// The next band to claim.
+    next: AtomicUsize,
+}
+
+impl Shared {
+    /// Render bands until none is left unclaimed (run by the helper and by the caller).
+    fn work(&self) {
+        let work = Work { rec: &self.rec, rows: self.rows, width: self.width, fmt: None };
+        let mut chunk: Option<Box<Chunk>> = None;
+        loop {
+            let b = self.next.fetch_add(1, Ordering::Relaxed);
+            if b >= self.rec.bands.len() {
+                break;
+            }
+            let chunk = chunk.get_or_insert_with(|| Box::new(Chunk::new()));
+            // SAFETY: band b was claimed by this thread alone just now; the storage is kept
+            // by the `InFlight` until every thread has finished (module note).
+            let view = unsafe { self.raw.band(b, self.rows, self.width, self.height) };
+            work.band(b, &mut Band { view, out: None }, chunk);
+        }
+    }
+}
+
+/// A batch rendering in the background, with the framebuffer's storage.
+pub(super) struct InFlight {
+    shared: Option<Arc<Shared>>,
+    helper: Option<workers::Detached>,
+    pixels: Option<Pixels>,
+}
+
+impl Drop for InFlight {
+    fn drop(&mut self) {
+        // The helper first: only then may the storage go.
+        if let Some(h) = self.helper.take() {
+            h.wait();
+        }
+    }
+}
+
+impl Queue {
+    /// At the end of a draw call or glAccum: bound the queue's memory, and when enough work
+    /// is recorded and a helper may be used, render it in the background (module note).
+    pub fn kick(&mut self, fb: &mut Framebuffer) {
+        if self.full() {
+            self.flush(fb);
+            return;
+        }
+        if self.threads < 2 || self.pixels < self.overlap_min || self.spans == 0 {
+            return;
+        }
+        if let Some(f) = &self.in_flight {
+            // Take the bands nobody has claimed yet; if the helper is still on its last
+            // one, go on recording rather than wait (on a loaded machine it may not even
+            // be running): the next kick or the flush finishes the batch.
+            let helped = f.shared.as_ref().map(|s| catch_unwind(AssertUnwindSafe(|| s.work())));
+            if let Some(Err(p)) = helped {
+                // The storage goes back first (as in `finish_in_flight`).
+                self.finish_in_flight(fb);
+                resume_unwind(p);
+            }
+            if !self.overlap_wait && !f.helper.as_ref().is_none_or(|h| h.is_finished()) {
+                return;
+            }
+        }
+        self.finish_in_flight(fb);
+        debug_assert_eq!((fb.width(), fb.height()), (self.width, self.height));
+        let mut pixels = fb.take_pixels();
+        let raw = Raw::of(&mut pixels);
+        let rec = std::mem::replace(&mut self.rec, self.spare.take().unwrap_or_default());
+        let shared = Arc::new(Shared { rec, raw, rows: 1 << self.shift, width: self.width as usize, height: self.height as usize, next: AtomicUsize::new(0) });
+        let theirs = shared.clone();
+        let helper = workers::spawn(Arc::new(move || theirs.work()));
+        self.dispatched += 1;
+        self.dispatched_pixels += self.pixels;
+        self.spans = 0;
+        self.pixels = 0;
+        let no_helper = helper.is_none();
+        self.in_flight = Some(InFlight { shared: Some(shared), helper, pixels: Some(pixels) });
+        if no_helper {
+            // No thread could be started: render it now.
+            self.finish_in_flight(fb);
+        }
+    }
+
+    /// Help the batch in flight to its end, wait for its helper and put the storage back.
+    /// A panic of either thread is raised again here, after the storage is back.
+    pub(super) fn finish_in_flight(&mut self, fb: &mut Framebuffer) {
+        let Some(mut f) = self.in_flight.take() else { return };
+        let shared = f.shared.take().expect("a batch in flight has its shared state");
+        let mine = catch_unwind(AssertUnwindSafe(|| shared.work()));
+        let helper_panicked = f.helper.take().is_some_and(|h| h.wait());
+        if let Some(p) = f.pixels.take() {
+            fb.put_pixels(p);
+        }
+        // Every other reference went with the helper's task: keep the vectors for reuse.
+        if let Ok(mut sh) = Arc::try_unwrap(shared) {
+            sh.rec.clear();
+            self.spare = Some(sh.rec);
+        }
+        if let Err(p) = mine {
+            resume_unwind(p);
+        }
+        if helper_panicked {
+            panic!("a glemu render helper panicked");
+        }
+    }
+}

@@ -1,0 +1,106 @@
+//! The depth stage (`stages::depth`, buffers of up to 24 bits) written for AVX-512 by hand.
+//!
+//! Spans are short (a 768-triangle sphere at 512² averages about 15 pixels), and the
+//! compiler's vectorisation of `depth_body` runs such spans through its narrower remainder
+//! loops. Here every 16 pixels, the last partial group included, take one masked step:
+//! masked loads and stores never touch the depth row past the span.
+//!
+//! The same arithmetic as `depth_body` with `depth_fixed_narrow`, operation for operation
+//! (see `flat_simd.rs`: a product and a sum each rounded, max(z, 0) then min(·, 1), ×max,
+//! round half to even through + 2^23), and the compare function's unsigned comparison, so
+//! the same bits; the path equivalence tests (fragment/tests.rs) run it against the
+//! general path.
+
+use super::stages::{Chunk, Rows};
+use super::{Consts, CHUNK};
+use crate::raster::Planes;
+use std::arch::x86_64::*;
+
+/// `stages::depth` for ≤ 24-bit buffers: `F` is the compare function's discriminant,
+/// `WRITE` whether depth writes are on. Chosen only on CPUs with AVX-512 F/BW/VL.
+pub(super) fn depth_avx512<const F: u8, const WRITE: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32]) -> bool {
+    let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
+    let n = c.n.min(CHUNK).min(d.len());
+    let x0 = c.x0;
+    // SAFETY: selected only after run-time detection of the features; every access is
+    // masked to the first n elements of `d` and `c.alive`.
+    unsafe { body::<F, WRITE>(p.z.a, r.z, maxf, x0, n, d.as_mut_ptr(), c.alive.as_mut_ptr()) }
+}
+
+/// Window depths of sixteen pixels of a row in the buffer's fixed point: the arithmetic
+/// of `depth_fixed_narrow(eval(z, x_c, row), max)` (module note), shared with `flat_simd`.
+pub(super) struct Depth16 {
+    a: __m512,
+    r: __m512,
+    m: __m512,
+}
+
+impl Depth16 {
+    #[inline(always)]
+    pub(super) unsafe fn new(za: f32, rz: f32, maxf: f32) -> Depth16 {
+        // SAFETY (all intrinsics here): callers are compiled with AVX-512 F/BW/VL.
+        unsafe { Depth16 { a: _mm512_set1_ps(za), r: _mm512_set1_ps(rz), m: _mm512_set1_ps(maxf) } }
+    }
+
+    /// Pixels x .. x + 16.
+    #[inline(always)]
+    pub(super) unsafe fn at(&self, x: i32) -> __m512i {
+        unsafe {
+            let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+            let two23 = _mm512_set1_ps(8_388_608.0);
+            let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), _mm512_set1_ps(0.5));
+            let z = _mm512_add_ps(_mm512_mul_ps(self.a, xc), self.r);
+            let z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0));
+            let vz = _mm512_mul_ps(z, self.m);
+            let small = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(vz, two23);
+            let rounded = _mm512_sub_epi32(_mm512_castps_si512(_mm512_add_ps(vz, two23)), _mm512_set1_epi32(0x4B00_0000));
+            let exact = _mm512_sub_epi32(_mm512_castps_si512(vz), _mm512_set1_epi32(0x4A80_0000));
+            _mm512_mask_blend_epi32(small, exact, rounded)
+        }
+    }
+}
+
+/// The lanes of the 16-pixel group starting `left` pixels before the end of a span.
+#[inline(always)]
+pub(super) fn lanes(left: usize) -> __mmask16 {
+    if left >= 16 {
+        0xFFFF
+    } else {
+        (1u16 << left) - 1
+    }
+}
+
+#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: i32, n: usize, d: *mut u32, alive: *mut bool) -> bool {
+    let depth = unsafe { Depth16::new(za, rz, maxf) };
+    let mut q = 0;
+    let mut any: __mmask16 = 0;
+    while q < n {
+        let lanes = lanes(n - q);
+        let zi = unsafe { depth.at(x0 + q as i32) };
+        let old = _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _);
+        let live = _mm_maskz_loadu_epi8(lanes, alive.add(q) as *const i8);
+        let live = _mm_test_epi8_mask(live, live);
+        // CompareFunc's discriminants: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
+        // GEQUAL, ALWAYS.
+        let test = match F {
+            0 => 0,
+            1 => _mm512_cmplt_epu32_mask(zi, old),
+            2 => _mm512_cmpeq_epu32_mask(zi, old),
+            3 => _mm512_cmple_epu32_mask(zi, old),
+            4 => _mm512_cmpgt_epu32_mask(zi, old),
+            5 => _mm512_cmpneq_epu32_mask(zi, old),
+            6 => _mm512_cmpge_epu32_mask(zi, old),
+            _ => 0xFFFF,
+        };
+        let pass = live & test;
+        any |= pass;
+        if WRITE {
+            _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi);
+        }
+        // bool is one byte, 0 or 1.
+        _mm_mask_storeu_epi8(alive.add(q) as *mut i8, lanes, _mm_maskz_set1_epi8(pass, 1));
+        q += 16;
+    }
+    any != 0
+}

@@ -1,0 +1,61 @@
+//! The unblended colour write (`stages::write` in REPLACE mode) written for AVX-512 by
+//! hand: every 16 pixels, the last partial group included, in one masked step (see
+//! `depth_simd.rs` for why short spans want that).
+//!
+//! The same operations as `stages::write`: `unorm8` per channel (max(c, 0) — NaN → 0 as
+//! `f32::max` — then min(·, 1), ×255, + 2^23 and the low byte of the bits), packed RGBA8,
+//! the colour mask merged with the old value, then the buffer's quantisation, written where
+//! the fragment lives. The path equivalence tests (fragment/tests.rs) run it against the
+//! general path.
+
+use super::depth_simd::lanes;
+use super::stages::Chunk;
+use super::{Consts, CHUNK};
+use std::arch::x86_64::*;
+
+/// A `stages::WriteFn` for REPLACE; `MASKED`: some colour channel is not written.
+/// Chosen only on CPUs with AVX-512 F/BW/VL.
+pub(super) fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
+    let n = c.n.min(CHUNK).min(row.len());
+    // SAFETY: selected only after run-time detection of the features; the chunk's arrays
+    // are CHUNK long (whole 16-lane groups are read from them), the row is read and written
+    // under the mask of its first n elements only.
+    unsafe { body::<MASKED>(k, c, n, row.as_mut_ptr()) }
+}
+
+#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+unsafe fn body<const MASKED: bool>(k: &Consts, c: &Chunk, n: usize, row: *mut u32) {
+    let (zero, one, s255, two23) = (_mm512_setzero_ps(), _mm512_set1_ps(1.0), _mm512_set1_ps(255.0), _mm512_set1_ps(8_388_608.0));
+    let byte = _mm512_set1_epi32(0xFF);
+    let q = k.quant;
+    let (keep, lo5, lo6, force) = (_mm512_set1_epi32(q.keep as i32), _mm512_set1_epi32(q.lo5 as i32), _mm512_set1_epi32(q.lo6 as i32), _mm512_set1_epi32(q.force as i32));
+    let m = _mm512_set1_epi32(k.color_mask as i32);
+    let unorm = |v: __m512| {
+        let v = _mm512_mul_ps(_mm512_min_ps(_mm512_max_ps(v, zero), one), s255);
+        _mm512_and_si512(_mm512_castps_si512(_mm512_add_ps(v, two23)), byte)
+    };
+    let [cr, cg, cb, ca] = &c.rgba;
+    let mut i = 0;
+    while i < n {
+        let lanes = lanes(n - i);
+        let live = _mm_loadu_si128(c.alive.as_ptr().add(i) as *const __m128i);
+        let live = _mm_test_epi8_mask(live, live) & lanes;
+        let r = unorm(_mm512_loadu_ps(cr.as_ptr().add(i)));
+        let g = unorm(_mm512_loadu_ps(cg.as_ptr().add(i)));
+        let b = unorm(_mm512_loadu_ps(cb.as_ptr().add(i)));
+        let a = unorm(_mm512_loadu_ps(ca.as_ptr().add(i)));
+        let mut v = _mm512_or_si512(_mm512_or_si512(r, _mm512_slli_epi32::<8>(g)), _mm512_or_si512(_mm512_slli_epi32::<16>(b), _mm512_slli_epi32::<24>(a)));
+        if MASKED {
+            let old = _mm512_maskz_loadu_epi32(lanes, row.add(i) as *const _);
+            // m ? v : old, bit by bit (imm 0xCA = a ? b : c).
+            v = _mm512_ternarylogic_epi32::<0xCA>(m, v, old);
+        }
+        // (v & keep) | ((v >> 5) & lo5) | ((v >> 6) & lo6) | force
+        let qv = _mm512_or_si512(
+            _mm512_or_si512(_mm512_and_si512(v, keep), _mm512_and_si512(_mm512_srli_epi32::<5>(v), lo5)),
+            _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32::<6>(v), lo6), force),
+        );
+        _mm512_mask_storeu_epi32(row.add(i) as *mut _, live, qv);
+        i += 16;
+    }
+}
