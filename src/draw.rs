@@ -370,7 +370,12 @@ fn draw_polygon<'v>(
     let n_var = d.n_var;
     match mode {
         PolygonFill::Fill => {
-            let params = tri_params(env, front, st.enables.polygon_offset_fill);
+            let mut params = tri_params(env, front, st.enables.polygon_offset_fill);
+            // Flat shading: every vertex now has the provoking vertex's colours.
+            if fs.is_some() {
+                let c = &win[0].var[raster::var::COLOR..raster::var::COLOR + 8];
+                params.flat_colors = Some(std::array::from_fn(|i| c[i]));
+            }
             for i in 1..n - 1 {
                 raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, sink);
             }
@@ -412,6 +417,7 @@ fn tri_params(env: &DrawEnv, front: bool, offset_on: bool) -> raster::triangle::
         offset: offset_on.then_some(raster::triangle::PolygonOffset { factor: p.offset_factor, units: p.offset_units }),
         depth_bits: env.depth_bits,
         front_facing: front,
+        flat_colors: None,
     }
 }
 

@@ -137,6 +137,7 @@ macro_rules! scene_tests {
 scene_tests!(
     lit_flat,
     lit_smooth,
+    flat_ties,
     spot_twoside,
     clipping,
     lines_points,
@@ -161,6 +162,20 @@ scene_tests!(
     irradiance,
     paraboloid,
 );
+
+/// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as
+/// llvmpipe's constant interpolation does: the `flat_ties` triangles, coloured a few ulps
+/// from unorm8 rounding ties under a steep perspective, must match llvmpipe byte for byte
+/// (no tolerance: coverage is llvmpipe's rule, and the colour is one rounding of the same
+/// f32 value). Interpolating c·(1/w) per pixel instead missed 11 464 bytes of 512².
+#[test]
+fn flat_shading_is_the_provoking_colour_exactly() {
+    let llvm = must(render_as(Impl::Llvmpipe, "flat_ties", "-exact"));
+    let ours = must(render_as(Impl::Glemu, "flat_ties", "-exact"));
+    assert!(llvm.picture.covered_fraction() > 0.3, "the scene draws its triangles");
+    let d = compare(&ours.picture, &llvm.picture).expect("same size");
+    assert_eq!(d.max, 0, "glemu vs llvmpipe on flat_ties: {d}");
+}
 
 #[test]
 fn every_scene_has_a_conformance_test() {

@@ -333,7 +333,11 @@ impl Queue {
             return;
         }
         debug_assert_eq!((fb.width(), fb.height()), (self.width, self.height));
-        let threads = if self.pixels >= PARALLEL_MIN_PIXELS { self.threads.max(1) } else { 1 };
+        // The copy to the client buffer is band work too (a quarter of a fragment per pixel:
+        // the last glAccum(GL_RETURN) and the copy of an antialiased 512² frame then share
+        // the two cores instead of running on one).
+        let export_px = if export.is_some() { (self.width as usize * self.height as usize) / 4 } else { 0 };
+        let threads = if self.pixels + export_px >= PARALLEL_MIN_PIXELS { self.threads.max(1) } else { 1 };
         let (w, h, rows) = (fb.width() as usize, fb.height() as usize, 1usize << self.shift);
         let fmt = export.as_ref().map(|e| (e.fmt, e.stride, e.y_up));
         let mut outs = match export {

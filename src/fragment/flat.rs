@@ -1,15 +1,20 @@
 //! Constant-colour primitives: proving, once per triangle, that every fragment gets the same
 //! RGBA8 colour, so that the fused opaque path can skip 1/w and the colour planes.
 //!
-//! ## Why a proof and not "the shade model is flat"
-//! A flat-shaded triangle's vertices all carry the provoking colour c, but its colour planes
-//! hold c/w (perspective-correct interpolation, §3.5.1), and the shade stage computes
-//! (C(x, y) · 1/W(x, y)) in f32 per pixel: c up to a few ulps, not c. Writing unorm8(c)
-//! instead would change a pixel whenever c·255 lies within those ulps of a rounding tie. So
-//! instead of assuming, [`constant_color`] bounds the f32 result over the triangle's pixel
-//! rectangle and returns the colour only when the whole interval quantises to one value per
-//! channel; otherwise the primitive takes the per-pixel path. Pixels never change; it also
-//! catches smooth triangles whose colours happen to be equal.
+//! ## Flat shading: exact; equal smooth colours: a proof
+//! A flat-shaded triangle's fragments all get the provoking vertex's colour c (§2.14.7);
+//! llvmpipe interpolates flat colours as constants, so its fragments get exactly c. The
+//! colour planes hold c/w (perspective-correct interpolation, §3.5.1), and the shade stage
+//! computes C(x, y) · 1/W(x, y) in f32 per pixel: c up to a few ulps. So a flat-shaded
+//! triangle on the constant-colour path is written with unorm8(c) itself ([`exact`]); the
+//! per-pixel paths (fog, textures, blending, …) still compute c up to those ulps, which
+//! changes a pixel only when c·255 lies within them of a rounding tie.
+//!
+//! A smooth triangle whose vertex colours happen to be equal is interpolated per pixel by
+//! llvmpipe too (with its own roundings). For those, [`constant_color`] bounds the f32
+//! result over the triangle's pixel rectangle and returns the colour only when the whole
+//! interval quantises to one value per channel; otherwise the primitive takes the per-pixel
+//! path, so the pixels are those of the per-pixel path.
 //!
 //! ## The bound, per channel (u = 2⁻²⁴, the f32 unit roundoff)
 //! - The planes' real values C_r = a·x + b·y + c, W_r (f32 coefficients, exact arithmetic)
@@ -169,6 +174,14 @@ fn constant_color_body(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> 
         a[i] = l;
     }
     Some(pack_rgba(a))
+}
+
+/// The packed colour of a flat-shaded triangle whose colour varyings are `c` (COLOR, then
+/// SPEC): the shade stage's operations on the exact values — the colour sum when `spec`,
+/// the clamp, unorm8.
+pub(crate) fn exact(c: [f32; 8], spec: bool) -> u32 {
+    let v: [u8; 4] = std::array::from_fn(|i| unorm8(if spec && i < 3 { c[i] + c[4 + i] } else { c[i] }));
+    pack_rgba(v)
 }
 
 /// [`ratio_range`] of four planes at once: (lo, hi, finite) per plane.

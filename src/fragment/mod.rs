@@ -196,7 +196,14 @@ impl FragmentPath {
     ///
     /// Small triangles are not tried: the proof costs about as much as shading a few dozen
     /// pixels (a row of up to 8 is one vector step), so it pays only from [`FLAT_MIN_STEPS`].
+    ///
+    /// A flat-shaded triangle ([`Planes::flat_colors`]) needs no proof: its fragments'
+    /// colour is the provoking vertex's (§2.14.7), exactly, as llvmpipe's constant
+    /// interpolation of flat colours gives it (`flat.rs`).
     pub(crate) fn flat_color(&self, planes: &Planes, bounds: (i32, i32, i32, i32)) -> Option<u32> {
+        if let (Some(c), Some(spec)) = (planes.flat_colors, self.flat_spec()) {
+            return Some(flat::exact(c, spec));
+        }
         let (x0, y0, x1, y1) = bounds;
         let steps = (y1 as i64 - y0 as i64 + 1) * ((x1 as i64 - x0 as i64 + 8) / 8);
         if steps < FLAT_MIN_STEPS {

@@ -77,6 +77,10 @@ pub struct Planes {
     pub n_var: usize,
     /// Whether the primitive is front facing (points and lines are).
     pub front_facing: bool,
+    /// A flat-shaded triangle's colour varyings (COLOR and SPEC, 8 values): every vertex
+    /// carries the provoking vertex's, so every fragment's colour is exactly these
+    /// (`FragmentPath::flat_color`). None otherwise. Used when the primitive is recorded.
+    pub flat_colors: Option<[f32; 8]>,
 }
 
 impl Default for Planes {
@@ -87,6 +91,7 @@ impl Default for Planes {
             var: [Plane::default(); MAX_VARYINGS],
             n_var: 0,
             front_facing: true,
+            flat_colors: None,
         }
     }
 }

@@ -31,11 +31,13 @@ pub struct TriParams {
     pub depth_bits: u32,
     /// Copied into [`Planes::front_facing`].
     pub front_facing: bool,
+    /// Copied into [`Planes::flat_colors`].
+    pub flat_colors: Option<[f32; 8]>,
 }
 
 impl Default for TriParams {
     fn default() -> Self {
-        TriParams { n_var: 0, offset: None, depth_bits: 24, front_facing: true }
+        TriParams { n_var: 0, offset: None, depth_bits: 24, front_facing: true, flat_colors: None }
     }
 }
 
@@ -117,7 +119,7 @@ impl Gradients {
 /// The planes of a triangle: depth (plus polygon offset), 1/w and var/w.
 pub fn triangle_planes(v: &[WinVertex; 3], p: &TriParams) -> Planes {
     let g = Gradients::new(v);
-    let mut planes = Planes { n_var: p.n_var.min(super::MAX_VARYINGS), front_facing: p.front_facing, ..Default::default() };
+    let mut planes = Planes { n_var: p.n_var.min(super::MAX_VARYINGS), front_facing: p.front_facing, flat_colors: p.flat_colors, ..Default::default() };
     let (z0, z1, z2) = (v[0].z as f64, v[1].z as f64, v[2].z as f64);
     let mut z = g.plane(z0, z1, z2);
     if let Some(off) = p.offset {

@@ -87,3 +87,36 @@ pub(super) fn draw_objects(g: &Gl) {
         g.PopMatrix();
     }
 }
+
+/// `flat_ties`: flat-shaded, unlit triangles under a steep perspective, each coloured a
+/// few ulps from a unorm8 rounding tie ((k + ½)/255 ± 1–3 ulps per channel). The exact
+/// provoking-vertex colour (§2.14.7) rounds one way; an interpolation of c·(1/w) per pixel
+/// would round some pixels the other way. Depth-tested, so the constant-colour path draws
+/// them.
+pub fn flat_ties(g: &Gl, w: i32, h: i32) {
+    begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
+    unsafe {
+        super::perspective(g, 60.0, w as f64 / h as f64, 0.5, 50.0);
+        g.Enable(gl::DEPTH_TEST);
+        g.ShadeModel(gl::FLAT);
+        g.Begin(gl::TRIANGLES);
+        let near_tie = |k: u32, ulps: i32| {
+            let t = (k as f32 + 0.5) / 255.0;
+            f32::from_bits((t.to_bits() as i32 + ulps) as u32)
+        };
+        for i in 0..12u32 {
+            for j in 0..8u32 {
+                let k = (i * 8 + j) * 2 + 7;
+                let u = [-3, -2, -1, 1, 2, 3][((i + j) % 6) as usize];
+                g.Color3f(near_tie(k % 255, u), near_tie((k * 3) % 255, -u), near_tie((k * 7) % 255, u));
+                let (x, z) = (-3.0 + i as f32 * 0.5, -1.0 - j as f32 * 2.5);
+                // Receding along z: 1/w varies strongly across each triangle.
+                g.Vertex3f(x, -1.0, z);
+                g.Vertex3f(x + 0.5, -1.0, z);
+                g.Vertex3f(x + 0.25, 1.0, z - 2.5);
+            }
+        }
+        g.End();
+        g.ShadeModel(gl::SMOOTH);
+    }
+}

@@ -41,6 +41,10 @@ pub const SCENES: &[Scene] = &[
         run: lit::lit_smooth,
     },
     Scene {
+        name: "flat_ties",
+        run: lit::flat_ties,
+    },
+    Scene {
         name: "spot_twoside",
         run: spot::spot_twoside,
     },
