@@ -38,6 +38,7 @@ pub mod api;
 pub mod command;
 pub mod context;
 pub mod convert;
+pub mod cpu;
 pub mod derived;
 pub mod draw;
 pub mod envmap;

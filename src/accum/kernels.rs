@@ -86,14 +86,7 @@ pub fn stored16(a: f32) -> i16 {
 
 /// Whether the kernels may use AVX2 (detected once; tests can force the baseline code).
 pub fn use_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) && std::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+    !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) && crate::cpu::avx2()
 }
 
 /// Set by tests to run the baseline (SSE2) build of every kernel.

@@ -538,7 +538,8 @@ impl SpanSink for Queue {
                 let mut last = Planes::default();
                 let n = self.rec.prims.len();
                 n > 0 && {
-                    self.rec.load_planes(n - 1, &mut last, &mut MAX_VARYINGS.clone());
+                    let mut loaded = MAX_VARYINGS;
+                    self.rec.load_planes(n - 1, &mut last, &mut loaded);
                     same_planes(&last, planes)
                 }
             },
@@ -684,7 +685,7 @@ mod tests {
                 let before = crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed);
                 let got = render(threads, w, h);
                 #[cfg(target_arch = "x86_64")]
-                if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512bw") && std::arch::is_x86_feature_detected!("avx512vl") && std::env::var_os("GLEMU_NO_AVX512").is_none() {
+                if crate::cpu::avx512() {
                     assert!(crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");
                 }
                 assert!(got.4 >= PARALLEL_MIN_PIXELS, "the scene must be large enough to use threads ({})", got.4);

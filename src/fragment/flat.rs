@@ -114,18 +114,11 @@ fn to_f32(v: f64, up: bool) -> f32 {
 /// channel).
 pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
     #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU has AVX2 (checked once, `avx2`).
+    if crate::cpu::avx2() {
+        // SAFETY: the CPU has AVX2 (`cpu::avx2`).
         return unsafe { constant_color_avx2(p, bounds, spec) };
     }
     constant_color_body(p, bounds, spec)
-}
-
-/// Whether the AVX2 build of the proof may run.
-#[cfg(target_arch = "x86_64")]
-fn avx2() -> bool {
-    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *AVX2.get_or_init(|| std::arch::is_x86_feature_detected!("avx2"))
 }
 
 /// [`constant_color`] compiled for AVX2: the four channels' f64 arithmetic in one register.

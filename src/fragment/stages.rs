@@ -172,7 +172,7 @@ fn shade_tex_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     });
     if let Some(tk) = &k.tex {
         // w[i] = 1/(1/w) in lanes 0.. (whole blocks of 16), which `apply` may reuse.
-        texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex, Some(&w));
+        texturing::apply(&tk.0, p, x0, r.y, n, &mut c.rgba, &mut c.tex);
     }
     if k.color_sum {
         for i in 0..n {
@@ -388,7 +388,7 @@ fn fused_avx2<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
     fn inner<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
         fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
     }
-    // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
+    // SAFETY: selected only after `cpu::avx2` (see `Stages::select`).
     unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
 }
 
@@ -406,15 +406,7 @@ fn fused_avx512<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p:
 /// Whether the AVX2 variants may be chosen: the CPU has AVX2 (the tests also turn it off to
 /// check the SSE2 build against the general path).
 fn use_avx2(allow: bool) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        allow && std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        let _ = allow;
-        false
-    }
+    allow && crate::cpu::avx2()
 }
 
 #[inline(always)]
@@ -455,25 +447,13 @@ fn fused_flat_avx2<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
     fn inner<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
         fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
     }
-    // SAFETY: selected only after `is_x86_feature_detected!("avx2")` (see `Stages::select`).
+    // SAFETY: selected only after `cpu::avx2` (see `Stages::select`).
     unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
 }
 
 /// Whether the AVX-512 variants may be chosen (with AVX2 allowed).
 fn use_avx512(allow: bool) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        allow
-            && std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("avx512bw")
-            && std::arch::is_x86_feature_detected!("avx512vl")
-            && std::env::var_os("GLEMU_NO_AVX512").is_none()
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        let _ = allow;
-        false
-    }
+    allow && crate::cpu::avx512()
 }
 
 #[inline(always)]

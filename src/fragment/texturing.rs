@@ -245,39 +245,15 @@ macro_rules! lanes16 {
 pub(crate) use lanes16;
 
 /// Whether the fragment stage's textured paths run their AVX-512 instances (`shade_tex`
-/// and `write_direct` in stages.rs, which inline everything here): the CPU has AVX-512
-/// F/BW/VL and AVX2 and GLEMU_NO_AVX512 is unset. Checked once, then one relaxed load.
+/// and `write_direct` in stages.rs, which inline everything here): [`crate::cpu::avx512`].
 pub(crate) fn wide() -> bool {
-    use std::sync::atomic::{AtomicU8, Ordering};
-    static WIDE: AtomicU8 = AtomicU8::new(0);
-    match WIDE.load(Ordering::Relaxed) {
-        1 => false,
-        2 => true,
-        _ => {
-            #[cfg(target_arch = "x86_64")]
-            let yes = std::arch::is_x86_feature_detected!("avx512f")
-                && std::arch::is_x86_feature_detected!("avx512bw")
-                && std::arch::is_x86_feature_detected!("avx512vl")
-                && std::arch::is_x86_feature_detected!("avx2")
-                && std::env::var_os("GLEMU_NO_AVX512").is_none();
-            #[cfg(not(target_arch = "x86_64"))]
-            let yes = false;
-            WIDE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
-            yes
-        }
-    }
+    crate::cpu::avx512()
 }
 
 /// Fill `c` with unit `u`'s coordinates for pixels x0 .. x0 + n of row y (and their
 /// derivatives when the sampler needs them).
 #[inline(always)]
-///
-/// `inv_w`: the chunk's 1/(1/w) per pixel as the shading computed it (`shade_tex`, lanes in
-/// whole blocks of 16), if any. When the unit's q/w plane is the 1/w plane bit for bit (q = 1
-/// at every vertex: the plane of q·(1/w) is that of 1/w) and the pixel centres are exact in
-/// both forms (|x0| < 2^22), 1/(q/w) is that value — the same division of the same operands
-/// — and is taken instead of dividing again.
-fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoords, inv_w: Option<&[f32; CHUNK]>) {
+fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoords) {
     let base = var::TEX + 4 * u.unit;
     let cube = u.target == Target::Cube;
     let yc = y as f32 + 0.5;
@@ -305,12 +281,6 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
             c.s[i] = (ps.a * x + rs) * iq;
             c.t[i] = (pt.a * x + rt) * iq;
         });
-    } else if let Some(w) = inv_w.filter(|_| same_bits(pq, &p.inv_w) && x0.unsigned_abs() < 1 << 22) {
-        lanes16!(n, i, {
-            let x = xf + IOTA[i];
-            c.s[i] = (ps.a * x + rs) * w[i];
-            c.t[i] = (pt.a * x + rt) * w[i];
-        });
     } else {
         lanes16!(n, i, {
             let x = xf + IOTA[i];
@@ -337,11 +307,6 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
     }
 }
 
-/// Whether two planes have the same coefficients bit for bit (== would equate ±0).
-fn same_bits(a: &crate::raster::Plane, b: &crate::raster::Plane) -> bool {
-    [a.a, a.b, a.c].map(f32::to_bits) == [b.a, b.b, b.c].map(f32::to_bits)
-}
-
 #[inline(always)]
 fn unorm(t: u32, ch: usize) -> f32 {
     ((t >> (8 * ch)) & 0xff) as f32 * (1.0 / 255.0)
@@ -364,7 +329,7 @@ impl TexK {
 #[inline(always)]
 pub(crate) fn sample_direct(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, s: &mut TexScratch, out: &mut [u32; CHUNK]) {
     let u = &k.units[0];
-    fill_coords(u, p, x0, y, n, &mut s.coords, None);
+    fill_coords(u, p, x0, y, n, &mut s.coords);
     u.sampler.sample(&s.coords, n, u.bias, out);
 }
 
@@ -501,14 +466,13 @@ fn combine_unit(env: &CombineK, inp: &Inputs, rgba: &mut [[f32; CHUNK]; 4], args
 /// Texture fragments x0 .. x0 + n of row y whose interpolated primary colours are in `rgba`,
 /// leaving the colour after the last enabled unit's environment there.
 #[inline(always)]
-/// `inv_w`: see [`fill_coords`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut [[f32; CHUNK]; 4], s: &mut TexScratch, inv_w: Option<&[f32; CHUNK]>) {
+pub(crate) fn apply(k: &TexK, p: &Planes, x0: i32, y: i32, n: usize, rgba: &mut [[f32; CHUNK]; 4], s: &mut TexScratch) {
     if k.needs_primary {
         s.primary = *rgba;
     }
     for (ui, u) in k.units.iter().enumerate() {
-        fill_coords(u, p, x0, y, n, &mut s.coords, inv_w);
+        fill_coords(u, p, x0, y, n, &mut s.coords);
         u.sampler.sample(&s.coords, n, u.bias, &mut s.texels[ui]);
     }
     for (ui, u) in k.units.iter().enumerate() {

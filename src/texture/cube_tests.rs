@@ -230,9 +230,8 @@ fn cube_kernel_instances_match_baseline_and_per_fragment() {
     };
     let unit = |r: u64| (r >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0;
     let special = [0.0f32, -0.0, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e-30];
-    let avx2 = std::arch::is_x86_feature_detected!("avx2");
     // As the kernel selection: AVX-512 unless GLEMU_NO_AVX512.
-    let avx512 = avx2 && super::simd512::have_avx512() && std::arch::is_x86_feature_detected!("avx512vl");
+    let (avx2, avx512) = (crate::cpu::avx2(), crate::cpu::avx512());
     let (mut compared, mut joint_cases) = (0usize, 0usize);
     for case in 0..240 {
         let size = [1u32, 2, 3, 4, 8, 16][case % 6];

@@ -157,7 +157,7 @@ pub(super) fn select_joint(target: Target, needs: bool, mag_lin: bool, ws: u8, w
 fn cube_isa() -> u8 {
     #[cfg(target_arch = "x86_64")]
     {
-        if simd512::have_avx512() && std::arch::is_x86_feature_detected!("avx512vl") && simd::have_avx2() {
+        if simd512::have_avx512() {
             return ISA_AVX512;
         }
         if simd::have_avx2() {

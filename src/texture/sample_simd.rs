@@ -115,7 +115,7 @@ unsafe fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u3
 
 /// Whether the AVX2 level function may be chosen (checked once per Sampler::new).
 pub(super) fn have_avx2() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
+    crate::cpu::avx2()
 }
 
 /// [`level_bilinear`] for CPUs with AVX2: the same operations eight lanes wide, so the
@@ -129,7 +129,7 @@ pub(super) fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _b
     // A row of an axis-aligned quad (2D drawing, sprites, text, the fill benchmark) has one
     // t for the whole chunk: its rows and weight are then computed once. Lanes n..n8 are
     // never read, so they may take that t too.
-    // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
+    // SAFETY: chosen only after `cpu::avx2` (sample_kernels.rs).
     unsafe {
         if n > 0 && one_t_avx2(c, n.min(CHUNK)) {
             body_avx2::<REP, NPOT, true>(l, c, n8, out)
@@ -319,7 +319,7 @@ unsafe fn same8(v: __m256i) -> bool {
 /// As [`level_bilinear_avx2`], the last partial step of eight in SIMD too.
 pub(super) fn level_nearest_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
     let n8 = ((n + 7) & !7).min(CHUNK);
-    // SAFETY: chosen only after `is_x86_feature_detected!("avx2")` (sample_kernels.rs).
+    // SAFETY: chosen only after `cpu::avx2` (sample_kernels.rs).
     unsafe { near_avx2::<REP, NPOT>(l, c, n8, out) };
 }
 

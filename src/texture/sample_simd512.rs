@@ -18,7 +18,7 @@ use std::arch::x86_64::*;
 
 /// Whether the AVX-512 level function may be chosen (checked once per Sampler::new).
 pub(super) fn have_avx512() -> bool {
-    std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512bw") && std::env::var_os("GLEMU_NO_AVX512").is_none()
+    crate::cpu::avx512()
 }
 
 /// A [`LevelFn`]; `REP`: REPEAT (`NPOT`: not a power of two), else CLAMP_TO_EDGE.

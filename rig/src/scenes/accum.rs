@@ -77,9 +77,7 @@ pub fn column_color(x: i32, k: usize) -> [u8; 4] {
 pub fn accum_ops(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 0.0]);
     unsafe {
-        g.MatrixMode(gl::PROJECTION);
-        g.Ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
-        g.MatrixMode(gl::MODELVIEW);
+        super::textures::pixel_ortho(g, w, h);
         g.ShadeModel(gl::FLAT);
         g.DrawBuffer(gl::FRONT);
         g.ReadBuffer(gl::FRONT);

@@ -104,7 +104,8 @@ fn quad(g: &Gl, p0: [f32; 2], p1: [f32; 2], t0: [f32; 2], t1: [f32; 2], c0: [f32
     }
 }
 
-fn ortho(g: &Gl, w: i32, h: i32) {
+/// One unit per pixel: window coordinates (0, 0)–(w, h), identity modelview.
+pub(super) fn pixel_ortho(g: &Gl, w: i32, h: i32) {
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -149,7 +150,7 @@ pub fn tex_filters(g: &Gl, w: i32, h: i32) {
             image_2d(g, gl::TEXTURE_2D, 0, gl::RGB, 6, 6, gl::RGBA, &data);
             g.TexParameterfv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, [0.9f32, 0.5, 0.1, 1.0].as_ptr());
         });
-        ortho(g, w, h);
+        pixel_ortho(g, w, h);
         let modes = [gl::REPEAT, gl::MIRRORED_REPEAT, gl::CLAMP_TO_EDGE, gl::CLAMP_TO_BORDER, gl::CLAMP];
         let cw = w as f32 / modes.len() as f32;
         let ch = h as f32 * 0.19;
@@ -182,7 +183,7 @@ pub fn tex_env_formats(g: &Gl, w: i32, h: i32) {
     ];
     let envs = [gl::REPLACE, gl::MODULATE, gl::DECAL, gl::BLEND, gl::ADD];
     unsafe {
-        ortho(g, w, h);
+        pixel_ortho(g, w, h);
         g.Enable(gl::BLEND);
         g.BlendFunc(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
         g.Enable(gl::TEXTURE_2D);

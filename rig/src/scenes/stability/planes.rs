@@ -11,9 +11,7 @@ pub fn accum(g: &Gl, w: i32, h: i32) {
     const BANDS: i32 = 7;
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     unsafe {
-        g.MatrixMode(gl::PROJECTION);
-        g.Ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
-        g.MatrixMode(gl::MODELVIEW);
+        crate::scenes::textures::pixel_ortho(g, w, h);
         g.DrawBuffer(gl::FRONT);
         g.ReadBuffer(gl::FRONT);
         g.ShadeModel(gl::FLAT);
