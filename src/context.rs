@@ -132,6 +132,29 @@ impl Context {
         &self.fb
     }
 
+    /// Render every pending span (the work of glFinish when the colour buffer is the
+    /// application's memory: no copy anywhere).
+    pub fn render_pending(&mut self) {
+        self.flush_deferred();
+    }
+
+    /// Render into the application's memory from now on (`color_store.rs`); false (the
+    /// memory given back unused) when it does not fit the framebuffer's layout.
+    pub fn attach_client_color(&mut self, c: crate::framebuffer::ClientColor) -> bool {
+        self.flush_deferred();
+        let ok = self.fb.attach_client_color(c).is_ok();
+        self.dirty = true;
+        ok
+    }
+
+    /// Stop rendering into the application's memory, after rendering what is pending into
+    /// it: keep a copy of its pixels (`keep`) or not read it at all.
+    pub fn detach_client_color(&mut self, keep: bool) {
+        self.flush_deferred();
+        self.fb.detach_client_color(keep);
+        self.dirty = true;
+    }
+
     /// The framebuffer, mutably (the C layer imports a client buffer through it).
     pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
         self.flush_deferred();

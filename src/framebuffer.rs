@@ -19,6 +19,7 @@
 //! and client memory all match this for every value).
 
 use crate::gl_enums as gl;
+pub use crate::color_store::{ClientColor, ColorStore};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FbConfig {
@@ -94,7 +95,8 @@ pub struct Framebuffer {
     depth_bits: u32,
     stencil_bits: u32,
     accum_bits: u32,
-    pub color: Vec<u32>,
+    /// glemu's vector, or the application's memory (`color_store.rs`).
+    pub color: ColorStore,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
     pub accum: Option<Vec<f32>>,
@@ -117,7 +119,7 @@ impl Framebuffer {
             depth_bits,
             stencil_bits,
             accum_bits: c.accum_bits,
-            color: vec![0; n],
+            color: vec![0; n].into(),
             depth: if depth_bits > 0 { vec![0; n] } else { Vec::new() },
             stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
             accum: if c.accum_bits > 0 { Some(vec![0.0; 4 * n]) } else { None },
@@ -200,7 +202,7 @@ impl Framebuffer {
             out
         }
         let (ow, oh) = (self.w, self.h);
-        self.color = regrid(&self.color, ow, oh, w, h, 1, 0);
+        self.color = regrid(&self.color, ow, oh, w, h, 1, 0).into();
         if self.has_depth() {
             self.depth = regrid(&self.depth, ow, oh, w, h, 1, 0);
         }
@@ -243,6 +245,25 @@ impl Framebuffer {
             depth: &mut self.depth,
             stencil: &mut self.stencil,
             accum: self.accum.as_deref_mut().unwrap_or(&mut []),
+        }
+    }
+
+    /// Render into the application's memory from now on (`color_store.rs`): its pixels
+    /// become the colour buffer's. Refused (given back) unless it holds exactly width ×
+    /// height pixels and the colour format is RGBA8 (nothing to quantise).
+    pub fn attach_client_color(&mut self, c: ClientColor) -> Result<(), ClientColor> {
+        if c.len() != self.w as usize * self.h as usize || self.format != ColorFormat::Rgba8 {
+            return Err(c);
+        }
+        self.color = ColorStore::Client(c);
+        Ok(())
+    }
+
+    /// Back to glemu's own storage: with a copy of the application's pixels (`keep`), or
+    /// without reading them (the memory may be gone: the colour buffer becomes black).
+    pub fn detach_client_color(&mut self, keep: bool) {
+        if self.color.is_client() {
+            self.color = if keep { self.color.to_vec() } else { vec![0; self.color.len()] }.into();
         }
     }
 
@@ -302,7 +323,7 @@ impl Framebuffer {
 /// empty without an accumulation buffer.
 #[derive(Debug, Default)]
 pub struct Pixels {
-    pub color: Vec<u32>,
+    pub color: ColorStore,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
     pub accum: Vec<f32>,

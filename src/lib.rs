@@ -34,6 +34,7 @@
 //! ```
 
 pub mod accum;
+pub mod color_store;
 pub mod api;
 pub mod command;
 pub mod context;

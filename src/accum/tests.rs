@@ -352,7 +352,7 @@ fn random_sequences() -> Vec<(Vec<u32>, Vec<u32>)> {
                 fb = one;
             }
             let bits = fb.accum.as_ref().unwrap().iter().map(|x| x.to_bits()).collect();
-            results.push((fb.color.clone(), bits));
+            results.push((fb.color.to_vec(), bits));
         }
     }
     results

@@ -44,6 +44,7 @@ use crate::raster::{var, Plane, Planes, SpanSink, MAX_VARYINGS};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
+mod hiz;
 mod overlap;
 use overlap::InFlight;
 
@@ -79,6 +80,10 @@ fn default_threads() -> usize {
 fn band_shift(width: u32) -> u32 {
     (16_384 / width.max(1)).clamp(4, 256).ilog2()
 }
+
+/// Triangle parts skipped by the coarse depth test (for the tests).
+#[cfg(test)]
+pub(crate) static HIZ_SKIPS: AtomicUsize = AtomicUsize::new(0);
 
 /// `SpanRec::prim` of a clear: this bit, and the index of the [`ClearOp`].
 const CLEAR: u32 = 1 << 31;
@@ -202,12 +207,17 @@ pub struct Queue {
     /// Whether a kick waits for an unfinished batch instead of recording on (the tests
     /// set it to get batches back to back deterministically).
     pub(super) overlap_wait: bool,
+    /// Recording time per estimated fragment a batch needs (`overlap.rs`; 0 in the tests,
+    /// whose batches must not depend on the machine's speed).
+    pub(super) overlap_ns_per_fragment: f64,
     /// Rows per band: 1 << shift.
     shift: u32,
     width: u32,
     height: u32,
     spans: usize,
     pixels: usize,
+    /// When the first entry since the last flush or dispatch was recorded (`overlap.rs`).
+    pub(super) recording_since: Option<std::time::Instant>,
 }
 
 impl Default for Queue {
@@ -221,11 +231,13 @@ impl Default for Queue {
             dispatched_pixels: 0,
             overlap_min: overlap::OVERLAP_MIN_PIXELS,
             overlap_wait: false,
+            overlap_ns_per_fragment: overlap::OVERLAP_MIN_NS_PER_FRAGMENT,
             shift: 0,
             width: 0,
             height: 0,
             spans: 0,
             pixels: 0,
+            recording_since: None,
         }
     }
 }
@@ -260,6 +272,9 @@ impl Queue {
     /// Set the bands up for a `w` × `h` framebuffer when the queue is empty.
     fn begin(&mut self, w: u32, h: u32) {
         if self.spans == 0 {
+            if self.recording_since.is_none() {
+                self.recording_since = Some(std::time::Instant::now());
+            }
             self.rec.clear();
             if (w, h) != (self.width, self.height) {
                 self.width = w;
@@ -322,10 +337,14 @@ impl Queue {
     /// [`Queue::flush`], copying each band into `export` once it is rendered (the whole
     /// colour buffer is copied, as [`Framebuffer::export`] does).
     pub fn flush_with(&mut self, fb: &mut Framebuffer, export: Option<ExportTarget>) {
+        // A frame whose last draw call went to the background leaves nothing recorded; its
+        // copy to the client buffer then still runs band by band on every thread below
+        // (the bands have no entries), not as one pass on this one.
+        let after_batch = self.in_flight.is_some() && (fb.width(), fb.height()) == (self.width, self.height);
         self.finish_in_flight(fb);
         self.dispatched = 0;
         self.dispatched_pixels = 0;
-        if self.spans == 0 {
+        if self.spans == 0 && !(after_batch && export.is_some()) {
             if let Some(e) = export {
                 let row_length = e.stride / e.fmt.bytes_per_pixel();
                 let _ = fb.export(e.out, e.fmt, row_length, e.y_up);
@@ -348,9 +367,9 @@ impl Queue {
         let jobs: Vec<Band> = fb.bands_mut(rows as u32).into_iter().zip(outs).map(|(view, out)| Band { view, out }).collect();
         let work = Work { rec: &self.rec, rows, width: w, fmt };
         if threads <= 1 || jobs.len() < 2 {
-            let mut chunk = Box::new(Chunk::new());
+            let mut scratch = Scratch::new();
             for (b, mut job) in jobs.into_iter().enumerate() {
-                work.band(b, &mut job, &mut chunk);
+                work.band(b, &mut job, &mut scratch);
             }
         } else {
             // Bands are handed out in order to whichever thread is free; each band is drawn
@@ -359,13 +378,13 @@ impl Queue {
             let views = &jobs;
             let next = AtomicUsize::new(0);
             let run = || {
-                let mut chunk = Box::new(Chunk::new());
+                let mut scratch = Scratch::new();
                 loop {
                     let b = next.fetch_add(1, Ordering::Relaxed);
                     let Some(slot) = views.get(b) else { break };
                     let job = slot.lock().unwrap_or_else(|e| e.into_inner()).take();
                     if let Some(mut job) = job {
-                        work.band(b, &mut job, &mut chunk);
+                        work.band(b, &mut job, &mut scratch);
                     }
                 }
             };
@@ -376,6 +395,7 @@ impl Queue {
         self.rec.clear();
         self.spans = 0;
         self.pixels = 0;
+        self.recording_since = None;
     }
 }
 
@@ -423,8 +443,23 @@ pub(super) struct Work<'a> {
     pub(super) fmt: Option<(ClientFormat, usize, bool)>,
 }
 
+/// One thread's scratch for rendering bands.
+pub(super) struct Scratch {
+    chunk: Box<Chunk>,
+    hiz: hiz::HiZ,
+}
+
+impl Scratch {
+    pub(super) fn new() -> Box<Scratch> {
+        Box::new(Scratch { chunk: Box::new(Chunk::new()), hiz: hiz::HiZ::default() })
+    }
+}
+
 impl Work<'_> {
-    pub(super) fn band(&self, b: usize, job: &mut Band, chunk: &mut Chunk) {
+    pub(super) fn band(&self, b: usize, job: &mut Band, scratch: &mut Scratch) {
+        let Scratch { chunk, hiz } = scratch;
+        let chunk = &mut **chunk;
+        hiz.begin(self.width, (b * self.rows) as i32, job.view.rows as usize);
         // The planes of primitive `cur` (see `Recorded::load_planes`).
         let mut planes = Planes::default();
         let (mut cur, mut loaded) = (usize::MAX, MAX_VARYINGS);
@@ -437,7 +472,11 @@ impl Work<'_> {
         if let Some(spans) = self.rec.bands.get(b) {
             for s in spans {
                 if s.prim & CLEAR != 0 {
-                    clear::apply(&mut job.view, &self.rec.clears[(s.prim & !CLEAR) as usize]);
+                    let op = &self.rec.clears[(s.prim & !CLEAR) as usize];
+                    clear::apply(&mut job.view, op);
+                    if let (Some(v), false) = (op.depth, job.view.depth.is_empty()) {
+                        hiz.clear(op.rect.x0, op.rect.y0, op.rect.x1, op.rect.y1, v);
+                    }
                     continue;
                 }
                 if s.prim & ACCUM != 0 {
@@ -457,12 +496,30 @@ impl Work<'_> {
                     let rows = (y0.max(band_y0), y1.min(band_y0 + self.rows as i32 - 1));
                     let view = &mut job.view;
                     let bounds = (x0, rows.0, x1, rows.1);
+                    let writes = hiz::Writes::of(&path.k);
                     if let (Some(v), Some((flat_poly, k))) = (prim.flat, path.flat_poly()) {
-                        // Only the depth plane is needed.
+                        // Only the depth plane is needed. (Not tested against the tiles:
+                        // its fragments cost little more than the test would.)
                         let z = &self.rec.planes[prim.at as usize];
                         flat_poly(k, z, v, &poly.edges, bounds, view);
+                        hiz.wrote(x0, rows.0, x1, rows.1, writes);
                         continue;
                     }
+                    // Tested: back-facing parts (the far side of closed meshes) and large
+                    // front-facing ones; small front-facing parts are rarely hidden whole, and
+                    // their test would cost more than it saves. (Which parts are tested
+                    // changes no pixel.)
+                    let tested = !prim.front_facing || (x1 - x0 + 1) * (rows.1 - rows.0 + 1) >= hiz::FRONT_MIN_AREA;
+                    if let Some((strict, maxf)) = hiz::test_of(&path.k).filter(|_| tested) {
+                        let z = &self.rec.planes[prim.at as usize];
+                        let lo = hiz::depth_lower_bound(z, x0.max(0), rows.0, x1.min(self.width as i32 - 1), rows.1, maxf);
+                        if lo.is_some_and(|lo| hiz.all_below(view.depth, x0, rows.0, x1, rows.1, lo, strict)) {
+                            #[cfg(test)]
+                            HIZ_SKIPS.fetch_add(1, Ordering::Relaxed);
+                            continue;
+                        }
+                    }
+                    hiz.wrote(x0, rows.0, x1, rows.1, writes);
                     chunk.flat = prim.flat;
                     load(poly.prim as usize, &mut planes);
                     let planes = &planes;
@@ -474,7 +531,9 @@ impl Work<'_> {
                 let prim = &self.rec.prims[s.prim as usize];
                 chunk.flat = prim.flat;
                 load(s.prim as usize, &mut planes);
-                self.rec.paths[prim.path as usize].span(&mut job.view, chunk, &planes, s.y, s.x0, s.x1);
+                let path = &self.rec.paths[prim.path as usize];
+                hiz.wrote(s.x0, s.y, s.x1 - 1, s.y, hiz::Writes::of(&path.k));
+                path.span(&mut job.view, chunk, &planes, s.y, s.x0, s.x1);
             }
         }
         if let (Some(out), Some((fmt, stride, y_up))) = (job.out.as_deref_mut(), self.fmt) {
@@ -589,7 +648,7 @@ mod tests {
         c.submit(Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]));
         c.submit(Cmd::MatrixMode(gl::MODELVIEW));
         c.submit(Cmd::Enable(gl::DEPTH_TEST));
-        for pass in 0..7 {
+        for pass in 0..11 {
             match pass {
                 1 => {
                     // A clear between draws (the queue must keep the order).
@@ -621,6 +680,31 @@ mod tests {
                     // (`flat_simd`'s whole-triangle path when deferred on AVX-512).
                     c.submit(Cmd::ShadeModel(gl::FLAT));
                     c.submit(Cmd::DepthFunc(gl::LESS));
+                }
+                7 | 8 => {
+                    // A smooth wall in front of everything, then (below) triangles behind
+                    // it: whole triangle parts the coarse depth test skips (hiz.rs). The
+                    // second time under LEQUAL, at the wall's own depth: it must pass.
+                    c.submit(Cmd::ShadeModel(gl::SMOOTH));
+                    c.submit(Cmd::DepthFunc(if pass == 7 { gl::LESS } else { gl::LEQUAL }));
+                    c.submit(Cmd::Begin(gl::QUADS));
+                    for (k, (x, y)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].into_iter().enumerate() {
+                        c.submit(Cmd::Color([0.25 * k as f32, 0.3 * pass as f32 - 1.9, 0.5, 1.0]));
+                        c.submit(Cmd::Vertex([1.2 * x, 1.2 * y, -1.1 - 0.05 * x, 1.0]));
+                    }
+                    c.submit(Cmd::End);
+                }
+                // Depth writes that may raise values, then LESS again: the tiles' bounds
+                // from the walls no longer hold.
+                9 => c.submit(Cmd::DepthFunc(gl::ALWAYS)),
+                10 => {
+                    // And a depth clear of part of some tiles (bounds: the larger value).
+                    c.submit(Cmd::DepthFunc(gl::LESS));
+                    c.submit(Cmd::Enable(gl::SCISSOR_TEST));
+                    c.submit(Cmd::Scissor(w / 3 + 5, h / 3 + 3, w / 3, h / 3));
+                    c.submit(Cmd::ClearDepth(0.3));
+                    c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
+                    c.submit(Cmd::Disable(gl::SCISSOR_TEST));
                 }
                 _ => {}
             }
@@ -657,6 +741,7 @@ mod tests {
         // with 2 threads (each kick waits for the last batch), as the timing gives with 3.
         c.derived.queue.overlap_min = 20_000;
         c.derived.queue.overlap_wait = threads == 2;
+        c.derived.queue.overlap_ns_per_fragment = 0.0;
         scene(&mut c, w as i32, h as i32);
         // Recorded since the last flush: still queued, or handed to a helper (overlap.rs).
         let q = &c.derived.queue;
@@ -666,7 +751,7 @@ mod tests {
         let mut client = vec![0xAAu8; row_length * 4 * h as usize];
         c.export_color(&mut client, ClientFormat::Rgba, row_length, false).unwrap();
         let fb = c.framebuffer();
-        (fb.color.clone(), fb.depth.clone(), fb.stencil.clone(), client, pending, batches)
+        (fb.color.to_vec(), fb.depth.clone(), fb.stencil.clone(), client, pending, batches)
     }
 
     #[test]
@@ -677,13 +762,15 @@ mod tests {
             // The direct copy of the immediate rendering is the reference for the fused one.
             let mut direct = vec![0xAAu8; (w as usize + 3) * 4 * h as usize];
             let mut fb = Framebuffer::new(w, h, Default::default());
-            fb.color = want.0.clone();
+            fb.color = want.0.clone().into();
             fb.export(&mut direct, ClientFormat::Rgba, w as usize + 3, false).unwrap();
             assert_eq!(want.3, direct);
             for threads in [1, 2, 3] {
                 #[cfg(target_arch = "x86_64")]
                 let before = crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed);
+                let skips = HIZ_SKIPS.load(Ordering::Relaxed);
                 let got = render(threads, w, h);
+                assert!(HIZ_SKIPS.load(Ordering::Relaxed) > skips, "the coarse depth test skipped triangles");
                 #[cfg(target_arch = "x86_64")]
                 if crate::cpu::avx512() {
                     assert!(crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");

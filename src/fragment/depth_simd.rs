@@ -22,8 +22,9 @@ pub(super) fn depth_avx512<const F: u8, const WRITE: bool>(k: &Consts, p: &Plane
     let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
     let n = c.n.min(CHUNK).min(d.len());
     let x0 = c.x0;
-    // SAFETY: selected only after run-time detection of the features; every access is
-    // masked to the first n elements of `d` and `c.alive`.
+    // SAFETY: selected only after run-time detection of the features; every access of `d`
+    // is masked to its first n elements; `c.alive` is accessed in whole groups of 16 below
+    // CHUNK (a multiple of 16).
     unsafe { body::<F, WRITE>(p.z.a, r.z, maxf, x0, n, d.as_mut_ptr(), c.alive.as_mut_ptr()) }
 }
 
@@ -79,8 +80,10 @@ unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: 
         let lanes = lanes(n - q);
         let zi = unsafe { depth.at(x0 + q as i32) };
         let old = _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _);
-        let live = _mm_maskz_loadu_epi8(lanes, alive.add(q) as *const i8);
-        let live = _mm_test_epi8_mask(live, live);
+        // Whole 16-byte accesses of `alive` (q + 16 ≤ CHUNK): a masked load cannot take its
+        // bytes from the stores that just wrote them and waits for them to reach the cache.
+        let live = _mm_loadu_si128(alive.add(q) as *const __m128i);
+        let live = _mm_test_epi8_mask(live, live) & lanes;
         // CompareFunc's discriminants: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
         // GEQUAL, ALWAYS.
         let test = match F {
@@ -98,9 +101,12 @@ unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: 
         if WRITE {
             _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi);
         }
-        // bool is one byte, 0 or 1.
-        _mm_mask_storeu_epi8(alive.add(q) as *mut i8, lanes, _mm_maskz_set1_epi8(pass, 1));
+        // bool is one byte, 0 or 1; lanes past the span get false (nobody reads them).
+        _mm_storeu_si128(alive.add(q) as *mut __m128i, _mm_maskz_set1_epi8(pass, 1));
         q += 16;
     }
     any != 0
 }
+
+// `body` accesses `alive` in whole groups of 16.
+const _: () = assert!(CHUNK % 16 == 0);

@@ -37,6 +37,19 @@ impl Rows {
         }
         Rows { y, z: row_part(&p.z, yc), inv_w: row_part(&p.inv_w, yc), col, fog: row_part(&p.var[var::FOG], yc) }
     }
+
+    /// Only the depth plane's row part (`y` and `z`; the rest zero): all the depth and
+    /// stencil stages read. [`Rows::complete`] adds the others.
+    #[inline]
+    pub fn depth_only(p: &Planes, y: i32) -> Rows {
+        Rows { y, z: row_part(&p.z, y as f32 + 0.5), inv_w: 0.0, col: [0.0; 8], fog: 0.0 }
+    }
+
+    /// The row parts [`Rows::depth_only`] left out, the same values as [`Rows::new`].
+    #[inline]
+    pub fn complete(&mut self, p: &Planes) {
+        *self = Rows::new(p, self.y);
+    }
 }
 
 /// Colour of one untextured fragment: primary colour (perspective-correct), colour sum,
@@ -707,14 +720,19 @@ impl Stages {
             }
             return;
         }
-        let r = Rows::new(p, y);
+        // Early depth: a span the depth test rejects whole (the far side of a closed mesh)
+        // needs the depth plane only, so the other row parts wait for a survivor.
+        let lazy = (self.direct || self.early_z) && self.zs.is_some() && self.fused.is_none();
+        let mut r = if lazy { Rows::depth_only(p, y) } else { Rows::new(p, y) };
+        let mut complete = !lazy;
         let face = if p.front_facing { 0 } else { 1 };
         let mut x = x0;
         while x < x1 {
             let n = ((x1 - x) as usize).min(CHUNK);
             c.x0 = x;
             c.n = n;
-            c.alive[..n].fill(true);
+            // The whole array (one vector store, no memset call); lanes n.. are never read.
+            c.alive = [true; CHUNK];
             let o = off + x as usize;
             let (drow, srow): (&mut [u32], &mut [u8]) = (
                 if fb.depth.is_empty() { &mut [] } else { &mut fb.depth[o..o + n] },
@@ -731,6 +749,10 @@ impl Stages {
                         continue;
                     }
                 }
+                if !complete {
+                    r.complete(p);
+                    complete = true;
+                }
                 write_direct(k, p, &r, c, &mut fb.color[o..o + n]);
                 continue;
             }
@@ -739,6 +761,10 @@ impl Stages {
                     if !zs(k, p, &r, c, drow, srow, face) {
                         continue;
                     }
+                }
+                if !complete {
+                    r.complete(p);
+                    complete = true;
                 }
                 if let Some(sh) = self.shade {
                     sh(k, p, &r, c);

@@ -42,7 +42,7 @@ pub fn i1(v: u32) -> P4 {
 /// (NaN compared by its bits, so a NaN that is deterministic compares equal).
 pub fn snapshot(c: &mut Context) -> Vec<u32> {
     let fb = c.framebuffer();
-    let mut v = fb.color.clone();
+    let mut v = fb.color.to_vec();
     v.extend_from_slice(&fb.depth);
     v.extend(fb.stencil.iter().map(|&s| s as u32));
     if let Some(a) = &fb.accum {

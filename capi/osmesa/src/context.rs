@@ -1,14 +1,17 @@
 //! An OSMesa context: the GL context behind a mutex, and the application's colour buffer
 //! it is bound to.
 //!
-//! glemu renders into its own framebuffer (`glemu::framebuffer`). The client buffer is
-//! copied into it when the context is made current (so rendering starts from the
+//! A client buffer of RGBA bytes, rows of its width, bottom row first (the defaults) and
+//! 4-byte aligned *is* the colour buffer: glemu renders into it, as Mesa does
+//! (`glemu::color_store`), and glFinish only renders what is pending. Any other buffer
+//! (RGB, BGRA, 565, OSMESA_ROW_LENGTH or OSMESA_Y_UP changed, unaligned) is copied into
+//! glemu's own framebuffer when the context is made current (so rendering starts from the
 //! buffer's pixels, as classic Mesa did) and copied out after every glFlush / glFinish,
 //! when the context is released or another one is made current, and on
 //! OSMesaGetColorBuffer. Gallium OSMesa copies out on flush only; the client buffer
 //! here is never older than the last of those calls.
 
-use glemu::framebuffer::ClientFormat;
+use glemu::framebuffer::{ClientColor, ClientFormat};
 use glemu::gl_enums as gl;
 use glemu::{Context, ContextConfig};
 use std::sync::Mutex;
@@ -48,6 +51,8 @@ pub struct Bound {
     /// Set by OSMesaDestroyContext: a thread where the context is still current keeps
     /// the object alive, but its calls do nothing and the buffer is never touched again.
     pub destroyed: bool,
+    /// Whether the buffer is the colour buffer (rendered into directly, module note).
+    pub direct: bool,
 }
 
 // SAFETY: `glemu::Context` is not `Send` only because display lists are shared inside it
@@ -68,7 +73,7 @@ impl OsContext {
     pub fn new(format: u32, config: ContextConfig) -> OsContext {
         OsContext {
             format,
-            bound: Mutex::new(Bound { gl: Context::new(config, 0, 0), buffer: None, row_length: 0, y_up: true, destroyed: false }),
+            bound: Mutex::new(Bound { gl: Context::new(config, 0, 0), buffer: None, row_length: 0, y_up: true, destroyed: false, direct: false }),
         }
     }
 }
@@ -91,8 +96,13 @@ impl Bound {
         (len <= isize::MAX as usize && b.addr.checked_add(len).is_some()).then_some((b, row, len))
     }
 
-    /// Copy the framebuffer's colour into the client buffer.
+    /// Bring the client buffer up to date: render what is pending (into it, when it is the
+    /// colour buffer; otherwise copy the framebuffer's colour into it).
     pub fn export(&mut self) {
+        if self.direct {
+            self.gl.render_pending();
+            return;
+        }
         let Some((b, row, len)) = self.extent() else { return };
         // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height` rows of
         // `row length` pixels of the context's format and stays valid, and is not accessed
@@ -100,6 +110,49 @@ impl Bound {
         // bytes and is checked not to wrap.
         let dst = unsafe { std::slice::from_raw_parts_mut(b.addr as *mut u8, len) };
         let _ = self.gl.export_color(dst, b.format, row, self.y_up);
+    }
+
+    /// Make the bound buffer the colour buffer when its layout is the framebuffer's (module
+    /// note), otherwise copy it into the framebuffer's colour.
+    pub fn bind_color(&mut self) {
+        if let Some((b, _, _)) = self.extent().filter(|_| self.direct_layout()) {
+            let n = b.width as usize * b.height as usize;
+            // SAFETY: OSMesaMakeCurrent's contract (see `export`): `extent` checked that the
+            // buffer spans width × height pixels of 4 bytes; `ClientColor::new` checks the
+            // alignment. The binding ends (`unbind_color`) before the buffer may go.
+            if let Some(c) = unsafe { ClientColor::new(b.addr as *mut u32, n) } {
+                if self.gl.attach_client_color(c) {
+                    self.direct = true;
+                    return;
+                }
+            }
+        }
+        self.import();
+    }
+
+    /// Stop rendering into the buffer (before another buffer is bound, the layout changes
+    /// or the context goes): `keep` copies its pixels into glemu's framebuffer (only while
+    /// the buffer is still valid); otherwise it is not read again.
+    pub fn unbind_color(&mut self, keep: bool) {
+        if self.direct {
+            self.gl.detach_client_color(keep);
+            self.direct = false;
+        }
+    }
+
+    /// After OSMESA_ROW_LENGTH or OSMESA_Y_UP changed: a buffer whose layout no longer is
+    /// the framebuffer's goes back to being copied (with its pixels).
+    pub fn layout_changed(&mut self) {
+        if self.direct && !self.direct_layout() {
+            self.unbind_color(true);
+        }
+    }
+
+    /// Whether the buffer's layout is the framebuffer's: RGBA bytes (little-endian), rows
+    /// of exactly its width, bottom row first.
+    fn direct_layout(&self) -> bool {
+        let Some(b) = self.buffer else { return false };
+        cfg!(target_endian = "little") && b.format == ClientFormat::Rgba && b.ty == gl::UNSIGNED_BYTE && (self.row_length <= 0 || self.row_length as u32 == b.width) && self.y_up
     }
 
     /// Copy the client buffer into the framebuffer's colour.

@@ -164,6 +164,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
         // Other threads where it is still current: their calls become no-ops, and the
         // application may free the buffer.
         let mut b = c.lock();
+        b.unbind_color(false);
         b.destroyed = true;
         b.buffer = None;
     })
@@ -208,10 +209,17 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         export_current();
         {
             let mut b = c.lock();
-            b.buffer = Some(ClientBuffer { addr: buffer as usize, format, ty, width: width as u32, height: height as u32 });
-            b.gl.resize(width as u32, height as u32);
-            b.gl.set_color_format(format.color_format());
-            b.import();
+            let new = ClientBuffer { addr: buffer as usize, format, ty, width: width as u32, height: height as u32 };
+            // Made current again on the buffer it renders into: nothing to do (apps call
+            // this every frame). Otherwise the old buffer is not read again (it may be gone:
+            // everything pending went into it when its context was released).
+            if !(b.direct && b.buffer == Some(new)) {
+                b.unbind_color(false);
+                b.buffer = Some(new);
+                b.gl.resize(width as u32, height as u32);
+                b.gl.set_color_format(format.color_format());
+                b.bind_color();
+            }
         }
         boundary::set_current(Some(c));
         GL_TRUE
@@ -231,10 +239,13 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
 /// context; other names and no current context are ignored.
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
-    boundary::with_bound(|b| match pname {
-        OSMESA_ROW_LENGTH if value >= 0 => b.row_length = value,
-        OSMESA_Y_UP => b.y_up = value != 0,
-        _ => {}
+    boundary::with_bound(|b| {
+        match pname {
+            OSMESA_ROW_LENGTH if value >= 0 => b.row_length = value,
+            OSMESA_Y_UP => b.y_up = value != 0,
+            _ => {}
+        }
+        b.layout_changed();
     })
 }
 

@@ -282,3 +282,91 @@ fn call_lists_reads_every_name_type() {
         assert_eq!(glGetError(), gl::INVALID_VALUE);
     }
 }
+
+#[test]
+fn an_rgba_buffer_is_the_colour_buffer() {
+    // Aligned RGBA bytes, rows of the width, bottom row first: glemu renders into the
+    // buffer itself (as osmesa.h describes and classic Mesa did; Gallium OSMesa renders into
+    // a texture and copies out at flush, see tests/README.md).
+    let (w, h) = (4usize, 2usize);
+    let mut words = vec![0u32; w * h];
+    let buf = words.as_mut_ptr().cast::<u8>();
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: 4×2 RGBA pixels (u32-aligned), outliving the context; written below only
+    // between GL calls.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.cast(), gl::UNSIGNED_BYTE, w as i32, h as i32), GL_TRUE);
+        clear(0.0, 0.0, 1.0, 1.0);
+        glFinish();
+        assert!(words.iter().all(|&p| p.to_le_bytes() == [0, 0, 255, 255]), "glFinish: every pixel blue");
+        // What the application writes between calls is the colour buffer's.
+        words[1] = u32::from_le_bytes([9, 8, 7, 6]);
+        let mut px = [0u8; 4];
+        glReadPixels(1, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, px.as_mut_ptr().cast());
+        assert_eq!(px, [9, 8, 7, 6], "glReadPixels reads the buffer");
+        // Additive blending onto it.
+        glEnable(gl::BLEND);
+        glBlendFunc(gl::ONE, gl::ONE);
+        glEnable(gl::SCISSOR_TEST);
+        glScissor(1, 0, 1, 1);
+        clear(0.0, 0.0, 0.0, 0.0);
+        glDisable(gl::SCISSOR_TEST);
+        glColor4f(10.0 / 255.0, 0.0, 0.0, 0.0);
+        glBegin(gl::QUADS);
+        glVertex2f(-1.0, -1.0);
+        glVertex2f(1.0, -1.0);
+        glVertex2f(1.0, 1.0);
+        glVertex2f(-1.0, 1.0);
+        glEnd();
+        // Made current again on the same buffer (as programs do every frame): nothing lost.
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.cast(), gl::UNSIGNED_BYTE, w as i32, h as i32), GL_TRUE);
+        glFinish();
+        assert_eq!(words[0].to_le_bytes(), [10, 0, 255, 255], "blended onto the buffer's blue");
+        assert_eq!(words[1].to_le_bytes(), [10, 0, 0, 0], "the scissored clear went to the buffer");
+        // Released, the buffer may go: binding another one never reads it again.
+        assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), GL_TRUE);
+        drop(words);
+        let mut other = vec![0x5555_5555u32; w * h];
+        assert_eq!(OSMesaMakeCurrent(ctx, other.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, w as i32, h as i32), GL_TRUE);
+        let mut px = [0u8; 4];
+        glReadPixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, px.as_mut_ptr().cast());
+        assert_eq!(px, [0x55; 4], "the new buffer's pixels");
+        glDisable(gl::BLEND);
+        clear(0.0, 1.0, 0.0, 1.0);
+        glFinish();
+        assert!(other.iter().all(|&p| p.to_le_bytes() == [0, 255, 0, 255]));
+        OSMesaDestroyContext(ctx);
+    }
+}
+
+#[test]
+fn unaligned_and_other_layouts_are_copied() {
+    // One byte off 4-byte alignment, and Y_UP off on an aligned one: rendering arrives the
+    // same way through the copy.
+    let (w, h) = (3usize, 2usize);
+    let mut store = vec![0u32; w * h + 1];
+    let base = store.as_mut_ptr().cast::<u8>();
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    // SAFETY: both views lie inside `store`, which outlives the context.
+    unsafe {
+        let odd = base.add(1);
+        assert_eq!(OSMesaMakeCurrent(ctx, odd.cast(), gl::UNSIGNED_BYTE, w as i32, h as i32), GL_TRUE);
+        clear(1.0, 0.0, 0.0, 1.0);
+        glFinish();
+        let bytes = std::slice::from_raw_parts(odd, w * h * 4);
+        assert!(bytes.chunks(4).all(|p| p == [255, 0, 0, 255]), "unaligned: copied at glFinish");
+        assert_eq!(OSMesaMakeCurrent(ctx, base.cast(), gl::UNSIGNED_BYTE, w as i32, h as i32), GL_TRUE);
+        // Rendering into it directly, then Y_UP off: the pixels go back to being copied.
+        glEnable(gl::SCISSOR_TEST);
+        glScissor(0, 0, w as i32, 1);
+        clear(0.0, 1.0, 0.0, 1.0);
+        glFinish();
+        OSMesaPixelStore(OSMESA_Y_UP, 0);
+        glDisable(gl::SCISSOR_TEST);
+        glFinish();
+        let bytes = std::slice::from_raw_parts(base, w * h * 4);
+        let row = |my: usize| &bytes[my * w * 4..(my + 1) * w * 4];
+        assert!(row(1).chunks(4).all(|p| p == [0, 255, 0, 255]), "Y_UP off: the bottom (green) row last in memory");
+        OSMesaDestroyContext(ctx);
+    }
+}

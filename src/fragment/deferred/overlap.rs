@@ -31,10 +31,9 @@
 //! is ever reachable from two threads; the storage is not touched otherwise until every
 //! thread has finished with it (the helper waited for, the caller's part returned).
 
-use super::{Band, Queue, Recorded, Work};
+use super::{Band, Queue, Recorded, Scratch, Work};
 #[cfg(doc)]
 use super::PARALLEL_MIN_PIXELS;
-use crate::fragment::stages::Chunk;
 use crate::fragment::workers;
 use crate::framebuffer::{FbView, Framebuffer, Pixels};
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
@@ -48,6 +47,18 @@ use std::sync::Arc;
 /// wall time than at 5·10⁵ (~750 switches; measured with `perf stat`, three alternating
 /// rounds); 10⁶ overlapped too little. About one batch per pass of that frame.
 pub(super) const OVERLAP_MIN_PIXELS: usize = 500_000;
+
+/// Recording time (ns, since the last dispatch or flush) per estimated fragment below which
+/// a batch stays queued. A batch splits the frame into passes over the framebuffer, and
+/// every later pass finds the bands it touches out of the cache; that pays only while the
+/// caller is slow to record, i.e. has vertex work (or work of its own) to overlap.
+/// Measured (`perf stat`, 2 threads, four alternating rounds against a build without
+/// batches): the 8-pass antialiased 512² frame records at ~0.5 ns per estimated fragment
+/// and gains from batches (wall 4.3–5.2 ms against 5.4–6.5); the same frame at 1024²
+/// records at ~0.16 ns and lost (CPU 26–42 ms per frame against 17–24, wall 12–22 ms
+/// against 9–14), as did the REFLECTION_MAP sphere at 1024² (0.08–0.15 ns; CPU 9.5–13.6
+/// ms against 8.9–10.7) and the 100 bilinear quads (< 0.01 ns).
+pub(super) const OVERLAP_MIN_NS_PER_FRAGMENT: f64 = 0.3;
 
 /// Start and length of one buffer of the storage in flight.
 #[derive(Clone, Copy)]
@@ -127,17 +138,17 @@ impl Shared {
     /// Render bands until none is left unclaimed (run by the helper and by the caller).
     fn work(&self) {
         let work = Work { rec: &self.rec, rows: self.rows, width: self.width, fmt: None };
-        let mut chunk: Option<Box<Chunk>> = None;
+        let mut scratch: Option<Box<Scratch>> = None;
         loop {
             let b = self.next.fetch_add(1, Ordering::Relaxed);
             if b >= self.rec.bands.len() {
                 break;
             }
-            let chunk = chunk.get_or_insert_with(|| Box::new(Chunk::new()));
+            let scratch = scratch.get_or_insert_with(Scratch::new);
             // SAFETY: band b was claimed by this thread alone just now; the storage is kept
             // by the `InFlight` until every thread has finished (module note).
             let view = unsafe { self.raw.band(b, self.rows, self.width, self.height) };
-            work.band(b, &mut Band { view, out: None }, chunk);
+            work.band(b, &mut Band { view, out: None }, scratch);
         }
     }
 }
@@ -169,6 +180,10 @@ impl Queue {
         if self.threads < 2 || self.pixels < self.overlap_min || self.spans == 0 {
             return;
         }
+        let recording_ns = self.recording_since.map_or(0, |t| t.elapsed().as_nanos()) as f64;
+        if recording_ns < self.overlap_ns_per_fragment * self.pixels as f64 {
+            return;
+        }
         if let Some(f) = &self.in_flight {
             // Take the bands nobody has claimed yet; if the helper is still on its last
             // one, go on recording rather than wait (on a loaded machine it may not even
@@ -195,6 +210,7 @@ impl Queue {
         self.dispatched_pixels += self.pixels;
         self.spans = 0;
         self.pixels = 0;
+        self.recording_since = None;
         let no_helper = helper.is_none();
         self.in_flight = Some(InFlight { shared: Some(shared), helper, pixels: Some(pixels) });
         if no_helper {
