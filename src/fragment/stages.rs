@@ -213,6 +213,44 @@ fn shade_tex_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     }
 }
 
+/// [`shade_tex`] for one unit with the classic MODULATE ([`texturing::TexK::is_modulate`]),
+/// no colour sum and no fog: the texels first, then the primary colour, the modulation and
+/// both clamps in one pass over the chunk (`shade_tex` makes four). The same operations on
+/// the same values in the same order, so the same bits (tested against the general path).
+pub(crate) fn shade_modulate(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+    #[cfg(target_arch = "x86_64")]
+    if texturing::wide() {
+        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+            shade_modulate_body(k, p, r, c)
+        }
+        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
+        return unsafe { avx512(k, p, r, c) };
+    }
+    shade_modulate_body(k, p, r, c)
+}
+
+#[inline(always)]
+fn shade_modulate_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+    let Some(tk) = &k.tex else { return };
+    let Some(u) = tk.0.units.first() else { return };
+    let n = c.len();
+    let x0 = c.x0;
+    let mut t = [0u32; CHUNK];
+    texturing::sample_direct(&tk.0, p, x0, r.y, n, &mut c.tex, &mut t);
+    let (sr, sa) = (u.env.rgb.scale, u.env.alpha.scale);
+    // Whole blocks of 16 lanes (`texturing::lanes16`); lanes n.. are never read.
+    texturing::lanes16!(n, i, {
+        let xc = (x0 + i as i32) as f32 + 0.5;
+        let w = 1.0 / eval(&p.inv_w, xc, r.inv_w);
+        for ch in 0..4 {
+            let col = eval(&p.var[var::COLOR + ch], xc, r.col[ch]) * w;
+            let sc = if ch < 3 { sr } else { sa };
+            c.rgba[ch][i] = super::convert::sat01((col * texturing::unorm(t[i], ch) * sc).clamp(0.0, 1.0));
+        }
+    });
+}
+
 fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
     let f = CompareFunc::from_u8(F);
     let reference = k.alpha.map_or(0.0, |a| a.1);
@@ -645,11 +683,17 @@ impl Stages {
             _ => write,
         };
         let textured = k.tex.is_some();
-        let shade: ShadeFn = if textured { shade_tex } else { shade };
+        let modulate = fog == 0 && !k.color_sum && k.tex.as_ref().is_some_and(|t| t.0.is_modulate());
+        let shade: ShadeFn = match (textured, modulate) {
+            (true, true) => shade_modulate,
+            (true, false) => shade_tex,
+            _ => shade,
+        };
         let needs_color = k.color_mask != 0 || alpha.is_some();
         let names = [
             match (needs_color, textured, fog > 0) {
                 (false, _, _) => "-",
+                (true, true, _) if modulate => "shade+tex(modulate)",
                 (true, true, _) => "shade+tex",
                 (true, false, true) => "shade+fog",
                 (true, false, false) => "shade",

@@ -537,3 +537,58 @@ fn constant_colour_triangles_match_general_path() {
     // Most triangles take the constant path; the ties are refused.
     assert!(flat_tris > 900 && refused > 300, "{flat_tris} constant, {refused} refused");
 }
+
+/// Textured shading, one unit: the fused MODULATE pass (`stages::shade_modulate`) and the
+/// chunked `shade_tex` (other environments, fog, colour sum) against the general path, with
+/// random textures, filters, perspective and states.
+#[test]
+fn textured_paths_match_general_path() {
+    use crate::fragment::texturing::{ClassicMode, CombineK, TexK, TexRef, UnitK};
+    use crate::texture::sample::Sampler;
+    use crate::texture::{BaseFormat, Filter, Level, Params, Target, Wrap};
+    use std::sync::Arc;
+    let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+    let mut names = std::collections::BTreeMap::new();
+    for case in 0..600 {
+        let (mut st, mut inp) = random_state(&mut rng);
+        // Mostly the lit textured surface: no fog, no colour sum, MODULATE.
+        if rng.below(4) != 0 {
+            st.enables.fog = false;
+            inp.color_sum = false;
+        }
+        let (w, h) = (rng.pick(&[1u32, 4, 8, 16]), rng.pick(&[1u32, 8]));
+        let base = rng.pick(&[BaseFormat::Rgba, BaseFormat::Rgb, BaseFormat::Luminance]);
+        let texels = (0..w * h).map(|_| rng.next() as u32).collect();
+        let level = Arc::new(Level { width: w, height: h, border: 0, internal_format: 0x1908, base, texels });
+        let filter = rng.pick(&[Filter::Nearest, Filter::Linear]);
+        let wrap = rng.pick(&[Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat]);
+        let params = Params { min_filter: filter, mag_filter: filter, wrap: [wrap; 3], ..Params::default() };
+        let sampler = Sampler::new(Target::T2D, &params, vec![vec![level]], false);
+        let mode = if rng.below(5) != 0 { ClassicMode::Modulate } else { rng.pick(&[ClassicMode::Replace, ClassicMode::Decal, ClassicMode::Add]) };
+        let env = CombineK::classic(mode, base, [0.3, 0.6, 0.9, 0.5]);
+        inp.tex = Some(TexRef(Arc::new(TexK { units: vec![UnitK { unit: 0, target: Target::T2D, sampler, env, bias: 0.0 }], needs_primary: false })));
+        let fb0 = filled_fb(&mut rng, cfg());
+        let fast = FragmentPath::new(&st, &fb0, &inp);
+        let general = FragmentPath::general(&st, &fb0, &inp);
+        *names.entry(fast.describe()).or_insert(0) += 1;
+        let spans: Vec<(i32, i32, i32)> = (0..H as i32).map(|y| (y, y * 3 - 4, W as i32 - y)).collect();
+        let (mut a, mut b) = (fb0.clone(), fb0.clone());
+        for _ in 0..2 {
+            let mut p = random_planes(&mut rng);
+            // Texture coordinates (over w): a few texels per pixel or a fraction, q = 1 (the
+            // 1/w plane) or perspective of its own.
+            for k in 0..2 {
+                p.var[var::TEX + k] = Plane { a: rng.f(-0.08, 0.08), b: rng.f(-0.08, 0.08), c: rng.f(-1.5, 2.5) };
+            }
+            p.var[var::TEX + 3] = if rng.bool() { p.inv_w } else { Plane { a: rng.f(-0.01, 0.01), b: rng.f(-0.01, 0.01), c: rng.f(0.5, 2.0) } };
+            p.n_var = var::TEX + 4;
+            draw(&fast, &mut a, &p, &spans);
+            draw(&general, &mut b, &p, &spans);
+        }
+        let first = |x: &[u32], y: &[u32]| x.iter().zip(y).position(|(p, q)| p != q);
+        assert_eq!(first(&a.color, &b.color), None, "colour differs, case {case}: {} {:?} {mode:?} {filter:?} {wrap:?} {w}×{h}", fast.describe(), base);
+        assert_eq!(first(&a.depth, &b.depth), None, "depth differs, case {case}: {}", fast.describe());
+    }
+    let modulate: usize = names.iter().filter(|(n, _)| n.contains("modulate")).map(|(_, c)| c).sum();
+    assert!(modulate > 100, "the fused MODULATE pass ran in {modulate} cases: {names:?}");
+}

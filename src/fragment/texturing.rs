@@ -308,7 +308,7 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
 }
 
 #[inline(always)]
-fn unorm(t: u32, ch: usize) -> f32 {
+pub(crate) fn unorm(t: u32, ch: usize) -> f32 {
     ((t >> (8 * ch)) & 0xff) as f32 * (1.0 / 255.0)
 }
 
@@ -321,6 +321,17 @@ impl TexK {
         let [u] = self.units.as_slice() else { return false };
         let direct = |h: &Combiner, operand: Operand| h.op == Op::Replace && h.src[0] == Src::Texture && h.operand[0] == operand && h.scale == 1.0;
         direct(&u.env.rgb, Operand::Color) && direct(&u.env.alpha, Operand::Alpha)
+    }
+}
+
+impl TexK {
+    /// Whether one unit textures, with the classic MODULATE (§3.8.13, Table 3.22: both
+    /// halves previous × texture, plain operands) and no primary colour kept aside: the lit,
+    /// textured surface, shaded by `stages::shade_modulate` in one pass.
+    pub fn is_modulate(&self) -> bool {
+        let [u] = self.units.as_slice() else { return false };
+        let m = |h: &Combiner, operand: Operand| h.op == Op::Modulate && h.src[0] == Src::Previous && h.src[1] == Src::Texture && h.operand[0] == operand && h.operand[1] == operand;
+        !self.needs_primary && m(&u.env.rgb, Operand::Color) && m(&u.env.alpha, Operand::Alpha)
     }
 }
 

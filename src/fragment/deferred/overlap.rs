@@ -57,8 +57,10 @@ pub(super) const OVERLAP_MIN_PIXELS: usize = 500_000;
 /// and gains from batches (wall 4.3–5.2 ms against 5.4–6.5); the same frame at 1024²
 /// records at ~0.16 ns and lost (CPU 26–42 ms per frame against 17–24, wall 12–22 ms
 /// against 9–14), as did the REFLECTION_MAP sphere at 1024² (0.08–0.15 ns; CPU 9.5–13.6
-/// ms against 8.9–10.7) and the 100 bilinear quads (< 0.01 ns).
-pub(super) const OVERLAP_MIN_NS_PER_FRAGMENT: f64 = 0.3;
+/// ms against 8.9–10.7) and the 100 bilinear quads (< 0.01 ns). The threshold sits near the
+/// geometric middle of 0.5 and 0.16, so a machine somewhat faster or slower than this one
+/// keeps both decisions.
+pub(super) const OVERLAP_MIN_NS_PER_FRAGMENT: f64 = 0.25;
 
 /// Start and length of one buffer of the storage in flight.
 #[derive(Clone, Copy)]
