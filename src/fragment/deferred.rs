@@ -513,7 +513,7 @@ impl Work<'_> {
                     if let Some((strict, maxf)) = hiz::test_of(&path.k).filter(|_| tested) {
                         let z = &self.rec.planes[prim.at as usize];
                         let lo = hiz::depth_lower_bound(z, x0.max(0), rows.0, x1.min(self.width as i32 - 1), rows.1, maxf);
-                        if lo.is_some_and(|lo| hiz.all_below(view.depth, x0, rows.0, x1, rows.1, lo, strict)) {
+                        if lo.is_some_and(|lo| hiz.all_below(view.depth, (x0, rows.0, x1, rows.1), lo, strict)) {
                             #[cfg(test)]
                             HIZ_SKIPS.fetch_add(1, Ordering::Relaxed);
                             continue;

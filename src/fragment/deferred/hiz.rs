@@ -155,9 +155,9 @@ impl HiZ {
         }
     }
 
-    /// Whether every value in pixels x0..=x1, rows y0..=y1 of the band's `depth` is ≤ `lo`
+    /// Whether every value in pixels x0..=x1, rows y0..=y1 (`rect`) of the band's `depth` is ≤ `lo`
     /// (`strict`: < lo), by the bounds, recomputing stale ones that are in the way.
-    pub fn all_below(&mut self, depth: &[u32], x0: i32, y0: i32, x1: i32, y1: i32, lo: u32, strict: bool) -> bool {
+    pub fn all_below(&mut self, depth: &[u32], (x0, y0, x1, y1): (i32, i32, i32, i32), lo: u32, strict: bool) -> bool {
         let Some((cols, rows)) = self.tiles(x0, y0, x1, y1) else { return false };
         let ok = |z: u32| if strict { z < lo } else { z <= lo };
         // Exact bounds first: one that stops the test ends it without touching the buffer.
@@ -300,21 +300,21 @@ mod tests {
         let mut h = HiZ::default();
         h.begin(w, 24, rows);
         // Unknown at first: recomputed from the buffer.
-        assert!(h.all_below(&depth, 0, 24, 39, 35, 100, false));
-        assert!(!h.all_below(&depth, 0, 24, 39, 35, 100, true));
+        assert!(h.all_below(&depth, (0, 24, 39, 35), 100, false));
+        assert!(!h.all_below(&depth, (0, 24, 39, 35), 100, true));
         // A clear of everything to 50: exact, no buffer read needed (the buffer says 100).
         h.clear(0, 24, 40, 36, 50);
-        assert!(h.all_below(&depth, 0, 24, 39, 35, 60, true));
+        assert!(h.all_below(&depth, (0, 24, 39, 35), 60, true));
         // LESS writes keep the bound valid but stale: a recompute finds the buffer.
         depth.fill(40);
         h.wrote(0, 24, 39, 35, Writes::Lower);
-        assert!(h.all_below(&depth, 0, 24, 39, 35, 45, true));
+        assert!(h.all_below(&depth, (0, 24, 39, 35), 45, true));
         // Writes under another function: unknown again.
         depth[5 * w + 20] = 90;
         h.wrote(20, 29, 20, 29, Writes::Any);
-        assert!(!h.all_below(&depth, 0, 24, 39, 35, 45, true));
-        assert!(h.all_below(&depth, 0, 24, 15, 35, 45, true), "tiles left of x = 16 unaffected");
+        assert!(!h.all_below(&depth, (0, 24, 39, 35), 45, true));
+        assert!(h.all_below(&depth, (0, 24, 15, 35), 45, true), "tiles left of x = 16 unaffected");
         // Outside the band: nothing to test.
-        assert!(!h.all_below(&depth, 0, 0, 39, 10, u32::MAX, false));
+        assert!(!h.all_below(&depth, (0, 0, 39, 10), u32::MAX, false));
     }
 }
