@@ -10,8 +10,11 @@
 //! (`Framebuffer::import` / `export`).
 //!
 //! The application's memory is only ever reached through [`ColorStore`]'s slices, which
-//! borrow the store: no reference to it outlives the GL call that made it, so between calls
-//! the application may read and write its buffer as OSMesa allows.
+//! borrow the store, during GL calls and while a background batch renders between them
+//! (`fragment::deferred::overlap`, which takes the storage out of the framebuffer and gives
+//! it back at the next flush). So the application may read and write its buffer after
+//! glFinish / glFlush (which finish every batch) until its next drawing call — the
+//! contract OSMesaMakeCurrent states in `include/GL/osmesa.h`.
 
 use std::ops::{Deref, DerefMut};
 use std::ptr::NonNull;

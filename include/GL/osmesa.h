@@ -98,7 +98,10 @@ OSMesaDestroyContext(OSMesaContext ctx);
 /* Bind ctx to the application's buffer of width x height pixels of the given
  * component type (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT, or
  * GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565) and make it current. The
- * buffer must stay valid while it is bound. Returns GL_FALSE on error. */
+ * buffer must stay valid while it is bound. Its pixels are complete after
+ * glFinish or glFlush; until then rendering may still be writing them, so
+ * read or write the buffer only after one of those (or after releasing the
+ * context). Returns GL_FALSE on error. */
 GLAPI GLboolean GLAPIENTRY
 OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
                   GLsizei width, GLsizei height);

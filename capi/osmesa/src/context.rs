@@ -106,8 +106,9 @@ impl Bound {
         let Some((b, row, len)) = self.extent() else { return };
         // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height` rows of
         // `row length` pixels of the context's format and stays valid, and is not accessed
-        // by the application during GL calls, while bound. `extent` spans exactly those
-        // bytes and is checked not to wrap.
+        // by the application while rendering may be in progress (GL calls and after them
+        // until glFinish / glFlush), while bound. `extent` spans exactly those bytes and is
+        // checked not to wrap.
         let dst = unsafe { std::slice::from_raw_parts_mut(b.addr as *mut u8, len) };
         let _ = self.gl.export_color(dst, b.format, row, self.y_up);
     }

@@ -185,8 +185,10 @@ fn export_current() {
 ///
 /// # Safety
 /// `buffer` holds `height` rows of OSMESA_ROW_LENGTH (default `width`) pixels of the
-/// context's format, stays valid while bound, and is not read or written by the
-/// application during GL calls on the context (only between them).
+/// context's format, stays valid while bound, and is read or written by the application
+/// only when no rendering is in progress: after glFinish / glFlush / OSMesaGetColorBuffer
+/// or the context's release, until the next GL call on the context (an RGBA buffer is the
+/// colour buffer itself, which background rendering writes between calls).
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaMakeCurrent(
     ctx: OSMesaContext,
