@@ -765,8 +765,9 @@ impl Stages {
             return;
         }
         // Early depth: a span the depth test rejects whole (the far side of a closed mesh)
-        // needs the depth plane only, so the other row parts wait for a survivor.
-        let lazy = (self.direct || self.early_z) && self.zs.is_some() && self.fused.is_none();
+        // needs the depth plane only, so the other row parts wait for a survivor; the
+        // direct texel path never needs them.
+        let lazy = self.fused.is_none() && (self.direct || (self.early_z && self.zs.is_some()));
         let mut r = if lazy { Rows::depth_only(p, y) } else { Rows::new(p, y) };
         let mut complete = !lazy;
         let face = if p.front_facing { 0 } else { 1 };
@@ -793,10 +794,7 @@ impl Stages {
                         continue;
                     }
                 }
-                if !complete {
-                    r.complete(p);
-                    complete = true;
-                }
+                // The texel is the colour: no row part but y is read (`write_direct`).
                 write_direct(k, p, &r, c, &mut fb.color[o..o + n]);
                 continue;
             }
