@@ -30,7 +30,11 @@
 //! With two or more threads, what a draw call or glAccum leaves recorded is also handed to
 //! a helper as a background batch while the caller records the next ones (`overlap.rs`):
 //! the vertex work of one draw call then runs alongside the fragment work of the previous
-//! ones, in the same band order.
+//! ones, in the same band order — when the caller records slowly enough for that to pay
+//! (each batch is one more pass over the bands).
+//!
+//! Because a band's entries run in order, a triangle whose every fragment would fail the
+//! depth test against what the band already holds can be skipped whole (`hiz.rs`).
 
 use super::clear::{self, ClearOp};
 use crate::accum::RowOp;
