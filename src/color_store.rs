@@ -75,12 +75,6 @@ impl PartialEq for ColorStore {
     }
 }
 
-impl PartialEq<Vec<u32>> for ColorStore {
-    fn eq(&self, o: &Vec<u32>) -> bool {
-        **self == **o
-    }
-}
-
 impl Default for ColorStore {
     fn default() -> Self {
         ColorStore::Own(Vec::new())

@@ -142,9 +142,8 @@ impl Context {
     /// memory given back unused) when it does not fit the framebuffer's layout.
     pub fn attach_client_color(&mut self, c: crate::framebuffer::ClientColor) -> bool {
         self.flush_deferred();
-        let ok = self.fb.attach_client_color(c).is_ok();
-        self.dirty = true;
-        ok
+        // Nothing derived depends on where the pixels are stored: no revalidation.
+        self.fb.attach_client_color(c).is_ok()
     }
 
     /// Stop rendering into the application's memory, after rendering what is pending into
@@ -152,7 +151,6 @@ impl Context {
     pub fn detach_client_color(&mut self, keep: bool) {
         self.flush_deferred();
         self.fb.detach_client_color(keep);
-        self.dirty = true;
     }
 
     /// The framebuffer, mutably (the C layer imports a client buffer through it).

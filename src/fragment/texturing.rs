@@ -322,9 +322,7 @@ impl TexK {
         let direct = |h: &Combiner, operand: Operand| h.op == Op::Replace && h.src[0] == Src::Texture && h.operand[0] == operand && h.scale == 1.0;
         direct(&u.env.rgb, Operand::Color) && direct(&u.env.alpha, Operand::Alpha)
     }
-}
 
-impl TexK {
     /// Whether one unit textures, with the classic MODULATE (§3.8.13, Table 3.22: both
     /// halves previous × texture, plain operands) and no primary colour kept aside: the lit,
     /// textured surface, shaded by `stages::shade_modulate` in one pass.

@@ -210,21 +210,20 @@ impl HiZ {
         let x1 = (x0 + TILE_W).min(self.width);
         let r0 = ty * TILE_H;
         let r1 = (r0 + TILE_H).min(self.rows);
+        #[inline(always)]
+        fn max_into<'a>(m: &mut [u32; TILE_W], row: impl IntoIterator<Item = &'a u32>) {
+            for (a, &b) in m.iter_mut().zip(row) {
+                *a = (*a).max(b);
+            }
+        }
         let mut m = [0u32; TILE_W];
         for r in r0..r1 {
             let Some(row) = depth.get(r * self.width + x0..r * self.width + x1) else { return u32::MAX };
+            // Whole tile rows as arrays (a length known when compiling: one vector max);
+            // the short last column of tiles as a slice.
             match <&[u32; TILE_W]>::try_from(row) {
-                // Whole tile rows: one vector max per row.
-                Ok(row) => {
-                    for (a, &b) in m.iter_mut().zip(row) {
-                        *a = (*a).max(b);
-                    }
-                }
-                Err(_) => {
-                    for (a, &b) in m.iter_mut().zip(row) {
-                        *a = (*a).max(b);
-                    }
-                }
+                Ok(row) => max_into(&mut m, row),
+                Err(_) => max_into(&mut m, row),
             }
         }
         m.into_iter().fold(0, u32::max)
