@@ -524,8 +524,13 @@ impl Work<'_> {
                         }
                     }
                     hiz.wrote(x0, rows.0, x1, rows.1, writes);
-                    chunk.flat = prim.flat;
                     load(poly.prim as usize, &mut planes);
+                    #[cfg(target_arch = "x86_64")]
+                    if let Some((tex_poly, k)) = path.tex_poly() {
+                        tex_poly(k, &planes, &poly.edges, bounds, view);
+                        continue;
+                    }
+                    chunk.flat = prim.flat;
                     let planes = &planes;
                     edge::for_each_span(&poly.edges, bounds, |y, sx0, sx1| {
                         path.span(view, chunk, planes, y, sx0, sx1)
@@ -626,6 +631,7 @@ impl SpanSink for Queue {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::command::P4;
     use crate::gl_enums as gl;
     use crate::{Cmd, Context, ContextConfig};
 
@@ -652,7 +658,7 @@ mod tests {
         c.submit(Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]));
         c.submit(Cmd::MatrixMode(gl::MODELVIEW));
         c.submit(Cmd::Enable(gl::DEPTH_TEST));
-        for pass in 0..11 {
+        for pass in 0..16 {
             match pass {
                 1 => {
                     // A clear between draws (the queue must keep the order).
@@ -710,15 +716,75 @@ mod tests {
                     c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
                     c.submit(Cmd::Disable(gl::SCISSOR_TEST));
                 }
+                11..=13 => {
+                    // Textured triangles, bilinear on one level (`tex_poly`'s whole-triangle
+                    // path when deferred on AVX-512): a power-of-two texture under REPEAT
+                    // and MODULATE, then a 24 × 10 one under REPEAT and REPLACE (LEQUAL), then
+                    // CLAMP_TO_EDGE and MODULATE; the depth cleared first.
+                    let (name, tw, th) = if pass == 11 { (7, 32, 32) } else { (8, 24, 10) };
+                    c.submit(Cmd::ClearDepth(1.0));
+                    c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
+                    c.submit(Cmd::BindTexture(gl::TEXTURE_2D, name));
+                    if pass != 13 {
+                        let texels: Vec<u8> = (0..tw * th * 4).map(|_| (r.f(0.0, 256.0) as u32).min(255) as u8).collect();
+                        c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, tw, th, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels));
+                        for f in [gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER] {
+                            c.submit(Cmd::TexParameter(gl::TEXTURE_2D, f, P4::I([gl::LINEAR as i32, 0, 0, 0]), false));
+                        }
+                    } else {
+                        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
+                            c.submit(Cmd::TexParameter(gl::TEXTURE_2D, p, P4::I([gl::CLAMP_TO_EDGE as i32, 0, 0, 0]), false));
+                        }
+                    }
+                    c.submit(Cmd::Enable(gl::TEXTURE_2D));
+                    let mode = if pass == 12 { gl::REPLACE } else { gl::MODULATE };
+                    c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
+                    c.submit(Cmd::DepthFunc(if pass == 12 { gl::LEQUAL } else { gl::LESS }));
+                }
+                14 | 15 => {
+                    // A cube map (direction = (s, t, r)): blocks on one face and on several,
+                    // REPEAT then CLAMP_TO_EDGE, REPLACE then MODULATE.
+                    c.submit(Cmd::ClearDepth(1.0));
+                    c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
+                    c.submit(Cmd::Disable(gl::TEXTURE_2D));
+                    c.submit(Cmd::BindTexture(gl::TEXTURE_CUBE_MAP, 9));
+                    if pass == 14 {
+                        for f in 0..6 {
+                            let texels: Vec<u8> = (0..8 * 8 * 4).map(|_| (r.f(0.0, 256.0) as u32).min(255) as u8).collect();
+                            c.tex_image(2, gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels));
+                        }
+                        for f in [gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER] {
+                            c.submit(Cmd::TexParameter(gl::TEXTURE_CUBE_MAP, f, P4::I([gl::LINEAR as i32, 0, 0, 0]), false));
+                        }
+                    } else {
+                        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
+                            c.submit(Cmd::TexParameter(gl::TEXTURE_CUBE_MAP, p, P4::I([gl::CLAMP_TO_EDGE as i32, 0, 0, 0]), false));
+                        }
+                    }
+                    c.submit(Cmd::Enable(gl::TEXTURE_CUBE_MAP));
+                    let mode = if pass == 14 { gl::REPLACE } else { gl::MODULATE };
+                    c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
+                }
                 _ => {}
             }
+            let textured = pass >= 11;
+            let cube = pass >= 14;
+            let tex_coord = |c: &mut Context, r: &mut Rng| {
+                if textured {
+                    let rc = if cube { r.f(-2.0, 2.0) } else { 0.0 };
+                    c.submit(Cmd::TexCoord(gl::TEXTURE0, [r.f(-1.5, 2.5), r.f(-1.5, 2.5), rc, 1.0]));
+                }
+            };
             c.submit(Cmd::Begin(gl::TRIANGLES));
             for _ in 0..150 {
                 c.submit(Cmd::Color([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.2, 1.0)]));
                 let (cx, cy, cz) = (r.f(-2.5, 2.5), r.f(-2.5, 2.5), r.f(-8.0, -1.5));
+                tex_coord(c, &mut r);
                 c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
+                tex_coord(c, &mut r);
                 c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
                 c.submit(Cmd::Color([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.2, 1.0)]));
+                tex_coord(c, &mut r);
                 c.submit(Cmd::Vertex([cx + r.f(-1.5, 1.5), cy + r.f(-1.5, 1.5), cz + r.f(-1.0, 1.0), 1.0]));
             }
             c.submit(Cmd::End);
@@ -772,12 +838,18 @@ mod tests {
             for threads in [1, 2, 3] {
                 #[cfg(target_arch = "x86_64")]
                 let before = crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed);
+                #[cfg(target_arch = "x86_64")]
+                let tex_before = crate::fragment::tex_poly::TEX_POLYS.load(Ordering::Relaxed);
+                #[cfg(target_arch = "x86_64")]
+                let joint_before = crate::fragment::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed);
                 let skips = HIZ_SKIPS.load(Ordering::Relaxed);
                 let got = render(threads, w, h);
                 assert!(HIZ_SKIPS.load(Ordering::Relaxed) > skips, "the coarse depth test skipped triangles");
                 #[cfg(target_arch = "x86_64")]
                 if crate::cpu::avx512() {
                     assert!(crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");
+                    assert!(crate::fragment::tex_poly::TEX_POLYS.load(Ordering::Relaxed) > tex_before, "the whole-triangle textured path ran");
+                    assert!(crate::fragment::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed) > joint_before, "cube blocks on several faces ran");
                 }
                 assert!(got.4 >= PARALLEL_MIN_PIXELS, "the scene must be large enough to use threads ({})", got.4);
                 // Two or more threads render batches in the background while recording

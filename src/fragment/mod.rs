@@ -47,6 +47,8 @@ mod flat_simd;
 mod depth_simd;
 #[cfg(target_arch = "x86_64")]
 mod write_simd;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod tex_poly;
 mod general;
 mod stages;
 pub mod stencil;
@@ -287,6 +289,16 @@ impl FragmentPath {
     pub(crate) fn flat_poly(&self) -> Option<(stages::FlatPolyFn, &Consts)> {
         match &self.imp {
             Impl::Staged(s) => s.flat_poly().map(|f| (f, &self.k)),
+            Impl::General => None,
+        }
+    }
+
+    /// The whole-triangle textured path with this path's constants, if it has one (see
+    /// `tex_poly.rs`): the same pixels as the triangle's spans through [`FragmentPath::span`].
+    #[cfg(target_arch = "x86_64")]
+    pub(crate) fn tex_poly(&self) -> Option<(tex_poly::TexPolyFn, &Consts)> {
+        match &self.imp {
+            Impl::Staged(s) => s.tex_poly().map(|f| (f, &self.k)),
             Impl::General => None,
         }
     }

@@ -587,6 +587,9 @@ pub(crate) struct Stages {
     fused_flat: Option<FusedFlatFn>,
     /// With `fused_flat`: the same for a whole triangle at once (AVX-512 CPUs).
     flat_poly: Option<FlatPolyFn>,
+    /// The whole-triangle textured path for this state, if it fits (`tex_poly.rs`).
+    #[cfg(target_arch = "x86_64")]
+    tex_poly: Option<super::tex_poly::TexPolyFn>,
     early_z: bool,
     names: [&'static str; 4],
 }
@@ -735,7 +738,41 @@ impl Stages {
         };
         #[cfg(not(target_arch = "x86_64"))]
         let flat_poly = None;
-        Stages { direct, shade: needs_color.then_some(shade), alpha, zs, write, fused, fused_flat, flat_poly, early_z: alpha.is_none(), names }
+        #[cfg(target_arch = "x86_64")]
+        let tex_poly = {
+            // The texture part: one 2D unit sampled by one bilinear level, its texel or MODULATE.
+            use crate::texture::Target;
+            let unit = k.tex.as_ref().and_then(|t| match t.0.units.as_slice() {
+                [u] if u.target == Target::T2D && (direct || modulate) => u.sampler.block16().map(|(w, _)| (w, false)),
+                [u] if u.target == Target::Cube && (direct || modulate) => u.sampler.cube_block16().map(|(w, ..)| (w, true)),
+                _ => None,
+            });
+            let opaque = alpha.is_none() && k.stencil.is_none() && fog == 0 && !k.color_sum && bmode == mode::REPLACE && !masked && k.quant == ColorFormat::Rgba8.quantize();
+            match (unit, k.depth) {
+                (Some((w, cube)), Some(d)) if opaque && d.write && d.max <= NARROW_MAX as f64 && use_avx2(allow_avx2) && use_avx512(true) => super::tex_poly::tex_poly_fn(d.func, w, cube, modulate),
+                _ => None,
+            }
+        };
+        Stages {
+            direct,
+            shade: needs_color.then_some(shade),
+            alpha,
+            zs,
+            write,
+            fused,
+            fused_flat,
+            flat_poly,
+            #[cfg(target_arch = "x86_64")]
+            tex_poly,
+            early_z: alpha.is_none(),
+            names,
+        }
+    }
+
+    /// The whole-triangle textured path, when this state has one (`tex_poly.rs`).
+    #[cfg(target_arch = "x86_64")]
+    pub fn tex_poly(&self) -> Option<super::tex_poly::TexPolyFn> {
+        self.tex_poly
     }
 
     /// The whole-triangle form of the constant-colour path, when there is one (see

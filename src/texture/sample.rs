@@ -184,6 +184,20 @@ pub(crate) struct Inner {
     /// the bilinear of a chunk's fragments on several faces in one pass, and the faces'
     /// element offsets it needs (`simd512::cube_offsets`; sample_kernels.rs).
     joint: Option<(JointFn, [i64; 6])>,
+    /// Set when the whole sampler is `simd512::Block16` on level 0 (see [`Sampler::block16`]).
+    block16: Option<Block16Wrap>,
+}
+
+/// The wrap modes of a sampler that is one bilinear level on AVX-512 (`simd512::Block16`'s
+/// `REP` and `NPOT`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Block16Wrap {
+    /// REPEAT on S and T, a power-of-two level.
+    RepeatPot,
+    /// REPEAT on S and T, other sizes.
+    RepeatNpot,
+    /// CLAMP_TO_EDGE on S and T.
+    Edge,
 }
 
 type Kernel = fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK]);
@@ -236,6 +250,17 @@ impl Sampler {
         let border0 = faces[0][0].b == 0;
         let (kernel, near, lin) = select_kernel(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0);
         let joint = select_joint(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0, &faces);
+        // What `select_kernel` chose in this case: k_fixed with level_bilinear_avx512.
+        #[cfg(target_arch = "x86_64")]
+        // Or with `joint`: the cube's faces by `simd512::CubeBlock16` (its wraps).
+        let block16 = match ((target == Target::T2D || joint.is_some()) && !needs && mag == Filter::Linear && border0 && simd512::have_avx512(), ws, wt) {
+            (true, REPEAT, REPEAT) if pot => Some(Block16Wrap::RepeatPot),
+            (true, REPEAT, REPEAT) => Some(Block16Wrap::RepeatNpot),
+            (true, EDGE, EDGE) => Some(Block16Wrap::Edge),
+            _ => None,
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let block16 = None;
         let inner = Inner {
             target,
             base,
@@ -251,6 +276,7 @@ impl Sampler {
             near,
             lin,
             joint,
+            block16,
         };
         Sampler { inner: Arc::new(inner) }
     }
@@ -272,6 +298,27 @@ impl Sampler {
         let k = &*self.inner;
         let b = (k.lod_bias + bias).max(-MAX_TEXTURE_LOD_BIAS).min(MAX_TEXTURE_LOD_BIAS);
         (k.kernel)(k, c, n.min(CHUNK), b, out)
+    }
+
+    /// When sampling is exactly the bilinear of level 0 by `simd512::Block16` (2D, LINEAR
+    /// for both filters, no mipmaps, no border, REPEAT or CLAMP_TO_EDGE on both axes, an
+    /// AVX-512 CPU): its wrap modes and the level, for callers that sample block by block.
+    pub(crate) fn block16(&self) -> Option<(Block16Wrap, &Lvl)> {
+        let k = &*self.inner;
+        k.block16.filter(|_| k.target == Target::T2D).map(|w| (w, &k.faces[0][0]))
+    }
+
+    /// When sampling a cube map is exactly its faces' bilinear on level 0 by
+    /// `simd512::CubeBlock16` (the `joint` kernel's case: LINEAR for both filters, no
+    /// mipmaps, not seamless, no border, REPEAT or CLAMP_TO_EDGE on both axes, faces of one
+    /// layout, an AVX-512 CPU) — and, for blocks on one face, by `Block16` on that face: the
+    /// wraps, the faces and their element offsets.
+    pub(crate) fn cube_block16(&self) -> Option<(Block16Wrap, &[Vec<Lvl>], &[i64; 6])> {
+        let k = &*self.inner;
+        match (k.block16, &k.joint) {
+            (Some(w), Some((_, off))) if k.target == Target::Cube => Some((w, &k.faces, off)),
+            _ => None,
+        }
     }
 
     #[cfg(test)]
@@ -554,7 +601,7 @@ mod simd;
 
 #[cfg(target_arch = "x86_64")]
 #[path = "sample_simd512.rs"]
-mod simd512;
+pub(crate) mod simd512;
 
 #[cfg(test)]
 #[path = "sample_ref.rs"]

@@ -116,11 +116,12 @@ unsafe fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
 }
 
 /// The sixteen-column window of `simd::window8`: (first texel of each row, first column)
-/// when every i0, i1 lies in [lo, lo + 16) with lo ≥ 0 and both windows inside the storage.
+/// when every i0, i1 of the `live` lanes lies in [lo, lo + 16) with lo ≥ 0 and both windows
+/// inside the storage.
 #[target_feature(enable = "avx512f")]
-unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, len: usize) -> Option<(usize, usize, i32)> {
-    let lo = _mm512_reduce_min_epi32(_mm512_min_epi32(i0, i1));
-    let hi = _mm512_reduce_max_epi32(_mm512_max_epi32(i0, i1));
+unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<(usize, usize, i32)> {
+    let lo = _mm512_mask_reduce_min_epi32(live, _mm512_min_epi32(i0, i1));
+    let hi = _mm512_mask_reduce_max_epi32(live, _mm512_max_epi32(i0, i1));
     if lo < 0 || hi - lo >= 16 {
         return None;
     }
@@ -144,31 +145,82 @@ unsafe fn pairs(a: __m512i, base: *const i32) -> (__m512i, __m512i) {
 
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
-    let tex: &[u32] = &l.texels.texels;
-    if tex.is_empty() {
-        return;
-    }
-    let base = tex.as_ptr() as *const i32;
-    let last = _mm512_set1_epi32(tex.len() as i32 - 1);
-    let pair_last = _mm512_set1_epi32(tex.len() as i32 - 2);
-    let zero = _mm512_setzero_si512();
-    let (stride, origin) = (_mm512_set1_epi32(l.stride as i32), _mm512_set1_epi32(l.origin as i32));
+    let Some(b) = Block16::new(l) else { return };
     let row_t = axis16::<REP, NPOT>(_mm512_set1_ps(c.t[0]), l.h, l.hf);
     let row_w = w128(row_t.2);
     let mut q = 0;
     while q < n16 {
-        let s = _mm512_loadu_ps(c.s[q..q + 16].as_ptr());
-        let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
-        let ((j0, j1, _), wt) = if ONE_T {
+        let s = axis16::<REP, NPOT>(_mm512_loadu_ps(c.s[q..q + 16].as_ptr()), l.w, l.wf);
+        let (t, wt) = if ONE_T {
             (row_t, row_w)
         } else {
             let t = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
             (t, w128(t.2))
         };
-        let same = |v: __m512i| _mm512_cmpeq_epi32_mask(v, _mm512_permutexvar_epi32(zero, v)) == 0xFFFF;
-        let window = if ONE_T || (same(j0) && same(j1)) {
-            let row = |j: __m512i| l.origin as i64 + _mm512_cvtsi512_si32(j) as i64 * l.stride as i64;
-            window16(row(j0), row(j1), i0, i1, tex.len())
+        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter(s, (t.0, t.1), wt, ONE_T, 0xFFFF));
+        q += 16;
+    }
+}
+
+/// The bilinear of sixteen fragments on one level: [`body`]'s step, also taken by the
+/// whole-triangle textured path (`fragment::tex_poly`) one block at a time. Lanes outside
+/// `live` get some texels (every index is clamped into the storage) and are only ignored
+/// when choosing between the window and the gathers, which read the same texels.
+pub(crate) struct Block16<'a> {
+    l: &'a Lvl,
+    tex: &'a [u32],
+    last: __m512i,
+    pair_last: __m512i,
+    stride: __m512i,
+    origin: __m512i,
+}
+
+impl<'a> Block16<'a> {
+    /// None for an empty level (a contract breach: nothing is sampled). Like the other
+    /// methods, always inlined (into callers compiled with AVX-512 F/BW, which is what makes
+    /// calling them sound).
+    #[inline(always)]
+    pub(crate) unsafe fn new(l: &'a Lvl) -> Option<Block16<'a>> {
+        let tex: &[u32] = &l.texels.texels;
+        if tex.is_empty() {
+            return None;
+        }
+        // SAFETY (every intrinsic in these methods): the caller has AVX-512 F/BW.
+        unsafe { Some(Block16 {
+            l,
+            tex,
+            last: _mm512_set1_epi32(tex.len() as i32 - 1),
+            pair_last: _mm512_set1_epi32(tex.len() as i32 - 2),
+            stride: _mm512_set1_epi32(l.stride as i32),
+            origin: _mm512_set1_epi32(l.origin as i32),
+        }) }
+    }
+
+    /// Texels of coordinates (s, t): the level's axes, then [`Block16::filter`].
+    #[inline(always)]
+    pub(crate) unsafe fn at<const REP: bool, const NPOT: bool>(&self, s: __m512, t: __m512, live: __mmask16) -> __m512i {
+        let l = self.l;
+        unsafe {
+            let s = axis16::<REP, NPOT>(s, l.w, l.wf);
+            let t = axis16::<REP, NPOT>(t, l.h, l.hf);
+            self.filter(s, (t.0, t.1), w128(t.2), false, live)
+        }
+    }
+
+    /// `s`: (i0, i1, weight) of each lane, `t`: (j0, j1), `wt`: the t weights by [`w128`];
+    /// `one_row`: every lane is known to read the same row pair.
+    #[inline(always)]
+    unsafe fn filter(&self, s: (__m512i, __m512i, __m512i), t: (__m512i, __m512i), wt: __m512i, one_row: bool, live: __mmask16) -> __m512i {
+        let (l, tex) = (self.l, self.tex);
+        let base = tex.as_ptr() as *const i32;
+        let zero = _mm512_setzero_si512();
+        let ((i0, i1, ws), (j0, j1)) = (s, t);
+        // The first live lane's value in every lane.
+        let first = _mm512_set1_epi32(live.trailing_zeros().min(15) as i32);
+        let same = |v: __m512i| _mm512_mask_cmpeq_epi32_mask(live, v, _mm512_permutexvar_epi32(first, v)) == live;
+        let window = if one_row || (same(j0) && same(j1)) {
+            let row = |j: __m512i| l.origin as i64 + _mm512_cvtsi512_si32(_mm512_permutexvar_epi32(first, j)) as i64 * l.stride as i64;
+            window16(row(j0), row(j1), i0, i1, live, tex.len())
         } else {
             None
         };
@@ -187,18 +239,20 @@ unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c:
                 )
             }
             None => {
+                let last = self.last;
                 let g = |r: __m512i, i: __m512i| {
                     let idx = _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last);
                     _mm512_i32gather_epi32::<4>(idx, base)
                 };
-                let r0 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j0, stride));
-                let r1 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j1, stride));
+                let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
+                let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
                 let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
-                // Pairs (i0, i0 + 1) need both texels inside the storage: a in [0, len − 2].
-                let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, pair_last);
+                // Pairs (i0, i0 + 1) need both texels inside the storage: a in [0, len − 2]
+                // (in every lane: the pair gathers are not masked).
+                let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
                 if out_of(a0) | out_of(a1) == 0 {
-                    let (mut t00, mut t10) = pairs(a0, base);
-                    let (mut t01, mut t11) = pairs(a1, base);
+                    let (t00, mut t10) = pairs(a0, base);
+                    let (t01, mut t11) = pairs(a1, base);
                     // Lanes whose right texel is not the next one (i0 = w − 1: REPEAT's wrap to
                     // column 0, CLAMP_TO_EDGE's i1 = i0; a 1-texel-wide level): that texel by
                     // a masked gather, clamped as `g` does.
@@ -208,15 +262,13 @@ unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c:
                         t10 = _mm512_mask_i32gather_epi32::<4>(t10, fix, idx(r0), base);
                         t11 = _mm512_mask_i32gather_epi32::<4>(t11, fix, idx(r1), base);
                     }
-                    let _ = (&mut t00, &mut t01);
                     (t00, t10, t01, t11)
                 } else {
                     (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
                 }
             }
         };
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, bilerp(t00, t10, t01, t11, w128(ws), wt));
-        q += 16;
+        bilerp(t00, t10, t01, t11, w128(ws), wt)
     }
 }
 
@@ -288,35 +340,69 @@ unsafe fn gather_wide(src: __m512i, mask: u16, ix: (__m512i, __m512i), base: *co
 
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn cube_body<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
-    let l = &faces[0][0];
-    let tex: &[u32] = &l.texels.texels;
-    if tex.is_empty() {
-        return;
-    }
-    let base = tex.as_ptr() as *const i32;
-    let last = _mm512_set1_epi32(tex.len() as i32 - 1);
-    let pair_last = _mm512_set1_epi32(tex.len() as i32 - 2);
-    let zero = _mm512_setzero_si512();
-    let offs = _mm512_setr_epi64(off[0], off[1], off[2], off[3], off[4], off[5], 0, 0);
-    let (stride, origin) = (_mm512_set1_epi32(l.stride as i32), _mm512_set1_epi32(l.origin as i32));
+    let Some(b) = CubeBlock16::new(faces, off) else { return };
     let mut q = 0;
     while q < n16 {
-        let s = _mm512_loadu_ps(c.s[q..q + 16].as_ptr());
+        let (s, t) = (_mm512_loadu_ps(c.s[q..q + 16].as_ptr()), _mm512_loadu_ps(c.t[q..q + 16].as_ptr()));
+        let f: &[u8; 16] = face[q..q + 16].try_into().unwrap();
+        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.at::<REP, NPOT>(s, t, f));
+        q += 16;
+    }
+}
+
+/// [`cube_body`]'s step: the bilinear of sixteen fragments on their own faces' level 0, also
+/// taken by the whole-triangle textured path (`fragment::tex_poly`) one block at a time.
+pub(crate) struct CubeBlock16<'a> {
+    l: &'a Lvl,
+    base: *const i32,
+    last: __m512i,
+    pair_last: __m512i,
+    offs: __m512i,
+    stride: __m512i,
+    origin: __m512i,
+}
+
+impl<'a> CubeBlock16<'a> {
+    /// `off`: the faces' element offsets ([`cube_offsets`] of these faces). None for an
+    /// empty face 0. Always inlined, into callers compiled with AVX-512 F/BW.
+    #[inline(always)]
+    pub(crate) unsafe fn new(faces: &'a [Vec<Lvl>], off: &[i64; 6]) -> Option<CubeBlock16<'a>> {
+        let l = faces.first()?.first()?;
+        let tex: &[u32] = &l.texels.texels;
+        if tex.is_empty() {
+            return None;
+        }
+        Some(CubeBlock16 {
+            l,
+            base: tex.as_ptr() as *const i32,
+            last: _mm512_set1_epi32(tex.len() as i32 - 1),
+            pair_last: _mm512_set1_epi32(tex.len() as i32 - 2),
+            offs: _mm512_setr_epi64(off[0], off[1], off[2], off[3], off[4], off[5], 0, 0),
+            stride: _mm512_set1_epi32(l.stride as i32),
+            origin: _mm512_set1_epi32(l.origin as i32),
+        })
+    }
+
+    /// Face coordinates (s, t) of sixteen fragments on faces `face` (each 0..5).
+    #[inline(always)]
+    pub(crate) unsafe fn at<const REP: bool, const NPOT: bool>(&self, s: __m512, t: __m512, face: &[u8; 16]) -> __m512i {
+        let l = self.l;
+        let (base, last, zero) = (self.base, self.last, _mm512_setzero_si512());
         let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
-        let (j0, j1, wt) = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
+        let (j0, j1, wt) = axis16::<REP, NPOT>(t, l.h, l.hf);
         let wt = w128(wt);
         // Each lane's face offset (only 0..5 are ever stored; 6 and 7 would read 0: face 0).
-        let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[q + k..q + k + 8].as_ptr() as *const __m128i));
-        let fo = (_mm512_permutexvar_epi64(fb(0), offs), _mm512_permutexvar_epi64(fb(8), offs));
-        let r0 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j0, stride));
-        let r1 = _mm512_add_epi32(origin, _mm512_mullo_epi32(j1, stride));
+        let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[k..k + 8].as_ptr() as *const __m128i));
+        let fo = (_mm512_permutexvar_epi64(fb(0), self.offs), _mm512_permutexvar_epi64(fb(8), self.offs));
+        let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
+        let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
         let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
         let clamped = |r: __m512i, i: __m512i| wide(_mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last), fo);
-        let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, pair_last);
+        let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
         let (t00, t10, t01, t11) = if out_of(a0) | out_of(a1) == 0 {
             let (t00, mut t10) = pairs_wide(wide(a0, fo), base);
             let (t01, mut t11) = pairs_wide(wide(a1, fo), base);
-            // Lanes whose right texel is not the next one (as in `body`).
+            // Lanes whose right texel is not the next one (as in `Block16::filter`).
             let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
             if fix != 0 {
                 t10 = gather_wide(t10, fix, clamped(r0, i1), base);
@@ -327,14 +413,89 @@ unsafe fn cube_body<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: 
             let g = |r: __m512i, i: __m512i| gather_wide(zero, 0xFFFF, clamped(r, i), base);
             (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
         };
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, bilerp(t00, t10, t01, t11, w128(ws), wt));
-        q += 16;
+        bilerp(t00, t10, t01, t11, w128(ws), wt)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `Block16::at` with some lanes dead: the live ones equal the scalar filter, also when
+    /// only the live lanes read one row pair (the window) and the dead ones — the first
+    /// among them — lie elsewhere, or hold NaN and huge values.
+    #[test]
+    fn block16_live_lanes_match_scalar() {
+        if !have_avx512() {
+            return println!("SKIPPED: no AVX-512 on this CPU");
+        }
+        let mut seed = 0x0DDB_1A5E_5BAD_5EEDu64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let (mut windows, mut checked) = (0, 0);
+        for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (32, 8, Wrap::Repeat), (12, 5, Wrap::Repeat), (24, 10, Wrap::ClampToEdge), (1, 1, Wrap::Repeat), (64, 64, Wrap::ClampToEdge)] {
+            let tex = super::super::tests::level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
+            let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
+            let k = Sampler::new(Target::T2D, &p, vec![vec![tex]], false);
+            let (kind, l0) = k.block16().expect("a single bilinear level");
+            let pot = w.is_power_of_two() && h.is_power_of_two();
+            assert_eq!(kind, match (wrap, pot) {
+                (Wrap::Repeat, true) => Block16Wrap::RepeatPot,
+                (Wrap::Repeat, false) => Block16Wrap::RepeatNpot,
+                _ => Block16Wrap::Edge,
+            });
+            for round in 0..2000 {
+                let live = (rnd() as u16) | 1 << (rnd() % 16);
+                // Live lanes: one t (one row pair) most rounds, s in small steps; dead lanes
+                // anywhere.
+                let t0 = (rnd() % 4000) as f32 / 1000.0 - 2.0;
+                let s0 = (rnd() % 4000) as f32 / 1000.0 - 2.0;
+                let ds = (rnd() % 100) as f32 / (400.0 * w as f32);
+                let odd = [f32::NAN, 1e30, -7.5, 3.25];
+                let mut st = [[0f32; 16]; 2];
+                for i in 0..16 {
+                    if live >> i & 1 == 1 {
+                        st[0][i] = s0 + ds * i as f32;
+                        st[1][i] = if round % 4 == 0 { t0 + (rnd() % 100) as f32 / 300.0 } else { t0 };
+                    } else {
+                        st[0][i] = odd[rnd() as usize % 4];
+                        st[1][i] = odd[rnd() as usize % 4];
+                    }
+                }
+                // SAFETY: AVX-512 checked above; the test is compiled without it, so the
+                // block runs inside a function that enables it.
+                #[target_feature(enable = "avx512f,avx512bw")]
+                unsafe fn run(l: &Lvl, kind: Block16Wrap, st: &[[f32; 16]; 2], live: u16) -> [u32; 16] {
+                    let b = Block16::new(l).unwrap();
+                    let (s, t) = (_mm512_loadu_ps(st[0].as_ptr()), _mm512_loadu_ps(st[1].as_ptr()));
+                    let v = match kind {
+                        Block16Wrap::RepeatPot => b.at::<true, false>(s, t, live),
+                        Block16Wrap::RepeatNpot => b.at::<true, true>(s, t, live),
+                        Block16Wrap::Edge => b.at::<false, false>(s, t, live),
+                    };
+                    std::mem::transmute(v)
+                }
+                let got = unsafe { run(l0, kind, &st, live) };
+                if round % 4 != 0 {
+                    windows += 1;
+                }
+                for i in (0..16).filter(|i| live >> i & 1 == 1) {
+                    let want = match kind {
+                        Block16Wrap::RepeatPot => linear::<REPEAT, REPEAT, true, true>(l0, 0, st[0][i], st[1][i]),
+                        Block16Wrap::RepeatNpot => linear::<REPEAT, REPEAT, false, true>(l0, 0, st[0][i], st[1][i]),
+                        Block16Wrap::Edge => linear::<EDGE, EDGE, true, true>(l0, 0, st[0][i], st[1][i]),
+                    };
+                    assert_eq!(got[i], want, "{w}×{h} {wrap:?} lane {i} live {live:016b} s={} t={}", st[0][i], st[1][i]);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(windows > 5000 && checked > 50_000, "{windows} one-row blocks, {checked} lanes");
+    }
 
     /// [`lerp`] equals llvmpipe's formula for every a, b (0..=255) and w (0..=255).
     #[test]

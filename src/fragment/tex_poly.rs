@@ -1,0 +1,240 @@
+//! The whole-triangle textured path: one function per triangle for the common lit or unlit
+//! textured surface, written for AVX-512 by hand.
+//!
+//! ## Why
+//! The environment-mapped spheres of the benchmarks are 768 triangles whose spans average
+//! 12–13 pixels at 512²: per span the staged path ran six calls (the span clipping, the row
+//! parts, the depth stage, the texture coordinates, the sampler's kernel and level
+//! function, the shading, the write), each reloading its constants, and passed the
+//! fragments between them through the chunk's arrays — more time than the pixels. Here the
+//! triangle's constants are set up once, and each block of sixteen pixels goes from depth
+//! to texel to colour to memory in registers.
+//!
+//! ## When (`Stages::select`)
+//! Depth test LESS or LEQUAL with writes, ≤ 24 bits; no stencil or alpha test, no fog, no
+//! colour sum, no blending, every channel written to an RGBA8 buffer; one texture unit whose
+//! sampler is a single bilinear level — 2D (`Sampler::block16`: LINEAR for both filters,
+//! no mipmaps, no border, REPEAT or CLAMP_TO_EDGE on both axes) or a cube map's level 0
+//! under the same rules, not seamless (`Sampler::cube_block16`); its environment either
+//! gives the texel itself (`TexK::is_direct`) or the classic MODULATE
+//! (`TexK::is_modulate`). Chosen only on CPUs with AVX-512 F/BW/VL, only by the band
+//! workers (`deferred::Work::band`) after the coarse depth test.
+//!
+//! ## The same pixels
+//! The operations of the staged path, lane for lane, in its order: the spans of
+//! `edge::for_each_span` clipped as `FragmentPath::span` clips them; `Depth16` and the
+//! compare of `depth_simd`; the coordinates of `texturing::fill_coords` (s = (a·x + row)·iq
+//! with iq = 1/(q plane) — per row when q/w is constant over the triangle, as there; for a
+//! cube map (S, T, R) as the direction and `cube::project_chunk_body`'s faces);
+//! `Block16`, the step of the AVX-512 level function (a cube block on one face: that face's;
+//! on several: `CubeBlock16`, the step of the joint cube kernel, which gives each lane the
+//! texels and weights of its face's level function); `stages::shade_modulate`'s
+//! 1/(1/w), colour·w, × unorm texel × scale, clamp; `write_simd`'s unorm8 and packing. No
+//! fused multiply-add anywhere (Rust never contracts, and the intrinsics here are separate
+//! multiplies and adds). The path equivalence tests (fragment/tests.rs) compare it with
+//! the general path; the deferred tests check that it ran.
+
+use super::depth_simd::{lanes, Depth16};
+use super::{row_part, Consts};
+use crate::framebuffer::FbView;
+use crate::raster::edge::{self, Edge};
+use crate::raster::{var, Plane, Planes};
+use crate::state::fragment::CompareFunc;
+use crate::texture::sample::simd512::{Block16, CubeBlock16};
+use crate::texture::sample::{Block16Wrap, Sampler};
+use std::arch::x86_64::*;
+
+/// (consts, planes, edges, pixel bounds, band): a textured triangle's spans in the band's
+/// rows.
+pub(crate) type TexPolyFn = fn(&Consts, &Planes, &[Edge; 3], (i32, i32, i32, i32), &mut FbView);
+
+/// Calls of the whole-triangle textured path (the deferred tests check that it ran).
+#[cfg(test)]
+pub(crate) static TEX_POLYS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Blocks of a cube map on several faces (the tests check that some ran).
+#[cfg(test)]
+pub(crate) static JOINT_BLOCKS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The instance for the depth function (LESS, LEQUAL), the sampler's wraps, the target
+/// (a cube map, else 2D) and MODULATE (else the texel is the colour). The caller has checked
+/// everything else (module note).
+pub(super) fn tex_poly_fn(func: CompareFunc, wrap: Block16Wrap, cube: bool, modulate: bool) -> Option<TexPolyFn> {
+    macro_rules! pick {
+        ($f:literal, $c:literal) => {
+            match (wrap, modulate) {
+                (Block16Wrap::RepeatPot, false) => Some(tex_poly::<$f, true, false, false, $c> as TexPolyFn),
+                (Block16Wrap::RepeatPot, true) => Some(tex_poly::<$f, true, false, true, $c>),
+                (Block16Wrap::RepeatNpot, false) => Some(tex_poly::<$f, true, true, false, $c>),
+                (Block16Wrap::RepeatNpot, true) => Some(tex_poly::<$f, true, true, true, $c>),
+                (Block16Wrap::Edge, false) => Some(tex_poly::<$f, false, false, false, $c>),
+                (Block16Wrap::Edge, true) => Some(tex_poly::<$f, false, false, true, $c>),
+            }
+        };
+    }
+    match (func, cube) {
+        (CompareFunc::Less, false) => pick!(1, false),
+        (CompareFunc::Lequal, false) => pick!(3, false),
+        (CompareFunc::Less, true) => pick!(1, true),
+        (CompareFunc::Lequal, true) => pick!(3, true),
+        _ => None,
+    }
+}
+
+fn tex_poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, const CUBE: bool>(k: &Consts, p: &Planes, edges: &[Edge; 3], bounds: (i32, i32, i32, i32), view: &mut FbView) {
+    #[cfg(test)]
+    TEX_POLYS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let Some(tk) = &k.tex else { return };
+    let Some(u) = tk.0.units.first() else { return };
+    let base = var::TEX + 4 * u.unit;
+    let t = Tri {
+        maxf: k.depth.map_or(0.0, |d| d.max) as f32,
+        z: p.z,
+        inv_w: p.inv_w,
+        str_: [p.var[base], p.var[base + 1], p.var[base + 2]],
+        q: p.var[base + 3],
+        color: std::array::from_fn(|ch| p.var[var::COLOR + ch]),
+        scale: [u.env.rgb.scale, u.env.rgb.scale, u.env.rgb.scale, u.env.alpha.scale],
+    };
+    // SAFETY: chosen only after run-time detection of the features (`Stages::select`).
+    unsafe { poly::<F, REP, NPOT, MOD, CUBE>(&t, &u.sampler, edges, bounds, view) }
+}
+
+/// How the texels are fetched: one 2D level, or a cube map's faces (a block on one face by
+/// that face's `Block16`, as the staged path's batch of one face; else `CubeBlock16`, as
+/// its joint kernel — the same texels either way).
+// One per triangle, on the stack: the size difference does not matter.
+#[allow(clippy::large_enum_variant)]
+enum Sampling<'a> {
+    Flat(Block16<'a>),
+    Cube { one: [Block16<'a>; 6], joint: CubeBlock16<'a> },
+}
+
+/// The planes and constants of one triangle.
+struct Tri {
+    maxf: f32,
+    z: Plane,
+    inv_w: Plane,
+    /// S, T and R (over w).
+    str_: [Plane; 3],
+    /// Q (over w).
+    q: Plane,
+    color: [Plane; 4],
+    /// The environment's RGB, RGB, RGB and alpha scales.
+    scale: [f32; 4],
+}
+
+#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, const CUBE: bool>(t: &Tri, sampler: &Sampler, edges: &[Edge; 3], bounds: (i32, i32, i32, i32), view: &mut FbView) {
+    // Built here, where the intrinsics inline (the block types hold vectors).
+    let s = if CUBE {
+        let Some((_, faces, off)) = sampler.cube_block16() else { return };
+        let Some(joint) = CubeBlock16::new(faces, off) else { return };
+        let one: [Option<Block16>; 6] = std::array::from_fn(|f| faces.get(f).and_then(|l| l.first()).and_then(|l| Block16::new(l)));
+        let [Some(b0), Some(b1), Some(b2), Some(b3), Some(b4), Some(b5)] = one else { return };
+        Sampling::Cube { one: [b0, b1, b2, b3, b4, b5], joint }
+    } else {
+        let Some((_, l)) = sampler.block16() else { return };
+        let Some(b) = Block16::new(l) else { return };
+        Sampling::Flat(b)
+    };
+    let s = &s;
+    let width = view.width as i32;
+    let q_const = t.q.a == 0.0 && t.q.b == 0.0;
+    edge::for_each_span(edges, bounds, |y, x0, x1| {
+        let Some(off) = view.row_offset(y) else { return };
+        let (x0, x1) = (x0.max(0), x1.min(width));
+        if x0 >= x1 {
+            return;
+        }
+        let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
+        let (Some(d), Some(row)) = (view.depth.get_mut(o..o + n), view.color.get_mut(o..o + n)) else { return };
+        // SAFETY: span touches the first n elements of `d` and `row` only (masked).
+        unsafe { span::<F, REP, NPOT, MOD>(t, s, q_const, y, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
+    });
+}
+
+/// Pixels x0 .. x0 + n of row y; `d` and `row` point at the first.
+#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, q_const: bool, y: i32, x0: i32, n: usize, d: *mut u32, row: *mut u32) {
+    let yc = y as f32 + 0.5;
+    let depth = unsafe { Depth16::new(t.z.a, row_part(&t.z, yc), t.maxf) };
+    let set = _mm512_set1_ps;
+    let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    let [ps, pt, pr] = &t.str_;
+    let (sa, sr, ta, tr) = (set(ps.a), set(row_part(ps, yc)), set(pt.a), set(row_part(pt, yc)));
+    let (ra, rr) = (set(pr.a), set(row_part(pr, yc)));
+    let (qa, qr) = (set(t.q.a), set(row_part(&t.q, yc)));
+    // q/w constant over the triangle: one reciprocal for the row (as `fill_coords`).
+    let iq_row = set(1.0 / row_part(&t.q, yc));
+    let (wa, wr) = (set(t.inv_w.a), set(row_part(&t.inv_w, yc)));
+    let ca: [__m512; 4] = std::array::from_fn(|ch| set(t.color[ch].a));
+    let cr: [__m512; 4] = std::array::from_fn(|ch| set(row_part(&t.color[ch], yc)));
+    let sc: [__m512; 4] = std::array::from_fn(|ch| set(t.scale[ch]));
+    let (zero, one, s255, two23, inv255) = (_mm512_setzero_ps(), set(1.0), set(255.0), set(8_388_608.0), set(1.0 / 255.0));
+    let byte = _mm512_set1_epi32(0xFF);
+    let mut q = 0;
+    while q < n {
+        let lanes = lanes(n - q);
+        let x = x0 + q as i32;
+        let zi = unsafe { depth.at(x) };
+        let old = unsafe { _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _) };
+        let pass = lanes
+            & if F == 1 {
+                _mm512_cmplt_epu32_mask(zi, old)
+            } else {
+                _mm512_cmple_epu32_mask(zi, old)
+            };
+        if pass != 0 {
+            unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
+            let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), set(0.5));
+            let texel = match smp {
+                Sampling::Flat(b) => {
+                    let iq = if q_const { iq_row } else { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), qr)) };
+                    let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
+                    let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
+                    unsafe { b.at::<REP, NPOT>(s, tt, pass) }
+                }
+                Sampling::Cube { one, joint } => {
+                    // The direction (S, T, R; q and w only scale it), projected as
+                    // `cube::project_chunk_body` does in the staged kernel.
+                    let mut dir = [[0f32; 16]; 3];
+                    for (v, (a, r)) in dir.iter_mut().zip([(sa, sr), (ta, tr), (ra, rr)]) {
+                        unsafe { _mm512_storeu_ps(v.as_mut_ptr(), _mm512_add_ps(_mm512_mul_ps(a, xc), r)) };
+                    }
+                    let (mut face, mut fs, mut ft) = ([0u8; 16], [0f32; 16], [0f32; 16]);
+                    crate::texture::cube::project_chunk_body(&dir[0], &dir[1], &dir[2], &mut face, &mut fs, &mut ft);
+                    let (fs, ft) = unsafe { (_mm512_loadu_ps(fs.as_ptr()), _mm512_loadu_ps(ft.as_ptr())) };
+                    let fv = unsafe { _mm_loadu_si128(face.as_ptr() as *const __m128i) };
+                    let f0 = face[pass.trailing_zeros() as usize & 15];
+                    if _mm_mask_cmpeq_epi8_mask(pass, fv, _mm_set1_epi8(f0 as i8)) == pass {
+                        unsafe { one[f0 as usize % 6].at::<REP, NPOT>(fs, ft, pass) }
+                    } else {
+                        #[cfg(test)]
+                        JOINT_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        unsafe { joint.at::<REP, NPOT>(fs, ft, &face) }
+                    }
+                }
+            };
+            let v = if MOD {
+                let w = _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), wr));
+                let mut v = _mm512_setzero_si512();
+                for ch in 0..4 {
+                    let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ca[ch], xc), cr[ch]), w);
+                    let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srlv_epi32(texel, _mm512_set1_epi32(8 * ch as i32)), byte)), inv255);
+                    // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
+                    let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), sc[ch]), zero), one);
+                    // write_simd's unorm8.
+                    let u8v = _mm512_and_si512(_mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(c, s255), two23)), byte);
+                    v = _mm512_or_si512(v, _mm512_sllv_epi32(u8v, _mm512_set1_epi32(8 * ch as i32)));
+                }
+                v
+            } else {
+                texel
+            };
+            unsafe { _mm512_mask_storeu_epi32(row.add(q) as *mut _, pass, v) };
+        }
+        q += 16;
+    }
+}
