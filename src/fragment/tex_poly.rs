@@ -110,6 +110,12 @@ enum Sampling<'a> {
     Cube { one: [Block16<'a>; 6], joint: CubeBlock16<'a> },
 }
 
+/// How a 2D triangle's 1/(q/w) is found: once per row (q/w constant over the triangle), as
+/// the shading's 1/(1/w) (the q plane is the 1/w plane), or per pixel.
+const Q_CONST: u8 = 0;
+const Q_W: u8 = 1;
+const Q_PIXEL: u8 = 2;
+
 /// The planes and constants of one triangle.
 struct Tri {
     maxf: f32,
@@ -140,7 +146,16 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
     };
     let s = &s;
     let width = view.width as i32;
-    let q_const = t.q.a == 0.0 && t.q.b == 0.0;
+    let bits = |p: &Plane| [p.a.to_bits(), p.b.to_bits(), p.c.to_bits()];
+    let qm = if t.q.a == 0.0 && t.q.b == 0.0 {
+        Q_CONST
+    } else if bits(&t.q) == bits(&t.inv_w) {
+        // q = 1 (no projective coordinates, as texgen gives): 1/(q/w) is the 1/(1/w) the
+        // shading computes, the same operations on the same bits.
+        Q_W
+    } else {
+        Q_PIXEL
+    };
     edge::for_each_span(edges, bounds, |y, x0, x1| {
         let Some(off) = view.row_offset(y) else { return };
         let (x0, x1) = (x0.max(0), x1.min(width));
@@ -150,14 +165,16 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
         let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
         let (Some(d), Some(row)) = (view.depth.get_mut(o..o + n), view.color.get_mut(o..o + n)) else { return };
         // SAFETY: span touches the first n elements of `d` and `row` only (masked).
-        unsafe { span::<F, REP, NPOT, MOD>(t, s, q_const, y, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
+        unsafe { span::<F, REP, NPOT, MOD>(t, s, qm, y, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
     });
 }
 
 /// Pixels x0 .. x0 + n of row y; `d` and `row` point at the first.
-#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
+/// Always inlined into `poly`'s row loop (compiled with the features; closures inherit
+/// them), so that the triangle's constants are set up once, not per span.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, q_const: bool, y: i32, x0: i32, n: usize, d: *mut u32, row: *mut u32) {
+unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, qm: u8, y: i32, x0: i32, n: usize, d: *mut u32, row: *mut u32) {
     let yc = y as f32 + 0.5;
     let depth = unsafe { Depth16::new(t.z.a, row_part(&t.z, yc), t.maxf) };
     let set = _mm512_set1_ps;
@@ -167,7 +184,7 @@ unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(
     let (ra, rr) = (set(pr.a), set(row_part(pr, yc)));
     let (qa, qr) = (set(t.q.a), set(row_part(&t.q, yc)));
     // q/w constant over the triangle: one reciprocal for the row (as `fill_coords`).
-    let iq_row = set(1.0 / row_part(&t.q, yc));
+    let iq_row = if qm == Q_CONST { set(1.0 / row_part(&t.q, yc)) } else { set(1.0) };
     let (wa, wr) = (set(t.inv_w.a), set(row_part(&t.inv_w, yc)));
     let ca: [__m512; 4] = std::array::from_fn(|ch| set(t.color[ch].a));
     let cr: [__m512; 4] = std::array::from_fn(|ch| set(row_part(&t.color[ch], yc)));
@@ -189,9 +206,15 @@ unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(
         if pass != 0 {
             unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
             let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), set(0.5));
+            // 1/(1/w): the shading's, and the 2D coordinates' when q = 1.
+            let w = if MOD || qm == Q_W { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), wr)) } else { one };
             let texel = match smp {
                 Sampling::Flat(b) => {
-                    let iq = if q_const { iq_row } else { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), qr)) };
+                    let iq = match qm {
+                        Q_CONST => iq_row,
+                        Q_W => w,
+                        _ => _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), qr)),
+                    };
                     let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
                     let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
                     unsafe { b.at::<REP, NPOT>(s, tt, pass) }
@@ -218,7 +241,6 @@ unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(
                 }
             };
             let v = if MOD {
-                let w = _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), wr));
                 let mut v = _mm512_setzero_si512();
                 for ch in 0..4 {
                     let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ca[ch], xc), cr[ch]), w);
