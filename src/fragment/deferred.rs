@@ -740,6 +740,16 @@ mod tests {
                     let mode = if pass == 12 { gl::REPLACE } else { gl::MODULATE };
                     c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
                     c.submit(Cmd::DepthFunc(if pass == 12 { gl::LEQUAL } else { gl::LESS }));
+                    // 1/(q/w): as the 1/w plane (q = 1, pass 11), once per row (orthographic,
+                    // pass 12, q = 1.7), per pixel (q of its own, pass 13).
+                    c.submit(Cmd::MatrixMode(gl::PROJECTION));
+                    c.submit(Cmd::LoadIdentity);
+                    if pass == 12 {
+                        c.submit(Cmd::Ortho([-3.0, 3.0, -3.0, 3.0, 1.0, 10.0]));
+                    } else {
+                        c.submit(Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]));
+                    }
+                    c.submit(Cmd::MatrixMode(gl::MODELVIEW));
                 }
                 14 | 15 => {
                     // A cube map (direction = (s, t, r)): blocks on one face and on several,
@@ -772,7 +782,12 @@ mod tests {
             let tex_coord = |c: &mut Context, r: &mut Rng| {
                 if textured {
                     let rc = if cube { r.f(-2.0, 2.0) } else { 0.0 };
-                    c.submit(Cmd::TexCoord(gl::TEXTURE0, [r.f(-1.5, 2.5), r.f(-1.5, 2.5), rc, 1.0]));
+                    let q = match pass {
+                        12 => 1.7,
+                        13 => r.f(0.5, 2.0),
+                        _ => 1.0,
+                    };
+                    c.submit(Cmd::TexCoord(gl::TEXTURE0, [r.f(-1.5, 2.5), r.f(-1.5, 2.5), rc, q]));
                 }
             };
             c.submit(Cmd::Begin(gl::TRIANGLES));
