@@ -15,7 +15,9 @@
 //! and waits for the helper (in `wait`, or when dropped) before it lets go of it.
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
 
 /// A borrowed task with its lifetime erased (see the module note).
 #[derive(Clone, Copy)]
@@ -30,8 +32,36 @@ struct Slot {
     done: Option<bool>,
 }
 
+/// The slot, its condition variable, and flags mirroring `task.is_some()` and
+/// `done.is_some()` that the waits poll before they sleep (see [`SPIN`]).
+struct Shared(Mutex<Slot>, Condvar, AtomicBool, AtomicBool);
+
 struct Helper {
-    shared: Arc<(Mutex<Slot>, Condvar)>,
+    shared: Arc<Shared>,
+}
+
+/// How long each side of a hand-over polls before it sleeps on the condition variable: a
+/// helper for its next task after finishing one, the caller for a helper's result. Waking a
+/// sleeping thread costs the scheduler's latency (tens of µs on the 2-vCPU VM), paid twice
+/// per flush — a few percent of a 512² frame; a program that draws frames back to back
+/// hands the next flush over within this time. Polling is bounded, so an idle program
+/// stops using the CPU this long after its last flush.
+const SPIN: Duration = Duration::from_micros(300);
+
+/// Poll `ready` until it is set or [`SPIN`] has passed; whether it was set.
+fn spin_until(ready: &AtomicBool) -> bool {
+    let t0 = Instant::now();
+    loop {
+        for _ in 0..64 {
+            if ready.load(Ordering::Acquire) {
+                return true;
+            }
+            std::hint::spin_loop();
+        }
+        if t0.elapsed() >= SPIN {
+            return ready.load(Ordering::Acquire);
+        }
+    }
 }
 
 fn lock(m: &Mutex<Slot>) -> MutexGuard<'_, Slot> {
@@ -41,16 +71,18 @@ fn lock(m: &Mutex<Slot>) -> MutexGuard<'_, Slot> {
 
 impl Helper {
     fn spawn() -> Option<Helper> {
-        let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
+        let shared = Arc::new(Shared(Mutex::new(Slot::default()), Condvar::new(), AtomicBool::new(false), AtomicBool::new(false)));
         let theirs = shared.clone();
         std::thread::Builder::new()
             .name("glemu-raster".into())
             .spawn(move || loop {
-                let (m, cv) = &*theirs;
+                let Shared(m, cv, has_task, done) = &*theirs;
+                spin_until(has_task);
                 let task = {
                     let mut s = lock(m);
                     loop {
                         if let Some(t) = s.task.take() {
+                            has_task.store(false, Ordering::Relaxed);
                             break t;
                         }
                         s = cv.wait(s).unwrap_or_else(|e| e.into_inner());
@@ -60,6 +92,7 @@ impl Helper {
                 let r = catch_unwind(AssertUnwindSafe(|| unsafe { (*task.0)() }));
                 let mut s = lock(m);
                 s.done = Some(r.is_err());
+                done.store(true, Ordering::Release);
                 cv.notify_all();
             })
             .ok()?;
@@ -67,16 +100,19 @@ impl Helper {
     }
 
     fn start(&self, t: Task) {
-        let (m, cv) = &*self.shared;
+        let Shared(m, cv, has_task, done) = &*self.shared;
         let mut s = lock(m);
         s.done = None;
+        done.store(false, Ordering::Relaxed);
         s.task = Some(t);
+        has_task.store(true, Ordering::Release);
         cv.notify_all();
     }
 
     /// Wait until the task given to `start` is finished; whether it panicked.
     fn wait(&self) -> bool {
-        let (m, cv) = &*self.shared;
+        let Shared(m, cv, _, done) = &*self.shared;
+        spin_until(done);
         let mut s = lock(m);
         loop {
             if let Some(p) = s.done.take() {
@@ -196,7 +232,7 @@ impl Drop for Detached {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::atomic::AtomicUsize;
 
     #[test]
     fn every_thread_runs_the_task_and_helpers_are_reused() {
