@@ -120,9 +120,17 @@ unsafe fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
 /// inside the storage.
 #[target_feature(enable = "avx512f")]
 unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<(usize, usize, i32)> {
-    let lo = _mm512_mask_reduce_min_epi32(live, _mm512_min_epi32(i0, i1));
-    let hi = _mm512_mask_reduce_max_epi32(live, _mm512_max_epi32(i0, i1));
-    if lo < 0 || hi - lo >= 16 {
+    // The smallest column of the first and the last live lane (a row's columns run one way
+    // in a block), then every live column checked against it: it passes only when it is the
+    // smallest of all, as a full reduction would find — without the reduction's shuffles.
+    let m = _mm512_min_epi32(i0, i1);
+    let first = _mm512_set1_epi32(live.trailing_zeros().min(15) as i32);
+    let last = _mm512_set1_epi32(15 - live.leading_zeros().min(15) as i32);
+    let lo = _mm512_min_epi32(_mm512_permutexvar_epi32(first, m), _mm512_permutexvar_epi32(last, m));
+    let sixteen = _mm512_set1_epi32(16);
+    let inside = |i: __m512i| _mm512_mask_cmplt_epu32_mask(live, _mm512_sub_epi32(i, lo), sixteen) == live;
+    let lo = _mm512_cvtsi512_si32(lo);
+    if lo < 0 || !(inside(i0) && inside(i1)) {
         return None;
     }
     let (a0, a1) = (r0 + lo as i64, r1 + lo as i64);
