@@ -348,10 +348,17 @@ fn draw_polygon<'v>(
     let (st, d) = (env.st, env.d);
     win.clear();
     win.extend((0..n).map(|i| win_pos(d, vert(i))));
-    // Facing from the snapped window-space area of the whole polygon.
+    // Facing from the snapped window-space area of the whole polygon. A triangle is
+    // snapped once, for its area and its rasterization, and not copied.
+    let tri: Option<&[WinVertex; 3]> = if n == 3 { win[..3].try_into().ok() } else { None };
+    let snapped = tri.and_then(raster::triangle::snap_triangle);
     let mut area = 0.0;
-    for i in 1..n - 1 {
-        area += raster::triangle::snapped_area(&[win[0], win[i], win[i + 1]]);
+    if tri.is_some() {
+        area = raster::triangle::area_of(snapped.as_ref());
+    } else {
+        for i in 1..n - 1 {
+            area += raster::triangle::snapped_area(&[win[0], win[i], win[i + 1]]);
+        }
     }
     if area == 0.0 || !area.is_finite() {
         return;
@@ -376,8 +383,12 @@ fn draw_polygon<'v>(
                 let c = &win[0].var[raster::var::COLOR..raster::var::COLOR + 8];
                 params.flat_colors = Some(std::array::from_fn(|i| c[i]));
             }
-            for i in 1..n - 1 {
-                raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, sink);
+            if let Some(t) = win[..].first_chunk::<3>().filter(|_| n == 3) {
+                raster::triangle::rasterize_snapped(t, snapped, &params, &rect, sink);
+            } else {
+                for i in 1..n - 1 {
+                    raster::triangle::rasterize(&[win[0], win[i], win[i + 1]], &params, &rect, sink);
+                }
             }
         }
         PolygonFill::Line | PolygonFill::Point => {

@@ -42,7 +42,9 @@ impl Default for TriParams {
 }
 
 /// The snapped vertices (lp frame) of a rasterizable triangle.
-struct Snapped {
+/// A triangle's vertices on the rasterization grid ([`snap_triangle`]).
+#[derive(Clone, Copy)]
+pub struct Snapped {
     p: [Fx; 3],
     /// Twice the signed area in fixed point, > 0 when counter-clockwise in GL coordinates.
     area2: i64,
@@ -65,12 +67,28 @@ fn snap(v: &[WinVertex; 3]) -> Option<Snapped> {
 /// positive when counter-clockwise in GL window coordinates, 0 when degenerate or not
 /// rasterizable (NaN, Inf, huge). Facing and culling use this sign, as llvmpipe does.
 pub fn snapped_area(v: &[WinVertex; 3]) -> f64 {
-    snap(v).map_or(0.0, |s| s.area2 as f64 / (2.0 * (edge::ONE * edge::ONE) as f64))
+    area_of(snap(v).as_ref())
+}
+
+/// The triangle on the grid, for [`area_of`] and [`rasterize_snapped`] (one snap for both);
+/// None when not rasterizable.
+pub fn snap_triangle(v: &[WinVertex; 3]) -> Option<Snapped> {
+    snap(v)
+}
+
+/// [`snapped_area`] of a triangle snapped by [`snap_triangle`].
+pub fn area_of(s: Option<&Snapped>) -> f64 {
+    s.map_or(0.0, |s| s.area2 as f64 / (2.0 * (edge::ONE * edge::ONE) as f64))
 }
 
 /// Rasterize one triangle: one `sink.span` per covered run of a row.
 pub fn rasterize(v: &[WinVertex; 3], p: &TriParams, clip: &ClipRect, sink: &mut dyn SpanSink) {
-    let Some(s) = snap(v) else { return };
+    rasterize_snapped(v, snap(v), p, clip, sink)
+}
+
+/// [`rasterize`] with `s` = `snap_triangle(v)`.
+pub fn rasterize_snapped(v: &[WinVertex; 3], s: Option<Snapped>, p: &TriParams, clip: &ClipRect, sink: &mut dyn SpanSink) {
+    let Some(s) = s else { return };
     if s.area2 == 0 || clip.is_empty() {
         return;
     }

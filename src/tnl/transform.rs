@@ -131,7 +131,7 @@ impl TnlSetup {
         out.reserve(input.len());
         if self.light.is_none() || input.len() < 6 {
             for v in input {
-                out.push(self.vertex(v));
+                self.push_vertex(v, out);
             }
             return;
         }
@@ -146,17 +146,34 @@ impl TnlSetup {
                 out.push(cv);
             } else {
                 slot[h] = i as u32;
-                out.push(self.vertex(v));
+                self.push_vertex(v, out);
             }
         }
     }
 
+    /// [`TnlSetup::vertex`] built in place at the end of `out` (no copy of the struct).
     #[inline]
+    fn push_vertex(&self, v: &VertexIn, out: &mut Vec<ClipVertex>) {
+        out.push(ClipVertex::default());
+        if let Some(cv) = out.last_mut() {
+            self.vertex_into(v, cv);
+        }
+    }
+
+    #[cfg(test)]
     fn vertex(&self, v: &VertexIn) -> ClipVertex {
+        let mut cv = ClipVertex::default();
+        self.vertex_into(v, &mut cv);
+        cv
+    }
+
+    /// The vertex `v` into `cv`, which holds `ClipVertex::default()`.
+    #[inline]
+    fn vertex_into(&self, v: &VertexIn, cv: &mut ClipVertex) {
         let obj = Vec4::from_array(v.pos);
         let eye = self.modelview * obj;
-        let mut cv =
-            ClipVertex { clip: (self.mvp * obj).to_array(), edge: v.edge, ..ClipVertex::default() };
+        cv.clip = (self.mvp * obj).to_array();
+        cv.edge = v.edge;
         let e = eye.to_array();
         for i in 0..MAX_CLIP_PLANES {
             if self.user_mask & (1 << i) != 0 {
@@ -181,7 +198,6 @@ impl TnlSetup {
         }
         a[slot::FOG] = eye.z.abs();
         self.tex.apply(v, eye, normal, &mut a[slot::TEX..slot::COUNT]);
-        cv
     }
 }
 
