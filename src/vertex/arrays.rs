@@ -127,6 +127,14 @@ impl ArrayDesc {
         if elem.len() < self.elem_bytes() {
             return false;
         }
+        if self.ty == CompType::Float {
+            // The common case without the per-component type dispatch (`CompType::read`'s
+            // Float arm: the native-endian bits as they are; `elem_bytes` bytes are there).
+            for (o, b) in out.iter_mut().zip(elem.chunks_exact(4)).take(self.size) {
+                *o = f32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+            }
+            return true;
+        }
         for (i, o) in out.iter_mut().enumerate().take(self.size) {
             match self.ty.read(elem, i, normalize) {
                 Some(v) => *o = v,
