@@ -34,7 +34,10 @@
 //! (each batch is one more pass over the bands).
 //!
 //! Because a band's entries run in order, a triangle whose every fragment would fail the
-//! depth test against what the band already holds can be skipped whole (`hiz.rs`).
+//! depth test against what the band already holds can be skipped whole (`hiz.rs`). A
+//! triangle kept as edges is walked row by row in the band; constant-colour ones and the
+//! common opaque textured ones go through a whole-triangle function instead of the span
+//! stages (`flat_simd.rs`, `tex_poly.rs`, AVX-512 CPUs).
 
 use super::clear::{self, ClearOp};
 use crate::accum::RowOp;
