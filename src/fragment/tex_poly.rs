@@ -3,8 +3,8 @@
 //!
 //! ## Why
 //! The environment-mapped spheres of the benchmarks are 768 triangles whose spans average
-//! 12–13 pixels at 512²: per span the staged path ran six calls (the span clipping, the row
-//! parts, the depth stage, the texture coordinates, the sampler's kernel and level
+//! 12–13 pixels at 512²: per span the staged path ran a chain of calls (the span clipping,
+//! the row parts, the depth stage, the texture coordinates, the sampler's kernel and level
 //! function, the shading, the write), each reloading its constants, and passed the
 //! fragments between them through the chunk's arrays — more time than the pixels. Here the
 //! triangle's constants are set up once, and each block of sixteen pixels goes from depth
@@ -31,8 +31,10 @@
 //! texels and weights of its face's level function); `stages::shade_modulate`'s
 //! 1/(1/w), colour·w, × unorm texel × scale, clamp; `write_simd`'s unorm8 and packing. No
 //! fused multiply-add anywhere (Rust never contracts, and the intrinsics here are separate
-//! multiplies and adds). The path equivalence tests (fragment/tests.rs) compare it with
-//! the general path; the deferred tests check that it ran.
+//! multiplies and adds). The deferred tests render 2D and cube textured passes (every
+//! wrap, q mode and environment here) through it and through immediate rendering (the
+//! staged path), compare the bytes and check that it ran; `Block16` with dead lanes is
+//! tested against the scalar filter (sample_simd512.rs).
 
 use super::depth_simd::{lanes, Depth16};
 use super::{row_part, Consts};
