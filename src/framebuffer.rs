@@ -349,6 +349,20 @@ impl FbView<'_> {
         let r = y.checked_sub(self.y0 as i32)?;
         (r >= 0 && (r as u32) < self.rows).then(|| r as usize * self.width as usize)
     }
+
+    /// Pixels x0..x1 of window row `y` clipped to the view, as the span paths take them: the
+    /// first x and that run's depth and colour elements. None when nothing is left (a row
+    /// outside the view, an empty run, or buffers without those elements).
+    #[inline]
+    pub fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> Option<(i32, &mut [u32], &mut [u32])> {
+        let off = self.row_offset(y)?;
+        let (x0, x1) = (x0.max(0), x1.min(self.width as i32));
+        if x0 >= x1 {
+            return None;
+        }
+        let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
+        Some((x0, self.depth.get_mut(o..o + n)?, self.color.get_mut(o..o + n)?))
+    }
 }
 
 /// The client buffer formats of OSMesaCreateContext / OSMesaMakeCurrent.

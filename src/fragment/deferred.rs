@@ -649,6 +649,27 @@ mod tests {
         }
     }
 
+    /// Random RGBA8 `w` × `h` images for `images` (targets) of the bound `target`, LINEAR
+    /// filtering.
+    fn random_images(c: &mut Context, r: &mut Rng, target: u32, images: &[u32], w: i32, h: i32) {
+        for &t in images {
+            let texels: Vec<u8> = (0..w * h * 4).map(|_| (r.f(0.0, 256.0) as u32).min(255) as u8).collect();
+            c.tex_image(2, t, 0, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels));
+        }
+        tex_parameters(c, target, &[gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER], gl::LINEAR);
+    }
+
+    /// glTexParameteri(target, p, value) for every p of `pnames`.
+    fn tex_parameters(c: &mut Context, target: u32, pnames: &[u32], value: u32) {
+        for &p in pnames {
+            c.submit(Cmd::TexParameter(target, p, P4::I([value as i32, 0, 0, 0]), false));
+        }
+    }
+
+    fn tex_env_mode(c: &mut Context, mode: u32) {
+        c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
+    }
+
     /// A scene that exercises every kind of deferred work: many overlapping smooth
     /// triangles (depth-tested, some blended, some stencilled, some flat), lines, points,
     /// a polygon in GL_LINE mode, scissored parts, a clear in the middle, and perspective.
@@ -729,19 +750,12 @@ mod tests {
                     c.submit(Cmd::Clear(gl::DEPTH_BUFFER_BIT));
                     c.submit(Cmd::BindTexture(gl::TEXTURE_2D, name));
                     if pass != 13 {
-                        let texels: Vec<u8> = (0..tw * th * 4).map(|_| (r.f(0.0, 256.0) as u32).min(255) as u8).collect();
-                        c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, tw, th, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels));
-                        for f in [gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER] {
-                            c.submit(Cmd::TexParameter(gl::TEXTURE_2D, f, P4::I([gl::LINEAR as i32, 0, 0, 0]), false));
-                        }
+                        random_images(c, &mut r, gl::TEXTURE_2D, &[gl::TEXTURE_2D], tw, th);
                     } else {
-                        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
-                            c.submit(Cmd::TexParameter(gl::TEXTURE_2D, p, P4::I([gl::CLAMP_TO_EDGE as i32, 0, 0, 0]), false));
-                        }
+                        tex_parameters(c, gl::TEXTURE_2D, &[gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T], gl::CLAMP_TO_EDGE);
                     }
                     c.submit(Cmd::Enable(gl::TEXTURE_2D));
-                    let mode = if pass == 12 { gl::REPLACE } else { gl::MODULATE };
-                    c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
+                    tex_env_mode(c, if pass == 12 { gl::REPLACE } else { gl::MODULATE });
                     c.submit(Cmd::DepthFunc(if pass == 12 { gl::LEQUAL } else { gl::LESS }));
                     // 1/(q/w): as the 1/w plane (q = 1, pass 11), once per row (orthographic,
                     // pass 12, q = 1.7), per pixel (q of its own, pass 13).
@@ -762,21 +776,13 @@ mod tests {
                     c.submit(Cmd::Disable(gl::TEXTURE_2D));
                     c.submit(Cmd::BindTexture(gl::TEXTURE_CUBE_MAP, 9));
                     if pass == 14 {
-                        for f in 0..6 {
-                            let texels: Vec<u8> = (0..8 * 8 * 4).map(|_| (r.f(0.0, 256.0) as u32).min(255) as u8).collect();
-                            c.tex_image(2, gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels));
-                        }
-                        for f in [gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER] {
-                            c.submit(Cmd::TexParameter(gl::TEXTURE_CUBE_MAP, f, P4::I([gl::LINEAR as i32, 0, 0, 0]), false));
-                        }
+                        let faces: Vec<u32> = (0..6).map(|f| gl::TEXTURE_CUBE_MAP_POSITIVE_X + f).collect();
+                        random_images(c, &mut r, gl::TEXTURE_CUBE_MAP, &faces, 8, 8);
                     } else {
-                        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
-                            c.submit(Cmd::TexParameter(gl::TEXTURE_CUBE_MAP, p, P4::I([gl::CLAMP_TO_EDGE as i32, 0, 0, 0]), false));
-                        }
+                        tex_parameters(c, gl::TEXTURE_CUBE_MAP, &[gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T], gl::CLAMP_TO_EDGE);
                     }
                     c.submit(Cmd::Enable(gl::TEXTURE_CUBE_MAP));
-                    let mode = if pass == 14 { gl::REPLACE } else { gl::MODULATE };
-                    c.submit(Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([mode as i32, 0, 0, 0]), vector: false });
+                    tex_env_mode(c, if pass == 14 { gl::REPLACE } else { gl::MODULATE });
                 }
                 _ => {}
             }

@@ -66,15 +66,9 @@ fn flat_poly_avx512<const F: u8, const QUANT: bool>(k: &Consts, z: &Plane, v: u3
 
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
 unsafe fn poly<const F: u8>(z: &Plane, v: u32, maxf: f32, edges: &[Edge; 3], bounds: (i32, i32, i32, i32), view: &mut FbView) {
-    let width = view.width as i32;
     edge::for_each_span(edges, bounds, |y, x0, x1| {
-        let Some(off) = view.row_offset(y) else { return };
-        let (x0, x1) = (x0.max(0), x1.min(width));
-        if x0 >= x1 {
-            return;
-        }
-        let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
-        let (Some(d), Some(row)) = (view.depth.get_mut(o..o + n), view.color.get_mut(o..o + n)) else { return };
+        let Some((x0, d, row)) = view.span_mut(y, x0, x1) else { return };
+        let n = d.len();
         let rz = row_part(z, y as f32 + 0.5);
         // SAFETY: the features are enabled here; body touches the first n elements only.
         unsafe { body::<F>(z.a, rz, maxf, v, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }

@@ -147,7 +147,6 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
         Sampling::Flat(b)
     };
     let s = &s;
-    let width = view.width as i32;
     let bits = |p: &Plane| [p.a.to_bits(), p.b.to_bits(), p.c.to_bits()];
     let qm = if t.q.a == 0.0 && t.q.b == 0.0 {
         Q_CONST
@@ -159,13 +158,8 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
         Q_PIXEL
     };
     edge::for_each_span(edges, bounds, |y, x0, x1| {
-        let Some(off) = view.row_offset(y) else { return };
-        let (x0, x1) = (x0.max(0), x1.min(width));
-        if x0 >= x1 {
-            return;
-        }
-        let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
-        let (Some(d), Some(row)) = (view.depth.get_mut(o..o + n), view.color.get_mut(o..o + n)) else { return };
+        let Some((x0, d, row)) = view.span_mut(y, x0, x1) else { return };
+        let n = d.len();
         // SAFETY: span touches the first n elements of `d` and `row` only (masked).
         unsafe { span::<F, REP, NPOT, MOD>(t, s, qm, y, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
     });
