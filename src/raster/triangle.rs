@@ -54,7 +54,8 @@ fn snap(v: &[WinVertex; 3]) -> Option<Snapped> {
     if !v.iter().all(|v| edge::in_range(v.x) && edge::in_range(v.y)) {
         return None;
     }
-    let p = v.map(|v| Fx { x: edge::snap_tri(v.x), y: -edge::snap_tri(v.y) });
+    // By index: `v.map` would copy the three vertices first.
+    let p: [Fx; 3] = std::array::from_fn(|i| Fx { x: edge::snap_tri(v[i].x), y: -edge::snap_tri(v[i].y) });
     // llvmpipe's area: dx01·dy20 − dx20·dy01 in its (y-down) frame, which is the usual
     // counter-clockwise-positive area in GL's (y-up) frame.
     let (dx01, dy01) = (p[0].x - p[1].x, p[0].y - p[1].y);

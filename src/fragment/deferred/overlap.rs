@@ -41,12 +41,17 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 
 /// Recorded work (estimated fragments, as [`Queue`] counts them) from which a batch is
-/// handed to a helper. Each hand-over costs a wake-up and a wait (futex calls and the
-/// scheduler's latency, tens of µs on the 2-vCPU VM): at [`PARALLEL_MIN_PIXELS`] (10⁵) the
-/// 32-pass 512² antialiased frame made ~2 800 context switches and took ~20 % more CPU and
-/// wall time than at 5·10⁵ (~750 switches; measured with `perf stat`, three alternating
-/// rounds); 10⁶ overlapped too little. About one batch per pass of that frame.
-pub(super) const OVERLAP_MIN_PIXELS: usize = 500_000;
+/// handed to a helper. Each hand-over used to cost a wake-up and a wait (futex calls and
+/// the scheduler's latency, tens of µs on the 2-vCPU VM), which put this at 5·10⁵: at 10⁵
+/// the 32-pass 512² antialiased frame made ~2 800 context switches and took ~20 % more
+/// CPU and wall time. Since helpers poll before they sleep (`workers::SPIN`) a hand-over is
+/// cheap, and 1.5·10⁵ lets the 768-triangle sphere frames at 512² (about 3·10⁵ estimated
+/// fragments, one draw call per strip) render their first half while the second is set up:
+/// `perf stat`, 2 threads, alternating rounds against 5·10⁵ — spheremap 512² wall
+/// medians in the quiet rounds 0.71–0.74 ms against 0.76–0.95, reflect 512² 0.85–0.93
+/// against 0.90–1.07; spheremap and reflect at 1024², aa8 at 512² and 1024² within the
+/// noise of each other.
+pub(super) const OVERLAP_MIN_PIXELS: usize = 150_000;
 
 /// Recording time (ns, since the last dispatch or flush) per estimated fragment below which
 /// a batch stays queued. A batch splits the frame into passes over the framebuffer, and
