@@ -110,6 +110,7 @@ struct Gradients {
 }
 
 impl Gradients {
+    #[inline(always)]
     fn new(v: &[WinVertex; 3]) -> Gradients {
         let (x0, y0) = (v[0].x as f64, v[0].y as f64);
         let (dx01, dy01) = (x0 - v[1].x as f64, y0 - v[1].y as f64);
@@ -125,6 +126,7 @@ impl Gradients {
         Gradients { x0, y0, k }
     }
 
+    #[inline(always)]
     fn plane(&self, a0: f64, a1: f64, a2: f64) -> Plane {
         let (da01, da20) = (a0 - a1, a2 - a0);
         let [dy20, dy01, dx20, dx01] = self.k;
@@ -137,6 +139,22 @@ impl Gradients {
 
 /// The planes of a triangle: depth (plus polygon offset), 1/w and var/w.
 pub fn triangle_planes(v: &[WinVertex; 3], p: &TriParams) -> Planes {
+    // The same f64 operations compiled for AVX2 (four varyings per instruction instead of
+    // two): the same values.
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::avx2() {
+        #[target_feature(enable = "avx2")]
+        fn wide(v: &[WinVertex; 3], p: &TriParams) -> Planes {
+            triangle_planes_body(v, p)
+        }
+        // SAFETY: the CPU has AVX2 (checked above).
+        return unsafe { wide(v, p) };
+    }
+    triangle_planes_body(v, p)
+}
+
+#[inline(always)]
+fn triangle_planes_body(v: &[WinVertex; 3], p: &TriParams) -> Planes {
     let g = Gradients::new(v);
     let mut planes = Planes { n_var: p.n_var.min(super::MAX_VARYINGS), front_facing: p.front_facing, flat_colors: p.flat_colors, ..Default::default() };
     let (z0, z1, z2) = (v[0].z as f64, v[1].z as f64, v[2].z as f64);
