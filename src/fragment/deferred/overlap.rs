@@ -47,8 +47,8 @@ use std::sync::Arc;
 /// CPU and wall time. Since helpers poll before they sleep (`workers::SPIN`) a hand-over is
 /// cheap, and 1.5·10⁵ lets the 768-triangle sphere frames at 512² (about 3·10⁵ estimated
 /// fragments, one draw call per strip) render their first half while the second is set up:
-/// `perf stat`, 2 threads, alternating rounds against 5·10⁵ — spheremap 512² wall
-/// medians in the quiet rounds 0.71–0.74 ms against 0.76–0.95, reflect 512² 0.85–0.93
+/// `perf stat`, 2 threads, alternating rounds against 5·10⁵, the four lowest wall medians
+/// of each — spheremap 512² 0.71–0.74 ms against 0.76–1.06, reflect 512² 0.85–0.93
 /// against 0.90–1.07; spheremap and reflect at 1024², aa8 at 512² and 1024² within the
 /// noise of each other.
 pub(super) const OVERLAP_MIN_PIXELS: usize = 150_000;
