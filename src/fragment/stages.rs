@@ -712,7 +712,8 @@ impl Stages {
         ];
         // The fused path: plain depth test that writes (≤ 24 bits), no alpha or stencil
         // test, no fog, no blending, every colour channel written.
-        let plain = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked && !textured;
+        let plain_write = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
+        let plain = plain_write && !textured;
         let fused: Option<FusedFn> = match (k.depth, plain) {
             (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
                 let quant = k.quant != ColorFormat::Rgba8.quantize();
@@ -747,7 +748,7 @@ impl Stages {
                 [u] if u.target == Target::Cube && (direct || modulate) => u.sampler.cube_block16().map(|(w, ..)| (w, true)),
                 _ => None,
             });
-            let opaque = alpha.is_none() && k.stencil.is_none() && fog == 0 && !k.color_sum && bmode == mode::REPLACE && !masked && k.quant == ColorFormat::Rgba8.quantize();
+            let opaque = plain_write && !k.color_sum && k.quant == ColorFormat::Rgba8.quantize();
             match (unit, k.depth) {
                 (Some((w, cube)), Some(d)) if opaque && d.write && d.max <= NARROW_MAX as f64 && use_avx2(allow_avx2) && use_avx512(true) => super::tex_poly::tex_poly_fn(d.func, w, cube, modulate),
                 _ => None,

@@ -185,7 +185,7 @@ unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(
     let ca: [__m512; 4] = std::array::from_fn(|ch| set(t.color[ch].a));
     let cr: [__m512; 4] = std::array::from_fn(|ch| set(row_part(&t.color[ch], yc)));
     let sc: [__m512; 4] = std::array::from_fn(|ch| set(t.scale[ch]));
-    let (zero, one, s255, two23, inv255) = (_mm512_setzero_ps(), set(1.0), set(255.0), set(8_388_608.0), set(1.0 / 255.0));
+    let (zero, one, inv255) = (_mm512_setzero_ps(), set(1.0), set(1.0 / 255.0));
     let byte = _mm512_set1_epi32(0xFF);
     let mut q = 0;
     while q < n {
@@ -243,8 +243,7 @@ unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(
                     let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srlv_epi32(texel, _mm512_set1_epi32(8 * ch as i32)), byte)), inv255);
                     // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
                     let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), sc[ch]), zero), one);
-                    // write_simd's unorm8.
-                    let u8v = _mm512_and_si512(_mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(c, s255), two23)), byte);
+                    let u8v = unsafe { super::write_simd::unit_to_byte(c) };
                     v = _mm512_or_si512(v, _mm512_sllv_epi32(u8v, _mm512_set1_epi32(8 * ch as i32)));
                 }
                 v

@@ -23,17 +23,24 @@ pub(super) fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, ro
     unsafe { body::<MASKED>(k, c, n, row.as_mut_ptr()) }
 }
 
+/// `unorm8` of sixteen values already in [0, 1]: ×255, + 2^23 (round half to even) and the
+/// low byte of the bits, one per 32-bit lane. Shared with the whole-triangle textured path.
+/// Inlined into callers compiled with AVX-512 F.
+#[inline(always)]
+pub(super) unsafe fn unit_to_byte(v: __m512) -> __m512i {
+    unsafe {
+        let v = _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0));
+        _mm512_and_si512(_mm512_castps_si512(v), _mm512_set1_epi32(0xFF))
+    }
+}
+
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
 unsafe fn body<const MASKED: bool>(k: &Consts, c: &Chunk, n: usize, row: *mut u32) {
-    let (zero, one, s255, two23) = (_mm512_setzero_ps(), _mm512_set1_ps(1.0), _mm512_set1_ps(255.0), _mm512_set1_ps(8_388_608.0));
-    let byte = _mm512_set1_epi32(0xFF);
+    let (zero, one) = (_mm512_setzero_ps(), _mm512_set1_ps(1.0));
     let q = k.quant;
     let (keep, lo5, lo6, force) = (_mm512_set1_epi32(q.keep as i32), _mm512_set1_epi32(q.lo5 as i32), _mm512_set1_epi32(q.lo6 as i32), _mm512_set1_epi32(q.force as i32));
     let m = _mm512_set1_epi32(k.color_mask as i32);
-    let unorm = |v: __m512| {
-        let v = _mm512_mul_ps(_mm512_min_ps(_mm512_max_ps(v, zero), one), s255);
-        _mm512_and_si512(_mm512_castps_si512(_mm512_add_ps(v, two23)), byte)
-    };
+    let unorm = |v: __m512| unit_to_byte(_mm512_min_ps(_mm512_max_ps(v, zero), one));
     let [cr, cg, cb, ca] = &c.rgba;
     let mut i = 0;
     while i < n {

@@ -221,13 +221,7 @@ fn cube_lambda_matches_llvmpipe_probe() {
 #[test]
 fn cube_kernel_instances_match_baseline_and_per_fragment() {
     use super::cube_kernel::{k_cube, ISA_AVX2, ISA_AVX512, ISA_BASE};
-    let mut seed = 0x2545_F491_4F6C_DD1Du64;
-    let mut rnd = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        seed
-    };
+    let mut rnd = super::tests::xorshift(0x2545_F491_4F6C_DD1Du64);
     let unit = |r: u64| (r >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0;
     let special = [0.0f32, -0.0, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e-30];
     // As the kernel selection: AVX-512 unless GLEMU_NO_AVX512.

@@ -441,13 +441,7 @@ mod tests {
         if !have_avx2() {
             return;
         }
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rnd = super::super::tests::xorshift(0x9e37_79b9_7f4a_7c15u64);
         for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (8, 4, Wrap::Repeat), (12, 5, Wrap::Repeat), (16, 16, Wrap::ClampToEdge), (9, 3, Wrap::ClampToEdge)] {
             let tex = level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
             let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
@@ -503,13 +497,7 @@ mod tests {
 
     #[test]
     fn simd_matches_scalar() {
-        let mut seed = 0x1234_5678_9abc_def0u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rnd = super::super::tests::xorshift(0x1234_5678_9abc_def0u64);
         let special = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e30, -0.0, 0.0, 1.0, -1e-10, 8388609.0];
         // 1- and 2-texel-wide levels: the AVX-512 pair gathers' right texel is the fixed-up
         // one (REPEAT's wrap, CLAMP_TO_EDGE's i1 = i0) in half or all of the lanes.

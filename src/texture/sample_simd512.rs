@@ -437,13 +437,7 @@ mod tests {
         if !have_avx512() {
             return println!("SKIPPED: no AVX-512 on this CPU");
         }
-        let mut seed = 0x0DDB_1A5E_5BAD_5EEDu64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rnd = super::super::tests::xorshift(0x0DDB_1A5E_5BAD_5EEDu64);
         let (mut windows, mut checked) = (0, 0);
         for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (32, 8, Wrap::Repeat), (12, 5, Wrap::Repeat), (24, 10, Wrap::ClampToEdge), (1, 1, Wrap::Repeat), (64, 64, Wrap::ClampToEdge)] {
             let tex = super::super::tests::level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());

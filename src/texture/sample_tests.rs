@@ -10,6 +10,16 @@ pub(crate) fn level(w: u32, h: u32, border: u32, texels: Vec<u32>) -> LevelRef {
     Arc::new(Level { width: w, height: h, border, internal_format: 0x1908, base: BaseFormat::Rgba, texels })
 }
 
+/// The tests' pseudo-random numbers: xorshift64 from `seed` (nonzero).
+pub(crate) fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    }
+}
+
 pub(crate) fn rgba(r: u32, g: u32, b: u32, a: u32) -> u32 {
     r | g << 8 | b << 16 | a << 24
 }
