@@ -48,16 +48,26 @@ impl Depth16 {
     pub(super) unsafe fn at(&self, x: i32) -> __m512i {
         unsafe {
             let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-            let two23 = _mm512_set1_ps(8_388_608.0);
             let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), _mm512_set1_ps(0.5));
-            let z = _mm512_add_ps(_mm512_mul_ps(self.a, xc), self.r);
-            let z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0));
-            let vz = _mm512_mul_ps(z, self.m);
-            let small = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(vz, two23);
-            let rounded = _mm512_sub_epi32(_mm512_castps_si512(_mm512_add_ps(vz, two23)), _mm512_set1_epi32(0x4B00_0000));
-            let exact = _mm512_sub_epi32(_mm512_castps_si512(vz), _mm512_set1_epi32(0x4A80_0000));
-            _mm512_mask_blend_epi32(small, exact, rounded)
+            fixed16(_mm512_add_ps(_mm512_mul_ps(self.a, xc), self.r), self.m)
         }
+    }
+}
+
+/// Window depths `z` (interpolated, before the clamp) in the fixed point of a buffer whose
+/// largest value is `m` (in every lane): [`Depth16::at`]'s conversion, also taken by the
+/// textured path for blocks whose lanes come from several rows.
+#[inline(always)]
+pub(super) unsafe fn fixed16(z: __m512, m: __m512) -> __m512i {
+    // SAFETY: callers are compiled with AVX-512 F/BW/VL.
+    unsafe {
+        let two23 = _mm512_set1_ps(8_388_608.0);
+        let z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0));
+        let vz = _mm512_mul_ps(z, m);
+        let small = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(vz, two23);
+        let rounded = _mm512_sub_epi32(_mm512_castps_si512(_mm512_add_ps(vz, two23)), _mm512_set1_epi32(0x4B00_0000));
+        let exact = _mm512_sub_epi32(_mm512_castps_si512(vz), _mm512_set1_epi32(0x4A80_0000));
+        _mm512_mask_blend_epi32(small, exact, rounded)
     }
 }
 

@@ -36,8 +36,8 @@
 //! staged path), compare the bytes and check that it ran; `Block16` with dead lanes is
 //! tested against the scalar filter (sample_simd512.rs).
 
-use super::depth_simd::{lanes, Depth16};
-use super::{row_part, Consts};
+use super::depth_simd::{fixed16, lanes};
+use super::Consts;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
 use crate::raster::{var, Plane, Planes};
@@ -157,101 +157,171 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
     } else {
         Q_PIXEL
     };
+    let none = Seg { d: std::ptr::null_mut(), c: std::ptr::null_mut(), x: 0, y: 0, m: 0 };
+    let mut pk = Pack { filled: 0, segs: [none; 2], nseg: 0 };
     edge::for_each_span(edges, bounds, |y, x0, x1| {
         let Some((x0, d, row)) = view.span_mut(y, x0, x1) else { return };
-        let n = d.len();
-        // SAFETY: span touches the first n elements of `d` and `row` only (masked).
-        unsafe { span::<F, REP, NPOT, MOD>(t, s, qm, y, x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
+        let (mut x, mut left, mut d, mut c) = (x0, d.len(), d.as_mut_ptr(), row.as_mut_ptr());
+        while left > 0 {
+            if pk.nseg == 2 {
+                // SAFETY: the segments' pointers address their pixels (`Pack::add`).
+                unsafe { block::<F, REP, NPOT, MOD>(t, s, qm, &pk) };
+                pk.reset();
+            }
+            let k = left.min(16 - pk.filled);
+            pk.add(x, y, k, d, c);
+            if pk.filled == 16 {
+                // SAFETY: as above.
+                unsafe { block::<F, REP, NPOT, MOD>(t, s, qm, &pk) };
+                pk.reset();
+            }
+            // SAFETY: k ≤ left pixels remain in the span.
+            unsafe { (d, c) = (d.add(k), c.add(k)) };
+            x += k as i32;
+            left -= k;
+        }
     });
+    if pk.filled > 0 {
+        // SAFETY: as above.
+        unsafe { block::<F, REP, NPOT, MOD>(t, s, qm, &pk) };
+    }
 }
 
-/// Pixels x0 .. x0 + n of row y; `d` and `row` point at the first.
+/// One span's part of a block: its lanes `m`, its row `y`, and x, depth and colour pointers
+/// displaced so that lane L is pixel x + L.
+#[derive(Clone, Copy)]
+struct Seg {
+    d: *mut u32,
+    c: *mut u32,
+    x: i32,
+    y: i32,
+    m: __mmask16,
+}
+
+/// A block being filled: up to sixteen pixels from at most two consecutive spans (rows)
+/// of the triangle — spans average 12–13 pixels on the benchmark spheres, so one block per
+/// span would leave four lanes in ten idle. Pixels of one triangle never overlap, so the
+/// order in which its blocks are shaded changes nothing. Two segments, always both
+/// processed (the second's lanes empty when there is one): a varying count would be a
+/// mispredicted branch per block. (Scalars only: the lane vectors are built when the
+/// block is shaded, as masked stores to memory would stall the loads.)
+struct Pack {
+    filled: usize,
+    segs: [Seg; 2],
+    nseg: usize,
+}
+
+impl Pack {
+    /// Pixels x .. x + k of row y into the next k lanes (k ≤ 16 − filled, nseg < 2); `d`
+    /// and `c` point at pixel x's depth and colour.
+    #[inline(always)]
+    fn add(&mut self, x: i32, y: i32, k: usize, d: *mut u32, c: *mut u32) {
+        let f = self.filled;
+        let m = (((1u32 << k) - 1) << f) as __mmask16;
+        let g = Seg { d: d.wrapping_sub(f), c: c.wrapping_sub(f), x: x - f as i32, y, m };
+        if self.nseg == 0 {
+            // The second segment's lanes empty, its pointers valid.
+            self.segs = [g, Seg { m: 0, ..g }];
+        } else {
+            self.segs[1] = g;
+        }
+        self.nseg += 1;
+        self.filled += k;
+    }
+
+    fn reset(&mut self) {
+        self.filled = 0;
+        self.nseg = 0;
+    }
+}
+
+/// Shade the block's pixels: depth, coordinates, texel, colour, stores.
 /// Always inlined into `poly`'s row loop (compiled with the features; closures inherit
-/// them), so that the triangle's constants are set up once, not per span.
+/// them), so that the triangle's constants are set up once, not per block.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-unsafe fn span<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, qm: u8, y: i32, x0: i32, n: usize, d: *mut u32, row: *mut u32) {
-    let yc = y as f32 + 0.5;
-    let depth = unsafe { Depth16::new(t.z.a, row_part(&t.z, yc), t.maxf) };
+unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, qm: u8, pk: &Pack) {
     let set = _mm512_set1_ps;
+    let segs = &pk.segs;
+    // Each lane's x and row centre; then the planes' row parts b·y_c + c, the operations
+    // of `row_part` on each lane's own row.
+    let [g0, g1] = segs;
+    let xv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.x), g1.m, _mm512_set1_epi32(g1.x));
+    let yv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.y), g1.m, _mm512_set1_epi32(g1.y));
     let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    let yc = _mm512_add_ps(_mm512_cvtepi32_ps(yv), set(0.5));
+    let row = |p: &Plane| _mm512_add_ps(_mm512_mul_ps(set(p.b), yc), set(p.c));
     let [ps, pt, pr] = &t.str_;
-    let (sa, sr, ta, tr) = (set(ps.a), set(row_part(ps, yc)), set(pt.a), set(row_part(pt, yc)));
-    let (ra, rr) = (set(pr.a), set(row_part(pr, yc)));
-    let (qa, qr) = (set(t.q.a), set(row_part(&t.q, yc)));
-    // q/w constant over the triangle: one reciprocal for the row (as `fill_coords`).
-    let iq_row = if qm == Q_CONST { set(1.0 / row_part(&t.q, yc)) } else { set(1.0) };
-    let (wa, wr) = (set(t.inv_w.a), set(row_part(&t.inv_w, yc)));
-    let ca: [__m512; 4] = std::array::from_fn(|ch| set(t.color[ch].a));
-    let cr: [__m512; 4] = std::array::from_fn(|ch| set(row_part(&t.color[ch], yc)));
-    let sc: [__m512; 4] = std::array::from_fn(|ch| set(t.scale[ch]));
+    let (sa, ta, ra, qa, wa) = (set(ps.a), set(pt.a), set(pr.a), set(t.q.a), set(t.inv_w.a));
     let (zero, one, inv255) = (_mm512_setzero_ps(), set(1.0), set(1.0 / 255.0));
     let byte = _mm512_set1_epi32(0xFF);
-    let mut q = 0;
-    while q < n {
-        let lanes = lanes(n - q);
-        let x = x0 + q as i32;
-        let zi = unsafe { depth.at(x) };
-        let old = unsafe { _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _) };
-        let pass = lanes
-            & if F == 1 {
-                _mm512_cmplt_epu32_mask(zi, old)
-            } else {
-                _mm512_cmple_epu32_mask(zi, old)
+    let lanes = lanes(pk.filled);
+    let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(xv, iota)), set(0.5));
+    let zi = unsafe { fixed16(_mm512_add_ps(_mm512_mul_ps(set(t.z.a), xc), row(&t.z)), set(t.maxf)) };
+    let old = unsafe { _mm512_mask_loadu_epi32(_mm512_maskz_loadu_epi32(g0.m, g0.d as *const _), g1.m, g1.d as *const _) };
+    let pass = lanes
+        & if F == 1 {
+            _mm512_cmplt_epu32_mask(zi, old)
+        } else {
+            _mm512_cmple_epu32_mask(zi, old)
+        };
+    if pass == 0 {
+        return;
+    }
+    for g in segs {
+        unsafe { _mm512_mask_storeu_epi32(g.d as *mut _, g.m & pass, zi) };
+    }
+    // 1/(1/w): the shading's, and the 2D coordinates' when q = 1.
+    let w = if MOD || qm == Q_W { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), row(&t.inv_w))) } else { one };
+    let (sr, tr) = (row(ps), row(pt));
+    let texel = match smp {
+        Sampling::Flat(b) => {
+            let iq = match qm {
+                // q/w constant over the triangle: one reciprocal per row (as
+                // `fill_coords`), here in each lane.
+                Q_CONST => _mm512_div_ps(one, row(&t.q)),
+                Q_W => w,
+                _ => _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), row(&t.q))),
             };
-        if pass != 0 {
-            unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
-            let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), set(0.5));
-            // 1/(1/w): the shading's, and the 2D coordinates' when q = 1.
-            let w = if MOD || qm == Q_W { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), wr)) } else { one };
-            let texel = match smp {
-                Sampling::Flat(b) => {
-                    let iq = match qm {
-                        Q_CONST => iq_row,
-                        Q_W => w,
-                        _ => _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), qr)),
-                    };
-                    let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
-                    let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
-                    unsafe { b.at::<REP, NPOT>(s, tt, pass) }
-                }
-                Sampling::Cube { one, joint } => {
-                    // The direction (S, T, R; q and w only scale it), projected as
-                    // `cube::project_chunk_body` does in the staged kernel.
-                    let mut dir = [[0f32; 16]; 3];
-                    for (v, (a, r)) in dir.iter_mut().zip([(sa, sr), (ta, tr), (ra, rr)]) {
-                        unsafe { _mm512_storeu_ps(v.as_mut_ptr(), _mm512_add_ps(_mm512_mul_ps(a, xc), r)) };
-                    }
-                    let (mut face, mut fs, mut ft) = ([0u8; 16], [0f32; 16], [0f32; 16]);
-                    crate::texture::cube::project_chunk_body(&dir[0], &dir[1], &dir[2], &mut face, &mut fs, &mut ft);
-                    let (fs, ft) = unsafe { (_mm512_loadu_ps(fs.as_ptr()), _mm512_loadu_ps(ft.as_ptr())) };
-                    let fv = unsafe { _mm_loadu_si128(face.as_ptr() as *const __m128i) };
-                    let f0 = face[pass.trailing_zeros() as usize & 15];
-                    if _mm_mask_cmpeq_epi8_mask(pass, fv, _mm_set1_epi8(f0 as i8)) == pass {
-                        unsafe { one[f0 as usize % 6].at::<REP, NPOT>(fs, ft, pass) }
-                    } else {
-                        #[cfg(test)]
-                        JOINT_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                        unsafe { joint.at::<REP, NPOT>(fs, ft, &face) }
-                    }
-                }
-            };
-            let v = if MOD {
-                let mut v = _mm512_setzero_si512();
-                for ch in 0..4 {
-                    let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ca[ch], xc), cr[ch]), w);
-                    let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srlv_epi32(texel, _mm512_set1_epi32(8 * ch as i32)), byte)), inv255);
-                    // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
-                    let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), sc[ch]), zero), one);
-                    let u8v = unsafe { super::write_simd::unit_to_byte(c) };
-                    v = _mm512_or_si512(v, _mm512_sllv_epi32(u8v, _mm512_set1_epi32(8 * ch as i32)));
-                }
-                v
-            } else {
-                texel
-            };
-            unsafe { _mm512_mask_storeu_epi32(row.add(q) as *mut _, pass, v) };
+            let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
+            let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
+            unsafe { b.at::<REP, NPOT>(s, tt, pass) }
         }
-        q += 16;
+        Sampling::Cube { one, joint } => {
+            // The direction (S, T, R; q and w only scale it), projected as
+            // `cube::project_chunk_body` does in the staged kernel.
+            let mut dir = [[0f32; 16]; 3];
+            for (v, (a, r)) in dir.iter_mut().zip([(sa, sr), (ta, tr), (ra, row(pr))]) {
+                unsafe { _mm512_storeu_ps(v.as_mut_ptr(), _mm512_add_ps(_mm512_mul_ps(a, xc), r)) };
+            }
+            let (mut face, mut fs, mut ft) = ([0u8; 16], [0f32; 16], [0f32; 16]);
+            crate::texture::cube::project_chunk_body(&dir[0], &dir[1], &dir[2], &mut face, &mut fs, &mut ft);
+            let (fs, ft) = unsafe { (_mm512_loadu_ps(fs.as_ptr()), _mm512_loadu_ps(ft.as_ptr())) };
+            let fv = unsafe { _mm_loadu_si128(face.as_ptr() as *const __m128i) };
+            let f0 = face[pass.trailing_zeros() as usize & 15];
+            if _mm_mask_cmpeq_epi8_mask(pass, fv, _mm_set1_epi8(f0 as i8)) == pass {
+                unsafe { one[f0 as usize % 6].at::<REP, NPOT>(fs, ft, pass) }
+            } else {
+                #[cfg(test)]
+                JOINT_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                unsafe { joint.at::<REP, NPOT>(fs, ft, &face) }
+            }
+        }
+    };
+    let v = if MOD {
+        let mut v = _mm512_setzero_si512();
+        for ch in 0..4 {
+            let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(set(t.color[ch].a), xc), row(&t.color[ch])), w);
+            let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srlv_epi32(texel, _mm512_set1_epi32(8 * ch as i32)), byte)), inv255);
+            // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
+            let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), set(t.scale[ch])), zero), one);
+            let u8v = unsafe { super::write_simd::unit_to_byte(c) };
+            v = _mm512_or_si512(v, _mm512_sllv_epi32(u8v, _mm512_set1_epi32(8 * ch as i32)));
+        }
+        v
+    } else {
+        texel
+    };
+    for g in segs {
+        unsafe { _mm512_mask_storeu_epi32(g.c as *mut _, g.m & pass, v) };
     }
 }

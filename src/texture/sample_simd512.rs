@@ -138,6 +138,39 @@ unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, live: __mmask16, 
     (ok(a0) && ok(a1)).then_some((a0 as usize, a1 as usize, lo))
 }
 
+/// Blocks through [`window3`] (the tests check that some ran).
+#[cfg(test)]
+static ROWS3_BLOCKS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// A window of three rows for blocks whose lanes read two neighbouring row pairs (the
+/// textured path's blocks span rows of the triangle): the first texel of rows J, J + 1 and
+/// J + 2 of the window, its first column lo, and J — when every live lane has j0 ∈ {J, J + 1}
+/// (J the smallest) and j1 = j0 + 1 (not REPEAT's wrap, not CLAMP_TO_EDGE's last row),
+/// every i0, i1 lies in [lo, lo + 16) (lo the smallest), and the three rows of the window
+/// lie inside the storage.
+#[target_feature(enable = "avx512f")]
+unsafe fn window3(l: &Lvl, j0: __m512i, j1: __m512i, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<([usize; 3], i32, __m512i)> {
+    let jm = _mm512_mask_reduce_min_epi32(live, j0);
+    let jv = _mm512_set1_epi32(jm);
+    let next = _mm512_mask_cmpeq_epi32_mask(live, j1, _mm512_add_epi32(j0, _mm512_set1_epi32(1)));
+    if _mm512_mask_cmplt_epu32_mask(live, _mm512_sub_epi32(j0, jv), _mm512_set1_epi32(2)) != live || next != live {
+        return None;
+    }
+    let lo = _mm512_mask_reduce_min_epi32(live, _mm512_min_epi32(i0, i1));
+    let lov = _mm512_set1_epi32(lo);
+    let sixteen = _mm512_set1_epi32(16);
+    let inside = |i: __m512i| _mm512_mask_cmplt_epu32_mask(live, _mm512_sub_epi32(i, lov), sixteen) == live;
+    if lo < 0 || !(inside(i0) && inside(i1)) {
+        return None;
+    }
+    let a = l.origin as i64 + jm as i64 * l.stride as i64 + lo as i64;
+    let row = |k: i64| {
+        let r = a + k * l.stride as i64;
+        (r >= 0 && r as usize + 16 <= len).then_some(r as usize)
+    };
+    Some(([row(0)?, row(1)?, row(2)?], lo, jv))
+}
+
 /// Texels a and a + 1 for the sixteen indices `a` (each in [0, len − 2]) by two 64-bit
 /// gathers of eight pairs — half the elements of two 32-bit gathers, which is what costs on
 /// Zen 4 — split into (tex[a], tex[a + 1]) vectors by two permutes.
@@ -165,7 +198,7 @@ unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c:
             let t = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
             (t, w128(t.2))
         };
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter(s, (t.0, t.1), wt, ONE_T, 0xFFFF));
+        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter::<false>(s, (t.0, t.1), wt, ONE_T, 0xFFFF));
         q += 16;
     }
 }
@@ -211,14 +244,14 @@ impl<'a> Block16<'a> {
         unsafe {
             let s = axis16::<REP, NPOT>(s, l.w, l.wf);
             let t = axis16::<REP, NPOT>(t, l.h, l.hf);
-            self.filter(s, (t.0, t.1), w128(t.2), false, live)
+            self.filter::<true>(s, (t.0, t.1), w128(t.2), false, live)
         }
     }
 
     /// `s`: (i0, i1, weight) of each lane, `t`: (j0, j1), `wt`: the t weights by [`w128`];
     /// `one_row`: every lane is known to read the same row pair.
     #[inline(always)]
-    unsafe fn filter(&self, s: (__m512i, __m512i, __m512i), t: (__m512i, __m512i), wt: __m512i, one_row: bool, live: __mmask16) -> __m512i {
+    unsafe fn filter<const ROWS3: bool>(&self, s: (__m512i, __m512i, __m512i), t: (__m512i, __m512i), wt: __m512i, one_row: bool, live: __mmask16) -> __m512i {
         let (l, tex) = (self.l, self.tex);
         let base = tex.as_ptr() as *const i32;
         let zero = _mm512_setzero_si512();
@@ -226,13 +259,34 @@ impl<'a> Block16<'a> {
         // The first live lane's value in every lane.
         let first = _mm512_set1_epi32(live.trailing_zeros().min(15) as i32);
         let same = |v: __m512i| _mm512_mask_cmpeq_epi32_mask(live, v, _mm512_permutexvar_epi32(first, v)) == live;
-        let window = if one_row || (same(j0) && same(j1)) {
+        let window = if !ROWS3 && (one_row || (same(j0) && same(j1))) {
             let row = |j: __m512i| l.origin as i64 + _mm512_cvtsi512_si32(_mm512_permutexvar_epi32(first, j)) as i64 * l.stride as i64;
             window16(row(j0), row(j1), i0, i1, live, tex.len())
         } else {
             None
         };
+        let rows3 = if ROWS3 { window3(l, j0, j1, i0, i1, live, tex.len()) } else { None };
         let (t00, t10, t01, t11) = match window {
+            _ if rows3.is_some() => {
+                let Some(([a, b, c], lo, jm)) = rows3 else { unreachable!() };
+                #[cfg(test)]
+                ROWS3_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                // SAFETY: `window3` checked each row's a + 16 ≤ tex.len().
+                let load = |a: usize| _mm512_loadu_si512(tex.as_ptr().add(a) as *const _);
+                let (ra, rb, rc) = (load(a), load(b), load(c));
+                let lo = _mm512_set1_epi32(lo);
+                let (k0, k1) = (_mm512_sub_epi32(i0, lo), _mm512_sub_epi32(i1, lo));
+                // Bit 4 of a two-table permute's index picks the second row: row j0 from
+                // (J, J + 1), row j1 = j0 + 1 from (J + 1, J + 2).
+                let sel = _mm512_slli_epi32::<4>(_mm512_sub_epi32(j0, jm));
+                let (k0, k1) = (_mm512_or_si512(k0, sel), _mm512_or_si512(k1, sel));
+                (
+                    _mm512_permutex2var_epi32(ra, k0, rb),
+                    _mm512_permutex2var_epi32(ra, k1, rb),
+                    _mm512_permutex2var_epi32(rb, k0, rc),
+                    _mm512_permutex2var_epi32(rb, k1, rc),
+                )
+            }
             Some((a0, a1, lo)) => {
                 // SAFETY: `window16` checked a0 + 16 and a1 + 16 ≤ tex.len().
                 let row0 = _mm512_loadu_si512(tex.as_ptr().add(a0) as *const _);
@@ -439,6 +493,7 @@ mod tests {
         }
         let mut rnd = super::super::tests::xorshift(0x0DDB_1A5E_5BAD_5EEDu64);
         let (mut windows, mut checked) = (0, 0);
+        let rows3 = ROWS3_BLOCKS.load(std::sync::atomic::Ordering::Relaxed);
         for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (32, 8, Wrap::Repeat), (12, 5, Wrap::Repeat), (24, 10, Wrap::ClampToEdge), (1, 1, Wrap::Repeat), (64, 64, Wrap::ClampToEdge)] {
             let tex = super::super::tests::level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
             let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
@@ -458,11 +513,18 @@ mod tests {
                 let s0 = (rnd() % 4000) as f32 / 1000.0 - 2.0;
                 let ds = (rnd() % 100) as f32 / (400.0 * w as f32);
                 let odd = [f32::NAN, 1e30, -7.5, 3.25];
+                let split = (rnd() % 16) as usize;
                 let mut st = [[0f32; 16]; 2];
                 for i in 0..16 {
                     if live >> i & 1 == 1 {
                         st[0][i] = s0 + ds * i as f32;
-                        st[1][i] = if round % 4 == 0 { t0 + (rnd() % 100) as f32 / 300.0 } else { t0 };
+                        st[1][i] = match round % 4 {
+                            0 => t0 + (rnd() % 100) as f32 / 300.0,
+                            // Two neighbouring row pairs (a block over two rows of a
+                            // triangle): the three-row window.
+                            1 if i >= split => t0 + 1.0 / h as f32,
+                            _ => t0,
+                        };
                     } else {
                         st[0][i] = odd[rnd() as usize % 4];
                         st[1][i] = odd[rnd() as usize % 4];
@@ -497,6 +559,8 @@ mod tests {
             }
         }
         assert!(windows > 5000 && checked > 50_000, "{windows} one-row blocks, {checked} lanes");
+        let rows3 = ROWS3_BLOCKS.load(std::sync::atomic::Ordering::Relaxed) - rows3;
+        assert!(rows3 > 3000, "{rows3} blocks through the three-row window");
     }
 
     /// [`lerp`] equals llvmpipe's formula for every a, b (0..=255) and w (0..=255).
