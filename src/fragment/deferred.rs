@@ -379,20 +379,17 @@ impl Queue {
                 work.band(b, &mut job, &mut scratch);
             }
         } else {
-            // Bands are handed out in order to whichever thread is free; each band is drawn
-            // by one thread, so the assignment does not change any pixel.
+            // Bands are handed out to whichever thread is free (`ClaimOrder`); each band is
+            // drawn by one thread, so the assignment does not change any pixel.
             let jobs: Vec<Mutex<Option<Band>>> = jobs.into_iter().map(|j| Mutex::new(Some(j))).collect();
             let views = &jobs;
             let next = AtomicUsize::new(0);
+            let caller = std::thread::current().id();
             let run = || {
                 let mut scratch = Scratch::new();
-                loop {
-                    let b = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(slot) = views.get(b) else { break };
-                    let job = slot.lock().unwrap_or_else(|e| e.into_inner()).take();
-                    if let Some(mut job) = job {
-                        work.band(b, &mut job, &mut scratch);
-                    }
+                let mut mine = ClaimOrder::new(views.len(), std::thread::current().id() == caller, &next);
+                while let Some((b, mut job)) = mine.next(|b| views.get(b).and_then(|slot| slot.lock().unwrap_or_else(|e| e.into_inner()).take())) {
+                    work.band(b, &mut job, &mut scratch);
                 }
             };
             // A panic on a helper is raised again here, on the calling thread (the C
@@ -403,6 +400,45 @@ impl Queue {
         self.spans = 0;
         self.pixels = 0;
         self.recording_since = None;
+    }
+}
+
+/// The bands one thread claims, in order: a helper the next band of a shared counter
+/// (from the first band on), the calling thread from the last band back, each stopping
+/// at the first band the other side has taken (everything between is taken then: each side
+/// claims its bands in order). So from flush to flush a band is mostly drawn by the same
+/// core: with every thread taking the next band of one counter, a band's colour and depth
+/// rows (128 KB) moved between the cores' caches from batch to batch, and in the 2-thread
+/// 512² sphere frames the clears of those rows, which then wait for each line to come over
+/// from the other core, took ten times their 1-thread time (perf).
+pub(super) struct ClaimOrder<'a> {
+    n: usize,
+    from_last: bool,
+    next: &'a AtomicUsize,
+    back: usize,
+    done: bool,
+}
+
+impl<'a> ClaimOrder<'a> {
+    pub(super) fn new(n: usize, from_last: bool, next: &'a AtomicUsize) -> ClaimOrder<'a> {
+        ClaimOrder { n, from_last, next, back: n, done: false }
+    }
+
+    /// The next band and what `claim` gave for it; `claim(b)` takes band b, None when the
+    /// other side has.
+    pub(super) fn next<T>(&mut self, claim: impl FnOnce(usize) -> Option<T>) -> Option<(usize, T)> {
+        if self.done {
+            return None;
+        }
+        let b = if self.from_last {
+            self.back = self.back.checked_sub(1)?;
+            self.back
+        } else {
+            self.next.fetch_add(1, Ordering::Relaxed)
+        };
+        let got = if b < self.n { claim(b) } else { None };
+        self.done = got.is_none();
+        Some(b).zip(got)
     }
 }
 
@@ -894,6 +930,34 @@ mod tests {
 
     /// Compact planes come back as the very struct recorded, in any order of loads (each
     /// load clears what the previous, longer one left).
+    /// Helpers from the first band, the caller from the last, in every interleaving of
+    /// their steps: each band is drawn exactly once.
+    #[test]
+    fn claim_order_gives_every_band_to_one_thread() {
+        let mut rnd = crate::texture::sample::tests::xorshift(0x5EED_C1A1);
+        for n in 0..12usize {
+            for helpers in 1..=3 {
+                for _ in 0..200 {
+                    let next = AtomicUsize::new(0);
+                    let taken: Vec<std::cell::Cell<u32>> = (0..n).map(|_| Default::default()).collect();
+                    let mut sides: Vec<ClaimOrder> = (0..=helpers).map(|k| ClaimOrder::new(n, k == helpers, &next)).collect();
+                    let mut live: Vec<usize> = (0..sides.len()).collect();
+                    while !live.is_empty() {
+                        let k = live[rnd() as usize % live.len()];
+                        let got = sides[k].next(|b| {
+                            let t = &taken[b];
+                            (t.get() == 0).then(|| t.set(k as u32 + 1))
+                        });
+                        if got.is_none() {
+                            live.retain(|&j| j != k);
+                        }
+                    }
+                    assert!(taken.iter().all(|t| t.get() != 0), "{n} bands, {helpers} helpers: a band was left");
+                }
+            }
+        }
+    }
+
     #[test]
     fn compact_planes_round_trip() {
         let bits = |p: &Planes| {

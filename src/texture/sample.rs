@@ -609,7 +609,7 @@ pub(crate) mod reference;
 
 #[cfg(test)]
 #[path = "sample_tests.rs"]
-mod tests;
+pub(crate) mod tests;
 
 #[cfg(test)]
 #[path = "cube_tests.rs"]

@@ -7,10 +7,10 @@
 //! the frame (perf: the calling thread 64 % of the samples, the helper 36 %). So at the end
 //! of a draw call or glAccum that leaves enough recorded work ([`Queue::kick`]), the queue
 //! hands it to a helper as a *batch* and goes on recording; at the next such point the
-//! caller first takes the batch's unclaimed bands itself (from the same counter), then
-//! hands over what it recorded meanwhile — or, when the helper is still on its last band,
-//! goes on recording instead of waiting for it (on a loaded machine the helper may not
-//! even be running). A flush finishes the batch in flight the same way, waiting if it must,
+//! caller first takes the batch's unclaimed bands itself (from the last band back,
+//! `ClaimOrder`), then hands over what it recorded meanwhile — or, when the helper is
+//! still on its last band, goes on recording instead of waiting for it (on a loaded
+//! machine the helper may not even be running). A flush finishes the batch in flight the same way, waiting if it must,
 //! before it renders the rest.
 //!
 //! ## Why the pixels do not change
@@ -27,17 +27,17 @@
 //! flush finishes the batch, so nothing sees the storage while it is out; a mistake there
 //! would find empty buffers (a panic the C boundary catches), not shared memory. The
 //! batch's threads write band rows through pointers into that storage: each band is
-//! claimed once, from an atomic counter, and bands are disjoint row ranges, so no element
+//! claimed once (a flag per band), and bands are disjoint row ranges, so no element
 //! is ever reachable from two threads; the storage is not touched otherwise until every
 //! thread has finished with it (the helper waited for, the caller's part returned).
 
-use super::{Band, Queue, Recorded, Scratch, Work};
+use super::{Band, ClaimOrder, Queue, Recorded, Scratch, Work};
 #[cfg(doc)]
 use super::PARALLEL_MIN_PIXELS;
 use crate::fragment::workers;
 use crate::framebuffer::{FbView, Framebuffer, Pixels};
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 
 /// Recorded work (estimated fragments, as [`Queue`] counts them) from which a batch is
@@ -137,20 +137,22 @@ struct Shared {
     rows: usize,
     width: usize,
     height: usize,
-    /// The next band to claim.
+    /// The next band for the helper to claim (it goes from the first band on).
     next: AtomicUsize,
+    /// Claimed bands: the helper takes them from the first, the caller from the last
+    /// (`ClaimOrder`).
+    claimed: Vec<AtomicBool>,
 }
 
 impl Shared {
-    /// Render bands until none is left unclaimed (run by the helper and by the caller).
-    fn work(&self) {
+    /// Render bands until none is left unclaimed (run by the helper, `from_last` false,
+    /// and by the caller, true).
+    fn work(&self, from_last: bool) {
         let work = Work { rec: &self.rec, rows: self.rows, width: self.width, fmt: None };
         let mut scratch: Option<Box<Scratch>> = None;
-        loop {
-            let b = self.next.fetch_add(1, Ordering::Relaxed);
-            if b >= self.rec.bands.len() {
-                break;
-            }
+        let claim = |b: usize| self.claimed.get(b).filter(|c| !c.swap(true, Ordering::Relaxed)).map(|_| ());
+        let mut mine = ClaimOrder::new(self.rec.bands.len(), from_last, &self.next);
+        while let Some((b, ())) = mine.next(claim) {
             let scratch = scratch.get_or_insert_with(Scratch::new);
             // SAFETY: band b was claimed by this thread alone just now; the storage is kept
             // by the `InFlight` until every thread has finished (module note).
@@ -195,7 +197,7 @@ impl Queue {
             // Take the bands nobody has claimed yet; if the helper is still on its last
             // one, go on recording rather than wait (on a loaded machine it may not even
             // be running): the next kick or the flush finishes the batch.
-            let helped = f.shared.as_ref().map(|s| catch_unwind(AssertUnwindSafe(|| s.work())));
+            let helped = f.shared.as_ref().map(|s| catch_unwind(AssertUnwindSafe(|| s.work(true))));
             if let Some(Err(p)) = helped {
                 // The storage goes back first (as in `finish_in_flight`).
                 self.finish_in_flight(fb);
@@ -210,9 +212,10 @@ impl Queue {
         let mut pixels = fb.take_pixels();
         let raw = Raw::of(&mut pixels);
         let rec = std::mem::replace(&mut self.rec, self.spare.take().unwrap_or_default());
-        let shared = Arc::new(Shared { rec, raw, rows: 1 << self.shift, width: self.width as usize, height: self.height as usize, next: AtomicUsize::new(0) });
+        let claimed = (0..rec.bands.len()).map(|_| AtomicBool::new(false)).collect();
+        let shared = Arc::new(Shared { rec, raw, rows: 1 << self.shift, width: self.width as usize, height: self.height as usize, next: AtomicUsize::new(0), claimed });
         let theirs = shared.clone();
-        let helper = workers::spawn(Arc::new(move || theirs.work()));
+        let helper = workers::spawn(Arc::new(move || theirs.work(false)));
         self.dispatched += 1;
         self.dispatched_pixels += self.pixels;
         self.spans = 0;
@@ -231,7 +234,7 @@ impl Queue {
     pub(super) fn finish_in_flight(&mut self, fb: &mut Framebuffer) {
         let Some(mut f) = self.in_flight.take() else { return };
         let shared = f.shared.take().expect("a batch in flight has its shared state");
-        let mine = catch_unwind(AssertUnwindSafe(|| shared.work()));
+        let mine = catch_unwind(AssertUnwindSafe(|| shared.work(true)));
         let helper_panicked = f.helper.take().is_some_and(|h| h.wait());
         if let Some(p) = f.pixels.take() {
             fb.put_pixels(p);
