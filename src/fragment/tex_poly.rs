@@ -10,6 +10,12 @@
 //! triangle's constants are set up once, and each block of sixteen pixels goes from depth
 //! to texel to colour to memory in registers.
 //!
+//! ## Blocks
+//! The triangle's spans are cut into blocks of sixteen pixels, a block taking the rest of
+//! one span and the start of the next (`Pack`): one block per span left four lanes in ten
+//! idle. Each lane computes its own row's plane values (b·y_c + c, `row_part`'s operations),
+//! and the sampler's three-row window (`window3`) serves blocks over two texel rows.
+//!
 //! ## When (`Stages::select`)
 //! Depth test LESS or LEQUAL with writes, ≤ 24 bits; no stencil or alpha test, no fog, no
 //! colour sum, no blending, every channel written to an RGBA8 buffer; one texture unit whose
@@ -21,8 +27,9 @@
 //! workers (`deferred::Work::band`) after the coarse depth test.
 //!
 //! ## The same pixels
-//! The operations of the staged path, lane for lane, in its order: the spans of
-//! `edge::for_each_span` clipped as `FragmentPath::span` clips them; `Depth16` and the
+//! The operations of the staged path, lane for lane, in its order (pixels of one
+//! triangle never overlap, so which block shades a pixel, and when, changes nothing): the
+//! spans of `edge::for_each_span` clipped as `FragmentPath::span` clips them; `Depth16` and the
 //! compare of `depth_simd`; the coordinates of `texturing::fill_coords` (s = (a·x + row)·iq
 //! with iq = 1/(q plane) — per row when q/w is constant over the triangle, as there; for a
 //! cube map (S, T, R) as the direction and `cube::project_chunk_body`'s faces);
