@@ -315,16 +315,25 @@ unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>
         }
     };
     let v = if MOD {
-        let mut v = _mm512_setzero_si512();
-        for ch in 0..4 {
+        // (A loop, not array::from_fn: its closure would not inherit the features.)
+        let mut bits = [_mm512_setzero_si512(); 4];
+        for (ch, bits) in bits.iter_mut().enumerate() {
             let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(set(t.color[ch].a), xc), row(&t.color[ch])), w);
-            let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srlv_epi32(texel, _mm512_set1_epi32(8 * ch as i32)), byte)), inv255);
+            // Byte ch of each texel into its lane (indices within each 16-byte lane; the
+            // other bytes' have bit 7 set: zeros).
+            let ix = |k: u32| (0x8080_8000 | (4 * k + ch as u32)) as i32;
+            let b = _mm512_shuffle_epi8(texel, _mm512_setr4_epi32(ix(0), ix(1), ix(2), ix(3)));
+            let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(b), inv255);
             // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
             let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), set(t.scale[ch])), zero), one);
-            let u8v = unsafe { super::write_simd::unit_to_byte(c) };
-            v = _mm512_or_si512(v, _mm512_sllv_epi32(u8v, _mm512_set1_epi32(8 * ch as i32)));
+            *bits = unsafe { super::write_simd::unit_to_bits(c) };
         }
-        v
+        // The low byte of each channel's bits into its byte: a | (b & mask) is one
+        // ternary-logic operation (0xF8).
+        let v = _mm512_and_si512(bits[0], byte);
+        let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<8>(bits[1]), _mm512_set1_epi32(0xFF00));
+        let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<16>(bits[2]), _mm512_set1_epi32(0xFF_0000));
+        _mm512_or_si512(v, _mm512_slli_epi32::<24>(bits[3]))
     } else {
         texel
     };

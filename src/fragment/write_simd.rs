@@ -28,10 +28,14 @@ pub(super) fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, ro
 /// Inlined into callers compiled with AVX-512 F.
 #[inline(always)]
 pub(super) unsafe fn unit_to_byte(v: __m512) -> __m512i {
-    unsafe {
-        let v = _mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0));
-        _mm512_and_si512(_mm512_castps_si512(v), _mm512_set1_epi32(0xFF))
-    }
+    unsafe { _mm512_and_si512(unit_to_bits(v), _mm512_set1_epi32(0xFF)) }
+}
+
+/// [`unit_to_byte`] before the mask: the byte is the low eight bits of each lane (the
+/// textured path masks it as it packs the channels).
+#[inline(always)]
+pub(super) unsafe fn unit_to_bits(v: __m512) -> __m512i {
+    unsafe { _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0))) }
 }
 
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
