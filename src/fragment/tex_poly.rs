@@ -145,8 +145,10 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
     let s = if CUBE {
         let Some((_, faces, off)) = sampler.cube_block16() else { return };
         let Some(joint) = CubeBlock16::new(faces, off) else { return };
-        let one: [Option<Block16>; 6] = std::array::from_fn(|f| faces.get(f).and_then(|l| l.first()).and_then(|l| Block16::new(l)));
-        let [Some(b0), Some(b1), Some(b2), Some(b3), Some(b4), Some(b5)] = one else { return };
+        // (Not array::from_fn: its closure would not inline Block16::new's intrinsics.)
+        let face = |f: usize| faces.get(f).and_then(|l| l.first());
+        let (Some(l0), Some(l1), Some(l2), Some(l3), Some(l4), Some(l5)) = (face(0), face(1), face(2), face(3), face(4), face(5)) else { return };
+        let (Some(b0), Some(b1), Some(b2), Some(b3), Some(b4), Some(b5)) = (Block16::new(l0), Block16::new(l1), Block16::new(l2), Block16::new(l3), Block16::new(l4), Block16::new(l5)) else { return };
         Sampling::Cube { one: [b0, b1, b2, b3, b4, b5], joint }
     } else {
         let Some((_, l)) = sampler.block16() else { return };
@@ -256,7 +258,14 @@ unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>
     let yv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.y), g1.m, _mm512_set1_epi32(g1.y));
     let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     let yc = _mm512_add_ps(_mm512_cvtepi32_ps(yv), set(0.5));
-    let row = |p: &Plane| _mm512_add_ps(_mm512_mul_ps(set(p.b), yc), set(p.c));
+    // A function, not a closure: a closure defined here would not have the features
+    // (`block` has none of its own) and, when not inlined, would call the intrinsics.
+    #[inline(always)]
+    fn row_parts(p: &Plane, yc: __m512) -> __m512 {
+        // SAFETY: inlined into `poly`, which has the features.
+        unsafe { _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(p.b), yc), _mm512_set1_ps(p.c)) }
+    }
+    let row = |p: &Plane| row_parts(p, yc);
     let [ps, pt, pr] = &t.str_;
     let (sa, ta, ra, qa, wa) = (set(ps.a), set(pt.a), set(pr.a), set(t.q.a), set(t.inv_w.a));
     let (zero, one, inv255) = (_mm512_setzero_ps(), set(1.0), set(1.0 / 255.0));
