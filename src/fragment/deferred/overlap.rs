@@ -6,12 +6,13 @@
 //! thread idles during all of it: in the 8-pass antialiased 512² frame that is about 40 % of
 //! the frame (perf: the calling thread 64 % of the samples, the helper 36 %). So at the end
 //! of a draw call or glAccum that leaves enough recorded work ([`Queue::kick`]), the queue
-//! hands it to a helper as a *batch* and goes on recording; at the next such point the
-//! caller first takes the batch's unclaimed bands itself (from the last band back,
-//! `ClaimOrder`), then hands over what it recorded meanwhile — or, when the helper is
-//! still on its last band, goes on recording instead of waiting for it (on a loaded
-//! machine the helper may not even be running). A flush finishes the batch in flight the same way, waiting if it must,
-//! before it renders the rest.
+//! hands it to a helper as a *batch* and goes on recording. At the next such point, if the
+//! helper is still at work the caller simply records on (taking bands itself would delay
+//! the recording, and with it the helper's next batch); once the helper has finished, the
+//! caller takes the batch's unclaimed bands, if any (from the last band back,
+//! `ClaimOrder`), and hands over what it recorded meanwhile. A flush finishes the batch in
+//! flight, the caller taking unclaimed bands and waiting if it must, before it renders the
+//! rest.
 //!
 //! ## Why the pixels do not change
 //! Batches are rendered one after another (one is dispatched only when the previous one has
@@ -45,13 +46,18 @@ use std::sync::Arc;
 /// the scheduler's latency, tens of µs on the 2-vCPU VM), which put this at 5·10⁵: at 10⁵
 /// the 32-pass 512² antialiased frame made ~2 800 context switches and took ~20 % more
 /// CPU and wall time. Since helpers poll before they sleep (`workers::SPIN`) a hand-over is
-/// cheap, and 1.5·10⁵ lets the 768-triangle sphere frames at 512² (about 3·10⁵ estimated
+/// cheap, and 1.5·10⁵ let the 768-triangle sphere frames at 512² (about 3·10⁵ estimated
 /// fragments, one draw call per strip) render their first half while the second is set up:
 /// `perf stat`, 2 threads, alternating rounds against 5·10⁵, the four lowest wall medians
 /// of each — spheremap 512² 0.71–0.74 ms against 0.76–1.06, reflect 512² 0.85–0.93
 /// against 0.90–1.07; spheremap and reflect at 1024², aa8 at 512² and 1024² within the
-/// noise of each other.
-pub(super) const OVERLAP_MIN_PIXELS: usize = 150_000;
+/// noise of each other. Since a kick no longer interrupts the recording while the helper
+/// works (module note), 8·10⁴: the helper idled about 0.1 ms of the 0.6 ms sphere frame
+/// (perf), mostly before its first batch. `st2.sh` (2 threads, wall median per round) against
+/// 1.5·10⁵ with the old kick: spheremap 512² 0.567–0.612 ms against 0.606–0.657 (4 rounds),
+/// aa8 512² 2.95–3.44 against 3.18–4.03 (3), reflect 512² 0.709 against 0.711–0.731 (3),
+/// spheremap 1024² 2.01–2.05 against 1.97–2.10 (3).
+pub(super) const OVERLAP_MIN_PIXELS: usize = 80_000;
 
 /// Recording time (ns, since the last dispatch or flush) per estimated fragment below which
 /// a batch stays queued. A batch splits the frame into passes over the framebuffer, and
@@ -193,17 +199,11 @@ impl Queue {
         if recording_ns < self.overlap_ns_per_fragment * self.pixels as f64 {
             return;
         }
+        // While the helper works, record on: taking its bands here would delay the
+        // recording, and with it the helper's next batch (module note). The tests wait
+        // instead (`overlap_wait`), for batches back to back.
         if let Some(f) = &self.in_flight {
-            // Take the bands nobody has claimed yet; if the helper is still on its last
-            // one, go on recording rather than wait (on a loaded machine it may not even
-            // be running): the next kick or the flush finishes the batch.
-            let helped = f.shared.as_ref().map(|s| catch_unwind(AssertUnwindSafe(|| s.work(true))));
-            if let Some(Err(p)) = helped {
-                // The storage goes back first (as in `finish_in_flight`).
-                self.finish_in_flight(fb);
-                resume_unwind(p);
-            }
-            if !self.overlap_wait && !f.helper.as_ref().is_none_or(|h| h.is_finished()) {
+            if !self.overlap_wait && f.helper.as_ref().is_some_and(|h| !h.is_finished()) {
                 return;
             }
         }
