@@ -57,8 +57,9 @@ unsafe fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) 
     let u = if REP {
         let abs = _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(s), _mm512_set1_epi32(0x7FFF_FFFF)));
         let ok = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(abs, _mm512_set1_ps(8_388_608.0));
-        let t = _mm512_cvtepi32_ps(_mm512_cvttps_epi32(s));
-        let t = _mm512_mask_sub_ps(t, _mm512_cmp_ps_mask::<_CMP_GT_OQ>(t, s), t, _mm512_set1_ps(1.0));
+        // ⌊s⌋ in one rounding instruction: for |s| < 2^23 the same integer as the AVX2
+        // kernel's truncate-and-adjust; other lanes (and NaN) are zeroed by `ok` either way.
+        let t = _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(s);
         _mm512_mul_ps(_mm512_maskz_mov_ps(ok, _mm512_sub_ps(s, t)), nfv)
     } else {
         _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(s, nfv), _mm512_set1_ps(0.5)), _mm512_set1_ps(nf - 0.5))
