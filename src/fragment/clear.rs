@@ -17,12 +17,32 @@ fn fill<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize), f: im
 /// `fill` for a value written whole (no mask): plain stores, and one run over the buffer
 /// when the rectangle spans whole rows (the usual full-window clear).
 fn fill_value<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize), value: T) {
-    let (x0, y0, x1, y1) = b;
+    fill_rows(buf, w, b, |run| run.fill(value));
+}
+
+/// [`fill_value`] for the 32-bit colour and depth buffers: with AVX2 where the CPU has it
+/// (the baseline build fills with 16-byte stores, the limit of a band's clear).
+fn fill_u32(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::avx2() {
+        #[target_feature(enable = "avx2")]
+        fn wide(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) {
+            fill_rows(buf, w, b, |run| run.fill(value));
+        }
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return unsafe { wide(buf, w, b, value) };
+    }
+    fill_value(buf, w, b, value);
+}
+
+/// `f` on each row's run x0..x1 of rows y0..y1 (one run when the rows are whole).
+#[inline(always)]
+fn fill_rows<T>(buf: &mut [T], w: usize, (x0, y0, x1, y1): (usize, usize, usize, usize), mut f: impl FnMut(&mut [T])) {
     if x0 == 0 && x1 == w {
-        buf[y0 * w..y1 * w].fill(value);
+        f(&mut buf[y0 * w..y1 * w]);
     } else {
         for y in y0..y1 {
-            buf[y * w + x0..y * w + x1].fill(value);
+            f(&mut buf[y * w + x0..y * w + x1]);
         }
     }
 }
@@ -63,13 +83,13 @@ pub fn apply(view: &mut FbView, op: &ClearOp) {
     let y0 = view.y0 as i32;
     let b = (r.x0 as usize, (r.y0 - y0) as usize, r.x1 as usize, (r.y1 - y0) as usize);
     match op.color {
-        Some((value, u32::MAX)) => fill_value(view.color, w, b, value),
+        Some((value, u32::MAX)) => fill_u32(view.color, w, b, value),
         Some((value, mask)) if mask != 0 => fill(view.color, w, b, |old| (value & mask) | (old & !mask)),
         _ => {}
     }
     if let Some(value) = op.depth {
         if !view.depth.is_empty() {
-            fill_value(view.depth, w, b, value);
+            fill_u32(view.depth, w, b, value);
         }
     }
     if let Some(value) = op.accum {
