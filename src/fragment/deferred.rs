@@ -176,6 +176,12 @@ impl Recorded {
         self.prims.push(Prim { at, n: n as u8, n_var: n_var as u8, front_facing: planes.front_facing, path, flat: None });
     }
 
+    /// Primitive `i`'s planes as stored: depth, 1/w, then its first varyings (the rest
+    /// are zero; see [`Prim`]).
+    pub(super) fn compact_planes(&self, i: usize) -> &[Plane] {
+        self.prims.get(i).and_then(|p| self.planes.get(p.at as usize..p.at as usize + 2 + p.n as usize)).unwrap_or(&[])
+    }
+
     /// Primitive `i`'s planes into `out`, whose varyings past `*loaded` were left as they
     /// were by the last call (`*loaded` counts the varyings that may be nonzero): the same
     /// struct as recorded.
@@ -563,12 +569,13 @@ impl Work<'_> {
                         }
                     }
                     hiz.wrote(x0, rows.0, x1, rows.1, writes);
-                    load(poly.prim as usize, &mut planes);
                     #[cfg(target_arch = "x86_64")]
                     if let Some((tex_poly, k)) = path.tex_poly() {
-                        tex_poly(k, &planes, &poly.edges, bounds, view);
+                        // The few planes it reads, from the compact storage (no copy).
+                        tex_poly(k, self.rec.compact_planes(poly.prim as usize), &poly.edges, bounds, view);
                         continue;
                     }
+                    load(poly.prim as usize, &mut planes);
                     chunk.flat = prim.flat;
                     let planes = &planes;
                     edge::for_each_span(&poly.edges, bounds, |y, sx0, sx1| {

@@ -47,15 +47,16 @@ use super::depth_simd::{fixed16, lanes};
 use super::Consts;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
-use crate::raster::{var, Plane, Planes};
+use crate::raster::{var, Plane};
 use crate::state::fragment::CompareFunc;
 use crate::texture::sample::simd512::{Block16, CubeBlock16};
 use crate::texture::sample::{Block16Wrap, Sampler};
 use std::arch::x86_64::*;
 
 /// (consts, planes, edges, pixel bounds, band): a textured triangle's spans in the band's
-/// rows.
-pub(crate) type TexPolyFn = fn(&Consts, &Planes, &[Edge; 3], (i32, i32, i32, i32), &mut FbView);
+/// rows. The planes as the deferred queue stores them: depth, 1/w, then the varyings up to
+/// the last that is not all zero (`deferred::Recorded::compact_planes`).
+pub(crate) type TexPolyFn = fn(&Consts, &[Plane], &[Edge; 3], (i32, i32, i32, i32), &mut FbView);
 
 /// Calls of the whole-triangle textured path (the deferred tests check that it ran).
 #[cfg(test)]
@@ -90,19 +91,21 @@ pub(super) fn tex_poly_fn(func: CompareFunc, wrap: Block16Wrap, cube: bool, modu
     }
 }
 
-fn tex_poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, const CUBE: bool>(k: &Consts, p: &Planes, edges: &[Edge; 3], bounds: (i32, i32, i32, i32), view: &mut FbView) {
+fn tex_poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, const CUBE: bool>(k: &Consts, p: &[Plane], edges: &[Edge; 3], bounds: (i32, i32, i32, i32), view: &mut FbView) {
     #[cfg(test)]
     TEX_POLYS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let Some(tk) = &k.tex else { return };
     let Some(u) = tk.0.units.first() else { return };
     let base = var::TEX + 4 * u.unit;
+    let at = |i: usize| p.get(i).copied().unwrap_or_default();
+    let var = |i: usize| at(2 + i);
     let t = Tri {
         maxf: k.depth.map_or(0.0, |d| d.max) as f32,
-        z: p.z,
-        inv_w: p.inv_w,
-        str_: [p.var[base], p.var[base + 1], p.var[base + 2]],
-        q: p.var[base + 3],
-        color: std::array::from_fn(|ch| p.var[var::COLOR + ch]),
+        z: at(0),
+        inv_w: at(1),
+        str_: [var(base), var(base + 1), var(base + 2)],
+        q: var(base + 3),
+        color: [var(var::COLOR), var(var::COLOR + 1), var(var::COLOR + 2), var(var::COLOR + 3)],
         scale: [u.env.rgb.scale, u.env.rgb.scale, u.env.rgb.scale, u.env.alpha.scale],
     };
     // SAFETY: chosen only after run-time detection of the features (`Stages::select`).
