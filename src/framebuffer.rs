@@ -355,13 +355,22 @@ impl FbView<'_> {
     /// outside the view, an empty run, or buffers without those elements).
     #[inline]
     pub fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> Option<(i32, &mut [u32], &mut [u32])> {
+        let (x0, o, n) = self.span_range(y, x0, x1)?;
+        Some((x0, self.depth.get_mut(o..o + n)?, self.color.get_mut(o..o + n)?))
+    }
+
+    /// [`FbView::span_mut`]'s run as (first x, element offset, length), within both the
+    /// depth and the colour elements: for callers that hold pointers into several rows at
+    /// once (taken from the buffers' base pointers, not from one borrow per row).
+    #[inline]
+    pub fn span_range(&self, y: i32, x0: i32, x1: i32) -> Option<(i32, usize, usize)> {
         let off = self.row_offset(y)?;
         let (x0, x1) = (x0.max(0), x1.min(self.width as i32));
         if x0 >= x1 {
             return None;
         }
         let (o, n) = (off + x0 as usize, (x1 - x0) as usize);
-        Some((x0, self.depth.get_mut(o..o + n)?, self.color.get_mut(o..o + n)?))
+        (o + n <= self.depth.len().min(self.color.len())).then_some((x0, o, n))
     }
 }
 

@@ -171,9 +171,13 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
     };
     let none = Seg { d: std::ptr::null_mut(), c: std::ptr::null_mut(), x: 0, y: 0, m: 0 };
     let mut pk = Pack { filled: 0, segs: [none; 2], nseg: 0 };
+    // A block may hold pointers into two rows: both come from the buffers' base pointers
+    // (a borrow per row would end the last row's).
+    let (depth, color) = (view.depth.as_mut_ptr(), view.color.as_mut_ptr());
     edge::for_each_span(edges, bounds, |y, x0, x1| {
-        let Some((x0, d, row)) = view.span_mut(y, x0, x1) else { return };
-        let (mut x, mut left, mut d, mut c) = (x0, d.len(), d.as_mut_ptr(), row.as_mut_ptr());
+        let Some((x0, o, n)) = view.span_range(y, x0, x1) else { return };
+        // SAFETY: o + n ≤ the length of both buffers (`span_range`).
+        let (mut x, mut left, mut d, mut c) = unsafe { (x0, n, depth.add(o), color.add(o)) };
         while left > 0 {
             if pk.nseg == 2 {
                 // SAFETY: the segments' pointers address their pixels (`Pack::add`).
