@@ -5,7 +5,8 @@
 //! the same bits (tests `simd_matches_scalar` and `window_path_matches_scalar` in
 //! sample_simd.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
 //! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
-//! loads those texels once and permutes; otherwise each row's texel pairs (i0, i0 + 1) come
+//! loads those texels once and permutes (the textured path's blocks, which span two rows
+//! of a triangle, use a window of three texel rows, `window3`); otherwise each row's texel pairs (i0, i0 + 1) come
 //! from two 64-bit gathers of eight — half the elements of 32-bit gathers, which is what
 //! costs on Zen 4 — with a masked 32-bit gather for the lanes whose right texel is not the
 //! next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
