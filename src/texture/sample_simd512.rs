@@ -6,10 +6,10 @@
 //! sample_simd.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
 //! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
 //! loads those texels once and permutes (the textured path's blocks, which span two rows
-//! of a triangle, use a window of three texel rows, `window3`); otherwise each row's texel pairs (i0, i0 + 1) come
-//! from two 64-bit gathers of eight — half the elements of 32-bit gathers, which is what
-//! costs on Zen 4 — with a masked 32-bit gather for the lanes whose right texel is not the
-//! next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
+//! of a triangle, use a window of three texel rows, `window3`); otherwise each row's texel
+//! pairs (i0, i0 + 1) come from two 64-bit gathers of eight — half the elements of 32-bit
+//! gathers, which is what costs on Zen 4 — with a masked 32-bit gather for the lanes
+//! whose right texel is not the next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
 //! plain gathers when a pair could reach past the storage. `cube_bilinear_avx512` does the
 //! same for a cube chunk's fragments on several faces in one pass. Chosen at run time when
 //! the CPU has AVX-512F/BW and GLEMU_NO_AVX512 is unset.
