@@ -935,10 +935,9 @@ mod tests {
         }
     }
 
-    /// Compact planes come back as the very struct recorded, in any order of loads (each
-    /// load clears what the previous, longer one left).
-    /// Helpers from the first band, the caller from the last, in every interleaving of
-    /// their steps: each band is drawn exactly once.
+    /// Helpers from the first band, the caller from the last, in random interleavings of
+    /// their steps: every band is taken (and by one side only: a claim of a taken band
+    /// fails).
     #[test]
     fn claim_order_gives_every_band_to_one_thread() {
         let mut rnd = crate::texture::sample::tests::xorshift(0x5EED_C1A1);
@@ -965,6 +964,8 @@ mod tests {
         }
     }
 
+    /// Compact planes come back as the very struct recorded, in any order of loads (each
+    /// load clears what the previous, longer one left).
     #[test]
     fn compact_planes_round_trip() {
         let bits = |p: &Planes| {

@@ -251,7 +251,8 @@ impl<'a> Block16<'a> {
     }
 
     /// `s`: (i0, i1, weight) of each lane, `t`: (j0, j1), `wt`: the t weights by [`w128`];
-    /// `one_row`: every lane is known to read the same row pair.
+    /// `one_row`: every lane is known to read the same row pair. `ROWS3`: the window is
+    /// [`window3`]'s (the textured path's blocks over two rows), else [`window16`]'s.
     #[inline(always)]
     unsafe fn filter<const ROWS3: bool>(&self, s: (__m512i, __m512i, __m512i), t: (__m512i, __m512i), wt: __m512i, one_row: bool, live: __mmask16) -> __m512i {
         let (l, tex) = (self.l, self.tex);
@@ -268,9 +269,8 @@ impl<'a> Block16<'a> {
             None
         };
         let rows3 = if ROWS3 { window3(l, j0, j1, i0, i1, live, tex.len()) } else { None };
-        let (t00, t10, t01, t11) = match window {
-            _ if rows3.is_some() => {
-                let Some(([a, b, c], lo, jm)) = rows3 else { unreachable!() };
+        let (t00, t10, t01, t11) = match (rows3, window) {
+            (Some(([a, b, c], lo, jm)), _) => {
                 #[cfg(test)]
                 ROWS3_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 // SAFETY: `window3` checked each row's a + 16 ≤ tex.len().
@@ -289,7 +289,7 @@ impl<'a> Block16<'a> {
                     _mm512_permutex2var_epi32(rb, k1, rc),
                 )
             }
-            Some((a0, a1, lo)) => {
+            (None, Some((a0, a1, lo))) => {
                 // SAFETY: `window16` checked a0 + 16 and a1 + 16 ≤ tex.len().
                 let row0 = _mm512_loadu_si512(tex.as_ptr().add(a0) as *const _);
                 let row1 = _mm512_loadu_si512(tex.as_ptr().add(a1) as *const _);
@@ -302,7 +302,7 @@ impl<'a> Block16<'a> {
                     _mm512_permutexvar_epi32(k1, row1),
                 )
             }
-            None => {
+            (None, None) => {
                 let last = self.last;
                 let g = |r: __m512i, i: __m512i| {
                     let idx = _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last);
