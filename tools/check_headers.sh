@@ -1,5 +1,6 @@
 #!/bin/sh
-# Compile a small program that includes include/GL/gl.h and include/GL/osmesa.h
+# Compile a small program that includes include/GL/gl.h, include/GL/osmesa.h and
+# include/GL/glemu_glx.h
 # with every available compiler in strict mode:
 #   C:   gcc, clang   -std=c89    -pedantic -Wall -Wextra -Werror
 #   C++: g++, clang++ -std=c++98  -pedantic -Wall -Wextra -Werror
@@ -15,7 +16,9 @@ trap 'rm -rf "$TMP"' EXIT INT TERM
 cat > "$TMP/t.c" <<'SRC'
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <GL/glemu_glx.h>
 #include <GL/gl.h> /* the include guard must make a second inclusion harmless */
+#include <GL/glemu_glx.h>
 
 /* Compile-time checks: a negative array size is an error. */
 typedef char check_glenum_size[sizeof(GLenum) == 4 ? 1 : -1];
@@ -38,6 +41,8 @@ int main(void)
     void (GLAPIENTRY *shader)(GLuint, GLsizei, const GLchar *const *, const GLint *) = glShaderSource;
     void (GLAPIENTRY *mt)(GLenum, GLfloat, GLfloat) = glMultiTexCoord2fARB;
     OSMESAproc p = 0;
+    GLEMUglxproc (GLAPIENTRY *glx)(const GLubyte *) = glXGetProcAddressARB;
+    (void)glx;
     (void)tex; (void)create; (void)make; (void)shader; (void)mt; (void)p;
     return 0;
 }

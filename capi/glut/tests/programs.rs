@@ -148,6 +148,22 @@ fn accumulation_antialiasing_matches_mesa() {
     compare_program("glut_accum", &[], "glut_accum");
 }
 
+/// A glad-style loader: dlopen("libGL.so.1") and every entry point through its
+/// glXGetProcAddressARB. On glemu the loader must be found (a real glad loader fails without
+/// it); over Mesa, where libGL.so.1 is Mesa's libOSMesa and has no such symbol, the program
+/// takes every name by dlsym to draw the reference.
+#[test]
+fn glad_style_loader_gets_gl_through_glx_get_proc_address() {
+    let (mesa, mesa_run) = must(render("glut_glad", &[], Lib::Llvmpipe, &[], "glut_glad"));
+    let (ours, ours_run) = must(render("glut_glad", &[], Lib::Glemu, &[], "glut_glad"));
+    assert!(ours_run.stderr.contains("loader: glXGetProcAddressARB"), "{}", ours_run.stderr);
+    assert!(mesa_run.stderr.contains("loader: dlsym"), "{}", mesa_run.stderr);
+    for r in [&ours_run, &mesa_run] {
+        assert!(r.stderr.contains("error: 0x0"), "{}", r.stderr);
+    }
+    check_program_pair("glut_glad", &ours, &mesa);
+}
+
 macro_rules! shape_tests {
     ($($name:ident),* $(,)?) => { $(
         #[test]

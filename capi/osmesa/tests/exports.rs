@@ -1,4 +1,4 @@
-//! (a) Every function gl.h, osmesa.h and glemu_envmap.h declare is exported by the built
+//! (a) Every function gl.h, osmesa.h, glemu_glx.h and glemu_envmap.h declare is exported by the built
 //! libOSMesa.so, nothing else is, the soname is libOSMesa.so.8, and OSMesaGetProcAddress knows every
 //! function (at the address of the export itself).
 
@@ -78,6 +78,7 @@ fn headers_declare_what_the_function_list_says() {
     assert_eq!(gl.len(), 619);
     assert_eq!(gl, listed);
     assert_eq!(declared("include/GL/osmesa.h").len(), 13);
+    assert_eq!(declared("include/GL/glemu_glx.h").into_iter().collect::<Vec<_>>(), ["glXGetProcAddress", "glXGetProcAddressARB"]);
     let envmap: Vec<String> = declared_envmap().into_iter().collect();
     assert_eq!(
         envmap,
@@ -101,6 +102,7 @@ fn headers_declare_what_the_function_list_says() {
 fn shared_library_exports_every_declared_function_and_nothing_else() {
     let mut want = declared("include/GL/gl.h");
     want.extend(declared("include/GL/osmesa.h"));
+    want.extend(declared("include/GL/glemu_glx.h"));
     want.extend(declared_envmap());
     let have = exported();
     let missing: Vec<_> = want.difference(&have).collect();
