@@ -65,6 +65,7 @@ mod kernels;
 mod rgb565;
 #[cfg(test)]
 mod tests;
+mod wide;
 
 use crate::framebuffer::{ColorFormat, Framebuffer};
 use crate::gl_enums as gl;
@@ -183,7 +184,26 @@ pub fn apply_with_threads(
     threads: usize,
 ) {
     let Some(k) = RowOp::new(mode, op, value, target, fb.color_format()) else { return };
+    if fb.color_format().is_wide() {
+        return apply_wide(fb, &k, rect, target);
+    }
     Rows::new(fb, rect, threads).each(|a, c| k.row(a, c));
+}
+
+/// [`apply_with_threads`] for a 16-bit or float colour buffer (`accum/wide.rs`).
+fn apply_wide(fb: &mut Framebuffer, k: &RowOp, rect: ClipRect, target: ReturnTarget) {
+    let (w, h) = (fb.width() as usize, fb.height() as usize);
+    let r = rect.intersect(&ClipRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 });
+    let store = crate::framebuffer::wide::Store::new(fb.color_format(), fb.color_clamp);
+    let (Some(acc), false) = (fb.accum.as_mut(), r.is_empty()) else { return };
+    if acc.len() < 4 * w * h || fb.wide.len() < w * h {
+        return;
+    }
+    let (x0, x1) = (r.x0 as usize, r.x1 as usize);
+    for y in r.y0 as usize..r.y1 as usize {
+        let (a, c) = (&mut acc[4 * (y * w + x0)..4 * (y * w + x1)], &mut fb.wide[y * w + x0..y * w + x1]);
+        wide::row(k.mode, k.op, k.value, a, c, target.color_mask, &store);
+    }
 }
 
 /// One glAccum operation, ready to run on any rows: the kernel and its constants are chosen

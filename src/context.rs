@@ -99,12 +99,24 @@ impl Context {
         self.dirty = true;
     }
 
-    /// The colour buffer's format (what an OSMesa client format can hold: RGBA8, RGB8, 565);
-    /// every colour write is quantised to it, as Mesa's own buffer would be.
+    /// The colour buffer's format (what an OSMesa client format can hold: RGBA8, RGB8, 565,
+    /// and the 16-bit and float formats); every colour write is quantised to it, as Mesa's
+    /// own buffer would be.
     pub fn set_color_format(&mut self, f: crate::framebuffer::ColorFormat) {
         self.flush_deferred();
         if self.fb.color_format() != f {
             self.fb.set_color_format(f);
+            self.dirty = true;
+        }
+    }
+
+    /// OSMesaColorClamp: whether a float colour buffer clamps every colour write to [0, 1]
+    /// (Mesa's CLAMP_FRAGMENT_COLOR TRUE rather than FIXED_ONLY; `framebuffer/wide.rs`).
+    /// Other buffers clamp always.
+    pub fn set_color_clamp(&mut self, on: bool) {
+        if self.fb.color_clamp != on {
+            self.flush_deferred();
+            self.fb.color_clamp = on;
             self.dirty = true;
         }
     }
@@ -151,6 +163,16 @@ impl Context {
     pub fn detach_client_color(&mut self, keep: bool) {
         self.flush_deferred();
         self.fb.detach_client_color(keep);
+    }
+
+    /// Stop rendering into the application's memory without writing it again (its context
+    /// is going away, and the memory may already be freed): a batch a helper is rendering
+    /// finishes first (it was handed over before this call), what is still recorded is
+    /// rendered into glemu's own storage instead.
+    pub fn abandon_client_color(&mut self) {
+        self.derived.queue.finish_background(&mut self.fb);
+        self.fb.detach_client_color(false);
+        self.flush_deferred();
     }
 
     /// The framebuffer, mutably (the C layer imports a client buffer through it).

@@ -146,7 +146,7 @@ impl Context {
         let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
         let env = DrawEnv { st: &self.st, d: &self.derived, depth_bits: self.fb.depth_bits() };
         let mut direct;
-        let sink: &mut dyn SpanSink = if queue.deferring() {
+        let sink: &mut dyn SpanSink = if queue.deferring() && !path.is_wide() {
             queue.begin_batch(&path, self.fb.width(), self.fb.height());
             &mut queue
         } else {
@@ -182,7 +182,7 @@ impl Context {
         let Some(path) = self.derived.fragment.take() else { return };
         let mut queue = std::mem::take(&mut self.derived.queue);
         let mut direct;
-        let sink: &mut dyn SpanSink = if queue.deferring() {
+        let sink: &mut dyn SpanSink = if queue.deferring() && !path.is_wide() {
             queue.begin_batch(&path, self.fb.width(), self.fb.height());
             &mut queue
         } else {
@@ -193,6 +193,13 @@ impl Context {
         queue.kick(&mut self.fb);
         self.derived.queue = queue;
         self.derived.fragment = Some(path);
+    }
+
+    /// Whether drawing, clears and glAccum are recorded for the band renderer: with threads
+    /// (`fragment::deferred`), and for RGBA8 storage only (16-bit and float colour buffers
+    /// are drawn at once by the general path, `fragment/wide.rs`).
+    pub(crate) fn defers(&self) -> bool {
+        self.derived.queue.deferring() && !self.fb.color_format().is_wide()
     }
 
     /// Render every deferred span into the framebuffer. Everything that reads or writes the
@@ -226,7 +233,7 @@ impl Context {
         if op.is_noop() {
             return;
         }
-        if self.derived.queue.deferring() {
+        if self.defers() {
             self.derived.queue.record_clear(op, self.fb.width(), self.fb.height());
         } else {
             crate::fragment::clear::apply(&mut self.fb.view_mut(), &op);

@@ -146,6 +146,7 @@ impl Context {
 
     pub(crate) fn clear_color(&mut self, c: [f32; 4]) -> GlResult {
         self.st.color.clear_color = c.map(clamp01);
+        self.st.color.clear_color_unclamped = c;
         Ok(())
     }
 
@@ -204,7 +205,10 @@ impl Context {
         // Colour, depth and stencil are cleared now or, when drawing is deferred, in the
         // queue's order (`fragment::deferred`); see `Context::clear_buffers`.
         let mut op = clear::ClearOp::new(rect);
-        if mask & gl::COLOR_BUFFER_BIT != 0 && st.color.draws() {
+        if mask & gl::COLOR_BUFFER_BIT != 0 && st.color.draws() && fb.color_format().is_wide() {
+            let store = crate::framebuffer::wide::Store::new(fb.color_format(), fb.color_clamp);
+            op.wide = Some((store.apply(st.color.clear_color_unclamped), st.color.color_mask));
+        } else if mask & gl::COLOR_BUFFER_BIT != 0 && st.color.draws() {
             let v = crate::framebuffer::pack_rgba(convert::unorm8x4(st.color.clear_color));
             let v = fb.color_format().quantize().apply(v);
             let mut m = 0u32;
@@ -257,7 +261,7 @@ impl Context {
         // With deferred drawing the op joins the queue: it then runs band by band after the
         // band's earlier spans and clears, while the band is in the cache (an accumulated
         // frame's passes never leave it). Otherwise it runs now on the whole rectangle.
-        if self.derived.queue.deferring() {
+        if self.defers() {
             let mode = self.config.accum_mode;
             if let Some(k) = crate::accum::RowOp::new(mode, op, value, target, self.fb.color_format()) {
                 self.derived.queue.record_accum(k, rect, self.fb.width(), self.fb.height());

@@ -114,7 +114,8 @@ impl Context {
             gl::MAX_CLIP_PLANES => Got::int(MAX_CLIP_PLANES as i64),
             gl::RGBA_MODE => Got::bool(true),
             gl::INDEX_MODE | gl::DOUBLEBUFFER | gl::STEREO => Got::bool(false),
-            gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => Got::int(8),
+            // Of the colour format (RGB 8/8/8/0, 565 5/6/5/0, 16-bit, float), as Mesa reports.
+            gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => self.fb.get(pname)?,
             gl::DEPTH_BITS => Got::int(fbc.depth_bits as i64),
             gl::STENCIL_BITS => Got::int(fbc.stencil_bits as i64),
             gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS | gl::ACCUM_ALPHA_BITS => {

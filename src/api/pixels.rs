@@ -77,6 +77,11 @@ enum Val {
     Norm(f64),
     /// An index (stencil): converted without scaling.
     Index(u32),
+    /// A channel of a 16-bit or float colour buffer, clamped to [0, 1] for every type: GL
+    /// 2.1's colours lie in [0, 1], and Mesa's OSMesa reads its float buffers clamped too
+    /// (its framebuffer counts as fixed point for CLAMP_READ_COLOR; probed on 22.3.6). A
+    /// float buffer's values outside [0, 1] are in the client buffer.
+    Float(f32),
 }
 
 fn encode(v: Val, ty: u32, swap: bool, out: &mut [u8]) {
@@ -93,6 +98,8 @@ fn encode(v: Val, ty: u32, swap: bool, out: &mut [u8]) {
         (_, Val::U8(c)) => (c as f32 / 255.0).to_ne_bytes(),
         (_, Val::Norm(f)) => (f as f32).to_ne_bytes(),
         (_, Val::Index(i)) => (i as f32).to_ne_bytes(),
+        (gl::FLOAT, Val::Float(f)) => crate::fragment::convert::sat01(f).to_ne_bytes(),
+        (_, Val::Float(f)) => return encode(Val::Norm(crate::fragment::convert::sat01(f) as f64), ty, swap, out),
     };
     let n = out.len();
     out.copy_from_slice(&bytes[..n]);
@@ -165,8 +172,24 @@ impl Context {
             let i1 = (fw - x as i64).min(w as i64);
             for i in i0..i1 {
                 let idx = (fy * fw + x as i64 + i) as usize;
-                let rgba = unpack_rgba(fb.color[idx]);
                 let base = start + j as usize * stride + i as usize * group;
+                if let Some(px) = fb.wide.get(idx) {
+                    for (ci, c) in comps.iter().enumerate() {
+                        let v = match c {
+                            Comp::R => Val::Float(px[0]),
+                            Comp::G => Val::Float(px[1]),
+                            Comp::B => Val::Float(px[2]),
+                            Comp::A => Val::Float(px[3]),
+                            Comp::L => Val::Float(px[0] + px[1] + px[2]),
+                            Comp::Depth => Val::Norm(fb.depth[idx] as f64 / dmax.max(1) as f64),
+                            Comp::Stencil => Val::Index(fb.stencil[idx] as u32),
+                        };
+                        let o = base + ci * s;
+                        encode(v, ty, swap, &mut out[o..o + s]);
+                    }
+                    continue;
+                }
+                let rgba = unpack_rgba(fb.color[idx]);
                 for (ci, c) in comps.iter().enumerate() {
                     let v = match c {
                         Comp::R => Val::U8(rgba[0]),

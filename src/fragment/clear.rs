@@ -54,6 +54,9 @@ pub struct ClearOp {
     pub rect: ClipRect,
     /// RGBA8 value and the bits it replaces (none when the mask is 0).
     pub color: Option<(u32, u32)>,
+    /// The same for a 16-bit or float colour buffer: the value as stored and the channels
+    /// written (`framebuffer/wide.rs`).
+    pub wide: Option<([f32; 4], [bool; 4])>,
     /// Fixed-point depth (none when the depth mask is off or there is no depth buffer).
     pub depth: Option<u32>,
     /// Value and write mask, both masked to the buffer's bits (none when the mask is 0).
@@ -64,11 +67,11 @@ pub struct ClearOp {
 
 impl ClearOp {
     pub fn new(rect: ClipRect) -> ClearOp {
-        ClearOp { rect, color: None, depth: None, stencil: None, accum: None }
+        ClearOp { rect, color: None, wide: None, depth: None, stencil: None, accum: None }
     }
     /// Whether applying it changes nothing.
     pub fn is_noop(&self) -> bool {
-        self.rect.is_empty() || (self.color.is_none() && self.depth.is_none() && self.stencil.is_none() && self.accum.is_none())
+        self.rect.is_empty() || (self.color.is_none() && self.wide.is_none() && self.depth.is_none() && self.stencil.is_none() && self.accum.is_none())
     }
 }
 
@@ -86,6 +89,11 @@ pub fn apply(view: &mut FbView, op: &ClearOp) {
         Some((value, u32::MAX)) => fill_u32(view.color, w, b, value),
         Some((value, mask)) if mask != 0 => fill(view.color, w, b, |old| (value & mask) | (old & !mask)),
         _ => {}
+    }
+    if let Some((value, mask)) = op.wide {
+        if view.wide.len() >= w * view.rows as usize {
+            fill(view.wide, w, b, |old| std::array::from_fn(|c| if mask[c] { value[c] } else { old[c] }));
+        }
     }
     if let Some(value) = op.depth {
         if !view.depth.is_empty() {
@@ -172,7 +180,7 @@ mod tests {
         }
         for rect in [ClipRect { x0: 1, y0: 2, x1: 6, y1: 8 }, ClipRect { x0: -5, y0: -5, x1: 50, y1: 50 }] {
             for mask in [u32::MAX, 0x00ff_00ff] {
-                let op = ClearOp { rect, color: Some((0xdead_beef, mask)), depth: Some(99), stencil: Some((3, 0x0f)), accum: None };
+                let op = ClearOp { rect, color: Some((0xdead_beef, mask)), wide: None, depth: Some(99), stencil: Some((3, 0x0f)), accum: None };
                 let mut whole = fb.clone();
                 apply(&mut whole.view_mut(), &op);
                 let mut banded = fb.clone();

@@ -342,6 +342,12 @@ impl Queue {
         true
     }
 
+    /// Wait for the batch a helper is rendering (if any) and put its pixels back into `fb`;
+    /// what is recorded stays recorded.
+    pub fn finish_background(&mut self, fb: &mut Framebuffer) {
+        self.finish_in_flight(fb);
+    }
+
     /// Render every recorded span into `fb` and empty the queue.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         self.flush_with(fb, None);

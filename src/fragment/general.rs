@@ -1,6 +1,8 @@
 //! The general path: one fragment at a time, in spec order, every op decided from
 //! [`Consts`] at run time. It is the reference the specialised stages are tested against,
-//! and the fallback for anything they do not cover.
+//! and the fallback for anything they do not cover. Its last step, blending, the colour
+//! mask and the write, is the colour buffer's ([`ColorOut`]): RGBA8 here, 16-bit and float
+//! buffers in `wide.rs`; the choice is made with the path, not per pixel.
 
 use super::blend;
 use super::convert::unorm8x4;
@@ -9,8 +11,31 @@ use super::Consts;
 use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
 use crate::raster::Planes;
 
+/// Blending (§4.1.8), the colour mask (§4.2.2) and the write of one fragment that passed
+/// every test, for one kind of colour buffer.
+pub(crate) trait ColorOut {
+    fn write(k: &Consts, fb: &mut FbView, i: usize, rgba: [f32; 4]);
+}
+
+/// The RGBA8 colour buffer: the fragment colour to unorm8, blending in 8-bit unorm
+/// arithmetic as llvmpipe (`blend.rs`), then quantised to the colour format.
+pub(crate) struct Rgba8Out;
+
+impl ColorOut for Rgba8Out {
+    #[inline(always)]
+    fn write(k: &Consts, fb: &mut FbView, i: usize, rgba: [f32; 4]) {
+        let old = fb.color[i];
+        let s = unorm8x4(rgba);
+        let v = match &k.blend {
+            Some(bk) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
+            None => pack_rgba(s),
+        };
+        fb.color[i] = k.quant.apply((v & k.color_mask) | (old & !k.color_mask));
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
+pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
     let r = Rows::new(p, y);
     let face = if p.front_facing { 0 } else { 1 };
     let no_fog = super::fog::FogK::new(&Default::default());
@@ -59,13 +84,6 @@ pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, 
         if !pass {
             continue;
         }
-        // Blending (§4.1.8), then the colour mask (§4.2.2).
-        let old = fb.color[i];
-        let s = unorm8x4(rgba);
-        let v = match &k.blend {
-            Some(bk) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
-            None => pack_rgba(s),
-        };
-        fb.color[i] = k.quant.apply((v & k.color_mask) | (old & !k.color_mask));
+        C::write(k, fb, i, rgba);
     }
 }

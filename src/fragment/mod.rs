@@ -55,6 +55,7 @@ pub mod stencil;
 pub mod texturing;
 #[cfg(test)]
 mod tests;
+pub mod wide;
 mod workers;
 
 use crate::framebuffer::{FbView, Framebuffer, Quantize};
@@ -109,6 +110,8 @@ pub struct Consts {
     pub color_mask: u32,
     /// Quantisation of written colours to the buffer's colour format (RGB, RGB565).
     pub quant: Quantize,
+    /// A 16-bit or float colour buffer's write (`wide.rs`); None for RGBA8 storage.
+    pub wide: Option<wide::WideK>,
 }
 
 impl Consts {
@@ -144,7 +147,12 @@ impl Consts {
             }
         }
         let quant = fb.color_format().quantize();
-        Consts { color_sum: inp.color_sum, tex: inp.tex.clone(), fog, alpha, stencil, depth, blend, color_mask, quant }
+        let wide = fb.color_format().is_wide().then(|| wide::WideK {
+            store: crate::framebuffer::wide::Store::new(fb.color_format(), fb.color_clamp),
+            blend_color: c.blend_color,
+            mask: if c.draws() { c.color_mask } else { [false; 4] },
+        });
+        Consts { color_sum: inp.color_sum, tex: inp.tex.clone(), fog, alpha, stencil, depth, blend, color_mask, quant, wide }
     }
 }
 
@@ -159,24 +167,32 @@ pub struct FragmentPath {
 enum Impl {
     Staged(stages::Stages),
     General,
+    /// The general path into a 16-bit or float colour buffer (`wide.rs`).
+    Wide,
 }
 
 impl FragmentPath {
     /// The specialised path for `st` (choose it again whenever state changes).
     pub fn new(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
-        let imp = Impl::Staged(stages::Stages::select(&k));
+        let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select(&k)) };
         FragmentPath { k, imp }
     }
     /// The specialised path without the AVX2 variants (the tests check both builds).
     pub fn new_sse2(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
-        let imp = Impl::Staged(stages::Stages::select_simd(&k, false));
+        let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select_simd(&k, false)) };
         FragmentPath { k, imp }
     }
     /// The general (reference) path: every op decided per pixel from [`Consts`].
     pub fn general(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
-        FragmentPath { k: Consts::new(st, fb, inp), imp: Impl::General }
+        let k = Consts::new(st, fb, inp);
+        let imp = if k.wide.is_some() { Impl::Wide } else { Impl::General };
+        FragmentPath { k, imp }
+    }
+    /// Whether the path draws into a 16-bit or float colour buffer (never deferred).
+    pub fn is_wide(&self) -> bool {
+        matches!(self.imp, Impl::Wide)
     }
     /// Whether drawing with this path can change any buffer at all.
     pub fn writes_anything(&self) -> bool {
@@ -218,6 +234,7 @@ impl FragmentPath {
         match &self.imp {
             Impl::Staged(s) => s.describe(),
             Impl::General => "general".into(),
+            Impl::Wide => "wide".into(),
         }
     }
 }
@@ -279,7 +296,8 @@ impl FragmentPath {
         }
         match &self.imp {
             Impl::Staged(s) => s.run(&self.k, planes, view, chunk, off, y, x0, x1),
-            Impl::General => general::span(&self.k, planes, view, off, y, x0, x1),
+            Impl::General => general::span::<general::Rgba8Out>(&self.k, planes, view, off, y, x0, x1),
+            Impl::Wide => general::span::<wide::WideOut>(&self.k, planes, view, off, y, x0, x1),
         }
     }
 
@@ -289,7 +307,7 @@ impl FragmentPath {
     pub(crate) fn flat_poly(&self) -> Option<(stages::FlatPolyFn, &Consts)> {
         match &self.imp {
             Impl::Staged(s) => s.flat_poly().map(|f| (f, &self.k)),
-            Impl::General => None,
+            Impl::General | Impl::Wide => None,
         }
     }
 
@@ -299,12 +317,12 @@ impl FragmentPath {
     pub(crate) fn tex_poly(&self) -> Option<(tex_poly::TexPolyFn, &Consts)> {
         match &self.imp {
             Impl::Staged(s) => s.tex_poly().map(|f| (f, &self.k)),
-            Impl::General => None,
+            Impl::General | Impl::Wide => None,
         }
     }
 
     /// Whether `o` renders exactly like `self` (same constants, same kind of path).
     pub fn same_as(&self, o: &FragmentPath) -> bool {
-        self.k == o.k && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General))
+        self.k == o.k && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General) | (Impl::Wide, Impl::Wide))
     }
 }

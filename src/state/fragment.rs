@@ -360,6 +360,10 @@ pub struct ColorBufferState {
     pub color_mask: [bool; 4],
     /// Clamped to [0, 1].
     pub clear_color: [f32; 4],
+    /// The clear colour as given, unclamped: what a float colour buffer is cleared to
+    /// (ARB_color_buffer_float with CLAMP_FRAGMENT_COLOR = FIXED_ONLY, as Mesa; glGet reads
+    /// the clamped value, GL 2.1 Table 6.21).
+    pub clear_color_unclamped: [f32; 4],
     /// GL_NONE or GL_FRONT(_LEFT / _AND_BACK, LEFT): the only buffer OSMesa has.
     pub draw_buffer: u32,
     pub read_buffer: u32,
@@ -379,6 +383,7 @@ impl Default for ColorBufferState {
             blend_color: [0.0; 4],
             color_mask: [true; 4],
             clear_color: [0.0; 4],
+            clear_color_unclamped: [0.0; 4],
             // A single-buffered context: the initial draw and read buffer is FRONT.
             draw_buffer: gl::FRONT,
             read_buffer: gl::FRONT,

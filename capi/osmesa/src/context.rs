@@ -16,9 +16,9 @@ use glemu::gl_enums as gl;
 use glemu::{Context, ContextConfig};
 use std::sync::Mutex;
 
-/// The OSMESA_* layouts (osmesa.h) a context can be created for, and the component type
-/// OSMesaMakeCurrent must then be given: GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for
-/// OSMESA_RGB_565. (Mesa also takes GL_UNSIGNED_SHORT and GL_FLOAT buffers; glemu does not.)
+/// The OSMESA_* layouts (osmesa.h) a context can be created for, and the component types
+/// OSMesaMakeCurrent then takes: GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT for RGBA,
+/// BGRA, ARGB, RGB and BGR; GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565.
 pub fn client_format(format: u32, ty: u32) -> Option<ClientFormat> {
     ClientFormat::from_osmesa(format, ty)
 }
@@ -34,7 +34,7 @@ pub struct ClientBuffer {
     /// Address of the first byte (never NULL).
     pub addr: usize,
     pub format: ClientFormat,
-    /// GL_UNSIGNED_BYTE or GL_UNSIGNED_SHORT_5_6_5.
+    /// GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT or GL_UNSIGNED_SHORT_5_6_5.
     pub ty: u32,
     pub width: u32,
     pub height: u32,
@@ -137,6 +137,15 @@ impl Bound {
     pub fn unbind_color(&mut self, keep: bool) {
         if self.direct {
             self.gl.detach_client_color(keep);
+            self.direct = false;
+        }
+    }
+
+    /// Stop rendering into the buffer without writing it again (OSMesaDestroyContext: the
+    /// application may have freed it already).
+    pub fn abandon_color(&mut self) {
+        if self.direct {
+            self.gl.abandon_client_color();
             self.direct = false;
         }
     }

@@ -2,14 +2,16 @@
 //! (src/gallium/frontends/osmesa/osmesa.c), with these deliberate differences:
 //! - a context handle is looked up among the live contexts, never dereferenced: NULL,
 //!   destroyed or garbage handles make the calls fail (NULL / GL_FALSE) instead of crashing;
-//! - OSMESA_BGR works (gallium has no such format); GL_UNSIGNED_SHORT and GL_FLOAT
-//!   buffers are refused (glemu's colour buffer is 8 bits per channel);
+//! - OSMESA_BGR works (gallium has no such format), with every component type;
+//! - GL_UNSIGNED_SHORT and GL_FLOAT buffers of OSMESA_BGRA and OSMESA_ARGB hold their channels
+//!   in the order the format names (gallium writes RGBA order for them), and OSMESA_RGB with
+//!   GL_UNSIGNED_SHORT renders correctly (llvmpipe's R16G16B16 target does not);
 //! - the client buffer's pixels are loaded into the framebuffer on OSMesaMakeCurrent, and
 //!   the framebuffer is copied out after every glFlush / glFinish, on OSMesaGetColorBuffer,
 //!   and when the context stops being current (another context or NULL made current,
 //!   or it is destroyed), so the buffer is never stale after those calls;
 //! - display-list sharing (`sharelist`) is not implemented: each context has its own lists;
-//! - OSMesaColorClamp and OSMesaPostprocess are accepted and do nothing.
+//! - OSMesaPostprocess is accepted and does nothing.
 
 #![allow(non_camel_case_types)]
 
@@ -150,21 +152,22 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _
     })
 }
 
-/// Free a context. If it is current on this thread it is released first (its pixels
-/// copied to its buffer); later GL calls are no-ops, on this thread and on any other
-/// where it was still current. The application's buffer is not freed, nor touched again.
+/// Free a context. If it is current on this thread it is released first; later GL calls
+/// are no-ops, on this thread and on any other where it was still current. The
+/// application's buffer is not freed, nor touched (osmesa.h; as Mesa): programs free it
+/// before destroying the context (Mesa's osdemo16 and osdemo32 do), so what was drawn after
+/// the last glFinish / glFlush is not copied to it.
 #[no_mangle]
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     guard(|| {
         let Some(c) = boundary::unregister(ctx) else { return };
         if boundary::current().is_some_and(|cur| std::sync::Arc::ptr_eq(&cur, &c)) {
             boundary::set_current(None);
-            c.lock().export();
         }
         // Other threads where it is still current: their calls become no-ops, and the
         // application may free the buffer.
         let mut b = c.lock();
-        b.unbind_color(false);
+        b.abandon_color();
         b.destroyed = true;
         b.buffer = None;
     })
@@ -180,8 +183,9 @@ fn export_current() {
 /// Bind `ctx` to the application's `buffer` of `width` × `height` pixels and make it
 /// current on this thread. NULL `ctx` releases the current context (GL_TRUE).
 /// GL_FALSE for an unknown context, a NULL buffer, a size outside 1 ..= 16384, or a
-/// `type` that does not match the context's format (GL_UNSIGNED_BYTE, or
-/// GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
+/// `type` the context's format does not take (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or
+/// GL_FLOAT; GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565). 16-bit and float buffers are
+/// rendered at their precision (glemu::framebuffer::wide).
 ///
 /// # Safety
 /// `buffer` holds `height` rows of OSMESA_ROW_LENGTH (default `width`) pixels of the
@@ -368,9 +372,14 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(func_name: *const c_char) -> OSMES
     })
 }
 
-/// Accepted; glemu's colour buffer is 8-bit, so there is nothing to clamp.
+/// Whether the current context's float colour buffer clamps colours to [0, 1] (GL_TRUE) or
+/// keeps them as blending and clears give them (GL_FALSE, the default), as Mesa's
+/// OSMesaColorClamp sets CLAMP_FRAGMENT_COLOR to TRUE or FIXED_ONLY. 8- and 16-bit buffers
+/// always clamp. Without a current context it does nothing.
 #[no_mangle]
-pub extern "C" fn OSMesaColorClamp(_enable: GLboolean) {}
+pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
+    boundary::with_bound(|b| b.gl.set_color_clamp(enable != 0))
+}
 
 /// Accepted; no post-processing filters exist in glemu.
 #[no_mangle]

@@ -370,3 +370,94 @@ fn unaligned_and_other_layouts_are_copied() {
         OSMesaDestroyContext(ctx);
     }
 }
+
+/// 16-bit and float client buffers: which format × type pairs OSMesaMakeCurrent takes (Mesa
+/// 22.3's list, plus OSMESA_BGR, which glemu renders with every type), the queries, the
+/// channel order and the clamping (`glemu::framebuffer::wide`).
+#[test]
+fn sixteen_bit_and_float_buffers() {
+    let formats = [OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB, OSMESA_BGR, OSMESA_RGB_565];
+    let types = [gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT, gl::UNSIGNED_SHORT_5_6_5, gl::UNSIGNED_INT, gl::BYTE];
+    let mut buf = vec![0u8; 2 * 2 * 16];
+    for f in formats {
+        let ctx = OSMesaCreateContextExt(f, 24, 8, 0, null_mut());
+        for ty in types {
+            // SAFETY: 64 bytes hold 2 × 2 pixels of any layout; the context goes before the Vec.
+            let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), ty, 2, 2) } == GL_TRUE;
+            let want = match f {
+                OSMESA_RGB_565 => ty == gl::UNSIGNED_SHORT_5_6_5,
+                _ => [gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT].contains(&ty),
+            };
+            assert_eq!(ok, want, "format {f:#x} type {ty:#x}");
+            if ok {
+                let mut v = 0;
+                // SAFETY: room for one GLint.
+                unsafe { OSMesaGetIntegerv(OSMESA_TYPE, &mut v) };
+                assert_eq!(v as u32, ty);
+                let mut bits = [0i32; 4];
+                for (b, p) in bits.iter_mut().zip([gl::RED_BITS, gl::GREEN_BITS, gl::BLUE_BITS, gl::ALPHA_BITS]) {
+                    // SAFETY: room for one GLint.
+                    unsafe { glGetIntegerv(p, b) };
+                }
+                let c = match ty {
+                    gl::UNSIGNED_SHORT => 16,
+                    gl::FLOAT => 32,
+                    _ => 8,
+                };
+                let alpha = if matches!(f, OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565) { 0 } else { c };
+                let want = if f == OSMESA_RGB_565 { [5, 6, 5, 0] } else { [c, c, c, alpha] };
+                assert_eq!(bits, want, "format {f:#x} type {ty:#x}: as Mesa reports them");
+            }
+        }
+        OSMesaDestroyContext(ctx);
+    }
+
+    // BGRA float: channels in the named order; the clear colour kept outside [0, 1] unless
+    // OSMesaColorClamp; glReadPixels reads it clamped (as Mesa's OSMesa does).
+    let mut px = vec![0f32; 4 * 3 * 2];
+    let ctx = OSMesaCreateContextExt(OSMESA_BGRA, 0, 0, 0, null_mut());
+    // SAFETY: 3 × 2 BGRA float pixels; the context goes before the Vec.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, px.as_mut_ptr().cast(), gl::FLOAT, 3, 2) }, GL_TRUE);
+    clear(1.5, -0.25, 0.5, 2.0);
+    glFinish();
+    assert_eq!(&px[..4], &[0.5, -0.25, 1.5, 2.0], "B G R A, unclamped");
+    let mut back = [0f32; 4];
+    // SAFETY: one RGBA float pixel.
+    unsafe { glReadPixels(0, 0, 1, 1, gl::RGBA, gl::FLOAT, back.as_mut_ptr().cast()) };
+    assert_eq!(back, [1.0, 0.0, 0.5, 1.0]);
+    let mut v = 0;
+    // SAFETY: room for one GLint.
+    unsafe { glGetFloatv(gl::COLOR_CLEAR_VALUE, back.as_mut_ptr()) };
+    assert_eq!(back, [1.0, 0.0, 0.5, 1.0], "glGet reads the clear colour clamped (Table 6.21)");
+    OSMesaColorClamp(GL_TRUE);
+    clear(1.5, -0.25, 0.5, 2.0);
+    glFinish();
+    assert_eq!(&px[..4], &[0.5, 0.0, 1.0, 1.0], "OSMesaColorClamp(GL_TRUE) clamps");
+    OSMesaColorClamp(GL_FALSE);
+    // Blending past 1 is kept.
+    clear(0.75, 0.0, 0.0, 1.0);
+    glEnable(gl::BLEND);
+    glBlendFunc(gl::ONE, gl::ONE);
+    glColor4f(0.5, 0.25, 0.0, 1.0);
+    glRectf(-1.0, -1.0, 1.0, 1.0);
+    glFinish();
+    assert_eq!(&px[..4], &[0.0, 0.25, 1.25, 2.0]);
+    // SAFETY: room for one GLint.
+    unsafe { OSMesaGetIntegerv(OSMESA_FORMAT, &mut v) };
+    assert_eq!(v as u32, OSMESA_BGRA);
+    OSMesaDestroyContext(ctx);
+
+    // RGB 16-bit with a row length: rows of 4 pixels, the fourth untouched; clamped values.
+    let mut px = vec![0xAAAAu16; 3 * 4 * 2];
+    let ctx = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, null_mut());
+    // SAFETY: 2 rows of 4 RGB u16 pixels; the context goes before the Vec.
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, px.as_mut_ptr().cast(), gl::UNSIGNED_SHORT, 3, 2) }, GL_TRUE);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 4);
+    clear(0.3, 1.5, 0.7, 1.0);
+    glFinish();
+    // Rounded as llvmpipe stores unorm16 (0.3 → 19661, 0.7 → 45875).
+    assert_eq!(&px[..3], &[19661, 65535, 45875]);
+    assert_eq!(&px[9..12], &[0xAAAA; 3], "the row's padding pixel is not written");
+    assert_eq!(&px[12..15], &[19661, 65535, 45875]);
+    OSMesaDestroyContext(ctx);
+}

@@ -111,7 +111,8 @@ fn make_current_rejects_bad_buffers() {
         assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 0, 4), GL_FALSE, "width 0");
         assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 4, -1), GL_FALSE, "height < 1");
         assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_BYTE, 16385, 1), GL_FALSE, "wider than OSMESA_MAX_WIDTH");
-        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::FLOAT, 4, 4), GL_FALSE, "type does not match RGBA");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_INT, 4, 4), GL_FALSE, "no RGBA buffer of unsigned ints");
+        assert_eq!(OSMesaMakeCurrent(ctx, p, gl::BYTE, 4, 4), GL_FALSE, "no RGBA buffer of signed bytes");
         assert_eq!(OSMesaMakeCurrent(ctx, p, gl::UNSIGNED_SHORT_5_6_5, 4, 4), GL_FALSE, "565 is for OSMESA_RGB_565 only");
         let bogus = 0x1234usize as OSMesaContext;
         assert_eq!(OSMesaMakeCurrent(bogus, p, gl::UNSIGNED_BYTE, 4, 4), GL_FALSE, "unknown handle");
@@ -123,6 +124,29 @@ fn make_current_rejects_bad_buffers() {
         assert!(OSMesaGetCurrentContext().is_null());
     }
     OSMesaDestroyContext(ctx);
+}
+
+/// osmesa.h: OSMesaDestroyContext does not touch the application's buffer — programs free
+/// it first (Mesa's osdemo16 / osdemo32: free(buffer), then OSMesaDestroyContext), so a copy
+/// into it would write freed memory. Copied layouts (RGB, 16-bit, float) and the direct RGBA
+/// one alike.
+#[test]
+fn destroying_a_context_leaves_its_buffer_alone() {
+    for (format, ty, bpp) in [(OSMESA_RGB, gl::UNSIGNED_BYTE, 3), (OSMESA_RGBA, gl::UNSIGNED_SHORT, 8), (OSMESA_RGBA, gl::FLOAT, 16), (OSMESA_RGBA, gl::UNSIGNED_BYTE, 4)] {
+        let mut buf = vec![0u8; 4 * 4 * bpp];
+        let ctx = OSMesaCreateContextExt(format, 16, 0, 0, null_mut());
+        // SAFETY: a 4×4 buffer of the layout that outlives the context.
+        assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), ty, 4, 4) }, GL_TRUE);
+        glClearColor(1.0, 1.0, 1.0, 1.0);
+        glClear(gl::COLOR_BUFFER_BIT);
+        glFinish();
+        // The application reuses its buffer, draws more, and destroys the context.
+        buf.fill(0x5A);
+        glClearColor(0.0, 0.0, 1.0, 1.0);
+        glClear(gl::COLOR_BUFFER_BIT);
+        OSMesaDestroyContext(ctx);
+        assert!(buf.iter().all(|&b| b == 0x5A), "format {format:#x} type {ty:#x}: the buffer was written at destroy");
+    }
 }
 
 #[test]

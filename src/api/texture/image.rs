@@ -177,8 +177,8 @@ impl Context {
         self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw)
     }
 
-    /// The colour buffer rectangle at window (x, y), bottom row first; pixels outside the
-    /// framebuffer read 0. The deferred queue was flushed (CopyTex* need the framebuffer).
+    /// The colour buffer rectangle at window (x, y) as RGBA8, bottom row first; pixels
+    /// outside the framebuffer read 0. The deferred queue was flushed (CopyTex* need the framebuffer).
     fn read_color_rect(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
         let mut v = Vec::new();
         v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
@@ -186,7 +186,15 @@ impl Context {
         for j in 0..h as i64 {
             for i in 0..w as i64 {
                 let (px, py) = (x as i64 + i, y as i64 + j);
-                v.push(if px >= 0 && py >= 0 && px < fw && py < fh { self.fb.color[(py * fw + px) as usize] } else { 0 });
+                let inside = px >= 0 && py >= 0 && px < fw && py < fh;
+                // A 16-bit or float buffer's colour converts as fragment colours do
+                // (textures hold 8 bits per channel).
+                let i = (py * fw + px) as usize;
+                v.push(match self.fb.wide.get(i) {
+                    _ if !inside => 0,
+                    Some(w) => crate::framebuffer::wide::to_rgba8(*w),
+                    None => self.fb.color[i],
+                });
             }
         }
         Ok(v)

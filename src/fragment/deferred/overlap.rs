@@ -128,6 +128,8 @@ impl Raw {
                 rows: r as u32,
                 width: w as u32,
                 color: self.color.part(s, n),
+                // Wide colour buffers are never deferred (`Context::defers`).
+                wide: &mut [],
                 depth: self.depth.part(s, n),
                 stencil: self.stencil.part(s, n),
                 accum: self.accum.part(4 * s, 4 * n),

@@ -11,6 +11,8 @@
 //! - stencil: one `u8` per pixel (empty when 0 bits);
 //! - accumulation: RGBA `f32` per pixel when `accum_bits > 0` (the accum ops live elsewhere).
 //!
+//! 16-bit and float colour buffers are stored wide instead (`wide.rs`).
+//!
 //! Colour formats without alpha or with fewer bits ([`ColorFormat`], set from the OSMesa
 //! client format) are kept in the same RGBA8 storage, but every colour write is quantised
 //! to what Mesa's own buffer would hold, read back as Mesa reads it: alpha 255 for RGB
@@ -18,8 +20,11 @@
 //! replication (probed on Mesa 22.3.6 llvmpipe: readback, blending against the destination
 //! and client memory all match this for every value).
 
+pub mod wide;
+
 use crate::gl_enums as gl;
 pub use crate::color_store::{ClientColor, ColorStore};
+pub use wide::{WideFormat, WideType};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FbConfig {
@@ -49,6 +54,14 @@ pub enum ColorFormat {
     Rgb8,
     /// 5/6/5 bits, no alpha.
     Rgb565,
+    /// 16-bit unorm channels (stored wide, `wide.rs`).
+    Rgba16,
+    /// 16-bit unorm, no alpha.
+    Rgb16,
+    /// 32-bit float channels (stored wide).
+    Rgba32F,
+    /// 32-bit float, no alpha.
+    Rgb32F,
 }
 
 /// Branch-free quantisation of a packed RGBA8 value to a [`ColorFormat`]:
@@ -71,7 +84,10 @@ impl Quantize {
 impl ColorFormat {
     pub fn quantize(self) -> Quantize {
         match self {
-            ColorFormat::Rgba8 => Quantize { keep: !0, lo5: 0, lo6: 0, force: 0 },
+            // Wide formats are not stored as RGBA8 (their writes go through `wide::Store`).
+            ColorFormat::Rgba8 | ColorFormat::Rgba16 | ColorFormat::Rgb16 | ColorFormat::Rgba32F | ColorFormat::Rgb32F => {
+                Quantize { keep: !0, lo5: 0, lo6: 0, force: 0 }
+            }
             ColorFormat::Rgb8 => Quantize { keep: 0x00ff_ffff, lo5: 0, lo6: 0, force: 0xff00_0000 },
             // R and B keep their top 5 bits and replicate the top 3 below; G top 6, 2 below.
             ColorFormat::Rgb565 => Quantize { keep: 0x00f8_fcf8, lo5: 0x0007_0007, lo6: 0x0000_0300, force: 0xff00_0000 },
@@ -83,6 +99,10 @@ impl ColorFormat {
             ColorFormat::Rgba8 => [8, 8, 8, 8],
             ColorFormat::Rgb8 => [8, 8, 8, 0],
             ColorFormat::Rgb565 => [5, 6, 5, 0],
+            ColorFormat::Rgba16 => [16, 16, 16, 16],
+            ColorFormat::Rgb16 => [16, 16, 16, 0],
+            ColorFormat::Rgba32F => [32, 32, 32, 32],
+            ColorFormat::Rgb32F => [32, 32, 32, 0],
         }
     }
 }
@@ -95,8 +115,13 @@ pub struct Framebuffer {
     depth_bits: u32,
     stencil_bits: u32,
     accum_bits: u32,
-    /// glemu's vector, or the application's memory (`color_store.rs`).
+    /// glemu's vector, or the application's memory (`color_store.rs`); empty while the
+    /// format is wide.
     pub color: ColorStore,
+    /// The colour of a wide format (16-bit or float, `wide.rs`); empty otherwise.
+    pub wide: Vec<[f32; 4]>,
+    /// OSMesaColorClamp: float buffers clamp every colour write to [0, 1] (`wide.rs`).
+    pub color_clamp: bool,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
     pub accum: Option<Vec<f32>>,
@@ -120,6 +145,8 @@ impl Framebuffer {
             stencil_bits,
             accum_bits: c.accum_bits,
             color: vec![0; n].into(),
+            wide: Vec::new(),
+            color_clamp: false,
             depth: if depth_bits > 0 { vec![0; n] } else { Vec::new() },
             stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
             accum: if c.accum_bits > 0 { Some(vec![0.0; 4 * n]) } else { None },
@@ -142,9 +169,23 @@ impl Framebuffer {
         self.format
     }
     /// Set the colour format (OSMesaMakeCurrent, from the client format); the current
-    /// contents are quantised to it.
+    /// contents are converted (between RGBA8 and wide storage) and quantised to it.
     pub fn set_color_format(&mut self, f: ColorFormat) {
+        if f.is_wide() && self.wide.is_empty() {
+            self.wide = self.color.iter().map(|p| wide::from_rgba8(*p)).collect();
+            self.color = Vec::new().into();
+        } else if !f.is_wide() && !self.wide.is_empty() {
+            self.color = self.wide.iter().map(|v| wide::to_rgba8(*v)).collect::<Vec<u32>>().into();
+            self.wide = Vec::new();
+        }
         self.format = f;
+        if f.is_wide() {
+            let store = wide::Store::new(f, false);
+            for v in &mut self.wide {
+                *v = store.apply(*v);
+            }
+            return;
+        }
         let q = f.quantize();
         for p in self.color.iter_mut() {
             *p = q.apply(*p);
@@ -183,9 +224,16 @@ impl Framebuffer {
     pub fn index(&self, x: u32, y: u32) -> usize {
         y as usize * self.w as usize + x as usize
     }
-    /// The RGBA8 colour at (x, y), or None outside the buffer.
+    /// The RGBA8 colour at (x, y) (a wide buffer's converted), or None outside the buffer.
     pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
-        (x < self.w && y < self.h).then(|| unpack_rgba(self.color[self.index(x, y)]))
+        if x >= self.w || y >= self.h {
+            return None;
+        }
+        let i = self.index(x, y);
+        Some(match self.wide.get(i) {
+            Some(v) => unpack_rgba(wide::to_rgba8(*v)),
+            None => unpack_rgba(self.color[i]),
+        })
     }
 
     /// New size; contents are kept where old and new overlap (anchored at the bottom-left,
@@ -202,7 +250,11 @@ impl Framebuffer {
             out
         }
         let (ow, oh) = (self.w, self.h);
-        self.color = regrid(&self.color, ow, oh, w, h, 1, 0).into();
+        if self.format.is_wide() {
+            self.wide = regrid(&self.wide, ow, oh, w, h, 1, [0.0; 4]);
+        } else {
+            self.color = regrid(&self.color, ow, oh, w, h, 1, 0).into();
+        }
         if self.has_depth() {
             self.depth = regrid(&self.depth, ow, oh, w, h, 1, 0);
         }
@@ -242,6 +294,7 @@ impl Framebuffer {
             rows: self.h,
             width: self.w,
             color: &mut self.color,
+            wide: &mut self.wide,
             depth: &mut self.depth,
             stencil: &mut self.stencil,
             accum: self.accum.as_deref_mut().unwrap_or(&mut []),
@@ -274,6 +327,7 @@ impl Framebuffer {
     pub fn take_pixels(&mut self) -> Pixels {
         Pixels {
             color: std::mem::take(&mut self.color),
+            wide: std::mem::take(&mut self.wide),
             depth: std::mem::take(&mut self.depth),
             stencil: std::mem::take(&mut self.stencil),
             accum: self.accum.as_mut().map(std::mem::take).unwrap_or_default(),
@@ -283,6 +337,7 @@ impl Framebuffer {
     /// Put back what [`Framebuffer::take_pixels`] took.
     pub fn put_pixels(&mut self, p: Pixels) {
         self.color = p.color;
+        self.wide = p.wide;
         self.depth = p.depth;
         self.stencil = p.stencil;
         if let Some(a) = self.accum.as_mut() {
@@ -297,6 +352,7 @@ impl Framebuffer {
         let w = self.w as usize;
         let n = (rpb as usize * w).max(1);
         let mut colors = self.color.chunks_mut(n);
+        let mut wides = self.wide.chunks_mut(n);
         let mut depths = self.depth.chunks_mut(n);
         let mut stencils = self.stencil.chunks_mut(n);
         let mut accums = self.accum.as_deref_mut().unwrap_or(&mut []).chunks_mut(4 * n);
@@ -309,6 +365,7 @@ impl Framebuffer {
                 rows,
                 width: self.w,
                 color: colors.next().unwrap_or(&mut []),
+                wide: wides.next().unwrap_or(&mut []),
                 depth: depths.next().unwrap_or(&mut []),
                 stencil: stencils.next().unwrap_or(&mut []),
                 accum: accums.next().unwrap_or(&mut []),
@@ -324,6 +381,7 @@ impl Framebuffer {
 #[derive(Debug, Default)]
 pub struct Pixels {
     pub color: ColorStore,
+    pub wide: Vec<[f32; 4]>,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
     pub accum: Vec<f32>,
@@ -336,6 +394,8 @@ pub struct FbView<'a> {
     pub rows: u32,
     pub width: u32,
     pub color: &'a mut [u32],
+    /// The colour of a wide format (empty otherwise; `color` is empty then).
+    pub wide: &'a mut [[f32; 4]],
     pub depth: &'a mut [u32],
     pub stencil: &'a mut [u8],
     /// Four channels per pixel; empty without an accumulation buffer.
@@ -384,6 +444,8 @@ pub enum ClientFormat {
     Bgr,
     /// GL_UNSIGNED_SHORT_5_6_5: native-endian u16, red in the high 5 bits.
     Rgb565,
+    /// GL_UNSIGNED_SHORT or GL_FLOAT channels (`wide.rs`).
+    Wide(WideFormat),
 }
 
 /// OSMESA_BGRA, OSMESA_ARGB, OSMESA_BGR, OSMESA_RGB_565 (osmesa.h); OSMESA_RGBA / RGB are
@@ -403,7 +465,7 @@ impl ClientFormat {
             (gl::RGB, gl::UNSIGNED_BYTE) => ClientFormat::Rgb,
             (OSMESA_BGR, gl::UNSIGNED_BYTE) => ClientFormat::Bgr,
             (OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5) => ClientFormat::Rgb565,
-            _ => return None,
+            _ => ClientFormat::Wide(WideFormat::from_osmesa(format, ty)?),
         })
     }
     /// The colour format a context rendering to this client format has (as Mesa's).
@@ -412,6 +474,7 @@ impl ClientFormat {
             ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => ColorFormat::Rgba8,
             ClientFormat::Rgb | ClientFormat::Bgr => ColorFormat::Rgb8,
             ClientFormat::Rgb565 => ColorFormat::Rgb565,
+            ClientFormat::Wide(w) => w.color_format(),
         }
     }
     pub fn bytes_per_pixel(self) -> usize {
@@ -419,6 +482,7 @@ impl ClientFormat {
             ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => 4,
             ClientFormat::Rgb | ClientFormat::Bgr => 3,
             ClientFormat::Rgb565 => 2,
+            ClientFormat::Wide(w) => w.bytes_per_pixel(),
         }
     }
     fn encode(self, [r, g, b, a]: [u8; 4], out: &mut [u8]) {
@@ -434,6 +498,7 @@ impl ClientFormat {
                 let v = (r << 11) | (g << 5) | b;
                 out.copy_from_slice(&(v as u16).to_ne_bytes());
             }
+            ClientFormat::Wide(w) => w.encode([r, g, b, a].map(crate::convert::ubyte_to_float), out),
         }
     }
     fn decode(self, p: &[u8]) -> [u8; 4] {
@@ -449,6 +514,7 @@ impl ClientFormat {
                 let (r, g, b) = (v >> 11, (v >> 5) & 63, v & 31);
                 [((r << 3) | (r >> 2)) as u8, ((g << 2) | (g >> 4)) as u8, ((b << 3) | (b >> 2)) as u8, 255]
             }
+            ClientFormat::Wide(w) => crate::fragment::convert::unorm8x4(w.decode(p)),
         }
     }
 }
@@ -466,14 +532,19 @@ impl Framebuffer {
     /// The byte stride of a client buffer of `len` bytes, `row_length` pixels per row,
     /// checked to hold this framebuffer's rows.
     pub fn client_rows(&self, len: usize, fmt: ClientFormat, row_length: usize) -> Result<usize, CopyError> {
+        self.client_stride(len, fmt.bytes_per_pixel(), row_length)
+    }
+
+    /// [`Self::client_rows`] for pixels of `bpp` bytes.
+    pub fn client_stride(&self, len: usize, bpp: usize, row_length: usize) -> Result<usize, CopyError> {
         if row_length < self.w as usize {
             return Err(CopyError::RowLength);
         }
-        let stride = row_length * fmt.bytes_per_pixel();
+        let stride = row_length * bpp;
         // The last row only needs `width` pixels.
         let need = match self.h as usize {
             0 => 0,
-            h => (h - 1) * stride + self.w as usize * fmt.bytes_per_pixel(),
+            h => (h - 1) * stride + self.w as usize * bpp,
         };
         if len < need {
             return Err(CopyError::TooShort);
@@ -489,6 +560,12 @@ impl Framebuffer {
     /// (`y_up`, `row_length` = width) the whole buffer is one loop. [`Self::export_reference`]
     /// is the per-pixel version the tests compare it with.
     pub fn export(&self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        if let ClientFormat::Wide(w) = fmt {
+            return self.export_wide(out, w, row_length, y_up);
+        }
+        if self.format.is_wide() {
+            return self.export_reference(out, fmt, row_length, y_up);
+        }
         let stride = self.client_rows(out.len(), fmt, row_length)?;
         export_block(&self.color, self.w as usize, out, fmt, stride, y_up);
         Ok(())
@@ -501,10 +578,9 @@ impl Framebuffer {
         let (w, h) = (self.w as usize, self.h as usize);
         for y in 0..h {
             let my = if y_up { y } else { h - 1 - y };
-            let src = &self.color[y * w..(y + 1) * w];
             let dst = &mut out[my * stride..my * stride + w * bpp];
-            for (p, d) in src.iter().zip(dst.chunks_exact_mut(bpp)) {
-                fmt.encode(unpack_rgba(*p), d);
+            for (x, d) in dst.chunks_exact_mut(bpp).enumerate() {
+                fmt.encode(self.pixel(x as u32, y as u32).unwrap_or_default(), d);
             }
         }
         Ok(())
@@ -538,6 +614,18 @@ pub fn export_block(color: &[u32], w: usize, out: &mut [u8], fmt: ClientFormat, 
             ClientFormat::Rgb565.encode(unpack_rgba(p), &mut o);
             o
         }),
+        // RGBA8 colour into a wide client buffer: per pixel (wide buffers are not deferred,
+        // so their own colour never comes this way).
+        ClientFormat::Wide(f) => {
+            let bpp = f.bytes_per_pixel();
+            for y in 0..h {
+                let my = if y_up { y } else { h - 1 - y };
+                let dst = &mut out[my * stride..my * stride + w * bpp];
+                for (p, d) in color[y * w..(y + 1) * w].iter().zip(dst.chunks_exact_mut(bpp)) {
+                    f.encode(wide::from_rgba8(*p), d);
+                }
+            }
+        }
     }
 }
 
@@ -563,9 +651,22 @@ impl Framebuffer {
     /// Copy a client buffer into the colour buffer (formats without alpha give alpha 255),
     /// quantised to the colour format.
     pub fn import(&mut self, src: &[u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        if let ClientFormat::Wide(w) = fmt {
+            return self.import_wide(src, w, row_length, y_up);
+        }
         let stride = self.client_rows(src.len(), fmt, row_length)?;
         let bpp = fmt.bytes_per_pixel();
         let (w, h) = (self.w as usize, self.h as usize);
+        if self.format.is_wide() {
+            let store = wide::Store::new(self.format, false);
+            for y in 0..h {
+                let my = if y_up { y } else { h - 1 - y };
+                for (x, sp) in src[my * stride..my * stride + w * bpp].chunks_exact(bpp).enumerate() {
+                    self.wide[y * w + x] = store.apply(fmt.decode(sp).map(crate::convert::ubyte_to_float));
+                }
+            }
+            return Ok(());
+        }
         for y in 0..h {
             let my = if y_up { y } else { h - 1 - y };
             let s = &src[my * stride..my * stride + w * bpp];
@@ -662,6 +763,7 @@ mod tests {
                                 let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
                                 v.to_ne_bytes().to_vec()
                             }
+                            ClientFormat::Wide(_) => unreachable!("8-bit layouts only (wide.rs tests the others)"),
                         };
                         assert_eq!(&out[o..o + bpp], &want[..], "{fmt:?} y_up={y_up} ({x},{y})");
                     }
@@ -684,6 +786,7 @@ mod tests {
                                 };
                                 assert_eq!(n, [rep(o[0], 5), rep(o[1], 6), rep(o[2], 5), 255]);
                             }
+                            ClientFormat::Wide(_) => unreachable!(),
                         }
                     }
                 }
@@ -729,7 +832,8 @@ mod tests {
         assert_eq!(fb.export(&mut [0u8; 7], ClientFormat::Rgba, 2, true), Err(CopyError::TooShort));
         assert_eq!(fb.export(&mut [0u8; 8], ClientFormat::Rgba, 1, true), Err(CopyError::RowLength));
         assert_eq!(ClientFormat::from_osmesa(OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5), Some(ClientFormat::Rgb565));
-        assert_eq!(ClientFormat::from_osmesa(gl::RGBA, gl::FLOAT), None);
+        assert_eq!(ClientFormat::from_osmesa(OSMESA_RGB_565, gl::UNSIGNED_SHORT), None);
+        assert_eq!(ClientFormat::from_osmesa(gl::RGBA, gl::UNSIGNED_SHORT_5_6_5), None);
     }
 
     #[test]
