@@ -328,7 +328,13 @@ pub enum Call {
     DeleteLists(u32, i32),
     GetError,
     Finish,
+    /// OSMesaMakeCurrent on the same buffer with another component type (GL_UNSIGNED_BYTE,
+    /// GL_UNSIGNED_SHORT, GL_FLOAT): the rest of the run draws into that colour format.
+    MakeCurrent(u32),
 }
+
+/// The client buffer's component types a run may switch to.
+const BUFFER_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT];
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
 pub const OPS: u8 = 104;
@@ -481,7 +487,7 @@ impl Call {
             94 => [GenLists(s.int(-1, 3)), EndList, DeleteLists(s.int(0, 4) as u32, s.int(-1, 3))][s.u8() as usize % 3].clone(),
             95 => NewList(s.int(0, 4) as u32, s.pick(&[gl::COMPILE, gl::COMPILE_AND_EXECUTE, gl::COMPILE_AND_EXECUTE, BAD])),
             96 => CallList(s.int(0, 5) as u32),
-            97 => [GetError, Finish][s.u8() as usize % 2].clone(),
+            97 => [GetError, Finish, MakeCurrent(s.pick(BUFFER_TYPES))][s.u8() as usize % 3].clone(),
             // Weight towards what ends a list or a primitive and what reaches the pixels, so
             // that sequences do not spend most of their length compiling or inside glBegin.
             98 | 99 => EndList,
@@ -567,7 +573,8 @@ impl Harness {
         let idx: Vec<usize> = (0..ELEMS).map(|i| (i * 7 + 3) % ELEMS).collect();
         let mut h = Harness {
             ctx,
-            color: vec![0x55; (W * H * 4) as usize],
+            // Room for W×H pixels of four floats (the widest buffer `MakeCurrent` binds).
+            color: vec![0x55; (W * H * 16) as usize],
             arrays,
             idx8: idx.iter().map(|&i| i as u8).collect(),
             idx16: idx.iter().map(|&i| i as u16).collect(),
@@ -579,8 +586,8 @@ impl Harness {
             call_lists_left: CALL_LISTS,
             out: Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 },
         };
-        // SAFETY: the buffer holds W×H RGBA pixels and outlives the context (destroyed in
-        // `finish` / Drop before the Vec is freed).
+        // SAFETY: the buffer holds W×H RGBA pixels of any type and outlives the context
+        // (destroyed in `finish` / Drop before the Vec is freed).
         let ok = unsafe { OSMesaMakeCurrent(h.ctx, h.color.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, W, H) };
         assert_eq!(ok, 1, "OSMesaMakeCurrent");
         h
@@ -741,6 +748,10 @@ impl Harness {
                 DeleteLists(n, r) => glDeleteLists(n, r),
                 GetError => self.error(),
                 Finish => glFinish(),
+                MakeCurrent(ty) => {
+                    let ok = OSMesaMakeCurrent(self.ctx, self.color.as_mut_ptr().cast(), ty, W, H);
+                    assert_eq!(ok, 1, "OSMesaMakeCurrent({ty:#x})");
+                }
             }
         }
     }
