@@ -31,7 +31,7 @@ BASE = {
     "GLubyte": "GLubyte", "GLushort": "GLushort", "GLuint": "GLuint", "GLsizei": "GLsizei",
     "GLfloat": "GLfloat", "GLclampf": "GLclampf", "GLdouble": "GLdouble",
     "GLclampd": "GLclampd", "GLchar": "GLchar", "GLintptr": "GLintptr",
-    "GLsizeiptr": "GLsizeiptr",
+    "GLsizeiptr": "GLsizeiptr", "GLintptrARB": "GLintptr", "GLsizeiptrARB": "GLsizeiptr",
 }
 
 

@@ -1739,6 +1739,60 @@ GLAPI void GLAPIENTRY glMultiTexCoord4ivARB(GLenum target, const GLint *v);
 GLAPI void GLAPIENTRY glMultiTexCoord4sARB(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
 GLAPI void GLAPIENTRY glMultiTexCoord4svARB(GLenum target, const GLshort *v);
 
+/* GL_ARB_vertex_buffer_object: buffer objects, core in 1.5 (same functions) */
+#define GL_ARB_vertex_buffer_object 1
+typedef ptrdiff_t      GLintptrARB;
+typedef ptrdiff_t      GLsizeiptrARB;
+#define GL_BUFFER_SIZE_ARB                           0x8764
+#define GL_BUFFER_USAGE_ARB                          0x8765
+#define GL_ARRAY_BUFFER_ARB                          0x8892
+#define GL_ELEMENT_ARRAY_BUFFER_ARB                  0x8893
+#define GL_ARRAY_BUFFER_BINDING_ARB                  0x8894
+#define GL_ELEMENT_ARRAY_BUFFER_BINDING_ARB          0x8895
+#define GL_VERTEX_ARRAY_BUFFER_BINDING_ARB           0x8896
+#define GL_NORMAL_ARRAY_BUFFER_BINDING_ARB           0x8897
+#define GL_COLOR_ARRAY_BUFFER_BINDING_ARB            0x8898
+#define GL_INDEX_ARRAY_BUFFER_BINDING_ARB            0x8899
+#define GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING_ARB    0x889A
+#define GL_EDGE_FLAG_ARRAY_BUFFER_BINDING_ARB        0x889B
+#define GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING_ARB  0x889C
+#define GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING_ARB   0x889D
+#define GL_WEIGHT_ARRAY_BUFFER_BINDING_ARB           0x889E
+#define GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB    0x889F
+#define GL_READ_ONLY_ARB                             0x88B8
+#define GL_WRITE_ONLY_ARB                            0x88B9
+#define GL_READ_WRITE_ARB                            0x88BA
+#define GL_BUFFER_ACCESS_ARB                         0x88BB
+#define GL_BUFFER_MAPPED_ARB                         0x88BC
+#define GL_BUFFER_MAP_POINTER_ARB                    0x88BD
+#define GL_STREAM_DRAW_ARB                           0x88E0
+#define GL_STREAM_READ_ARB                           0x88E1
+#define GL_STREAM_COPY_ARB                           0x88E2
+#define GL_STATIC_DRAW_ARB                           0x88E4
+#define GL_STATIC_READ_ARB                           0x88E5
+#define GL_STATIC_COPY_ARB                           0x88E6
+#define GL_DYNAMIC_DRAW_ARB                          0x88E8
+#define GL_DYNAMIC_READ_ARB                          0x88E9
+#define GL_DYNAMIC_COPY_ARB                          0x88EA
+GLAPI void GLAPIENTRY glBindBufferARB(GLenum target, GLuint buffer);
+GLAPI void GLAPIENTRY glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
+GLAPI void GLAPIENTRY glGenBuffersARB(GLsizei n, GLuint *buffers);
+GLAPI GLboolean GLAPIENTRY glIsBufferARB(GLuint buffer);
+GLAPI void GLAPIENTRY glBufferDataARB(GLenum target, GLsizeiptrARB size, const void *data, GLenum usage);
+GLAPI void GLAPIENTRY glBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, const void *data);
+GLAPI void GLAPIENTRY glGetBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, void *data);
+GLAPI void * GLAPIENTRY glMapBufferARB(GLenum target, GLenum access);
+GLAPI GLboolean GLAPIENTRY glUnmapBufferARB(GLenum target);
+GLAPI void GLAPIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
+
+/* GL_ARB_pixel_buffer_object: pixel buffers, core in 2.1 */
+#define GL_ARB_pixel_buffer_object 1
+#define GL_PIXEL_PACK_BUFFER_ARB                     0x88EB
+#define GL_PIXEL_UNPACK_BUFFER_ARB                   0x88EC
+#define GL_PIXEL_PACK_BUFFER_BINDING_ARB             0x88ED
+#define GL_PIXEL_UNPACK_BUFFER_BINDING_ARB           0x88EF
+
 /* GL_ARB_texture_cube_map: cube maps, core in 1.3 */
 #define GL_ARB_texture_cube_map 1
 #define GL_NORMAL_MAP_ARB                            0x8511

@@ -8,6 +8,14 @@ use crate::gl_enums as gl;
 use crate::vertex::arrays::{ArrayDesc, ArrayKind, ArraySlices, CompType};
 use crate::vertex::{Primitive, VertexIn};
 
+/// Where glDrawElements finds its indices: client memory (the bytes the C layer read), or
+/// an offset into ELEMENT_ARRAY_BUFFER when one is bound (§2.9.2).
+#[derive(Clone, Copy, Debug)]
+pub enum Indices<'a> {
+    Client(&'a [u8]),
+    Buffer(usize),
+}
+
 /// The index types of glDrawElements.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IndexType {
@@ -83,18 +91,14 @@ impl Context {
         })();
         match r {
             Ok(t) => {
-                let a = &mut self.client.arrays;
-                let d: &mut ArrayDesc = match kind {
-                    ArrayKind::Vertex => &mut a.vertex,
-                    ArrayKind::Normal => &mut a.normal,
-                    ArrayKind::Color => &mut a.color,
-                    ArrayKind::Tex(i) => &mut a.tex[i.min(a.tex.len() - 1)],
-                    ArrayKind::Edge => &mut a.edge,
-                };
+                // The ARRAY_BUFFER binding now is the array's (§2.9.1): `ptr` is then an offset.
+                let buffer = self.client.arrays.array_buffer;
+                let d: &mut ArrayDesc = self.client.arrays.desc_mut(kind);
                 d.size = size as usize;
                 d.ty = t;
                 d.stride = stride as usize;
                 d.ptr = ptr;
+                d.buffer = buffer;
             }
             Err(e) => self.record(e),
         }
@@ -140,24 +144,44 @@ impl Context {
         }
         if cs > 0 {
             let ty = if cub { gl::UNSIGNED_BYTE } else { gl::FLOAT };
-            self.array_pointer(ArrayKind::Color, cs as i32, ty, s, ptr + pc);
+            self.array_pointer(ArrayKind::Color, cs as i32, ty, s, ptr.wrapping_add(pc));
         }
         if n {
-            self.array_pointer(ArrayKind::Normal, 3, gl::FLOAT, s, ptr + pn);
+            self.array_pointer(ArrayKind::Normal, 3, gl::FLOAT, s, ptr.wrapping_add(pn));
         }
-        self.array_pointer(ArrayKind::Vertex, vs as i32, gl::FLOAT, s, ptr + pv);
+        self.array_pointer(ArrayKind::Vertex, vs as i32, gl::FLOAT, s, ptr.wrapping_add(pv));
+    }
+
+    /// INVALID_OPERATION when an enabled array reads from a mapped buffer object.
+    fn check_array_sources(&self) -> GlResult {
+        if self.client.arrays.source_buffers().any(|b| self.buffer_mapped(b)) {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
+    /// Fetch the vertices at `indices` from the client slices `s` and the arrays that live
+    /// in buffer objects; each with whether it has a position (`ArrayState::fetch`).
+    fn fetch_vertices(&mut self, indices: impl Iterator<Item = usize>, s: &ArraySlices) -> Vec<(VertexIn, bool)> {
+        self.lend_buffers(|c, table| {
+            let s = c.client.arrays.with_buffers(*s, table);
+            indices
+                .map(|i| {
+                    let mut v = c.current_vertex([0.0, 0.0, 0.0, 1.0]);
+                    let ok = c.client.arrays.fetch(&s, i, &mut v);
+                    (v, ok)
+                })
+                .collect()
+        })
     }
 
     /// Vertices for `indices` from the arrays; in a display list being compiled they are
     /// recorded as the immediate-mode commands they stand for (§5.4).
     fn draw_indexed(&mut self, mode: Primitive, gl_mode: u32, indices: impl Iterator<Item = usize>, s: &ArraySlices) {
-        let mut verts = Vec::new();
-        for i in indices {
-            let mut v = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
-            if self.client.arrays.fetch(s, i, &mut v) {
-                verts.push(v);
-            }
+        if let Err(e) = self.check_array_sources() {
+            return self.record(e);
         }
+        let verts: Vec<VertexIn> = self.fetch_vertices(indices, s).into_iter().filter_map(|(v, ok)| ok.then_some(v)).collect();
         self.apply_array_side_effects(&verts);
         if self.lists.compiling() {
             self.submit(Cmd::Begin(gl_mode));
@@ -219,18 +243,37 @@ impl Context {
         self.draw_indexed(p, mode, first..first + count as usize, s);
     }
 
-    /// glDrawElements: `indices` holds the index bytes (the C layer reads `count` of them).
-    pub fn draw_elements(&mut self, mode: u32, count: i32, ty: u32, indices: &[u8], s: &ArraySlices) {
+    /// Whether glDrawElements reads its indices from ELEMENT_ARRAY_BUFFER (the C layer
+    /// then passes the pointer as [`Indices::Buffer`]).
+    pub fn element_buffer_bound(&self) -> bool {
+        self.client.arrays.element_buffer != 0
+    }
+
+    /// The first `count` indices of type `it` (fewer when the data is short).
+    fn decode_indices(&self, it: IndexType, indices: Indices, count: usize) -> Vec<u32> {
+        match indices {
+            Indices::Client(b) => it.decode(b, count),
+            Indices::Buffer(off) => it.decode(self.buffers.tail(self.client.arrays.element_buffer, off), count),
+        }
+    }
+
+    /// glDrawElements: `Indices::Client` holds the index bytes (the C layer reads `count`
+    /// of them); from a mapped element buffer it is INVALID_OPERATION.
+    pub fn draw_elements(&mut self, mode: u32, count: i32, ty: u32, indices: Indices, s: &ArraySlices) {
         let Some(p) = self.check_draw(mode, count) else { return };
         let Some(it) = IndexType::from_gl(ty) else { return self.record(GlError::InvalidEnum) };
-        let idx = it.decode(indices, count as usize);
+        if matches!(indices, Indices::Buffer(_)) && self.buffer_mapped(self.client.arrays.element_buffer) {
+            return self.record(GlError::InvalidOperation);
+        }
+        let idx = self.decode_indices(it, indices, count as usize);
         self.asm.indexed = true;
         self.draw_indexed(p, mode, idx.into_iter().map(|i| i as usize), s);
         self.asm.indexed = false;
     }
 
     /// glDrawRangeElements: as glDrawElements; INVALID_VALUE when end < start.
-    pub fn draw_range_elements(&mut self, mode: u32, start: u32, end: u32, count: i32, ty: u32, indices: &[u8], s: &ArraySlices) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_range_elements(&mut self, mode: u32, start: u32, end: u32, count: i32, ty: u32, indices: Indices, s: &ArraySlices) {
         if end < start {
             return self.record(GlError::InvalidValue);
         }
@@ -242,8 +285,10 @@ impl Context {
         if i < 0 {
             return self.record(GlError::InvalidValue);
         }
-        let mut v = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
-        let has_vertex = self.client.arrays.fetch(s, i as usize, &mut v);
+        if let Err(e) = self.check_array_sources() {
+            return self.record(e);
+        }
+        let Some((v, has_vertex)) = self.fetch_vertices(std::iter::once(i as usize), s).pop() else { return };
         let a = &self.client.arrays;
         let mut cmds = Vec::new();
         if a.normal.enabled {
@@ -268,10 +313,10 @@ impl Context {
         }
     }
 
-    /// The largest index in `indices` (what the C layer needs to size the arrays).
-    pub fn max_index(ty: u32, indices: &[u8], count: usize) -> Option<u32> {
+    /// The largest index in `indices` (what the C layer needs to size the client arrays).
+    pub fn max_index(&self, ty: u32, indices: Indices, count: usize) -> Option<u32> {
         let it = IndexType::from_gl(ty)?;
-        it.decode(indices, count).into_iter().max()
+        self.decode_indices(it, indices, count).into_iter().max()
     }
 
     /// glGetPointerv.

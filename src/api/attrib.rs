@@ -217,6 +217,7 @@ impl Context {
         if saved.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
             self.client.arrays = c.arrays;
         }
+        self.drop_stale_buffer_bindings();
     }
 }
 

@@ -3,6 +3,7 @@
 
 pub mod arrays;
 pub mod attrib;
+pub mod buffers;
 pub mod enable;
 pub mod fragment;
 pub mod get;

@@ -545,6 +545,10 @@ pub enum PixelStoreParam {
 pub struct PixelStoreState {
     pub pack: PixelStoreModes,
     pub unpack: PixelStoreModes,
+    /// PIXEL_PACK_BUFFER_BINDING (GL 2.1 Table 6.17, pixel-store group).
+    pub pack_buffer: u32,
+    /// PIXEL_UNPACK_BUFFER_BINDING (GL 2.1 Table 6.17, pixel-store group).
+    pub unpack_buffer: u32,
 }
 
 impl PixelStoreState {

@@ -5,6 +5,7 @@
 //! `crate::api::get` asks them in turn. Values derived from state (inverse matrices,
 //! the chosen fragment path, …) are not here: they live in `crate::derived`.
 
+pub mod buffers;
 pub mod current;
 pub mod enable;
 pub mod fragment;

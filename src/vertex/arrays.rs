@@ -103,13 +103,17 @@ pub struct ArrayDesc {
     pub ty: CompType,
     /// The stride as given (0 = tightly packed).
     pub stride: usize,
-    /// The client address (never dereferenced by the core).
+    /// The client address (never dereferenced by the core), or with `buffer` the offset
+    /// into that buffer object (§2.9.1).
     pub ptr: usize,
+    /// The ARRAY_BUFFER binding when the pointer was given (…_ARRAY_BUFFER_BINDING);
+    /// 0 for client memory.
+    pub buffer: u32,
 }
 
 impl ArrayDesc {
     fn new(size: usize, ty: CompType) -> ArrayDesc {
-        ArrayDesc { enabled: false, size, ty, stride: 0, ptr: 0 }
+        ArrayDesc { enabled: false, size, ty, stride: 0, ptr: 0, buffer: 0 }
     }
     pub fn elem_bytes(&self) -> usize {
         self.size * self.ty.bytes()
@@ -154,6 +158,10 @@ pub struct ArrayState {
     pub tex: [ArrayDesc; MAX_TEXTURE_UNITS],
     pub edge: ArrayDesc,
     pub client_active_texture: usize,
+    /// ARRAY_BUFFER_BINDING (Table 6.8, vertex-array group).
+    pub array_buffer: u32,
+    /// ELEMENT_ARRAY_BUFFER_BINDING (Table 6.8, vertex-array group).
+    pub element_buffer: u32,
 }
 
 impl Default for ArrayState {
@@ -165,6 +173,8 @@ impl Default for ArrayState {
             tex: [ArrayDesc::new(4, CompType::Float); MAX_TEXTURE_UNITS],
             edge: ArrayDesc::new(1, CompType::UByte),
             client_active_texture: 0,
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -217,18 +227,52 @@ impl ArrayState {
         }
     }
 
-    /// Every enabled array with a non-null pointer, and the bytes it needs for indices
-    /// up to `max_index`: what the C layer must turn into slices.
-    pub fn extents(&self, max_index: usize) -> Vec<(ArrayKind, usize, usize)> {
-        let mut kinds = vec![ArrayKind::Vertex, ArrayKind::Normal, ArrayKind::Color, ArrayKind::Edge];
-        kinds.extend((0..MAX_TEXTURE_UNITS).map(ArrayKind::Tex));
-        kinds
+    pub fn desc_mut(&mut self, kind: ArrayKind) -> &mut ArrayDesc {
+        match kind {
+            ArrayKind::Vertex => &mut self.vertex,
+            ArrayKind::Normal => &mut self.normal,
+            ArrayKind::Color => &mut self.color,
+            ArrayKind::Tex(i) => &mut self.tex[i.min(MAX_TEXTURE_UNITS - 1)],
+            ArrayKind::Edge => &mut self.edge,
+        }
+    }
+
+    /// Every array kind.
+    pub fn kinds() -> impl Iterator<Item = ArrayKind> {
+        [ArrayKind::Vertex, ArrayKind::Normal, ArrayKind::Color, ArrayKind::Edge]
             .into_iter()
+            .chain((0..MAX_TEXTURE_UNITS).map(ArrayKind::Tex))
+    }
+
+    /// Every enabled array in client memory with a non-null pointer, and the bytes it needs
+    /// for indices up to `max_index`: what the C layer must turn into slices. Arrays in
+    /// buffer objects are not listed (their pointers are offsets; the core has their bytes).
+    pub fn extents(&self, max_index: usize) -> Vec<(ArrayKind, usize, usize)> {
+        Self::kinds()
             .filter_map(|k| {
                 let d = self.desc(k);
-                (d.enabled && d.ptr != 0).then(|| (k, d.ptr, d.extent(max_index)))
+                (d.enabled && d.buffer == 0 && d.ptr != 0).then(|| (k, d.ptr, d.extent(max_index)))
             })
             .collect()
+    }
+
+    /// The buffer objects the enabled arrays read from (a draw's sources, §2.9.1).
+    pub fn source_buffers(&self) -> impl Iterator<Item = u32> + '_ {
+        Self::kinds().map(|k| self.desc(k)).filter(|d| d.enabled && d.buffer != 0).map(|d| d.buffer)
+    }
+
+    /// `client` with the slices of the enabled arrays that live in buffer objects: each
+    /// the buffer's bytes from the array's offset on (short or empty when the offset or
+    /// the elements lie beyond the store; `fetch` then skips what is missing).
+    pub fn with_buffers<'b>(&self, client: ArraySlices<'b>, table: &'b crate::state::buffers::BufferTable) -> ArraySlices<'b> {
+        let mut s = client;
+        for k in Self::kinds() {
+            let d = self.desc(k);
+            if d.enabled && d.buffer != 0 {
+                s = s.set(k, table.tail(d.buffer, d.ptr));
+            }
+        }
+        s
     }
 
     pub fn flag_mut(&mut self, cap: u32) -> Option<&mut bool> {

@@ -2,6 +2,7 @@
 //! pictures that need no reference (exact coverage rules). Conformance against Mesa lives in
 //! the rig crate (rig/tests).
 
+mod buffers;
 mod errors;
 mod lists;
 mod queries;

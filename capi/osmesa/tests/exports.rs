@@ -75,7 +75,7 @@ fn headers_declare_what_the_function_list_says() {
         .lines()
         .map(str::to_string)
         .collect();
-    assert_eq!(gl.len(), 619);
+    assert_eq!(gl.len(), 630);
     assert_eq!(gl, listed);
     assert_eq!(declared("include/GL/osmesa.h").len(), 13);
     let envmap: Vec<String> = declared_envmap().into_iter().collect();
@@ -135,6 +135,8 @@ fn get_proc_address_knows_every_function() {
     assert_eq!(addr("glClear"), Some(OSMesa::glClear as *const ()));
     assert_eq!(addr("OSMesaMakeCurrent"), Some(OSMesa::OSMesaMakeCurrent as *const ()));
     assert_eq!(addr("glMultiTexCoord2fARB"), Some(OSMesa::glMultiTexCoord2fARB as *const ()));
+    assert_eq!(addr("glBindBufferARB"), Some(OSMesa::glBindBufferARB as *const ()));
+    assert_eq!(addr("glMapBuffer"), Some(OSMesa::glMapBuffer as *const ()));
     assert_eq!(addr("glNotAFunction"), None);
     assert_eq!(addr("glclear"), None, "names are case-sensitive");
     assert_eq!(addr(""), None);

@@ -5,11 +5,15 @@
 //! it says which bytes each enabled array needs for the largest index drawn
 //! (`ArrayState::extents`); those become slices here. Index data is `count` × the index
 //! size bytes. A NULL index pointer, or `count` 0, draws nothing (errors still checked).
+//!
+//! With a buffer object bound (§2.9.1–2.9.2) pointers are offsets and are never read here:
+//! arrays given while ARRAY_BUFFER was bound are not among the extents, and with
+//! ELEMENT_ARRAY_BUFFER bound the index pointer goes to the core as `Indices::Buffer`.
 
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::arrays::IndexType;
+use glemu::api::arrays::{IndexType, Indices};
 use glemu::gl_enums as gl;
 use glemu::vertex::arrays::{ArrayKind, ArraySlices};
 use glemu::Context;
@@ -56,9 +60,13 @@ fn draw_arrays(c: &mut Context, mode: GLenum, first: GLint, count: GLsizei) {
 /// # Safety
 /// `indices` is NULL or holds `count` indices of `ty`; the arrays as for glDrawArrays.
 unsafe fn draw_elements(c: &mut Context, mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void, range: Option<(GLuint, GLuint)>) {
-    // SAFETY: the caller's contract.
-    let idx = unsafe { index_bytes(count, ty, indices) };
-    let max = Context::max_index(ty, idx, count.max(0) as usize).map(|m| m as usize);
+    let idx = if c.element_buffer_bound() {
+        Indices::Buffer(indices as usize)
+    } else {
+        // SAFETY: the caller's contract.
+        Indices::Client(unsafe { index_bytes(count, ty, indices) })
+    };
+    let max = c.max_index(ty, idx, count.max(0) as usize).map(|m| m as usize);
     // SAFETY: GL's contract: the arrays hold every index drawn (the actual largest index
     // is used, not the range the application claims).
     let s = unsafe { slices(c, max) };
@@ -132,6 +140,8 @@ pub unsafe extern "C" fn glMultiDrawElements(mode: GLenum, count: *const GLsizei
         if drawcount < 0 {
             return c.draw_arrays(mode, 0, drawcount, &ArraySlices::default());
         }
+        // `indices` is an array of pointers (offsets with an element buffer) in client
+        // memory either way (GL 1.5 §2.9.2).
         if count.is_null() || indices.is_null() {
             return;
         }

@@ -24,6 +24,7 @@ macro_rules! attr {
 }
 
 pub mod arrays;
+pub mod buffers;
 pub mod fragment;
 pub mod lighting;
 pub mod lists;

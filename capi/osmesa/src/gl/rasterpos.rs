@@ -43,7 +43,8 @@ attr!(glWindowPos3f, glWindowPos3fv, GLfloat, 3, [x, y, z], window_pos);
 attr!(glWindowPos3d, glWindowPos3dv, GLdouble, 3, [x, y, z], window_pos);
 
 /// # Safety
-/// `bitmap` is NULL or holds the bitmap as laid out by the GL_UNPACK_* state (§3.6.1,
+/// With a pixel unpack buffer bound `bitmap` is an offset into it, not dereferenced;
+/// otherwise `bitmap` is NULL or holds the bitmap as laid out by the GL_UNPACK_* state (§3.6.1,
 /// Table 3.1 with type GL_BITMAP): at least as many bytes as `Context::bitmap_size` says.
 #[no_mangle]
 pub unsafe extern "C" fn glBitmap(
@@ -57,6 +58,11 @@ pub unsafe extern "C" fn glBitmap(
 ) {
     with_gl(|c| {
         let len = c.bitmap_size(width, height);
+        // With PIXEL_UNPACK_BUFFER bound `bitmap` is an offset into it (§4.3.5).
+        let pbo = |c: &mut glemu::Context, d: &[u8]| c.bitmap(width, height, xorig, yorig, xmove, ymove, Some(d));
+        if c.with_unpack_buffer(bitmap as usize, Some(len), pbo).is_some() {
+            return;
+        }
         // SAFETY: the function's contract.
         let data = unsafe { ptr::bytes(bitmap, len) };
         let data = (!bitmap.is_null()).then_some(data);

@@ -2,6 +2,8 @@
 //! many client bytes an image covers (`tex_image_unpack_size`, `tex_image_pack_size`); that
 //! many bytes at the pointer become the slice. NULL image data is glTexImage's "undefined
 //! contents"; other NULL arrays make the call do nothing but its error checks.
+//! With PIXEL_UNPACK_BUFFER (PIXEL_PACK_BUFFER for glGetTexImage) bound the pointer is an
+//! offset into that buffer (§4.3.5) and the core reads or writes the buffer instead.
 
 use crate::boundary::with_gl;
 use crate::ptr;
@@ -193,6 +195,9 @@ unsafe fn image<'a>(pixels: *const c_void, len: Option<usize>) -> Option<&'a [u8
 pub unsafe extern "C" fn glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, 1, format, ty);
+        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_image(1, target, level, internalformat, width, 1, border, format, ty, Some(d))).is_some() {
+            return;
+        }
         // SAFETY: the function's contract.
         let data = unsafe { image(pixels, len) };
         c.tex_image(1, target, level, internalformat, width, 1, border, format, ty, data);
@@ -214,6 +219,9 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, height, format, ty);
+        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_image(2, target, level, internalformat, width, height, border, format, ty, Some(d))).is_some() {
+            return;
+        }
         // SAFETY: the function's contract.
         let data = unsafe { image(pixels, len) };
         c.tex_image(2, target, level, internalformat, width, height, border, format, ty, data);
@@ -225,6 +233,9 @@ pub unsafe extern "C" fn glTexImage2D(
 pub unsafe extern "C" fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, 1, format, ty);
+        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, ty, Some(d))).is_some() {
+            return;
+        }
         // SAFETY: the function's contract.
         let data = unsafe { image(pixels, len) };
         c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, ty, data);
@@ -246,6 +257,9 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, height, format, ty);
+        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, ty, Some(d))).is_some() {
+            return;
+        }
         // SAFETY: the function's contract.
         let data = unsafe { image(pixels, len) };
         c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, ty, data);
@@ -259,6 +273,9 @@ pub unsafe extern "C" fn glTexSubImage2D(
 pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, ty: GLenum, pixels: *mut c_void) {
     with_gl(|c| {
         let len = c.tex_image_pack_size(target, level, format, ty);
+        if c.with_pack_buffer(pixels as usize, Some(len), |c, out| c.get_tex_image(target, level, format, ty, out)) {
+            return;
+        }
         // SAFETY: the function's contract.
         let out = unsafe { ptr::bytes_mut(pixels as *mut u8, len) };
         c.get_tex_image(target, level, format, ty, out);

@@ -148,17 +148,6 @@ crate::unsupported! {
     fn glGetQueryiv(GLenum, GLenum, *mut GLint);
     fn glGetQueryObjectiv(GLuint, GLenum, *mut GLint);
     fn glGetQueryObjectuiv(GLuint, GLenum, *mut GLuint);
-    fn glBindBuffer(GLenum, GLuint);
-    fn glDeleteBuffers(GLsizei, *const GLuint);
-    fn glGenBuffers(GLsizei, *mut GLuint);
-    fn glIsBuffer(GLuint) -> GLboolean;
-    fn glBufferData(GLenum, GLsizeiptr, *const c_void, GLenum);
-    fn glBufferSubData(GLenum, GLintptr, GLsizeiptr, *const c_void);
-    fn glGetBufferSubData(GLenum, GLintptr, GLsizeiptr, *mut c_void);
-    fn glMapBuffer(GLenum, GLenum) -> *mut c_void;
-    fn glUnmapBuffer(GLenum) -> GLboolean;
-    fn glGetBufferParameteriv(GLenum, GLenum, *mut GLint);
-    fn glGetBufferPointerv(GLenum, GLenum, *mut *mut c_void);
     // GL_VERSION_2_0
     fn glDrawBuffers(GLsizei, *const GLenum);
     fn glAttachShader(GLuint, GLuint);
