@@ -599,6 +599,15 @@ fn check_glemu(prog: &str, build: Build, label: &str) {
         );
         assert_panels_match_rgba(&ours.picture, FORMAT_PANELS.len(), label);
     }
+    if prog == "osm_vbo" {
+        // ARB_vertex_buffer_object: drawing from a mapped buffer is INVALID_OPERATION. Mesa's
+        // llvmpipe draws (no error); glemu follows the spec (tests/README.md, divergences).
+        assert!(
+            ours.stderr.contains("drawing from a mapped buffer: error 0x0502"),
+            "osm_vbo on glemu ({label}): {}",
+            ours.stderr
+        );
+    }
     let d = match compare(&ours.picture, &reference) {
         Ok(d) => d,
         Err(e) => panic!("{prog} ({label}): picture size differs from llvmpipe's: {e}"),
@@ -640,7 +649,7 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo);
 
 #[test]
 fn every_program_is_tested() {

@@ -298,13 +298,14 @@ impl Context {
         r.unwrap_or_else(|p| resume_unwind(p))
     }
 
-    /// The range a pixel transfer of `len` bytes at `offset` covers in buffer `name`
-    /// (§4.3.5 / ARB_pixel_buffer_object): INVALID_OPERATION when the buffer is mapped or
-    /// the range leaves its store. `len` None (bad arguments, which the command itself
-    /// reports) gives the rest of the store from `offset`.
-    fn pixel_buffer_range(&self, name: u32, offset: usize, len: Option<usize>) -> GlResult<std::ops::Range<usize>> {
+    /// The range a pixel transfer of `len` bytes of type `ty` at `offset` covers in buffer
+    /// `name` (§3.6.4, §4.3.2 as ARB_pixel_buffer_object amends them): INVALID_OPERATION
+    /// when the buffer is mapped, the range leaves its store, or `offset` is not a multiple
+    /// of the size of one datum of `ty` (Table 3.5). `len` None (bad arguments, which the
+    /// command itself reports) gives the rest of the store from `offset`.
+    fn pixel_buffer_range(&self, name: u32, offset: usize, len: Option<usize>, ty: u32) -> GlResult<std::ops::Range<usize>> {
         let b = self.buffers.get(name).ok_or(GlError::InvalidOperation)?;
-        if b.mapped {
+        if b.mapped || offset % datum_bytes(ty) != 0 {
             return Err(GlError::InvalidOperation);
         }
         let size = b.data.len();
@@ -321,12 +322,13 @@ impl Context {
     /// when no PIXEL_UNPACK_BUFFER is bound (the caller reads client memory). Otherwise its
     /// pointer is `offset` into the buffer, and `f` runs with those bytes — or, when they are
     /// out of range or the buffer is mapped, INVALID_OPERATION is recorded instead.
-    pub fn with_unpack_buffer<R: Default>(&mut self, offset: usize, len: Option<usize>, f: impl FnOnce(&mut Context, &[u8]) -> R) -> Option<R> {
+    /// `ty` is the command's type (GL_BITMAP for glBitmap).
+    pub fn with_unpack_buffer<R: Default>(&mut self, offset: usize, len: Option<usize>, ty: u32, f: impl FnOnce(&mut Context, &[u8]) -> R) -> Option<R> {
         let name = self.client.pixel.unpack_buffer;
         if name == 0 {
             return None;
         }
-        Some(match self.pixel_buffer_range(name, offset, len) {
+        Some(match self.pixel_buffer_range(name, offset, len, ty) {
             Ok(r) => self.lend_buffers(|c, t| f(c, t.get(name).map_or(&[][..], |b| &b.data[r]))),
             Err(e) => {
                 self.record(e);
@@ -337,12 +339,12 @@ impl Context {
 
     /// As [`Context::with_unpack_buffer`] for a command that packs `len` bytes into
     /// PIXEL_PACK_BUFFER (glReadPixels, glGetTexImage).
-    pub fn with_pack_buffer(&mut self, offset: usize, len: Option<usize>, f: impl FnOnce(&mut Context, &mut [u8])) -> bool {
+    pub fn with_pack_buffer(&mut self, offset: usize, len: Option<usize>, ty: u32, f: impl FnOnce(&mut Context, &mut [u8])) -> bool {
         let name = self.client.pixel.pack_buffer;
         if name == 0 {
             return false;
         }
-        match self.pixel_buffer_range(name, offset, len) {
+        match self.pixel_buffer_range(name, offset, len, ty) {
             Ok(r) => self.lend_buffers(|c, t| {
                 if let Some(b) = t.get_mut(name) {
                     f(c, &mut b.data[r]);
@@ -351,5 +353,28 @@ impl Context {
             Err(e) => self.record(e),
         }
         true
+    }
+}
+
+/// The bytes of one datum of a pixel type (Table 3.5; a packed type is one datum); 1 for
+/// GL_BITMAP and for types that are not pixel types (the command reports those).
+fn datum_bytes(ty: u32) -> usize {
+    match ty {
+        gl::UNSIGNED_SHORT
+        | gl::SHORT
+        | gl::UNSIGNED_SHORT_5_6_5
+        | gl::UNSIGNED_SHORT_5_6_5_REV
+        | gl::UNSIGNED_SHORT_4_4_4_4
+        | gl::UNSIGNED_SHORT_4_4_4_4_REV
+        | gl::UNSIGNED_SHORT_5_5_5_1
+        | gl::UNSIGNED_SHORT_1_5_5_5_REV => 2,
+        gl::UNSIGNED_INT
+        | gl::INT
+        | gl::FLOAT
+        | gl::UNSIGNED_INT_8_8_8_8
+        | gl::UNSIGNED_INT_8_8_8_8_REV
+        | gl::UNSIGNED_INT_10_10_10_2
+        | gl::UNSIGNED_INT_2_10_10_10_REV => 4,
+        _ => 1,
     }
 }

@@ -492,26 +492,32 @@ fn read_pixels_into_a_pack_buffer() {
     c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, &mut want);
     buffer(&mut c, gl::PIXEL_PACK_BUFFER, &[0xEE; 72]);
     let len = c.pixel_pack_size(4, 4, gl::RGBA, gl::UNSIGNED_BYTE);
-    assert!(c.with_pack_buffer(8, len, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, out)));
+    assert!(c.with_pack_buffer(8, len, gl::UNSIGNED_BYTE, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, out)));
     assert_eq!(err(&mut c), gl::NO_ERROR);
     let mut got = vec![0u8; 72];
     c.get_buffer_sub_data(gl::PIXEL_PACK_BUFFER, 0, 72, &mut got);
     assert_eq!(&got[..8], &[0xEE; 8], "bytes before the offset are untouched");
     assert_eq!(&got[8..], &want[..]);
     // Past the end, or mapped: INVALID_OPERATION, nothing written (§4.3.5).
-    assert!(c.with_pack_buffer(9, len, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, out)));
+    assert!(c.with_pack_buffer(9, len, gl::UNSIGNED_BYTE, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, out)));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
-    assert!(c.with_pack_buffer(usize::MAX, len, |_, _| panic!("not called")));
+    assert!(c.with_pack_buffer(usize::MAX, len, gl::UNSIGNED_BYTE, |_, _| panic!("not called")));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     c.map_buffer(gl::PIXEL_PACK_BUFFER, gl::READ_ONLY).unwrap();
-    assert!(c.with_pack_buffer(0, len, |_, _| panic!("not called")));
+    assert!(c.with_pack_buffer(0, len, gl::UNSIGNED_BYTE, |_, _| panic!("not called")));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     c.unmap_buffer(gl::PIXEL_PACK_BUFFER);
+    // An offset that is not a multiple of the datum size (ARB_pixel_buffer_object §4.3.2).
+    let flen = c.pixel_pack_size(1, 1, gl::RED, gl::FLOAT);
+    assert!(c.with_pack_buffer(2, flen, gl::FLOAT, |_, _| panic!("misaligned")));
+    assert_eq!(err(&mut c), gl::INVALID_OPERATION);
+    assert!(c.with_pack_buffer(4, flen, gl::FLOAT, |c, out| c.read_pixels(0, 0, 1, 1, gl::RED, gl::FLOAT, out)));
+    assert_eq!(err(&mut c), gl::NO_ERROR);
     // Bad arguments are the command's own errors.
-    assert!(c.with_pack_buffer(0, None, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::BITMAP + 7, out)));
+    assert!(c.with_pack_buffer(0, None, gl::BITMAP + 7, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::BITMAP + 7, out)));
     assert_eq!(err(&mut c), gl::INVALID_ENUM);
     c.bind_buffer(gl::PIXEL_PACK_BUFFER, 0);
-    assert!(!c.with_pack_buffer(0, len, |_, _| panic!("no pack buffer: client memory")));
+    assert!(!c.with_pack_buffer(0, len, gl::UNSIGNED_BYTE, |_, _| panic!("no pack buffer: client memory")));
 }
 
 fn texels() -> Vec<u8> {
@@ -526,7 +532,7 @@ fn textures_from_an_unpack_buffer() {
     store.extend_from_slice(&t);
     buffer(&mut c, gl::PIXEL_UNPACK_BUFFER, &store);
     let len = c.tex_image_unpack_size(4, 4, gl::RGBA, gl::UNSIGNED_BYTE);
-    let up = c.with_unpack_buffer(4, len, |c, d| c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
+    let up = c.with_unpack_buffer(4, len, gl::UNSIGNED_BYTE, |c, d| c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
     assert_eq!(up, Some(()));
     assert_eq!(err(&mut c), gl::NO_ERROR);
     let mut out = vec![0u8; 64];
@@ -534,21 +540,24 @@ fn textures_from_an_unpack_buffer() {
     assert_eq!(out, t);
     // A sub-image from offset 0 of a 2×1 block.
     let len = c.tex_image_unpack_size(2, 1, gl::RGBA, gl::UNSIGNED_BYTE);
-    c.with_unpack_buffer(0, len, |c, d| c.tex_sub_image(2, gl::TEXTURE_2D, 0, 1, 1, 2, 1, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
+    c.with_unpack_buffer(0, len, gl::UNSIGNED_BYTE, |c, d| c.tex_sub_image(2, gl::TEXTURE_2D, 0, 1, 1, 2, 1, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
     c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
     assert_eq!(&out[20..28], &store[..8]);
     // Out of range and mapped: INVALID_OPERATION, the image unchanged.
     let len = c.tex_image_unpack_size(4, 4, gl::RGBA, gl::UNSIGNED_BYTE);
-    assert_eq!(c.with_unpack_buffer(5, len, |_, _| panic!("not called")), Some(()));
+    assert_eq!(c.with_unpack_buffer(5, len, gl::UNSIGNED_BYTE, |_, _| panic!("not called")), Some(()));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     c.map_buffer(gl::PIXEL_UNPACK_BUFFER, gl::WRITE_ONLY).unwrap();
-    assert_eq!(c.with_unpack_buffer(0, len, |_, _| panic!("not called")), Some(()));
+    assert_eq!(c.with_unpack_buffer(0, len, gl::UNSIGNED_BYTE, |_, _| panic!("not called")), Some(()));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     c.unmap_buffer(gl::PIXEL_UNPACK_BUFFER);
+    let slen = c.tex_image_unpack_size(1, 1, gl::RGB, gl::UNSIGNED_SHORT_5_6_5);
+    assert_eq!(c.with_unpack_buffer(1, slen, gl::UNSIGNED_SHORT_5_6_5, |_, _| panic!("misaligned")), Some(()));
+    assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     // glGetTexImage into a pack buffer.
     buffer(&mut c, gl::PIXEL_PACK_BUFFER, &[0; 64]);
     let n = c.tex_image_pack_size(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE);
-    assert!(c.with_pack_buffer(0, Some(n), |c, o| c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, o)));
+    assert!(c.with_pack_buffer(0, Some(n), gl::UNSIGNED_BYTE, |c, o| c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, o)));
     let mut packed = vec![0u8; 64];
     c.get_buffer_sub_data(gl::PIXEL_PACK_BUFFER, 0, 64, &mut packed);
     assert_eq!(packed, out);
@@ -561,7 +570,7 @@ fn a_list_reads_the_unpack_buffer_when_compiled() {
     buffer(&mut c, gl::PIXEL_UNPACK_BUFFER, &t);
     let len = c.tex_image_unpack_size(4, 4, gl::RGBA, gl::UNSIGNED_BYTE);
     c.new_list(1, gl::COMPILE);
-    c.with_unpack_buffer(0, len, |c, d| c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
+    c.with_unpack_buffer(0, len, gl::UNSIGNED_BYTE, |c, d| c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(d)));
     c.end_list();
     c.buffer_sub_data(gl::PIXEL_UNPACK_BUFFER, 0, 64, Some(&[0; 64]));
     assert_eq!(err(&mut c), gl::NO_ERROR);
@@ -583,7 +592,7 @@ fn bitmaps_from_an_unpack_buffer() {
             store.extend_from_slice(&bits);
             buffer(&mut c, gl::PIXEL_UNPACK_BUFFER, &store);
             let len = c.bitmap_size(4, 4);
-            c.with_unpack_buffer(2, Some(len), |c, d| c.bitmap(4, 4, 0.0, 0.0, 0.0, 0.0, Some(d)));
+            c.with_unpack_buffer(2, Some(len), gl::BITMAP, |c, d| c.bitmap(4, 4, 0.0, 0.0, 0.0, 0.0, Some(d)));
         } else {
             c.bitmap(4, 4, 0.0, 0.0, 0.0, 0.0, Some(&bits));
         }

@@ -27,7 +27,7 @@ pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height
     with_gl(|c| {
         let len = c.pixel_pack_size(width, height, format, ty);
         // With PIXEL_PACK_BUFFER bound `pixels` is an offset into it (§4.3.5).
-        if c.with_pack_buffer(pixels as usize, len, |c, dst| c.read_pixels(x, y, width, height, format, ty, dst)) {
+        if c.with_pack_buffer(pixels as usize, len, ty, |c, dst| c.read_pixels(x, y, width, height, format, ty, dst)) {
             return;
         }
         // SAFETY: the function's contract.

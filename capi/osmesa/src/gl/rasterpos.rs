@@ -60,7 +60,7 @@ pub unsafe extern "C" fn glBitmap(
         let len = c.bitmap_size(width, height);
         // With PIXEL_UNPACK_BUFFER bound `bitmap` is an offset into it (§4.3.5).
         let pbo = |c: &mut glemu::Context, d: &[u8]| c.bitmap(width, height, xorig, yorig, xmove, ymove, Some(d));
-        if c.with_unpack_buffer(bitmap as usize, Some(len), pbo).is_some() {
+        if c.with_unpack_buffer(bitmap as usize, Some(len), glemu::gl_enums::BITMAP, pbo).is_some() {
             return;
         }
         // SAFETY: the function's contract.

@@ -195,7 +195,7 @@ unsafe fn image<'a>(pixels: *const c_void, len: Option<usize>) -> Option<&'a [u8
 pub unsafe extern "C" fn glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, 1, format, ty);
-        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_image(1, target, level, internalformat, width, 1, border, format, ty, Some(d))).is_some() {
+        if c.with_unpack_buffer(pixels as usize, len, ty, |c, d| c.tex_image(1, target, level, internalformat, width, 1, border, format, ty, Some(d))).is_some() {
             return;
         }
         // SAFETY: the function's contract.
@@ -219,7 +219,7 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, height, format, ty);
-        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_image(2, target, level, internalformat, width, height, border, format, ty, Some(d))).is_some() {
+        if c.with_unpack_buffer(pixels as usize, len, ty, |c, d| c.tex_image(2, target, level, internalformat, width, height, border, format, ty, Some(d))).is_some() {
             return;
         }
         // SAFETY: the function's contract.
@@ -233,7 +233,7 @@ pub unsafe extern "C" fn glTexImage2D(
 pub unsafe extern "C" fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, 1, format, ty);
-        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, ty, Some(d))).is_some() {
+        if c.with_unpack_buffer(pixels as usize, len, ty, |c, d| c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, ty, Some(d))).is_some() {
             return;
         }
         // SAFETY: the function's contract.
@@ -257,7 +257,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     with_gl(|c| {
         let len = c.tex_image_unpack_size(width, height, format, ty);
-        if c.with_unpack_buffer(pixels as usize, len, |c, d| c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, ty, Some(d))).is_some() {
+        if c.with_unpack_buffer(pixels as usize, len, ty, |c, d| c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, ty, Some(d))).is_some() {
             return;
         }
         // SAFETY: the function's contract.
@@ -273,7 +273,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
 pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, ty: GLenum, pixels: *mut c_void) {
     with_gl(|c| {
         let len = c.tex_image_pack_size(target, level, format, ty);
-        if c.with_pack_buffer(pixels as usize, Some(len), |c, out| c.get_tex_image(target, level, format, ty, out)) {
+        if c.with_pack_buffer(pixels as usize, Some(len), ty, |c, out| c.get_tex_image(target, level, format, ty, out)) {
             return;
         }
         // SAFETY: the function's contract.
