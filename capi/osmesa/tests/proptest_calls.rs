@@ -193,3 +193,54 @@ fn random_sequences_are_not_vacuous() {
     assert!(drawn >= 80, "only {drawn}/200 sequences changed the colour buffer");
     assert!(errors > 0 && clean > 0, "errors {errors}, NO_ERROR {clean}");
 }
+
+/// The buffer-object rows do what they say through the C ABI: data uploaded with
+/// glBufferData reads back with glGetBufferSubData, a glMapBuffer write lands in the store,
+/// GL_BUFFER_MAPPED follows the map, and a vertex array at an offset into the buffer draws
+/// (the harness passes offsets, never addresses, while a buffer is bound).
+#[test]
+fn buffer_rows_upload_map_and_draw() {
+    use glemu::gl_enums as gl;
+    use Call::*;
+    count_panics();
+    let before = panics();
+    let seq = [
+        GenBuffers(2),
+        BindBuffer(gl::ARRAY_BUFFER, 1),
+        BufferData(gl::ARRAY_BUFFER, 1024, false, gl::STATIC_DRAW),
+        GetBufferSubData(gl::ARRAY_BUFFER, 4, 16),
+        MapBuffer(gl::ARRAY_BUFFER, gl::READ_WRITE),
+        GetBufferParameteriv(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED),
+        SetOffset(0),
+        VertexPointer(2, gl::SHORT, 0),
+        EnableClientState(gl::VERTEX_ARRAY),
+        DrawArrays(gl::TRIANGLES, 0, 30),
+        GetError,
+        UnmapBuffer(gl::ARRAY_BUFFER),
+        GetBufferSubData(gl::ARRAY_BUFFER, 0, 16),
+        GetBufferParameteriv(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED),
+        // The mapped pattern as shorts spans ±32767.
+        Ortho([-32768.0, 32768.0, -32768.0, 32768.0, -1.0, 1.0]),
+        DrawArrays(gl::TRIANGLES, 0, 30),
+        BindBuffer(gl::PIXEL_PACK_BUFFER, 2),
+        BufferData(gl::PIXEL_PACK_BUFFER, 4096, true, gl::STREAM_READ),
+        ReadPixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE),
+        GetBufferSubData(gl::PIXEL_PACK_BUFFER, 0, 64),
+        DeleteBuffers(1),
+        DrawArrays(gl::TRIANGLES, 0, 30),
+        GetError,
+    ];
+    let o = run(&seq);
+    assert_eq!(panics(), before, "glemu panicked");
+    let pixels: Vec<u8> = (0..20).map(|i| (i * 31 % 251) as u8).collect();
+    assert_eq!(&o.reads[..16], &pixels[4..20], "glBufferData / glGetBufferSubData");
+    assert_eq!(&o.reads[512..516], &1i32.to_le_bytes(), "GL_BUFFER_MAPPED while mapped");
+    let mapped: Vec<u8> = (0..16).map(|i| (i * 7) as u8).collect();
+    assert_eq!(&o.reads[516..532], &mapped[..], "the write through the mapped pointer");
+    assert_eq!(&o.reads[1028..1032], &0i32.to_le_bytes(), "GL_BUFFER_MAPPED after unmapping");
+    assert_eq!(o.errors, [gl::INVALID_OPERATION, 0, 0], "drawing from the mapped buffer, then none");
+    assert!(o.color.iter().any(|&b| b != 0x55), "the buffer-backed array drew");
+    // The pack buffer's 4×4 RGBA readback equals the colour buffer's first row's first pixels.
+    let row0 = &o.color[..16];
+    assert_eq!(&o.reads[16 * 1024 + 1032..16 * 1024 + 1032 + 16], row0, "glReadPixels into the pack buffer");
+}

@@ -3,6 +3,7 @@
 
 mod common;
 use common::*;
+use std::ffi::c_void;
 use std::ptr::{null, null_mut};
 
 #[test]
@@ -277,4 +278,77 @@ fn contexts_are_per_thread_and_one_context_may_serve_two_threads() {
     assert_eq!(OSMesaGetCurrentContext(), s.ctx);
     assert_eq!(glGetError(), 0);
     assert_eq!(s.px(7, 7, 4), [0, 255, 0, 255], "the threads' clears reached the buffer");
+}
+
+/// Buffer objects through the C ABI: NULL arguments are no-ops or GL errors, and pointers
+/// given while a buffer is bound are offsets, never dereferenced — drawing, packing and
+/// unpacking at absurd offsets (NULL, 0x10, near the top of the address space) cannot
+/// crash. After glDeleteBuffers an array that lived in the buffer reads nothing.
+#[test]
+fn buffer_offsets_are_never_dereferenced() {
+    let _s = Session::rgba(4, 4, 0);
+    let mut names = [0u32; 2];
+    // SAFETY: NULL outputs and inputs are what is tested; `names` has room for 2.
+    unsafe {
+        glGenBuffers(2, null_mut());
+        glDeleteBuffers(2, null());
+        glGenBuffers(2, names.as_mut_ptr());
+        glGetBufferParameteriv(gl::ARRAY_BUFFER, gl::BUFFER_SIZE, null_mut());
+        glGetBufferPointerv(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER, null_mut());
+    }
+    assert_eq!(glGetError(), gl::INVALID_OPERATION, "no buffer bound");
+    assert_eq!(glIsBuffer(names[0]), GL_FALSE);
+    glBindBufferARB(gl::ARRAY_BUFFER, names[0]);
+    assert_eq!(glIsBufferARB(names[0]), GL_TRUE, "the ARB names are the same functions");
+    let far = usize::MAX - 8;
+    // SAFETY: NULL data (zero-filled store); every pointer below is an offset into a bound
+    // buffer, which the GL must not dereference.
+    unsafe {
+        glBufferData(gl::ARRAY_BUFFER, 64, null(), gl::STATIC_DRAW);
+        glBufferSubData(gl::ARRAY_BUFFER, 0, 8, null());
+        glGetBufferSubData(gl::ARRAY_BUFFER, 0, 8, null_mut());
+        assert_eq!(glGetError(), 0, "NULL sub-data pointers are no-ops");
+        glEnableClientState(gl::VERTEX_ARRAY);
+        for off in [0usize, 0x10, far] {
+            glVertexPointer(3, gl::FLOAT, 0, off as *const c_void);
+            glDrawArrays(gl::TRIANGLES, 0, 3);
+            glArrayElement(2);
+        }
+        glBindBuffer(gl::ELEMENT_ARRAY_BUFFER, names[1]);
+        glBufferData(gl::ELEMENT_ARRAY_BUFFER, 3, [0u8, 1, 2].as_ptr().cast(), gl::STATIC_DRAW);
+        glVertexPointer(3, gl::FLOAT, 0, null());
+        for off in [0usize, 0x10, far] {
+            glDrawElements(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, off as *const c_void);
+            glDrawRangeElements(gl::TRIANGLES, 0, 2, 3, gl::UNSIGNED_INT, off as *const c_void);
+        }
+        let offs = [0x10usize as *const c_void, far as *const c_void];
+        let counts = [3, 3];
+        glMultiDrawElements(gl::TRIANGLES, counts.as_ptr(), gl::UNSIGNED_BYTE, offs.as_ptr(), 2);
+        assert_eq!(glGetError(), 0, "short or out-of-range buffer reads draw what is there");
+        glBindBuffer(gl::PIXEL_PACK_BUFFER, names[1]);
+        glReadPixels(0, 0, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE, far as *mut c_void);
+        assert_eq!(glGetError(), gl::INVALID_OPERATION, "packing past the pack buffer");
+        glBindBuffer(gl::PIXEL_PACK_BUFFER, 0);
+        glBindBuffer(gl::PIXEL_UNPACK_BUFFER, names[1]);
+        glTexImage2D(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, 0x10 as *const c_void);
+        assert_eq!(glGetError(), gl::INVALID_OPERATION, "unpacking past the unpack buffer");
+        glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, far as *const u8);
+        assert_eq!(glGetError(), gl::INVALID_OPERATION);
+        glBindBuffer(gl::PIXEL_UNPACK_BUFFER, 0);
+        let p = glMapBuffer(gl::ARRAY_BUFFER, gl::WRITE_ONLY) as *mut u8;
+        assert!(!p.is_null());
+        p.write_bytes(0x3f, 64);
+        let mut q: *mut c_void = null_mut();
+        glGetBufferPointerv(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER, &mut q);
+        assert_eq!(q as *mut u8, p);
+        assert_eq!(glUnmapBufferARB(gl::ARRAY_BUFFER), GL_TRUE);
+        // The vertex array lives in buffer names[0]; deleting it leaves an array that reads
+        // nothing (its offset is not taken for an address).
+        glVertexPointer(3, gl::FLOAT, 0, 0x10 as *const c_void);
+        glDeleteBuffers(1, names.as_ptr());
+        glDrawArrays(gl::TRIANGLES, 0, 3);
+        glBindBuffer(gl::ELEMENT_ARRAY_BUFFER, 0);
+        glDrawElements(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, [0u8, 1, 2].as_ptr().cast());
+    }
+    assert_eq!(glGetError(), 0);
 }

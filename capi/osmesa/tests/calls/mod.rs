@@ -219,6 +219,15 @@ const ARRAYS: &[u32] =
 const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
 const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
 const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
+const BUFFER_TARGETS: &[u32] =
+    &[gl::ARRAY_BUFFER, gl::ARRAY_BUFFER, gl::ELEMENT_ARRAY_BUFFER, gl::PIXEL_PACK_BUFFER, gl::PIXEL_UNPACK_BUFFER, BAD];
+const BUFFER_USAGES: &[u32] = &[gl::STATIC_DRAW, gl::STREAM_DRAW, gl::DYNAMIC_COPY, gl::STATIC_READ, BAD];
+const BUFFER_ACCESS: &[u32] = &[gl::READ_ONLY, gl::WRITE_ONLY, gl::READ_WRITE, BAD];
+const BUFFER_PARAMS: &[u32] = &[gl::BUFFER_SIZE, gl::BUFFER_USAGE, gl::BUFFER_ACCESS, gl::BUFFER_MAPPED, gl::BUFFER_MAP_POINTER, BAD];
+/// Byte offsets handed in place of pointers while a buffer is bound (some past any store).
+const BUFFER_OFFSETS: &[usize] = &[0, 0, 4, 16, 64, 1000, 5000];
+/// glBufferData sizes: at most [`PIX`], the bytes of the source buffer.
+const BUFFER_SIZES: &[isize] = &[0, 16, 256, 1024, 4096, PIX as isize, -1];
 const FOG_PARAMS: &[(u32, &[i32])] = &[
     (gl::FOG_MODE, &[gl::LINEAR as i32, gl::EXP as i32, gl::EXP2 as i32, 0]),
     (gl::FOG_COORD_SRC, &[gl::FOG_COORD as i32, gl::FRAGMENT_DEPTH as i32, 1]),
@@ -328,6 +337,19 @@ pub enum Call {
     DeleteLists(u32, i32),
     GetError,
     Finish,
+    // Buffer objects (GL 1.5, 2.1 pixel buffers). Names: see `Harness::buffer_name`.
+    GenBuffers(i32),
+    BindBuffer(u32, u32),
+    DeleteBuffers(u32),
+    BufferData(u32, isize, bool, u32),
+    BufferSubData(u32, isize, isize),
+    GetBufferSubData(u32, isize, isize),
+    MapBuffer(u32, u32),
+    UnmapBuffer(u32),
+    GetBufferParameteriv(u32, u32),
+    /// The offset (an index into [`BUFFER_OFFSETS`]) pointer calls and pixel transfers use
+    /// from now on while the matching buffer is bound.
+    SetOffset(u8),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
@@ -488,6 +510,16 @@ impl Call {
             100 => End,
             101 => Clear(s.pick(CLEAR_MASKS)),
             102 => Rectf([s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0]),
+            103 => GenBuffers(s.int(-1, 3)),
+            104 | 105 => BindBuffer(s.pick(BUFFER_TARGETS), s.int(0, 5) as u32),
+            106 => DeleteBuffers(s.int(0, 5) as u32),
+            107 | 108 => BufferData(s.pick(BUFFER_TARGETS), s.pick(BUFFER_SIZES), s.u8() < 64, s.pick(BUFFER_USAGES)),
+            109 => BufferSubData(s.pick(BUFFER_TARGETS), s.int(-1, 300) as isize, s.int(-1, 300) as isize),
+            110 => GetBufferSubData(s.pick(BUFFER_TARGETS), s.int(-1, 300) as isize, s.int(-1, 300) as isize),
+            111 => MapBuffer(s.pick(BUFFER_TARGETS), s.pick(BUFFER_ACCESS)),
+            112 => UnmapBuffer(s.pick(BUFFER_TARGETS)),
+            113 => GetBufferParameteriv(s.pick(BUFFER_TARGETS), s.pick(BUFFER_PARAMS)),
+            114 => SetOffset(s.u8() % BUFFER_OFFSETS.len() as u8),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -538,6 +570,9 @@ pub struct Harness {
     pixels: Vec<u8>,
     read: Vec<u8>,
     textures: Vec<u32>,
+    buffers: Vec<u32>,
+    /// What pointer calls and pixel transfers pass while a buffer is bound (see `SetOffset`).
+    offset: usize,
     out: Outcome,
     /// Skip the inputs of the known glemu bugs listed at [`known_bug`].
     pub avoid_known_bugs: bool,
@@ -575,6 +610,8 @@ impl Harness {
             pixels: (0..PIX).map(|i| (i * 31 % 251) as u8).collect(),
             read: vec![0; PIX],
             textures: Vec::new(),
+            buffers: Vec::new(),
+            offset: 0,
             avoid_known_bugs: false,
             call_lists_left: CALL_LISTS,
             out: Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 },
@@ -596,6 +633,30 @@ impl Harness {
 
     fn arr(&self) -> *const c_void {
         self.arrays.as_ptr().cast()
+    }
+
+    /// The pointer a call with `client` memory passes under the buffer binding `pname`: an
+    /// offset while a buffer is bound (GL then never reads client memory for it), `client`
+    /// otherwise. None when the binding cannot be read (inside glBegin/glEnd): the call is
+    /// skipped rather than risk passing an offset as an address.
+    fn via_buffer<T>(&self, pname: u32, client: *const T) -> Option<*const T> {
+        let mut v: i32 = -1;
+        // SAFETY: room for the one GLint a binding query writes.
+        unsafe { glGetIntegerv(pname, &mut v) };
+        match v {
+            0 => Some(client),
+            v if v > 0 => Some(self.offset as *const T),
+            _ => None,
+        }
+    }
+
+    /// Buffer name `i`: 0, one generated here, or one never generated (bound: created).
+    fn buffer_name(&self, i: u32) -> u32 {
+        match i {
+            0 => 0,
+            1..=3 => self.buffers.get(i as usize - 1).copied().unwrap_or(i),
+            _ => 1000 + i,
+        }
     }
 
     /// Make one call.
@@ -655,13 +716,33 @@ impl Harness {
                 Rectf(v) => glRectf(v[0], v[1], v[2], v[3]),
                 RasterPos3f(x, y, z) => glRasterPos3f(x, y, z),
                 // ≤ 16×16 bits under any unpack setting of the table: < 1 KB.
-                Bitmap(w, h, v) => glBitmap(w, h, v[0], v[1], v[2], v[3], self.pixels.as_ptr()),
+                Bitmap(w, h, v) => {
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, self.pixels.as_ptr()) {
+                        glBitmap(w, h, v[0], v[1], v[2], v[3], p)
+                    }
+                }
                 EnableClientState(a) => glEnableClientState(a),
                 DisableClientState(a) => glDisableClientState(a),
-                VertexPointer(n, t, st) => glVertexPointer(n, t, st, self.arr()),
-                NormalPointer(t, st) => glNormalPointer(t, st, self.arr()),
-                ColorPointer(n, t, st) => glColorPointer(n, t, st, self.arr()),
-                TexCoordPointer(n, t, st) => glTexCoordPointer(n, t, st, self.arr()),
+                VertexPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glVertexPointer(n, t, st, p)
+                    }
+                }
+                NormalPointer(t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glNormalPointer(t, st, p)
+                    }
+                }
+                ColorPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glColorPointer(n, t, st, p)
+                    }
+                }
+                TexCoordPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glTexCoordPointer(n, t, st, p)
+                    }
+                }
                 DrawArrays(m, first, count) => glDrawArrays(m, first, count),
                 DrawElements(m, count, ty) => {
                     let p: *const c_void = match ty {
@@ -669,7 +750,9 @@ impl Harness {
                         gl::UNSIGNED_SHORT => self.idx16.as_ptr().cast(),
                         _ => self.idx32.as_ptr().cast(),
                     };
-                    glDrawElements(m, count, ty, p)
+                    if let Some(p) = self.via_buffer(gl::ELEMENT_ARRAY_BUFFER_BINDING, p) {
+                        glDrawElements(m, count, ty, p)
+                    }
                 }
                 ArrayElement(i) => glArrayElement(i),
                 GenTextures(n) => {
@@ -684,10 +767,14 @@ impl Harness {
                 }
                 TexImage2D { target, level, ifmt, w, h, border, fmt, ty, null: nul } => {
                     let p = if nul { null() } else { self.pixels.as_ptr().cast() };
-                    glTexImage2D(target, level, ifmt, w, h, border, fmt, ty, p)
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, p) {
+                        glTexImage2D(target, level, ifmt, w, h, border, fmt, ty, p)
+                    }
                 }
                 TexSubImage2D { target, level, x, y, w, h, fmt, ty } => {
-                    glTexSubImage2D(target, level, x, y, w, h, fmt, ty, self.pixels.as_ptr().cast())
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, self.pixels.as_ptr().cast()) {
+                        glTexSubImage2D(target, level, x, y, w, h, fmt, ty, p)
+                    }
                 }
                 CopyTexImage2D { target, level, ifmt, x, y, w, h, border } => {
                     glCopyTexImage2D(target, level, ifmt, x, y, w, h, border)
@@ -724,7 +811,9 @@ impl Harness {
                 Accum(op, v) => glAccum(op, v),
                 ReadPixels(x, y, w, h, f, t) => {
                     self.read.fill(0xcc);
-                    glReadPixels(x, y, w, h, f, t, self.read.as_mut_ptr().cast());
+                    if let Some(p) = self.via_buffer(gl::PIXEL_PACK_BUFFER_BINDING, self.read.as_ptr()) {
+                        glReadPixels(x, y, w, h, f, t, p as *mut c_void)
+                    }
                     self.out.reads.extend_from_slice(&self.read[..16 * 1024]);
                 }
                 GenLists(n) => {
@@ -741,6 +830,48 @@ impl Harness {
                 DeleteLists(n, r) => glDeleteLists(n, r),
                 GetError => self.error(),
                 Finish => glFinish(),
+                GenBuffers(n) => {
+                    let mut names = [0u32; 4];
+                    glGenBuffers(n, names.as_mut_ptr());
+                    self.buffers.extend(names.iter().take(n.max(0) as usize));
+                }
+                BindBuffer(t, i) => glBindBuffer(t, self.buffer_name(i)),
+                DeleteBuffers(i) => {
+                    let n = [self.buffer_name(i)];
+                    glDeleteBuffers(1, n.as_ptr())
+                }
+                // `size` ≤ PIX: the source holds that many bytes.
+                BufferData(t, size, nul, usage) => {
+                    let p = if nul { null() } else { self.pixels.as_ptr().cast() };
+                    glBufferData(t, size, p, usage)
+                }
+                BufferSubData(t, off, size) => glBufferSubData(t, off, size, self.pixels.as_ptr().cast()),
+                GetBufferSubData(t, off, size) => {
+                    self.read.fill(0xcc);
+                    glGetBufferSubData(t, off, size, self.read.as_mut_ptr().cast());
+                    self.out.reads.extend_from_slice(&self.read[..512]);
+                }
+                MapBuffer(t, access) => {
+                    let p = glMapBuffer(t, access) as *mut u8;
+                    let mut size: i32 = -1;
+                    glGetBufferParameteriv(t, gl::BUFFER_SIZE, &mut size);
+                    if !p.is_null() && size > 0 {
+                        // The whole store is mapped; write a pattern over it as an
+                        // application would (read-only maps too: GL gives no error).
+                        for i in 0..size as usize {
+                            p.add(i).write((i * 7) as u8);
+                        }
+                    }
+                }
+                UnmapBuffer(t) => {
+                    glUnmapBuffer(t);
+                }
+                GetBufferParameteriv(t, pname) => {
+                    let mut v: i32 = 0x5555;
+                    glGetBufferParameteriv(t, pname, &mut v);
+                    self.out.reads.extend_from_slice(&v.to_le_bytes());
+                }
+                SetOffset(i) => self.offset = BUFFER_OFFSETS[i as usize],
             }
         }
     }
