@@ -123,6 +123,12 @@ fn osm_lit_is_clean_under_memcheck() {
     memcheck("osm_lit");
 }
 
+/// Buffer objects: mapped stores written by the program, pack/unpack buffers.
+#[test]
+fn osm_vbo_is_clean_under_memcheck() {
+    memcheck("osm_vbo");
+}
+
 /// Every example program is covered above.
 #[test]
 fn every_example_is_checked() {
@@ -134,5 +140,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit", "osm_vbo"], "update tests/valgrind.rs");
 }
