@@ -105,11 +105,19 @@ impl Default for Buffer {
 
 /// Buffer object names and objects. A name from glGenBuffers is reserved but becomes a
 /// buffer object only when first bound (§2.9: glIsBuffer is false until then).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct BufferTable {
     objects: HashMap<u32, Buffer>,
     /// Names handed out by glGenBuffers and not yet bound or deleted.
     reserved: BTreeSet<u32>,
+    /// One past the highest name handed out or bound (0: u32::MAX was reached).
+    next: u32,
+}
+
+impl Default for BufferTable {
+    fn default() -> Self {
+        BufferTable { objects: HashMap::new(), reserved: BTreeSet::new(), next: 1 }
+    }
 }
 
 impl BufferTable {
@@ -126,15 +134,21 @@ impl BufferTable {
         name == 0 || self.objects.contains_key(&name) || self.reserved.contains(&name)
     }
 
-    /// `out.len()` unused names, in increasing order, reserved (glGenBuffers).
+    /// `out.len()` unused names, reserved (glGenBuffers): the names after the highest one in
+    /// use, as Mesa gives them (constant time per name); only once u32::MAX has been reached
+    /// are the gaps searched from 1.
     pub fn gen(&mut self, out: &mut [u32]) {
-        let mut next = 1u32;
         for o in out.iter_mut() {
-            while self.in_use(next) {
-                next = next.wrapping_add(1);
+            let mut name = self.next;
+            if name == 0 || self.in_use(name) {
+                name = 1;
+                while self.in_use(name) {
+                    name = name.wrapping_add(1);
+                }
             }
-            self.reserved.insert(next);
-            *o = next;
+            self.reserved.insert(name);
+            self.next = self.next.max(name.wrapping_add(1));
+            *o = name;
         }
     }
 
@@ -143,6 +157,9 @@ impl BufferTable {
         if name != 0 && !self.objects.contains_key(&name) {
             self.reserved.remove(&name);
             self.objects.insert(name, Buffer::default());
+            if self.next != 0 && name >= self.next {
+                self.next = name.wrapping_add(1);
+            }
         }
     }
 
@@ -178,6 +195,11 @@ mod tests {
         assert!(t.delete(2));
         assert!(!t.delete(1));
         t.gen(&mut m);
-        assert_eq!(m, [1]);
+        assert_eq!(m, [5], "after the highest name used, not in the gaps");
+        t.create(u32::MAX);
+        t.gen(&mut m);
+        assert_eq!(m, [1], "past u32::MAX the gaps are searched");
+        t.gen(&mut m);
+        assert_eq!(m, [2]);
     }
 }

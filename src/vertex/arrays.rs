@@ -4,6 +4,11 @@
 //! before a draw the C layer asks [`ArrayState::extent`] how many bytes each enabled array
 //! needs for the indices drawn and hands the core [`ArraySlices`]. Reads outside a slice
 //! (a short array) fall back to the current attribute instead of reading past it.
+//!
+//! An array given while ARRAY_BUFFER was bound (§2.9.1) keeps that buffer's name and its
+//! pointer is an offset: it is never among the extents, and the core supplies its slice —
+//! the buffer's bytes from the offset on ([`ArrayState::with_buffers`]) — so a bad offset is
+//! a short (or empty) slice, never a wild address.
 
 use crate::gl_enums as gl;
 use crate::state::MAX_TEXTURE_UNITS;

@@ -49,7 +49,7 @@ fn names_and_is_buffer() {
     assert!(c.is_buffer(7), "binding an unused name creates the object");
     let mut m = [0u32; 2];
     c.gen_buffers(2, &mut m);
-    assert_eq!(m, [4, 5], "reserved and bound names are not returned again");
+    assert_eq!(m, [8, 9], "names after the highest in use (reserved or bound), as Mesa gives them");
     c.delete_buffers(3, &[2, 0, 99]);
     assert_eq!(err(&mut c), gl::NO_ERROR, "0 and unknown names are ignored");
     assert!(!c.is_buffer(2));
