@@ -7,7 +7,7 @@
 //! it is compiled (glTexImage, glBitmap, array draws) read it when they are compiled.
 //!
 //! A buffer's bytes are used by commands that also need the context mutably (drawing,
-//! unpacking an image). [`Context::lend_buffers`] moves the table out for such a command
+//! unpacking an image). `Context::lend_buffers` moves the table out for such a command
 //! and back after it (also when it panics); those commands never touch buffer objects.
 
 use crate::context::Context;
