@@ -249,11 +249,14 @@ impl Context {
         self.client.arrays.element_buffer != 0
     }
 
-    /// The first `count` indices of type `it` (fewer when the data is short).
+    /// The first `count` indices of type `it` (fewer when the data is short; none from a
+    /// mapped element buffer, whose store the application may be writing).
     fn decode_indices(&self, it: IndexType, indices: Indices, count: usize) -> Vec<u32> {
+        let buffer = self.client.arrays.element_buffer;
         match indices {
             Indices::Client(b) => it.decode(b, count),
-            Indices::Buffer(off) => it.decode(self.buffers.tail(self.client.arrays.element_buffer, off), count),
+            Indices::Buffer(_) if self.buffer_mapped(buffer) => Vec::new(),
+            Indices::Buffer(off) => it.decode(self.buffers.tail(buffer, off), count),
         }
     }
 

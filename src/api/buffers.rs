@@ -310,6 +310,8 @@ impl Context {
         }
         let size = b.data.len();
         match len {
+            // A transfer of nothing accesses nothing, wherever it points.
+            Some(0) => Ok(offset.min(size)..offset.min(size)),
             Some(n) => match offset.checked_add(n) {
                 Some(end) if end <= size => Ok(offset..end),
                 _ => Err(GlError::InvalidOperation),

@@ -443,6 +443,7 @@ fn mapped_sources_and_out_of_range_reads() {
     c.map_buffer(gl::ELEMENT_ARRAY_BUFFER, gl::READ_ONLY).unwrap();
     c.draw_elements(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, Indices::Buffer(0), &none);
     assert_eq!(err(&mut c), gl::INVALID_OPERATION, "indices from a mapped buffer");
+    assert_eq!(c.max_index(gl::UNSIGNED_BYTE, Indices::Buffer(0), 3), None, "a mapped store is not read");
     c.unmap_buffer(gl::ELEMENT_ARRAY_BUFFER);
     assert_eq!(pixels(&mut c), before, "the refused draws drew nothing");
     // Past the end: vertices beyond the store are skipped, never read (no crash).
@@ -512,6 +513,10 @@ fn read_pixels_into_a_pack_buffer() {
     assert!(c.with_pack_buffer(2, flen, gl::FLOAT, |_, _| panic!("misaligned")));
     assert_eq!(err(&mut c), gl::INVALID_OPERATION);
     assert!(c.with_pack_buffer(4, flen, gl::FLOAT, |c, out| c.read_pixels(0, 0, 1, 1, gl::RED, gl::FLOAT, out)));
+    assert_eq!(err(&mut c), gl::NO_ERROR);
+    // An empty rectangle accesses nothing: no range error wherever it points.
+    let zero = c.pixel_pack_size(0, 0, gl::RGBA, gl::UNSIGNED_BYTE);
+    assert!(c.with_pack_buffer(1000, zero, gl::UNSIGNED_BYTE, |c, out| c.read_pixels(0, 0, 0, 0, gl::RGBA, gl::UNSIGNED_BYTE, out)));
     assert_eq!(err(&mut c), gl::NO_ERROR);
     // Bad arguments are the command's own errors.
     assert!(c.with_pack_buffer(0, None, gl::BITMAP + 7, |c, out| c.read_pixels(0, 0, 4, 4, gl::RGBA, gl::BITMAP + 7, out)));
