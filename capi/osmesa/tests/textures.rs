@@ -91,3 +91,40 @@ fn null_and_absurd_arguments() {
         assert_eq!(glGetError(), 0);
     }
 }
+
+/// 1D images through pixel buffers (GL 2.1 §4.3.5) at the C ABI: glTexImage1D and
+/// glTexSubImage1D read an unpack buffer at their offsets, glGetTexImage writes a pack
+/// buffer at its offset; NULL is offset 0 while a buffer is bound.
+#[test]
+fn one_dimensional_images_through_pixel_buffers() {
+    let _s = Session::rgba(4, 4, 0);
+    let mut b = [0u32; 2];
+    let src: Vec<u8> = (0..32).map(|i| (i * 9) as u8).collect();
+    glPixelStorei(gl::UNPACK_ALIGNMENT, 1);
+    // SAFETY: room for two names; `src` holds the 32 bytes glBufferData reads; every image
+    // pointer below is an offset into a bound buffer, never read as an address.
+    unsafe {
+        glGenBuffers(2, b.as_mut_ptr());
+        glBindBuffer(gl::PIXEL_UNPACK_BUFFER, b[0]);
+        glBufferData(gl::PIXEL_UNPACK_BUFFER, 32, src.as_ptr().cast(), gl::STATIC_DRAW);
+        glTexImage1D(gl::TEXTURE_1D, 0, gl::RGBA as i32, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, 8 as *const _);
+        glTexSubImage1D(gl::TEXTURE_1D, 0, 1, 1, gl::RGB, gl::UNSIGNED_BYTE, null());
+        assert_eq!(glGetError(), 0);
+        glTexImage1D(gl::TEXTURE_1D, 0, gl::RGBA as i32, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, 8 as *const _);
+        assert_eq!(glGetError(), gl::INVALID_OPERATION, "24 bytes from offset 8 of 32");
+        glBindBuffer(gl::PIXEL_UNPACK_BUFFER, 0);
+        glBindBuffer(gl::PIXEL_PACK_BUFFER, b[1]);
+        glBufferData(gl::PIXEL_PACK_BUFFER, 20, null(), gl::STREAM_READ);
+        glGetTexImage(gl::TEXTURE_1D, 0, gl::RGBA, gl::UNSIGNED_BYTE, 4 as *mut _);
+        assert_eq!(glGetError(), 0);
+        let mut out = [0u8; 20];
+        glGetBufferSubData(gl::PIXEL_PACK_BUFFER, 0, 20, out.as_mut_ptr().cast());
+        let mut want = vec![0u8; 4];
+        want.extend_from_slice(&src[8..12]);
+        want.extend_from_slice(&[src[0], src[1], src[2], 255]); // RGB data: alpha 1
+        want.extend_from_slice(&src[16..24]);
+        assert_eq!(&out[..], &want[..]);
+        glGetTexImage(gl::TEXTURE_1D, 0, gl::RGBA, gl::UNSIGNED_BYTE, 5 as *mut _);
+        assert_eq!(glGetError(), gl::INVALID_OPERATION, "16 bytes from offset 5 of 20");
+    }
+}
