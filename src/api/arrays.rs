@@ -160,18 +160,12 @@ impl Context {
         Ok(())
     }
 
-    /// Fetch the vertices at `indices` from the client slices `s` and the arrays that live
-    /// in buffer objects; each with whether it has a position (`ArrayState::fetch`).
-    fn fetch_vertices(&mut self, indices: impl Iterator<Item = usize>, s: &ArraySlices) -> Vec<(VertexIn, bool)> {
+    /// Run `f` with the client slices `s` completed by the arrays that live in buffer
+    /// objects (`ArrayState::with_buffers`).
+    fn with_array_slices<R>(&mut self, s: &ArraySlices, f: impl FnOnce(&mut Context, &ArraySlices) -> R) -> R {
         self.lend_buffers(|c, table| {
-            let s = c.client.arrays.with_buffers(*s, table);
-            indices
-                .map(|i| {
-                    let mut v = c.current_vertex([0.0, 0.0, 0.0, 1.0]);
-                    let ok = c.client.arrays.fetch(&s, i, &mut v);
-                    (v, ok)
-                })
-                .collect()
+            let all = c.client.arrays.with_buffers(*s, table);
+            f(c, &all)
         })
     }
 
@@ -181,7 +175,16 @@ impl Context {
         if let Err(e) = self.check_array_sources() {
             return self.record(e);
         }
-        let verts: Vec<VertexIn> = self.fetch_vertices(indices, s).into_iter().filter_map(|(v, ok)| ok.then_some(v)).collect();
+        let verts = self.with_array_slices(s, |c, s| {
+            let mut verts = Vec::new();
+            for i in indices {
+                let mut v = c.current_vertex([0.0, 0.0, 0.0, 1.0]);
+                if c.client.arrays.fetch(s, i, &mut v) {
+                    verts.push(v);
+                }
+            }
+            verts
+        });
         self.apply_array_side_effects(&verts);
         if self.lists.compiling() {
             self.submit(Cmd::Begin(gl_mode));
@@ -291,7 +294,11 @@ impl Context {
         if let Err(e) = self.check_array_sources() {
             return self.record(e);
         }
-        let Some((v, has_vertex)) = self.fetch_vertices(std::iter::once(i as usize), s).pop() else { return };
+        let (v, has_vertex) = self.with_array_slices(s, |c, s| {
+            let mut v = c.current_vertex([0.0, 0.0, 0.0, 1.0]);
+            let ok = c.client.arrays.fetch(s, i as usize, &mut v);
+            (v, ok)
+        });
         let a = &self.client.arrays;
         let mut cmds = Vec::new();
         if a.normal.enabled {
