@@ -100,133 +100,8 @@ impl<'a> Src<'a> {
     }
 }
 
-const BAD: u32 = 0xdead;
-
-const CAPS: &[u32] = &[
-    gl::ALPHA_TEST, gl::AUTO_NORMAL, gl::BLEND, gl::CLIP_PLANE0, gl::CLIP_PLANE0 + 5, gl::COLOR_MATERIAL,
-    gl::CULL_FACE, gl::DEPTH_TEST, gl::DITHER, gl::FOG, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7,
-    gl::LIGHTING, gl::LINE_SMOOTH, gl::LINE_STIPPLE, gl::COLOR_LOGIC_OP, gl::NORMALIZE, gl::POINT_SMOOTH,
-    gl::POLYGON_OFFSET_FILL, gl::POLYGON_OFFSET_LINE, gl::POLYGON_SMOOTH, gl::POLYGON_STIPPLE,
-    gl::SCISSOR_TEST, gl::STENCIL_TEST, gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP,
-    gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q, gl::RESCALE_NORMAL,
-    gl::COLOR_SUM, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
-];
-const FUNCS: &[u32] = &[
-    gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS, 0, BAD,
-];
-const BLEND_FACTORS: &[u32] = &[
-    gl::ZERO, gl::ONE, gl::SRC_COLOR, gl::ONE_MINUS_SRC_COLOR, gl::DST_COLOR, gl::ONE_MINUS_DST_COLOR,
-    gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA, gl::DST_ALPHA, gl::ONE_MINUS_DST_ALPHA, gl::SRC_ALPHA_SATURATE,
-    gl::CONSTANT_COLOR, gl::ONE_MINUS_CONSTANT_ALPHA, BAD,
-];
-const BLEND_EQS: &[u32] = &[gl::FUNC_ADD, gl::FUNC_SUBTRACT, gl::FUNC_REVERSE_SUBTRACT, gl::MIN, gl::MAX, BAD];
-const STENCIL_OPS: &[u32] =
-    &[gl::KEEP, gl::ZERO, gl::REPLACE, gl::INCR, gl::DECR, gl::INVERT, gl::INCR_WRAP, gl::DECR_WRAP, BAD];
-const TEX_TARGETS: &[u32] =
-    &[gl::TEXTURE_2D, gl::TEXTURE_2D, gl::TEXTURE_1D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP, gl::PROXY_TEXTURE_2D, BAD];
-const TEX_PARAMS: &[(u32, &[i32])] = &[
-    (gl::TEXTURE_MIN_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::NEAREST_MIPMAP_NEAREST as i32, gl::LINEAR_MIPMAP_LINEAR as i32, gl::LINEAR_MIPMAP_NEAREST as i32, 7]),
-    (gl::TEXTURE_MAG_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::LINEAR_MIPMAP_LINEAR as i32]),
-    (gl::TEXTURE_WRAP_S, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32, 3]),
-    (gl::TEXTURE_WRAP_T, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32]),
-    (gl::TEXTURE_WRAP_R, &[gl::REPEAT as i32, gl::CLAMP as i32]),
-    (gl::TEXTURE_BASE_LEVEL, &[0, 1, 3, -1, 1000]),
-    (gl::TEXTURE_MAX_LEVEL, &[0, 1, 2, 1000, -2]),
-    (gl::TEXTURE_MIN_LOD, &[-1000, 0, 2]),
-    (gl::TEXTURE_MAX_LOD, &[1000, 0, -3]),
-    (gl::GENERATE_MIPMAP, &[0, 1, 2]),
-    (gl::TEXTURE_PRIORITY, &[0, 1]),
-    (gl::DEPTH_TEXTURE_MODE, &[gl::LUMINANCE as i32, gl::ALPHA as i32, gl::INTENSITY as i32, 0]),
-    (gl::TEXTURE_COMPARE_MODE, &[0, gl::COMPARE_R_TO_TEXTURE as i32]),
-    (BAD, &[0, 1]),
-];
-const TEXENV_PARAMS: &[(u32, &[i32])] = &[
-    (gl::TEXTURE_ENV_MODE, &[gl::MODULATE as i32, gl::DECAL as i32, gl::BLEND as i32, gl::REPLACE as i32, gl::ADD as i32, gl::COMBINE as i32, 5]),
-    (gl::COMBINE_RGB, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::ADD as i32, gl::ADD_SIGNED as i32, gl::INTERPOLATE as i32, gl::SUBTRACT as i32, gl::DOT3_RGB as i32, gl::DOT3_RGBA as i32, 9]),
-    (gl::COMBINE_ALPHA, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::INTERPOLATE as i32, gl::DOT3_RGB as i32]),
-    (gl::SOURCE0_RGB, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PRIMARY_COLOR as i32, gl::PREVIOUS as i32, gl::TEXTURE0 as i32 + 1, 1]),
-    (gl::SOURCE1_ALPHA, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PREVIOUS as i32]),
-    (gl::OPERAND0_RGB, &[gl::SRC_COLOR as i32, gl::ONE_MINUS_SRC_COLOR as i32, gl::SRC_ALPHA as i32, 0]),
-    (gl::OPERAND2_ALPHA, &[gl::SRC_ALPHA as i32, gl::ONE_MINUS_SRC_ALPHA as i32, gl::SRC_COLOR as i32]),
-    (gl::RGB_SCALE, &[1, 2, 4, 3]),
-    (gl::ALPHA_SCALE, &[1, 2, 4, 0]),
-    (BAD, &[0]),
-];
-const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, BAD];
-const TEXGEN_COORDS: &[u32] = &[gl::S, gl::T, gl::R, gl::Q, BAD];
-const TEXGEN_MODES: &[i32] = &[
-    gl::OBJECT_LINEAR as i32, gl::EYE_LINEAR as i32, gl::SPHERE_MAP as i32, gl::NORMAL_MAP as i32,
-    gl::REFLECTION_MAP as i32, 0,
-];
-const LIGHTS: &[u32] = &[gl::LIGHT0, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7, gl::LIGHT0 + 8, BAD];
-const LIGHT_PARAMS: &[u32] = &[
-    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::POSITION, gl::SPOT_DIRECTION, gl::SPOT_EXPONENT,
-    gl::SPOT_CUTOFF, gl::CONSTANT_ATTENUATION, gl::LINEAR_ATTENUATION, gl::QUADRATIC_ATTENUATION, BAD,
-];
-const FACES: &[u32] = &[gl::FRONT, gl::BACK, gl::FRONT_AND_BACK, gl::LEFT, BAD];
-const MATERIAL_PARAMS: &[u32] = &[
-    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION, gl::SHININESS, gl::AMBIENT_AND_DIFFUSE,
-    gl::COLOR_INDEXES, BAD,
-];
-const LIGHT_MODEL: &[u32] = &[
-    gl::LIGHT_MODEL_AMBIENT, gl::LIGHT_MODEL_LOCAL_VIEWER, gl::LIGHT_MODEL_TWO_SIDE,
-    gl::LIGHT_MODEL_COLOR_CONTROL, BAD,
-];
-const PRIMS: &[u32] = &[
-    gl::POINTS, gl::LINES, gl::LINE_LOOP, gl::LINE_STRIP, gl::TRIANGLES, gl::TRIANGLE_STRIP,
-    gl::TRIANGLE_FAN, gl::QUADS, gl::QUAD_STRIP, gl::POLYGON, gl::TRIANGLES, gl::TRIANGLES, 10, BAD,
-];
-const MATRIX_MODES: &[u32] = &[gl::MODELVIEW, gl::PROJECTION, gl::TEXTURE, gl::COLOR, BAD];
-const ATTRIB_MASKS: &[u32] = &[
-    gl::ALL_ATTRIB_BITS, gl::ENABLE_BIT, gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::LIGHTING_BIT,
-    gl::TEXTURE_BIT, gl::TRANSFORM_BIT, gl::VIEWPORT_BIT, gl::CURRENT_BIT, gl::POLYGON_BIT, gl::PIXEL_MODE_BIT,
-    gl::STENCIL_BUFFER_BIT | gl::FOG_BIT, 0,
-];
-const ACCUM_OPS: &[u32] = &[gl::ACCUM, gl::LOAD, gl::RETURN, gl::MULT, gl::ADD, BAD];
-const CLEAR_MASKS: &[u32] = &[
-    gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::STENCIL_BUFFER_BIT, gl::ACCUM_BUFFER_BIT,
-    gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT, 0, 0x8,
-];
-const INTERNAL_FORMATS: &[i32] = &[
-    1, 2, 3, 4, gl::RGB as i32, gl::RGBA as i32, gl::ALPHA as i32, gl::LUMINANCE as i32,
-    gl::LUMINANCE_ALPHA as i32, gl::INTENSITY as i32, gl::RGB8 as i32, gl::RGBA8 as i32, gl::RGB5 as i32,
-    gl::RGBA4 as i32, gl::DEPTH_COMPONENT as i32, gl::ALPHA8 as i32, 0, 5, BAD as i32,
-];
-const FORMATS: &[u32] = &[
-    gl::RGBA, gl::RGB, gl::ALPHA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::BGRA, gl::BGR, gl::RED, gl::GREEN,
-    gl::BLUE, gl::COLOR_INDEX, gl::DEPTH_COMPONENT, gl::STENCIL_INDEX, 0, BAD,
-];
-const TYPES: &[u32] = &[
-    gl::UNSIGNED_BYTE, gl::UNSIGNED_BYTE, gl::BYTE, gl::UNSIGNED_SHORT, gl::SHORT, gl::INT, gl::UNSIGNED_INT,
-    gl::FLOAT, gl::UNSIGNED_SHORT_5_6_5, gl::UNSIGNED_SHORT_4_4_4_4, gl::UNSIGNED_SHORT_1_5_5_5_REV,
-    gl::UNSIGNED_INT_8_8_8_8, gl::UNSIGNED_INT_8_8_8_8_REV, gl::UNSIGNED_BYTE_3_3_2, gl::BITMAP, 0, BAD,
-];
-const STORE_PARAMS: &[(u32, &[i32])] = &[
-    (gl::UNPACK_ALIGNMENT, &[1, 2, 4, 8, 3, 0]),
-    (gl::PACK_ALIGNMENT, &[1, 2, 4, 8, 16]),
-    (gl::UNPACK_ROW_LENGTH, &[0, 5, 20, 32, -1]),
-    (gl::PACK_ROW_LENGTH, &[0, 7, 32, -4]),
-    (gl::UNPACK_SKIP_ROWS, &[0, 1, 4]),
-    (gl::UNPACK_SKIP_PIXELS, &[0, 3, 4]),
-    (gl::PACK_SKIP_ROWS, &[0, 2, 4]),
-    (gl::PACK_SKIP_PIXELS, &[0, 1, 4]),
-    (gl::UNPACK_SWAP_BYTES, &[0, 1]),
-    (gl::PACK_LSB_FIRST, &[0, 1]),
-    (BAD, &[0]),
-];
-const ARRAYS: &[u32] =
-    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, BAD];
-const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
-const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
-const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
-const FOG_PARAMS: &[(u32, &[i32])] = &[
-    (gl::FOG_MODE, &[gl::LINEAR as i32, gl::EXP as i32, gl::EXP2 as i32, 0]),
-    (gl::FOG_COORD_SRC, &[gl::FOG_COORD as i32, gl::FRAGMENT_DEPTH as i32, 1]),
-    (gl::FOG_START, &[0, -5, 1]),
-    (gl::FOG_END, &[0, 1, 100]),
-    (gl::FOG_DENSITY, &[-1, 0, 2]),
-    (BAD, &[0]),
-];
+mod tables;
+use tables::*;
 
 /// One GL call of the table, arguments decoded (variants are named after the GL functions,
 /// hence `Call::CallList`).
@@ -331,10 +206,20 @@ pub enum Call {
     /// OSMesaMakeCurrent on the same buffer with another component type (GL_UNSIGNED_BYTE,
     /// GL_UNSIGNED_SHORT, GL_FLOAT): the rest of the run draws into that colour format.
     MakeCurrent(u32),
+    // Buffer objects (GL 1.5, 2.1 pixel buffers). Names: see `Harness::buffer_name`.
+    GenBuffers(i32),
+    BindBuffer(u32, u32),
+    DeleteBuffers(u32),
+    BufferData(u32, isize, bool, u32),
+    BufferSubData(u32, isize, isize),
+    GetBufferSubData(u32, isize, isize),
+    MapBuffer(u32, u32),
+    UnmapBuffer(u32),
+    GetBufferParameteriv(u32, u32),
+    /// The offset (an index into [`BUFFER_OFFSETS`]) pointer calls and pixel transfers use
+    /// from now on while the matching buffer is bound.
+    SetOffset(u8),
 }
-
-/// The client buffer's component types a run may switch to.
-const BUFFER_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT];
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
 pub const OPS: u8 = 104;
@@ -494,6 +379,16 @@ impl Call {
             100 => End,
             101 => Clear(s.pick(CLEAR_MASKS)),
             102 => Rectf([s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0]),
+            103 => GenBuffers(s.int(-1, 3)),
+            104 | 105 => BindBuffer(s.pick(BUFFER_TARGETS), s.int(0, 5) as u32),
+            106 => DeleteBuffers(s.int(0, 5) as u32),
+            107 | 108 => BufferData(s.pick(BUFFER_TARGETS), s.pick(BUFFER_SIZES), s.u8() < 64, s.pick(BUFFER_USAGES)),
+            109 => BufferSubData(s.pick(BUFFER_TARGETS), s.int(-1, 300) as isize, s.int(-1, 300) as isize),
+            110 => GetBufferSubData(s.pick(BUFFER_TARGETS), s.int(-1, 300) as isize, s.int(-1, 300) as isize),
+            111 => MapBuffer(s.pick(BUFFER_TARGETS), s.pick(BUFFER_ACCESS)),
+            112 => UnmapBuffer(s.pick(BUFFER_TARGETS)),
+            113 => GetBufferParameteriv(s.pick(BUFFER_TARGETS), s.pick(BUFFER_PARAMS)),
+            114 => SetOffset(s.u8() % BUFFER_OFFSETS.len() as u8),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -544,6 +439,9 @@ pub struct Harness {
     pixels: Vec<u8>,
     read: Vec<u8>,
     textures: Vec<u32>,
+    buffers: Vec<u32>,
+    /// What pointer calls and pixel transfers pass while a buffer is bound (see `SetOffset`).
+    offset: usize,
     out: Outcome,
     /// Skip the inputs of the known glemu bugs listed at [`known_bug`].
     pub avoid_known_bugs: bool,
@@ -582,6 +480,8 @@ impl Harness {
             pixels: (0..PIX).map(|i| (i * 31 % 251) as u8).collect(),
             read: vec![0; PIX],
             textures: Vec::new(),
+            buffers: Vec::new(),
+            offset: 0,
             avoid_known_bugs: false,
             call_lists_left: CALL_LISTS,
             out: Outcome { color: Vec::new(), reads: Vec::new(), errors: Vec::new(), bad_error: None, after: 0 },
@@ -603,6 +503,30 @@ impl Harness {
 
     fn arr(&self) -> *const c_void {
         self.arrays.as_ptr().cast()
+    }
+
+    /// The pointer a call with `client` memory passes under the buffer binding `pname`: an
+    /// offset while a buffer is bound (GL then never reads client memory for it), `client`
+    /// otherwise. None when the binding cannot be read (inside glBegin/glEnd): the call is
+    /// skipped rather than risk passing an offset as an address.
+    fn via_buffer<T>(&self, pname: u32, client: *const T) -> Option<*const T> {
+        let mut v: i32 = -1;
+        // SAFETY: room for the one GLint a binding query writes.
+        unsafe { glGetIntegerv(pname, &mut v) };
+        match v {
+            0 => Some(client),
+            v if v > 0 => Some(self.offset as *const T),
+            _ => None,
+        }
+    }
+
+    /// Buffer name `i`: 0, one generated here, or one never generated (bound: created).
+    fn buffer_name(&self, i: u32) -> u32 {
+        match i {
+            0 => 0,
+            1..=3 => self.buffers.get(i as usize - 1).copied().unwrap_or(i),
+            _ => 1000 + i,
+        }
     }
 
     /// Make one call.
@@ -662,13 +586,33 @@ impl Harness {
                 Rectf(v) => glRectf(v[0], v[1], v[2], v[3]),
                 RasterPos3f(x, y, z) => glRasterPos3f(x, y, z),
                 // ≤ 16×16 bits under any unpack setting of the table: < 1 KB.
-                Bitmap(w, h, v) => glBitmap(w, h, v[0], v[1], v[2], v[3], self.pixels.as_ptr()),
+                Bitmap(w, h, v) => {
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, self.pixels.as_ptr()) {
+                        glBitmap(w, h, v[0], v[1], v[2], v[3], p)
+                    }
+                }
                 EnableClientState(a) => glEnableClientState(a),
                 DisableClientState(a) => glDisableClientState(a),
-                VertexPointer(n, t, st) => glVertexPointer(n, t, st, self.arr()),
-                NormalPointer(t, st) => glNormalPointer(t, st, self.arr()),
-                ColorPointer(n, t, st) => glColorPointer(n, t, st, self.arr()),
-                TexCoordPointer(n, t, st) => glTexCoordPointer(n, t, st, self.arr()),
+                VertexPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glVertexPointer(n, t, st, p)
+                    }
+                }
+                NormalPointer(t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glNormalPointer(t, st, p)
+                    }
+                }
+                ColorPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glColorPointer(n, t, st, p)
+                    }
+                }
+                TexCoordPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glTexCoordPointer(n, t, st, p)
+                    }
+                }
                 DrawArrays(m, first, count) => glDrawArrays(m, first, count),
                 DrawElements(m, count, ty) => {
                     let p: *const c_void = match ty {
@@ -676,7 +620,9 @@ impl Harness {
                         gl::UNSIGNED_SHORT => self.idx16.as_ptr().cast(),
                         _ => self.idx32.as_ptr().cast(),
                     };
-                    glDrawElements(m, count, ty, p)
+                    if let Some(p) = self.via_buffer(gl::ELEMENT_ARRAY_BUFFER_BINDING, p) {
+                        glDrawElements(m, count, ty, p)
+                    }
                 }
                 ArrayElement(i) => glArrayElement(i),
                 GenTextures(n) => {
@@ -691,10 +637,14 @@ impl Harness {
                 }
                 TexImage2D { target, level, ifmt, w, h, border, fmt, ty, null: nul } => {
                     let p = if nul { null() } else { self.pixels.as_ptr().cast() };
-                    glTexImage2D(target, level, ifmt, w, h, border, fmt, ty, p)
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, p) {
+                        glTexImage2D(target, level, ifmt, w, h, border, fmt, ty, p)
+                    }
                 }
                 TexSubImage2D { target, level, x, y, w, h, fmt, ty } => {
-                    glTexSubImage2D(target, level, x, y, w, h, fmt, ty, self.pixels.as_ptr().cast())
+                    if let Some(p) = self.via_buffer(gl::PIXEL_UNPACK_BUFFER_BINDING, self.pixels.as_ptr().cast()) {
+                        glTexSubImage2D(target, level, x, y, w, h, fmt, ty, p)
+                    }
                 }
                 CopyTexImage2D { target, level, ifmt, x, y, w, h, border } => {
                     glCopyTexImage2D(target, level, ifmt, x, y, w, h, border)
@@ -731,7 +681,9 @@ impl Harness {
                 Accum(op, v) => glAccum(op, v),
                 ReadPixels(x, y, w, h, f, t) => {
                     self.read.fill(0xcc);
-                    glReadPixels(x, y, w, h, f, t, self.read.as_mut_ptr().cast());
+                    if let Some(p) = self.via_buffer(gl::PIXEL_PACK_BUFFER_BINDING, self.read.as_ptr()) {
+                        glReadPixels(x, y, w, h, f, t, p as *mut c_void)
+                    }
                     self.out.reads.extend_from_slice(&self.read[..16 * 1024]);
                 }
                 GenLists(n) => {
@@ -752,6 +704,48 @@ impl Harness {
                     let ok = OSMesaMakeCurrent(self.ctx, self.color.as_mut_ptr().cast(), ty, W, H);
                     assert_eq!(ok, 1, "OSMesaMakeCurrent({ty:#x})");
                 }
+                GenBuffers(n) => {
+                    let mut names = [0u32; 4];
+                    glGenBuffers(n, names.as_mut_ptr());
+                    self.buffers.extend(names.iter().take(n.max(0) as usize));
+                }
+                BindBuffer(t, i) => glBindBuffer(t, self.buffer_name(i)),
+                DeleteBuffers(i) => {
+                    let n = [self.buffer_name(i)];
+                    glDeleteBuffers(1, n.as_ptr())
+                }
+                // `size` ≤ PIX: the source holds that many bytes.
+                BufferData(t, size, nul, usage) => {
+                    let p = if nul { null() } else { self.pixels.as_ptr().cast() };
+                    glBufferData(t, size, p, usage)
+                }
+                BufferSubData(t, off, size) => glBufferSubData(t, off, size, self.pixels.as_ptr().cast()),
+                GetBufferSubData(t, off, size) => {
+                    self.read.fill(0xcc);
+                    glGetBufferSubData(t, off, size, self.read.as_mut_ptr().cast());
+                    self.out.reads.extend_from_slice(&self.read[..512]);
+                }
+                MapBuffer(t, access) => {
+                    let p = glMapBuffer(t, access) as *mut u8;
+                    let mut size: i32 = -1;
+                    glGetBufferParameteriv(t, gl::BUFFER_SIZE, &mut size);
+                    if !p.is_null() && size > 0 {
+                        // The whole store is mapped; write a pattern over it as an
+                        // application would (read-only maps too: GL gives no error).
+                        for i in 0..size as usize {
+                            p.add(i).write((i * 7) as u8);
+                        }
+                    }
+                }
+                UnmapBuffer(t) => {
+                    glUnmapBuffer(t);
+                }
+                GetBufferParameteriv(t, pname) => {
+                    let mut v: i32 = 0x5555;
+                    glGetBufferParameteriv(t, pname, &mut v);
+                    self.out.reads.extend_from_slice(&v.to_le_bytes());
+                }
+                SetOffset(i) => self.offset = BUFFER_OFFSETS[i as usize],
             }
         }
     }
