@@ -28,6 +28,8 @@ fn sphere() -> Vec<VertexIn> {
                 color: [0.5 + 0.5 * n[0], 0.5 + 0.5 * n[1], 0.5 + 0.5 * n[2], 1.0],
                 tex: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
                 edge: true,
+                secondary: [0.0; 3],
+                fog: 0.0,
             });
         }
     }

@@ -44,6 +44,10 @@ pub enum Cmd {
     /// glMultiTexCoord(target, …); glTexCoord is unit TEXTURE0.
     TexCoord(u32, [f32; 4]),
     EdgeFlag(bool),
+    /// glSecondaryColor3 (r, g, b), integers already normalised (Table 2.9).
+    SecondaryColor([f32; 3]),
+    /// glFogCoord.
+    FogCoord(f32),
     Material(u32, u32, P4),
     CallList(u32),
     /// glCallLists: list names before adding the list base, which applies at execution.
@@ -138,6 +142,8 @@ impl Cmd {
                 | Cmd::Color(_)
                 | Cmd::TexCoord(..)
                 | Cmd::EdgeFlag(_)
+                | Cmd::SecondaryColor(_)
+                | Cmd::FogCoord(_)
                 | Cmd::Material(..)
                 | Cmd::CallList(_)
                 | Cmd::CallLists(_)
@@ -158,6 +164,8 @@ impl Cmd {
                 | Cmd::Color(_)
                 | Cmd::TexCoord(..)
                 | Cmd::EdgeFlag(_)
+                | Cmd::SecondaryColor(_)
+                | Cmd::FogCoord(_)
                 | Cmd::Material(..)
                 | Cmd::CallList(_)
                 | Cmd::CallLists(_)
@@ -277,6 +285,14 @@ impl Context {
             Cmd::TexCoord(unit, t) => self.tex_coord(unit, t),
             Cmd::EdgeFlag(e) => {
                 self.st.current.edge_flag = e;
+                Ok(())
+            }
+            Cmd::SecondaryColor([r, g, b]) => {
+                self.st.current.secondary = [r, g, b, 1.0];
+                Ok(())
+            }
+            Cmd::FogCoord(f) => {
+                self.st.current.fog_coord = f;
                 Ok(())
             }
             Cmd::Material(face, pname, p) => self.material(face, pname, p),

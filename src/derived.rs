@@ -54,7 +54,10 @@ impl Context {
         let (tex, tex_mask) = crate::texture::units::resolve(st, &self.textures);
         d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, tex_mask));
         let separate = st.enables.lighting && st.lighting.model.color_control == ColorControl::SeparateSpecular;
-        let inputs = FragmentInputs { color_sum: separate, tex };
+        // §3.9: with lighting the sum always applies (its secondary colour is zero unless
+        // SEPARATE_SPECULAR_COLOR); without, when COLOR_SUM is enabled.
+        let color_sum = separate || (!st.enables.lighting && st.enables.color_sum);
+        let inputs = FragmentInputs { color_sum, tex };
         d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
         d.user_clip_mask = st
             .enables
@@ -75,7 +78,7 @@ impl Context {
             var::TEX + 4 * d.n_tex_units
         } else if st.enables.fog {
             var::FOG + 1
-        } else if separate {
+        } else if color_sum {
             var::SPEC + 4
         } else {
             var::COLOR + 4

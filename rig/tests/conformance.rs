@@ -161,6 +161,8 @@ scene_tests!(
     cube_seamless,
     irradiance,
     paraboloid,
+    color_sum,
+    fog_coord,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

@@ -54,6 +54,10 @@ fn valid_pointer(kind: ArrayKind, size: i32, ty: CompType) -> GlResult {
         ArrayKind::Color => (&[3, 4], &[Byte, UByte, Short, UShort, Int, UInt, Float, Double]),
         ArrayKind::Tex(_) => (&[1, 2, 3, 4], &[Short, Int, Float, Double]),
         ArrayKind::Edge => (&[1], &[UByte]),
+        // §2.8 Table 2.4: secondary colours have 3 components (glSecondaryColorPointer),
+        // fog coordinates 1 of FLOAT or DOUBLE (glFogCoordPointer).
+        ArrayKind::SecondaryColor => (&[3], &[Byte, UByte, Short, UShort, Int, UInt, Float, Double]),
+        ArrayKind::FogCoord => (&[1], &[Float, Double]),
     };
     if !types.contains(&ty) {
         return Err(GlError::InvalidEnum);
@@ -83,14 +87,7 @@ impl Context {
         })();
         match r {
             Ok(t) => {
-                let a = &mut self.client.arrays;
-                let d: &mut ArrayDesc = match kind {
-                    ArrayKind::Vertex => &mut a.vertex,
-                    ArrayKind::Normal => &mut a.normal,
-                    ArrayKind::Color => &mut a.color,
-                    ArrayKind::Tex(i) => &mut a.tex[i.min(a.tex.len() - 1)],
-                    ArrayKind::Edge => &mut a.edge,
-                };
+                let d: &mut ArrayDesc = self.client.arrays.desc_mut(kind);
                 d.size = size as usize;
                 d.ty = t;
                 d.stride = stride as usize;
@@ -131,6 +128,10 @@ impl Context {
         let unit = self.client.arrays.client_active_texture;
         let a = &mut self.client.arrays;
         a.edge.enabled = false;
+        // GL 1.4+ (§2.8, InterleavedArrays): the secondary colour and fog coordinate
+        // arrays are disabled too.
+        a.secondary.enabled = false;
+        a.fog.enabled = false;
         a.tex[unit].enabled = tc > 0;
         a.color.enabled = cs > 0;
         a.normal.enabled = n;
@@ -177,6 +178,7 @@ impl Context {
     fn submit_vertex_commands(&mut self, v: &VertexIn) {
         let a = &self.client.arrays;
         let (n, c, e) = (a.normal.enabled, a.color.enabled, a.edge.enabled);
+        let (sc, fc) = (a.secondary.enabled, a.fog.enabled);
         let tex: Vec<usize> = (0..a.tex.len()).filter(|&u| a.tex[u].enabled).collect();
         if n {
             self.submit(Cmd::Normal(v.normal));
@@ -186,6 +188,12 @@ impl Context {
         }
         for u in tex {
             self.submit(Cmd::TexCoord(gl::TEXTURE0 + u as u32, v.tex[u]));
+        }
+        if sc {
+            self.submit(Cmd::SecondaryColor(v.secondary));
+        }
+        if fc {
+            self.submit(Cmd::FogCoord(v.fog));
         }
         if e {
             self.submit(Cmd::EdgeFlag(v.edge));
@@ -283,6 +291,8 @@ impl Context {
             gl::COLOR_ARRAY_POINTER => a.color.ptr,
             gl::TEXTURE_COORD_ARRAY_POINTER => a.tex[a.client_active_texture].ptr,
             gl::EDGE_FLAG_ARRAY_POINTER => a.edge.ptr,
+            gl::SECONDARY_COLOR_ARRAY_POINTER => a.secondary.ptr,
+            gl::FOG_COORD_ARRAY_POINTER => a.fog.ptr,
             _ => {
                 self.record(GlError::InvalidEnum);
                 return None;

@@ -41,7 +41,9 @@ fn restore_enables(mask: u32, cur: &mut Enables, saved: &Enables) {
         cur.color_material = saved.color_material;
     }
     if mask & gl::FOG_BIT != 0 {
+        // Table 6.11: COLOR_SUM's attribute group is fog/enable.
         cur.fog = saved.fog;
+        cur.color_sum = saved.color_sum;
     }
     if mask & gl::DEPTH_BUFFER_BIT != 0 {
         cur.depth_test = saved.depth_test;

@@ -47,8 +47,7 @@ impl Context {
     /// glRasterPos{234}{sifd}: `v` in object coordinates.
     pub(crate) fn raster_pos(&mut self, v: [f32; 4]) -> GlResult {
         self.validate();
-        let cur = &self.st.current;
-        let input = VertexIn { pos: v, normal: cur.normal, color: cur.color, tex: cur.tex, edge: true };
+        let input = VertexIn { edge: true, ..self.current_vertex(v) };
         let mut out = Vec::with_capacity(1);
         // Every unit's coordinates (the draw-time setup computes only the units that
         // texture; the raster position keeps all of them, as Mesa does).
@@ -71,10 +70,9 @@ impl Context {
         ];
         let eye = *self.mats.modelview.top() * glam::Vec4::from_array(v);
         let a = &cv.attr;
+        // §2.13: the lit secondary colour, or the current one (clamped) without lighting.
         let mut secondary = [0.0, 0.0, 0.0, 1.0];
-        if self.st.enables.lighting {
-            secondary[..3].copy_from_slice(&a[slot::FRONT_SPEC..slot::FRONT_SPEC + 3]);
-        }
+        secondary[..3].copy_from_slice(&a[slot::FRONT_SPEC..slot::FRONT_SPEC + 3]);
         let mut tex = self.st.current.tex;
         for (u, t) in tex.iter_mut().enumerate() {
             t.copy_from_slice(&a[slot::TEX + 4 * u..slot::TEX + 4 * u + 4]);
@@ -86,7 +84,12 @@ impl Context {
             valid: true,
             color: clamp01(color),
             secondary,
-            distance: eye.truncate().length(),
+            // §2.13: the current fog coordinate when FOG_COORD_SRC is FOG_COORD.
+            distance: if self.st.fog.coord_src == crate::state::fragment::FogCoordSrc::FogCoord {
+                self.st.current.fog_coord
+            } else {
+                eye.truncate().length()
+            },
             tex,
         };
         Ok(())

@@ -9,6 +9,10 @@ pub struct CurrentState {
     pub normal: [f32; 3],
     pub tex: [[f32; 4]; MAX_TEXTURE_UNITS],
     pub edge_flag: bool,
+    /// GL_CURRENT_SECONDARY_COLOR (glSecondaryColor3 sets r, g, b; alpha stays 1).
+    pub secondary: [f32; 4],
+    /// GL_CURRENT_FOG_COORD (glFogCoord).
+    pub fog_coord: f32,
     /// The current raster position (glRasterPos, glWindowPos; moved by glBitmap).
     pub raster: RasterPos,
 }
@@ -20,6 +24,8 @@ impl Default for CurrentState {
             normal: [0.0, 0.0, 1.0],
             tex: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             edge_flag: true,
+            secondary: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
             raster: RasterPos::default(),
         }
     }

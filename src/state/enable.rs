@@ -27,6 +27,8 @@ pub struct Enables {
     pub blend: bool,
     pub clip_plane: [bool; MAX_CLIP_PLANES],
     pub color_material: bool,
+    /// GL_COLOR_SUM (§3.9): add the secondary colour when lighting is off.
+    pub color_sum: bool,
     pub cull_face: bool,
     pub depth_test: bool,
     pub dither: bool,
@@ -57,6 +59,7 @@ impl Default for Enables {
             blend: false,
             clip_plane: [false; MAX_CLIP_PLANES],
             color_material: false,
+            color_sum: false,
             cull_face: false,
             depth_test: false,
             dither: true,
@@ -94,6 +97,7 @@ impl Enables {
                 &mut self.clip_plane[(c - gl::CLIP_PLANE0) as usize]
             }
             gl::COLOR_MATERIAL => &mut self.color_material,
+            gl::COLOR_SUM => &mut self.color_sum,
             gl::CULL_FACE => &mut self.cull_face,
             gl::DEPTH_TEST => &mut self.depth_test,
             gl::DITHER => &mut self.dither,

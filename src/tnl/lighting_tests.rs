@@ -18,6 +18,8 @@ fn vert(pos: [f32; 3], normal: [f32; 3], color: [f32; 4]) -> VertexIn {
         color,
         tex: [[0.0, 0.0, 0.0, 1.0]; 4],
         edge: true,
+        secondary: [0.0; 3],
+        fog: 0.0,
     }
 }
 

@@ -14,10 +14,13 @@
 //!   that sum is below 1e-12). Mesa lights in object space when the modelview preserves
 //!   lengths and no light is positional; that is the same result up to rounding.
 //! - Fog coordinate: |z_eye| (Mesa's default fog distance mode EYE_PLANE_ABSOLUTE; not the
-//!   radial distance).
+//!   radial distance) when FOG_COORD_SRC is FRAGMENT_DEPTH; the vertex's fog coordinate as
+//!   given when it is FOG_COORD (§3.10).
 //! - User clip distances: eye-space plane · eye position (Mesa uses clip-space planes with
 //!   clip coordinates; the same value up to rounding); 0 for disabled planes.
-//! - Unlit: both colours are the vertex colour clamped to [0, 1]; secondary colours are 0.
+//! - Unlit: both colours are the vertex colour clamped to [0, 1]; both secondary colours
+//!   are the vertex's secondary colour clamped to [0, 1] (§2.14.1: used only by the colour
+//!   sum, GL_COLOR_SUM).
 //!   When lighting is one-sided, BACK = FRONT, so primitive assembly can always choose by
 //!   facing.
 
@@ -48,6 +51,8 @@ pub struct TnlSetup {
     /// Bit i: user clip plane i is enabled.
     pub user_mask: u8,
     tex: TexSetup,
+    /// FOG_COORD_SRC is FOG_COORD: the fog slot takes the vertex's fog coordinate.
+    fog_coord: bool,
 }
 
 fn dot4(a: [f32; 4], b: [f32; 4]) -> f32 {
@@ -100,6 +105,7 @@ impl TnlSetup {
             planes,
             user_mask,
             tex,
+            fog_coord: st.fog.coord_src == crate::state::fragment::FogCoordSrc::FogCoord,
         }
     }
 
@@ -194,9 +200,13 @@ impl TnlSetup {
                 let c = clamp01(v.color);
                 a[slot::FRONT..slot::FRONT + 4].copy_from_slice(&c);
                 a[slot::BACK..slot::BACK + 4].copy_from_slice(&c);
+                let [r, g, b] = v.secondary;
+                let s = clamp01([r, g, b, 0.0]);
+                a[slot::FRONT_SPEC..slot::FRONT_SPEC + 4].copy_from_slice(&s);
+                a[slot::BACK_SPEC..slot::BACK_SPEC + 4].copy_from_slice(&s);
             }
         }
-        a[slot::FOG] = eye.z.abs();
+        a[slot::FOG] = if self.fog_coord { v.fog } else { eye.z.abs() };
         self.tex.apply(v, eye, normal, &mut a[slot::TEX..slot::COUNT]);
     }
 }
@@ -212,6 +222,8 @@ fn same_bits(a: &VertexIn, b: &VertexIn) -> bool {
         && eq(&a.color, &b.color)
         && a.tex.iter().zip(&b.tex).all(|(p, q)| eq(p, q))
         && a.edge == b.edge
+        && eq(&a.secondary, &b.secondary)
+        && a.fog.to_bits() == b.fog.to_bits()
 }
 
 /// Slot hash of a vertex: its position and normal bits, FNV-style.
@@ -237,6 +249,8 @@ mod tests {
                 [0.5, 0.5, 0.5, 1.0],
             ],
             edge: false,
+            secondary: [0.0; 3],
+            fog: 0.0,
         }
     }
 
@@ -266,6 +280,26 @@ mod tests {
         assert_eq!(&v.attr[slot::TEX + 4..slot::TEX + 8], &[5.0, 6.0, 7.0, 8.0]);
         assert!(!v.edge);
         assert!(!t.lit());
+    }
+
+    /// Unlit, the secondary colour goes clamped to both secondary slots (§2.14.1, used by
+    /// GL_COLOR_SUM); FOG_COORD_SRC = FOG_COORD puts the vertex's fog coordinate, as given,
+    /// in the fog slot (§3.10) instead of |z_eye|.
+    #[test]
+    fn unlit_secondary_colour_and_fog_coordinate() {
+        let mut st = State::default();
+        let mv = Mat4::from_translation(Vec3::new(0.0, 0.0, -4.0));
+        let mut v = vert([0.0, 0.0, 0.0, 1.0]);
+        v.secondary = [0.5, 1.5, -0.25];
+        v.fog = -3.5;
+        let mut out = Vec::new();
+        TnlSetup::new(&st, &mv, &Mat4::IDENTITY, &[Mat4::IDENTITY; MAX_TEXTURE_UNITS], 0).run(&st, &[v], &mut out);
+        assert_eq!(&out[0].attr[slot::FRONT_SPEC..slot::FRONT_SPEC + 3], &[0.5, 1.0, 0.0]);
+        assert_eq!(&out[0].attr[slot::BACK_SPEC..slot::BACK_SPEC + 3], &[0.5, 1.0, 0.0]);
+        assert_eq!(out[0].attr[slot::FOG], 4.0, "FRAGMENT_DEPTH: |z_eye|");
+        st.fog.coord_src = crate::state::fragment::FogCoordSrc::FogCoord;
+        TnlSetup::new(&st, &mv, &Mat4::IDENTITY, &[Mat4::IDENTITY; MAX_TEXTURE_UNITS], 0).run(&st, &[v], &mut out);
+        assert_eq!(out[0].attr[slot::FOG], -3.5, "FOG_COORD: the coordinate as given");
     }
 
     /// Repeated vertices (as indexed draws give) are served from the reuse cache: the

@@ -153,6 +153,10 @@ pub struct ArrayState {
     pub color: ArrayDesc,
     pub tex: [ArrayDesc; MAX_TEXTURE_UNITS],
     pub edge: ArrayDesc,
+    /// glSecondaryColorPointer (size 3).
+    pub secondary: ArrayDesc,
+    /// glFogCoordPointer (size 1).
+    pub fog: ArrayDesc,
     pub client_active_texture: usize,
 }
 
@@ -164,6 +168,8 @@ impl Default for ArrayState {
             color: ArrayDesc::new(4, CompType::Float),
             tex: [ArrayDesc::new(4, CompType::Float); MAX_TEXTURE_UNITS],
             edge: ArrayDesc::new(1, CompType::UByte),
+            secondary: ArrayDesc::new(3, CompType::Float),
+            fog: ArrayDesc::new(1, CompType::Float),
             client_active_texture: 0,
         }
     }
@@ -177,6 +183,8 @@ pub enum ArrayKind {
     Color,
     Tex(usize),
     Edge,
+    SecondaryColor,
+    FogCoord,
 }
 
 /// The bytes of each enabled array, as the C layer found them.
@@ -187,6 +195,8 @@ pub struct ArraySlices<'a> {
     pub color: Option<&'a [u8]>,
     pub tex: [Option<&'a [u8]>; MAX_TEXTURE_UNITS],
     pub edge: Option<&'a [u8]>,
+    pub secondary: Option<&'a [u8]>,
+    pub fog: Option<&'a [u8]>,
 }
 
 impl ArraySlices<'_> {
@@ -201,6 +211,8 @@ impl ArraySlices<'_> {
             ArrayKind::Color => s.color = Some(data),
             ArrayKind::Tex(i) => s.tex[i.min(MAX_TEXTURE_UNITS - 1)] = Some(data),
             ArrayKind::Edge => s.edge = Some(data),
+            ArrayKind::SecondaryColor => s.secondary = Some(data),
+            ArrayKind::FogCoord => s.fog = Some(data),
         }
         s
     }
@@ -214,13 +226,35 @@ impl ArrayState {
             ArrayKind::Color => &self.color,
             ArrayKind::Tex(i) => &self.tex[i.min(MAX_TEXTURE_UNITS - 1)],
             ArrayKind::Edge => &self.edge,
+            ArrayKind::SecondaryColor => &self.secondary,
+            ArrayKind::FogCoord => &self.fog,
+        }
+    }
+
+    /// The pointer state of array `kind`, to be set by a gl*Pointer command.
+    pub fn desc_mut(&mut self, kind: ArrayKind) -> &mut ArrayDesc {
+        match kind {
+            ArrayKind::Vertex => &mut self.vertex,
+            ArrayKind::Normal => &mut self.normal,
+            ArrayKind::Color => &mut self.color,
+            ArrayKind::Tex(i) => &mut self.tex[i.min(MAX_TEXTURE_UNITS - 1)],
+            ArrayKind::Edge => &mut self.edge,
+            ArrayKind::SecondaryColor => &mut self.secondary,
+            ArrayKind::FogCoord => &mut self.fog,
         }
     }
 
     /// Every enabled array with a non-null pointer, and the bytes it needs for indices
     /// up to `max_index`: what the C layer must turn into slices.
     pub fn extents(&self, max_index: usize) -> Vec<(ArrayKind, usize, usize)> {
-        let mut kinds = vec![ArrayKind::Vertex, ArrayKind::Normal, ArrayKind::Color, ArrayKind::Edge];
+        let mut kinds = vec![
+            ArrayKind::Vertex,
+            ArrayKind::Normal,
+            ArrayKind::Color,
+            ArrayKind::Edge,
+            ArrayKind::SecondaryColor,
+            ArrayKind::FogCoord,
+        ];
         kinds.extend((0..MAX_TEXTURE_UNITS).map(ArrayKind::Tex));
         kinds
             .into_iter()
@@ -238,6 +272,8 @@ impl ArrayState {
             gl::COLOR_ARRAY => &mut self.color.enabled,
             gl::TEXTURE_COORD_ARRAY => &mut self.tex[self.client_active_texture].enabled,
             gl::EDGE_FLAG_ARRAY => &mut self.edge.enabled,
+            gl::SECONDARY_COLOR_ARRAY => &mut self.secondary.enabled,
+            gl::FOG_COORD_ARRAY => &mut self.fog.enabled,
             _ => return None,
         })
     }
@@ -268,6 +304,18 @@ impl ArrayState {
                 if self.tex[u].fetch(d, index, false, &mut t) {
                     v.tex[u] = t;
                 }
+            }
+        }
+        if let (true, Some(d)) = (self.secondary.enabled, s.secondary) {
+            let mut c = [0.0; 3];
+            if self.secondary.fetch(d, index, true, &mut c) {
+                v.secondary = c;
+            }
+        }
+        if let (true, Some(d)) = (self.fog.enabled, s.fog) {
+            let mut f = [0.0];
+            if self.fog.fetch(d, index, false, &mut f) {
+                v.fog = f[0];
             }
         }
         if let (true, Some(d)) = (self.edge.enabled, s.edge) {

@@ -26,7 +26,8 @@ impl Context {
     /// The current attributes with position `pos`.
     pub(crate) fn current_vertex(&self, pos: [f32; 4]) -> VertexIn {
         let c = &self.st.current;
-        VertexIn { pos, normal: c.normal, color: c.color, tex: c.tex, edge: c.edge_flag }
+        let [r, g, b, _] = c.secondary;
+        VertexIn { pos, normal: c.normal, color: c.color, tex: c.tex, edge: c.edge_flag, secondary: [r, g, b], fog: c.fog_coord }
     }
 
     pub(crate) fn begin(&mut self, mode: u32) -> GlResult {

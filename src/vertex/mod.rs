@@ -17,6 +17,10 @@ pub struct VertexIn {
     pub color: [f32; 4],
     pub tex: [[f32; 4]; MAX_TEXTURE_UNITS],
     pub edge: bool,
+    /// Secondary colour (r, g, b; glSecondaryColor, §2.7), used by the colour sum when unlit.
+    pub secondary: [f32; 3],
+    /// Fog coordinate (glFogCoord), used when FOG_COORD_SRC is FOG_COORD.
+    pub fog: f32,
 }
 
 /// The ten primitive types of glBegin (§2.6.1).

@@ -3,6 +3,7 @@
 //! the rig crate (rig/tests).
 
 mod errors;
+mod gl14;
 mod lists;
 mod queries;
 mod texenv;

@@ -12,6 +12,7 @@ pub mod accum;
 mod bitmaps;
 mod blend_stencil;
 mod clipping;
+mod gl14;
 mod lines_points;
 mod lit;
 mod paths;
@@ -97,6 +98,8 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "cube_seamless", run: envmaps::cube_seamless },
     Scene { name: "irradiance", run: irradiance::irradiance },
     Scene { name: "paraboloid", run: irradiance::paraboloid },
+    Scene { name: "color_sum", run: gl14::color_sum },
+    Scene { name: "fog_coord", run: gl14::fog_coord },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).
@@ -204,6 +207,7 @@ const TOGGLES: &[GLenum] = &[
     gl::POLYGON_OFFSET_FILL,
     gl::POLYGON_OFFSET_LINE,
     gl::POLYGON_OFFSET_POINT,
+    gl::COLOR_SUM,
 ];
 
 /// Resets the state the scenes touch, sets the viewport and clears colour, depth and stencil.
@@ -224,6 +228,7 @@ pub fn begin_frame(g: &Gl, w: i32, h: i32, clear: [f32; 4]) {
         g.BlendFunc(gl::ONE, gl::ZERO);
         g.LineWidth(1.0);
         g.PointSize(1.0);
+        g.Fogi(gl::FOG_COORD_SRC, gl::FRAGMENT_DEPTH as i32);
         g.Viewport(0, 0, w, h);
         g.ClearColor(clear[0], clear[1], clear[2], clear[3]);
         g.ClearDepth(1.0);

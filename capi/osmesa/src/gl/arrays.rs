@@ -167,6 +167,14 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, pointer: *const c_void) {
     with_gl(|c| c.array_pointer(ArrayKind::Edge, 1, gl::UNSIGNED_BYTE, stride, pointer as usize));
 }
 #[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_gl(|c| c.array_pointer(ArrayKind::SecondaryColor, size, ty, stride, pointer as usize));
+}
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_gl(|c| c.array_pointer(ArrayKind::FogCoord, 1, ty, stride, pointer as usize));
+}
+#[no_mangle]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_gl(|c| c.interleaved_arrays(format, stride, pointer as usize));
 }

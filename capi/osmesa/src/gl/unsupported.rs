@@ -117,28 +117,6 @@ crate::unsupported! {
     fn glPointParameterfv(GLenum, *const GLfloat);
     fn glPointParameteri(GLenum, GLint);
     fn glPointParameteriv(GLenum, *const GLint);
-    fn glFogCoordf(GLfloat);
-    fn glFogCoordfv(*const GLfloat);
-    fn glFogCoordd(GLdouble);
-    fn glFogCoorddv(*const GLdouble);
-    fn glFogCoordPointer(GLenum, GLsizei, *const c_void);
-    fn glSecondaryColor3b(GLbyte, GLbyte, GLbyte);
-    fn glSecondaryColor3bv(*const GLbyte);
-    fn glSecondaryColor3d(GLdouble, GLdouble, GLdouble);
-    fn glSecondaryColor3dv(*const GLdouble);
-    fn glSecondaryColor3f(GLfloat, GLfloat, GLfloat);
-    fn glSecondaryColor3fv(*const GLfloat);
-    fn glSecondaryColor3i(GLint, GLint, GLint);
-    fn glSecondaryColor3iv(*const GLint);
-    fn glSecondaryColor3s(GLshort, GLshort, GLshort);
-    fn glSecondaryColor3sv(*const GLshort);
-    fn glSecondaryColor3ub(GLubyte, GLubyte, GLubyte);
-    fn glSecondaryColor3ubv(*const GLubyte);
-    fn glSecondaryColor3ui(GLuint, GLuint, GLuint);
-    fn glSecondaryColor3uiv(*const GLuint);
-    fn glSecondaryColor3us(GLushort, GLushort, GLushort);
-    fn glSecondaryColor3usv(*const GLushort);
-    fn glSecondaryColorPointer(GLint, GLenum, GLsizei, *const c_void);
     // GL_VERSION_1_5
     fn glGenQueries(GLsizei, *mut GLuint);
     fn glDeleteQueries(GLsizei, *const GLuint);

@@ -24,6 +24,13 @@ fn normal<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
 fn color<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::Color(ptr::norm(v, [0.0, 0.0, 0.0, 1.0]))
 }
+fn secondary<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
+    let [r, g, b, _] = ptr::norm(v, [0.0; 4]);
+    Cmd::SecondaryColor([r, g, b])
+}
+fn fog_coord<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
+    Cmd::FogCoord(ptr::raw(v, [0.0; 4])[0])
+}
 fn tex0<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::TexCoord(gl::TEXTURE0, ptr::raw(v, ORIGIN))
 }
@@ -150,6 +157,18 @@ attr!(glColor4ub, glColor4ubv, GLubyte, 4, [r, g, b, a], color);
 attr!(glColor4us, glColor4usv, GLushort, 4, [r, g, b, a], color);
 attr!(glColor4ui, glColor4uiv, GLuint, 4, [r, g, b, a], color);
 
+attr!(glSecondaryColor3b, glSecondaryColor3bv, GLbyte, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3s, glSecondaryColor3sv, GLshort, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3i, glSecondaryColor3iv, GLint, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3f, glSecondaryColor3fv, GLfloat, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3d, glSecondaryColor3dv, GLdouble, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3ub, glSecondaryColor3ubv, GLubyte, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3us, glSecondaryColor3usv, GLushort, 3, [r, g, b], secondary);
+attr!(glSecondaryColor3ui, glSecondaryColor3uiv, GLuint, 3, [r, g, b], secondary);
+
+attr!(glFogCoordf, glFogCoordfv, GLfloat, 1, [coord], fog_coord);
+attr!(glFogCoordd, glFogCoorddv, GLdouble, 1, [coord], fog_coord);
+
 attr!(glTexCoord1s, glTexCoord1sv, GLshort, 1, [s], tex0);
 attr!(glTexCoord1i, glTexCoord1iv, GLint, 1, [s], tex0);
 attr!(glTexCoord1f, glTexCoord1fv, GLfloat, 1, [s], tex0);
@@ -201,6 +220,9 @@ mod tests {
         assert_eq!(color(&[0.25f32, 0.5, 0.75, 0.0]), Cmd::Color([0.25, 0.5, 0.75, 0.0]), "floats as is");
         assert_eq!(color(&[u16::MAX, 0, 0]), Cmd::Color([1.0, 0.0, 0.0, 1.0]));
         assert_eq!(color(&[u32::MAX, 0, 0, u32::MAX]), Cmd::Color([1.0, 0.0, 0.0, 1.0]));
+        assert_eq!(secondary(&[255u8, 0, 51]), Cmd::SecondaryColor([1.0, 0.0, 0.2]));
+        assert_eq!(secondary(&[i16::MAX, i16::MIN, 0]), Cmd::SecondaryColor([1.0, -1.0, 1.0 / 65535.0]));
+        assert_eq!(fog_coord(&[-2.5f64]), Cmd::FogCoord(-2.5), "fog coordinates as is");
         // Normals given as integers are normalised too.
         assert_eq!(normal(&[127i8, -128, 0]), Cmd::Normal([1.0, -1.0, 1.0 / 255.0]));
         assert_eq!(normal(&[i16::MAX, i16::MIN, 0]), Cmd::Normal([1.0, -1.0, 1.0 / 65535.0]));

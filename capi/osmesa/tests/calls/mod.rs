@@ -215,7 +215,7 @@ const STORE_PARAMS: &[(u32, &[i32])] = &[
     (BAD, &[0]),
 ];
 const ARRAYS: &[u32] =
-    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, BAD];
+    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, gl::SECONDARY_COLOR_ARRAY, gl::FOG_COORD_ARRAY, BAD];
 const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
 const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
 const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
@@ -328,10 +328,15 @@ pub enum Call {
     DeleteLists(u32, i32),
     GetError,
     Finish,
+    SecondaryColor3f([f32; 3]),
+    SecondaryColor3ub([u8; 3]),
+    FogCoordf(f32),
+    SecondaryColorPointer(i32, u32, i32),
+    FogCoordPointer(u32, i32),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 104;
+pub const OPS: u8 = 109;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -488,6 +493,11 @@ impl Call {
             100 => End,
             101 => Clear(s.pick(CLEAR_MASKS)),
             102 => Rectf([s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0, s.int(-4, 4) as f32 / 4.0]),
+            103 => SecondaryColor3f([s.f(), s.f(), s.f()]),
+            104 => SecondaryColor3ub([s.u8(), s.u8(), s.u8()]),
+            105 => FogCoordf(s.f()),
+            106 => SecondaryColorPointer(s.int(2, 4), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            107 => FogCoordPointer(s.pick(ARRAY_TYPES), s.pick(STRIDES)),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -741,6 +751,11 @@ impl Harness {
                 DeleteLists(n, r) => glDeleteLists(n, r),
                 GetError => self.error(),
                 Finish => glFinish(),
+                SecondaryColor3f(v) => glSecondaryColor3f(v[0], v[1], v[2]),
+                SecondaryColor3ub(v) => glSecondaryColor3ub(v[0], v[1], v[2]),
+                FogCoordf(f) => glFogCoordf(f),
+                SecondaryColorPointer(n, t, st) => glSecondaryColorPointer(n, t, st, self.arr()),
+                FogCoordPointer(t, st) => glFogCoordPointer(t, st, self.arr()),
             }
         }
     }
