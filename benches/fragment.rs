@@ -116,7 +116,7 @@ fn state(c: &Case) -> (State, FragmentInputs) {
         (k.src_rgb, k.dst_rgb, k.src_alpha, k.dst_alpha) =
             (BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
     }
-    let inp = FragmentInputs { color_sum: false, tex: c.tex.map(|(m, f)| texture(m, f)) };
+    let inp = FragmentInputs { color_sum: false, tex: c.tex.map(|(m, f)| texture(m, f)), count: None };
     (st, inp)
 }
 

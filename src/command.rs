@@ -129,6 +129,11 @@ pub enum Cmd {
     TexSubImage(std::rc::Rc<crate::api::texture::TexSubImage>),
     /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
     CopyTex(crate::api::texture::CopyTex),
+    // --- occlusion queries (api/query.rs)
+    /// glBeginQuery(target, id).
+    BeginQuery(u32, u32),
+    /// glEndQuery(target).
+    EndQuery(u32),
 }
 
 impl Cmd {
@@ -234,6 +239,9 @@ impl Cmd {
                 | Cmd::PrioritizeTextures(_)
                 | Cmd::TexImage(_)
                 | Cmd::TexSubImage(_)
+                // Queued draws keep the counter of the query active when they were drawn.
+                | Cmd::BeginQuery(..)
+                | Cmd::EndQuery(_)
         )
     }
 }
@@ -364,6 +372,8 @@ impl Context {
             Cmd::TexImage(img) => self.exec_tex_image(&img),
             Cmd::TexSubImage(s) => self.exec_tex_sub_image(&s),
             Cmd::CopyTex(c) => self.exec_copy_tex(&c),
+            Cmd::BeginQuery(t, id) => self.begin_query(t, id),
+            Cmd::EndQuery(t) => self.end_query(t),
         }
     }
 }

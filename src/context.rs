@@ -39,6 +39,8 @@ pub struct Context {
     pub(crate) lists: DisplayLists,
     /// Texture objects (names, default objects, proxies).
     pub(crate) textures: crate::texture::object::TextureTable,
+    /// Occlusion query objects and the active query (`crate::query`).
+    pub(crate) queries: crate::query::Queries,
     pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
     pub(crate) error: Option<GlError>,
@@ -67,6 +69,7 @@ impl Context {
             asm: Assembler::default(),
             lists: DisplayLists::default(),
             textures: Default::default(),
+            queries: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             error: None,

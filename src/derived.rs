@@ -57,7 +57,8 @@ impl Context {
         // §3.9: with lighting the sum always applies (its secondary colour is zero unless
         // SEPARATE_SPECULAR_COLOR); without, when COLOR_SUM is enabled.
         let color_sum = separate || (!st.enables.lighting && st.enables.color_sum);
-        let inputs = FragmentInputs { color_sum, tex };
+        let count = self.queries.active().map(|(_, c)| c.clone());
+        let inputs = FragmentInputs { color_sum, tex, count };
         d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
         d.user_clip_mask = st
             .enables

@@ -49,6 +49,7 @@ pub mod framebuffer;
 #[allow(clippy::all)]
 pub mod gl_enums;
 pub mod matrix;
+pub mod query;
 pub mod raster;
 pub mod state;
 pub mod texture;

@@ -290,6 +290,11 @@ struct Run {
 /// Runs `bin OUT` with the environment that selects `lib`, and reads the picture it wrote.
 /// `label` names the output file (out/<prog>-<label>.<ext>, plus a .png copy to look at).
 fn run(prog: &str, bin: &Path, lib: Lib, label: &str) -> Result<Run, String> {
+    run_env(prog, bin, lib, label, &[])
+}
+
+/// [`run`] with extra environment variables (`GLEMU_THREADS`, …).
+fn run_env(prog: &str, bin: &Path, lib: Lib, label: &str, env: &[(&str, &str)]) -> Result<Run, String> {
     let dir = out_dir().join("out");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let out = dir.join(format!("{prog}-{label}.{}", picture_ext(prog)));
@@ -299,6 +304,9 @@ fn run(prog: &str, bin: &Path, lib: Lib, label: &str) -> Result<Run, String> {
         .env_remove("LD_LIBRARY_PATH")
         .env_remove("LD_PRELOAD")
         .env_remove("GALLIUM_DRIVER");
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
     match lib {
         Lib::Llvmpipe | Lib::Softpipe => {
             cmd.env("GALLIUM_DRIVER", lib.name());
@@ -640,7 +648,37 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_occlusion);
+
+/// The lines osm_occlusion prints about its queries (counts, availability, CURRENT_QUERY,
+/// QUERY_COUNTER_BITS, glIsQuery), in order.
+fn query_lines(r: &Run) -> Vec<String> {
+    r.stderr
+        .lines()
+        .filter(|l| !l.starts_with("renderer: ") && !l.starts_with("version: "))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Occlusion queries (GL 1.5 §4.1.7) count exactly what llvmpipe counts — overlapping
+/// triangles with and without the depth test, a masked visibility test, a hidden box (0),
+/// stencil, wide lines and points, a bitmap, display lists, a reused name — and the same at
+/// every thread count: `GLEMU_THREADS` = 0 (immediate), 1 and 2 (deferred bands, helpers).
+#[test]
+fn osm_occlusion_counts_equal_mesa_at_every_thread_count() {
+    let prog = "osm_occlusion";
+    let mesa = must(binary(prog, Build::OursMesa).and_then(|b| run(prog, &b, Lib::Llvmpipe, "counts-llvmpipe")));
+    let want = query_lines(&mesa);
+    assert!(want.iter().filter(|l| l.starts_with("samples ")).count() == 11, "{want:?}");
+    assert!(want.iter().any(|l| l.starts_with("samples layers: ") && !l.starts_with("samples layers: 0 ")));
+    let bin = must(binary(prog, Build::OursGlemu));
+    for t in ["0", "1", "2"] {
+        let ours = must(run_env(prog, &bin, Lib::Glemu, &format!("counts-glemu-t{t}"), &[("GLEMU_THREADS", t)]));
+        let got = query_lines(&ours);
+        println!("GLEMU_THREADS={t}:\n{}", got.join("\n"));
+        assert_eq!(got, want, "GLEMU_THREADS={t}: glemu's query results against llvmpipe's");
+    }
+}
 
 #[test]
 fn every_program_is_tested() {

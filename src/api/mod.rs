@@ -12,6 +12,7 @@ pub mod misc;
 pub mod params;
 pub mod pixels;
 pub mod polygon;
+pub mod query;
 pub mod raster_pos;
 pub mod texture;
 pub mod texenv;

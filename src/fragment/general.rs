@@ -1,6 +1,7 @@
 //! The general path: one fragment at a time, in spec order, every op decided from
 //! [`Consts`] at run time. It is the reference the specialised stages are tested against,
-//! and the fallback for anything they do not cover.
+//! and the fallback for anything they do not cover. It returns the number of fragments that
+//! passed the depth test (every test before blending), which occlusion queries count.
 
 use super::blend;
 use super::convert::unorm8x4;
@@ -10,7 +11,8 @@ use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
 use crate::raster::Planes;
 
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
+pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) -> u64 {
+    let mut passed = 0u64;
     let r = Rows::new(p, y);
     let face = if p.front_facing { 0 } else { 1 };
     let no_fog = super::fog::FogK::new(&Default::default());
@@ -59,6 +61,7 @@ pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, 
         if !pass {
             continue;
         }
+        passed += 1;
         // Blending (§4.1.8), then the colour mask (§4.2.2).
         let old = fb.color[i];
         let s = unorm8x4(rgba);
@@ -68,4 +71,5 @@ pub(crate) fn span(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, 
         };
         fb.color[i] = k.quant.apply((v & k.color_mask) | (old & !k.color_mask));
     }
+    passed
 }

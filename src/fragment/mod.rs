@@ -80,6 +80,9 @@ pub struct FragmentInputs {
     pub color_sum: bool,
     /// The enabled texture units with complete textures (None: no texturing).
     pub tex: Option<texturing::TexRef>,
+    /// The active occlusion query's counter (`crate::query`): fragments passing the depth
+    /// test are counted, on the general path.
+    pub count: Option<crate::query::SampleCounter>,
 }
 
 /// Depth test constants (present only when the test is enabled and a depth buffer exists).
@@ -153,6 +156,8 @@ impl Consts {
 pub struct FragmentPath {
     pub k: Consts,
     imp: Impl,
+    /// Where the samples that pass are counted (an occlusion query is active).
+    count: Option<crate::query::SampleCounter>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -163,20 +168,26 @@ enum Impl {
 
 impl FragmentPath {
     /// The specialised path for `st` (choose it again whenever state changes).
+    ///
+    /// With an occlusion query active it is the general path, which counts the fragments
+    /// passing the depth test (`crate::query`); the specialised stages never count.
     pub fn new(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+        if inp.count.is_some() {
+            return FragmentPath::general(st, fb, inp);
+        }
         let k = Consts::new(st, fb, inp);
         let imp = Impl::Staged(stages::Stages::select(&k));
-        FragmentPath { k, imp }
+        FragmentPath { k, imp, count: None }
     }
     /// The specialised path without the AVX2 variants (the tests check both builds).
     pub fn new_sse2(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
         let imp = Impl::Staged(stages::Stages::select_simd(&k, false));
-        FragmentPath { k, imp }
+        FragmentPath { k, imp, count: None }
     }
     /// The general (reference) path: every op decided per pixel from [`Consts`].
     pub fn general(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
-        FragmentPath { k: Consts::new(st, fb, inp), imp: Impl::General }
+        FragmentPath { k: Consts::new(st, fb, inp), imp: Impl::General, count: inp.count.clone() }
     }
     /// Whether drawing with this path can change any buffer at all.
     pub fn writes_anything(&self) -> bool {
@@ -279,7 +290,12 @@ impl FragmentPath {
         }
         match &self.imp {
             Impl::Staged(s) => s.run(&self.k, planes, view, chunk, off, y, x0, x1),
-            Impl::General => general::span(&self.k, planes, view, off, y, x0, x1),
+            Impl::General => {
+                let passed = general::span(&self.k, planes, view, off, y, x0, x1);
+                if let Some(c) = &self.count {
+                    c.add(passed);
+                }
+            }
         }
     }
 
@@ -305,6 +321,8 @@ impl FragmentPath {
 
     /// Whether `o` renders exactly like `self` (same constants, same kind of path).
     pub fn same_as(&self, o: &FragmentPath) -> bool {
-        self.k == o.k && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General))
+        self.k == o.k
+            && self.count == o.count
+            && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General))
     }
 }

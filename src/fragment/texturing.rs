@@ -632,7 +632,7 @@ mod path_tests {
     fn path(st: &State, units: Vec<UnitK>) -> String {
         let fb = Framebuffer::new(4, 4, FbConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
         let tex = Some(TexRef(Arc::new(TexK { units, needs_primary: false })));
-        FragmentPath::new(st, &fb, &FragmentInputs { color_sum: false, tex }).describe()
+        FragmentPath::new(st, &fb, &FragmentInputs { color_sum: false, tex, count: None }).describe()
     }
 
     /// The direct texel path is chosen exactly when the texel is the colour (one unit,

@@ -5,6 +5,7 @@
 mod errors;
 mod gl14;
 mod lists;
+mod occlusion;
 mod queries;
 mod texenv;
 mod texgen;

@@ -52,6 +52,7 @@ pub use gl::fragment::*;
 pub use gl::lighting::*;
 pub use gl::lists::*;
 pub use gl::pixels::*;
+pub use gl::query::*;
 pub use gl::raster::*;
 pub use gl::rasterpos::*;
 pub use gl::state::*;

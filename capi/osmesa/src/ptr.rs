@@ -54,6 +54,18 @@ pub unsafe fn bytes_mut<'a>(p: *mut u8, len: usize) -> &'a mut [u8] {
     unsafe { std::slice::from_raw_parts_mut(p, len) }
 }
 
+/// `n` values at `p` (empty for NULL or n ≤ 0).
+///
+/// # Safety
+/// `p` is NULL or points to `n` readable values.
+pub unsafe fn read_n<T: Copy>(p: *const T, n: i32) -> Vec<T> {
+    if p.is_null() || n <= 0 {
+        return Vec::new();
+    }
+    // SAFETY: the caller promises `n` values; each read is unaligned-safe.
+    (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(p.add(i)) }).collect()
+}
+
 /// Write `vals` to consecutive `T`s at `p` (nothing for NULL).
 ///
 /// # Safety

@@ -28,6 +28,7 @@ pub mod fragment;
 pub mod lighting;
 pub mod lists;
 pub mod pixels;
+pub mod query;
 pub mod raster;
 pub mod rasterpos;
 pub mod state;

@@ -10,17 +10,7 @@ use glemu::api::texture::CopyTex;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, P4};
 
-/// `n` values at `p` (empty for NULL or n ≤ 0).
-///
-/// # Safety
-/// `p` is NULL or points to `n` readable values.
-unsafe fn read_n<T: Copy>(p: *const T, n: GLsizei) -> Vec<T> {
-    if p.is_null() || n <= 0 {
-        return Vec::new();
-    }
-    // SAFETY: the caller promises `n` values; each read is unaligned-safe.
-    (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(p.add(i)) }).collect()
-}
+use crate::ptr::read_n;
 
 /// # Safety
 /// `textures` is NULL (only n is checked) or has room for `n` names.

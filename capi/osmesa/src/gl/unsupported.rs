@@ -118,14 +118,6 @@ crate::unsupported! {
     fn glPointParameteri(GLenum, GLint);
     fn glPointParameteriv(GLenum, *const GLint);
     // GL_VERSION_1_5
-    fn glGenQueries(GLsizei, *mut GLuint);
-    fn glDeleteQueries(GLsizei, *const GLuint);
-    fn glIsQuery(GLuint) -> GLboolean;
-    fn glBeginQuery(GLenum, GLuint);
-    fn glEndQuery(GLenum);
-    fn glGetQueryiv(GLenum, GLenum, *mut GLint);
-    fn glGetQueryObjectiv(GLuint, GLenum, *mut GLint);
-    fn glGetQueryObjectuiv(GLuint, GLenum, *mut GLuint);
     fn glBindBuffer(GLenum, GLuint);
     fn glDeleteBuffers(GLsizei, *const GLuint);
     fn glGenBuffers(GLsizei, *mut GLuint);

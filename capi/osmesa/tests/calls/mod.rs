@@ -333,10 +333,16 @@ pub enum Call {
     FogCoordf(f32),
     SecondaryColorPointer(i32, u32, i32),
     FogCoordPointer(u32, i32),
+    GenQueries(i32),
+    DeleteQueries(u32),
+    BeginQuery(u32, u32),
+    EndQuery(u32),
+    GetQueryiv(u32, u32),
+    GetQueryObjectuiv(u32, u32),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 109;
+pub const OPS: u8 = 115;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -498,6 +504,11 @@ impl Call {
             105 => FogCoordf(s.f()),
             106 => SecondaryColorPointer(s.int(2, 4), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
             107 => FogCoordPointer(s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            108 => [GenQueries(s.int(-1, 3)), DeleteQueries(s.int(0, 4) as u32)][s.u8() as usize % 2].clone(),
+            109 | 110 => BeginQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD]), s.int(0, 4) as u32),
+            111 => EndQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD])),
+            112 => GetQueryiv(s.pick(&[gl::SAMPLES_PASSED, BAD]), s.pick(&[gl::CURRENT_QUERY, gl::QUERY_COUNTER_BITS, BAD])),
+            113 => GetQueryObjectuiv(s.int(0, 4) as u32, s.pick(&[gl::QUERY_RESULT, gl::QUERY_RESULT_AVAILABLE, BAD])),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -756,6 +767,21 @@ impl Harness {
                 FogCoordf(f) => glFogCoordf(f),
                 SecondaryColorPointer(n, t, st) => glSecondaryColorPointer(n, t, st, self.arr()),
                 FogCoordPointer(t, st) => glFogCoordPointer(t, st, self.arr()),
+                GenQueries(n) => {
+                    let mut ids = [0u32; 3];
+                    glGenQueries(n, if n > 3 { null_mut() } else { ids.as_mut_ptr() });
+                }
+                DeleteQueries(id) => glDeleteQueries(1, &id),
+                BeginQuery(t, id) => glBeginQuery(t, id),
+                EndQuery(t) => glEndQuery(t),
+                GetQueryiv(t, p) => {
+                    let mut v = 0;
+                    glGetQueryiv(t, p, &mut v);
+                }
+                GetQueryObjectuiv(id, p) => {
+                    let mut v = 0;
+                    glGetQueryObjectuiv(id, p, &mut v);
+                }
             }
         }
     }
