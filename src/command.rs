@@ -80,6 +80,9 @@ pub enum Cmd {
     PolygonOffset(f32, f32),
     LineWidth(f32),
     PointSize(f32),
+    /// glPointParameter{f,i}[v](pname, …); `vector`: a …v form (only those take the
+    /// attenuation's three values).
+    PointParameter { pname: u32, p: P4, vector: bool },
     DepthFunc(u32),
     DepthMask(bool),
     ClearDepth(f64),
@@ -201,6 +204,7 @@ impl Cmd {
                 | Cmd::PolygonOffset(..)
                 | Cmd::LineWidth(_)
                 | Cmd::PointSize(_)
+                | Cmd::PointParameter { .. }
                 | Cmd::DepthFunc(_)
                 | Cmd::DepthMask(_)
                 | Cmd::ClearDepth(_)
@@ -333,6 +337,7 @@ impl Context {
             Cmd::PolygonOffset(f, u) => self.polygon_offset(f, u),
             Cmd::LineWidth(w) => self.line_width(w),
             Cmd::PointSize(s) => self.point_size(s),
+            Cmd::PointParameter { pname, p, vector } => self.point_parameter(pname, p, vector),
             Cmd::DepthFunc(f) => self.depth_func(f),
             Cmd::DepthMask(m) => self.depth_mask(m),
             Cmd::ClearDepth(d) => self.clear_depth(d),

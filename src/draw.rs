@@ -123,6 +123,8 @@ struct DrawEnv<'a> {
     st: &'a State,
     d: &'a Derived,
     depth_bits: u32,
+    /// The top of the modelview stack: attenuated points need their eye distance (§3.4).
+    modelview: &'a glam::Mat4,
 }
 
 impl Context {
@@ -144,7 +146,7 @@ impl Context {
             tnl.run(&self.st, verts, &mut sc.clip_verts);
         }
         let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
-        let env = DrawEnv { st: &self.st, d: &self.derived, depth_bits: self.fb.depth_bits() };
+        let env = DrawEnv { st: &self.st, d: &self.derived, depth_bits: self.fb.depth_bits(), modelview: self.mats.modelview.top() };
         let mut direct;
         let sink: &mut dyn SpanSink = if queue.deferring() {
             queue.begin_batch(&path, self.fb.width(), self.fb.height());
@@ -154,7 +156,7 @@ impl Context {
             &mut direct
         };
         match prim {
-            Primitive::Points => draw_points(&env, &sc, sink),
+            Primitive::Points => draw_points(&env, &sc, verts, sink),
             Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
                 sc.segs.clear();
                 decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
@@ -273,16 +275,32 @@ fn to_window(d: &Derived, v: &ClipVertex, back: bool, flat_src: Option<&ClipVert
     out
 }
 
-fn draw_points(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
+/// Points (§3.4): `verts[i]` is the vertex `sc.clip_verts[i]` was made from; with a distance
+/// attenuation each point's size comes from its eye-space distance to the eye (the origin).
+fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut dyn SpanSink) {
     let d = env.d;
-    let (mask, size, n_var, rect) = (d.user_clip_mask, env.st.point.draw_size(), d.n_var, d.clip_rect);
-    for v in &sc.clip_verts {
+    let pt = &env.st.point;
+    let (mask, size, n_var, rect) = (d.user_clip_mask, pt.draw_size(), d.n_var, d.clip_rect);
+    let attenuated = pt.attenuated();
+    for (i, v) in sc.clip_verts.iter().enumerate() {
         if !clip::point_visible(v, mask) {
             continue;
         }
+        let size = match verts.get(i) {
+            Some(vi) if attenuated => pt.derived_size(eye_distance(env.modelview, vi.pos)),
+            _ => size,
+        };
         let wv = to_window(d, v, false, None);
         raster::point::rasterize_point(&wv, size, n_var, &rect, sink);
     }
+}
+
+/// The distance from the eye to object-space position `pos` (|(x, y, z) / w| in eye space;
+/// |(x, y, z)| for w = 0).
+fn eye_distance(modelview: &glam::Mat4, pos: [f32; 4]) -> f32 {
+    let e = *modelview * glam::Vec4::from_array(pos);
+    let l = e.truncate().length();
+    if e.w == 0.0 { l } else { l / e.w.abs() }
 }
 
 fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {

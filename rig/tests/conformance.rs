@@ -163,6 +163,7 @@ scene_tests!(
     paraboloid,
     color_sum,
     fog_coord,
+    point_params,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

@@ -61,6 +61,32 @@ impl Context {
     }
 
     /// glPointSize: GL_INVALID_VALUE for size ≤ 0.
+    /// glPointParameter{f,i}[v] (§3.4): POINT_SIZE_MIN, POINT_SIZE_MAX and
+    /// POINT_FADE_THRESHOLD_SIZE (negative → INVALID_VALUE), POINT_DISTANCE_ATTENUATION
+    /// (three values: the …v forms only, `vector`). POINT_SPRITE_COORD_ORIGIN is not
+    /// offered (point sprites are not rendered): INVALID_ENUM, like any other pname.
+    pub(crate) fn point_parameter(&mut self, pname: u32, p: crate::command::P4, vector: bool) -> GlResult {
+        let v = p.floats();
+        let pt = &mut self.st.point;
+        match pname {
+            gl::POINT_SIZE_MIN | gl::POINT_SIZE_MAX | gl::POINT_FADE_THRESHOLD_SIZE => {
+                // NaN is not ≥ 0 either.
+                if !(v[0] >= 0.0) {
+                    return Err(GlError::InvalidValue);
+                }
+                match pname {
+                    gl::POINT_SIZE_MIN => pt.min = v[0],
+                    gl::POINT_SIZE_MAX => pt.max = v[0],
+                    _ => pt.fade_threshold = v[0],
+                }
+            }
+            gl::POINT_DISTANCE_ATTENUATION if vector => pt.atten = [v[0], v[1], v[2]],
+            _ => return Err(GlError::InvalidEnum),
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
     pub(crate) fn point_size(&mut self, s: f32) -> GlResult {
         if s <= 0.0 {
             return Err(GlError::InvalidValue);

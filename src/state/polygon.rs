@@ -11,26 +11,53 @@ pub const SIZE_GRANULARITY: f32 = 0.1;
 /// Sub-pixel bits of the rasterizer (GL_SUBPIXEL_BITS).
 pub const SUBPIXEL_BITS: i64 = crate::raster::edge::ORDER as i64;
 
-/// GL_POINT_BIT.
+/// GL_POINT_BIT (Table 6.12), with the point parameters of glPointParameter (§3.4).
 #[derive(Clone, Debug)]
 pub struct PointState {
     /// glPointSize as given (clamped to the supported range when drawing).
     pub size: f32,
+    /// POINT_SIZE_MIN, POINT_SIZE_MAX: the derived size is clamped to them.
+    pub min: f32,
+    pub max: f32,
+    /// POINT_FADE_THRESHOLD_SIZE: stored and queried; the fade applies only with
+    /// multisampling (§3.4), which OSMesa buffers do not have (SAMPLE_BUFFERS = 0).
+    pub fade_threshold: f32,
+    /// POINT_DISTANCE_ATTENUATION (a, b, c).
+    pub atten: [f32; 3],
 }
 
 impl Default for PointState {
     fn default() -> Self {
-        PointState { size: 1.0 }
+        PointState { size: 1.0, min: 0.0, max: MAX_POINT_SIZE, fade_threshold: 1.0, atten: [1.0, 0.0, 0.0] }
     }
 }
 
 impl PointState {
-    /// The size points are drawn with.
+    /// Whether the size depends on the eye distance (the attenuation is not (1, 0, 0)).
+    pub fn attenuated(&self) -> bool {
+        self.atten != [1.0, 0.0, 0.0]
+    }
+
+    /// The size a point at eye distance `d` is drawn with (§3.4): size · √(1 / (a + b·d +
+    /// c·d²)) clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX], then to the supported range.
+    pub fn derived_size(&self, d: f32) -> f32 {
+        let [a, b, c] = self.atten;
+        self.finish(self.size * (1.0 / (a + b * d + c * d * d)).sqrt())
+    }
+
+    /// The size points are drawn with when [`PointState::attenuated`] is false.
     pub fn draw_size(&self) -> f32 {
-        if self.size.is_nan() {
+        self.finish(self.size)
+    }
+
+    /// Clamp a size to [min, max] and then to [1, MAX_POINT_SIZE]; NaN (a negative
+    /// attenuation) gives the minimum.
+    fn finish(&self, s: f32) -> f32 {
+        let s = s.max(self.min).min(self.max);
+        if s.is_nan() {
             1.0
         } else {
-            self.size.clamp(1.0, MAX_POINT_SIZE)
+            s.clamp(1.0, MAX_POINT_SIZE)
         }
     }
 
@@ -39,11 +66,10 @@ impl PointState {
             gl::POINT_SIZE => Got::float(self.size),
             gl::POINT_SIZE_RANGE | gl::ALIASED_POINT_SIZE_RANGE => Got::floats(&[1.0, MAX_POINT_SIZE]),
             gl::POINT_SIZE_GRANULARITY => Got::float(SIZE_GRANULARITY),
-            // Point parameters (glPointParameter is not offered): their initial values.
-            gl::POINT_SIZE_MIN => Got::float(0.0),
-            gl::POINT_SIZE_MAX => Got::float(MAX_POINT_SIZE),
-            gl::POINT_FADE_THRESHOLD_SIZE => Got::float(1.0),
-            gl::POINT_DISTANCE_ATTENUATION => Got::floats(&[1.0, 0.0, 0.0]),
+            gl::POINT_SIZE_MIN => Got::float(self.min),
+            gl::POINT_SIZE_MAX => Got::float(self.max),
+            gl::POINT_FADE_THRESHOLD_SIZE => Got::float(self.fade_threshold),
+            gl::POINT_DISTANCE_ATTENUATION => Got::floats(&self.atten),
             _ => return None,
         })
     }
@@ -262,8 +288,22 @@ mod tests {
 
     #[test]
     fn draw_sizes_are_clamped() {
-        assert_eq!(PointState { size: 1000.0 }.draw_size(), 255.0);
-        assert_eq!(PointState { size: 0.3 }.draw_size(), 1.0);
+        assert_eq!(PointState { size: 1000.0, ..Default::default() }.draw_size(), 255.0);
+        assert_eq!(PointState { size: 0.3, ..Default::default() }.draw_size(), 1.0);
+    }
+
+    /// §3.4: size · √(1 / (a + b·d + c·d²)), clamped to [min, max] and the supported range.
+    #[test]
+    fn derived_point_sizes() {
+        let p = PointState { size: 8.0, atten: [0.0, 0.0, 1.0 / 16.0], ..Default::default() };
+        assert!(p.attenuated() && !PointState::default().attenuated());
+        assert_eq!(p.derived_size(4.0), 8.0);
+        assert_eq!(p.derived_size(8.0), 4.0);
+        assert_eq!(p.derived_size(0.0), 255.0, "1/0: the largest size");
+        let q = PointState { min: 5.0, max: 6.0, ..p.clone() };
+        assert_eq!((q.derived_size(4.0), q.derived_size(8.0)), (6.0, 5.0));
+        let n = PointState { atten: [-1.0, 0.0, 0.0], ..p };
+        assert_eq!(n.derived_size(3.0), 1.0, "negative attenuation: NaN, drawn at the minimum");
         assert_eq!(LineState { width: f32::NAN, ..Default::default() }.draw_width(), 1.0);
     }
 }

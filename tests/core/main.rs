@@ -6,6 +6,7 @@ mod errors;
 mod gl14;
 mod lists;
 mod occlusion;
+mod points;
 mod queries;
 mod texenv;
 mod texgen;

@@ -260,3 +260,108 @@ pub fn fog_coord(g: &Gl, w: i32, h: i32) {
         g.Disable(gl::FOG);
     }
 }
+
+/// Derived point size (§3.4) for the scene's choice of depths (f64; sizes within 0.05 of a
+/// rounding boundary, k + ½, are avoided by moving the point).
+fn derived(size: f64, att: [f64; 3], min: f64, max: f64, d: f64) -> f64 {
+    (size * (1.0 / (att[0] + att[1] * d + att[2] * d * d)).sqrt()).max(min).min(max)
+}
+
+/// A depth near `z0` (negative) whose derived size is not near a rounding boundary.
+fn safe_z(size: f64, att: [f64; 3], min: f64, max: f64, z0: f64) -> f64 {
+    let mut z = z0;
+    for _ in 0..200 {
+        let s = derived(size, att, min, max, -z);
+        if ((s - s.floor()) - 0.5).abs() > 0.08 {
+            break;
+        }
+        z -= 0.013;
+    }
+    z
+}
+
+/// `point_params`: attenuated points (glPointParameter, §3.4) in an 8 × 8 grid of 32² viewports,
+/// each point at eye (0, 0, z) in its own viewport so its distance from the eye is |z| (Mesa
+/// uses |z_eye|, the spec the radial distance; there they agree) and every point smaller than
+/// its viewport (llvmpipe clips wide points to the viewport). Rows: no attenuation (sizes
+/// clamped to the implementation range), quadratic, quadratic with POINT_SIZE_MIN/MAX, all
+/// three terms, integer parameters, a display list, glDrawArrays, and blended points with a
+/// large fade threshold (no fade without multisampling).
+pub fn point_params(g: &Gl, w: i32, h: i32) {
+    begin_frame(g, w, h, [0.08, 0.08, 0.1, 1.0]);
+    let (cw, ch) = (w / 8, h / 8);
+    let rows: [(f64, [f64; 3], f64, f64); 8] = [
+        (1.0, [1.0, 0.0, 0.0], 0.0, 255.0),
+        (28.0, [0.0, 0.0, 1.0 / 9.0], 0.0, 255.0),
+        (28.0, [0.0, 0.0, 1.0 / 9.0], 6.0, 14.0),
+        (26.0, [0.5, 0.1, 0.02], 0.0, 255.0),
+        (24.0, [1.0, 1.0, 0.0], 0.0, 255.0),
+        (22.0, [0.0, 0.3, 0.0], 2.0, 255.0),
+        (27.0, [0.2, 0.0, 0.05], 0.0, 20.0),
+        (25.0, [0.0, 0.0, 0.08], 0.0, 255.0),
+    ];
+    let pos: Vec<f32> = vec![0.0; 8 * 3];
+    unsafe {
+        super::perspective(g, 90.0, 1.0, 1.0, 30.0);
+        let list = g.GenLists(1);
+        for (row, &(size, att, min, max)) in rows.iter().enumerate() {
+            let attf = att.map(|x| x as f32);
+            let set = |g: &Gl| {
+                if row == 4 {
+                    let ai = att.map(|x| x as i32);
+                    g.PointParameteriv(gl::POINT_DISTANCE_ATTENUATION, ai.as_ptr());
+                    g.PointParameteri(gl::POINT_SIZE_MIN, min as i32);
+                    g.PointParameteri(gl::POINT_SIZE_MAX, max as i32);
+                } else {
+                    g.PointParameterfv(gl::POINT_DISTANCE_ATTENUATION, attf.as_ptr());
+                    g.PointParameterf(gl::POINT_SIZE_MIN, min as f32);
+                    g.PointParameterf(gl::POINT_SIZE_MAX, max as f32);
+                }
+            };
+            if row == 5 {
+                g.NewList(list, gl::COMPILE);
+                set(g);
+                g.EndList();
+                g.CallList(list);
+            } else {
+                set(g);
+            }
+            if row == 7 {
+                g.Enable(gl::BLEND);
+                g.BlendFunc(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+                g.PointParameterf(gl::POINT_FADE_THRESHOLD_SIZE, 40.0);
+            }
+            g.PointSize(if row == 0 { 1.0 } else { size as f32 });
+            for col in 0..8 {
+                let z = if row == 0 { -2.0 } else { safe_z(size, att, min, max, -3.3 - 2.4 * col as f64) };
+                g.Viewport(col * cw, row as i32 * ch, cw, ch);
+                if row == 0 {
+                    // Sizes 1.2 … 28.6 (below the cell size: llvmpipe clips wide points to
+                    // the viewport, see tests/README.md).
+                    g.PointSize(1.2 + 3.9 * col as f32 + if col % 2 == 1 { 0.1 } else { 0.0 });
+                }
+                g.Color4f(0.3 + 0.09 * col as f32, 0.9 - 0.1 * row as f32, 0.5, if row == 7 { 0.6 } else { 1.0 });
+                if row == 6 {
+                    let mut p = pos.clone();
+                    p[3 * col as usize + 2] = z as f32;
+                    g.EnableClientState(gl::VERTEX_ARRAY);
+                    g.VertexPointer(3, gl::FLOAT, 0, p.as_ptr().cast());
+                    g.DrawArrays(gl::POINTS, col, 1);
+                    g.DisableClientState(gl::VERTEX_ARRAY);
+                } else {
+                    g.Begin(gl::POINTS);
+                    g.Vertex3f(0.0, 0.0, z as f32);
+                    g.End();
+                }
+            }
+        }
+        g.DeleteLists(list, 1);
+        g.Disable(gl::BLEND);
+        g.PointSize(1.0);
+        g.PointParameterfv(gl::POINT_DISTANCE_ATTENUATION, [1.0f32, 0.0, 0.0].as_ptr());
+        g.PointParameterf(gl::POINT_SIZE_MIN, 0.0);
+        g.PointParameterf(gl::POINT_SIZE_MAX, 255.0);
+        g.PointParameterf(gl::POINT_FADE_THRESHOLD_SIZE, 1.0);
+        g.Viewport(0, 0, w, h);
+    }
+}

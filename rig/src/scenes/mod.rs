@@ -100,6 +100,7 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "paraboloid", run: irradiance::paraboloid },
     Scene { name: "color_sum", run: gl14::color_sum },
     Scene { name: "fog_coord", run: gl14::fog_coord },
+    Scene { name: "point_params", run: gl14::point_params },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).

@@ -112,11 +112,6 @@ crate::unsupported! {
     fn glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLsizei, *const c_void);
     fn glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, *const c_void);
     fn glGetCompressedTexImage(GLenum, GLint, *mut c_void);
-    // GL_VERSION_1_4
-    fn glPointParameterf(GLenum, GLfloat);
-    fn glPointParameterfv(GLenum, *const GLfloat);
-    fn glPointParameteri(GLenum, GLint);
-    fn glPointParameteriv(GLenum, *const GLint);
     // GL_VERSION_1_5
     fn glBindBuffer(GLenum, GLuint);
     fn glDeleteBuffers(GLsizei, *const GLuint);

@@ -217,6 +217,10 @@ const STORE_PARAMS: &[(u32, &[i32])] = &[
 const ARRAYS: &[u32] =
     &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, gl::SECONDARY_COLOR_ARRAY, gl::FOG_COORD_ARRAY, BAD];
 const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
+const POINT_PARAMS: &[u32] = &[
+    gl::POINT_SIZE_MIN, gl::POINT_SIZE_MAX, gl::POINT_FADE_THRESHOLD_SIZE, gl::POINT_DISTANCE_ATTENUATION,
+    gl::POINT_SPRITE_COORD_ORIGIN, BAD,
+];
 const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
 const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
 const FOG_PARAMS: &[(u32, &[i32])] = &[
@@ -339,10 +343,12 @@ pub enum Call {
     EndQuery(u32),
     GetQueryiv(u32, u32),
     GetQueryObjectuiv(u32, u32),
+    PointParameterf(u32, f32),
+    PointParameterfv(u32, [f32; 4]),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 115;
+pub const OPS: u8 = 117;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -508,6 +514,8 @@ impl Call {
             109 | 110 => BeginQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD]), s.int(0, 4) as u32),
             111 => EndQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD])),
             112 => GetQueryiv(s.pick(&[gl::SAMPLES_PASSED, BAD]), s.pick(&[gl::CURRENT_QUERY, gl::QUERY_COUNTER_BITS, BAD])),
+            114 => PointParameterf(s.pick(POINT_PARAMS), s.f()),
+            115 => PointParameterfv(s.pick(POINT_PARAMS), s.f4()),
             113 => GetQueryObjectuiv(s.int(0, 4) as u32, s.pick(&[gl::QUERY_RESULT, gl::QUERY_RESULT_AVAILABLE, BAD])),
             _ => {
                 let first = s.int(0, 8);
@@ -778,6 +786,8 @@ impl Harness {
                     let mut v = 0;
                     glGetQueryiv(t, p, &mut v);
                 }
+                PointParameterf(p, v) => glPointParameterf(p, v),
+                PointParameterfv(p, v) => glPointParameterfv(p, v.as_ptr()),
                 GetQueryObjectuiv(id, p) => {
                     let mut v = 0;
                     glGetQueryObjectuiv(id, p, &mut v);
