@@ -11,7 +11,8 @@
  * band renderer's helper threads); wide lines and big points; a bitmap;
  * primitives from a display list, and a query begun and ended inside one.
  * A query name is reused (its result restarts), and one result is read while
- * another query is active.
+ * another query is active. The lines-and-points query and the availability
+ * reads use the GL_ARB_occlusion_query names.
  *
  * Usage: osm_occlusion OUT.pam
  * Prints GL_RENDERER and GL_VERSION on stderr ("renderer: ..."), then one
@@ -83,7 +84,7 @@ static void report(int i)
     GLint ni = -1;
     glGetQueryObjectuiv(q[i], GL_QUERY_RESULT, &n);
     glGetQueryObjectiv(q[i], GL_QUERY_RESULT, &ni);
-    glGetQueryObjectuiv(q[i], GL_QUERY_RESULT_AVAILABLE, &avail);
+    glGetQueryObjectuivARB(q[i], GL_QUERY_RESULT_AVAILABLE_ARB, &avail);
     fprintf(stderr, "samples %s: %u (as int %d, available %u)\n", names[i], n, ni, avail);
 }
 
@@ -174,7 +175,7 @@ static void draw(void)
     }
     glEndQuery(GL_SAMPLES_PASSED);
 
-    glBeginQuery(GL_SAMPLES_PASSED, q[6]);
+    glBeginQueryARB(GL_SAMPLES_PASSED_ARB, q[6]);
     glLineWidth(3.0f);
     glColor3f(1.0f, 1.0f, 0.3f);
     glBegin(GL_LINES);
@@ -189,7 +190,7 @@ static void draw(void)
         glVertex3f(-1.2f + 0.3f * (float) i, 0.1f * (float) i - 0.4f, -4.1f - 0.15f * (float) i);
     }
     glEnd();
-    glEndQuery(GL_SAMPLES_PASSED);
+    glEndQueryARB(GL_SAMPLES_PASSED_ARB);
     glLineWidth(1.0f);
     glPointSize(1.0f);
 

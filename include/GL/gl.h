@@ -1902,6 +1902,83 @@ GLAPI void GLAPIENTRY glBlendColorEXT(GLfloat red, GLfloat green, GLfloat blue, 
 #define GL_POLYGON_OFFSET_FACTOR_EXT                 0x8038
 #define GL_POLYGON_OFFSET_BIAS_EXT                   0x8039
 
+/* GL_EXT_secondary_color: secondary colour, core in 1.4 */
+#define GL_EXT_secondary_color 1
+#define GL_COLOR_SUM_EXT                             0x8458
+#define GL_CURRENT_SECONDARY_COLOR_EXT               0x8459
+#define GL_SECONDARY_COLOR_ARRAY_SIZE_EXT            0x845A
+#define GL_SECONDARY_COLOR_ARRAY_TYPE_EXT            0x845B
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT          0x845C
+#define GL_SECONDARY_COLOR_ARRAY_POINTER_EXT         0x845D
+#define GL_SECONDARY_COLOR_ARRAY_EXT                 0x845E
+GLAPI void GLAPIENTRY glSecondaryColor3bEXT(GLbyte red, GLbyte green, GLbyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3bvEXT(const GLbyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3dEXT(GLdouble red, GLdouble green, GLdouble blue);
+GLAPI void GLAPIENTRY glSecondaryColor3dvEXT(const GLdouble *v);
+GLAPI void GLAPIENTRY glSecondaryColor3fEXT(GLfloat red, GLfloat green, GLfloat blue);
+GLAPI void GLAPIENTRY glSecondaryColor3fvEXT(const GLfloat *v);
+GLAPI void GLAPIENTRY glSecondaryColor3iEXT(GLint red, GLint green, GLint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3ivEXT(const GLint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3sEXT(GLshort red, GLshort green, GLshort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3svEXT(const GLshort *v);
+GLAPI void GLAPIENTRY glSecondaryColor3ubEXT(GLubyte red, GLubyte green, GLubyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3ubvEXT(const GLubyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3uiEXT(GLuint red, GLuint green, GLuint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3uivEXT(const GLuint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3usEXT(GLushort red, GLushort green, GLushort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3usvEXT(const GLushort *v);
+GLAPI void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void *pointer);
+
+/* GL_EXT_fog_coord: fog coordinate, core in 1.4 */
+#define GL_EXT_fog_coord 1
+#define GL_FOG_COORDINATE_SOURCE_EXT                 0x8450
+#define GL_FOG_COORDINATE_EXT                        0x8451
+#define GL_FRAGMENT_DEPTH_EXT                        0x8452
+#define GL_CURRENT_FOG_COORDINATE_EXT                0x8453
+#define GL_FOG_COORDINATE_ARRAY_TYPE_EXT             0x8454
+#define GL_FOG_COORDINATE_ARRAY_STRIDE_EXT           0x8455
+#define GL_FOG_COORDINATE_ARRAY_POINTER_EXT          0x8456
+#define GL_FOG_COORDINATE_ARRAY_EXT                  0x8457
+GLAPI void GLAPIENTRY glFogCoordfEXT(GLfloat coord);
+GLAPI void GLAPIENTRY glFogCoordfvEXT(const GLfloat *coord);
+GLAPI void GLAPIENTRY glFogCoorddEXT(GLdouble coord);
+GLAPI void GLAPIENTRY glFogCoorddvEXT(const GLdouble *coord);
+GLAPI void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *pointer);
+
+/* GL_ARB_point_parameters: point parameters, core in 1.4 */
+#define GL_ARB_point_parameters 1
+#define GL_POINT_SIZE_MIN_ARB                        0x8126
+#define GL_POINT_SIZE_MAX_ARB                        0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_ARB             0x8128
+#define GL_POINT_DISTANCE_ATTENUATION_ARB            0x8129
+GLAPI void GLAPIENTRY glPointParameterfARB(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params);
+
+/* GL_EXT_point_parameters: the EXT spelling of point parameters */
+#define GL_EXT_point_parameters 1
+#define GL_POINT_SIZE_MIN_EXT                        0x8126
+#define GL_POINT_SIZE_MAX_EXT                        0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_EXT             0x8128
+#define GL_DISTANCE_ATTENUATION_EXT                  0x8129
+GLAPI void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+
+/* GL_ARB_occlusion_query: occlusion queries, core in 1.5 */
+#define GL_ARB_occlusion_query 1
+#define GL_QUERY_COUNTER_BITS_ARB                    0x8864
+#define GL_CURRENT_QUERY_ARB                         0x8865
+#define GL_QUERY_RESULT_ARB                          0x8866
+#define GL_QUERY_RESULT_AVAILABLE_ARB                0x8867
+#define GL_SAMPLES_PASSED_ARB                        0x8914
+GLAPI void GLAPIENTRY glGenQueriesARB(GLsizei n, GLuint *ids);
+GLAPI void GLAPIENTRY glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+GLAPI GLboolean GLAPIENTRY glIsQueryARB(GLuint id);
+GLAPI void GLAPIENTRY glBeginQueryARB(GLenum target, GLuint id);
+GLAPI void GLAPIENTRY glEndQueryARB(GLenum target);
+GLAPI void GLAPIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
+
 /* Another spelling of GL_CLIENT_ALL_ATTRIB_BITS, found in older gl.h files. */
 #define GL_ALL_CLIENT_ATTRIB_BITS                    0xFFFFFFFF
 

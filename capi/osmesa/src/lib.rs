@@ -47,6 +47,7 @@ macro_rules! unsupported {
     )* };
 }
 
+pub use gl::aliases::*;
 pub use gl::arrays::*;
 pub use gl::fragment::*;
 pub use gl::lighting::*;

@@ -75,7 +75,7 @@ fn headers_declare_what_the_function_list_says() {
         .lines()
         .map(str::to_string)
         .collect();
-    assert_eq!(gl.len(), 619);
+    assert_eq!(gl.len(), 653);
     assert_eq!(gl, listed);
     assert_eq!(declared("include/GL/osmesa.h").len(), 13);
     let envmap: Vec<String> = declared_envmap().into_iter().collect();

@@ -23,6 +23,7 @@ macro_rules! attr {
     };
 }
 
+pub mod aliases;
 pub mod arrays;
 pub mod fragment;
 pub mod lighting;

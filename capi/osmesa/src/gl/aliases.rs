@@ -1,0 +1,93 @@
+//! The EXT and ARB spellings of GL 1.4 and 1.5 entry points (GL_EXT_secondary_color,
+//! GL_EXT_fog_coord, GL_ARB_point_parameters, GL_EXT_point_parameters, GL_ARB_occlusion_query):
+//! each is the core function, called with the same arguments.
+
+use crate::types::*;
+
+/// `fn alias = core(args…)`: an export with the same signature that calls the core export;
+/// `unsafe fn` for the ones taking pointers (the same contract as the core function).
+macro_rules! alias {
+    ($(fn $alias:ident = $core:ident($($a:ident: $t:ty),*) $(-> $r:ty)?;)*) => { $(
+        /// As the core function of the same name without the suffix.
+        #[no_mangle]
+        pub extern "C" fn $alias($($a: $t),*) $(-> $r)? {
+            crate::$core($($a),*)
+        }
+    )* };
+    ($(unsafe fn $alias:ident = $core:ident($($a:ident: $t:ty),*) $(-> $r:ty)?;)*) => { $(
+        /// As the core function of the same name without the suffix.
+        ///
+        /// # Safety
+        /// The core function's contract.
+        #[no_mangle]
+        pub unsafe extern "C" fn $alias($($a: $t),*) $(-> $r)? {
+            // SAFETY: the same contract as the core function.
+            unsafe { crate::$core($($a),*) }
+        }
+    )* };
+}
+
+// GL_EXT_secondary_color
+alias! {
+    fn glSecondaryColor3bEXT = glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte);
+    fn glSecondaryColor3dEXT = glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble);
+    fn glSecondaryColor3fEXT = glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat);
+    fn glSecondaryColor3iEXT = glSecondaryColor3i(red: GLint, green: GLint, blue: GLint);
+    fn glSecondaryColor3sEXT = glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort);
+    fn glSecondaryColor3ubEXT = glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte);
+    fn glSecondaryColor3uiEXT = glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint);
+    fn glSecondaryColor3usEXT = glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort);
+}
+alias! {
+    unsafe fn glSecondaryColor3bvEXT = glSecondaryColor3bv(v: *const GLbyte);
+    unsafe fn glSecondaryColor3dvEXT = glSecondaryColor3dv(v: *const GLdouble);
+    unsafe fn glSecondaryColor3fvEXT = glSecondaryColor3fv(v: *const GLfloat);
+    unsafe fn glSecondaryColor3ivEXT = glSecondaryColor3iv(v: *const GLint);
+    unsafe fn glSecondaryColor3svEXT = glSecondaryColor3sv(v: *const GLshort);
+    unsafe fn glSecondaryColor3ubvEXT = glSecondaryColor3ubv(v: *const GLubyte);
+    unsafe fn glSecondaryColor3uivEXT = glSecondaryColor3uiv(v: *const GLuint);
+    unsafe fn glSecondaryColor3usvEXT = glSecondaryColor3usv(v: *const GLushort);
+}
+alias! {
+    // The pointer is stored, not read, by the core function.
+    fn glSecondaryColorPointerEXT = glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, pointer: *const c_void);
+}
+// GL_EXT_fog_coord
+alias! {
+    fn glFogCoordfEXT = glFogCoordf(coord: GLfloat);
+    fn glFogCoorddEXT = glFogCoordd(coord: GLdouble);
+}
+alias! {
+    unsafe fn glFogCoordfvEXT = glFogCoordfv(coord: *const GLfloat);
+    unsafe fn glFogCoorddvEXT = glFogCoorddv(coord: *const GLdouble);
+}
+alias! {
+    fn glFogCoordPointerEXT = glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const c_void);
+}
+// GL_ARB_point_parameters
+alias! {
+    fn glPointParameterfARB = glPointParameterf(pname: GLenum, param: GLfloat);
+}
+alias! {
+    unsafe fn glPointParameterfvARB = glPointParameterfv(pname: GLenum, params: *const GLfloat);
+}
+// GL_EXT_point_parameters
+alias! {
+    fn glPointParameterfEXT = glPointParameterf(pname: GLenum, param: GLfloat);
+}
+alias! {
+    unsafe fn glPointParameterfvEXT = glPointParameterfv(pname: GLenum, params: *const GLfloat);
+}
+// GL_ARB_occlusion_query
+alias! {
+    fn glIsQueryARB = glIsQuery(id: GLuint) -> GLboolean;
+    fn glBeginQueryARB = glBeginQuery(target: GLenum, id: GLuint);
+    fn glEndQueryARB = glEndQuery(target: GLenum);
+}
+alias! {
+    unsafe fn glGenQueriesARB = glGenQueries(n: GLsizei, ids: *mut GLuint);
+    unsafe fn glDeleteQueriesARB = glDeleteQueries(n: GLsizei, ids: *const GLuint);
+    unsafe fn glGetQueryivARB = glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint);
+    unsafe fn glGetQueryObjectivARB = glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint);
+    unsafe fn glGetQueryObjectuivARB = glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint);
+}
