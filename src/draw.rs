@@ -282,6 +282,12 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
     let pt = &env.st.point;
     let (mask, size, n_var, rect) = (d.user_clip_mask, pt.draw_size(), d.n_var, d.clip_rect);
     let attenuated = pt.attenuated();
+    let sprite = env.st.enables.point_sprite.then(|| raster::point::Sprite {
+        replace: (0..crate::state::MAX_TEXTURE_UNITS).fold(0u8, |m, u| if pt.coord_replace[u] { m | 1 << u } else { m }),
+        upper_left: pt.sprite_upper_left,
+        n_var,
+        depth_bits: env.depth_bits,
+    });
     for (i, v) in sc.clip_verts.iter().enumerate() {
         if !clip::point_visible(v, mask) {
             continue;
@@ -291,7 +297,10 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
             _ => size,
         };
         let wv = to_window(d, v, false, None);
-        raster::point::rasterize_point(&wv, size, n_var, &rect, sink);
+        match &sprite {
+            Some(s) => raster::point::rasterize_sprite(&wv, size, s, &rect, sink),
+            None => raster::point::rasterize_point(&wv, size, n_var, &rect, sink),
+        }
     }
 }
 

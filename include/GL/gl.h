@@ -1963,6 +1963,11 @@ GLAPI void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params)
 GLAPI void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
 
+/* GL_ARB_point_sprite: point sprites, core in 2.0 */
+#define GL_ARB_point_sprite 1
+#define GL_POINT_SPRITE_ARB                          0x8861
+#define GL_COORD_REPLACE_ARB                         0x8862
+
 /* GL_ARB_occlusion_query: occlusion queries, core in 1.5 */
 #define GL_ARB_occlusion_query 1
 #define GL_QUERY_COUNTER_BITS_ARB                    0x8864

@@ -164,6 +164,7 @@ scene_tests!(
     color_sum,
     fog_coord,
     point_params,
+    point_sprites,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

@@ -40,6 +40,10 @@ fn restore_enables(mask: u32, cur: &mut Enables, saved: &Enables) {
         cur.light = saved.light;
         cur.color_material = saved.color_material;
     }
+    if mask & gl::POINT_BIT != 0 {
+        // Table 6.12: POINT_SPRITE's attribute group is point/enable.
+        cur.point_sprite = saved.point_sprite;
+    }
     if mask & gl::FOG_BIT != 0 {
         // Table 6.11: COLOR_SUM's attribute group is fog/enable.
         cur.fog = saved.fog;

@@ -63,8 +63,8 @@ impl Context {
     /// glPointSize: GL_INVALID_VALUE for size ≤ 0.
     /// glPointParameter{f,i}[v] (§3.4): POINT_SIZE_MIN, POINT_SIZE_MAX and
     /// POINT_FADE_THRESHOLD_SIZE (negative → INVALID_VALUE), POINT_DISTANCE_ATTENUATION
-    /// (three values: the …v forms only, `vector`). POINT_SPRITE_COORD_ORIGIN is not
-    /// offered (point sprites are not rendered): INVALID_ENUM, like any other pname.
+    /// (three values: the …v forms only, `vector`), POINT_SPRITE_COORD_ORIGIN (LOWER_LEFT or
+    /// UPPER_LEFT, else INVALID_VALUE as Mesa; GL 2.0 §3.4).
     pub(crate) fn point_parameter(&mut self, pname: u32, p: crate::command::P4, vector: bool) -> GlResult {
         let v = p.floats();
         let pt = &mut self.st.point;
@@ -81,6 +81,13 @@ impl Context {
                 }
             }
             gl::POINT_DISTANCE_ATTENUATION if vector => pt.atten = [v[0], v[1], v[2]],
+            gl::POINT_SPRITE_COORD_ORIGIN => {
+                pt.sprite_upper_left = match crate::api::texgen::enum_param(&p) {
+                    gl::UPPER_LEFT => true,
+                    gl::LOWER_LEFT => false,
+                    _ => return Err(GlError::InvalidValue),
+                }
+            }
             _ => return Err(GlError::InvalidEnum),
         }
         self.dirty = true;

@@ -1,7 +1,8 @@
 //! glTexEnv and glGetTexEnv (§3.8.13–3.8.14), on the active texture unit.
 //!
-//! Targets: TEXTURE_ENV and TEXTURE_FILTER_CONTROL (pname TEXTURE_LOD_BIAS only). POINT_SPRITE
-//! / COORD_REPLACE → INVALID_ENUM: point sprites are not built (Mesa accepts them).
+//! Targets: TEXTURE_ENV, TEXTURE_FILTER_CONTROL (pname TEXTURE_LOD_BIAS only) and POINT_SPRITE
+//! (pname COORD_REPLACE, TRUE or FALSE, else INVALID_VALUE as Mesa; stored in the point group,
+//! §3.4.1).
 //! - Unknown target or pname, or a value outside the pname's set → INVALID_ENUM: the mode
 //!   (no SUBTRACT there), COMBINE_ALPHA without the DOT3 forms, OPERANDn_ALPHA only the
 //!   SRC_ALPHA pair, sources TEXTURE, TEXTUREi (i < MAX_TEXTURE_UNITS), CONSTANT,
@@ -31,6 +32,16 @@ impl Context {
             gl::TEXTURE_ENV => {}
             gl::TEXTURE_FILTER_CONTROL if pname == gl::TEXTURE_LOD_BIAS => {
                 env.lod_bias = p.floats()[0];
+                self.dirty = true;
+                return Ok(());
+            }
+            gl::POINT_SPRITE if pname == gl::COORD_REPLACE => {
+                let on = match enum_param(&p) {
+                    0 => false,
+                    1 => true,
+                    _ => return Err(GlError::InvalidValue),
+                };
+                self.st.point.coord_replace[unit] = on;
                 self.dirty = true;
                 return Ok(());
             }
@@ -79,7 +90,12 @@ impl Context {
             self.record(GlError::InvalidOperation);
             return None;
         }
-        let g = self.st.texunits[self.st.active_texture].env.get(target, pname);
+        let unit = self.st.active_texture;
+        let g = if target == gl::POINT_SPRITE && pname == gl::COORD_REPLACE {
+            Some(Got::bool(self.st.point.coord_replace[unit]))
+        } else {
+            self.st.texunits[unit].env.get(target, pname)
+        };
         if g.is_none() {
             self.record(GlError::InvalidEnum);
         }

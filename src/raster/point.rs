@@ -65,6 +65,44 @@ pub fn rasterize_point(v: &WinVertex, size: f32, n_var: usize, clip: &ClipRect, 
     }
 }
 
+/// What a point sprite needs besides its vertex and size (GL 2.0 §3.4.1).
+#[derive(Clone, Copy, Debug)]
+pub struct Sprite {
+    /// Bit u: texture unit u's coordinates are replaced (COORD_REPLACE).
+    pub replace: u8,
+    /// POINT_SPRITE_COORD_ORIGIN is UPPER_LEFT: t runs from 1 at the bottom to 0 at the top.
+    pub upper_left: bool,
+    pub n_var: usize,
+    pub depth_bits: u32,
+}
+
+/// Rasterize a point sprite (GL 2.0 §3.4.1): the fragments whose centres lie inside the
+/// square of side `size` (not rounded) centred on the point, as a quad of two triangles
+/// with the polygon rasterization rule (llvmpipe's point_quad_rasterization). Texture units
+/// in `s.replace` get s = ½ + (x_f + ½ − x_w)/size and t = ½ ± (y_f + ½ − y_w)/size: the
+/// corners carry 0 and 1 and the planes interpolate linearly (every corner has the point's
+/// w); the other attributes are the vertex's.
+pub fn rasterize_sprite(v: &WinVertex, size: f32, s: &Sprite, clip: &ClipRect, sink: &mut dyn SpanSink) {
+    let h = size * 0.5;
+    let corner = |dx: f32, dy: f32| {
+        let mut c = *v;
+        c.x = v.x + dx * h;
+        c.y = v.y + dy * h;
+        for u in 0..super::MAX_VARYINGS.saturating_sub(super::var::TEX) / 4 {
+            if s.replace & (1 << u) != 0 {
+                let t = super::var::TEX + 4 * u;
+                let tc = if s.upper_left { (1.0 - dy) * 0.5 } else { (1.0 + dy) * 0.5 };
+                c.var[t..t + 4].copy_from_slice(&[(1.0 + dx) * 0.5, tc, 0.0, 1.0]);
+            }
+        }
+        c
+    };
+    let q = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)];
+    let p = super::triangle::TriParams { n_var: s.n_var, depth_bits: s.depth_bits, ..Default::default() };
+    super::triangle::rasterize(&[q[0], q[1], q[2]], &p, clip, sink);
+    super::triangle::rasterize(&[q[0], q[2], q[3]], &p, clip, sink);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

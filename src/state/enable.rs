@@ -48,6 +48,8 @@ pub struct Enables {
     pub sample_coverage: bool,
     pub vertex_program_point_size: bool,
     pub texture_cube_map_seamless: bool,
+    /// GL_POINT_SPRITE (§3.4.1; attribute group point/enable).
+    pub point_sprite: bool,
     pub tex: [TexUnitEnables; MAX_TEXTURE_UNITS],
 }
 
@@ -79,6 +81,7 @@ impl Default for Enables {
             sample_coverage: false,
             vertex_program_point_size: false,
             texture_cube_map_seamless: false,
+            point_sprite: false,
             tex: [TexUnitEnables::default(); MAX_TEXTURE_UNITS],
         }
     }
@@ -119,6 +122,7 @@ impl Enables {
             gl::SAMPLE_COVERAGE => &mut self.sample_coverage,
             gl::VERTEX_PROGRAM_POINT_SIZE => &mut self.vertex_program_point_size,
             gl::TEXTURE_CUBE_MAP_SEAMLESS => &mut self.texture_cube_map_seamless,
+            gl::POINT_SPRITE => &mut self.point_sprite,
             gl::TEXTURE_1D => &mut t.tex_1d,
             gl::TEXTURE_2D => &mut t.tex_2d,
             gl::TEXTURE_CUBE_MAP => &mut t.tex_cube,

@@ -24,11 +24,23 @@ pub struct PointState {
     pub fade_threshold: f32,
     /// POINT_DISTANCE_ATTENUATION (a, b, c).
     pub atten: [f32; 3],
+    /// COORD_REPLACE of each texture unit (glTexEnv(POINT_SPRITE, …), point group, §3.4.1).
+    pub coord_replace: [bool; super::MAX_TEXTURE_UNITS],
+    /// POINT_SPRITE_COORD_ORIGIN is UPPER_LEFT (the default) rather than LOWER_LEFT.
+    pub sprite_upper_left: bool,
 }
 
 impl Default for PointState {
     fn default() -> Self {
-        PointState { size: 1.0, min: 0.0, max: MAX_POINT_SIZE, fade_threshold: 1.0, atten: [1.0, 0.0, 0.0] }
+        PointState {
+            size: 1.0,
+            min: 0.0,
+            max: MAX_POINT_SIZE,
+            fade_threshold: 1.0,
+            atten: [1.0, 0.0, 0.0],
+            coord_replace: [false; super::MAX_TEXTURE_UNITS],
+            sprite_upper_left: true,
+        }
     }
 }
 
@@ -70,6 +82,7 @@ impl PointState {
             gl::POINT_SIZE_MAX => Got::float(self.max),
             gl::POINT_FADE_THRESHOLD_SIZE => Got::float(self.fade_threshold),
             gl::POINT_DISTANCE_ATTENUATION => Got::floats(&self.atten),
+            gl::POINT_SPRITE_COORD_ORIGIN => Got::enum_(if self.sprite_upper_left { gl::UPPER_LEFT } else { gl::LOWER_LEFT }),
             _ => return None,
         })
     }

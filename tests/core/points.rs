@@ -33,9 +33,12 @@ fn errors() {
     assert_eq!(run(&mut c, &[pp(gl::POINT_SIZE, [2.0; 4], false)]), gl::INVALID_ENUM);
     // The attenuation's three values: the …v forms only (Mesa reads them from the scalar).
     assert_eq!(run(&mut c, &[pp(gl::POINT_DISTANCE_ATTENUATION, [2.0, 0.0, 0.0, 0.0], false)]), gl::INVALID_ENUM);
-    // Point sprites are not rendered: their parameter is refused like an unknown one.
-    let origin = Cmd::PointParameter { pname: gl::POINT_SPRITE_COORD_ORIGIN, p: P4::I([gl::LOWER_LEFT as i32, 0, 0, 0]), vector: false };
-    assert_eq!(run(&mut c, &[origin]), gl::INVALID_ENUM);
+    // POINT_SPRITE_COORD_ORIGIN: LOWER_LEFT or UPPER_LEFT, else INVALID_VALUE (as Mesa).
+    let origin = |e: u32| Cmd::PointParameter { pname: gl::POINT_SPRITE_COORD_ORIGIN, p: P4::I([e as i32, 0, 0, 0]), vector: false };
+    assert_eq!(run(&mut c, &[origin(gl::LINEAR)]), gl::INVALID_VALUE);
+    assert_eq!(c.get(gl::POINT_SPRITE_COORD_ORIGIN).unwrap().to_ints().next(), Some(gl::UPPER_LEFT as i32), "initial value");
+    assert_eq!(run(&mut c, &[origin(gl::LOWER_LEFT)]), gl::NO_ERROR);
+    assert_eq!(c.get(gl::POINT_SPRITE_COORD_ORIGIN).unwrap().to_ints().next(), Some(gl::LOWER_LEFT as i32));
     // Allowed values, integer forms too; between Begin and End: INVALID_OPERATION.
     assert_eq!(run(&mut c, &[
         pp(gl::POINT_SIZE_MIN, [0.0; 4], false),
@@ -111,4 +114,58 @@ fn derived_size_uses_the_eye_distance() {
     // clipped; llvmpipe clips the square to the viewport, 32 × 32 here).
     let wide = [Cmd::PointSize(50.0), att([1.0, 0.0001, 0.0])];
     assert_eq!(covered(&wide, [0.0, 0.0, -4.0], (32, 32)), 41 * 41);
+}
+
+/// Point sprites (GL 2.0 §3.4.1): POINT_SPRITE (point/enable), COORD_REPLACE per unit and
+/// POINT_SPRITE_COORD_ORIGIN, all in POINT_BIT; the coordinates a sprite's fragments get.
+#[test]
+fn point_sprite_state_and_coordinates() {
+    let mut c = ctx(4, 4);
+    let replace = |on: i32| Cmd::TexEnv { target: gl::POINT_SPRITE, pname: gl::COORD_REPLACE, p: P4::I([on, 0, 0, 0]), vector: false };
+    assert!(!c.is_enabled(gl::POINT_SPRITE));
+    run(&mut c, &[Cmd::ActiveTexture(gl::TEXTURE1), replace(1)]);
+    assert_eq!(c.get_tex_env(gl::POINT_SPRITE, gl::COORD_REPLACE).unwrap().to_ints().next(), Some(1));
+    run(&mut c, &[Cmd::ActiveTexture(gl::TEXTURE0)]);
+    assert_eq!(c.get_tex_env(gl::POINT_SPRITE, gl::COORD_REPLACE).unwrap().to_ints().next(), Some(0), "per unit");
+    run(&mut c, &[Cmd::PushAttrib(gl::POINT_BIT), Cmd::Enable(gl::POINT_SPRITE), replace(1), Cmd::PopAttrib]);
+    assert!(!c.is_enabled(gl::POINT_SPRITE), "POINT_BIT restores POINT_SPRITE");
+    assert_eq!(c.get_tex_env(gl::POINT_SPRITE, gl::COORD_REPLACE).unwrap().to_ints().next(), Some(0), "and COORD_REPLACE");
+    run(&mut c, &[Cmd::PushAttrib(gl::ENABLE_BIT), Cmd::Enable(gl::POINT_SPRITE), Cmd::PopAttrib]);
+    assert!(!c.is_enabled(gl::POINT_SPRITE), "ENABLE_BIT too");
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+
+    // A size-4 sprite at (8, 8) of a 16² buffer, unit 0 replaced, t from the top (UPPER_LEFT):
+    // its fragments are the 4 × 4 pixels 6..9 and their s are ½ + (x + ½ − 8)/4.
+    let mut c = ctx(16, 16);
+    let tex: Vec<u8> = (0..16u8).flat_map(|i| [i * 16, 0, 0, 255]).collect();
+    c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, 16, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&tex));
+    run(&mut c, &[
+        Cmd::MatrixMode(gl::PROJECTION),
+        Cmd::Ortho([0.0, 16.0, 0.0, 16.0, -1.0, 1.0]),
+        Cmd::MatrixMode(gl::MODELVIEW),
+        Cmd::ClearColor([0.0, 0.0, 0.0, 0.0]),
+        Cmd::Clear(gl::COLOR_BUFFER_BIT),
+        Cmd::TexParameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, P4::I([gl::NEAREST as i32, 0, 0, 0]), false),
+        Cmd::TexParameter(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, P4::I([gl::NEAREST as i32, 0, 0, 0]), false),
+        Cmd::TexEnv { target: gl::TEXTURE_ENV, pname: gl::TEXTURE_ENV_MODE, p: P4::I([gl::REPLACE as i32, 0, 0, 0]), vector: false },
+        Cmd::Enable(gl::TEXTURE_2D),
+        Cmd::Enable(gl::POINT_SPRITE),
+        replace(1),
+        Cmd::PointSize(4.0),
+        Cmd::Begin(gl::POINTS),
+        Cmd::TexCoord(gl::TEXTURE0, [0.99, 0.0, 0.0, 1.0]),
+        Cmd::Vertex([8.0, 8.0, 0.0, 1.0]),
+        Cmd::End,
+    ]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let mut px = vec![0u8; 16 * 16 * 4];
+    c.read_pixels(0, 0, 16, 16, gl::RGBA, gl::UNSIGNED_BYTE, &mut px);
+    let covered: Vec<(usize, usize)> = (0..256).filter(|i| px[4 * i + 3] != 0).map(|i| (i % 16, i / 16)).collect();
+    let want: Vec<(usize, usize)> = (6..10).flat_map(|y| (6..10).map(move |x| (x, y))).collect();
+    assert_eq!(covered, want);
+    for x in 6..10usize {
+        let s = 0.5 + (x as f32 + 0.5 - 8.0) / 4.0;
+        let texel = (s * 16.0).floor() as u8;
+        assert_eq!(px[4 * (8 * 16 + x)], texel * 16, "s at x = {x}");
+    }
 }

@@ -59,11 +59,13 @@ fn defaults() {
 fn error_cases() {
     let mut c = ctx(4, 4);
     let bad_target = Cmd::TexEnv { target: gl::TEXTURE_2D, pname: gl::TEXTURE_ENV_MODE, p: P4::I([gl::ADD as i32, 0, 0, 0]), vector: false };
-    let sprite = Cmd::TexEnv { target: gl::POINT_SPRITE, pname: gl::COORD_REPLACE, p: P4::I([1, 0, 0, 0]), vector: false };
+    let sprite = Cmd::TexEnv { target: gl::POINT_SPRITE, pname: gl::COORD_REPLACE, p: P4::I([2, 0, 0, 0]), vector: false };
+    let sprite_mode = Cmd::TexEnv { target: gl::POINT_SPRITE, pname: gl::TEXTURE_ENV_MODE, p: P4::I([gl::ADD as i32, 0, 0, 0]), vector: false };
     let filter_mode = Cmd::TexEnv { target: gl::TEXTURE_FILTER_CONTROL, pname: gl::TEXTURE_ENV_MODE, p: P4::I([gl::ADD as i32, 0, 0, 0]), vector: false };
     let cases = [
         (bad_target, gl::INVALID_ENUM),
-        (sprite, gl::INVALID_ENUM),
+        (sprite, gl::INVALID_VALUE),
+        (sprite_mode, gl::INVALID_ENUM),
         (filter_mode, gl::INVALID_ENUM),
         (envf(gl::TEXTURE_LOD_BIAS, 1.0), gl::INVALID_ENUM),
         (env(gl::TEXTURE_ENV_MODE, gl::SUBTRACT), gl::INVALID_ENUM),
@@ -103,7 +105,7 @@ fn error_cases() {
     assert_eq!(geti(&mut c, gl::SRC0_RGB), gl::PREVIOUS as i32);
     assert_eq!(geti(&mut c, gl::SRC1_ALPHA), gl::PREVIOUS as i32);
     assert_eq!(geti(&mut c, gl::OPERAND1_ALPHA), gl::ONE_MINUS_SRC_ALPHA as i32);
-    for (t, p) in [(gl::TEXTURE_2D, gl::TEXTURE_ENV_MODE), (gl::TEXTURE_ENV, gl::TEXTURE_LOD_BIAS), (gl::POINT_SPRITE, gl::COORD_REPLACE)] {
+    for (t, p) in [(gl::TEXTURE_2D, gl::TEXTURE_ENV_MODE), (gl::TEXTURE_ENV, gl::TEXTURE_LOD_BIAS), (gl::POINT_SPRITE, gl::TEXTURE_ENV_MODE)] {
         assert!(c.get_tex_env(t, p).is_none());
         assert_eq!(c.get_error(), gl::INVALID_ENUM);
     }

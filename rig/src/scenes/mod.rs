@@ -19,6 +19,7 @@ mod paths;
 mod polygon_modes;
 mod quads;
 mod spot;
+mod sprites;
 pub mod chart;
 pub mod envmaps;
 mod irradiance;
@@ -101,6 +102,7 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "color_sum", run: gl14::color_sum },
     Scene { name: "fog_coord", run: gl14::fog_coord },
     Scene { name: "point_params", run: gl14::point_params },
+    Scene { name: "point_sprites", run: sprites::point_sprites },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).

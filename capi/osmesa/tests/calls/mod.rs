@@ -109,7 +109,7 @@ const CAPS: &[u32] = &[
     gl::POLYGON_OFFSET_FILL, gl::POLYGON_OFFSET_LINE, gl::POLYGON_SMOOTH, gl::POLYGON_STIPPLE,
     gl::SCISSOR_TEST, gl::STENCIL_TEST, gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP,
     gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q, gl::RESCALE_NORMAL,
-    gl::COLOR_SUM, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
+    gl::COLOR_SUM, gl::POINT_SPRITE, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
 ];
 const FUNCS: &[u32] = &[
     gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS, 0, BAD,
@@ -150,9 +150,10 @@ const TEXENV_PARAMS: &[(u32, &[i32])] = &[
     (gl::OPERAND2_ALPHA, &[gl::SRC_ALPHA as i32, gl::ONE_MINUS_SRC_ALPHA as i32, gl::SRC_COLOR as i32]),
     (gl::RGB_SCALE, &[1, 2, 4, 3]),
     (gl::ALPHA_SCALE, &[1, 2, 4, 0]),
+    (gl::COORD_REPLACE, &[0, 1, 2]),
     (BAD, &[0]),
 ];
-const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, BAD];
+const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, gl::POINT_SPRITE, BAD];
 const TEXGEN_COORDS: &[u32] = &[gl::S, gl::T, gl::R, gl::Q, BAD];
 const TEXGEN_MODES: &[i32] = &[
     gl::OBJECT_LINEAR as i32, gl::EYE_LINEAR as i32, gl::SPHERE_MAP as i32, gl::NORMAL_MAP as i32,
