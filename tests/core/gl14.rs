@@ -178,7 +178,10 @@ fn fog_coordinate_source() {
     assert_eq!(one_pixel(&mut c, &fog), [64, 64, 64, 255]);
     // FOG_COORD 3: f = (4 − 3) / 4 = 0.25 → 0.25·0.25 + 0.75·1 = 0.8125.
     let src = Cmd::Fog(gl::FOG_COORD_SRC, P4::I([gl::FOG_COORD as i32, 0, 0, 0]));
-    assert_eq!(one_pixel(&mut c, &[src]), [207, 207, 207, 255]);
+    assert_eq!(one_pixel(&mut c, &[src.clone()]), [207, 207, 207, 255]);
+    // The coordinate as given (§3.10), not its absolute value (Mesa's): −3 → f = 7/4,
+    // clamped to 1: no fog (Mesa fogs as for 3).
+    assert_eq!(one_pixel(&mut c, &[src, Cmd::FogCoord(-3.0)]), [64, 64, 64, 255]);
 }
 
 #[test]
