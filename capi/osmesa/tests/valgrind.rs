@@ -123,6 +123,11 @@ fn osm_lit_is_clean_under_memcheck() {
     memcheck("osm_lit");
 }
 
+#[test]
+fn osm_occlusion_is_clean_under_memcheck() {
+    memcheck("osm_occlusion");
+}
+
 /// Every example program is covered above.
 #[test]
 fn every_example_is_checked() {
@@ -134,5 +139,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit", "osm_occlusion"], "update tests/valgrind.rs");
 }
