@@ -1,0 +1,137 @@
+//! The argument tables the call table picks from: valid values with a few invalid ones
+//! (`BAD`, 0, out-of-range) mixed in, so sequences exercise both.
+
+use glemu::gl_enums as gl;
+
+pub(super) const BAD: u32 = 0xdead;
+
+pub(super) const CAPS: &[u32] = &[
+    gl::ALPHA_TEST, gl::AUTO_NORMAL, gl::BLEND, gl::CLIP_PLANE0, gl::CLIP_PLANE0 + 5, gl::COLOR_MATERIAL,
+    gl::CULL_FACE, gl::DEPTH_TEST, gl::DITHER, gl::FOG, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7,
+    gl::LIGHTING, gl::LINE_SMOOTH, gl::LINE_STIPPLE, gl::COLOR_LOGIC_OP, gl::NORMALIZE, gl::POINT_SMOOTH,
+    gl::POLYGON_OFFSET_FILL, gl::POLYGON_OFFSET_LINE, gl::POLYGON_SMOOTH, gl::POLYGON_STIPPLE,
+    gl::SCISSOR_TEST, gl::STENCIL_TEST, gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP,
+    gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q, gl::RESCALE_NORMAL,
+    gl::COLOR_SUM, gl::POINT_SPRITE, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
+];
+pub(super) const FUNCS: &[u32] = &[
+    gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS, 0, BAD,
+];
+pub(super) const BLEND_FACTORS: &[u32] = &[
+    gl::ZERO, gl::ONE, gl::SRC_COLOR, gl::ONE_MINUS_SRC_COLOR, gl::DST_COLOR, gl::ONE_MINUS_DST_COLOR,
+    gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA, gl::DST_ALPHA, gl::ONE_MINUS_DST_ALPHA, gl::SRC_ALPHA_SATURATE,
+    gl::CONSTANT_COLOR, gl::ONE_MINUS_CONSTANT_ALPHA, BAD,
+];
+pub(super) const BLEND_EQS: &[u32] = &[gl::FUNC_ADD, gl::FUNC_SUBTRACT, gl::FUNC_REVERSE_SUBTRACT, gl::MIN, gl::MAX, BAD];
+pub(super) const STENCIL_OPS: &[u32] =
+    &[gl::KEEP, gl::ZERO, gl::REPLACE, gl::INCR, gl::DECR, gl::INVERT, gl::INCR_WRAP, gl::DECR_WRAP, BAD];
+pub(super) const TEX_TARGETS: &[u32] =
+    &[gl::TEXTURE_2D, gl::TEXTURE_2D, gl::TEXTURE_1D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP, gl::PROXY_TEXTURE_2D, BAD];
+pub(super) const TEX_PARAMS: &[(u32, &[i32])] = &[
+    (gl::TEXTURE_MIN_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::NEAREST_MIPMAP_NEAREST as i32, gl::LINEAR_MIPMAP_LINEAR as i32, gl::LINEAR_MIPMAP_NEAREST as i32, 7]),
+    (gl::TEXTURE_MAG_FILTER, &[gl::NEAREST as i32, gl::LINEAR as i32, gl::LINEAR_MIPMAP_LINEAR as i32]),
+    (gl::TEXTURE_WRAP_S, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32, 3]),
+    (gl::TEXTURE_WRAP_T, &[gl::REPEAT as i32, gl::CLAMP as i32, gl::CLAMP_TO_EDGE as i32, gl::MIRRORED_REPEAT as i32, gl::CLAMP_TO_BORDER as i32]),
+    (gl::TEXTURE_WRAP_R, &[gl::REPEAT as i32, gl::CLAMP as i32]),
+    (gl::TEXTURE_BASE_LEVEL, &[0, 1, 3, -1, 1000]),
+    (gl::TEXTURE_MAX_LEVEL, &[0, 1, 2, 1000, -2]),
+    (gl::TEXTURE_MIN_LOD, &[-1000, 0, 2]),
+    (gl::TEXTURE_MAX_LOD, &[1000, 0, -3]),
+    (gl::GENERATE_MIPMAP, &[0, 1, 2]),
+    (gl::TEXTURE_PRIORITY, &[0, 1]),
+    (gl::DEPTH_TEXTURE_MODE, &[gl::LUMINANCE as i32, gl::ALPHA as i32, gl::INTENSITY as i32, 0]),
+    (gl::TEXTURE_COMPARE_MODE, &[0, gl::COMPARE_R_TO_TEXTURE as i32]),
+    (BAD, &[0, 1]),
+];
+pub(super) const TEXENV_PARAMS: &[(u32, &[i32])] = &[
+    (gl::TEXTURE_ENV_MODE, &[gl::MODULATE as i32, gl::DECAL as i32, gl::BLEND as i32, gl::REPLACE as i32, gl::ADD as i32, gl::COMBINE as i32, 5]),
+    (gl::COMBINE_RGB, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::ADD as i32, gl::ADD_SIGNED as i32, gl::INTERPOLATE as i32, gl::SUBTRACT as i32, gl::DOT3_RGB as i32, gl::DOT3_RGBA as i32, 9]),
+    (gl::COMBINE_ALPHA, &[gl::REPLACE as i32, gl::MODULATE as i32, gl::INTERPOLATE as i32, gl::DOT3_RGB as i32]),
+    (gl::SOURCE0_RGB, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PRIMARY_COLOR as i32, gl::PREVIOUS as i32, gl::TEXTURE0 as i32 + 1, 1]),
+    (gl::SOURCE1_ALPHA, &[gl::TEXTURE as i32, gl::CONSTANT as i32, gl::PREVIOUS as i32]),
+    (gl::OPERAND0_RGB, &[gl::SRC_COLOR as i32, gl::ONE_MINUS_SRC_COLOR as i32, gl::SRC_ALPHA as i32, 0]),
+    (gl::OPERAND2_ALPHA, &[gl::SRC_ALPHA as i32, gl::ONE_MINUS_SRC_ALPHA as i32, gl::SRC_COLOR as i32]),
+    (gl::RGB_SCALE, &[1, 2, 4, 3]),
+    (gl::ALPHA_SCALE, &[1, 2, 4, 0]),
+    (gl::COORD_REPLACE, &[0, 1, 2]),
+    (BAD, &[0]),
+];
+pub(super) const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, gl::POINT_SPRITE, BAD];
+pub(super) const TEXGEN_COORDS: &[u32] = &[gl::S, gl::T, gl::R, gl::Q, BAD];
+pub(super) const TEXGEN_MODES: &[i32] = &[
+    gl::OBJECT_LINEAR as i32, gl::EYE_LINEAR as i32, gl::SPHERE_MAP as i32, gl::NORMAL_MAP as i32,
+    gl::REFLECTION_MAP as i32, 0,
+];
+pub(super) const LIGHTS: &[u32] = &[gl::LIGHT0, gl::LIGHT0, gl::LIGHT0 + 1, gl::LIGHT0 + 7, gl::LIGHT0 + 8, BAD];
+pub(super) const LIGHT_PARAMS: &[u32] = &[
+    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::POSITION, gl::SPOT_DIRECTION, gl::SPOT_EXPONENT,
+    gl::SPOT_CUTOFF, gl::CONSTANT_ATTENUATION, gl::LINEAR_ATTENUATION, gl::QUADRATIC_ATTENUATION, BAD,
+];
+pub(super) const FACES: &[u32] = &[gl::FRONT, gl::BACK, gl::FRONT_AND_BACK, gl::LEFT, BAD];
+pub(super) const MATERIAL_PARAMS: &[u32] = &[
+    gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION, gl::SHININESS, gl::AMBIENT_AND_DIFFUSE,
+    gl::COLOR_INDEXES, BAD,
+];
+pub(super) const LIGHT_MODEL: &[u32] = &[
+    gl::LIGHT_MODEL_AMBIENT, gl::LIGHT_MODEL_LOCAL_VIEWER, gl::LIGHT_MODEL_TWO_SIDE,
+    gl::LIGHT_MODEL_COLOR_CONTROL, BAD,
+];
+pub(super) const PRIMS: &[u32] = &[
+    gl::POINTS, gl::LINES, gl::LINE_LOOP, gl::LINE_STRIP, gl::TRIANGLES, gl::TRIANGLE_STRIP,
+    gl::TRIANGLE_FAN, gl::QUADS, gl::QUAD_STRIP, gl::POLYGON, gl::TRIANGLES, gl::TRIANGLES, 10, BAD,
+];
+pub(super) const MATRIX_MODES: &[u32] = &[gl::MODELVIEW, gl::PROJECTION, gl::TEXTURE, gl::COLOR, BAD];
+pub(super) const ATTRIB_MASKS: &[u32] = &[
+    gl::ALL_ATTRIB_BITS, gl::ENABLE_BIT, gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::LIGHTING_BIT,
+    gl::TEXTURE_BIT, gl::TRANSFORM_BIT, gl::VIEWPORT_BIT, gl::CURRENT_BIT, gl::POLYGON_BIT, gl::PIXEL_MODE_BIT,
+    gl::STENCIL_BUFFER_BIT | gl::FOG_BIT, 0,
+];
+pub(super) const ACCUM_OPS: &[u32] = &[gl::ACCUM, gl::LOAD, gl::RETURN, gl::MULT, gl::ADD, BAD];
+pub(super) const CLEAR_MASKS: &[u32] = &[
+    gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::STENCIL_BUFFER_BIT, gl::ACCUM_BUFFER_BIT,
+    gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT, 0, 0x8,
+];
+pub(super) const INTERNAL_FORMATS: &[i32] = &[
+    1, 2, 3, 4, gl::RGB as i32, gl::RGBA as i32, gl::ALPHA as i32, gl::LUMINANCE as i32,
+    gl::LUMINANCE_ALPHA as i32, gl::INTENSITY as i32, gl::RGB8 as i32, gl::RGBA8 as i32, gl::RGB5 as i32,
+    gl::RGBA4 as i32, gl::DEPTH_COMPONENT as i32, gl::ALPHA8 as i32, 0, 5, BAD as i32,
+];
+pub(super) const FORMATS: &[u32] = &[
+    gl::RGBA, gl::RGB, gl::ALPHA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::BGRA, gl::BGR, gl::RED, gl::GREEN,
+    gl::BLUE, gl::COLOR_INDEX, gl::DEPTH_COMPONENT, gl::STENCIL_INDEX, 0, BAD,
+];
+pub(super) const TYPES: &[u32] = &[
+    gl::UNSIGNED_BYTE, gl::UNSIGNED_BYTE, gl::BYTE, gl::UNSIGNED_SHORT, gl::SHORT, gl::INT, gl::UNSIGNED_INT,
+    gl::FLOAT, gl::UNSIGNED_SHORT_5_6_5, gl::UNSIGNED_SHORT_4_4_4_4, gl::UNSIGNED_SHORT_1_5_5_5_REV,
+    gl::UNSIGNED_INT_8_8_8_8, gl::UNSIGNED_INT_8_8_8_8_REV, gl::UNSIGNED_BYTE_3_3_2, gl::BITMAP, 0, BAD,
+];
+pub(super) const STORE_PARAMS: &[(u32, &[i32])] = &[
+    (gl::UNPACK_ALIGNMENT, &[1, 2, 4, 8, 3, 0]),
+    (gl::PACK_ALIGNMENT, &[1, 2, 4, 8, 16]),
+    (gl::UNPACK_ROW_LENGTH, &[0, 5, 20, 32, -1]),
+    (gl::PACK_ROW_LENGTH, &[0, 7, 32, -4]),
+    (gl::UNPACK_SKIP_ROWS, &[0, 1, 4]),
+    (gl::UNPACK_SKIP_PIXELS, &[0, 3, 4]),
+    (gl::PACK_SKIP_ROWS, &[0, 2, 4]),
+    (gl::PACK_SKIP_PIXELS, &[0, 1, 4]),
+    (gl::UNPACK_SWAP_BYTES, &[0, 1]),
+    (gl::PACK_LSB_FIRST, &[0, 1]),
+    (BAD, &[0]),
+];
+pub(super) const ARRAYS: &[u32] =
+    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, gl::SECONDARY_COLOR_ARRAY, gl::FOG_COORD_ARRAY, BAD];
+pub(super) const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
+pub(super) const POINT_PARAMS: &[u32] = &[
+    gl::POINT_SIZE_MIN, gl::POINT_SIZE_MAX, gl::POINT_FADE_THRESHOLD_SIZE, gl::POINT_DISTANCE_ATTENUATION,
+    gl::POINT_SPRITE_COORD_ORIGIN, BAD,
+];
+pub(super) const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
+pub(super) const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
+pub(super) const FOG_PARAMS: &[(u32, &[i32])] = &[
+    (gl::FOG_MODE, &[gl::LINEAR as i32, gl::EXP as i32, gl::EXP2 as i32, 0]),
+    (gl::FOG_COORD_SRC, &[gl::FOG_COORD as i32, gl::FRAGMENT_DEPTH as i32, 1]),
+    (gl::FOG_START, &[0, -5, 1]),
+    (gl::FOG_END, &[0, 1, 100]),
+    (gl::FOG_DENSITY, &[-1, 0, 2]),
+    (BAD, &[0]),
+];
