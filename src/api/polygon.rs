@@ -70,8 +70,7 @@ impl Context {
         let pt = &mut self.st.point;
         match pname {
             gl::POINT_SIZE_MIN | gl::POINT_SIZE_MAX | gl::POINT_FADE_THRESHOLD_SIZE => {
-                // NaN is not ≥ 0 either.
-                if !(v[0] >= 0.0) {
+                if v[0].is_nan() || v[0] < 0.0 {
                     return Err(GlError::InvalidValue);
                 }
                 match pname {

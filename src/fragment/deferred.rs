@@ -23,8 +23,8 @@
 //! ## When
 //! The queue is flushed before anything else touches the framebuffer: every command that
 //! is not known to leave the pixels alone (`Cmd::needs_framebuffer`: accumulation, …), pixel
-//! reads, the copy to the client buffer, resizing and the framebuffer accessors; and when it
-//! grows large. Work below [`PARALLEL_MIN_PIXELS`] fragments is rendered on the calling
+//! reads, the copy to the client buffer, resizing and the framebuffer accessors, reading an
+//! occlusion query's result (its counter is complete only then); and when it grows large. Work below [`PARALLEL_MIN_PIXELS`] fragments is rendered on the calling
 //! thread only: starting a thread costs more.
 //!
 //! With two or more threads, what a draw call or glAccum leaves recorded is also handed to

@@ -29,6 +29,12 @@
 //! the same order (Rust never contracts into FMA), so the same bits. Spans may be rendered
 //! immediately or recorded and rendered later by bands on several threads (`deferred.rs`).
 //!
+//! ## Occlusion queries
+//! While a SAMPLES_PASSED query is active (state, like the rest), [`FragmentPath::new`] gives
+//! the general path, which returns per span the fragments that passed the depth test and adds
+//! them to the query's shared counter (`crate::query`); no specialised stage counts or tests
+//! for counting. Deferred spans keep the path (and counter) of their draw call.
+//!
 //! ## Precision
 //! Colour math in f32 until the write; conversion to unorm8 rounds ties to even and
 //! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `blend.rs`).
