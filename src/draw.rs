@@ -125,6 +125,9 @@ struct DrawEnv<'a> {
     depth_bits: u32,
     /// The top of the modelview stack: attenuated points need their eye distance (§3.4).
     modelview: &'a glam::Mat4,
+    /// The inverse projection, when points are attenuated: the eye position of a polygon's
+    /// (possibly clipped) vertex drawn as a point (glPolygonMode POINT) from its clip position.
+    inv_projection: Option<glam::Mat4>,
 }
 
 impl Context {
@@ -146,7 +149,14 @@ impl Context {
             tnl.run(&self.st, verts, &mut sc.clip_verts);
         }
         let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
-        let env = DrawEnv { st: &self.st, d: &self.derived, depth_bits: self.fb.depth_bits(), modelview: self.mats.modelview.top() };
+        let inv_projection = self.st.point.attenuated().then(|| crate::matrix::inverse(self.mats.projection.top()).unwrap_or(glam::Mat4::IDENTITY));
+        let env = DrawEnv {
+            st: &self.st,
+            d: &self.derived,
+            depth_bits: self.fb.depth_bits(),
+            modelview: self.mats.modelview.top(),
+            inv_projection,
+        };
         let mut direct;
         let sink: &mut dyn SpanSink = if queue.deferring() {
             queue.begin_batch(&path, self.fb.width(), self.fb.height());
@@ -282,12 +292,7 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
     let pt = &env.st.point;
     let (mask, size, n_var, rect) = (d.user_clip_mask, pt.draw_size(), d.n_var, d.clip_rect);
     let attenuated = pt.attenuated();
-    let sprite = env.st.enables.point_sprite.then(|| raster::point::Sprite {
-        replace: (0..crate::state::MAX_TEXTURE_UNITS).fold(0u8, |m, u| if pt.coord_replace[u] { m | 1 << u } else { m }),
-        upper_left: pt.sprite_upper_left,
-        n_var,
-        depth_bits: env.depth_bits,
-    });
+    let sprite = sprite_of(env);
     for (i, v) in sc.clip_verts.iter().enumerate() {
         if !clip::point_visible(v, mask) {
             continue;
@@ -297,17 +302,37 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
             _ => size,
         };
         let wv = to_window(d, v, false, None);
-        match &sprite {
-            Some(s) => raster::point::rasterize_sprite(&wv, size, s, &rect, sink),
-            None => raster::point::rasterize_point(&wv, size, n_var, &rect, sink),
-        }
+        draw_point(&wv, size, sprite.as_ref(), n_var, &rect, sink);
+    }
+}
+
+/// The point sprite state when POINT_SPRITE is enabled (§3.4.1).
+fn sprite_of(env: &DrawEnv) -> Option<raster::point::Sprite> {
+    let pt = &env.st.point;
+    env.st.enables.point_sprite.then(|| raster::point::Sprite {
+        replace: (0..crate::state::MAX_TEXTURE_UNITS).fold(0u8, |m, u| if pt.coord_replace[u] { m | 1 << u } else { m }),
+        upper_left: pt.sprite_upper_left,
+        n_var: env.d.n_var,
+        depth_bits: env.depth_bits,
+    })
+}
+
+/// One point: a sprite, or the legacy square.
+fn draw_point(v: &WinVertex, size: f32, sprite: Option<&raster::point::Sprite>, n_var: usize, rect: &raster::ClipRect, sink: &mut dyn SpanSink) {
+    match sprite {
+        Some(s) => raster::point::rasterize_sprite(v, size, s, rect, sink),
+        None => raster::point::rasterize_point(v, size, n_var, rect, sink),
     }
 }
 
 /// The distance from the eye to object-space position `pos` (|(x, y, z) / w| in eye space;
 /// |(x, y, z)| for w = 0).
 fn eye_distance(modelview: &glam::Mat4, pos: [f32; 4]) -> f32 {
-    let e = *modelview * glam::Vec4::from_array(pos);
+    eye_length(*modelview * glam::Vec4::from_array(pos))
+}
+
+/// |(x, y, z) / w| of an eye-space position (|(x, y, z)| for w = 0).
+fn eye_length(e: glam::Vec4) -> f32 {
     let l = e.truncate().length();
     if e.w == 0.0 { l } else { l / e.w.abs() }
 }
@@ -447,7 +472,10 @@ fn draw_polygon<'v>(
                 }
             }
             let width = st.line.draw_width();
+            // Vertices drawn as points take the point state (§3.5.4): the derived size
+            // (the eye position from the clip position) and sprites.
             let size = st.point.draw_size();
+            let sprite = if is_line { None } else { sprite_of(env) };
             for i in 0..n {
                 if !edge(i) {
                     continue;
@@ -456,7 +484,14 @@ fn draw_polygon<'v>(
                     let j = (i + 1) % n;
                     raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, sink);
                 } else {
-                    raster::point::rasterize_point(&win[i], size, n_var, &rect, sink);
+                    let size = match &env.inv_projection {
+                        Some(ip) => {
+                            let e = *ip * glam::Vec4::from_array(vert(i).clip);
+                            st.point.derived_size(eye_length(e))
+                        }
+                        None => size,
+                    };
+                    draw_point(&win[i], size, sprite.as_ref(), n_var, &rect, sink);
                 }
             }
         }

@@ -169,3 +169,29 @@ fn point_sprite_state_and_coordinates() {
         assert_eq!(px[4 * (8 * 16 + x)], texel * 16, "s at x = {x}");
     }
 }
+
+/// Polygon vertices drawn as points (glPolygonMode POINT, §3.5.4) take the derived size
+/// too: a triangle at eye distances 4, 5 and 5 with size 8 and c = 1/16 gives 8², 6² and 6².
+#[test]
+fn polygon_mode_points_are_attenuated() {
+    let mut c = ctx(64, 64);
+    run(&mut c, &[
+        Cmd::MatrixMode(gl::PROJECTION),
+        Cmd::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 10.0]),
+        Cmd::MatrixMode(gl::MODELVIEW),
+        Cmd::ClearColor([0.0; 4]),
+        Cmd::Clear(gl::COLOR_BUFFER_BIT),
+        Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::POINT),
+        Cmd::PointSize(8.0),
+        pp(gl::POINT_DISTANCE_ATTENUATION, [0.0, 0.0, 1.0 / 16.0, 0.0], true),
+        Cmd::Begin(gl::TRIANGLES),
+        Cmd::Vertex([0.0, 0.0, -4.0, 1.0]),
+        Cmd::Vertex([3.0, 0.0, -4.0, 1.0]),
+        Cmd::Vertex([0.0, 3.0, -4.0, 1.0]),
+        Cmd::End,
+    ]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let mut px = vec![0u8; 64 * 64 * 4];
+    c.read_pixels(0, 0, 64, 64, gl::RGBA, gl::UNSIGNED_BYTE, &mut px);
+    assert_eq!(px.chunks_exact(4).filter(|p| p[0] == 255).count(), 64 + 36 + 36);
+}

@@ -2,7 +2,8 @@
 //! llvmpipe — a texture whose quadrants differ (so s, t and the coordinate origin show),
 //! NEAREST and LINEAR, sizes and positions off the rasterization ties, both
 //! POINT_SPRITE_COORD_ORIGIN values, a unit without COORD_REPLACE (its coordinate stays the
-//! vertex's), attenuated sprites, and a mipmapped texture (λ from the sprite's size).
+//! vertex's), attenuated sprites, a mipmapped texture (λ from the sprite's size), and the
+//! vertices of a triangle drawn in glPolygonMode POINT (sprites too, §3.5.4).
 
 use super::begin_frame;
 use super::textures::{filters, image_2d, pixels};
@@ -65,6 +66,16 @@ pub fn point_sprites(g: &Gl, w: i32, h: i32) {
                 g.End();
             }
         }
+        // A triangle's vertices as sprites (polygon mode POINT), right of the columns.
+        g.TexEnvi(gl::POINT_SPRITE, gl::COORD_REPLACE, gl::TRUE as i32);
+        g.PolygonMode(gl::FRONT_AND_BACK, gl::POINT);
+        g.PointSize(9.7);
+        g.Begin(gl::TRIANGLES);
+        g.Vertex2f(243.3, 35.7);
+        g.Vertex2f(249.6, 95.2);
+        g.Vertex2f(244.4, 160.9);
+        g.End();
+        g.PolygonMode(gl::FRONT_AND_BACK, gl::FILL);
         // Attenuated sprites (sizes from the distance, eye on the axis of each viewport).
         g.BindTexture(gl::TEXTURE_2D, tex[0]);
         filters(g, gl::TEXTURE_2D, gl::LINEAR, gl::LINEAR);
