@@ -44,6 +44,10 @@ pub enum Cmd {
     /// glMultiTexCoord(target, …); glTexCoord is unit TEXTURE0.
     TexCoord(u32, [f32; 4]),
     EdgeFlag(bool),
+    /// glSecondaryColor3 (r, g, b), integers already normalised (Table 2.9).
+    SecondaryColor([f32; 3]),
+    /// glFogCoord.
+    FogCoord(f32),
     Material(u32, u32, P4),
     CallList(u32),
     /// glCallLists: list names before adding the list base, which applies at execution.
@@ -76,6 +80,9 @@ pub enum Cmd {
     PolygonOffset(f32, f32),
     LineWidth(f32),
     PointSize(f32),
+    /// glPointParameter{f,i}[v](pname, …); `vector`: a …v form (only those take the
+    /// attenuation's three values).
+    PointParameter { pname: u32, p: P4, vector: bool },
     DepthFunc(u32),
     DepthMask(bool),
     ClearDepth(f64),
@@ -125,6 +132,11 @@ pub enum Cmd {
     TexSubImage(std::rc::Rc<crate::api::texture::TexSubImage>),
     /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
     CopyTex(crate::api::texture::CopyTex),
+    // --- occlusion queries (api/query.rs)
+    /// glBeginQuery(target, id).
+    BeginQuery(u32, u32),
+    /// glEndQuery(target).
+    EndQuery(u32),
 }
 
 impl Cmd {
@@ -138,6 +150,8 @@ impl Cmd {
                 | Cmd::Color(_)
                 | Cmd::TexCoord(..)
                 | Cmd::EdgeFlag(_)
+                | Cmd::SecondaryColor(_)
+                | Cmd::FogCoord(_)
                 | Cmd::Material(..)
                 | Cmd::CallList(_)
                 | Cmd::CallLists(_)
@@ -158,6 +172,8 @@ impl Cmd {
                 | Cmd::Color(_)
                 | Cmd::TexCoord(..)
                 | Cmd::EdgeFlag(_)
+                | Cmd::SecondaryColor(_)
+                | Cmd::FogCoord(_)
                 | Cmd::Material(..)
                 | Cmd::CallList(_)
                 | Cmd::CallLists(_)
@@ -188,6 +204,7 @@ impl Cmd {
                 | Cmd::PolygonOffset(..)
                 | Cmd::LineWidth(_)
                 | Cmd::PointSize(_)
+                | Cmd::PointParameter { .. }
                 | Cmd::DepthFunc(_)
                 | Cmd::DepthMask(_)
                 | Cmd::ClearDepth(_)
@@ -226,6 +243,9 @@ impl Cmd {
                 | Cmd::PrioritizeTextures(_)
                 | Cmd::TexImage(_)
                 | Cmd::TexSubImage(_)
+                // Queued draws keep the counter of the query active when they were drawn.
+                | Cmd::BeginQuery(..)
+                | Cmd::EndQuery(_)
         )
     }
 }
@@ -279,6 +299,14 @@ impl Context {
                 self.st.current.edge_flag = e;
                 Ok(())
             }
+            Cmd::SecondaryColor([r, g, b]) => {
+                self.st.current.secondary = [r, g, b, 1.0];
+                Ok(())
+            }
+            Cmd::FogCoord(f) => {
+                self.st.current.fog_coord = f;
+                Ok(())
+            }
             Cmd::Material(face, pname, p) => self.material(face, pname, p),
             Cmd::CallList(l) => self.call_list(l),
             Cmd::CallLists(ls) => self.call_lists(&ls),
@@ -309,6 +337,7 @@ impl Context {
             Cmd::PolygonOffset(f, u) => self.polygon_offset(f, u),
             Cmd::LineWidth(w) => self.line_width(w),
             Cmd::PointSize(s) => self.point_size(s),
+            Cmd::PointParameter { pname, p, vector } => self.point_parameter(pname, p, vector),
             Cmd::DepthFunc(f) => self.depth_func(f),
             Cmd::DepthMask(m) => self.depth_mask(m),
             Cmd::ClearDepth(d) => self.clear_depth(d),
@@ -348,6 +377,8 @@ impl Context {
             Cmd::TexImage(img) => self.exec_tex_image(&img),
             Cmd::TexSubImage(s) => self.exec_tex_sub_image(&s),
             Cmd::CopyTex(c) => self.exec_copy_tex(&c),
+            Cmd::BeginQuery(t, id) => self.begin_query(t, id),
+            Cmd::EndQuery(t) => self.end_query(t),
         }
     }
 }

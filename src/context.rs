@@ -41,6 +41,8 @@ pub struct Context {
     pub(crate) textures: crate::texture::object::TextureTable,
     /// Buffer objects (§2.9); their bindings are client state.
     pub(crate) buffers: crate::state::buffers::BufferTable,
+    /// Occlusion query objects and the active query (`crate::query`).
+    pub(crate) queries: crate::query::Queries,
     pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
     pub(crate) error: Option<GlError>,
@@ -70,6 +72,7 @@ impl Context {
             lists: DisplayLists::default(),
             textures: Default::default(),
             buffers: Default::default(),
+            queries: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             error: None,

@@ -61,6 +61,38 @@ impl Context {
     }
 
     /// glPointSize: GL_INVALID_VALUE for size ≤ 0.
+    /// glPointParameter{f,i}[v] (§3.4): POINT_SIZE_MIN, POINT_SIZE_MAX and
+    /// POINT_FADE_THRESHOLD_SIZE (negative → INVALID_VALUE), POINT_DISTANCE_ATTENUATION
+    /// (three values: the …v forms only, `vector`), POINT_SPRITE_COORD_ORIGIN (LOWER_LEFT or
+    /// UPPER_LEFT, else INVALID_VALUE as Mesa; GL 2.0 §3.4).
+    pub(crate) fn point_parameter(&mut self, pname: u32, p: crate::command::P4, vector: bool) -> GlResult {
+        let v = p.floats();
+        let pt = &mut self.st.point;
+        match pname {
+            gl::POINT_SIZE_MIN | gl::POINT_SIZE_MAX | gl::POINT_FADE_THRESHOLD_SIZE => {
+                if v[0].is_nan() || v[0] < 0.0 {
+                    return Err(GlError::InvalidValue);
+                }
+                match pname {
+                    gl::POINT_SIZE_MIN => pt.min = v[0],
+                    gl::POINT_SIZE_MAX => pt.max = v[0],
+                    _ => pt.fade_threshold = v[0],
+                }
+            }
+            gl::POINT_DISTANCE_ATTENUATION if vector => pt.atten = [v[0], v[1], v[2]],
+            gl::POINT_SPRITE_COORD_ORIGIN => {
+                pt.sprite_upper_left = match crate::api::texgen::enum_param(&p) {
+                    gl::UPPER_LEFT => true,
+                    gl::LOWER_LEFT => false,
+                    _ => return Err(GlError::InvalidValue),
+                }
+            }
+            _ => return Err(GlError::InvalidEnum),
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
     pub(crate) fn point_size(&mut self, s: f32) -> GlResult {
         if s <= 0.0 {
             return Err(GlError::InvalidValue);

@@ -2,7 +2,9 @@
 //! [`Consts`] at run time. It is the reference the specialised stages are tested against,
 //! and the fallback for anything they do not cover. Its last step, blending, the colour
 //! mask and the write, is the colour buffer's ([`ColorOut`]): RGBA8 here, 16-bit and float
-//! buffers in `wide.rs`; the choice is made with the path, not per pixel.
+//! buffers in `wide.rs`; the choice is made with the path, not per pixel. It returns the
+//! number of fragments that passed the depth test (every test before blending), which
+//! occlusion queries count.
 
 use super::blend;
 use super::convert::unorm8x4;
@@ -35,7 +37,8 @@ impl ColorOut for Rgba8Out {
 }
 
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) {
+pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: usize, y: i32, x0: i32, x1: i32) -> u64 {
+    let mut passed = 0u64;
     let r = Rows::new(p, y);
     let face = if p.front_facing { 0 } else { 1 };
     let no_fog = super::fog::FogK::new(&Default::default());
@@ -84,6 +87,8 @@ pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: us
         if !pass {
             continue;
         }
+        passed += 1;
         C::write(k, fb, i, rgba);
     }
+    passed
 }

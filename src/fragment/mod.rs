@@ -29,6 +29,12 @@
 //! the same order (Rust never contracts into FMA), so the same bits. Spans may be rendered
 //! immediately or recorded and rendered later by bands on several threads (`deferred.rs`).
 //!
+//! ## Occlusion queries
+//! While a SAMPLES_PASSED query is active (state, like the rest), [`FragmentPath::new`] gives
+//! the general path, which returns per span the fragments that passed the depth test and adds
+//! them to the query's shared counter (`crate::query`); no specialised stage counts or tests
+//! for counting. Deferred spans keep the path (and counter) of their draw call.
+//!
 //! ## Precision
 //! Colour math in f32 until the write; conversion to unorm8 rounds ties to even and
 //! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `blend.rs`).
@@ -81,6 +87,9 @@ pub struct FragmentInputs {
     pub color_sum: bool,
     /// The enabled texture units with complete textures (None: no texturing).
     pub tex: Option<texturing::TexRef>,
+    /// The active occlusion query's counter (`crate::query`): fragments passing the depth
+    /// test are counted, on the general path.
+    pub count: Option<crate::query::SampleCounter>,
 }
 
 /// Depth test constants (present only when the test is enabled and a depth buffer exists).
@@ -161,6 +170,8 @@ impl Consts {
 pub struct FragmentPath {
     pub k: Consts,
     imp: Impl,
+    /// Where the samples that pass are counted (an occlusion query is active).
+    count: Option<crate::query::SampleCounter>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -173,22 +184,28 @@ enum Impl {
 
 impl FragmentPath {
     /// The specialised path for `st` (choose it again whenever state changes).
+    ///
+    /// With an occlusion query active it is the general path, which counts the fragments
+    /// passing the depth test (`crate::query`); the specialised stages never count.
     pub fn new(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+        if inp.count.is_some() {
+            return FragmentPath::general(st, fb, inp);
+        }
         let k = Consts::new(st, fb, inp);
         let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select(&k)) };
-        FragmentPath { k, imp }
+        FragmentPath { k, imp, count: None }
     }
     /// The specialised path without the AVX2 variants (the tests check both builds).
     pub fn new_sse2(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
         let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select_simd(&k, false)) };
-        FragmentPath { k, imp }
+        FragmentPath { k, imp, count: None }
     }
     /// The general (reference) path: every op decided per pixel from [`Consts`].
     pub fn general(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
         let imp = if k.wide.is_some() { Impl::Wide } else { Impl::General };
-        FragmentPath { k, imp }
+        FragmentPath { k, imp, count: inp.count.clone() }
     }
     /// Whether the path draws into a 16-bit or float colour buffer (never deferred).
     pub fn is_wide(&self) -> bool {
@@ -296,8 +313,18 @@ impl FragmentPath {
         }
         match &self.imp {
             Impl::Staged(s) => s.run(&self.k, planes, view, chunk, off, y, x0, x1),
-            Impl::General => general::span::<general::Rgba8Out>(&self.k, planes, view, off, y, x0, x1),
-            Impl::Wide => general::span::<wide::WideOut>(&self.k, planes, view, off, y, x0, x1),
+            Impl::General => {
+                let passed = general::span::<general::Rgba8Out>(&self.k, planes, view, off, y, x0, x1);
+                if let Some(c) = &self.count {
+                    c.add(passed);
+                }
+            }
+            Impl::Wide => {
+                let passed = general::span::<wide::WideOut>(&self.k, planes, view, off, y, x0, x1);
+                if let Some(c) = &self.count {
+                    c.add(passed);
+                }
+            }
         }
     }
 
@@ -323,6 +350,8 @@ impl FragmentPath {
 
     /// Whether `o` renders exactly like `self` (same constants, same kind of path).
     pub fn same_as(&self, o: &FragmentPath) -> bool {
-        self.k == o.k && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General) | (Impl::Wide, Impl::Wide))
+        self.k == o.k
+            && self.count == o.count
+            && matches!((&self.imp, &o.imp), (Impl::Staged(_), Impl::Staged(_)) | (Impl::General, Impl::General) | (Impl::Wide, Impl::Wide))
     }
 }

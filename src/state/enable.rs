@@ -27,6 +27,8 @@ pub struct Enables {
     pub blend: bool,
     pub clip_plane: [bool; MAX_CLIP_PLANES],
     pub color_material: bool,
+    /// GL_COLOR_SUM (§3.9): add the secondary colour when lighting is off.
+    pub color_sum: bool,
     pub cull_face: bool,
     pub depth_test: bool,
     pub dither: bool,
@@ -46,6 +48,8 @@ pub struct Enables {
     pub sample_coverage: bool,
     pub vertex_program_point_size: bool,
     pub texture_cube_map_seamless: bool,
+    /// GL_POINT_SPRITE (§3.4.1; attribute group point/enable).
+    pub point_sprite: bool,
     pub tex: [TexUnitEnables; MAX_TEXTURE_UNITS],
 }
 
@@ -57,6 +61,7 @@ impl Default for Enables {
             blend: false,
             clip_plane: [false; MAX_CLIP_PLANES],
             color_material: false,
+            color_sum: false,
             cull_face: false,
             depth_test: false,
             dither: true,
@@ -76,6 +81,7 @@ impl Default for Enables {
             sample_coverage: false,
             vertex_program_point_size: false,
             texture_cube_map_seamless: false,
+            point_sprite: false,
             tex: [TexUnitEnables::default(); MAX_TEXTURE_UNITS],
         }
     }
@@ -94,6 +100,7 @@ impl Enables {
                 &mut self.clip_plane[(c - gl::CLIP_PLANE0) as usize]
             }
             gl::COLOR_MATERIAL => &mut self.color_material,
+            gl::COLOR_SUM => &mut self.color_sum,
             gl::CULL_FACE => &mut self.cull_face,
             gl::DEPTH_TEST => &mut self.depth_test,
             gl::DITHER => &mut self.dither,
@@ -115,6 +122,7 @@ impl Enables {
             gl::SAMPLE_COVERAGE => &mut self.sample_coverage,
             gl::VERTEX_PROGRAM_POINT_SIZE => &mut self.vertex_program_point_size,
             gl::TEXTURE_CUBE_MAP_SEAMLESS => &mut self.texture_cube_map_seamless,
+            gl::POINT_SPRITE => &mut self.point_sprite,
             gl::TEXTURE_1D => &mut t.tex_1d,
             gl::TEXTURE_2D => &mut t.tex_2d,
             gl::TEXTURE_CUBE_MAP => &mut t.tex_cube,

@@ -4,7 +4,10 @@
 
 mod buffers;
 mod errors;
+mod gl14;
 mod lists;
+mod occlusion;
+mod points;
 mod queries;
 mod texenv;
 mod texgen;

@@ -49,12 +49,14 @@ macro_rules! unsupported {
     )* };
 }
 
+pub use gl::aliases::*;
 pub use gl::arrays::*;
 pub use gl::buffers::*;
 pub use gl::fragment::*;
 pub use gl::lighting::*;
 pub use gl::lists::*;
 pub use gl::pixels::*;
+pub use gl::query::*;
 pub use gl::raster::*;
 pub use gl::rasterpos::*;
 pub use gl::state::*;

@@ -129,6 +129,11 @@ fn osm_vbo_is_clean_under_memcheck() {
     memcheck("osm_vbo");
 }
 
+#[test]
+fn osm_occlusion_is_clean_under_memcheck() {
+    memcheck("osm_occlusion");
+}
+
 /// Every example program is covered above.
 #[test]
 fn every_example_is_checked() {
@@ -140,5 +145,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit", "osm_occlusion", "osm_vbo"], "update tests/valgrind.rs");
 }

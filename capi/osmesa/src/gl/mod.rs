@@ -23,12 +23,14 @@ macro_rules! attr {
     };
 }
 
+pub mod aliases;
 pub mod arrays;
 pub mod buffers;
 pub mod fragment;
 pub mod lighting;
 pub mod lists;
 pub mod pixels;
+pub mod query;
 pub mod raster;
 pub mod rasterpos;
 pub mod state;

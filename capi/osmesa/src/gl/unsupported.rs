@@ -112,42 +112,6 @@ crate::unsupported! {
     fn glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLsizei, *const c_void);
     fn glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, *const c_void);
     fn glGetCompressedTexImage(GLenum, GLint, *mut c_void);
-    // GL_VERSION_1_4
-    fn glPointParameterf(GLenum, GLfloat);
-    fn glPointParameterfv(GLenum, *const GLfloat);
-    fn glPointParameteri(GLenum, GLint);
-    fn glPointParameteriv(GLenum, *const GLint);
-    fn glFogCoordf(GLfloat);
-    fn glFogCoordfv(*const GLfloat);
-    fn glFogCoordd(GLdouble);
-    fn glFogCoorddv(*const GLdouble);
-    fn glFogCoordPointer(GLenum, GLsizei, *const c_void);
-    fn glSecondaryColor3b(GLbyte, GLbyte, GLbyte);
-    fn glSecondaryColor3bv(*const GLbyte);
-    fn glSecondaryColor3d(GLdouble, GLdouble, GLdouble);
-    fn glSecondaryColor3dv(*const GLdouble);
-    fn glSecondaryColor3f(GLfloat, GLfloat, GLfloat);
-    fn glSecondaryColor3fv(*const GLfloat);
-    fn glSecondaryColor3i(GLint, GLint, GLint);
-    fn glSecondaryColor3iv(*const GLint);
-    fn glSecondaryColor3s(GLshort, GLshort, GLshort);
-    fn glSecondaryColor3sv(*const GLshort);
-    fn glSecondaryColor3ub(GLubyte, GLubyte, GLubyte);
-    fn glSecondaryColor3ubv(*const GLubyte);
-    fn glSecondaryColor3ui(GLuint, GLuint, GLuint);
-    fn glSecondaryColor3uiv(*const GLuint);
-    fn glSecondaryColor3us(GLushort, GLushort, GLushort);
-    fn glSecondaryColor3usv(*const GLushort);
-    fn glSecondaryColorPointer(GLint, GLenum, GLsizei, *const c_void);
-    // GL_VERSION_1_5
-    fn glGenQueries(GLsizei, *mut GLuint);
-    fn glDeleteQueries(GLsizei, *const GLuint);
-    fn glIsQuery(GLuint) -> GLboolean;
-    fn glBeginQuery(GLenum, GLuint);
-    fn glEndQuery(GLenum);
-    fn glGetQueryiv(GLenum, GLenum, *mut GLint);
-    fn glGetQueryObjectiv(GLuint, GLenum, *mut GLint);
-    fn glGetQueryObjectuiv(GLuint, GLenum, *mut GLuint);
     // GL_VERSION_2_0
     fn glDrawBuffers(GLsizei, *const GLenum);
     fn glAttachShader(GLuint, GLuint);

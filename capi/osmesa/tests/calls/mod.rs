@@ -219,10 +219,23 @@ pub enum Call {
     /// The offset (an index into [`BUFFER_OFFSETS`]) pointer calls and pixel transfers use
     /// from now on while the matching buffer is bound.
     SetOffset(u8),
+    SecondaryColor3f([f32; 3]),
+    SecondaryColor3ub([u8; 3]),
+    FogCoordf(f32),
+    SecondaryColorPointer(i32, u32, i32),
+    FogCoordPointer(u32, i32),
+    GenQueries(i32),
+    DeleteQueries(u32),
+    BeginQuery(u32, u32),
+    EndQuery(u32),
+    GetQueryiv(u32, u32),
+    GetQueryObjectuiv(u32, u32),
+    PointParameterf(u32, f32),
+    PointParameterfv(u32, [f32; 4]),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 104;
+pub const OPS: u8 = 129;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -389,6 +402,18 @@ impl Call {
             112 => UnmapBuffer(s.pick(BUFFER_TARGETS)),
             113 => GetBufferParameteriv(s.pick(BUFFER_TARGETS), s.pick(BUFFER_PARAMS)),
             114 => SetOffset(s.u8() % BUFFER_OFFSETS.len() as u8),
+            115 => SecondaryColor3f([s.f(), s.f(), s.f()]),
+            116 => SecondaryColor3ub([s.u8(), s.u8(), s.u8()]),
+            117 => FogCoordf(s.f()),
+            118 => SecondaryColorPointer(s.int(2, 4), s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            119 => FogCoordPointer(s.pick(ARRAY_TYPES), s.pick(STRIDES)),
+            120 => [GenQueries(s.int(-1, 3)), DeleteQueries(s.int(0, 4) as u32)][s.u8() as usize % 2].clone(),
+            121 | 122 => BeginQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD]), s.int(0, 4) as u32),
+            123 => EndQuery(s.pick(&[gl::SAMPLES_PASSED, gl::SAMPLES_PASSED, BAD])),
+            124 => GetQueryiv(s.pick(&[gl::SAMPLES_PASSED, BAD]), s.pick(&[gl::CURRENT_QUERY, gl::QUERY_COUNTER_BITS, BAD])),
+            126 => PointParameterf(s.pick(POINT_PARAMS), s.f()),
+            127 => PointParameterfv(s.pick(POINT_PARAMS), s.f4()),
+            125 => GetQueryObjectuiv(s.int(0, 4) as u32, s.pick(&[gl::QUERY_RESULT, gl::QUERY_RESULT_AVAILABLE, BAD])),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -746,6 +771,36 @@ impl Harness {
                     self.out.reads.extend_from_slice(&v.to_le_bytes());
                 }
                 SetOffset(i) => self.offset = BUFFER_OFFSETS[i as usize],
+                SecondaryColor3f(v) => glSecondaryColor3f(v[0], v[1], v[2]),
+                SecondaryColor3ub(v) => glSecondaryColor3ub(v[0], v[1], v[2]),
+                FogCoordf(f) => glFogCoordf(f),
+                SecondaryColorPointer(n, t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glSecondaryColorPointer(n, t, st, p)
+                    }
+                }
+                FogCoordPointer(t, st) => {
+                    if let Some(p) = self.via_buffer(gl::ARRAY_BUFFER_BINDING, self.arr()) {
+                        glFogCoordPointer(t, st, p)
+                    }
+                }
+                GenQueries(n) => {
+                    let mut ids = [0u32; 3];
+                    glGenQueries(n, if n > 3 { null_mut() } else { ids.as_mut_ptr() });
+                }
+                DeleteQueries(id) => glDeleteQueries(1, &id),
+                BeginQuery(t, id) => glBeginQuery(t, id),
+                EndQuery(t) => glEndQuery(t),
+                GetQueryiv(t, p) => {
+                    let mut v = 0;
+                    glGetQueryiv(t, p, &mut v);
+                }
+                PointParameterf(p, v) => glPointParameterf(p, v),
+                PointParameterfv(p, v) => glPointParameterfv(p, v.as_ptr()),
+                GetQueryObjectuiv(id, p) => {
+                    let mut v = 0;
+                    glGetQueryObjectuiv(id, p, &mut v);
+                }
             }
         }
     }

@@ -13,7 +13,7 @@ pub const CAPS: &[u32] = &[
     gl::POLYGON_OFFSET_FILL, gl::POLYGON_OFFSET_LINE, gl::POLYGON_SMOOTH, gl::POLYGON_STIPPLE,
     gl::SCISSOR_TEST, gl::STENCIL_TEST, gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP,
     gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q, gl::RESCALE_NORMAL,
-    gl::COLOR_SUM, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
+    gl::COLOR_SUM, gl::POINT_SPRITE, gl::MULTISAMPLE, gl::SAMPLE_ALPHA_TO_COVERAGE, gl::VERTEX_ARRAY, 0, BAD, gl::LIGHT0 + 8,
 ];
 pub const FUNCS: &[u32] = &[
     gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS, 0, BAD,
@@ -54,9 +54,10 @@ pub const TEXENV_PARAMS: &[(u32, &[i32])] = &[
     (gl::OPERAND2_ALPHA, &[gl::SRC_ALPHA as i32, gl::ONE_MINUS_SRC_ALPHA as i32, gl::SRC_COLOR as i32]),
     (gl::RGB_SCALE, &[1, 2, 4, 3]),
     (gl::ALPHA_SCALE, &[1, 2, 4, 0]),
+    (gl::COORD_REPLACE, &[0, 1, 2]),
     (BAD, &[0]),
 ];
-pub const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, BAD];
+pub const TEXENV_TARGETS: &[u32] = &[gl::TEXTURE_ENV, gl::TEXTURE_ENV, gl::TEXTURE_FILTER_CONTROL, gl::POINT_SPRITE, BAD];
 pub const TEXGEN_COORDS: &[u32] = &[gl::S, gl::T, gl::R, gl::Q, BAD];
 pub const TEXGEN_MODES: &[i32] = &[
     gl::OBJECT_LINEAR as i32, gl::EYE_LINEAR as i32, gl::SPHERE_MAP as i32, gl::NORMAL_MAP as i32,
@@ -119,7 +120,7 @@ pub const STORE_PARAMS: &[(u32, &[i32])] = &[
     (BAD, &[0]),
 ];
 pub const ARRAYS: &[u32] =
-    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, BAD];
+    &[gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY, gl::EDGE_FLAG_ARRAY, gl::SECONDARY_COLOR_ARRAY, gl::FOG_COORD_ARRAY, BAD];
 pub const ARRAY_TYPES: &[u32] = &[gl::FLOAT, gl::FLOAT, gl::DOUBLE, gl::SHORT, gl::INT, gl::UNSIGNED_BYTE, BAD];
 pub const STRIDES: &[i32] = &[0, 0, 16, 32, 64, -4];
 pub const INDEX_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::UNSIGNED_INT, gl::INT];
@@ -143,3 +144,7 @@ pub const FOG_PARAMS: &[(u32, &[i32])] = &[
 
 /// The client buffer's component types a run may switch to (`Call::MakeCurrent`).
 pub const BUFFER_TYPES: &[u32] = &[gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT];
+pub const POINT_PARAMS: &[u32] = &[
+    gl::POINT_SIZE_MIN, gl::POINT_SIZE_MAX, gl::POINT_FADE_THRESHOLD_SIZE, gl::POINT_DISTANCE_ATTENUATION,
+    gl::POINT_SPRITE_COORD_ORIGIN, BAD,
+];
