@@ -1999,6 +1999,11 @@ GLAPI void GLAPIENTRY glFogCoorddEXT(GLdouble coord);
 GLAPI void GLAPIENTRY glFogCoorddvEXT(const GLdouble *coord);
 GLAPI void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *pointer);
 
+/* GL_EXT_multi_draw_arrays: several draws in one call, core in 1.4 */
+#define GL_EXT_multi_draw_arrays 1
+GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei primcount);
+
 /* GL_ARB_point_parameters: point parameters, core in 1.4 */
 #define GL_ARB_point_parameters 1
 #define GL_POINT_SIZE_MIN_ARB                        0x8126

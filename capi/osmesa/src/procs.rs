@@ -2,7 +2,7 @@
 // include/GL/osmesa.h -- do not edit.
 //! OSMesaGetProcAddress's table: every exported function by name.
 
-/// Every name OSMesaGetProcAddress knows (677), sorted.
+/// Every name OSMesaGetProcAddress knows (679), sorted.
 pub const NAMES: &[&str] = &[
     "OSMesaColorClamp",
     "OSMesaCreateContext",
@@ -323,7 +323,9 @@ pub const NAMES: &[&str] = &[
     "glMultTransposeMatrixd",
     "glMultTransposeMatrixf",
     "glMultiDrawArrays",
+    "glMultiDrawArraysEXT",
     "glMultiDrawElements",
+    "glMultiDrawElementsEXT",
     "glMultiTexCoord1d",
     "glMultiTexCoord1dARB",
     "glMultiTexCoord1dv",
@@ -1005,7 +1007,9 @@ pub fn lookup(name: &[u8]) -> Option<*const ()> {
         b"glMultTransposeMatrixd" => crate::glMultTransposeMatrixd as *const (),
         b"glMultTransposeMatrixf" => crate::glMultTransposeMatrixf as *const (),
         b"glMultiDrawArrays" => crate::glMultiDrawArrays as *const (),
+        b"glMultiDrawArraysEXT" => crate::glMultiDrawArraysEXT as *const (),
         b"glMultiDrawElements" => crate::glMultiDrawElements as *const (),
+        b"glMultiDrawElementsEXT" => crate::glMultiDrawElementsEXT as *const (),
         b"glMultiTexCoord1d" => crate::glMultiTexCoord1d as *const (),
         b"glMultiTexCoord1dARB" => crate::glMultiTexCoord1dARB as *const (),
         b"glMultiTexCoord1dv" => crate::glMultiTexCoord1dv as *const (),

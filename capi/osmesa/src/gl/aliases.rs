@@ -1,5 +1,6 @@
 //! The EXT and ARB spellings of GL 1.4 and 1.5 entry points (GL_EXT_secondary_color,
-//! GL_EXT_fog_coord, GL_ARB_point_parameters, GL_EXT_point_parameters, GL_ARB_occlusion_query):
+//! GL_EXT_fog_coord, GL_EXT_multi_draw_arrays, GL_ARB_point_parameters,
+//! GL_EXT_point_parameters, GL_ARB_occlusion_query):
 //! each is the core function, called with the same arguments.
 
 use crate::types::*;
@@ -63,6 +64,11 @@ alias! {
 }
 alias! {
     fn glFogCoordPointerEXT = glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const c_void);
+}
+// GL_EXT_multi_draw_arrays
+alias! {
+    unsafe fn glMultiDrawArraysEXT = glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei);
+    unsafe fn glMultiDrawElementsEXT = glMultiDrawElements(mode: GLenum, count: *const GLsizei, ty: GLenum, indices: *const *const c_void, primcount: GLsizei);
 }
 // GL_ARB_point_parameters
 alias! {
