@@ -345,9 +345,11 @@ impl Context {
             Cmd::BindTexture(t, name) => self.bind_texture(t, name),
             Cmd::TexParameter(t, pname, p, v) => self.tex_parameter(t, pname, p, v),
             Cmd::PrioritizeTextures(p) => self.prioritize_textures(&p),
-            Cmd::TexImage(img) => self.exec_tex_image(&img),
-            Cmd::TexSubImage(s) => self.exec_tex_sub_image(&s),
-            Cmd::CopyTex(c) => self.exec_copy_tex(&c),
+            // Texture images may be a bound framebuffer's attachments: changed parked
+            // (`api/framebuffers.rs`).
+            Cmd::TexImage(img) => self.with_parked(|c| c.exec_tex_image(&img)),
+            Cmd::TexSubImage(s) => self.with_parked(|c| c.exec_tex_sub_image(&s)),
+            Cmd::CopyTex(c) => self.with_parked(|ctx| ctx.exec_copy_tex(&c)),
         }
     }
 }

@@ -41,6 +41,9 @@ pub struct Context {
     pub(crate) textures: crate::texture::object::TextureTable,
     /// Buffer objects (§2.9); their bindings are client state.
     pub(crate) buffers: crate::state::buffers::BufferTable,
+    /// Framebuffer and renderbuffer objects; while one is bound for drawing `fb` holds its
+    /// images and the window framebuffer waits here (`api/framebuffers.rs`).
+    pub(crate) fbo: crate::api::framebuffers::FboState,
     pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
     pub(crate) error: Option<GlError>,
@@ -70,6 +73,7 @@ impl Context {
             lists: DisplayLists::default(),
             textures: Default::default(),
             buffers: Default::default(),
+            fbo: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             error: None,
@@ -89,8 +93,9 @@ impl Context {
     /// call also sets the viewport and scissor box to the whole buffer, as OSMesa does.
     pub fn resize(&mut self, width: u32, height: u32) {
         self.flush_deferred();
-        if self.fb.width() != width || self.fb.height() != height {
-            self.fb.resize(width, height);
+        let win = self.window_fb_mut();
+        if win.width() != width || win.height() != height {
+            win.resize(width, height);
         }
         if !self.viewport_initialized && width > 0 && height > 0 {
             self.viewport_initialized = true;
@@ -107,8 +112,9 @@ impl Context {
     /// own buffer would be.
     pub fn set_color_format(&mut self, f: crate::framebuffer::ColorFormat) {
         self.flush_deferred();
-        if self.fb.color_format() != f {
-            self.fb.set_color_format(f);
+        let win = self.window_fb_mut();
+        if win.color_format() != f {
+            win.set_color_format(f);
             self.dirty = true;
         }
     }
@@ -117,9 +123,9 @@ impl Context {
     /// (Mesa's CLAMP_FRAGMENT_COLOR TRUE rather than FIXED_ONLY; `framebuffer/wide.rs`).
     /// Other buffers clamp always.
     pub fn set_color_clamp(&mut self, on: bool) {
-        if self.fb.color_clamp != on {
+        if self.window_fb_mut().color_clamp != on {
             self.flush_deferred();
-            self.fb.color_clamp = on;
+            self.window_fb_mut().color_clamp = on;
             self.dirty = true;
         }
     }
@@ -140,11 +146,11 @@ impl Context {
         self.asm.active()
     }
 
-    /// The framebuffer (colour, depth, stencil, accumulation), with every deferred span
-    /// rendered (hence `&mut self`).
+    /// The window framebuffer (colour, depth, stencil, accumulation), with every deferred
+    /// span rendered (hence `&mut self`); a bound framebuffer object does not change it.
     pub fn framebuffer(&mut self) -> &Framebuffer {
         self.flush_deferred();
-        &self.fb
+        self.window_fb_mut()
     }
 
     /// Render every pending span (the work of glFinish when the colour buffer is the
@@ -158,14 +164,14 @@ impl Context {
     pub fn attach_client_color(&mut self, c: crate::framebuffer::ClientColor) -> bool {
         self.flush_deferred();
         // Nothing derived depends on where the pixels are stored: no revalidation.
-        self.fb.attach_client_color(c).is_ok()
+        self.window_fb_mut().attach_client_color(c).is_ok()
     }
 
     /// Stop rendering into the application's memory, after rendering what is pending into
     /// it: keep a copy of its pixels (`keep`) or not read it at all.
     pub fn detach_client_color(&mut self, keep: bool) {
         self.flush_deferred();
-        self.fb.detach_client_color(keep);
+        self.window_fb_mut().detach_client_color(keep);
     }
 
     /// Stop rendering into the application's memory without writing it again (its context
@@ -174,13 +180,14 @@ impl Context {
     /// rendered into glemu's own storage instead.
     pub fn abandon_client_color(&mut self) {
         self.derived.queue.finish_background(&mut self.fb);
-        self.fb.detach_client_color(false);
+        self.window_fb_mut().detach_client_color(false);
         self.flush_deferred();
     }
 
-    /// The framebuffer, mutably (the C layer imports a client buffer through it).
+    /// The window framebuffer, mutably (the C layer imports a client buffer through it).
     pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
         self.flush_deferred();
-        &mut self.fb
+        self.dirty = true;
+        self.window_fb_mut()
     }
 }

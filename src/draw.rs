@@ -212,6 +212,11 @@ impl Context {
     /// errors). Deferred spans are rendered first, each band copied as soon as it is done
     /// (while it is in the cache, and on the band's thread).
     pub fn export_color(&mut self, out: &mut [u8], fmt: ClientFormat, row_length: usize, y_up: bool) -> Result<(), CopyError> {
+        if self.fbo.current != 0 {
+            // A framebuffer object is the target: the window's pixels are all rendered.
+            self.flush_deferred();
+            return self.window_fb_mut().export(out, fmt, row_length, y_up);
+        }
         let stride = match self.fb.client_rows(out.len(), fmt, row_length) {
             Ok(s) => s,
             Err(e) => {

@@ -11,6 +11,8 @@ pub enum GlError {
     StackOverflow,
     StackUnderflow,
     OutOfMemory,
+    /// Drawing, reading or clearing with an incomplete framebuffer object bound (§4.4.4.4).
+    InvalidFramebufferOperation,
 }
 
 impl GlError {
@@ -23,6 +25,7 @@ impl GlError {
             GlError::StackOverflow => gl::STACK_OVERFLOW,
             GlError::StackUnderflow => gl::STACK_UNDERFLOW,
             GlError::OutOfMemory => gl::OUT_OF_MEMORY,
+            GlError::InvalidFramebufferOperation => gl::INVALID_FRAMEBUFFER_OPERATION,
         }
     }
 }

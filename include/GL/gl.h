@@ -1956,6 +1956,189 @@ GLAPI void GLAPIENTRY glBlendColorEXT(GLfloat red, GLfloat green, GLfloat blue, 
 #define GL_POLYGON_OFFSET_FACTOR_EXT                 0x8038
 #define GL_POLYGON_OFFSET_BIAS_EXT                   0x8039
 
+/* GL_ARB_framebuffer_object: framebuffer objects, core in 3.0 (the core names, no suffix).
+ * glemu implements the single-sample part; GL_MAX_SAMPLES is 0 (src/api/framebuffers.rs). */
+#define GL_ARB_framebuffer_object 1
+#define GL_INVALID_FRAMEBUFFER_OPERATION             0x0506
+#define GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING     0x8210
+#define GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE     0x8211
+#define GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE           0x8212
+#define GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE         0x8213
+#define GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE          0x8214
+#define GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE         0x8215
+#define GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE         0x8216
+#define GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE       0x8217
+#define GL_FRAMEBUFFER_DEFAULT                       0x8218
+#define GL_FRAMEBUFFER_UNDEFINED                     0x8219
+#define GL_DEPTH_STENCIL_ATTACHMENT                  0x821A
+#define GL_INDEX                                     0x8222
+#define GL_MAX_RENDERBUFFER_SIZE                     0x84E8
+#define GL_DEPTH_STENCIL                             0x84F9
+#define GL_UNSIGNED_INT_24_8                         0x84FA
+#define GL_DEPTH24_STENCIL8                          0x88F0
+#define GL_TEXTURE_STENCIL_SIZE                      0x88F1
+#define GL_UNSIGNED_NORMALIZED                       0x8C17
+#define GL_FRAMEBUFFER_BINDING                       0x8CA6
+#define GL_DRAW_FRAMEBUFFER_BINDING                  0x8CA6
+#define GL_RENDERBUFFER_BINDING                      0x8CA7
+#define GL_READ_FRAMEBUFFER                          0x8CA8
+#define GL_DRAW_FRAMEBUFFER                          0x8CA9
+#define GL_READ_FRAMEBUFFER_BINDING                  0x8CAA
+#define GL_RENDERBUFFER_SAMPLES                      0x8CAB
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE        0x8CD0
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME        0x8CD1
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL      0x8CD2
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE 0x8CD3
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER      0x8CD4
+#define GL_FRAMEBUFFER_COMPLETE                      0x8CD5
+#define GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT         0x8CD6
+#define GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT 0x8CD7
+#define GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER        0x8CDB
+#define GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER        0x8CDC
+#define GL_FRAMEBUFFER_UNSUPPORTED                   0x8CDD
+#define GL_MAX_COLOR_ATTACHMENTS                     0x8CDF
+#define GL_COLOR_ATTACHMENT0                         0x8CE0
+#define GL_COLOR_ATTACHMENT1                         0x8CE1
+#define GL_COLOR_ATTACHMENT2                         0x8CE2
+#define GL_COLOR_ATTACHMENT3                         0x8CE3
+#define GL_COLOR_ATTACHMENT4                         0x8CE4
+#define GL_COLOR_ATTACHMENT5                         0x8CE5
+#define GL_COLOR_ATTACHMENT6                         0x8CE6
+#define GL_COLOR_ATTACHMENT7                         0x8CE7
+#define GL_COLOR_ATTACHMENT8                         0x8CE8
+#define GL_COLOR_ATTACHMENT9                         0x8CE9
+#define GL_COLOR_ATTACHMENT10                        0x8CEA
+#define GL_COLOR_ATTACHMENT11                        0x8CEB
+#define GL_COLOR_ATTACHMENT12                        0x8CEC
+#define GL_COLOR_ATTACHMENT13                        0x8CED
+#define GL_COLOR_ATTACHMENT14                        0x8CEE
+#define GL_COLOR_ATTACHMENT15                        0x8CEF
+#define GL_DEPTH_ATTACHMENT                          0x8D00
+#define GL_STENCIL_ATTACHMENT                        0x8D20
+#define GL_FRAMEBUFFER                               0x8D40
+#define GL_RENDERBUFFER                              0x8D41
+#define GL_RENDERBUFFER_WIDTH                        0x8D42
+#define GL_RENDERBUFFER_HEIGHT                       0x8D43
+#define GL_RENDERBUFFER_INTERNAL_FORMAT              0x8D44
+#define GL_STENCIL_INDEX1                            0x8D46
+#define GL_STENCIL_INDEX4                            0x8D47
+#define GL_STENCIL_INDEX8                            0x8D48
+#define GL_STENCIL_INDEX16                           0x8D49
+#define GL_RENDERBUFFER_RED_SIZE                     0x8D50
+#define GL_RENDERBUFFER_GREEN_SIZE                   0x8D51
+#define GL_RENDERBUFFER_BLUE_SIZE                    0x8D52
+#define GL_RENDERBUFFER_ALPHA_SIZE                   0x8D53
+#define GL_RENDERBUFFER_DEPTH_SIZE                   0x8D54
+#define GL_RENDERBUFFER_STENCIL_SIZE                 0x8D55
+#define GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE        0x8D56
+#define GL_MAX_SAMPLES                               0x8D57
+GLAPI GLboolean GLAPIENTRY glIsRenderbuffer(GLuint renderbuffer);
+GLAPI void GLAPIENTRY glBindRenderbuffer(GLenum target, GLuint renderbuffer);
+GLAPI void GLAPIENTRY glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers);
+GLAPI void GLAPIENTRY glGenRenderbuffers(GLsizei n, GLuint *renderbuffers);
+GLAPI void GLAPIENTRY glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI GLboolean GLAPIENTRY glIsFramebuffer(GLuint framebuffer);
+GLAPI void GLAPIENTRY glBindFramebuffer(GLenum target, GLuint framebuffer);
+GLAPI void GLAPIENTRY glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers);
+GLAPI void GLAPIENTRY glGenFramebuffers(GLsizei n, GLuint *framebuffers);
+GLAPI GLenum GLAPIENTRY glCheckFramebufferStatus(GLenum target);
+GLAPI void GLAPIENTRY glFramebufferTexture1D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+GLAPI void GLAPIENTRY glFramebufferTexture2D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+GLAPI void GLAPIENTRY glFramebufferTexture3D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+GLAPI void GLAPIENTRY glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+GLAPI void GLAPIENTRY glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGenerateMipmap(GLenum target);
+GLAPI void GLAPIENTRY glBlitFramebuffer(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+GLAPI void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer);
+
+/* GL_EXT_framebuffer_object: the EXT spelling of the same objects (same values and functions) */
+#define GL_EXT_framebuffer_object 1
+#define GL_INVALID_FRAMEBUFFER_OPERATION_EXT         0x0506
+#define GL_MAX_RENDERBUFFER_SIZE_EXT                 0x84E8
+#define GL_FRAMEBUFFER_BINDING_EXT                   0x8CA6
+#define GL_RENDERBUFFER_BINDING_EXT                  0x8CA7
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT    0x8CD0
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT    0x8CD1
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT  0x8CD2
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_EXT 0x8CD3
+#define GL_FRAMEBUFFER_COMPLETE_EXT                  0x8CD5
+#define GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT     0x8CD6
+#define GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT 0x8CD7
+#define GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT     0x8CD9
+#define GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT        0x8CDA
+#define GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT    0x8CDB
+#define GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT    0x8CDC
+#define GL_FRAMEBUFFER_UNSUPPORTED_EXT               0x8CDD
+#define GL_MAX_COLOR_ATTACHMENTS_EXT                 0x8CDF
+#define GL_COLOR_ATTACHMENT0_EXT                     0x8CE0
+#define GL_COLOR_ATTACHMENT1_EXT                     0x8CE1
+#define GL_COLOR_ATTACHMENT2_EXT                     0x8CE2
+#define GL_COLOR_ATTACHMENT3_EXT                     0x8CE3
+#define GL_COLOR_ATTACHMENT4_EXT                     0x8CE4
+#define GL_COLOR_ATTACHMENT5_EXT                     0x8CE5
+#define GL_COLOR_ATTACHMENT6_EXT                     0x8CE6
+#define GL_COLOR_ATTACHMENT7_EXT                     0x8CE7
+#define GL_COLOR_ATTACHMENT8_EXT                     0x8CE8
+#define GL_COLOR_ATTACHMENT9_EXT                     0x8CE9
+#define GL_COLOR_ATTACHMENT10_EXT                    0x8CEA
+#define GL_COLOR_ATTACHMENT11_EXT                    0x8CEB
+#define GL_COLOR_ATTACHMENT12_EXT                    0x8CEC
+#define GL_COLOR_ATTACHMENT13_EXT                    0x8CED
+#define GL_COLOR_ATTACHMENT14_EXT                    0x8CEE
+#define GL_COLOR_ATTACHMENT15_EXT                    0x8CEF
+#define GL_DEPTH_ATTACHMENT_EXT                      0x8D00
+#define GL_STENCIL_ATTACHMENT_EXT                    0x8D20
+#define GL_FRAMEBUFFER_EXT                           0x8D40
+#define GL_RENDERBUFFER_EXT                          0x8D41
+#define GL_RENDERBUFFER_WIDTH_EXT                    0x8D42
+#define GL_RENDERBUFFER_HEIGHT_EXT                   0x8D43
+#define GL_RENDERBUFFER_INTERNAL_FORMAT_EXT          0x8D44
+#define GL_STENCIL_INDEX1_EXT                        0x8D46
+#define GL_STENCIL_INDEX4_EXT                        0x8D47
+#define GL_STENCIL_INDEX8_EXT                        0x8D48
+#define GL_STENCIL_INDEX16_EXT                       0x8D49
+#define GL_RENDERBUFFER_RED_SIZE_EXT                 0x8D50
+#define GL_RENDERBUFFER_GREEN_SIZE_EXT               0x8D51
+#define GL_RENDERBUFFER_BLUE_SIZE_EXT                0x8D52
+#define GL_RENDERBUFFER_ALPHA_SIZE_EXT               0x8D53
+#define GL_RENDERBUFFER_DEPTH_SIZE_EXT               0x8D54
+#define GL_RENDERBUFFER_STENCIL_SIZE_EXT             0x8D55
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT 0x8CD4
+GLAPI GLboolean GLAPIENTRY glIsRenderbufferEXT(GLuint renderbuffer);
+GLAPI void GLAPIENTRY glBindRenderbufferEXT(GLenum target, GLuint renderbuffer);
+GLAPI void GLAPIENTRY glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers);
+GLAPI void GLAPIENTRY glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers);
+GLAPI void GLAPIENTRY glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *params);
+GLAPI GLboolean GLAPIENTRY glIsFramebufferEXT(GLuint framebuffer);
+GLAPI void GLAPIENTRY glBindFramebufferEXT(GLenum target, GLuint framebuffer);
+GLAPI void GLAPIENTRY glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers);
+GLAPI void GLAPIENTRY glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers);
+GLAPI GLenum GLAPIENTRY glCheckFramebufferStatusEXT(GLenum target);
+GLAPI void GLAPIENTRY glFramebufferTexture1DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+GLAPI void GLAPIENTRY glFramebufferTexture2DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+GLAPI void GLAPIENTRY glFramebufferTexture3DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+GLAPI void GLAPIENTRY glFramebufferRenderbufferEXT(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+GLAPI void GLAPIENTRY glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGenerateMipmapEXT(GLenum target);
+
+/* GL_EXT_framebuffer_blit: separate draw and read framebuffers, glBlitFramebufferEXT */
+#define GL_EXT_framebuffer_blit 1
+#define GL_DRAW_FRAMEBUFFER_BINDING_EXT              0x8CA6
+#define GL_READ_FRAMEBUFFER_EXT                      0x8CA8
+#define GL_DRAW_FRAMEBUFFER_EXT                      0x8CA9
+#define GL_READ_FRAMEBUFFER_BINDING_EXT              0x8CAA
+GLAPI void GLAPIENTRY glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+
+/* GL_EXT_packed_depth_stencil: DEPTH_STENCIL renderbuffers (core in 3.0, part of ARB_framebuffer_object) */
+#define GL_EXT_packed_depth_stencil 1
+#define GL_DEPTH_STENCIL_EXT                         0x84F9
+#define GL_UNSIGNED_INT_24_8_EXT                     0x84FA
+#define GL_DEPTH24_STENCIL8_EXT                      0x88F0
+#define GL_TEXTURE_STENCIL_SIZE_EXT                  0x88F1
+
 /* Another spelling of GL_CLIENT_ALL_ATTRIB_BITS, found in older gl.h files. */
 #define GL_ALL_CLIENT_ATTRIB_BITS                    0xFFFFFFFF
 

@@ -233,6 +233,10 @@ impl Context {
             self.record(GlError::InvalidOperation);
             return None;
         }
+        if let Err(e) = self.check_draw_framebuffer() {
+            self.record(e);
+            return None;
+        }
         Some(p)
     }
 

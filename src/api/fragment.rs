@@ -195,6 +195,7 @@ impl Context {
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);
         }
+        self.check_draw_framebuffer()?;
         let rect = if self.st.enables.scissor_test {
             self.st.scissor.rect()
         } else {
@@ -249,6 +250,8 @@ impl Context {
     /// over the scissor box when the scissor test is on; the work is in `crate::accum`.
     pub(crate) fn accum(&mut self, op: u32, value: f32) -> GlResult {
         let op = crate::accum::AccumOp::from_gl(op).ok_or(GlError::InvalidEnum)?;
+        self.check_draw_framebuffer()?;
+        // A framebuffer object has no accumulation buffer: INVALID_OPERATION.
         if !self.fb.has_accum() {
             return Err(GlError::InvalidOperation);
         }

@@ -20,7 +20,8 @@ impl Context {
         }
         let unit = self.st.active_texture;
         let got = self
-            .get_own(pname)
+            .get_framebuffer_state(pname)
+            .or_else(|| self.get_own(pname))
             .or_else(|| self.st.enables.get(pname, unit).map(Got::bool))
             .or_else(|| self.client.arrays.is_enabled(pname).map(Got::bool))
             .or_else(|| self.st.lighting.get(pname))

@@ -60,12 +60,18 @@ impl Context {
     /// glDrawBuffer: a single-buffered OSMesa context draws to FRONT (= FRONT_LEFT);
     /// buffers that do not exist give INVALID_OPERATION (§4.2.1).
     pub(crate) fn draw_buffer(&mut self, b: u32) -> GlResult {
+        if self.fbo.table.draw != 0 {
+            return self.fbo_draw_buffer(b);
+        }
         self.st.color.set_draw_buffer(check_buffer(b)?);
         self.dirty = true;
         Ok(())
     }
 
     pub(crate) fn read_buffer(&mut self, b: u32) -> GlResult {
+        if self.fbo.table.read != 0 {
+            return self.fbo_read_buffer(b);
+        }
         if b == gl::NONE {
             return Err(GlError::InvalidOperation);
         }
@@ -130,13 +136,16 @@ impl Context {
 pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax \
 GL_EXT_blend_subtract GL_EXT_separate_specular_color GL_EXT_rescale_normal \
 GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
-GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object";
+GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object \
+GL_EXT_framebuffer_object GL_EXT_framebuffer_blit";
 
 fn check_buffer(b: u32) -> GlResult<u32> {
     match b {
         gl::NONE | gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(b),
         gl::BACK | gl::BACK_LEFT | gl::RIGHT | gl::FRONT_RIGHT | gl::BACK_RIGHT | gl::AUX0
         | gl::AUX1 | gl::AUX2 | gl::AUX3 => Err(GlError::InvalidOperation),
+        // A framebuffer object's buffers, with the window bound (§4.2.1).
+        _ if (gl::COLOR_ATTACHMENT0..=gl::COLOR_ATTACHMENT15).contains(&b) => Err(GlError::InvalidOperation),
         _ => Err(GlError::InvalidEnum),
     }
 }

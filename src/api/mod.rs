@@ -6,6 +6,8 @@ pub mod attrib;
 pub mod buffers;
 pub mod enable;
 pub mod fragment;
+pub mod framebuffers;
+pub mod blit;
 pub mod get;
 pub mod lighting;
 pub mod matrix;

@@ -140,6 +140,16 @@ impl Context {
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);
         }
+        let color = !matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX);
+        if let Err(e) = self.check_read_framebuffer(color) {
+            return self.record(e);
+        }
+        self.with_read_target(|c| c.read_pixels_from_target(x, y, w, h, format, ty, out));
+    }
+
+    /// glReadPixels once the read framebuffer is `self.fb`.
+    #[allow(clippy::too_many_arguments)]
+    fn read_pixels_from_target(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
         if w < 0 || h < 0 {
             return self.record(GlError::InvalidValue);
         }

@@ -130,6 +130,7 @@ impl Context {
         if img.width < 0 || img.height < 0 {
             return Err(GlError::InvalidValue);
         }
+        self.check_draw_framebuffer()?;
         let r = &self.st.current.raster;
         if !r.valid {
             return Ok(());

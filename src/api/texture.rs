@@ -25,7 +25,7 @@
 //! Files: this one (command types, targets, objects, glTexParameter), `image.rs`
 //! (glTexImage / glTexSubImage / glCopyTex*), `query.rs` (glGetTex*).
 
-mod image;
+pub(crate) mod image;
 mod query;
 
 use crate::command::P4;
@@ -224,7 +224,13 @@ impl Context {
         if n < 0 {
             return self.record(GlError::InvalidValue);
         }
+        // Deleted textures are detached from the bound framebuffers (§4.4.2.3); parked so
+        // that no image of theirs is out.
+        self.switch_target(0);
         for &name in names.iter().take(n as usize) {
+            if name != 0 && self.textures.is_texture(name) {
+                self.detach_from_bound(|a| matches!(a, crate::state::framebuffers::Attachment::Texture { name: t, .. } if t == name));
+            }
             if self.textures.delete(name) {
                 for u in self.st.texunits.iter_mut() {
                     for b in u.bound.iter_mut() {
@@ -236,6 +242,8 @@ impl Context {
                 self.dirty = true;
             }
         }
+        let d = self.fbo.table.draw;
+        self.switch_target(d);
     }
 
     /// glIsTexture.

@@ -20,6 +20,7 @@
 //! replication (probed on Mesa 22.3.6 llvmpipe: readback, blending against the destination
 //! and client memory all match this for every value).
 
+pub mod parts;
 pub mod wide;
 
 use crate::gl_enums as gl;

@@ -9,6 +9,7 @@ pub mod buffers;
 pub mod current;
 pub mod enable;
 pub mod fragment;
+pub mod framebuffers;
 pub mod get;
 pub mod hint;
 pub mod lighting;

@@ -34,6 +34,8 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         let p = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        // An incomplete framebuffer object: the error at glBegin, no primitive begins (§4.4.4.4).
+        self.check_draw_framebuffer()?;
         self.asm.mode = Some(p);
         self.asm.verts.clear();
         Ok(())
@@ -76,6 +78,7 @@ impl Context {
 
     /// glRect: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (§2.10).
     pub(crate) fn rect(&mut self, r: [f32; 4]) -> GlResult {
+        self.check_draw_framebuffer()?;
         let [x1, y1, x2, y2] = r;
         let verts: Vec<VertexIn> = [[x1, y1], [x2, y1], [x2, y2], [x1, y2]]
             .iter()

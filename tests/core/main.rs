@@ -4,6 +4,7 @@
 
 mod buffers;
 mod errors;
+mod framebuffers;
 mod lists;
 mod queries;
 mod texenv;

@@ -52,6 +52,7 @@ macro_rules! unsupported {
 pub use gl::arrays::*;
 pub use gl::buffers::*;
 pub use gl::fragment::*;
+pub use gl::framebuffers::*;
 pub use gl::lighting::*;
 pub use gl::lists::*;
 pub use gl::pixels::*;

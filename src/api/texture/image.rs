@@ -60,7 +60,7 @@ fn stored_height(dims: u8, h: i32) -> u32 {
 }
 
 /// GENERATE_MIPMAP: rebuild levels base+1..=q of `face` from the base level.
-fn regenerate(obj: &mut TextureObject, face: usize) {
+pub(crate) fn regenerate(obj: &mut TextureObject, face: usize) {
     let b = obj.params.base_level as usize;
     let Some(base) = obj.level(face, b).cloned() else { return };
     let max = obj.params.max_level as usize;
@@ -179,7 +179,13 @@ impl Context {
 
     /// The colour buffer rectangle at window (x, y) as RGBA8, bottom row first; pixels
     /// outside the framebuffer read 0. The deferred queue was flushed (CopyTex* need the framebuffer).
-    fn read_color_rect(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
+    fn read_color_rect(&mut self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
+        self.check_read_framebuffer(true)?;
+        self.with_read_target(|c| c.read_color_rect_from_target(x, y, w, h))
+    }
+
+    /// [`Self::read_color_rect`] once the read framebuffer is `self.fb`.
+    fn read_color_rect_from_target(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
         let mut v = Vec::new();
         v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
         let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);

@@ -98,6 +98,8 @@ impl Context {
 
     /// glGetTexImage into `out` by the pack state. Too short `out` is INVALID_OPERATION.
     pub fn get_tex_image(&mut self, target: u32, level: i32, format: u32, ty: u32, out: &mut [u8]) {
+        // A texture image drawn into through a bound framebuffer is written back first.
+        self.switch_target(0);
         let r = (|| {
             if self.in_begin() {
                 return Err(GlError::InvalidOperation);
@@ -114,6 +116,8 @@ impl Context {
             unpack::pack(&l.texels, l.width as usize, l.height as usize, l.base, &cf, &self.client.pixel.pack, out);
             Ok(())
         })();
+        let d = self.fbo.table.draw;
+        self.switch_target(d);
         if let Err(e) = r {
             self.record(e);
         }

@@ -13,7 +13,7 @@ use crate::types::*;
 ///
 /// # Safety
 /// `p` is NULL or points to `n` readable names.
-unsafe fn read_names(p: *const GLuint, n: GLsizei) -> Vec<GLuint> {
+pub(crate) unsafe fn read_names(p: *const GLuint, n: GLsizei) -> Vec<GLuint> {
     if p.is_null() || n <= 0 {
         return Vec::new();
     }

@@ -26,6 +26,7 @@ macro_rules! attr {
 pub mod arrays;
 pub mod buffers;
 pub mod fragment;
+pub mod framebuffers;
 pub mod lighting;
 pub mod lists;
 pub mod pixels;

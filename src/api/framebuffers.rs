@@ -1,0 +1,1004 @@
+//! Framebuffer objects (EXT_framebuffer_object, EXT_framebuffer_blit, the single-sample part
+//! of ARB_framebuffer_object; GL 3.0 §4.4): the gl*Framebuffer* / gl*Renderbuffer* commands,
+//! their errors, and how a framebuffer object becomes the drawing target.
+//!
+//! ## The drawing target
+//! Every drawing, clearing and reading path works on `Context::fb`. While a framebuffer
+//! object is bound for drawing its attachments are assembled into that `Framebuffer`
+//! (`framebuffer/parts.rs`) and the window framebuffer (the OSMesa buffer) waits in
+//! [`FboState::window`]: renderbuffer pixels move in and out, a texture image is copied in
+//! and written back into its level (render-to-texture: sampling the texture after the
+//! framebuffer stops being the target sees what was drawn). [`Context::switch_target`]
+//! does the exchange, always after rendering what the deferred queue holds.
+//!
+//! Any command that changes an object a bound framebuffer may use (attachments, storage,
+//! texture images, deletion) runs *parked* ([`Context::with_parked`]): the window is the
+//! target while it runs, every image is home, and the draw framebuffer is assembled again
+//! (or found incomplete) afterwards. Commands that read (glReadPixels, glCopyTex*,
+//! glBlitFramebuffer) switch to the read framebuffer for the read ([`Context::with_read_target`]).
+//!
+//! ## Multisampling
+//! glemu has no multisample rasterization, so GL_MAX_SAMPLES is 0 and
+//! glRenderbufferStorageMultisample accepts only samples = 0 (INVALID_VALUE above
+//! MAX_SAMPLES, ARB_framebuffer_object §4.4.2.1). ARB_framebuffer_object requires
+//! MAX_SAMPLES ≥ 1 (its state table's minimum), so GL_EXTENSIONS names EXT_framebuffer_object
+//! and EXT_framebuffer_blit, not the ARB extension; the core-named functions are the same.
+//!
+//! None of these commands is compiled into a display list (ARB_framebuffer_object, "Additions
+//! to Chapter 5"): they execute at once, and inside glBegin/glEnd they are INVALID_OPERATION.
+
+use crate::context::Context;
+use crate::error::{GlError, GlResult};
+use crate::framebuffer::parts::Parts;
+use crate::framebuffer::{ColorFormat, FbConfig, Framebuffer};
+use crate::gl_enums as gl;
+use crate::state::framebuffers::{
+    self as fbs, Attachment, FramebufferTable, ImageInfo, Point, RbKind, Renderbuffer,
+};
+use crate::state::Got;
+use crate::texture::{BaseFormat, Target};
+use std::sync::Arc;
+
+/// Framebuffer objects and the drawing target's bookkeeping.
+#[derive(Debug, Default)]
+pub struct FboState {
+    pub table: FramebufferTable,
+    /// The window framebuffer while `Context::fb` holds something else.
+    pub window: Option<Framebuffer>,
+    /// What `Context::fb` is: 0 the window, n framebuffer object n.
+    pub current: u32,
+    /// `current` is an object whose (complete) attachments are in `Context::fb`; false for
+    /// the window and for an incomplete object (then `fb` is an empty placeholder).
+    pub assembled: bool,
+}
+
+fn empty_fb() -> Framebuffer {
+    Framebuffer::new(0, 0, FbConfig::default())
+}
+
+/// Which bindings a framebuffer target names.
+fn fb_target(t: u32) -> GlResult<(bool, bool)> {
+    match t {
+        gl::FRAMEBUFFER => Ok((true, true)),
+        gl::DRAW_FRAMEBUFFER => Ok((true, false)),
+        gl::READ_FRAMEBUFFER => Ok((false, true)),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
+
+/// The colour format a texture image of base format `b` renders with.
+fn texture_color_format(b: BaseFormat) -> ColorFormat {
+    if b == BaseFormat::Rgb {
+        ColorFormat::Rgb8
+    } else {
+        ColorFormat::Rgba8
+    }
+}
+
+/// A rendered RGBA8 colour as a texel of base format `b` (the components the base format
+/// keeps, Table 3.20's expansion: L = R, I = R).
+fn to_texel(b: BaseFormat, p: u32) -> u32 {
+    let [r, g, bl, a] = p.to_le_bytes();
+    u32::from_le_bytes(match b {
+        BaseFormat::Alpha => [0, 0, 0, a],
+        BaseFormat::Luminance => [r, r, r, 255],
+        BaseFormat::LuminanceAlpha => [r, r, r, a],
+        BaseFormat::Intensity => [r, r, r, r],
+        BaseFormat::Rgb => [r, g, bl, 255],
+        BaseFormat::Rgba => [r, g, bl, a],
+    })
+}
+
+impl Context {
+    // ----- the drawing target
+
+    /// The window framebuffer (wherever it is).
+    pub(crate) fn window_fb_mut(&mut self) -> &mut Framebuffer {
+        match self.fbo.window.as_mut() {
+            Some(w) => w,
+            None => &mut self.fb,
+        }
+    }
+
+    /// Make `Context::fb` the framebuffer `want` (0: the window; an incomplete object gives
+    /// an empty placeholder), putting the current one's images back home.
+    pub(crate) fn switch_target(&mut self, want: u32) {
+        if self.fbo.current == want {
+            return;
+        }
+        self.flush_deferred();
+        let old = std::mem::replace(&mut self.fb, empty_fb());
+        if self.fbo.current == 0 {
+            self.fbo.window = Some(old);
+        } else if self.fbo.assembled {
+            self.scatter(self.fbo.current, old);
+        }
+        self.fbo.assembled = false;
+        if want == 0 {
+            self.fb = self.fbo.window.take().unwrap_or_else(empty_fb);
+        } else if self.fbo_status(want) == gl::FRAMEBUFFER_COMPLETE {
+            self.fb = self.gather(want);
+            self.fbo.assembled = true;
+        }
+        self.fbo.current = want;
+        self.dirty = true;
+    }
+
+    /// Run `f` with every image home and the window as the target, then make the draw
+    /// framebuffer (as bound after `f`) the target again.
+    pub(crate) fn with_parked<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
+        self.switch_target(0);
+        let r = f(self);
+        let d = self.fbo.table.draw;
+        self.switch_target(d);
+        r
+    }
+
+    /// Run `f` with the read framebuffer as `Context::fb`, then go back to the target before
+    /// (which is the window inside [`Context::with_parked`]).
+    pub(crate) fn with_read_target<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
+        let (prev, r) = (self.fbo.current, self.fbo.table.read);
+        self.switch_target(r);
+        let out = f(self);
+        self.switch_target(prev);
+        out
+    }
+
+    /// INVALID_FRAMEBUFFER_OPERATION unless the draw framebuffer is complete (§4.4.4.4).
+    pub(crate) fn check_draw_framebuffer(&self) -> GlResult {
+        if self.fbo.table.draw == 0
+            || (self.fbo.current == self.fbo.table.draw && self.fbo.assembled)
+        {
+            Ok(())
+        } else {
+            Err(GlError::InvalidFramebufferOperation)
+        }
+    }
+
+    /// INVALID_FRAMEBUFFER_OPERATION unless the read framebuffer is complete; for colour
+    /// reads (`color`) INVALID_OPERATION when its read buffer is NONE (§4.3.2).
+    pub(crate) fn check_read_framebuffer(&self, color: bool) -> GlResult {
+        let r = self.fbo.table.read;
+        if r == 0 {
+            return Ok(());
+        }
+        if self.fbo_status(r) != gl::FRAMEBUFFER_COMPLETE {
+            return Err(GlError::InvalidFramebufferOperation);
+        }
+        if color
+            && self
+                .fbo
+                .table
+                .framebuffer(r)
+                .is_some_and(|f| f.read_buffer == gl::NONE)
+        {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
+    /// What completeness needs to know about an attached image.
+    fn image_info(&self, a: Attachment) -> Option<ImageInfo> {
+        match a {
+            Attachment::None => None,
+            Attachment::Renderbuffer(n) => {
+                let rb = self.fbo.table.renderbuffer(n)?;
+                let k = rb.kind?;
+                Some(ImageInfo {
+                    width: rb.width,
+                    height: rb.height,
+                    color: matches!(k, RbKind::Color { .. }),
+                    depth: k.has_depth(),
+                    stencil: k.has_stencil(),
+                })
+            }
+            Attachment::Texture {
+                name,
+                target,
+                face,
+                level,
+            } => {
+                let l = self.textures.get(name, target)?.level(face, level)?;
+                // Every base format of Table 3.15 is colour-renderable (ARB_framebuffer_object
+                // §4.4.4; glemu has no depth textures).
+                Some(ImageInfo {
+                    width: l.inner_width(),
+                    height: l.inner_height(),
+                    color: true,
+                    depth: false,
+                    stencil: false,
+                })
+            }
+        }
+    }
+
+    /// glCheckFramebufferStatus's answer for framebuffer `name` (0: the window, complete,
+    /// as Mesa's OSMesa reports it).
+    pub(crate) fn fbo_status(&self, name: u32) -> u32 {
+        match self.fbo.table.framebuffer(name) {
+            _ if name == 0 => gl::FRAMEBUFFER_COMPLETE,
+            None => gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT,
+            Some(f) => fbs::status(f, |a| self.image_info(a)),
+        }
+    }
+
+    /// Move framebuffer `name`'s images into a `Framebuffer` (it is complete).
+    fn gather(&mut self, name: u32) -> Framebuffer {
+        let Some(f) = self.fbo.table.framebuffer(name).cloned() else {
+            return empty_fb();
+        };
+        let mut p = Parts::default();
+        let dims = [f.color, f.depth, f.stencil]
+            .into_iter()
+            .find_map(|a| self.image_info(a));
+        let Some(d) = dims else { return empty_fb() };
+        (p.width, p.height) = (d.width, d.height);
+        match f.color {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    p.format = if rb.kind == Some(RbKind::Color { alpha: false }) {
+                        ColorFormat::Rgb8
+                    } else {
+                        ColorFormat::Rgba8
+                    };
+                    p.color = std::mem::take(&mut rb.color);
+                }
+            }
+            Attachment::Texture {
+                name,
+                target,
+                face,
+                level,
+            } => {
+                if let Some(l) = self
+                    .textures
+                    .get(name, target)
+                    .and_then(|o| o.level(face, level))
+                {
+                    p.format = texture_color_format(l.base);
+                    let (b, sw) = (l.border as usize, l.width as usize);
+                    let vb = if l.height <= 1 { 0 } else { b };
+                    let (w, h) = (l.inner_width() as usize, l.inner_height() as usize);
+                    p.color = (0..h)
+                        .flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied())
+                        .collect();
+                }
+            }
+            Attachment::None => {}
+        }
+        if let Attachment::Renderbuffer(n) = f.depth {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
+                p.depth = std::mem::take(&mut rb.depth);
+            }
+        }
+        if let Attachment::Renderbuffer(n) = f.stencil {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                p.stencil_bits = 8;
+                p.stencil = std::mem::take(&mut rb.stencil);
+            }
+        }
+        Framebuffer::from_parts(p)
+    }
+
+    /// Put the images of `fb` (assembled from framebuffer `name`) back home.
+    fn scatter(&mut self, name: u32, fb: Framebuffer) {
+        let Some(f) = self.fbo.table.framebuffer(name).cloned() else {
+            return;
+        };
+        let p = fb.into_parts();
+        match f.color {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    rb.color = p.color;
+                }
+            }
+            Attachment::Texture {
+                name,
+                target,
+                face,
+                level,
+            } => {
+                if let Some(slot) = self
+                    .textures
+                    .get_mut(name, target)
+                    .and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut())
+                {
+                    let l = Arc::make_mut(slot);
+                    let (b, sw) = (l.border as usize, l.width as usize);
+                    let vb = if l.height <= 1 { 0 } else { b };
+                    let (w, h) = (l.inner_width() as usize, l.inner_height() as usize);
+                    if p.color.len() == w * h {
+                        for y in 0..h {
+                            let row = &mut l.texels[(y + vb) * sw + b..][..w];
+                            for (t, c) in row.iter_mut().zip(&p.color[y * w..(y + 1) * w]) {
+                                *t = to_texel(l.base, *c);
+                            }
+                        }
+                    }
+                }
+            }
+            Attachment::None => {}
+        }
+        if let Attachment::Renderbuffer(n) = f.depth {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                rb.depth = p.depth;
+            }
+        }
+        if let Attachment::Renderbuffer(n) = f.stencil {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                rb.stencil = p.stencil;
+            }
+        }
+    }
+
+    // ----- renderbuffers (§4.4.2.1)
+
+    /// glGenRenderbuffers: fills `out` (n must equal its length; negative is INVALID_VALUE).
+    pub fn gen_renderbuffers(&mut self, n: i32, out: &mut [u32]) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if n < 0 {
+            return self.record(GlError::InvalidValue);
+        }
+        let names = self
+            .fbo
+            .table
+            .gen_renderbuffers((n as usize).min(out.len()));
+        out[..names.len()].copy_from_slice(&names);
+    }
+
+    /// glDeleteRenderbuffers: a bound renderbuffer unbinds; one attached to a bound
+    /// framebuffer is detached from it (§4.4.2.1).
+    pub fn delete_renderbuffers(&mut self, n: i32, names: &[u32]) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if n < 0 {
+            return self.record(GlError::InvalidValue);
+        }
+        self.with_parked(|c| {
+            for &name in names.iter().take(n as usize) {
+                if name == 0 || c.fbo.table.renderbuffers.remove(&name).is_none() {
+                    continue;
+                }
+                if c.fbo.table.renderbuffer == name {
+                    c.fbo.table.renderbuffer = 0;
+                }
+                c.detach_from_bound(|a| a == Attachment::Renderbuffer(name));
+            }
+        });
+    }
+
+    /// Detach every attachment `f` picks from the bound draw and read framebuffers.
+    pub(crate) fn detach_from_bound(&mut self, f: impl Fn(Attachment) -> bool) {
+        for fb in [self.fbo.table.draw, self.fbo.table.read] {
+            if let Some(o) = self.fbo.table.framebuffer_mut(fb) {
+                for p in [Point::Color0, Point::Depth, Point::Stencil] {
+                    if f(o.get(p)) {
+                        *o.slot(p) = Attachment::None;
+                    }
+                }
+            }
+        }
+    }
+
+    /// glIsRenderbuffer: true for a name bound at least once and not deleted.
+    pub fn is_renderbuffer(&mut self, name: u32) -> bool {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return false;
+        }
+        self.fbo.table.renderbuffer(name).is_some()
+    }
+
+    /// glBindRenderbuffer: creates the object on first bind.
+    pub fn bind_renderbuffer(&mut self, target: u32, name: u32) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if target != gl::RENDERBUFFER {
+            return self.record(GlError::InvalidEnum);
+        }
+        if name != 0 {
+            self.fbo
+                .table
+                .renderbuffers
+                .entry(name)
+                .or_insert(None)
+                .get_or_insert_with(Renderbuffer::default);
+        }
+        self.fbo.table.renderbuffer = name;
+    }
+
+    /// glRenderbufferStorage / glRenderbufferStorageMultisample (`samples` 0 for the former).
+    pub fn renderbuffer_storage(
+        &mut self,
+        target: u32,
+        samples: i32,
+        internal_format: u32,
+        width: i32,
+        height: i32,
+    ) {
+        if let Err(e) =
+            self.try_renderbuffer_storage(target, samples, internal_format, width, height)
+        {
+            self.record(e);
+        }
+    }
+
+    fn try_renderbuffer_storage(
+        &mut self,
+        target: u32,
+        samples: i32,
+        internal_format: u32,
+        width: i32,
+        height: i32,
+    ) -> GlResult {
+        if self.in_begin() {
+            return Err(GlError::InvalidOperation);
+        }
+        if target != gl::RENDERBUFFER {
+            return Err(GlError::InvalidEnum);
+        }
+        let name = self.fbo.table.renderbuffer;
+        if name == 0 {
+            return Err(GlError::InvalidOperation);
+        }
+        let kind = RbKind::from_gl(internal_format).ok_or(GlError::InvalidEnum)?;
+        let max = fbs::MAX_RENDERBUFFER_SIZE as i32;
+        if !(0..=max).contains(&width) || !(0..=max).contains(&height) {
+            return Err(GlError::InvalidValue);
+        }
+        // MAX_SAMPLES is 0: no multisample storage (see the module note).
+        if samples != 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let mut rb = Renderbuffer::default();
+        if (width as usize)
+            .checked_mul(height as usize)
+            .map_or(true, |n| n > 1 << 26)
+        {
+            return Err(GlError::OutOfMemory);
+        }
+        rb.allocate(internal_format, kind, width as u32, height as u32);
+        self.with_parked(|c| {
+            if let Some(slot) = c.fbo.table.renderbuffer_mut(name) {
+                *slot = rb;
+            }
+        });
+        Ok(())
+    }
+
+    /// glGetRenderbufferParameteriv.
+    pub fn get_renderbuffer_parameter(&mut self, target: u32, pname: u32) -> Option<Got> {
+        let r = (|| {
+            if self.in_begin() {
+                return Err(GlError::InvalidOperation);
+            }
+            if target != gl::RENDERBUFFER {
+                return Err(GlError::InvalidEnum);
+            }
+            let rb = self
+                .fbo
+                .table
+                .renderbuffer(self.fbo.table.renderbuffer)
+                .ok_or(GlError::InvalidOperation)?;
+            let sizes = rb.kind.map_or([0; 6], |k| k.sizes());
+            Ok(Got::int(match pname {
+                gl::RENDERBUFFER_WIDTH => rb.width as i64,
+                gl::RENDERBUFFER_HEIGHT => rb.height as i64,
+                gl::RENDERBUFFER_INTERNAL_FORMAT => return Ok(Got::enum_(rb.internal_format)),
+                gl::RENDERBUFFER_SAMPLES => 0,
+                gl::RENDERBUFFER_RED_SIZE..=gl::RENDERBUFFER_STENCIL_SIZE => {
+                    sizes[(pname - gl::RENDERBUFFER_RED_SIZE) as usize] as i64
+                }
+                _ => return Err(GlError::InvalidEnum),
+            }))
+        })();
+        r.map_err(|e| self.record(e)).ok()
+    }
+
+    // ----- framebuffers (§4.4.1)
+
+    pub fn gen_framebuffers(&mut self, n: i32, out: &mut [u32]) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if n < 0 {
+            return self.record(GlError::InvalidValue);
+        }
+        let names = self.fbo.table.gen_framebuffers((n as usize).min(out.len()));
+        out[..names.len()].copy_from_slice(&names);
+    }
+
+    /// glDeleteFramebuffers: a bound framebuffer's bindings revert to the window (§4.4.1).
+    pub fn delete_framebuffers(&mut self, n: i32, names: &[u32]) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        if n < 0 {
+            return self.record(GlError::InvalidValue);
+        }
+        for &name in names.iter().take(n as usize) {
+            if name == 0 || !self.fbo.table.framebuffers.contains_key(&name) {
+                continue;
+            }
+            let (d, r) = (self.fbo.table.draw == name, self.fbo.table.read == name);
+            if d || r {
+                self.bind_framebuffer_inner(d, r, 0);
+            }
+            self.with_parked(|c| c.fbo.table.framebuffers.remove(&name));
+        }
+    }
+
+    pub fn is_framebuffer(&mut self, name: u32) -> bool {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return false;
+        }
+        self.fbo.table.framebuffer(name).is_some()
+    }
+
+    /// glBindFramebuffer: an unused name creates the object (GL 3.0 §4.4.1, as
+    /// EXT_framebuffer_object); each framebuffer keeps its own draw and read buffer.
+    pub fn bind_framebuffer(&mut self, target: u32, name: u32) {
+        if self.in_begin() {
+            return self.record(GlError::InvalidOperation);
+        }
+        let (draw, read) = match fb_target(target) {
+            Ok(t) => t,
+            Err(e) => return self.record(e),
+        };
+        if name != 0 {
+            self.fbo
+                .table
+                .framebuffers
+                .entry(name)
+                .or_insert(None)
+                .get_or_insert_with(Default::default);
+        }
+        self.bind_framebuffer_inner(draw, read, name);
+    }
+
+    fn bind_framebuffer_inner(&mut self, draw: bool, read: bool, name: u32) {
+        self.with_parked(|c| {
+            let t = &mut c.fbo.table;
+            if draw && t.draw != name {
+                // DRAW_BUFFER belongs to the framebuffer (§4.2.1): keep the old one's, load the new one's.
+                let cur = c.st.color.draw_buffer;
+                match t.framebuffer_mut(t.draw) {
+                    Some(f) => f.draw_buffer = cur,
+                    None => t.window_draw_buffer = cur,
+                }
+                let next = t
+                    .framebuffer(name)
+                    .map_or(t.window_draw_buffer, |f| f.draw_buffer);
+                c.st.color.set_draw_buffer(next);
+                t.draw = name;
+            }
+            if read && t.read != name {
+                let cur = c.st.color.read_buffer;
+                match t.framebuffer_mut(t.read) {
+                    Some(f) => f.read_buffer = cur,
+                    None => t.window_read_buffer = cur,
+                }
+                let next = t
+                    .framebuffer(name)
+                    .map_or(t.window_read_buffer, |f| f.read_buffer);
+                c.st.color.set_read_buffer(next);
+                t.read = name;
+            }
+        });
+    }
+
+    /// glDrawBuffer with a framebuffer object bound: NONE or COLOR_ATTACHMENT0 (§4.2.1).
+    pub(crate) fn fbo_draw_buffer(&mut self, b: u32) -> GlResult {
+        check_attachment_buffer(b)?;
+        self.st.color.set_draw_buffer(b);
+        let d = self.fbo.table.draw;
+        self.with_parked(|c| {
+            if let Some(f) = c.fbo.table.framebuffer_mut(d) {
+                f.draw_buffer = b;
+            }
+        });
+        Ok(())
+    }
+
+    /// glReadBuffer with a framebuffer object bound for reading.
+    pub(crate) fn fbo_read_buffer(&mut self, b: u32) -> GlResult {
+        check_attachment_buffer(b)?;
+        self.st.color.set_read_buffer(b);
+        let r = self.fbo.table.read;
+        self.with_parked(|c| {
+            if let Some(f) = c.fbo.table.framebuffer_mut(r) {
+                f.read_buffer = b;
+            }
+        });
+        Ok(())
+    }
+
+    /// glCheckFramebufferStatus (0 with an error recorded).
+    pub fn check_framebuffer_status(&mut self, target: u32) -> u32 {
+        if self.in_begin() {
+            self.record(GlError::InvalidOperation);
+            return 0;
+        }
+        match fb_target(target) {
+            Ok((true, _)) => self.fbo_status(self.fbo.table.draw),
+            Ok(_) => self.fbo_status(self.fbo.table.read),
+            Err(e) => {
+                self.record(e);
+                0
+            }
+        }
+    }
+
+    /// The framebuffer object bound to `target` for an attachment command (INVALID_OPERATION
+    /// when it is the window).
+    fn attach_target(&self, target: u32) -> GlResult<u32> {
+        if self.in_begin() {
+            return Err(GlError::InvalidOperation);
+        }
+        let (draw, _) = fb_target(target)?;
+        let name = if draw {
+            self.fbo.table.draw
+        } else {
+            self.fbo.table.read
+        };
+        if name == 0 {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(name)
+    }
+
+    fn set_attachment(&mut self, fb: u32, point: Option<Point>, a: Attachment) {
+        self.with_parked(|c| {
+            if let Some(f) = c.fbo.table.framebuffer_mut(fb) {
+                match point {
+                    Some(p) => *f.slot(p) = a,
+                    None => {
+                        f.depth = a;
+                        f.stencil = a;
+                    }
+                }
+            }
+        });
+    }
+
+    /// glFramebufferRenderbuffer.
+    pub fn framebuffer_renderbuffer(
+        &mut self,
+        target: u32,
+        attachment: u32,
+        rb_target: u32,
+        rb: u32,
+    ) {
+        let r = (|| {
+            let fb = self.attach_target(target)?;
+            let p = Point::from_gl(attachment)?;
+            if rb_target != gl::RENDERBUFFER {
+                return Err(GlError::InvalidEnum);
+            }
+            if rb != 0 && self.fbo.table.renderbuffer(rb).is_none() {
+                return Err(GlError::InvalidOperation);
+            }
+            Ok((fb, p))
+        })();
+        match r {
+            Ok((fb, p)) => self.set_attachment(
+                fb,
+                p,
+                if rb == 0 {
+                    Attachment::None
+                } else {
+                    Attachment::Renderbuffer(rb)
+                },
+            ),
+            Err(e) => self.record(e),
+        }
+    }
+
+    /// glFramebufferTexture1D / 2D (`dims`), and 3D (`dims` 3: there are no 3D textures, so
+    /// only texture 0 — detaching — is accepted) and glFramebufferTextureLayer (`dims` 0, same).
+    pub fn framebuffer_texture(
+        &mut self,
+        dims: u8,
+        target: u32,
+        attachment: u32,
+        textarget: u32,
+        texture: u32,
+        level: i32,
+    ) {
+        let r = (|| {
+            let fb = self.attach_target(target)?;
+            let p = Point::from_gl(attachment)?;
+            if texture == 0 {
+                return Ok((fb, p, Attachment::None));
+            }
+            if dims == 3 || dims == 0 {
+                // No 3D or array texture exists: `texture` cannot name one.
+                return Err(GlError::InvalidOperation);
+            }
+            let crate::api::texture::ImageTarget::Object { target: t, face } =
+                crate::api::texture::image_target(textarget, dims, false)?
+            else {
+                return Err(GlError::InvalidEnum);
+            };
+            if self.textures.get(texture, t).is_none() {
+                return Err(GlError::InvalidOperation);
+            }
+            if level < 0 || level as usize >= crate::texture::object::MAX_LEVELS {
+                return Err(GlError::InvalidValue);
+            }
+            Ok((
+                fb,
+                p,
+                Attachment::Texture {
+                    name: texture,
+                    target: t,
+                    face,
+                    level: level as usize,
+                },
+            ))
+        })();
+        match r {
+            Ok((fb, p, a)) => self.set_attachment(fb, p, a),
+            Err(e) => self.record(e),
+        }
+    }
+
+    /// glGetFramebufferAttachmentParameteriv (§6.1.17).
+    pub fn get_framebuffer_attachment_parameter(
+        &mut self,
+        target: u32,
+        attachment: u32,
+        pname: u32,
+    ) -> Option<Got> {
+        let r = self.attachment_parameter(target, attachment, pname);
+        r.map_err(|e| self.record(e)).ok()
+    }
+
+    fn attachment_parameter(&self, target: u32, attachment: u32, pname: u32) -> GlResult<Got> {
+        if self.in_begin() {
+            return Err(GlError::InvalidOperation);
+        }
+        let (draw, _) = fb_target(target)?;
+        let name = if draw {
+            self.fbo.table.draw
+        } else {
+            self.fbo.table.read
+        };
+        let Some(f) = self.fbo.table.framebuffer(name) else {
+            return self.window_attachment_parameter(attachment, pname);
+        };
+        let a = match Point::from_gl(attachment)? {
+            Some(p) => f.get(p),
+            None if f.depth != f.stencil => return Err(GlError::InvalidOperation),
+            None => f.depth,
+        };
+        let sizes = match a {
+            Attachment::None => {
+                return match pname {
+                    gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(Got::enum_(gl::NONE)),
+                    gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(Got::int(0)),
+                    _ => Err(GlError::InvalidEnum),
+                }
+            }
+            Attachment::Renderbuffer(n) => self
+                .fbo
+                .table
+                .renderbuffer(n)
+                .and_then(|r| r.kind)
+                .map_or([0; 6], |k| k.sizes()),
+            Attachment::Texture { .. } => match self.image_base(a) {
+                Some(BaseFormat::Rgb) => [8, 8, 8, 0, 0, 0],
+                Some(BaseFormat::Alpha) => [0, 0, 0, 8, 0, 0],
+                Some(BaseFormat::Luminance) => [8, 0, 0, 0, 0, 0],
+                Some(BaseFormat::LuminanceAlpha) => [8, 0, 0, 8, 0, 0],
+                Some(BaseFormat::Intensity) => [8, 0, 0, 0, 0, 0],
+                Some(BaseFormat::Rgba) => [8, 8, 8, 8, 0, 0],
+                None => [0; 6],
+            },
+        };
+        let tex = |what: u32| -> GlResult<Got> {
+            let Attachment::Texture {
+                target,
+                face,
+                level,
+                ..
+            } = a
+            else {
+                return Err(GlError::InvalidEnum);
+            };
+            Ok(match what {
+                gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL => Got::int(level as i64),
+                gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE => {
+                    Got::enum_(if target == Target::Cube {
+                        gl::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32
+                    } else {
+                        0
+                    })
+                }
+                _ => Got::int(0),
+            })
+        };
+        Ok(match pname {
+            gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => {
+                Got::enum_(if matches!(a, Attachment::Renderbuffer(_)) {
+                    gl::RENDERBUFFER
+                } else {
+                    gl::TEXTURE
+                })
+            }
+            gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Got::int(a.name() as i64),
+            gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL
+            | gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE
+            | gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER => tex(pname)?,
+            gl::FRAMEBUFFER_ATTACHMENT_RED_SIZE..=gl::FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE => {
+                Got::int(sizes[(pname - gl::FRAMEBUFFER_ATTACHMENT_RED_SIZE) as usize] as i64)
+            }
+            gl::FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => {
+                Got::enum_(if sizes[5] > 0 && sizes[4] == 0 {
+                    gl::INDEX
+                } else {
+                    gl::UNSIGNED_NORMALIZED
+                })
+            }
+            gl::FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => Got::enum_(gl::LINEAR),
+            _ => return Err(GlError::InvalidEnum),
+        })
+    }
+
+    fn image_base(&self, a: Attachment) -> Option<BaseFormat> {
+        let Attachment::Texture {
+            name,
+            target,
+            face,
+            level,
+        } = a
+        else {
+            return None;
+        };
+        Some(self.textures.get(name, target)?.level(face, level)?.base)
+    }
+
+    /// The window's attachments (ARB_framebuffer_object §6.1.17): FRAMEBUFFER_DEFAULT for
+    /// the colour buffer and for a depth or stencil buffer that exists, NONE otherwise.
+    fn window_attachment_parameter(&self, attachment: u32, pname: u32) -> GlResult<Got> {
+        let w = self.fbo.window.as_ref().unwrap_or(&self.fb);
+        let bits = w.color_format().bits();
+        let sizes = match attachment {
+            gl::FRONT | gl::FRONT_LEFT | gl::BACK | gl::BACK_LEFT => {
+                [bits[0], bits[1], bits[2], bits[3], 0, 0]
+            }
+            gl::DEPTH => [0, 0, 0, 0, w.depth_bits(), 0],
+            gl::STENCIL => [0, 0, 0, 0, 0, w.stencil_bits()],
+            _ if (gl::COLOR_ATTACHMENT0..=gl::COLOR_ATTACHMENT15).contains(&attachment)
+                || matches!(
+                    attachment,
+                    gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
+                ) =>
+            {
+                return Err(GlError::InvalidOperation)
+            }
+            _ => return Err(GlError::InvalidEnum),
+        };
+        if sizes == [0; 6] {
+            return match pname {
+                gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(Got::enum_(gl::NONE)),
+                gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(Got::int(0)),
+                _ => Err(GlError::InvalidEnum),
+            };
+        }
+        Ok(match pname {
+            gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Got::enum_(gl::FRAMEBUFFER_DEFAULT),
+            gl::FRAMEBUFFER_ATTACHMENT_RED_SIZE..=gl::FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE => {
+                Got::int(sizes[(pname - gl::FRAMEBUFFER_ATTACHMENT_RED_SIZE) as usize] as i64)
+            }
+            gl::FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => Got::enum_(if attachment == gl::STENCIL {
+                gl::INDEX
+            } else {
+                gl::UNSIGNED_NORMALIZED
+            }),
+            gl::FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => Got::enum_(gl::LINEAR),
+            _ => return Err(GlError::InvalidEnum),
+        })
+    }
+
+    /// glGenerateMipmap (§3.8.8): levels base+1 … of the texture bound to `target` on the
+    /// active unit, by the same box filter as GENERATE_MIPMAP (`texture/mipmap.rs`).
+    pub fn generate_mipmap(&mut self, target: u32) {
+        let r = (|| {
+            if self.in_begin() {
+                return Err(GlError::InvalidOperation);
+            }
+            let t = crate::api::texture::object_target(target)?;
+            let name = self.st.texunits[self.st.active_texture].bound[t.index()];
+            let o = self
+                .textures
+                .get(name, t)
+                .ok_or(GlError::InvalidOperation)?;
+            let b = o.params.base_level as usize;
+            if t == Target::Cube {
+                // Cube complete (§3.8.10): six square base images of one size and format.
+                let first = o.level(0, b).ok_or(GlError::InvalidOperation)?;
+                let same = (0..6).all(|f| {
+                    o.level(f, b).is_some_and(|l| {
+                        l.width == first.width
+                            && l.height == first.height
+                            && l.width == l.height
+                            && l.internal_format == first.internal_format
+                    })
+                });
+                if !same {
+                    return Err(GlError::InvalidOperation);
+                }
+            }
+            Ok((t, name))
+        })();
+        match r {
+            Ok((t, name)) => self.with_parked(|c| {
+                if let Some(o) = c.textures.get_mut(name, t) {
+                    for face in 0..t.faces() {
+                        crate::api::texture::image::regenerate(o, face);
+                    }
+                }
+                c.dirty = true;
+            }),
+            Err(e) => self.record(e),
+        }
+    }
+
+    /// glGet of the framebuffer-object pnames.
+    pub(crate) fn get_framebuffer_state(&self, pname: u32) -> Option<Got> {
+        let t = &self.fbo.table;
+        Some(match pname {
+            gl::DRAW_FRAMEBUFFER_BINDING => Got::int(t.draw as i64),
+            gl::READ_FRAMEBUFFER_BINDING => Got::int(t.read as i64),
+            gl::RENDERBUFFER_BINDING => Got::int(t.renderbuffer as i64),
+            gl::MAX_RENDERBUFFER_SIZE => Got::int(fbs::MAX_RENDERBUFFER_SIZE as i64),
+            gl::MAX_COLOR_ATTACHMENTS => Got::int(fbs::MAX_COLOR_ATTACHMENTS as i64),
+            gl::MAX_SAMPLES => Got::int(0),
+            // An incomplete framebuffer object has no buffers to size (as Mesa reports).
+            gl::RED_BITS
+            | gl::GREEN_BITS
+            | gl::BLUE_BITS
+            | gl::ALPHA_BITS
+            | gl::DEPTH_BITS
+            | gl::STENCIL_BITS
+                if self.check_draw_framebuffer().is_err() =>
+            {
+                Got::int(0)
+            }
+            _ => return None,
+        })
+    }
+}
+
+/// A draw or read buffer of a framebuffer object: NONE or COLOR_ATTACHMENT0; other colour
+/// attachments are past MAX_COLOR_ATTACHMENTS (INVALID_VALUE), the window's buffers
+/// INVALID_OPERATION, anything else INVALID_ENUM (§4.2.1).
+fn check_attachment_buffer(b: u32) -> GlResult {
+    match b {
+        gl::NONE | gl::COLOR_ATTACHMENT0 => Ok(()),
+        _ if (gl::COLOR_ATTACHMENT1..=gl::COLOR_ATTACHMENT15).contains(&b) => {
+            Err(GlError::InvalidValue)
+        }
+        gl::FRONT
+        | gl::FRONT_LEFT
+        | gl::FRONT_RIGHT
+        | gl::BACK
+        | gl::BACK_LEFT
+        | gl::BACK_RIGHT
+        | gl::LEFT
+        | gl::RIGHT
+        | gl::FRONT_AND_BACK
+        | gl::AUX0
+        | gl::AUX1
+        | gl::AUX2
+        | gl::AUX3 => Err(GlError::InvalidOperation),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
