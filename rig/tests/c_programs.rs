@@ -649,7 +649,7 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_fbo);
 
 #[test]
 fn every_program_is_tested() {
