@@ -244,3 +244,51 @@ fn buffer_rows_upload_map_and_draw() {
     let row0 = &o.color[..16];
     assert_eq!(&o.reads[16 * 1024 + 1032..16 * 1024 + 1032 + 16], row0, "glReadPixels into the pack buffer");
 }
+
+/// The framebuffer-object rows do what they say: a renderbuffer framebuffer is cleared red
+/// (the window stays as it was), read back, blitted into the window; an incomplete one gives
+/// INVALID_FRAMEBUFFER_OPERATION; queries record their values.
+#[test]
+fn framebuffer_rows_render_read_and_blit() {
+    use glemu::gl_enums as gl;
+    use Call::*;
+    count_panics();
+    let before = panics();
+    let seq = [
+        GenFramebuffers(1),
+        GenRenderbuffers(2),
+        BindFramebuffer(gl::FRAMEBUFFER, 1),
+        CheckFramebufferStatus(gl::FRAMEBUFFER),
+        Clear(gl::COLOR_BUFFER_BIT),
+        GetError,
+        BindRenderbuffer(gl::RENDERBUFFER, 1),
+        RenderbufferStorage(gl::RENDERBUFFER, 0, gl::RGBA8, 8, 8),
+        FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1),
+        BindRenderbuffer(gl::RENDERBUFFER, 2),
+        RenderbufferStorage(gl::RENDERBUFFER, 4, gl::DEPTH24_STENCIL8, 8, 8),
+        GetError,
+        RenderbufferStorage(gl::RENDERBUFFER, 0, gl::DEPTH24_STENCIL8, 8, 8),
+        FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, 2),
+        CheckFramebufferStatus(gl::FRAMEBUFFER),
+        GetFramebufferAttachmentParameteriv(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME),
+        GetRenderbufferParameteriv(gl::RENDERBUFFER_STENCIL_SIZE),
+        ClearColor([1.0, 0.0, 0.0, 1.0]),
+        Clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT),
+        ReadPixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE),
+        BindFramebuffer(gl::DRAW_FRAMEBUFFER, 0),
+        BlitFramebuffer([0, 0, 8, 8, 0, 0, 4, 4], gl::COLOR_BUFFER_BIT, gl::LINEAR),
+        GetError,
+    ];
+    let o = run(&seq);
+    assert_eq!(panics(), before, "glemu panicked");
+    assert_eq!(&o.reads[0..4], &gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT.to_le_bytes());
+    assert_eq!(&o.reads[4..8], &gl::FRAMEBUFFER_COMPLETE.to_le_bytes());
+    assert_eq!(&o.reads[8..12], &2i32.to_le_bytes(), "the depth-stencil attachment's name");
+    assert_eq!(&o.reads[12..16], &8i32.to_le_bytes(), "8 stencil bits");
+    assert_eq!(&o.reads[16..20], &[255, 0, 0, 255], "the framebuffer object's pixel");
+    assert_eq!(o.errors, [gl::INVALID_FRAMEBUFFER_OPERATION, gl::INVALID_VALUE, 0, 0], "incomplete clear, 4 samples, then none");
+    // The window: red where the blit wrote (4 × 4 at the origin), untouched (0x55) elsewhere.
+    let w = 16usize;
+    assert_eq!(&o.color[..4], &[255, 0, 0, 255], "blitted");
+    assert_eq!(&o.color[4 * (5 * w + 5)..4 * (5 * w + 5) + 4], &[0x55; 4], "outside the blit");
+}

@@ -219,10 +219,26 @@ pub enum Call {
     /// The offset (an index into [`BUFFER_OFFSETS`]) pointer calls and pixel transfers use
     /// from now on while the matching buffer is bound.
     SetOffset(u8),
+    // Framebuffer objects (EXT_framebuffer_object, EXT_framebuffer_blit). Names: see
+    // `Harness::fbo_name`.
+    GenFramebuffers(i32),
+    GenRenderbuffers(i32),
+    BindFramebuffer(u32, u32),
+    BindRenderbuffer(u32, u32),
+    DeleteFramebuffers(u32),
+    DeleteRenderbuffers(u32),
+    RenderbufferStorage(u32, i32, u32, i32, i32),
+    FramebufferRenderbuffer(u32, u32, u32, u32),
+    FramebufferTexture2D(u32, u32, u32, u32, i32),
+    CheckFramebufferStatus(u32),
+    GetFramebufferAttachmentParameteriv(u32, u32, u32),
+    GetRenderbufferParameteriv(u32),
+    BlitFramebuffer([i32; 8], u32, u32),
+    GenerateMipmap(u32),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 104;
+pub const OPS: u8 = 129;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -389,6 +405,25 @@ impl Call {
             112 => UnmapBuffer(s.pick(BUFFER_TARGETS)),
             113 => GetBufferParameteriv(s.pick(BUFFER_TARGETS), s.pick(BUFFER_PARAMS)),
             114 => SetOffset(s.u8() % BUFFER_OFFSETS.len() as u8),
+            115 => GenFramebuffers(s.int(-1, 3)),
+            116 => GenRenderbuffers(s.int(-1, 3)),
+            117 | 118 => BindFramebuffer(s.pick(FB_TARGETS), s.int(0, 5) as u32),
+            119 => BindRenderbuffer(s.pick(&[gl::RENDERBUFFER, gl::RENDERBUFFER, BAD]), s.int(0, 5) as u32),
+            120 => DeleteFramebuffers(s.int(0, 5) as u32),
+            121 => DeleteRenderbuffers(s.int(0, 5) as u32),
+            122 => RenderbufferStorage(s.pick(&[gl::RENDERBUFFER, BAD]), s.pick(&[0, 0, 0, 1, 4, -1]), s.pick(RB_FORMATS), s.int(-1, 20), s.int(-1, 20)),
+            123 => FramebufferRenderbuffer(s.pick(FB_TARGETS), s.pick(FB_ATTACHMENTS), s.pick(&[gl::RENDERBUFFER, BAD]), s.int(0, 5) as u32),
+            124 => FramebufferTexture2D(s.pick(FB_TARGETS), s.pick(FB_ATTACHMENTS), s.pick(&[gl::TEXTURE_2D, gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP_POSITIVE_X, gl::TEXTURE_1D, BAD]), s.int(0, 5) as u32, s.int(-1, 3)),
+            125 => CheckFramebufferStatus(s.pick(FB_TARGETS)),
+            126 => GetFramebufferAttachmentParameteriv(s.pick(FB_TARGETS), s.pick(FB_ATTACHMENTS), s.pick(FB_ATTACHMENT_PARAMS)),
+            127 => {
+                let r = |s: &mut Src| s.int(-4, 20);
+                BlitFramebuffer([r(s), r(s), r(s), r(s), r(s), r(s), r(s), r(s)], s.pick(&[gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT, 0x4700, 0x10]), s.pick(&[gl::NEAREST, gl::LINEAR, BAD]))
+            }
+            128 => {
+                let t = s.pick(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP, gl::TEXTURE_1D, BAD]);
+                if s.u8() < 128 { GenerateMipmap(t) } else { GetRenderbufferParameteriv(s.pick(RB_PARAMS)) }
+            }
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -410,7 +445,7 @@ pub fn decode_all(data: &[u8], max: usize) -> Vec<Call> {
 
 /// True for the values glGetError may return in GL 2.1.
 pub fn valid_error(e: u32) -> bool {
-    matches!(e, gl::NO_ERROR | gl::INVALID_ENUM | gl::INVALID_VALUE | gl::INVALID_OPERATION | gl::STACK_OVERFLOW | gl::STACK_UNDERFLOW | gl::OUT_OF_MEMORY | gl::TABLE_TOO_LARGE)
+    matches!(e, gl::NO_ERROR | gl::INVALID_ENUM | gl::INVALID_VALUE | gl::INVALID_OPERATION | gl::STACK_OVERFLOW | gl::STACK_UNDERFLOW | gl::OUT_OF_MEMORY | gl::TABLE_TOO_LARGE | gl::INVALID_FRAMEBUFFER_OPERATION)
 }
 
 /// What a run leaves behind.
@@ -440,6 +475,8 @@ pub struct Harness {
     read: Vec<u8>,
     textures: Vec<u32>,
     buffers: Vec<u32>,
+    framebuffers: Vec<u32>,
+    renderbuffers: Vec<u32>,
     /// What pointer calls and pixel transfers pass while a buffer is bound (see `SetOffset`).
     offset: usize,
     out: Outcome,
@@ -481,6 +518,8 @@ impl Harness {
             read: vec![0; PIX],
             textures: Vec::new(),
             buffers: Vec::new(),
+            framebuffers: Vec::new(),
+            renderbuffers: Vec::new(),
             offset: 0,
             avoid_known_bugs: false,
             call_lists_left: CALL_LISTS,
@@ -526,6 +565,16 @@ impl Harness {
             0 => 0,
             1..=3 => self.buffers.get(i as usize - 1).copied().unwrap_or(i),
             _ => 1000 + i,
+        }
+    }
+
+    /// Framebuffer or renderbuffer name `i`: 0, one generated here, or one never generated
+    /// (bound: created).
+    fn fbo_name(&self, names: &[u32], i: u32) -> u32 {
+        match i {
+            0 => 0,
+            1..=3 => names.get(i as usize - 1).copied().unwrap_or(i),
+            _ => 2000 + i,
         }
     }
 
@@ -746,6 +795,45 @@ impl Harness {
                     self.out.reads.extend_from_slice(&v.to_le_bytes());
                 }
                 SetOffset(i) => self.offset = BUFFER_OFFSETS[i as usize],
+                GenFramebuffers(n) => {
+                    let mut names = [0u32; 4];
+                    glGenFramebuffers(n, names.as_mut_ptr());
+                    self.framebuffers.extend(names.iter().take(n.max(0) as usize));
+                }
+                GenRenderbuffers(n) => {
+                    let mut names = [0u32; 4];
+                    glGenRenderbuffers(n, names.as_mut_ptr());
+                    self.renderbuffers.extend(names.iter().take(n.max(0) as usize));
+                }
+                BindFramebuffer(t, i) => glBindFramebuffer(t, self.fbo_name(&self.framebuffers, i)),
+                BindRenderbuffer(t, i) => glBindRenderbuffer(t, self.fbo_name(&self.renderbuffers, i)),
+                DeleteFramebuffers(i) => {
+                    let n = [self.fbo_name(&self.framebuffers, i)];
+                    glDeleteFramebuffers(1, n.as_ptr())
+                }
+                DeleteRenderbuffers(i) => {
+                    let n = [self.fbo_name(&self.renderbuffers, i)];
+                    glDeleteRenderbuffers(1, n.as_ptr())
+                }
+                RenderbufferStorage(t, samples, f, w, h) => glRenderbufferStorageMultisample(t, samples, f, w, h),
+                FramebufferRenderbuffer(t, a, rt, i) => glFramebufferRenderbuffer(t, a, rt, self.fbo_name(&self.renderbuffers, i)),
+                FramebufferTexture2D(t, a, tt, i, level) => glFramebufferTexture2D(t, a, tt, self.name(i), level),
+                CheckFramebufferStatus(t) => {
+                    let v = glCheckFramebufferStatus(t);
+                    self.out.reads.extend_from_slice(&v.to_le_bytes());
+                }
+                GetFramebufferAttachmentParameteriv(t, a, p) => {
+                    let mut v: i32 = 0x5555;
+                    glGetFramebufferAttachmentParameteriv(t, a, p, &mut v);
+                    self.out.reads.extend_from_slice(&v.to_le_bytes());
+                }
+                GetRenderbufferParameteriv(p) => {
+                    let mut v: i32 = 0x5555;
+                    glGetRenderbufferParameteriv(gl::RENDERBUFFER, p, &mut v);
+                    self.out.reads.extend_from_slice(&v.to_le_bytes());
+                }
+                BlitFramebuffer(r, mask, filter) => glBlitFramebuffer(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], mask, filter),
+                GenerateMipmap(t) => glGenerateMipmap(t),
             }
         }
     }
