@@ -376,3 +376,39 @@ fn buffer_offsets_are_never_dereferenced() {
     }
     assert_eq!(glGetError(), 0);
 }
+
+#[test]
+fn framebuffer_calls_with_null_pointers_and_no_context() {
+    // No context: nothing happens, status 0.
+    assert!(OSMesaGetCurrentContext().is_null());
+    assert_eq!(glCheckFramebufferStatus(gl::FRAMEBUFFER), 0);
+    glBindFramebuffer(gl::FRAMEBUFFER, 1);
+    glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, gl::COLOR_BUFFER_BIT, gl::NEAREST);
+    let _s = Session::rgba(4, 4, 0);
+    // SAFETY: NULL is what is being tested; each call documents it as ignored.
+    unsafe {
+        glGenFramebuffers(2, null_mut());
+        glGenRenderbuffers(2, null_mut());
+        glDeleteFramebuffers(2, null());
+        glDeleteRenderbuffers(2, null());
+        glGetRenderbufferParameteriv(gl::RENDERBUFFER, gl::RENDERBUFFER_WIDTH, null_mut());
+    }
+    assert_eq!(glGetError(), gl::INVALID_OPERATION, "no renderbuffer bound");
+    // SAFETY: as above.
+    unsafe {
+        glGetFramebufferAttachmentParameteriv(gl::FRAMEBUFFER, gl::FRONT_LEFT, gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, null_mut());
+        glGenFramebuffersEXT(-1, null_mut());
+    }
+    assert_eq!(glGetError(), gl::INVALID_VALUE, "glGenFramebuffersEXT(-1)");
+    // Huge or negative arguments: errors, never a panic or an allocation failure.
+    glBindRenderbuffer(gl::RENDERBUFFER, 5);
+    glRenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, i32::MAX, i32::MAX);
+    assert_eq!(glGetError(), gl::INVALID_VALUE);
+    glRenderbufferStorageMultisample(gl::RENDERBUFFER, i32::MIN, gl::RGBA8, 1, 1);
+    assert_eq!(glGetError(), gl::INVALID_VALUE);
+    glBindFramebuffer(gl::FRAMEBUFFER, 0);
+    glBlitFramebuffer(i32::MIN, i32::MIN, i32::MAX, i32::MAX, i32::MAX, i32::MAX, i32::MIN, i32::MIN, gl::COLOR_BUFFER_BIT, gl::LINEAR);
+    glBlitFramebuffer(0, 0, 4, 4, 0, 0, 0, 4, gl::COLOR_BUFFER_BIT, gl::NEAREST);
+    assert_eq!(glGetError(), 0);
+    assert_eq!(glCheckFramebufferStatus(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+}
