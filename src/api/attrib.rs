@@ -185,10 +185,31 @@ impl Context {
 
     pub(crate) fn pop_attrib(&mut self) -> GlResult {
         let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
+        let buffers_before = (self.st.color.draw_buffer, self.st.color.read_buffer);
         restore(saved.mask, &mut self.st, *saved.st);
+        if saved.mask & gl::COLOR_BUFFER_BIT != 0 {
+            self.restore_fb_buffers(buffers_before);
+        }
         self.restore_texture_params(&saved.textures);
         self.dirty = true;
         Ok(())
+    }
+
+    /// The draw and read buffers glPopAttrib restored apply to the bound framebuffers as
+    /// glDrawBuffer / glReadBuffer would (DRAW_BUFFER belongs to the framebuffer, §4.2.1);
+    /// one the bound framebuffer cannot take (FRONT for a framebuffer object, an attachment
+    /// for the window) leaves that buffer as it was, without an error.
+    fn restore_fb_buffers(&mut self, (draw, read): (u32, u32)) {
+        let (d, r) = (self.st.color.draw_buffer, self.st.color.read_buffer);
+        self.st.color.set_draw_buffer(draw);
+        self.st.color.set_read_buffer(read);
+        let window_ok = |b: u32| crate::api::misc::check_buffer(b).is_ok();
+        if d != draw && (if self.fbo.table.draw == 0 { window_ok(d) } else { self.fbo_draw_buffer(d).is_ok() }) {
+            self.st.color.set_draw_buffer(d);
+        }
+        if r != read && (if self.fbo.table.read == 0 { window_ok(r) && r != gl::NONE } else { self.fbo_read_buffer(r).is_ok() }) {
+            self.st.color.set_read_buffer(r);
+        }
     }
 
     /// glPushClientAttrib.

@@ -139,7 +139,7 @@ GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
 GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object \
 GL_EXT_framebuffer_object GL_EXT_framebuffer_blit";
 
-fn check_buffer(b: u32) -> GlResult<u32> {
+pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {
         gl::NONE | gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(b),
         gl::BACK | gl::BACK_LEFT | gl::RIGHT | gl::FRONT_RIGHT | gl::BACK_RIGHT | gl::AUX0

@@ -1170,3 +1170,28 @@ fn framebuffer_commands_are_not_compiled_into_lists() {
         "the list holds nothing"
     );
 }
+
+#[test]
+fn pop_attrib_restores_draw_buffers_the_bound_framebuffer_can_take() {
+    let mut c = ctx(8, 8);
+    let (f, ..) = rb_fbo(&mut c, 4, 4);
+    // Pushed with the window bound (FRONT), popped with the object bound: it keeps its own.
+    c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    run(&mut c, &[Cmd::PushAttrib(gl::COLOR_BUFFER_BIT)]);
+    c.bind_framebuffer(gl::FRAMEBUFFER, f);
+    assert_eq!(run(&mut c, &[Cmd::PopAttrib]), gl::NO_ERROR);
+    assert_eq!(int(&mut c, gl::DRAW_BUFFER), gl::COLOR_ATTACHMENT0 as i64);
+    // Pushed with the object bound, NONE set, popped: COLOR_ATTACHMENT0 again, and drawn into.
+    run(&mut c, &[Cmd::PushAttrib(gl::COLOR_BUFFER_BIT), Cmd::DrawBuffer(gl::NONE)]);
+    clear_to(&mut c, [0.0, 1.0, 0.0, 1.0]);
+    assert_eq!(read(&mut c, 0, 0), [0, 0, 0, 0], "NONE drew nothing");
+    assert_eq!(run(&mut c, &[Cmd::PopAttrib]), gl::NO_ERROR);
+    assert_eq!(int(&mut c, gl::DRAW_BUFFER), gl::COLOR_ATTACHMENT0 as i64);
+    clear_to(&mut c, [0.0, 1.0, 0.0, 1.0]);
+    assert_eq!(read(&mut c, 0, 0), [0, 255, 0, 255]);
+    // Pushed with the object bound, popped with the window bound: the window keeps FRONT.
+    run(&mut c, &[Cmd::PushAttrib(gl::COLOR_BUFFER_BIT)]);
+    c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    assert_eq!(run(&mut c, &[Cmd::PopAttrib]), gl::NO_ERROR);
+    assert_eq!(int(&mut c, gl::DRAW_BUFFER), gl::FRONT as i64);
+}
