@@ -251,8 +251,9 @@ impl Context {
     pub(crate) fn accum(&mut self, op: u32, value: f32) -> GlResult {
         let op = crate::accum::AccumOp::from_gl(op).ok_or(GlError::InvalidEnum)?;
         self.check_draw_framebuffer()?;
-        // A framebuffer object has no accumulation buffer: INVALID_OPERATION.
-        if !self.fb.has_accum() {
+        // A framebuffer object has no accumulation buffer, and the draw and read framebuffers
+        // must be one (EXT_framebuffer_blit, ARB_framebuffer_object §4.2.4): INVALID_OPERATION.
+        if !self.fb.has_accum() || self.fbo.table.draw != self.fbo.table.read {
             return Err(GlError::InvalidOperation);
         }
         let rect = if self.st.enables.scissor_test {

@@ -20,9 +20,13 @@
 //! ## Multisampling
 //! glemu has no multisample rasterization, so GL_MAX_SAMPLES is 0 and
 //! glRenderbufferStorageMultisample accepts only samples = 0 (INVALID_VALUE above
-//! MAX_SAMPLES, ARB_framebuffer_object §4.4.2.1). ARB_framebuffer_object requires
-//! MAX_SAMPLES ≥ 1 (its state table's minimum), so GL_EXTENSIONS names EXT_framebuffer_object
-//! and EXT_framebuffer_blit, not the ARB extension; the core-named functions are the same.
+//! MAX_SAMPLES, ARB_framebuffer_object §4.4.2.1); 0 is the minimum of ARB_framebuffer_object's
+//! state table. GL_EXTENSIONS still names EXT_framebuffer_object and EXT_framebuffer_blit,
+//! not the ARB extension, because ARB also requires what glemu does not do yet: complete
+//! framebuffers whose attachments differ in size (rendering into their intersection),
+//! glReadPixels of DEPTH_STENCIL / UNSIGNED_INT_24_8, and INVALID_OPERATION from binding a
+//! name never generated (here the EXT rule: the bind creates it). The core-named functions
+//! are the EXT ones.
 //!
 //! None of these commands is compiled into a display list (ARB_framebuffer_object, "Additions
 //! to Chapter 5"): they execute at once, and inside glBegin/glEnd they are INVALID_OPERATION.
@@ -541,8 +545,9 @@ impl Context {
         self.fbo.table.framebuffer(name).is_some()
     }
 
-    /// glBindFramebuffer: an unused name creates the object (GL 3.0 §4.4.1, as
-    /// EXT_framebuffer_object); each framebuffer keeps its own draw and read buffer.
+    /// glBindFramebuffer: an unused name creates the object (EXT_framebuffer_object's rule;
+    /// ARB_framebuffer_object §4.4.1 makes it INVALID_OPERATION); each framebuffer keeps its
+    /// own draw and read buffer.
     pub fn bind_framebuffer(&mut self, target: u32, name: u32) {
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);

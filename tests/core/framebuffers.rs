@@ -130,7 +130,7 @@ fn initial_state_and_limits() {
     assert!(ext.contains("GL_EXT_framebuffer_object") && ext.contains("GL_EXT_framebuffer_blit"));
     assert!(
         !ext.contains("GL_ARB_framebuffer_object"),
-        "MAX_SAMPLES is below the ARB minimum of 1"
+        "ARB also needs mixed attachment sizes and DEPTH_STENCIL readback (api/framebuffers.rs)"
     );
 }
 
@@ -780,6 +780,15 @@ fn drawing_into_renderbuffers_leaves_the_window_alone() {
     // The renderbuffer kept its pixels while unbound.
     c.bind_framebuffer(gl::READ_FRAMEBUFFER, f);
     assert_eq!(read(&mut c, 1, 1), [0, 255, 0, 255]);
+    // The window has an accumulation buffer, but the read framebuffer is another one.
+    let mut a = Context::new(glemu::ContextConfig { accum_bits: 16, ..Default::default() }, 4, 4);
+    assert_eq!(run(&mut a, &[Cmd::Accum(gl::ACCUM, 1.0)]), gl::NO_ERROR);
+    let (fa, ..) = rb_fbo(&mut a, 2, 2);
+    a.bind_framebuffer(gl::DRAW_FRAMEBUFFER, 0);
+    assert_eq!(int(&mut a, gl::READ_FRAMEBUFFER_BINDING), fa as i64);
+    assert_eq!(run(&mut a, &[Cmd::Accum(gl::ACCUM, 1.0)]), gl::INVALID_OPERATION, "draw and read framebuffers differ");
+    a.bind_framebuffer(gl::READ_FRAMEBUFFER, 0);
+    assert_eq!(run(&mut a, &[Cmd::Accum(gl::RETURN, 1.0)]), gl::NO_ERROR);
     assert_eq!(c.framebuffer().pixel(7, 7), Some([0, 0, 255, 255]));
     assert_eq!(c.get_error(), gl::NO_ERROR);
 }

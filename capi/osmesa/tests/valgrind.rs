@@ -129,6 +129,13 @@ fn osm_vbo_is_clean_under_memcheck() {
     memcheck("osm_vbo");
 }
 
+/// Framebuffer objects: renderbuffer storage moved in and out of the drawing target,
+/// texture images copied in and written back, blits.
+#[test]
+fn osm_fbo_is_clean_under_memcheck() {
+    memcheck("osm_fbo");
+}
+
 /// Every example program is covered above.
 #[test]
 fn every_example_is_checked() {
@@ -140,5 +147,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_formats", "osm_lit", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_formats", "osm_lit", "osm_vbo"], "update tests/valgrind.rs");
 }
