@@ -12,7 +12,8 @@
  * - a 100 x 70 framebuffer object with an RGBA8 colour and a DEPTH24_STENCIL8
  *   renderbuffer: a stencil mask (a disc, colour writes off), then a
  *   smooth-shaded quad where the stencil is 1 and a depth-tested triangle
- *   everywhere; read back with glReadPixels (checked), then blitted into the
+ *   everywhere; read back with glReadPixels (checked, colour and packed
+ *   DEPTH_STENCIL), then blitted into the
  *   window scaled: top left NEAREST, top right LINEAR flipped vertically;
  * - bottom right: 63 x 63 pixels of the texture's framebuffer blitted NEAREST,
  *   flipped in x.
@@ -143,6 +144,7 @@ int main(int argc, char **argv)
     OSMesaContext ctx;
     GLuint tex, fbo_tex, rb_depth, fbo_rb, rb_color, rb_ds, fbo_bad;
     GLint v;
+    GLuint ds;
     GLubyte px[4], row[RB_W * 4];
     GLenum err;
     int x, y, margins_ok;
@@ -168,6 +170,8 @@ int main(int argc, char **argv)
     fprintf(stderr, "version: %s\n", (const char *) glGetString(GL_VERSION));
     check(strstr((const char *) glGetString(GL_EXTENSIONS), "GL_EXT_framebuffer_object") != NULL,
           "GL_EXT_framebuffer_object advertised");
+    check(strstr((const char *) glGetString(GL_EXTENSIONS), "GL_ARB_framebuffer_object") != NULL,
+          "GL_ARB_framebuffer_object advertised");
     check(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE, "the window is complete");
 
     glClearColor(0.25f, 0.25f, 0.25f, 1.0f);
@@ -227,6 +231,10 @@ int main(int argc, char **argv)
     check(px[0] == 0 && px[1] == 0 && px[2] == 0, "outside the stencil disc: the clear colour");
     glReadPixels(0, 35, RB_W, 1, GL_RGBA, GL_UNSIGNED_BYTE, row);
     check(row[50 * 4 + 3] == 255 && (row[50 * 4] > 0 || row[50 * 4 + 1] > 0), "inside the disc: drawn");
+    glReadPixels(50, 35, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &ds);
+    check((ds & 0xff) == 1 && (ds >> 8) < 0xffffff, "DEPTH_STENCIL readback: stencil 1, depth drawn");
+    glReadPixels(1, 1, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &ds);
+    check(ds == 0xffffff00u, "DEPTH_STENCIL readback outside the disc: cleared depth, stencil 0");
     expect_error(GL_NO_ERROR, "rendering into the renderbuffers");
 
     /* Back to the window: texture the bottom-left panel. */

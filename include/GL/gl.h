@@ -1977,6 +1977,13 @@ GLAPI void GLAPIENTRY glBlendColorEXT(GLfloat red, GLfloat green, GLfloat blue, 
 #define GL_UNSIGNED_INT_24_8                         0x84FA
 #define GL_DEPTH24_STENCIL8                          0x88F0
 #define GL_TEXTURE_STENCIL_SIZE                      0x88F1
+#define GL_TEXTURE_RED_TYPE                          0x8C10
+#define GL_TEXTURE_GREEN_TYPE                        0x8C11
+#define GL_TEXTURE_BLUE_TYPE                         0x8C12
+#define GL_TEXTURE_ALPHA_TYPE                        0x8C13
+#define GL_TEXTURE_LUMINANCE_TYPE                    0x8C14
+#define GL_TEXTURE_INTENSITY_TYPE                    0x8C15
+#define GL_TEXTURE_DEPTH_TYPE                        0x8C16
 #define GL_UNSIGNED_NORMALIZED                       0x8C17
 #define GL_FRAMEBUFFER_BINDING                       0x8CA6
 #define GL_DRAW_FRAMEBUFFER_BINDING                  0x8CA6

@@ -21,27 +21,26 @@
 //! glemu has no multisample rasterization, so GL_MAX_SAMPLES is 0 and
 //! glRenderbufferStorageMultisample accepts only samples = 0 (INVALID_VALUE above
 //! MAX_SAMPLES, ARB_framebuffer_object §4.4.2.1); 0 is the minimum of ARB_framebuffer_object's
-//! state table. GL_EXTENSIONS still names EXT_framebuffer_object and EXT_framebuffer_blit,
-//! not the ARB extension, because ARB also requires what glemu does not do yet: complete
-//! framebuffers whose attachments differ in size (rendering into their intersection),
-//! glReadPixels of DEPTH_STENCIL / UNSIGNED_INT_24_8, and INVALID_OPERATION from binding a
-//! name never generated (here the EXT rule: the bind creates it). The core-named functions
-//! are the EXT ones.
+//! "Framebuffer Dependent Values" table, so GL_EXTENSIONS names ARB_framebuffer_object (with
+//! EXT_framebuffer_object and EXT_framebuffer_blit). What ARB adds to EXT is here too:
+//! attachments of different sizes (their intersection, `fbo_target.rs`), glReadPixels of
+//! DEPTH_STENCIL / UNSIGNED_INT_24_8, INVALID_OPERATION from binding a name never generated
+//! (the EXT entry points keep EXT's rule: the bind creates it), glAccum refused while the draw
+//! and read framebuffers differ, the TEXTURE_*_TYPE queries. glDrawPixels and glCopyPixels,
+//! whose DEPTH_STENCIL forms ARB also defines, do not exist in glemu at all.
 //!
 //! None of these commands is compiled into a display list (ARB_framebuffer_object, "Additions
 //! to Chapter 5"): they execute at once, and inside glBegin/glEnd they are INVALID_OPERATION.
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
-use crate::framebuffer::parts::Parts;
-use crate::framebuffer::{ColorFormat, FbConfig, Framebuffer};
+use crate::framebuffer::Framebuffer;
 use crate::gl_enums as gl;
 use crate::state::framebuffers::{
-    self as fbs, Attachment, FramebufferTable, ImageInfo, Point, RbKind, Renderbuffer,
+    self as fbs, Attachment, FramebufferTable, Point, RbKind, Renderbuffer,
 };
 use crate::state::Got;
 use crate::texture::{BaseFormat, Target};
-use std::sync::Arc;
 
 /// Framebuffer objects and the drawing target's bookkeeping.
 #[derive(Debug, Default)]
@@ -56,10 +55,6 @@ pub struct FboState {
     pub assembled: bool,
 }
 
-fn empty_fb() -> Framebuffer {
-    Framebuffer::new(0, 0, FbConfig::default())
-}
-
 /// Which bindings a framebuffer target names.
 fn fb_target(t: u32) -> GlResult<(bool, bool)> {
     match t {
@@ -70,272 +65,7 @@ fn fb_target(t: u32) -> GlResult<(bool, bool)> {
     }
 }
 
-/// The colour format a texture image of base format `b` renders with.
-fn texture_color_format(b: BaseFormat) -> ColorFormat {
-    if b == BaseFormat::Rgb {
-        ColorFormat::Rgb8
-    } else {
-        ColorFormat::Rgba8
-    }
-}
-
-/// A rendered RGBA8 colour as a texel of base format `b` (the components the base format
-/// keeps, Table 3.20's expansion: L = R, I = R).
-fn to_texel(b: BaseFormat, p: u32) -> u32 {
-    let [r, g, bl, a] = p.to_le_bytes();
-    u32::from_le_bytes(match b {
-        BaseFormat::Alpha => [0, 0, 0, a],
-        BaseFormat::Luminance => [r, r, r, 255],
-        BaseFormat::LuminanceAlpha => [r, r, r, a],
-        BaseFormat::Intensity => [r, r, r, r],
-        BaseFormat::Rgb => [r, g, bl, 255],
-        BaseFormat::Rgba => [r, g, bl, a],
-    })
-}
-
 impl Context {
-    // ----- the drawing target
-
-    /// The window framebuffer (wherever it is).
-    pub(crate) fn window_fb_mut(&mut self) -> &mut Framebuffer {
-        match self.fbo.window.as_mut() {
-            Some(w) => w,
-            None => &mut self.fb,
-        }
-    }
-
-    /// Make `Context::fb` the framebuffer `want` (0: the window; an incomplete object gives
-    /// an empty placeholder), putting the current one's images back home.
-    pub(crate) fn switch_target(&mut self, want: u32) {
-        if self.fbo.current == want {
-            return;
-        }
-        self.flush_deferred();
-        let old = std::mem::replace(&mut self.fb, empty_fb());
-        if self.fbo.current == 0 {
-            self.fbo.window = Some(old);
-        } else if self.fbo.assembled {
-            self.scatter(self.fbo.current, old);
-        }
-        self.fbo.assembled = false;
-        if want == 0 {
-            self.fb = self.fbo.window.take().unwrap_or_else(empty_fb);
-        } else if self.fbo_status(want) == gl::FRAMEBUFFER_COMPLETE {
-            self.fb = self.gather(want);
-            self.fbo.assembled = true;
-        }
-        self.fbo.current = want;
-        self.dirty = true;
-    }
-
-    /// Run `f` with every image home and the window as the target, then make the draw
-    /// framebuffer (as bound after `f`) the target again.
-    pub(crate) fn with_parked<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
-        self.switch_target(0);
-        let r = f(self);
-        let d = self.fbo.table.draw;
-        self.switch_target(d);
-        r
-    }
-
-    /// Run `f` with the read framebuffer as `Context::fb`, then go back to the target before
-    /// (which is the window inside [`Context::with_parked`]).
-    pub(crate) fn with_read_target<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
-        let (prev, r) = (self.fbo.current, self.fbo.table.read);
-        self.switch_target(r);
-        let out = f(self);
-        self.switch_target(prev);
-        out
-    }
-
-    /// INVALID_FRAMEBUFFER_OPERATION unless the draw framebuffer is complete (§4.4.4.4).
-    pub(crate) fn check_draw_framebuffer(&self) -> GlResult {
-        if self.fbo.table.draw == 0
-            || (self.fbo.current == self.fbo.table.draw && self.fbo.assembled)
-        {
-            Ok(())
-        } else {
-            Err(GlError::InvalidFramebufferOperation)
-        }
-    }
-
-    /// INVALID_FRAMEBUFFER_OPERATION unless the read framebuffer is complete; for colour
-    /// reads (`color`) INVALID_OPERATION when its read buffer is NONE (§4.3.2).
-    pub(crate) fn check_read_framebuffer(&self, color: bool) -> GlResult {
-        let r = self.fbo.table.read;
-        if r == 0 {
-            return Ok(());
-        }
-        if self.fbo_status(r) != gl::FRAMEBUFFER_COMPLETE {
-            return Err(GlError::InvalidFramebufferOperation);
-        }
-        if color
-            && self
-                .fbo
-                .table
-                .framebuffer(r)
-                .is_some_and(|f| f.read_buffer == gl::NONE)
-        {
-            return Err(GlError::InvalidOperation);
-        }
-        Ok(())
-    }
-
-    /// What completeness needs to know about an attached image.
-    fn image_info(&self, a: Attachment) -> Option<ImageInfo> {
-        match a {
-            Attachment::None => None,
-            Attachment::Renderbuffer(n) => {
-                let rb = self.fbo.table.renderbuffer(n)?;
-                let k = rb.kind?;
-                Some(ImageInfo {
-                    width: rb.width,
-                    height: rb.height,
-                    color: matches!(k, RbKind::Color { .. }),
-                    depth: k.has_depth(),
-                    stencil: k.has_stencil(),
-                })
-            }
-            Attachment::Texture {
-                name,
-                target,
-                face,
-                level,
-            } => {
-                let l = self.textures.get(name, target)?.level(face, level)?;
-                // Every base format of Table 3.15 is colour-renderable (ARB_framebuffer_object
-                // §4.4.4; glemu has no depth textures).
-                Some(ImageInfo {
-                    width: l.inner_width(),
-                    height: l.inner_height(),
-                    color: true,
-                    depth: false,
-                    stencil: false,
-                })
-            }
-        }
-    }
-
-    /// glCheckFramebufferStatus's answer for framebuffer `name` (0: the window, complete,
-    /// as Mesa's OSMesa reports it).
-    pub(crate) fn fbo_status(&self, name: u32) -> u32 {
-        match self.fbo.table.framebuffer(name) {
-            _ if name == 0 => gl::FRAMEBUFFER_COMPLETE,
-            None => gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT,
-            Some(f) => fbs::status(f, |a| self.image_info(a)),
-        }
-    }
-
-    /// Move framebuffer `name`'s images into a `Framebuffer` (it is complete).
-    fn gather(&mut self, name: u32) -> Framebuffer {
-        let Some(f) = self.fbo.table.framebuffer(name).cloned() else {
-            return empty_fb();
-        };
-        let mut p = Parts::default();
-        let dims = [f.color, f.depth, f.stencil]
-            .into_iter()
-            .find_map(|a| self.image_info(a));
-        let Some(d) = dims else { return empty_fb() };
-        (p.width, p.height) = (d.width, d.height);
-        match f.color {
-            Attachment::Renderbuffer(n) => {
-                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                    p.format = if rb.kind == Some(RbKind::Color { alpha: false }) {
-                        ColorFormat::Rgb8
-                    } else {
-                        ColorFormat::Rgba8
-                    };
-                    p.color = std::mem::take(&mut rb.color);
-                }
-            }
-            Attachment::Texture {
-                name,
-                target,
-                face,
-                level,
-            } => {
-                if let Some(l) = self
-                    .textures
-                    .get(name, target)
-                    .and_then(|o| o.level(face, level))
-                {
-                    p.format = texture_color_format(l.base);
-                    let (b, sw) = (l.border as usize, l.width as usize);
-                    let vb = if l.height <= 1 { 0 } else { b };
-                    let (w, h) = (l.inner_width() as usize, l.inner_height() as usize);
-                    p.color = (0..h)
-                        .flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied())
-                        .collect();
-                }
-            }
-            Attachment::None => {}
-        }
-        if let Attachment::Renderbuffer(n) = f.depth {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
-                p.depth = std::mem::take(&mut rb.depth);
-            }
-        }
-        if let Attachment::Renderbuffer(n) = f.stencil {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                p.stencil_bits = 8;
-                p.stencil = std::mem::take(&mut rb.stencil);
-            }
-        }
-        Framebuffer::from_parts(p)
-    }
-
-    /// Put the images of `fb` (assembled from framebuffer `name`) back home.
-    fn scatter(&mut self, name: u32, fb: Framebuffer) {
-        let Some(f) = self.fbo.table.framebuffer(name).cloned() else {
-            return;
-        };
-        let p = fb.into_parts();
-        match f.color {
-            Attachment::Renderbuffer(n) => {
-                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                    rb.color = p.color;
-                }
-            }
-            Attachment::Texture {
-                name,
-                target,
-                face,
-                level,
-            } => {
-                if let Some(slot) = self
-                    .textures
-                    .get_mut(name, target)
-                    .and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut())
-                {
-                    let l = Arc::make_mut(slot);
-                    let (b, sw) = (l.border as usize, l.width as usize);
-                    let vb = if l.height <= 1 { 0 } else { b };
-                    let (w, h) = (l.inner_width() as usize, l.inner_height() as usize);
-                    if p.color.len() == w * h {
-                        for y in 0..h {
-                            let row = &mut l.texels[(y + vb) * sw + b..][..w];
-                            for (t, c) in row.iter_mut().zip(&p.color[y * w..(y + 1) * w]) {
-                                *t = to_texel(l.base, *c);
-                            }
-                        }
-                    }
-                }
-            }
-            Attachment::None => {}
-        }
-        if let Attachment::Renderbuffer(n) = f.depth {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                rb.depth = p.depth;
-            }
-        }
-        if let Attachment::Renderbuffer(n) = f.stencil {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                rb.stencil = p.stencil;
-            }
-        }
-    }
-
     // ----- renderbuffers (§4.4.2.1)
 
     /// glGenRenderbuffers: fills `out` (n must equal its length; negative is INVALID_VALUE).
@@ -397,8 +127,19 @@ impl Context {
         self.fbo.table.renderbuffer(name).is_some()
     }
 
-    /// glBindRenderbuffer: creates the object on first bind.
+    /// glBindRenderbuffer (ARB_framebuffer_object §4.4.2.1): a name not from
+    /// glGenRenderbuffers (or deleted) is INVALID_OPERATION; a generated one is created on
+    /// first bind.
     pub fn bind_renderbuffer(&mut self, target: u32, name: u32) {
+        self.bind_renderbuffer_as(target, name, false);
+    }
+
+    /// glBindRenderbufferEXT (EXT_framebuffer_object): any unused name creates an object.
+    pub fn bind_renderbuffer_ext(&mut self, target: u32, name: u32) {
+        self.bind_renderbuffer_as(target, name, true);
+    }
+
+    fn bind_renderbuffer_as(&mut self, target: u32, name: u32, any_name: bool) {
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);
         }
@@ -406,12 +147,10 @@ impl Context {
             return self.record(GlError::InvalidEnum);
         }
         if name != 0 {
-            self.fbo
-                .table
-                .renderbuffers
-                .entry(name)
-                .or_insert(None)
-                .get_or_insert_with(Renderbuffer::default);
+            if !any_name && !self.fbo.table.renderbuffers.contains_key(&name) {
+                return self.record(GlError::InvalidOperation);
+            }
+            self.fbo.table.renderbuffers.entry(name).or_insert(None).get_or_insert_with(Renderbuffer::default);
         }
         self.fbo.table.renderbuffer = name;
     }
@@ -545,10 +284,18 @@ impl Context {
         self.fbo.table.framebuffer(name).is_some()
     }
 
-    /// glBindFramebuffer: an unused name creates the object (EXT_framebuffer_object's rule;
-    /// ARB_framebuffer_object §4.4.1 makes it INVALID_OPERATION); each framebuffer keeps its
-    /// own draw and read buffer.
+    /// glBindFramebuffer (ARB_framebuffer_object §4.4.1): a name not from glGenFramebuffers
+    /// (or deleted) is INVALID_OPERATION; each framebuffer keeps its own draw and read buffer.
     pub fn bind_framebuffer(&mut self, target: u32, name: u32) {
+        self.bind_framebuffer_as(target, name, false);
+    }
+
+    /// glBindFramebufferEXT (EXT_framebuffer_object): any unused name creates an object.
+    pub fn bind_framebuffer_ext(&mut self, target: u32, name: u32) {
+        self.bind_framebuffer_as(target, name, true);
+    }
+
+    fn bind_framebuffer_as(&mut self, target: u32, name: u32, any_name: bool) {
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);
         }
@@ -557,12 +304,10 @@ impl Context {
             Err(e) => return self.record(e),
         };
         if name != 0 {
-            self.fbo
-                .table
-                .framebuffers
-                .entry(name)
-                .or_insert(None)
-                .get_or_insert_with(Default::default);
+            if !any_name && !self.fbo.table.framebuffers.contains_key(&name) {
+                return self.record(GlError::InvalidOperation);
+            }
+            self.fbo.table.framebuffers.entry(name).or_insert(None).get_or_insert_with(Default::default);
         }
         self.bind_framebuffer_inner(draw, read, name);
     }

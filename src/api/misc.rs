@@ -137,7 +137,7 @@ pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blen
 GL_EXT_blend_subtract GL_EXT_separate_specular_color GL_EXT_rescale_normal \
 GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
 GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object \
-GL_EXT_framebuffer_object GL_EXT_framebuffer_blit";
+GL_ARB_framebuffer_object GL_EXT_framebuffer_object GL_EXT_framebuffer_blit";
 
 pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {

@@ -6,6 +6,7 @@ pub mod attrib;
 pub mod buffers;
 pub mod enable;
 pub mod fragment;
+pub mod fbo_target;
 pub mod framebuffers;
 pub mod blit;
 pub mod get;

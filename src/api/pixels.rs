@@ -126,6 +126,10 @@ impl Context {
         if w < 0 || h < 0 {
             return None;
         }
+        if format == gl::DEPTH_STENCIL {
+            // One packed 32-bit value per pixel (UNSIGNED_INT_24_8 only).
+            return (ty == gl::UNSIGNED_INT_24_8).then(|| layout(&self.client.pixel.pack, w as usize, h as usize, 1, 4).3);
+        }
         let n = components(format)?.len();
         let s = type_size(ty)?;
         Some(layout(&self.client.pixel.pack, w as usize, h as usize, n, s).3)
@@ -140,16 +144,59 @@ impl Context {
         if self.in_begin() {
             return self.record(GlError::InvalidOperation);
         }
-        let color = !matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX);
+        let color = !matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::DEPTH_STENCIL);
         if let Err(e) = self.check_read_framebuffer(color) {
             return self.record(e);
         }
         self.with_read_target(|c| c.read_pixels_from_target(x, y, w, h, format, ty, out));
     }
 
+    /// glReadPixels of DEPTH_STENCIL (ARB_framebuffer_object §4.3.2, from
+    /// EXT_packed_depth_stencil): type UNSIGNED_INT_24_8 only (else INVALID_ENUM), both a
+    /// depth and a stencil buffer (else INVALID_OPERATION); each pixel is depth in the top 24
+    /// bits, stencil in the low 8, laid out as one 4-byte element by the pack modes.
+    #[allow(clippy::too_many_arguments)]
+    fn read_depth_stencil(&mut self, x: i32, y: i32, w: i32, h: i32, ty: u32, out: &mut [u8]) -> Result<(), GlError> {
+        if ty != gl::UNSIGNED_INT_24_8 {
+            return Err(GlError::InvalidEnum);
+        }
+        let fb = &self.fb;
+        if !fb.has_depth() || !fb.has_stencil() {
+            return Err(GlError::InvalidOperation);
+        }
+        let m = self.client.pixel.pack;
+        let (start, stride, group, total) = layout(&m, w as usize, h as usize, 1, 4);
+        if out.len() < total {
+            return Err(GlError::InvalidOperation);
+        }
+        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
+        let dmax = fb.depth_max().max(1) as f64;
+        for j in 0..h as i64 {
+            let fy = y as i64 + j;
+            if fy < 0 || fy >= fh {
+                continue;
+            }
+            for i in (-(x as i64)).max(0)..(fw - x as i64).min(w as i64) {
+                let idx = (fy * fw + x as i64 + i) as usize;
+                let d24 = if fb.depth_bits() == 24 { fb.depth[idx] } else { (fb.depth[idx] as f64 / dmax * 16_777_215.0).round() as u32 };
+                let v = (d24 << 8) | fb.stencil[idx] as u32;
+                let o = start + j as usize * stride + i as usize * group;
+                let bytes = if m.swap_bytes { v.swap_bytes() } else { v }.to_ne_bytes();
+                out[o..o + 4].copy_from_slice(&bytes);
+            }
+        }
+        Ok(())
+    }
+
     /// glReadPixels once the read framebuffer is `self.fb`.
     #[allow(clippy::too_many_arguments)]
     fn read_pixels_from_target(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
+        if format == gl::DEPTH_STENCIL {
+            if let Err(e) = self.read_depth_stencil(x, y, w, h, ty, out) {
+                self.record(e);
+            }
+            return;
+        }
         if w < 0 || h < 0 {
             return self.record(GlError::InvalidValue);
         }

@@ -1,7 +1,6 @@
 //! Framebuffer and renderbuffer objects (EXT_framebuffer_object, the single-sample part of
 //! ARB_framebuffer_object; GL 3.0 §4.4): the objects, their attachments, and the
-//! completeness rules of §4.4.4 as EXT_framebuffer_object states them (glemu advertises
-//! the EXT extension: attachments of one framebuffer must have the same size).
+//! completeness rules of ARB_framebuffer_object §4.4.4 (attachments may differ in size).
 //!
 //! A renderbuffer owns its pixels here while no bound framebuffer uses it; while one
 //! does, the pixels are moved into the context's drawing `Framebuffer` (`api/framebuffers.rs`)
@@ -243,11 +242,9 @@ pub struct ImageInfo {
     pub stencil: bool,
 }
 
-/// glCheckFramebufferStatus of a framebuffer object (§4.4.4.2, EXT_framebuffer_object's
-/// list): `image` describes each attachment (None: the attached object has no image, e.g.
+/// glCheckFramebufferStatus of a framebuffer object (ARB_framebuffer_object §4.4.4.2): `image` describes each attachment (None: the attached object has no image, e.g.
 /// a texture level that was never specified or a renderbuffer of size zero).
 pub fn status(fbo: &FramebufferObject, image: impl Fn(Attachment) -> Option<ImageInfo>) -> u32 {
-    let mut dims = None;
     let mut any = false;
     for (p, a) in [
         (Point::Color0, fbo.color),
@@ -269,14 +266,9 @@ pub fn status(fbo: &FramebufferObject, image: impl Fn(Attachment) -> Option<Imag
         if i.width == 0 || i.height == 0 || !fits {
             return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }
+        // Sizes may differ (ARB_framebuffer_object §4.4.4.2 drops EXT's
+        // INCOMPLETE_DIMENSIONS): the framebuffer is their intersection.
         any = true;
-        match dims {
-            None => dims = Some((i.width, i.height)),
-            Some(d) if d != (i.width, i.height) => {
-                return gl::FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT
-            }
-            _ => {}
-        }
     }
     if !any {
         return gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
@@ -386,10 +378,7 @@ mod tests {
                 img(4, 2, false, true, true)
             }
         };
-        assert_eq!(
-            status(&f, by_name),
-            gl::FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT
-        );
+        assert_eq!(status(&f, by_name), gl::FRAMEBUFFER_COMPLETE, "sizes may differ");
         f.color = Attachment::None;
         assert_eq!(
             status(&f, |_| img(4, 4, false, true, true)),

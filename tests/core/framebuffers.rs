@@ -128,10 +128,7 @@ fn initial_state_and_limits() {
     assert_eq!(c.get_error(), gl::INVALID_ENUM);
     let ext = c.get_string(gl::EXTENSIONS).unwrap();
     assert!(ext.contains("GL_EXT_framebuffer_object") && ext.contains("GL_EXT_framebuffer_blit"));
-    assert!(
-        !ext.contains("GL_ARB_framebuffer_object"),
-        "ARB also needs mixed attachment sizes and DEPTH_STENCIL readback (api/framebuffers.rs)"
-    );
+    assert!(ext.contains("GL_ARB_framebuffer_object"), "MAX_SAMPLES 0 is ARB's minimum");
 }
 
 #[test]
@@ -221,6 +218,21 @@ fn framebuffer_binding_and_attachment_errors() {
     let mut c = ctx(8, 8);
     let f = gen_fb(&mut c);
     assert!(!c.is_framebuffer(f));
+    // Names never generated: INVALID_OPERATION for the core names, created by the EXT ones.
+    c.bind_framebuffer(gl::FRAMEBUFFER, 4242);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.bind_renderbuffer(gl::RENDERBUFFER, 4242);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert!(!c.is_framebuffer(4242) && !c.is_renderbuffer(4242));
+    c.bind_framebuffer_ext(gl::FRAMEBUFFER, 4242);
+    c.bind_renderbuffer_ext(gl::RENDERBUFFER, 4243);
+    assert!(c.is_framebuffer(4242) && c.is_renderbuffer(4243));
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    c.delete_framebuffers(1, &[4242]);
+    c.bind_framebuffer(gl::FRAMEBUFFER, 4242);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION, "deleted");
+    c.bind_renderbuffer(gl::RENDERBUFFER, 0);
     c.bind_framebuffer(gl::RENDERBUFFER, f);
     assert_eq!(c.get_error(), gl::INVALID_ENUM);
     c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 0);
@@ -421,10 +433,13 @@ fn completeness_cases() {
     );
     c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::STENCIL_ATTACHMENT, gl::RENDERBUFFER, 0);
     assert_eq!(st(&mut c), gl::FRAMEBUFFER_COMPLETE);
-    // Sizes differ: EXT_framebuffer_object's INCOMPLETE_DIMENSIONS.
+    // Sizes may differ (ARB_framebuffer_object drops EXT's INCOMPLETE_DIMENSIONS).
     c.bind_renderbuffer(gl::RENDERBUFFER, d);
     c.renderbuffer_storage(gl::RENDERBUFFER, 0, gl::DEPTH_COMPONENT24, 4, 5);
-    assert_eq!(st(&mut c), gl::FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT);
+    assert_eq!(st(&mut c), gl::FRAMEBUFFER_COMPLETE);
+    // A stencil renderbuffer without storage: incomplete.
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::STENCIL_ATTACHMENT, gl::RENDERBUFFER, empty);
+    assert_eq!(st(&mut c), gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT);
     // An incomplete draw framebuffer: drawing, clearing and reading are INVALID_FRAMEBUFFER_OPERATION.
     assert_eq!(
         run(&mut c, &[Cmd::Clear(gl::COLOR_BUFFER_BIT)]),
@@ -452,6 +467,7 @@ fn completeness_cases() {
     assert_eq!(int(&mut c, gl::RED_BITS), 0);
     // Colour attachment removed: the draw buffer COLOR_ATTACHMENT0 has nothing to draw to.
     c.renderbuffer_storage(gl::RENDERBUFFER, 0, gl::DEPTH_COMPONENT24, 4, 4);
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::STENCIL_ATTACHMENT, gl::RENDERBUFFER, 0);
     c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 0);
     assert_eq!(st(&mut c), gl::FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER);
     assert_eq!(run(&mut c, &[Cmd::DrawBuffer(gl::NONE)]), gl::NO_ERROR);
@@ -1113,6 +1129,11 @@ fn generate_mipmap_2d_and_cube() {
             .map(|g| g.values()[0] as i64)
     };
     assert_eq!((level(&mut c, 1), level(&mut c, 2)), (Some(2), Some(1)));
+    let q = |c: &mut Context, p: u32| c.get_tex_level_parameter(gl::TEXTURE_2D, 0, p).map(|g| g.values()[0] as i64);
+    assert_eq!(q(&mut c, gl::TEXTURE_RED_TYPE), Some(gl::UNSIGNED_NORMALIZED as i64));
+    assert_eq!(q(&mut c, gl::TEXTURE_LUMINANCE_TYPE), Some(gl::NONE as i64));
+    assert_eq!(q(&mut c, gl::TEXTURE_DEPTH_TYPE), Some(gl::NONE as i64));
+    assert_eq!(q(&mut c, gl::TEXTURE_STENCIL_SIZE), Some(0));
     let mut back = vec![0u8; 4];
     c.get_tex_image(gl::TEXTURE_2D, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut back);
     assert_eq!(
@@ -1203,4 +1224,57 @@ fn pop_attrib_restores_draw_buffers_the_bound_framebuffer_can_take() {
     c.bind_framebuffer(gl::FRAMEBUFFER, 0);
     assert_eq!(run(&mut c, &[Cmd::PopAttrib]), gl::NO_ERROR);
     assert_eq!(int(&mut c, gl::DRAW_BUFFER), gl::FRONT as i64);
+}
+
+#[test]
+fn attachments_of_different_sizes_draw_into_their_intersection() {
+    let mut c = ctx(8, 8);
+    let f = gen_fb(&mut c);
+    c.bind_framebuffer(gl::FRAMEBUFFER, f);
+    let col = rb(&mut c, gl::RGBA8, 8, 4);
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, col);
+    clear_to(&mut c, [0.0, 0.0, 1.0, 1.0]);
+    let d = rb(&mut c, gl::DEPTH24_STENCIL8, 3, 6);
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, d);
+    assert_eq!(c.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+    run(&mut c, &[Cmd::ClearDepth(0.5), Cmd::ClearStencil(3), Cmd::Clear(gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT)]);
+    // A full-window quad: only the 3 × 4 intersection is drawn.
+    quad(&mut c, 8.0, 8.0, [0.0, 0.0, 8.0, 8.0], 0.0, [1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(read(&mut c, 2, 3), [255, 0, 0, 255]);
+    // The colour renderbuffer alone: outside the intersection it kept its clear colour.
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, 0);
+    assert_eq!(read(&mut c, 2, 3), [255, 0, 0, 255]);
+    assert_eq!(read(&mut c, 3, 0), [0, 0, 255, 255]);
+    assert_eq!(read(&mut c, 7, 3), [0, 0, 255, 255]);
+    // The depth-stencil renderbuffer alone: cleared inside the intersection, 0 above it.
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 0);
+    c.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, d);
+    run(&mut c, &[Cmd::DrawBuffer(gl::NONE), Cmd::ReadBuffer(gl::NONE)]);
+    assert_eq!(c.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+    let mut s = [9u8; 8];
+    c.read_pixels(1, 3, 1, 2, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut s);
+    assert_eq!([s[0], s[4]], [3, 0], "row 3 cleared, row 4 outside the old intersection (rows 4 bytes apart)");
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn read_pixels_depth_stencil_packs_24_8() {
+    let mut c = ctx(8, 8);
+    rb_fbo(&mut c, 4, 4);
+    run(&mut c, &[Cmd::ClearDepth(0.5), Cmd::ClearStencil(7), Cmd::Clear(gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT)]);
+    let mut v = [0u8; 8];
+    c.read_pixels(2, 2, 2, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8, &mut v);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(u32::from_ne_bytes(v[0..4].try_into().unwrap()), (0x80_0000 << 8) | 7);
+    assert_eq!(c.pixel_pack_size(2, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8), Some(8));
+    c.read_pixels(2, 2, 1, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT, &mut v);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM, "DEPTH_STENCIL takes UNSIGNED_INT_24_8 only");
+    // A 16-bit depth buffer scales to 24 bits; no stencil buffer: INVALID_OPERATION.
+    let mut w = Context::new(glemu::ContextConfig { depth_bits: 16, stencil_bits: 0, ..Default::default() }, 2, 2);
+    w.read_pixels(0, 0, 1, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8, &mut v);
+    assert_eq!(w.get_error(), gl::INVALID_OPERATION);
+    let mut w = Context::new(glemu::ContextConfig { depth_bits: 16, stencil_bits: 8, ..Default::default() }, 2, 2);
+    run(&mut w, &[Cmd::ClearDepth(1.0), Cmd::ClearStencil(255), Cmd::Clear(gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT)]);
+    w.read_pixels(0, 0, 1, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8, &mut v);
+    assert_eq!(u32::from_ne_bytes(v[0..4].try_into().unwrap()), u32::MAX);
 }

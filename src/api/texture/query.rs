@@ -77,7 +77,13 @@ impl Context {
                 gl::TEXTURE_ALPHA_SIZE => Got::int(sz.alpha as i64),
                 gl::TEXTURE_LUMINANCE_SIZE => Got::int(sz.luminance as i64),
                 gl::TEXTURE_INTENSITY_SIZE => Got::int(sz.intensity as i64),
-                gl::TEXTURE_DEPTH_SIZE => Got::int(0),
+                gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_STENCIL_SIZE => Got::int(0),
+                // ARB_framebuffer_object's component types: unsigned normalized where the
+                // component exists, NONE where it does not (no depth textures).
+                gl::TEXTURE_RED_TYPE..=gl::TEXTURE_DEPTH_TYPE => {
+                    let bits = [sz.red, sz.green, sz.blue, sz.alpha, sz.luminance, sz.intensity, 0][(pname - gl::TEXTURE_RED_TYPE) as usize];
+                    Got::enum_(if bits > 0 { gl::UNSIGNED_NORMALIZED } else { gl::NONE })
+                }
                 gl::TEXTURE_COMPRESSED => Got::bool(false),
                 gl::TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GlError::InvalidOperation),
                 _ => return Err(GlError::InvalidEnum),

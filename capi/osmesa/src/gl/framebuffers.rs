@@ -1,6 +1,8 @@
 //! Framebuffer objects (EXT_framebuffer_object, EXT_framebuffer_blit, ARB_framebuffer_object's
 //! core names): thin adapters over `glemu::api::framebuffers`. The EXT names are the same
-//! functions (glemu's EXT_framebuffer_blit makes the EXT binding accept READ/DRAW targets).
+//! functions (EXT_framebuffer_blit makes the EXT binding accept READ/DRAW targets), except
+//! glBindFramebufferEXT / glBindRenderbufferEXT, which create objects for any unused name
+//! where the core names want a generated one.
 
 use super::buffers::read_names;
 use crate::boundary::with_gl;
@@ -250,7 +252,8 @@ pub extern "C" fn glIsRenderbufferEXT(renderbuffer: GLuint) -> GLboolean {
 }
 #[no_mangle]
 pub extern "C" fn glBindRenderbufferEXT(target: GLenum, renderbuffer: GLuint) {
-    glBindRenderbuffer(target, renderbuffer)
+    // EXT_framebuffer_object: any unused name creates a renderbuffer.
+    with_gl(|c| c.bind_renderbuffer_ext(target, renderbuffer));
 }
 /// # Safety
 /// As glDeleteRenderbuffers.
@@ -292,7 +295,8 @@ pub extern "C" fn glIsFramebufferEXT(framebuffer: GLuint) -> GLboolean {
 }
 #[no_mangle]
 pub extern "C" fn glBindFramebufferEXT(target: GLenum, framebuffer: GLuint) {
-    glBindFramebuffer(target, framebuffer)
+    // EXT_framebuffer_object: any unused name creates a framebuffer.
+    with_gl(|c| c.bind_framebuffer_ext(target, framebuffer));
 }
 /// # Safety
 /// As glDeleteFramebuffers.

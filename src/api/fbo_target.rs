@@ -1,0 +1,280 @@
+//! The drawing target of framebuffer objects (see `api/framebuffers.rs`, "The drawing
+//! target"): assembling a framebuffer object's attachments into `Context::fb` and putting
+//! them back, parking, the read target, and completeness (§4.4.4).
+//!
+//! Attachments of different sizes (ARB_framebuffer_object §4.4.1) make a framebuffer of
+//! their intersection: an image of exactly that size moves in and out, a larger one has its
+//! bottom-left part copied in and written back (pixels outside the intersection are kept).
+
+use crate::context::Context;
+use crate::error::{GlError, GlResult};
+use crate::framebuffer::parts::Parts;
+use crate::framebuffer::{ColorFormat, FbConfig, Framebuffer};
+use crate::gl_enums as gl;
+use crate::state::framebuffers::{self as fbs, Attachment, ImageInfo, RbKind};
+use crate::texture::BaseFormat;
+use std::sync::Arc;
+
+pub(crate) fn empty_fb() -> Framebuffer {
+    Framebuffer::new(0, 0, FbConfig::default())
+}
+
+/// The colour format a texture image of base format `b` renders with.
+fn texture_color_format(b: BaseFormat) -> ColorFormat {
+    if b == BaseFormat::Rgb {
+        ColorFormat::Rgb8
+    } else {
+        ColorFormat::Rgba8
+    }
+}
+
+/// A rendered RGBA8 colour as a texel of base format `b` (the components the base format
+/// keeps, Table 3.20's expansion: L = R, I = R).
+fn to_texel(b: BaseFormat, p: u32) -> u32 {
+    let [r, g, bl, a] = p.to_le_bytes();
+    u32::from_le_bytes(match b {
+        BaseFormat::Alpha => [0, 0, 0, a],
+        BaseFormat::Luminance => [r, r, r, 255],
+        BaseFormat::LuminanceAlpha => [r, r, r, a],
+        BaseFormat::Intensity => [r, r, r, r],
+        BaseFormat::Rgb => [r, g, bl, 255],
+        BaseFormat::Rgba => [r, g, bl, a],
+    })
+}
+
+impl Context {
+    // ----- the drawing target
+
+    /// The window framebuffer (wherever it is).
+    pub(crate) fn window_fb_mut(&mut self) -> &mut Framebuffer {
+        match self.fbo.window.as_mut() {
+            Some(w) => w,
+            None => &mut self.fb,
+        }
+    }
+
+    /// Make `Context::fb` the framebuffer `want` (0: the window; an incomplete object gives
+    /// an empty placeholder), putting the current one's images back home.
+    pub(crate) fn switch_target(&mut self, want: u32) {
+        if self.fbo.current == want {
+            return;
+        }
+        self.flush_deferred();
+        let old = std::mem::replace(&mut self.fb, empty_fb());
+        if self.fbo.current == 0 {
+            self.fbo.window = Some(old);
+        } else if self.fbo.assembled {
+            self.scatter(self.fbo.current, old);
+        }
+        self.fbo.assembled = false;
+        if want == 0 {
+            self.fb = self.fbo.window.take().unwrap_or_else(empty_fb);
+        } else if self.fbo_status(want) == gl::FRAMEBUFFER_COMPLETE {
+            self.fb = self.gather(want);
+            self.fbo.assembled = true;
+        }
+        self.fbo.current = want;
+        self.dirty = true;
+    }
+
+    /// Run `f` with every image home and the window as the target, then make the draw
+    /// framebuffer (as bound after `f`) the target again.
+    pub(crate) fn with_parked<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
+        self.switch_target(0);
+        let r = f(self);
+        let d = self.fbo.table.draw;
+        self.switch_target(d);
+        r
+    }
+
+    /// Run `f` with the read framebuffer as `Context::fb`, then go back to the target before
+    /// (which is the window inside [`Context::with_parked`]).
+    pub(crate) fn with_read_target<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
+        let (prev, r) = (self.fbo.current, self.fbo.table.read);
+        self.switch_target(r);
+        let out = f(self);
+        self.switch_target(prev);
+        out
+    }
+
+    /// INVALID_FRAMEBUFFER_OPERATION unless the draw framebuffer is complete (§4.4.4.4).
+    pub(crate) fn check_draw_framebuffer(&self) -> GlResult {
+        if self.fbo.table.draw == 0
+            || (self.fbo.current == self.fbo.table.draw && self.fbo.assembled)
+        {
+            Ok(())
+        } else {
+            Err(GlError::InvalidFramebufferOperation)
+        }
+    }
+
+    /// INVALID_FRAMEBUFFER_OPERATION unless the read framebuffer is complete; for colour
+    /// reads (`color`) INVALID_OPERATION when its read buffer is NONE (§4.3.2).
+    pub(crate) fn check_read_framebuffer(&self, color: bool) -> GlResult {
+        let r = self.fbo.table.read;
+        if r == 0 {
+            return Ok(());
+        }
+        if self.fbo_status(r) != gl::FRAMEBUFFER_COMPLETE {
+            return Err(GlError::InvalidFramebufferOperation);
+        }
+        if color
+            && self
+                .fbo
+                .table
+                .framebuffer(r)
+                .is_some_and(|f| f.read_buffer == gl::NONE)
+        {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
+    /// What completeness needs to know about an attached image.
+    fn image_info(&self, a: Attachment) -> Option<ImageInfo> {
+        match a {
+            Attachment::None => None,
+            Attachment::Renderbuffer(n) => {
+                let rb = self.fbo.table.renderbuffer(n)?;
+                let k = rb.kind?;
+                Some(ImageInfo {
+                    width: rb.width,
+                    height: rb.height,
+                    color: matches!(k, RbKind::Color { .. }),
+                    depth: k.has_depth(),
+                    stencil: k.has_stencil(),
+                })
+            }
+            Attachment::Texture {
+                name,
+                target,
+                face,
+                level,
+            } => {
+                let l = self.textures.get(name, target)?.level(face, level)?;
+                // Every base format of Table 3.15 is colour-renderable (ARB_framebuffer_object
+                // §4.4.4; glemu has no depth textures).
+                Some(ImageInfo {
+                    width: l.inner_width(),
+                    height: l.inner_height(),
+                    color: true,
+                    depth: false,
+                    stencil: false,
+                })
+            }
+        }
+    }
+
+    /// glCheckFramebufferStatus's answer for framebuffer `name` (0: the window, complete,
+    /// as Mesa's OSMesa reports it).
+    pub(crate) fn fbo_status(&self, name: u32) -> u32 {
+        match self.fbo.table.framebuffer(name) {
+            _ if name == 0 => gl::FRAMEBUFFER_COMPLETE,
+            None => gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT,
+            Some(f) => fbs::status(f, |a| self.image_info(a)),
+        }
+    }
+
+    /// Move framebuffer `name`'s images into a `Framebuffer` (it is complete) of their
+    /// intersection's size.
+    fn gather(&mut self, name: u32) -> Framebuffer {
+        let Some(f) = self.fbo.table.framebuffer(name).cloned() else { return empty_fb() };
+        let dims = [f.color, f.depth, f.stencil].into_iter().filter_map(|a| self.image_info(a)).map(|i| (i.width, i.height));
+        let Some((w, h)) = dims.reduce(|a, b| (a.0.min(b.0), a.1.min(b.1))) else { return empty_fb() };
+        let mut p = Parts { width: w, height: h, ..Default::default() };
+        let (w, h) = (w as usize, h as usize);
+        match f.color {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    p.format = if rb.kind == Some(RbKind::Color { alpha: false }) { ColorFormat::Rgb8 } else { ColorFormat::Rgba8 };
+                    p.color = take_region(&mut rb.color, rb.width as usize, rb.height as usize, w, h);
+                }
+            }
+            Attachment::Texture { name, target, face, level } => {
+                if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
+                    p.format = texture_color_format(l.base);
+                    let (b, sw) = (l.border as usize, l.width as usize);
+                    let vb = if l.height <= 1 { 0 } else { b };
+                    p.color = (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied()).collect();
+                }
+            }
+            Attachment::None => {}
+        }
+        if let Attachment::Renderbuffer(n) = f.depth {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
+                p.depth = take_region(&mut rb.depth, rb.width as usize, rb.height as usize, w, h);
+            }
+        }
+        if let Attachment::Renderbuffer(n) = f.stencil {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                p.stencil_bits = 8;
+                p.stencil = take_region(&mut rb.stencil, rb.width as usize, rb.height as usize, w, h);
+            }
+        }
+        Framebuffer::from_parts(p)
+    }
+
+    /// Put the images of `fb` (assembled from framebuffer `name`) back home.
+    fn scatter(&mut self, name: u32, fb: Framebuffer) {
+        let Some(f) = self.fbo.table.framebuffer(name).cloned() else { return };
+        let p = fb.into_parts();
+        let (w, h) = (p.width as usize, p.height as usize);
+        match f.color {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    put_region(&mut rb.color, rb.width as usize, rb.height as usize, p.color, w, h);
+                }
+            }
+            Attachment::Texture { name, target, face, level } => {
+                if let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) {
+                    let l = Arc::make_mut(slot);
+                    let (b, sw) = (l.border as usize, l.width as usize);
+                    let vb = if l.height <= 1 { 0 } else { b };
+                    if p.color.len() == w * h && w <= l.inner_width() as usize && h <= l.inner_height() as usize {
+                        for y in 0..h {
+                            let row = &mut l.texels[(y + vb) * sw + b..][..w];
+                            for (t, c) in row.iter_mut().zip(&p.color[y * w..(y + 1) * w]) {
+                                *t = to_texel(l.base, *c);
+                            }
+                        }
+                    }
+                }
+            }
+            Attachment::None => {}
+        }
+        if let Attachment::Renderbuffer(n) = f.depth {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                put_region(&mut rb.depth, rb.width as usize, rb.height as usize, p.depth, w, h);
+            }
+        }
+        if let Attachment::Renderbuffer(n) = f.stencil {
+            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                put_region(&mut rb.stencil, rb.width as usize, rb.height as usize, p.stencil, w, h);
+            }
+        }
+    }
+}
+
+/// The bottom-left `w × h` part of an image of `sw × sh` values: the whole vector moved out
+/// when it is that size, otherwise a copy (the image keeps its pixels).
+fn take_region<T: Copy>(v: &mut Vec<T>, sw: usize, sh: usize, w: usize, h: usize) -> Vec<T> {
+    if (sw, sh) == (w, h) || v.len() != sw * sh {
+        return std::mem::take(v);
+    }
+    (0..h.min(sh)).flat_map(|y| v[y * sw..][..w.min(sw)].iter().copied()).collect()
+}
+
+/// Put back what [`take_region`] took.
+fn put_region<T: Copy>(v: &mut Vec<T>, sw: usize, sh: usize, part: Vec<T>, w: usize, h: usize) {
+    if v.is_empty() {
+        *v = part;
+        return;
+    }
+    if part.len() != w * h || w > sw || h > sh {
+        return;
+    }
+    for y in 0..h {
+        v[y * sw..][..w].copy_from_slice(&part[y * w..][..w]);
+    }
+}
