@@ -401,7 +401,7 @@ fn framebuffer_calls_with_null_pointers_and_no_context() {
     }
     assert_eq!(glGetError(), gl::INVALID_VALUE, "glGenFramebuffersEXT(-1)");
     // Huge or negative arguments: errors, never a panic or an allocation failure.
-    glBindRenderbuffer(gl::RENDERBUFFER, 5);
+    glBindRenderbufferEXT(gl::RENDERBUFFER, 5); // EXT: any unused name is created
     glRenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, i32::MAX, i32::MAX);
     assert_eq!(glGetError(), gl::INVALID_VALUE);
     glRenderbufferStorageMultisample(gl::RENDERBUFFER, i32::MIN, gl::RGBA8, 1, 1);
