@@ -195,6 +195,7 @@ impl Context {
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);
         }
+        self.check_draw_framebuffer()?;
         let rect = if self.st.enables.scissor_test {
             self.st.scissor.rect()
         } else {
@@ -249,7 +250,10 @@ impl Context {
     /// over the scissor box when the scissor test is on; the work is in `crate::accum`.
     pub(crate) fn accum(&mut self, op: u32, value: f32) -> GlResult {
         let op = crate::accum::AccumOp::from_gl(op).ok_or(GlError::InvalidEnum)?;
-        if !self.fb.has_accum() {
+        self.check_draw_framebuffer()?;
+        // A framebuffer object has no accumulation buffer, and the draw and read framebuffers
+        // must be one (EXT_framebuffer_blit, ARB_framebuffer_object §4.2.4): INVALID_OPERATION.
+        if !self.fb.has_accum() || self.fbo.table.draw != self.fbo.table.read {
             return Err(GlError::InvalidOperation);
         }
         let rect = if self.st.enables.scissor_test {

@@ -21,6 +21,7 @@
 //! and client memory all match this for every value).
 
 mod client;
+pub mod parts;
 pub mod wide;
 
 pub use client::*;

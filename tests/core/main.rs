@@ -5,6 +5,7 @@
 mod buffers;
 mod errors;
 mod gl14;
+mod framebuffers;
 mod lists;
 mod occlusion;
 mod points;

@@ -53,6 +53,7 @@ pub use gl::aliases::*;
 pub use gl::arrays::*;
 pub use gl::buffers::*;
 pub use gl::fragment::*;
+pub use gl::framebuffers::*;
 pub use gl::lighting::*;
 pub use gl::lists::*;
 pub use gl::pixels::*;

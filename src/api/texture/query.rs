@@ -77,7 +77,13 @@ impl Context {
                 gl::TEXTURE_ALPHA_SIZE => Got::int(sz.alpha as i64),
                 gl::TEXTURE_LUMINANCE_SIZE => Got::int(sz.luminance as i64),
                 gl::TEXTURE_INTENSITY_SIZE => Got::int(sz.intensity as i64),
-                gl::TEXTURE_DEPTH_SIZE => Got::int(0),
+                gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_STENCIL_SIZE => Got::int(0),
+                // ARB_framebuffer_object's component types: unsigned normalized where the
+                // component exists, NONE where it does not (no depth textures).
+                gl::TEXTURE_RED_TYPE..=gl::TEXTURE_DEPTH_TYPE => {
+                    let bits = [sz.red, sz.green, sz.blue, sz.alpha, sz.luminance, sz.intensity, 0][(pname - gl::TEXTURE_RED_TYPE) as usize];
+                    Got::enum_(if bits > 0 { gl::UNSIGNED_NORMALIZED } else { gl::NONE })
+                }
                 gl::TEXTURE_COMPRESSED => Got::bool(false),
                 gl::TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GlError::InvalidOperation),
                 _ => return Err(GlError::InvalidEnum),
@@ -98,6 +104,8 @@ impl Context {
 
     /// glGetTexImage into `out` by the pack state. Too short `out` is INVALID_OPERATION.
     pub fn get_tex_image(&mut self, target: u32, level: i32, format: u32, ty: u32, out: &mut [u8]) {
+        // A texture image drawn into through a bound framebuffer is written back first.
+        self.switch_target(0);
         let r = (|| {
             if self.in_begin() {
                 return Err(GlError::InvalidOperation);
@@ -114,6 +122,8 @@ impl Context {
             unpack::pack(&l.texels, l.width as usize, l.height as usize, l.base, &cf, &self.client.pixel.pack, out);
             Ok(())
         })();
+        let d = self.fbo.table.draw;
+        self.switch_target(d);
         if let Err(e) = r {
             self.record(e);
         }

@@ -27,6 +27,7 @@ pub mod aliases;
 pub mod arrays;
 pub mod buffers;
 pub mod fragment;
+pub mod framebuffers;
 pub mod lighting;
 pub mod lists;
 pub mod pixels;
