@@ -9,37 +9,12 @@ use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
 
-/// `n` names at `p` (empty for NULL or n ≤ 0).
-///
-/// # Safety
-/// `p` is NULL or points to `n` readable names.
-pub(crate) unsafe fn read_names(p: *const GLuint, n: GLsizei) -> Vec<GLuint> {
-    if p.is_null() || n <= 0 {
-        return Vec::new();
-    }
-    // SAFETY: the caller promises `n` names; each read is unaligned-safe.
-    (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(p.add(i)) }).collect()
-}
-
 /// # Safety
 /// `buffers` is NULL (only n is checked) or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
-    with_gl(|c| {
-        if n < 0 || buffers.is_null() {
-            return c.gen_buffers(n.min(0), &mut []);
-        }
-        // In chunks, so a huge n needs no huge temporary.
-        let mut done = 0usize;
-        let mut buf = vec![0u32; (n as usize).min(4096)];
-        while done < n as usize {
-            let k = (n as usize - done).min(buf.len());
-            c.gen_buffers(k as i32, &mut buf[..k]);
-            // SAFETY: the caller promises room for n names; done + k ≤ n.
-            unsafe { ptr::write(buffers.add(done), buf[..k].iter().copied()) };
-            done += k;
-        }
-    });
+    // SAFETY: the function's contract.
+    unsafe { super::gen_names(n, buffers, |c, n, o| c.gen_buffers(n, o)) }
 }
 
 /// # Safety
@@ -48,7 +23,7 @@ pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
 pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
     with_gl(|c| {
         // SAFETY: the function's contract.
-        let names = unsafe { read_names(buffers, n) };
+        let names = unsafe { ptr::read_n(buffers, n) };
         c.delete_buffers(if n < 0 { n } else { names.len() as i32 }, &names);
     });
 }

@@ -4,42 +4,16 @@
 //! glBindFramebufferEXT / glBindRenderbufferEXT, which create objects for any unused name
 //! where the core names want a generated one.
 
-use super::buffers::read_names;
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-
-/// Fill `out` (NULL: nothing) with `n` names made by `gen`, in chunks.
-///
-/// # Safety
-/// `out` is NULL or has room for `n` names.
-unsafe fn gen_into(
-    n: GLsizei,
-    out: *mut GLuint,
-    gen: impl Fn(&mut glemu::Context, i32, &mut [u32]),
-) {
-    with_gl(|c| {
-        if n < 0 || out.is_null() {
-            return gen(c, n.min(0), &mut []);
-        }
-        let mut done = 0usize;
-        let mut buf = vec![0u32; (n as usize).min(4096)];
-        while done < n as usize {
-            let k = (n as usize - done).min(buf.len());
-            gen(c, k as i32, &mut buf[..k]);
-            // SAFETY: the caller promises room for n names; done + k ≤ n.
-            unsafe { ptr::write(out.add(done), buf[..k].iter().copied()) };
-            done += k;
-        }
-    });
-}
 
 /// # Safety
 /// `renderbuffers` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenRenderbuffers(n: GLsizei, renderbuffers: *mut GLuint) {
     // SAFETY: the function's contract.
-    unsafe { gen_into(n, renderbuffers, |c, n, o| c.gen_renderbuffers(n, o)) }
+    unsafe { super::gen_names(n, renderbuffers, |c, n, o| c.gen_renderbuffers(n, o)) }
 }
 
 /// # Safety
@@ -48,7 +22,7 @@ pub unsafe extern "C" fn glGenRenderbuffers(n: GLsizei, renderbuffers: *mut GLui
 pub unsafe extern "C" fn glDeleteRenderbuffers(n: GLsizei, renderbuffers: *const GLuint) {
     with_gl(|c| {
         // SAFETY: the function's contract.
-        let names = unsafe { read_names(renderbuffers, n) };
+        let names = unsafe { ptr::read_n(renderbuffers, n) };
         c.delete_renderbuffers(if n < 0 { n } else { names.len() as i32 }, &names);
     });
 }
@@ -114,7 +88,7 @@ pub unsafe extern "C" fn glGetRenderbufferParameteriv(
 #[no_mangle]
 pub unsafe extern "C" fn glGenFramebuffers(n: GLsizei, framebuffers: *mut GLuint) {
     // SAFETY: the function's contract.
-    unsafe { gen_into(n, framebuffers, |c, n, o| c.gen_framebuffers(n, o)) }
+    unsafe { super::gen_names(n, framebuffers, |c, n, o| c.gen_framebuffers(n, o)) }
 }
 
 /// # Safety
@@ -123,7 +97,7 @@ pub unsafe extern "C" fn glGenFramebuffers(n: GLsizei, framebuffers: *mut GLuint
 pub unsafe extern "C" fn glDeleteFramebuffers(n: GLsizei, framebuffers: *const GLuint) {
     with_gl(|c| {
         // SAFETY: the function's contract.
-        let names = unsafe { read_names(framebuffers, n) };
+        let names = unsafe { ptr::read_n(framebuffers, n) };
         c.delete_framebuffers(if n < 0 { n } else { names.len() as i32 }, &names);
     });
 }

@@ -23,6 +23,29 @@ macro_rules! attr {
     };
 }
 
+/// glGen*'s shape for every object type: fill `out` (NULL: nothing written) with `n` names
+/// made by `gen`, in chunks, so a huge `n` needs no huge temporary; a negative `n` reaches
+/// `gen` for its GL error.
+///
+/// # Safety
+/// `out` is NULL or has room for `n` names.
+pub(crate) unsafe fn gen_names(n: crate::types::GLsizei, out: *mut crate::types::GLuint, gen: impl Fn(&mut glemu::Context, i32, &mut [u32])) {
+    crate::boundary::with_gl(|c| {
+        if n < 0 || out.is_null() {
+            return gen(c, n.min(0), &mut []);
+        }
+        let mut done = 0usize;
+        let mut buf = vec![0u32; (n as usize).min(4096)];
+        while done < n as usize {
+            let k = (n as usize - done).min(buf.len());
+            gen(c, k as i32, &mut buf[..k]);
+            // SAFETY: the caller promises room for n names; done + k ≤ n.
+            unsafe { crate::ptr::write(out.add(done), buf[..k].iter().copied()) };
+            done += k;
+        }
+    });
+}
+
 pub mod aliases;
 pub mod arrays;
 pub mod buffers;

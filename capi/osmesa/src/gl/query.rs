@@ -12,21 +12,8 @@ use glemu::Cmd;
 /// `ids` is NULL (only n is checked) or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenQueries(n: GLsizei, ids: *mut GLuint) {
-    with_gl(|c| {
-        if n < 0 || ids.is_null() {
-            return c.gen_queries(n.min(0), &mut []);
-        }
-        // In chunks, so a huge n needs no huge temporary.
-        let mut done = 0usize;
-        let mut buf = vec![0u32; (n as usize).min(4096)];
-        while done < n as usize {
-            let k = (n as usize - done).min(buf.len());
-            c.gen_queries(k as i32, &mut buf[..k]);
-            // SAFETY: the caller promises room for n names; done + k ≤ n.
-            unsafe { ptr::write(ids.add(done), buf[..k].iter().copied()) };
-            done += k;
-        }
-    });
+    // SAFETY: the function's contract.
+    unsafe { super::gen_names(n, ids, |c, n, o| c.gen_queries(n, o)) }
 }
 
 /// # Safety

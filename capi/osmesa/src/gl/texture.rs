@@ -18,22 +18,8 @@ use crate::ptr::read_n;
 /// `textures` is NULL (only n is checked) or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
-    with_gl(|c| {
-        if n < 0 || textures.is_null() {
-            let mut none = [];
-            return c.gen_textures(n.min(0), &mut none);
-        }
-        // In chunks, so a huge n needs no huge temporary.
-        let mut done = 0usize;
-        let mut buf = vec![0u32; (n as usize).min(4096)];
-        while done < n as usize {
-            let k = (n as usize - done).min(buf.len());
-            c.gen_textures(k as i32, &mut buf[..k]);
-            // SAFETY: the caller promises room for n names; done + k ≤ n.
-            unsafe { ptr::write(textures.add(done), buf[..k].iter().copied()) };
-            done += k;
-        }
-    });
+    // SAFETY: the function's contract.
+    unsafe { super::gen_names(n, textures, |c, n, o| c.gen_textures(n, o)) }
 }
 
 /// # Safety
