@@ -14,7 +14,9 @@
  *
  * It draws a lit, smooth-shaded sphere-ish fan of quads, a textured quad
  * whose texture unit 1 is chosen through glActiveTexture (GL 1.3, only
- * reachable through the loader), and a coloured triangle.
+ * reachable through the loader), two bars through glMultiDrawArraysEXT
+ * (taken, as glad takes extension functions, only when GL_EXTENSIONS names
+ * GL_EXT_multi_draw_arrays) and a coloured triangle.
  */
 #include <GL/glut.h>
 #include <dlfcn.h>
@@ -46,6 +48,9 @@ typedef void (GLAPIENTRY *tex_image_t)(GLenum, GLint, GLint, GLsizei, GLsizei, G
 typedef void (GLAPIENTRY *tex_parami_t)(GLenum, GLenum, GLint);
 typedef void (GLAPIENTRY *multi_tc2_t)(GLenum, GLfloat, GLfloat);
 typedef GLenum (GLAPIENTRY *get_error_t)(void);
+typedef void (GLAPIENTRY *client_state_t)(GLenum);
+typedef void (GLAPIENTRY *vertex_pointer_t)(GLint, GLenum, GLsizei, const void *);
+typedef void (GLAPIENTRY *multi_draw_t)(GLenum, const GLint *, const GLsizei *, GLsizei);
 
 static struct {
     clear_color_t ClearColor;
@@ -65,6 +70,9 @@ static struct {
     tex_parami_t TexParameteri;
     multi_tc2_t MultiTexCoord2f;
     get_error_t GetError;
+    client_state_t EnableClientState, DisableClientState;
+    vertex_pointer_t VertexPointer;
+    multi_draw_t MultiDrawArraysEXT;
 } gl;
 
 /* glad's get_proc: the loader first, then the library's own symbol. */
@@ -90,7 +98,7 @@ static anyproc get_proc(const char *name)
 static void load(void)
 {
     void *sym;
-    const char *v;
+    const char *v, *ext;
     libgl = dlopen("libGL.so.1", RTLD_NOW | RTLD_GLOBAL);
     if (libgl == NULL) {
         fprintf(stderr, "dlopen libGL.so.1: %s\n", dlerror());
@@ -138,6 +146,16 @@ static void load(void)
     LOAD(TexParameteri, "glTexParameteri");
     LOAD(MultiTexCoord2f, "glMultiTexCoord2f");
     LOAD(GetError, "glGetError");
+    LOAD(EnableClientState, "glEnableClientState");
+    LOAD(DisableClientState, "glDisableClientState");
+    LOAD(VertexPointer, "glVertexPointer");
+    /* As glad does: an extension's functions are taken only when GL_EXTENSIONS names it. */
+    ext = (const char *)gl.GetString(GL_EXTENSIONS);
+    if (ext == NULL || strstr(ext, "GL_EXT_multi_draw_arrays") == NULL) {
+        fprintf(stderr, "GL_EXT_multi_draw_arrays missing\n");
+        exit(1);
+    }
+    LOAD(MultiDrawArraysEXT, "glMultiDrawArraysEXT");
 }
 
 static void init(void)
@@ -210,6 +228,21 @@ static void display(void)
     gl.End();
     gl.Disable(GL_TEXTURE_2D);
     gl.ActiveTexture(GL_TEXTURE0);
+
+    /* Two bars through the extension's glMultiDrawArraysEXT. */
+    {
+        static const GLfloat bars[] = {
+            1.2f, 1.2f, 0.4f, 1.8f, 1.2f, 0.4f, 1.8f, 1.5f, 0.4f, 1.2f, 1.5f, 0.4f,
+            1.2f, 1.7f, 0.4f, 1.8f, 1.7f, 0.4f, 1.8f, 1.9f, 0.4f, 1.2f, 1.9f, 0.4f
+        };
+        static const GLint first[] = { 0, 4 };
+        static const GLsizei count[] = { 4, 4 };
+        gl.Color3f(0.9f, 0.9f, 0.2f);
+        gl.EnableClientState(GL_VERTEX_ARRAY);
+        gl.VertexPointer(3, GL_FLOAT, 0, bars);
+        gl.MultiDrawArraysEXT(GL_QUADS, first, count, 2);
+        gl.DisableClientState(GL_VERTEX_ARRAY);
+    }
 
     /* A smooth triangle. */
     gl.Begin(GL_TRIANGLES);
