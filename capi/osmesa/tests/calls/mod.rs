@@ -584,6 +584,43 @@ impl Harness {
         }
     }
 
+    /// With an element buffer bound, whether the `count` indices of type `ty` at offset `p`
+    /// stay below [`ELEMS`], the application's side of the contract for client-memory arrays
+    /// (the buffer holds whatever was uploaded or mapped; an index past a client array makes
+    /// any GL read past it). Indices that cannot be read back (range, mapped) leave the draw
+    /// to GL's own error. Without an element buffer the harness's indices are all in range.
+    fn buffer_indices_in_range(&mut self, p: *const c_void, count: i32, ty: u32) -> bool {
+        let mut bound: i32 = 0;
+        // SAFETY: room for the one GLint a binding query writes.
+        unsafe { glGetIntegerv(gl::ELEMENT_ARRAY_BUFFER_BINDING, &mut bound) };
+        let size = match ty {
+            gl::UNSIGNED_BYTE => 1,
+            gl::UNSIGNED_SHORT => 2,
+            gl::UNSIGNED_INT => 4,
+            _ => return true,
+        };
+        if bound == 0 || count <= 0 || count as usize * size > self.read.len() {
+            return true;
+        }
+        // The part of the indices the store holds (the core reads no further).
+        let mut store: i32 = 0;
+        // SAFETY: room for one GLint.
+        unsafe { glGetBufferParameteriv(gl::ELEMENT_ARRAY_BUFFER, gl::BUFFER_SIZE, &mut store) };
+        let avail = (store.max(0) as usize).saturating_sub(p as usize);
+        let n = (count as usize * size).min(avail) / size * size;
+        self.read.fill(0);
+        // SAFETY: `read` holds n bytes.
+        unsafe { glGetBufferSubData(gl::ELEMENT_ARRAY_BUFFER, p as isize, n as isize, self.read.as_mut_ptr().cast()) };
+        self.read[..n].chunks_exact(size).all(|b| {
+            let i = match size {
+                1 => b[0] as usize,
+                2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
+                _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
+            };
+            i < ELEMS
+        })
+    }
+
     /// Buffer name `i`: 0, one generated here, or one never generated (bound: created).
     fn buffer_name(&self, i: u32) -> u32 {
         match i {
@@ -695,7 +732,9 @@ impl Harness {
                         _ => self.idx32.as_ptr().cast(),
                     };
                     if let Some(p) = self.via_buffer(gl::ELEMENT_ARRAY_BUFFER_BINDING, p) {
-                        glDrawElements(m, count, ty, p)
+                        if self.buffer_indices_in_range(p, count, ty) {
+                            glDrawElements(m, count, ty, p)
+                        }
                     }
                 }
                 ArrayElement(i) => glArrayElement(i),
