@@ -6,7 +6,9 @@
 //! depend on the choice) matches llvmpipe as probed on Mesa 22.3.6 (tests/README.md):
 //! a quad is split along v0–v2, (0,1,2)(0,2,3), except quads drawn by glDrawElements /
 //! glDrawRangeElements or replayed from a display list, which Mesa draws indexed and splits
-//! along v1–v3, (0,1,3)(1,2,3). Quad strips split along 2i–2i+3, polygons fan from vertex 0,
+//! along v1–v3, (0,1,3)(1,2,3), and every quad of a batch in which any vertex lies outside
+//! the clip volume (llvmpipe's clipping pipeline splits along v1–v3; probed: an unclipped
+//! quad drawn in the same glBegin/glEnd as a clipped one splits v1–v3 too). Quad strips split along 2i–2i+3, polygons fan from vertex 0,
 //! triangle strips keep the winding with (i+(i&1), i+1−(i&1), i+2). Flat shading takes the
 //! colour of Table 2.12's provoking vertex whatever the split.
 
@@ -173,6 +175,11 @@ impl Context {
                 draw_lines(&env, &sc, sink);
             }
             _ => {
+                sc.codes.clear();
+                sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
+                // llvmpipe splits every quad of a batch along v1–v3 once any vertex of the
+                // batch needs clipping (its clipping pipeline decomposes quads that way).
+                let split = if prim == Primitive::Quads && sc.codes.iter().any(|&c| c != 0) { QuadSplit::Indexed } else { split };
                 sc.tris.clear();
                 decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
                 draw_tris(&env, &mut sc, sink);
@@ -379,8 +386,7 @@ fn draw_tris(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
 #[inline(always)]
 fn draw_tris_body(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
     let mask = env.d.user_clip_mask;
-    sc.codes.clear();
-    sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
+    // `sc.codes` holds every vertex's outcode (draw_batch).
     for k in 0..sc.tris.len() {
         let t = sc.tris[k];
         let vs = t.v.map(|i| &sc.clip_verts[i]);

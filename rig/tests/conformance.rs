@@ -147,6 +147,7 @@ scene_tests!(
     paths_list,
     polygon_modes,
     quad_split,
+    quad_split_clipped,
     bitmaps,
     tex_filters,
     tex_env_formats,

@@ -83,6 +83,10 @@ pub const SCENES: &[Scene] = &[
         run: quads::quad_split,
     },
     Scene {
+        name: "quad_split_clipped",
+        run: quads::quad_split_clipped,
+    },
+    Scene {
         name: "bitmaps",
         run: bitmaps::bitmaps,
     },

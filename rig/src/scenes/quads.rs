@@ -69,3 +69,62 @@ pub fn quad_split(g: &Gl, w: i32, h: i32) {
         g.DeleteLists(l, 1);
     }
 }
+
+/// `quad_split_clipped`: the same two quads with inconsistent corner colours in two
+/// viewports, each drawn in one glBegin(GL_QUADS) batch: on the left both lie inside the
+/// clip volume, on the right the batch also holds a third quad that crosses the viewport's
+/// right edge. llvmpipe splits every quad of a batch that needs clipping along v1–v3 (its
+/// clipping pipeline), otherwise along v0–v2, so the two halves differ inside the unclipped
+/// quads; a perspective floor of large quads (clipped by the frustum) below them.
+pub fn quad_split_clipped(g: &Gl, w: i32, h: i32) {
+    begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
+    let quad = [0usize, 1, 2, 3];
+    unsafe {
+        for half in 0..2 {
+            g.Viewport(half * w / 2, h / 2, w / 2, h / 2);
+            g.MatrixMode(gl::PROJECTION);
+            g.LoadIdentity();
+            g.Ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+            g.MatrixMode(gl::MODELVIEW);
+            g.LoadIdentity();
+            g.Begin(gl::QUADS);
+            for cell in [0usize, 5] {
+                let v = corners(cell);
+                let v = v.map(|[x, y]| [x * 1.9, y * 1.4]);
+                for &i in &quad {
+                    g.Color3fv(COLORS[i].as_ptr());
+                    g.Vertex2fv(v[i].as_ptr());
+                }
+            }
+            if half == 1 {
+                let v = [[0.8f32, 0.8], [1.3, 0.82], [1.25, 0.99], [0.79, 0.97]];
+                for &i in &quad {
+                    g.Color3fv(COLORS[i].as_ptr());
+                    g.Vertex2fv(v[i].as_ptr());
+                }
+            }
+            g.End();
+        }
+        // A floor of 4 × 4 large quads in perspective, per-vertex colours varying across it.
+        g.Viewport(0, 0, w, h / 2);
+        g.MatrixMode(gl::PROJECTION);
+        g.LoadIdentity();
+        g.Frustum(-0.6, 0.6, -0.3, 0.3, 1.0, 20.0);
+        g.MatrixMode(gl::MODELVIEW);
+        g.LoadIdentity();
+        g.Translatef(0.1, -1.2, -3.0);
+        g.Rotatef(23.0, 0.0, 1.0, 0.0);
+        g.Begin(gl::QUADS);
+        for j in 0..4 {
+            for i in 0..4 {
+                for (dx, dz) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                    let (x, z) = ((i + dx) as f32 * 1.5 - 3.0, 2.0 - (j + dz) as f32 * 1.5);
+                    let c = COLORS[((i + dx) * 3 + (j + dz) * 5) % 4];
+                    g.Color3fv(c.as_ptr());
+                    g.Vertex3f(x, 0.0, z);
+                }
+            }
+        }
+        g.End();
+    }
+}
