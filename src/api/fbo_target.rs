@@ -38,7 +38,8 @@ fn to_texel(b: BaseFormat, p: u32) -> u32 {
         BaseFormat::LuminanceAlpha => [r, r, r, a],
         BaseFormat::Intensity => [r, r, r, r],
         BaseFormat::Rgb => [r, g, bl, 255],
-        BaseFormat::Rgba => [r, g, bl, a],
+        // A depth texture is never a colour attachment (incomplete, §4.4.4.1).
+        BaseFormat::Rgba | BaseFormat::Depth => [r, g, bl, a],
     })
 }
 
@@ -152,13 +153,14 @@ impl Context {
                 level,
             } => {
                 let l = self.textures.get(name, target)?.level(face, level)?;
-                // Every base format of Table 3.15 is colour-renderable (ARB_framebuffer_object
-                // §4.4.4; glemu has no depth textures).
+                // Every colour base format of Table 3.15 is colour-renderable, DEPTH_COMPONENT
+                // depth-renderable (ARB_framebuffer_object §4.4.4).
+                let depth = l.base.is_depth();
                 Some(ImageInfo {
                     width: l.inner_width(),
                     height: l.inner_height(),
-                    color: true,
-                    depth: false,
+                    color: !depth,
+                    depth,
                     stencil: false,
                 })
             }
@@ -200,11 +202,23 @@ impl Context {
             }
             Attachment::None => {}
         }
-        if let Attachment::Renderbuffer(n) = f.depth {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
-                p.depth = take_region(&mut rb.depth, rb.width as usize, rb.height as usize, w, h);
+        match f.depth {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
+                    p.depth = take_region(&mut rb.depth, rb.width as usize, rb.height as usize, w, h);
+                }
             }
+            Attachment::Texture { name, target, face, level } => {
+                // A depth texture's texels are the depth buffer's values already.
+                if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
+                    p.depth_bits = l.depth_bits();
+                    let (b, sw) = (l.border as usize, l.width as usize);
+                    let vb = if l.height <= 1 { 0 } else { b };
+                    p.depth = (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied()).collect();
+                }
+            }
+            Attachment::None => {}
         }
         if let Attachment::Renderbuffer(n) = f.stencil {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
@@ -243,10 +257,25 @@ impl Context {
             }
             Attachment::None => {}
         }
-        if let Attachment::Renderbuffer(n) = f.depth {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                put_region(&mut rb.depth, rb.width as usize, rb.height as usize, p.depth, w, h);
+        match f.depth {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    put_region(&mut rb.depth, rb.width as usize, rb.height as usize, p.depth, w, h);
+                }
             }
+            Attachment::Texture { name, target, face, level } => {
+                if let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) {
+                    if p.depth.len() == w * h && w <= slot.inner_width() as usize && h <= slot.inner_height() as usize {
+                        let l = Arc::make_mut(slot);
+                        let (b, sw) = (l.border as usize, l.width as usize);
+                        let vb = if l.height <= 1 { 0 } else { b };
+                        for y in 0..h {
+                            l.texels[(y + vb) * sw + b..][..w].copy_from_slice(&p.depth[y * w..(y + 1) * w]);
+                        }
+                    }
+                }
+            }
+            Attachment::None => {}
         }
         if let Attachment::Renderbuffer(n) = f.stencil {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {

@@ -543,6 +543,7 @@ impl Context {
                 .and_then(|r| r.kind)
                 .map_or([0; 6], |k| k.sizes()),
             Attachment::Texture { .. } => match self.image_base(a) {
+                Some(BaseFormat::Depth) => [0, 0, 0, 0, self.image_depth_bits(a), 0],
                 Some(BaseFormat::Rgb) => [8, 8, 8, 0, 0, 0],
                 Some(BaseFormat::Alpha) => [0, 0, 0, 8, 0, 0],
                 Some(BaseFormat::Luminance) => [8, 0, 0, 0, 0, 0],
@@ -612,6 +613,11 @@ impl Context {
             return None;
         };
         Some(self.textures.get(name, target)?.level(face, level)?.base)
+    }
+
+    fn image_depth_bits(&self, a: Attachment) -> u32 {
+        let Attachment::Texture { name, target, face, level } = a else { return 0 };
+        self.textures.get(name, target).and_then(|o| o.level(face, level)).map_or(0, |l| l.depth_bits())
     }
 
     /// The window's attachments (ARB_framebuffer_object §6.1.17): FRAMEBUFFER_DEFAULT for

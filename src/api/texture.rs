@@ -33,7 +33,8 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::texture::object::{TextureObject, MAX_LEVELS};
-use crate::texture::{Filter, Target, Wrap};
+use crate::state::fragment::CompareFunc;
+use crate::texture::{DepthMode, Filter, Target, Wrap};
 
 /// The unpacked pixels of a glTexImage / glTexSubImage command.
 #[derive(Clone, Debug, PartialEq)]
@@ -352,24 +353,16 @@ impl Context {
                 }
             }
             gl::GENERATE_MIPMAP => prm.generate_mipmap = f != 0.0,
-            gl::DEPTH_TEXTURE_MODE => {
-                if !matches!(e, gl::LUMINANCE | gl::INTENSITY | gl::ALPHA) {
-                    return Err(GlError::InvalidEnum);
-                }
-                o.depth.depth_texture_mode = e;
-            }
+            // GL 2.1 takes LUMINANCE, INTENSITY and ALPHA (Mesa also takes GL 3.0's RED).
+            gl::DEPTH_TEXTURE_MODE => prm.depth.mode = DepthMode::from_gl(e).ok_or(GlError::InvalidEnum)?,
             gl::TEXTURE_COMPARE_MODE => {
-                if !matches!(e, gl::NONE | gl::COMPARE_R_TO_TEXTURE) {
-                    return Err(GlError::InvalidEnum);
+                prm.depth.compare = match e {
+                    gl::NONE => false,
+                    gl::COMPARE_R_TO_TEXTURE => true,
+                    _ => return Err(GlError::InvalidEnum),
                 }
-                o.depth.compare_mode = e;
             }
-            gl::TEXTURE_COMPARE_FUNC => {
-                if !(gl::NEVER..=gl::ALWAYS).contains(&e) {
-                    return Err(GlError::InvalidEnum);
-                }
-                o.depth.compare_func = e;
-            }
+            gl::TEXTURE_COMPARE_FUNC => prm.depth.func = CompareFunc::from_gl(e).ok_or(GlError::InvalidEnum)?,
             _ => return Err(GlError::InvalidEnum),
         }
         self.dirty = true;

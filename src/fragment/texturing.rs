@@ -272,9 +272,19 @@ fn fill_coords(u: &UnitK, p: &Planes, x0: i32, y: i32, n: usize, c: &mut TexCoor
             c.t[i] = pt.a * x + rt;
             c.r[i] = pr.a * x + rr;
         });
+    } else if u.sampler.needs_r() {
+        // A depth comparison reads r = R/Q too (chosen per unit, not per pixel).
+        let rr = pr.b * yc + pr.c;
+        lanes16!(n, i, {
+            let x = xf + IOTA[i];
+            let iq = 1.0 / (pq.a * x + rq);
+            c.s[i] = (ps.a * x + rs) * iq;
+            c.t[i] = (pt.a * x + rt) * iq;
+            c.r[i] = (pr.a * x + rr) * iq;
+        });
     } else if pq.a == 0.0 && pq.b == 0.0 {
         // q/w constant over the primitive (no perspective, q = 1: most 2D drawing): one
-        // reciprocal for the row. 1D and 2D sampling never read r.
+        // reciprocal for the row. 1D and 2D sampling read r only for a depth comparison.
         let iq = 1.0 / rq;
         lanes16!(n, i, {
             let x = xf + IOTA[i];
@@ -527,6 +537,7 @@ mod tests {
                 B::Intensity => ([51, 51, 51, 51], [l, l, l, l]),
                 B::Rgb => ([102, 153, 255, 255], [r, g, b, 1.0]),
                 B::Rgba => ([102, 153, 255, 204], [r, g, b, a]),
+                B::Depth => unreachable!("the environment never sees DEPTH_COMPONENT"),
             }
         };
         let lerp = |f: f32, c: f32, t: f32| f * (1.0 - t) + c * t;

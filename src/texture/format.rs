@@ -7,8 +7,10 @@
 //!   has, 0 otherwise, whatever size the internal format asked for (§3.8.1 lets the GL
 //!   choose the resolution). Mesa llvmpipe reports its storage sizes instead (probed:
 //!   RGB5 → 5/5/5, R3_G3_B2 → 3/3/2, RGB16 → 16, LUMINANCE4 → 8, ALPHA12 → 16).
-//! - Not built, refused with GL_INVALID_ENUM: DEPTH_COMPONENT{,16,24,32} internal formats
-//!   and the DEPTH_COMPONENT client format (no depth textures), the SRGB / SLUMINANCE
+//! - Depth textures (DEPTH_COMPONENT{,16,24,32}) keep 24, 16, 24 and 32 bits (as llvmpipe
+//!   chooses and reports them); their client format is DEPTH_COMPONENT alone, and a depth
+//!   internal format with another client format, or the reverse, is INVALID_OPERATION
+//!   (§3.8.1). Not built, refused with GL_INVALID_ENUM: the SRGB / SLUMINANCE
 //!   internal formats (no sRGB decode). COLOR_INDEX client data is refused with
 //!   INVALID_ENUM as well (no pixel maps; Mesa accepts it), and so is BITMAP (§3.8.1
 //!   forbids it; Mesa agrees). Packed types take the formats Table 3.8 lists (3-component
@@ -55,11 +57,8 @@ pub fn base_format(internal_format: i32) -> GlResult<BaseFormat> {
         | gl::COMPRESSED_RGBA => Rgba,
         gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 | gl::COMPRESSED_ALPHA => Alpha,
         gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 | gl::COMPRESSED_INTENSITY => Intensity,
-        gl::DEPTH_COMPONENT
-        | gl::DEPTH_COMPONENT16
-        | gl::DEPTH_COMPONENT24
-        | gl::DEPTH_COMPONENT32
-        | gl::SRGB
+        gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32 => Depth,
+        gl::SRGB
         | gl::SRGB8
         | gl::SRGB_ALPHA
         | gl::SRGB8_ALPHA8
@@ -84,9 +83,15 @@ pub struct Sizes {
     pub alpha: u32,
     pub luminance: u32,
     pub intensity: u32,
+    pub depth: u32,
 }
 
-/// The stored component sizes of a base format (8 bits each; see the module note).
+/// The stored component sizes of a level (8 bits each; depth levels their depth bits).
+pub fn level_sizes(l: &super::Level) -> Sizes {
+    Sizes { depth: l.depth_bits(), ..sizes(l.base) }
+}
+
+/// The stored component sizes of a colour base format (8 bits each; see the module note).
 pub fn sizes(base: BaseFormat) -> Sizes {
     use BaseFormat::*;
     let z = Sizes::default();
@@ -97,6 +102,7 @@ pub fn sizes(base: BaseFormat) -> Sizes {
         Intensity => Sizes { intensity: 8, ..z },
         Rgb => Sizes { red: 8, green: 8, blue: 8, ..z },
         Rgba => Sizes { red: 8, green: 8, blue: 8, alpha: 8, ..z },
+        Depth => z,
     }
 }
 
@@ -109,6 +115,8 @@ pub enum Comp {
     A,
     /// Luminance: copied to R, G and B on unpack; R on pack (§6.1.4).
     L,
+    /// A depth component (DEPTH_COMPONENT, depth textures only).
+    D,
 }
 
 /// The components of a client pixel `format` (Table 3.6), or INVALID_ENUM.
@@ -125,6 +133,7 @@ pub fn components(format: u32) -> GlResult<&'static [Comp]> {
         gl::ALPHA => &[A],
         gl::LUMINANCE => &[L],
         gl::LUMINANCE_ALPHA => &[L, A],
+        gl::DEPTH_COMPONENT => &[D],
         _ => return Err(GlError::InvalidEnum),
     })
 }
@@ -213,6 +222,10 @@ pub struct ClientFormat {
 }
 
 impl ClientFormat {
+    /// DEPTH_COMPONENT data.
+    pub fn is_depth(&self) -> bool {
+        self.comps == [Comp::D]
+    }
     /// Elements per group: the component count, or 1 for a packed type.
     pub fn elements(&self) -> usize {
         match self.ty {
@@ -223,7 +236,7 @@ impl ClientFormat {
 }
 
 /// Validate `format` / `ty` for texture images (§3.6.4, §3.8.1): unknown enums (and
-/// COLOR_INDEX, STENCIL_INDEX, DEPTH_COMPONENT, BITMAP) are INVALID_ENUM; a packed type
+/// COLOR_INDEX, STENCIL_INDEX, BITMAP) are INVALID_ENUM; a packed type
 /// whose format is not one Table 3.8 lists for it is INVALID_OPERATION.
 pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
     let comps = components(format)?;
@@ -240,6 +253,16 @@ pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
     Ok(ClientFormat { comps, ty: t })
 }
 
+/// §3.8.1: a depth base format takes DEPTH_COMPONENT client data and nothing else takes it
+/// (INVALID_OPERATION otherwise; glTexImage, glTexSubImage and glGetTexImage).
+pub fn check_depth_match(base: BaseFormat, cf: &ClientFormat) -> GlResult {
+    if base.is_depth() == cf.is_depth() {
+        Ok(())
+    } else {
+        Err(GlError::InvalidOperation)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -254,7 +277,8 @@ mod tests {
         assert_eq!(base_format(0), Err(GlError::InvalidValue));
         assert_eq!(base_format(5), Err(GlError::InvalidValue));
         assert_eq!(base_format(gl::BGRA as i32), Err(GlError::InvalidValue));
-        assert_eq!(base_format(gl::DEPTH_COMPONENT24 as i32), Err(GlError::InvalidEnum));
+        assert_eq!(base_format(gl::DEPTH_COMPONENT24 as i32), Ok(BaseFormat::Depth));
+        assert_eq!(base_format(gl::DEPTH_COMPONENT as i32), Ok(BaseFormat::Depth));
         assert_eq!(base_format(gl::SRGB8_ALPHA8 as i32), Err(GlError::InvalidEnum));
     }
 
@@ -277,6 +301,13 @@ mod tests {
         assert!(client_format(gl::BGRA, gl::UNSIGNED_INT_2_10_10_10_REV).is_ok());
         assert_eq!(client_format(gl::RGBA, gl::BITMAP), Err(GlError::InvalidEnum));
         assert_eq!(client_format(gl::COLOR_INDEX, gl::UNSIGNED_BYTE), Err(GlError::InvalidEnum));
-        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::FLOAT), Err(GlError::InvalidEnum));
+        assert!(client_format(gl::DEPTH_COMPONENT, gl::FLOAT).is_ok_and(|c| c.is_depth()));
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT_5_6_5), Err(GlError::InvalidOperation), "as Mesa");
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::BITMAP), Err(GlError::InvalidEnum), "as Mesa");
+        let rgba = client_format(gl::RGBA, gl::FLOAT).unwrap();
+        let depth = client_format(gl::DEPTH_COMPONENT, gl::FLOAT).unwrap();
+        assert_eq!(check_depth_match(BaseFormat::Rgba, &depth), Err(GlError::InvalidOperation));
+        assert_eq!(check_depth_match(BaseFormat::Depth, &rgba), Err(GlError::InvalidOperation));
+        assert_eq!(check_depth_match(BaseFormat::Depth, &depth), Ok(()));
     }
 }

@@ -50,6 +50,11 @@ pub fn next_level(l: &Level) -> Level {
             // `generate` never passes an image too small for its taps; a direct caller with
             // one gets 0 texels there rather than a panic.
             let at = |r: usize, c: usize| t.get(r * sw + c).copied().unwrap_or(0);
+            if l.base.is_depth() {
+                let sum: u64 = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)].iter().map(|&v| v as u64).sum();
+                texels.push(((sum + 2) / 4) as u32);
+                continue;
+            }
             let top = avg(at(r0, c0), at(r0, c1));
             let bottom = avg(at(r1, c0), at(r1, c1));
             texels.push(avg(top, bottom));
@@ -130,6 +135,19 @@ mod tests {
             let pb = u32::from_le_bytes([b, a, a, 0]);
             assert_eq!(avg(pa, pb).to_le_bytes(), [want, want, a, 128]);
         }
+    }
+
+    #[test]
+    fn depth_levels_average_values() {
+        let mut l = level(2, 2, 0, vec![0, 1, 0xFF_FFFF, 0xFF_FFFF]);
+        l.internal_format = gl::DEPTH_COMPONENT24 as i32;
+        l.base = BaseFormat::Depth;
+        let g = generate(&l);
+        assert_eq!(g[0].texels, vec![(0x1FF_FFFE + 1 + 2) / 4]);
+        assert_eq!(g[0].base, BaseFormat::Depth);
+        l.texels = vec![u32::MAX; 4];
+        l.internal_format = gl::DEPTH_COMPONENT32 as i32;
+        assert_eq!(generate(&l)[0].texels, vec![u32::MAX], "no overflow at 32 bits");
     }
 
     #[test]

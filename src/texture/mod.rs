@@ -63,6 +63,67 @@ pub enum BaseFormat {
     Intensity,
     Rgb,
     Rgba,
+    /// DEPTH_COMPONENT (§3.8.1): texels hold depth values of [`Level::depth_bits`] bits, not
+    /// colours; the sampler turns them into LUMINANCE, INTENSITY or ALPHA texels
+    /// (DEPTH_TEXTURE_MODE, after the comparison of §3.8.14), so the texture environment
+    /// never sees this format.
+    Depth,
+}
+
+impl BaseFormat {
+    pub fn is_depth(self) -> bool {
+        self == BaseFormat::Depth
+    }
+}
+
+/// DEPTH_TEXTURE_MODE (§3.8.14): the base format a depth texture's result r takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DepthMode {
+    Luminance,
+    Intensity,
+    Alpha,
+}
+
+impl DepthMode {
+    pub fn from_gl(e: u32) -> Option<DepthMode> {
+        Some(match e {
+            crate::gl_enums::LUMINANCE => DepthMode::Luminance,
+            crate::gl_enums::INTENSITY => DepthMode::Intensity,
+            crate::gl_enums::ALPHA => DepthMode::Alpha,
+            _ => return None,
+        })
+    }
+    pub fn to_gl(self) -> u32 {
+        match self {
+            DepthMode::Luminance => crate::gl_enums::LUMINANCE,
+            DepthMode::Intensity => crate::gl_enums::INTENSITY,
+            DepthMode::Alpha => crate::gl_enums::ALPHA,
+        }
+    }
+    /// The base format the texture environment sees.
+    pub fn base(self) -> BaseFormat {
+        match self {
+            DepthMode::Luminance => BaseFormat::Luminance,
+            DepthMode::Intensity => BaseFormat::Intensity,
+            DepthMode::Alpha => BaseFormat::Alpha,
+        }
+    }
+}
+
+/// The depth-texture parameters of a texture object (ARB_shadow, GL 1.4 §3.8.4, Table
+/// 6.20): DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_MODE (`compare`: COMPARE_R_TO_TEXTURE) and
+/// TEXTURE_COMPARE_FUNC.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DepthParams {
+    pub mode: DepthMode,
+    pub compare: bool,
+    pub func: crate::state::fragment::CompareFunc,
+}
+
+impl Default for DepthParams {
+    fn default() -> Self {
+        DepthParams { mode: DepthMode::Luminance, compare: false, func: crate::state::fragment::CompareFunc::Lequal }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -106,6 +167,7 @@ pub struct Params {
     pub max_level: u32,
     pub lod_bias: f32,
     pub generate_mipmap: bool,
+    pub depth: DepthParams,
 }
 
 impl Default for Params {
@@ -122,6 +184,7 @@ impl Default for Params {
             max_level: 1000,
             lod_bias: 0.0,
             generate_mipmap: false,
+            depth: DepthParams::default(),
         }
     }
 }
@@ -140,10 +203,40 @@ pub struct Level {
     pub base: BaseFormat,
     /// `width × height` RGBA8 texels (border included), row-major, row 0 at t = 0.
     /// For 1D textures with a border the one row holds the border texels at both ends.
+    /// A depth level (`BaseFormat::Depth`) holds unsigned integers of `depth_bits()` bits
+    /// instead (the framebuffer's depth representation).
     pub texels: Vec<u32>,
 }
 
+/// The stored bits of a depth internal format: 16 for DEPTH_COMPONENT16, 32 for
+/// DEPTH_COMPONENT32, 24 otherwise (DEPTH_COMPONENT, DEPTH_COMPONENT24; as llvmpipe).
+pub fn depth_bits_of(internal_format: i32) -> u32 {
+    match internal_format as u32 {
+        crate::gl_enums::DEPTH_COMPONENT16 => 16,
+        crate::gl_enums::DEPTH_COMPONENT32 => 32,
+        _ => 24,
+    }
+}
+
+/// The largest stored value of `bits`-bit depth (1.0).
+pub fn depth_max(bits: u32) -> u32 {
+    if bits >= 32 {
+        u32::MAX
+    } else {
+        (1u32 << bits) - 1
+    }
+}
+
 impl Level {
+    /// Bits per depth texel (0 for colour levels).
+    pub fn depth_bits(&self) -> u32 {
+        if self.base.is_depth() {
+            depth_bits_of(self.internal_format)
+        } else {
+            0
+        }
+    }
+
     /// Width without borders (w_t of §3.8.7).
     pub fn inner_width(&self) -> u32 {
         self.width.saturating_sub(2 * self.border)

@@ -15,7 +15,6 @@
 //! internal format and border and sizes halving (floor, at least 1), on every face.
 
 use super::{Level, LevelRef, Params, Target};
-use crate::gl_enums as gl;
 use std::collections::HashMap;
 
 /// log2(MAX_TEXTURE_SIZE) + 1: levels 0..=12.
@@ -23,32 +22,17 @@ pub const MAX_LEVELS: usize = 13;
 /// MAX_TEXTURE_SIZE and MAX_CUBE_MAP_TEXTURE_SIZE.
 pub const MAX_TEXTURE_SIZE: u32 = 4096;
 
-/// Parameters kept for the (unbuilt) depth-texture path: accepted, stored and queried.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct DepthParams {
-    pub depth_texture_mode: u32,
-    pub compare_mode: u32,
-    pub compare_func: u32,
-}
-
-impl Default for DepthParams {
-    fn default() -> Self {
-        DepthParams { depth_texture_mode: gl::LUMINANCE, compare_mode: gl::NONE, compare_func: gl::LEQUAL }
-    }
-}
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextureObject {
     pub target: Target,
     pub params: Params,
-    pub depth: DepthParams,
     /// `faces[face][level]`; one face unless the target is a cube map.
     pub faces: Vec<Vec<Option<LevelRef>>>,
 }
 
 impl TextureObject {
     pub fn new(target: Target) -> TextureObject {
-        TextureObject { target, params: Params::default(), depth: DepthParams::default(), faces: vec![vec![None; MAX_LEVELS]; target.faces()] }
+        TextureObject { target, params: Params::default(), faces: vec![vec![None; MAX_LEVELS]; target.faces()] }
     }
 
     pub fn level(&self, face: usize, level: usize) -> Option<&LevelRef> {
@@ -216,6 +200,7 @@ impl TextureTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::gl_enums as gl;
     use crate::texture::{BaseFormat, Filter};
     use std::sync::Arc;
 

@@ -186,6 +186,8 @@ pub(crate) struct Inner {
     joint: Option<(JointFn, [i64; 6])>,
     /// Set when the whole sampler is `simd512::Block16` on level 0 (see [`Sampler::block16`]).
     block16: Option<Block16Wrap>,
+    /// A depth texture's comparison and mode (sample_depth.rs; `kernel` is its kernel).
+    pub(crate) depth: Option<depth::DepthK>,
 }
 
 /// The wrap modes of a sampler that is one bilinear level on AVX-512 (`simd512::Block16`'s
@@ -238,6 +240,7 @@ impl Sampler {
     pub fn new(target: Target, params: &Params, levels: Vec<Vec<LevelRef>>, seamless: bool) -> Sampler {
         let levels = normalise(target, levels);
         let base = levels[0][0].base;
+        let depth_bits = levels[0][0].depth_bits();
         let faces: Vec<Vec<Lvl>> = levels.iter().map(|f| f.iter().map(Lvl::new).collect()).collect();
         let l0 = &faces[0][0];
         let pot = (l0.w as u32).is_power_of_two() && (l0.h as u32).is_power_of_two();
@@ -261,6 +264,14 @@ impl Sampler {
         };
         #[cfg(not(target_arch = "x86_64"))]
         let block16 = None;
+        // A depth texture: its own kernel, no whole-triangle or joint fast path, and the
+        // texture environment sees DEPTH_TEXTURE_MODE's format.
+        let (kernel, joint, block16, depth, base) = if base.is_depth() {
+            let dk = depth::DepthK::new(&params.depth, depth_bits, params.border_color);
+            (depth::select(target, ws, wt), None, None, Some(dk), params.depth.mode.base())
+        } else {
+            (kernel, joint, block16, None, base)
+        };
         let inner = Inner {
             target,
             base,
@@ -277,12 +288,19 @@ impl Sampler {
             lin,
             joint,
             block16,
+            depth,
         };
         Sampler { inner: Arc::new(inner) }
     }
 
     pub fn base_format(&self) -> BaseFormat {
         self.inner.base
+    }
+
+    /// Whether the R coordinate is read (R/Q for 1D and 2D: the depth comparison); the
+    /// fragment stage computes it only then (cube maps always take (s, t, r)).
+    pub fn needs_r(&self) -> bool {
+        self.inner.depth.is_some_and(|d| d.compare)
     }
 
     /// Whether λ matters (min filter ≠ mag filter in effect, or mipmapped); when false the
@@ -362,6 +380,8 @@ fn expand_border(base: BaseFormat, c: [f32; 4]) -> u32 {
         BaseFormat::Intensity => (r, r, r, r),
         BaseFormat::Rgb => (r, g, b, 255),
         BaseFormat::Rgba => (r, g, b, a),
+        // Depth samplers keep their border as a depth value (`depth::DepthK`).
+        BaseFormat::Depth => (r, r, r, 255),
     };
     r | g << 8 | b << 16 | a << 24
 }
@@ -590,6 +610,8 @@ fn filtered<const WS: u8, const WT: u8, const POT: bool, const D2: bool, const S
 
 #[path = "sample_kernels.rs"]
 mod kernels;
+#[path = "sample_depth.rs"]
+pub(crate) mod depth;
 #[path = "sample_cube.rs"]
 mod cube_kernel;
 use cube_kernel::seamless_linear;

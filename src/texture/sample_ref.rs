@@ -56,7 +56,7 @@ impl RefTex {
             BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
             BaseFormat::Intensity => [c[0]; 4],
             BaseFormat::Rgb => [c[0], c[1], c[2], 255.0],
-            BaseFormat::Rgba => c,
+            BaseFormat::Rgba | BaseFormat::Depth => c,
         }
     }
 

@@ -97,6 +97,9 @@ pub fn to_unorm8(x: f64) -> u8 {
 
 /// Unpack a w × h client image to raw RGBA8 (R in the low byte; Table 3.15 not yet
 /// applied). None when `data` is shorter than [`layout`]'s total (nothing is read then).
+///
+/// DEPTH_COMPONENT data gives each depth in [0, 1] (clamped, NaN → 0; §3.6.5's final
+/// clamp) as the bits of an f32 instead ([`depth_from_f32`] stores it in a level).
 pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreModes) -> Option<Vec<u32>> {
     let lay = layout(m, w, h, cf)?;
     if data.len() < lay.total {
@@ -107,6 +110,9 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
         // Nothing to read (the row loop below would slice rows the layout does not have).
         return Some(Vec::new());
     }
+    if cf.is_depth() {
+        return unpack_depth(data, w, h, cf, m, &lay);
+    }
     let mut out = Vec::new();
     out.try_reserve_exact(w.checked_mul(h)?).ok()?;
     let s = cf.ty.size();
@@ -114,7 +120,7 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
     let read = element_reader(cf.ty);
     // Index into [R, G, B, A] of each component (L: R, copied to G and B afterwards).
     let slot: Vec<usize> = cf.comps.iter().map(|c| match c {
-        Comp::R | Comp::L => 0,
+        Comp::R | Comp::L | Comp::D => 0,
         Comp::G => 1,
         Comp::B => 2,
         Comp::A => 3,
@@ -168,6 +174,80 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
     Some(out)
 }
 
+/// DEPTH_COMPONENT client data (a single component of a non-packed type; packed types are
+/// refused by `client_format`) to f32 bits of the clamped depth.
+fn unpack_depth(data: &[u8], w: usize, h: usize, cf: &ClientFormat, m: &PixelStoreModes, lay: &Layout) -> Option<Vec<u32>> {
+    let s = cf.ty.size();
+    let swap = m.swap_bytes && s > 1;
+    let read = element_reader(cf.ty);
+    let mut out = Vec::new();
+    out.try_reserve_exact(w.checked_mul(h)?).ok()?;
+    let mut e = [0u8; 4];
+    for j in 0..h {
+        let row = &data[lay.start + j * lay.stride..][..w * lay.group];
+        for g in row.chunks_exact(lay.group) {
+            e[..s].copy_from_slice(&g[..s]);
+            if swap {
+                e[..s].reverse();
+            }
+            let d = read(&e[..s]);
+            let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+            out.push((d as f32).to_bits());
+        }
+    }
+    Some(out)
+}
+
+/// A depth in [0, 1] (f32 bits, as [`unpack`] gives it) as a `bits`-bit stored value:
+/// d·(2^bits − 1) truncated, as llvmpipe stores glTexImage's depths (probed: 0.25 in a
+/// 24-bit texture reads back as 4194303 / 16777215).
+pub fn depth_from_f32(raw: u32, bits: u32) -> u32 {
+    let d = f32::from_bits(raw) as f64;
+    let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+    (d * super::depth_max(bits) as f64) as u32
+}
+
+/// A `from`-bit depth value as a `to`-bit one, to nearest (glCopyTexImage from a depth
+/// buffer of other depth; probed: 24-bit 0.375 → 16-bit 24576).
+pub fn convert_depth(v: u32, from: u32, to: u32) -> u32 {
+    if from == to {
+        return v;
+    }
+    let (mf, mt) = (super::depth_max(from) as f64, super::depth_max(to) as f64);
+    ((v.min(super::depth_max(from)) as f64 / mf * mt).round()) as u32
+}
+
+/// Pack `w × h` depth texels of `bits` bits (bottom row first) as DEPTH_COMPONENT data of
+/// `cf`'s type into `out` by the pack modes `m` (glGetTexImage; the caller checked the
+/// size). Unsigned types scale d = v / (2^bits − 1) to their range to nearest, signed ones
+/// as [`pack`] does, FLOAT gives d.
+pub fn pack_depth(texels: &[u32], w: usize, h: usize, bits: u32, cf: &ClientFormat, m: &PixelStoreModes, out: &mut [u8]) {
+    let Some(lay) = layout(m, w as i32, h as i32, cf) else { return };
+    let s = cf.ty.size();
+    let swap = m.swap_bytes && s > 1;
+    let max = super::depth_max(bits) as f64;
+    for j in 0..h {
+        for i in 0..w {
+            let d = texels[j * w + i] as f64 / max;
+            let o = lay.start + j * lay.stride + i * lay.group;
+            let g = &mut out[o..o + s];
+            match cf.ty {
+                PixType::U8 => g[0] = (d * 255.0).round() as u8,
+                PixType::I8 => g[0] = (d * 127.0).round() as i8 as u8,
+                PixType::U16 => g.copy_from_slice(&((d * 65535.0).round() as u16).to_ne_bytes()),
+                PixType::I16 => g.copy_from_slice(&((d * 32767.0).round() as i16).to_ne_bytes()),
+                PixType::U32 => g.copy_from_slice(&((d * 4294967295.0).round() as u32).to_ne_bytes()),
+                PixType::I32 => g.copy_from_slice(&((d * 2147483647.0).round() as i32).to_ne_bytes()),
+                PixType::F32 => g.copy_from_slice(&(d as f32).to_ne_bytes()),
+                PixType::Packed(_) => {}
+            }
+            if swap {
+                g.reverse();
+            }
+        }
+    }
+}
+
 /// Raw RGBA8 → stored texel of `base`: keep the base format's components (Table 3.15;
 /// L and I take R) and expand as `texture::mod` describes.
 pub fn to_base(raw: u32, base: BaseFormat) -> u32 {
@@ -179,6 +259,8 @@ pub fn to_base(raw: u32, base: BaseFormat) -> u32 {
         BaseFormat::Intensity => [r, r, r, r],
         BaseFormat::Rgb => [r, g, b, 255],
         BaseFormat::Rgba => [r, g, b, a],
+        // Depth levels are stored by `depth_from_f32`, never from colours.
+        BaseFormat::Depth => [r, g, b, a],
     })
 }
 
@@ -190,7 +272,7 @@ pub fn returned(texel: u32, base: BaseFormat) -> [u8; 4] {
         BaseFormat::Luminance | BaseFormat::Intensity => [r, 0, 0, 255],
         BaseFormat::LuminanceAlpha => [r, 0, 0, a],
         BaseFormat::Rgb => [r, g, b, 255],
-        BaseFormat::Rgba => [r, g, b, a],
+        BaseFormat::Rgba | BaseFormat::Depth => [r, g, b, a],
     }
 }
 
@@ -222,7 +304,7 @@ pub fn pack(texels: &[u32], w: usize, h: usize, base: BaseFormat, cf: &ClientFor
         for i in 0..w {
             let rgba = returned(texels[j * w + i], base);
             let comp = |c: Comp| match c {
-                Comp::R | Comp::L => rgba[0],
+                Comp::R | Comp::L | Comp::D => rgba[0],
                 Comp::G => rgba[1],
                 Comp::B => rgba[2],
                 Comp::A => rgba[3],

@@ -71,7 +71,7 @@ fn tex_image_errors() {
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, -1, rgba, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE);
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 13, rgba, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE);
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, 5, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE);
-    assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT as i32, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_ENUM, "not built");
+    assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT as i32, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_OPERATION, "depth internal format, colour data (§3.8.1)");
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, rgba, 1, 1, 2, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE);
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, rgba, -1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE);
     assert_eq!(e(&mut c, 2, gl::TEXTURE_2D, 0, rgba, 1, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE), gl::INVALID_VALUE, "w < 2·border");

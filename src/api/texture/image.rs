@@ -7,7 +7,7 @@ use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::texture::format::{self, client_format};
 use crate::texture::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
-use crate::texture::{mipmap, unpack, Level, Target};
+use crate::texture::{depth_bits_of, mipmap, unpack, BaseFormat, Level, Target};
 use std::rc::Rc;
 use std::sync::Arc;
 
@@ -37,16 +37,34 @@ impl TexImage {
         let level = check_level(self.level)?;
         let base = format::base_format(self.internal_format)?;
         let fits = check_size(t, level, self.width, self.height, self.border)?;
-        client_format(self.format, self.ty)?;
+        let cf = client_format(self.format, self.ty)?;
+        format::check_depth_match(base, &cf)?;
+        check_depth_target(t, base)?;
         Ok((t, level, base, fits))
     }
 }
 
-/// Raw RGBA8 → stored texels of the level's base format.
-fn to_level(raw: &[u32], base: crate::texture::BaseFormat) -> GlResult<Vec<u32>> {
+/// §3.8.1: depth textures are 1D and 2D (and their proxies) only in GL 2.1; a cube map
+/// target is INVALID_OPERATION. (Mesa 22.3 takes depth cube maps, as GL 3.0 does.)
+fn check_depth_target(t: ImageTarget, base: BaseFormat) -> GlResult {
+    let cube = matches!(t, ImageTarget::Object { target: Target::Cube, .. } | ImageTarget::Proxy(Target::Cube));
+    if cube && base.is_depth() {
+        return Err(GlError::InvalidOperation);
+    }
+    Ok(())
+}
+
+/// How unpacked client pixels become stored texels of a level of `base` with `depth_bits`:
+/// raw RGBA8 through Table 3.15, or depths (f32 bits) to stored integers.
+fn texel_of(base: BaseFormat, depth_bits: u32) -> impl Fn(u32) -> u32 {
+    move |p| if base.is_depth() { unpack::depth_from_f32(p, depth_bits) } else { unpack::to_base(p, base) }
+}
+
+/// Unpacked pixels → stored texels of the level's base format.
+fn to_level(raw: &[u32], conv: impl Fn(u32) -> u32) -> GlResult<Vec<u32>> {
     let mut v = Vec::new();
     v.try_reserve_exact(raw.len()).map_err(|_| GlError::OutOfMemory)?;
-    v.extend(raw.iter().map(|&p| unpack::to_base(p, base)));
+    v.extend(raw.iter().map(|&p| conv(p)));
     Ok(v)
 }
 
@@ -96,27 +114,40 @@ impl Context {
                     return Err(GlError::InvalidValue);
                 }
                 let n = img.width as usize * height as usize;
+                let conv = texel_of(base, depth_bits_of(img.internal_format));
                 let texels = match &img.pixels {
                     Pixels::Short => return Err(GlError::InvalidOperation),
                     Pixels::Invalid => return Err(GlError::InvalidOperation),
-                    Pixels::Data(raw) if raw.len() == n => to_level(raw, base)?,
+                    Pixels::Data(raw) if raw.len() == n => to_level(raw, conv)?,
                     Pixels::Data(_) => return Err(GlError::InvalidOperation),
                     Pixels::Null => {
                         let mut v = Vec::new();
                         v.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
-                        v.resize(n, unpack::to_base(0, base));
+                        v.resize(n, if base.is_depth() { 0 } else { unpack::to_base(0, base) });
                         v
                     }
                 };
-                let o = self.bound_mut(target)?;
-                o.faces[face][level] = Some(Arc::new(header(texels)));
-                if o.params.generate_mipmap && level == o.params.base_level as usize {
-                    regenerate(o, face);
-                }
-                self.dirty = true;
-                Ok(())
+                self.put_level(target, face, level, header(texels))
             }
         }
+    }
+
+    /// Store a new image at `level` of `face` of the bound `target` object (and regenerate
+    /// the mipmaps below it when GENERATE_MIPMAP asks).
+    fn put_level(&mut self, target: Target, face: usize, level: usize, l: Level) -> GlResult {
+        let o = self.bound_mut(target)?;
+        o.faces[face][level] = Some(Arc::new(l));
+        if o.params.generate_mipmap && level == o.params.base_level as usize {
+            regenerate(o, face);
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// The base format and depth bits of a defined level of the bound object.
+    fn level_format(&mut self, target: Target, face: usize, level: usize) -> GlResult<(BaseFormat, u32)> {
+        let l = self.bound_mut(target)?.level(face, level).ok_or(GlError::InvalidOperation)?;
+        Ok((l.base, l.depth_bits()))
     }
 
     /// Check a sub-rectangle against the level: (level, stored x0, stored y0).
@@ -140,17 +171,17 @@ impl Context {
         Ok(((xo + b) as usize, (yo + b) as usize))
     }
 
-    /// Write raw texels into a defined level (TexSubImage, CopyTexSubImage).
+    /// Write texels, each `conv(raw)`, into a defined level (TexSubImage, CopyTexSubImage).
     #[allow(clippy::too_many_arguments)]
-    fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32]) -> GlResult {
+    fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32], conv: impl Fn(u32) -> u32) -> GlResult {
         let o = self.bound_mut(target)?;
         let slot = o.faces[face][level].as_mut().ok_or(GlError::InvalidOperation)?;
         // Copies only when a queued draw still holds this level.
         let l = Arc::make_mut(slot);
-        let (lw, base) = (l.width as usize, l.base);
+        let lw = l.width as usize;
         for j in 0..h {
             for i in 0..w {
-                l.texels[(y0 + j) * lw + x0 + i] = unpack::to_base(raw[j * w + i], base);
+                l.texels[(y0 + j) * lw + x0 + i] = conv(raw[j * w + i]);
             }
         }
         if o.params.generate_mipmap && level == o.params.base_level as usize {
@@ -163,9 +194,11 @@ impl Context {
     pub(crate) fn exec_tex_sub_image(&mut self, s: &TexSubImage) -> GlResult {
         let ImageTarget::Object { target, face } = image_target(s.target, s.dims, false)? else { unreachable!() };
         let level = check_level(s.level)?;
-        client_format(s.format, s.ty)?;
+        let cf = client_format(s.format, s.ty)?;
         let h = if s.dims == 1 { 1 } else { s.height };
         let (x0, y0) = self.sub_region(target, face, level, s.xoffset, s.yoffset, s.width, h, s.dims)?;
+        let (base, bits) = self.level_format(target, face, level)?;
+        format::check_depth_match(base, &cf)?;
         let raw = match &s.pixels {
             Pixels::Data(raw) => raw,
             Pixels::Null => return Ok(()),
@@ -174,7 +207,31 @@ impl Context {
         if raw.len() != s.width as usize * h as usize {
             return Err(GlError::InvalidOperation);
         }
-        self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw)
+        self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw, texel_of(base, bits))
+    }
+
+    /// The depth buffer rectangle at window (x, y) of the read framebuffer, bottom row first,
+    /// as stored values of `bits` bits; pixels outside the framebuffer read 0.
+    /// INVALID_OPERATION without a depth buffer (§3.8.2).
+    fn read_depth_rect(&mut self, x: i32, y: i32, w: usize, h: usize, bits: u32) -> GlResult<Vec<u32>> {
+        self.check_read_framebuffer(false)?;
+        self.with_read_target(|c| {
+            if !c.fb.has_depth() {
+                return Err(GlError::InvalidOperation);
+            }
+            let mut v = Vec::new();
+            v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
+            let (fw, fh, fb_bits) = (c.fb.width() as i64, c.fb.height() as i64, c.fb.depth_bits());
+            for j in 0..h as i64 {
+                for i in 0..w as i64 {
+                    let (px, py) = (x as i64 + i, y as i64 + j);
+                    let inside = px >= 0 && py >= 0 && px < fw && py < fh;
+                    let d = if inside { c.fb.depth.get((py * fw + px) as usize).copied().unwrap_or(0) } else { 0 };
+                    v.push(unpack::convert_depth(d, fb_bits, bits));
+                }
+            }
+            Ok(v)
+        })
     }
 
     /// The colour buffer rectangle at window (x, y) as RGBA8, bottom row first; pixels
@@ -212,16 +269,31 @@ impl Context {
         let h = if c.dims == 1 { 1 } else { c.height };
         if c.sub {
             let (x0, y0) = self.sub_region(target, face, level, c.xoffset, c.yoffset, c.width, h, c.dims)?;
-            let raw = self.read_color_rect(c.x, c.y, c.width as usize, h as usize)?;
-            return self.write_sub(target, face, level, x0, y0, c.width as usize, h as usize, &raw);
+            let (base, bits) = self.level_format(target, face, level)?;
+            let (w, hh) = (c.width as usize, h as usize);
+            if base.is_depth() {
+                let raw = self.read_depth_rect(c.x, c.y, w, hh, bits)?;
+                return self.write_sub(target, face, level, x0, y0, w, hh, &raw, |v| v);
+            }
+            let raw = self.read_color_rect(c.x, c.y, w, hh)?;
+            return self.write_sub(target, face, level, x0, y0, w, hh, &raw, texel_of(base, 0));
         }
         if (1..=4).contains(&c.internal_format) {
             return Err(GlError::InvalidEnum);
         }
-        format::base_format(c.internal_format)?;
+        let base = format::base_format(c.internal_format)?;
+        check_depth_target(ImageTarget::Object { target, face }, base)?;
         let h2 = if c.dims == 1 { 2 * c.border } else { c.height };
         if !check_size(ImageTarget::Object { target, face }, level, c.width, h2, c.border)? {
             return Err(GlError::InvalidValue);
+        }
+        if base.is_depth() {
+            // Depth values move as integers (no float round trip that could lose one step).
+            let bits = depth_bits_of(c.internal_format);
+            let border = c.border.max(0) as u32;
+            let texels = self.read_depth_rect(c.x, c.y, c.width as usize, h as usize, bits)?;
+            let l = Level { width: c.width as u32, height: stored_height(c.dims, h2.max(1)), border, internal_format: c.internal_format, base, texels };
+            return self.put_level(target, face, level, l);
         }
         let raw = self.read_color_rect(c.x, c.y, c.width as usize, h as usize)?;
         let img = TexImage {

@@ -36,9 +36,9 @@ impl Context {
                 gl::TEXTURE_BASE_LEVEL => Got::int(p.base_level as i64),
                 gl::TEXTURE_MAX_LEVEL => Got::int(p.max_level as i64),
                 gl::GENERATE_MIPMAP => Got::bool(p.generate_mipmap),
-                gl::DEPTH_TEXTURE_MODE => Got::enum_(o.depth.depth_texture_mode),
-                gl::TEXTURE_COMPARE_MODE => Got::enum_(o.depth.compare_mode),
-                gl::TEXTURE_COMPARE_FUNC => Got::enum_(o.depth.compare_func),
+                gl::DEPTH_TEXTURE_MODE => Got::enum_(p.depth.mode.to_gl()),
+                gl::TEXTURE_COMPARE_MODE => Got::enum_(if p.depth.compare { gl::COMPARE_R_TO_TEXTURE } else { gl::NONE }),
+                gl::TEXTURE_COMPARE_FUNC => Got::enum_(p.depth.func.to_gl()),
                 _ => return Err(GlError::InvalidEnum),
             })
         })();
@@ -63,7 +63,7 @@ impl Context {
             let t = image_target(target, dims, true)?;
             let level = check_level(level)?;
             let l = self.query_level(t, level);
-            let sz = l.map(|l| format::sizes(l.base)).unwrap_or_default();
+            let sz = l.map(|l| format::level_sizes(l)).unwrap_or_default();
             let v = |f: fn(&Level) -> i64| Got::int(l.map_or(0, |l| f(l)));
             Ok(match pname {
                 gl::TEXTURE_WIDTH => v(|l| l.width as i64),
@@ -77,11 +77,12 @@ impl Context {
                 gl::TEXTURE_ALPHA_SIZE => Got::int(sz.alpha as i64),
                 gl::TEXTURE_LUMINANCE_SIZE => Got::int(sz.luminance as i64),
                 gl::TEXTURE_INTENSITY_SIZE => Got::int(sz.intensity as i64),
-                gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_STENCIL_SIZE => Got::int(0),
+                gl::TEXTURE_DEPTH_SIZE => Got::int(sz.depth as i64),
+                gl::TEXTURE_STENCIL_SIZE => Got::int(0),
                 // ARB_framebuffer_object's component types: unsigned normalized where the
-                // component exists, NONE where it does not (no depth textures).
+                // component exists, NONE where it does not.
                 gl::TEXTURE_RED_TYPE..=gl::TEXTURE_DEPTH_TYPE => {
-                    let bits = [sz.red, sz.green, sz.blue, sz.alpha, sz.luminance, sz.intensity, 0][(pname - gl::TEXTURE_RED_TYPE) as usize];
+                    let bits = [sz.red, sz.green, sz.blue, sz.alpha, sz.luminance, sz.intensity, sz.depth][(pname - gl::TEXTURE_RED_TYPE) as usize];
                     Got::enum_(if bits > 0 { gl::UNSIGNED_NORMALIZED } else { gl::NONE })
                 }
                 gl::TEXTURE_COMPRESSED => Got::bool(false),
@@ -116,10 +117,16 @@ impl Context {
             let cf = client_format(format, ty)?;
             let Some(l) = self.query_level(t, level).cloned() else { return Ok(()) };
             let lay = unpack::layout(&self.client.pixel.pack, l.width as i32, l.height as i32, &cf).ok_or(GlError::InvalidOperation)?;
+            format::check_depth_match(l.base, &cf)?;
             if out.len() < lay.total {
                 return Err(GlError::InvalidOperation);
             }
-            unpack::pack(&l.texels, l.width as usize, l.height as usize, l.base, &cf, &self.client.pixel.pack, out);
+            let (w, h, m) = (l.width as usize, l.height as usize, &self.client.pixel.pack);
+            if l.base.is_depth() {
+                unpack::pack_depth(&l.texels, w, h, l.depth_bits(), &cf, m, out);
+            } else {
+                unpack::pack(&l.texels, w, h, l.base, &cf, m, out);
+            }
             Ok(())
         })();
         let d = self.fbo.table.draw;
