@@ -28,6 +28,12 @@ pub struct Derived {
     pub vp_offset: [f32; 3],
     pub flat: bool,
     pub two_side: bool,
+    /// While one sample of a multisample framebuffer is drawn (`draw::for_each_sample`):
+    /// how far vertices are moved (already in `vp_offset`), and whether lines and points
+    /// are the multisample rectangles and squares (GL_MULTISAMPLE enabled). Zero and false
+    /// otherwise.
+    pub sample_shift: [f32; 2],
+    pub sample_shapes: bool,
     /// Draw-time scratch buffers (not derived state; kept here to be reused).
     pub scratch: DrawScratch,
     /// Spans waiting to be rendered (`fragment::deferred`); not derived state either.

@@ -137,6 +137,43 @@ impl Context {
     /// see `fragment::deferred`), into the queue that renders them by bands on several
     /// threads when the framebuffer is next needed ([`Context::flush_deferred`]).
     pub(crate) fn draw_batch(&mut self, prim: Primitive, verts: &[VertexIn]) {
+        if self.fbo.planes.is_empty() {
+            self.draw_batch_once(prim, verts);
+        } else {
+            self.for_each_sample(|c| c.draw_batch_once(prim, verts));
+        }
+    }
+
+    /// Run `draw` once per sample of the multisample draw framebuffer, with that sample's
+    /// plane as `Context::fb` (see `api/framebuffers.rs`, "Multisampling"): with
+    /// GL_MULTISAMPLE enabled, window coordinates moved so that sample k's position is at
+    /// the pixel centre; disabled, unmoved (every sample gets the single-sample fragments,
+    /// GL 2.1 §3.2.1). Each plane's deferred work is rendered before the next is swapped in.
+    fn for_each_sample(&mut self, mut draw: impl FnMut(&mut Context)) {
+        self.validate();
+        let shapes = self.st.enables.multisample;
+        let base = self.derived.vp_offset;
+        for k in 0..=self.fbo.planes.len() {
+            if k > 0 {
+                std::mem::swap(&mut self.fb, &mut self.fbo.planes[k - 1]);
+            }
+            let pos = crate::api::framebuffers::SAMPLE_POSITIONS[k % 4];
+            let d = if shapes { [0.5 - pos[0], 0.5 - pos[1]] } else { [0.0; 2] };
+            self.derived.vp_offset = [base[0] + d[0], base[1] + d[1], base[2]];
+            self.derived.sample_shift = d;
+            self.derived.sample_shapes = shapes;
+            draw(self);
+            self.flush_deferred();
+            if k > 0 {
+                std::mem::swap(&mut self.fb, &mut self.fbo.planes[k - 1]);
+            }
+        }
+        self.derived.vp_offset = base;
+        self.derived.sample_shift = [0.0; 2];
+        self.derived.sample_shapes = false;
+    }
+
+    fn draw_batch_once(&mut self, prim: Primitive, verts: &[VertexIn]) {
         self.validate();
         if verts.is_empty() || self.fb.width() == 0 || self.fb.height() == 0 {
             return;
@@ -186,7 +223,16 @@ impl Context {
 
     /// Run `emit` with the span sink draws use (the deferred queue or the fragment path
     /// directly) and the derived state, for drawing that is not a vertex batch (glBitmap).
-    pub(crate) fn draw_spans(&mut self, emit: impl FnOnce(&Derived, &mut dyn SpanSink)) {
+    pub(crate) fn draw_spans(&mut self, emit: impl Fn(&Derived, &mut dyn SpanSink)) {
+        if self.fbo.planes.is_empty() {
+            self.draw_spans_once(&emit);
+        } else {
+            // Bitmap fragments cover every sample (§3.7): the same spans in every plane.
+            self.for_each_sample(|c| c.draw_spans_once(&emit));
+        }
+    }
+
+    fn draw_spans_once(&mut self, emit: &impl Fn(&Derived, &mut dyn SpanSink)) {
         self.validate();
         if self.fb.width() == 0 || self.fb.height() == 0 {
             return;
@@ -250,7 +296,14 @@ impl Context {
         if op.is_noop() {
             return;
         }
-        if self.defers() {
+        if !self.fbo.planes.is_empty() {
+            // Every sample of a multisample framebuffer.
+            self.flush_deferred();
+            crate::fragment::clear::apply(&mut self.fb.view_mut(), &op);
+            for p in &mut self.fbo.planes {
+                crate::fragment::clear::apply(&mut p.view_mut(), &op);
+            }
+        } else if self.defers() {
             self.derived.queue.record_clear(op, self.fb.width(), self.fb.height());
         } else {
             crate::fragment::clear::apply(&mut self.fb.view_mut(), &op);
@@ -314,8 +367,44 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
             _ => size,
         };
         let wv = to_window(d, v, false, None);
-        draw_point(&wv, size, sprite.as_ref(), n_var, &rect, sink);
+        draw_point_in(d, &wv, size, sprite.as_ref(), n_var, &rect, sink);
     }
+}
+
+/// [`draw_point`], or a multisample point: a square of side `size` centred on the point
+/// (GL 2.1 §3.3.3, the square of llvmpipe, which has no round multisample points).
+fn draw_point_in(d: &Derived, v: &WinVertex, size: f32, sprite: Option<&raster::point::Sprite>, n_var: usize, rect: &raster::ClipRect, sink: &mut dyn SpanSink) {
+    if !d.sample_shapes || sprite.is_some() {
+        return draw_point(v, size, sprite, n_var, rect, sink);
+    }
+    let h = if size.is_nan() { 0.5 } else { size.clamp(1.0, raster::point::MAX_SIZE) * 0.5 };
+    let corner = |sx: f32, sy: f32| WinVertex { x: v.x + sx * h, y: v.y + sy * h, ..*v };
+    let q = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)];
+    sample_quad(d, &q, n_var, rect, sink);
+}
+
+/// A multisample line: the rectangle of width `width` centred on a–b, from end to end
+/// (GL 2.1 §3.4.4; llvmpipe's rectangular lines).
+fn draw_line_in(d: &Derived, a: &WinVertex, b: &WinVertex, width: f32, n_var: usize, rect: &raster::ClipRect, sink: &mut dyn SpanSink) {
+    if !d.sample_shapes {
+        return raster::line::rasterize_line(a, b, width, n_var, rect, sink);
+    }
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len == 0.0 || !len.is_finite() {
+        return;
+    }
+    let h = if width.is_nan() { 0.5 } else { width.clamp(1.0, raster::line::MAX_WIDTH) * 0.5 };
+    let (nx, ny) = (-dy / len * h, dx / len * h);
+    let at = |v: &WinVertex, s: f32| WinVertex { x: v.x + s * nx, y: v.y + s * ny, ..*v };
+    sample_quad(d, &[at(a, -1.0), at(b, -1.0), at(b, 1.0), at(a, 1.0)], n_var, rect, sink);
+}
+
+/// The quad q0 q1 q2 q3 (either winding) as two triangles, shaded at pixel centres.
+fn sample_quad(d: &Derived, q: &[WinVertex; 4], n_var: usize, rect: &raster::ClipRect, sink: &mut dyn SpanSink) {
+    let p = raster::triangle::TriParams { n_var, shade_shift: d.sample_shift, ..Default::default() };
+    raster::triangle::rasterize(&[q[0], q[1], q[2]], &p, rect, sink);
+    raster::triangle::rasterize(&[q[0], q[2], q[3]], &p, rect, sink);
 }
 
 /// The point sprite state when POINT_SPRITE is enabled (§3.4.1).
@@ -358,7 +447,7 @@ fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
         let provoking = &sc.clip_verts[ib];
         let fs = flat.then_some(provoking);
         let (wa, wb) = (to_window(d, &a, false, fs), to_window(d, &b, false, fs));
-        raster::line::rasterize_line(&wa, &wb, width, n_var, &rect, sink);
+        draw_line_in(d, &wa, &wb, width, n_var, &rect, sink);
     }
 }
 
@@ -494,7 +583,7 @@ fn draw_polygon<'v>(
                 }
                 if is_line {
                     let j = (i + 1) % n;
-                    raster::line::rasterize_line(&win[i], &win[j], width, n_var, &rect, sink);
+                    draw_line_in(d, &win[i], &win[j], width, n_var, &rect, sink);
                 } else {
                     let size = match &env.inv_projection {
                         Some(ip) => {
@@ -503,7 +592,7 @@ fn draw_polygon<'v>(
                         }
                         None => size,
                     };
-                    draw_point(&win[i], size, sprite.as_ref(), n_var, &rect, sink);
+                    draw_point_in(d, &win[i], size, sprite.as_ref(), n_var, &rect, sink);
                 }
             }
         }
@@ -518,6 +607,7 @@ fn tri_params(env: &DrawEnv, front: bool, offset_on: bool) -> raster::triangle::
         depth_bits: env.depth_bits,
         front_facing: front,
         flat_colors: None,
+        shade_shift: env.d.sample_shift,
     }
 }
 

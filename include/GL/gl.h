@@ -2043,7 +2043,7 @@ GLAPI void GLAPIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params
 GLAPI void GLAPIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 /* GL_ARB_framebuffer_object: framebuffer objects, core in 3.0 (the core names, no suffix).
- * glemu implements the single-sample part; GL_MAX_SAMPLES is 0 (src/api/framebuffers.rs). */
+ * Multisample renderbuffers have 4 samples, GL_MAX_SAMPLES (src/api/framebuffers.rs). */
 #define GL_ARB_framebuffer_object 1
 #define GL_INVALID_FRAMEBUFFER_OPERATION             0x0506
 #define GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING     0x8210
@@ -2224,6 +2224,13 @@ GLAPI void GLAPIENTRY glGenerateMipmapEXT(GLenum target);
 #define GL_DRAW_FRAMEBUFFER_EXT                      0x8CA9
 #define GL_READ_FRAMEBUFFER_BINDING_EXT              0x8CAA
 GLAPI void GLAPIENTRY glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+
+/* GL_EXT_framebuffer_multisample: multisample renderbuffers, glRenderbufferStorageMultisampleEXT */
+#define GL_EXT_framebuffer_multisample 1
+#define GL_RENDERBUFFER_SAMPLES_EXT                  0x8CAB
+#define GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE_EXT    0x8D56
+#define GL_MAX_SAMPLES_EXT                           0x8D57
+GLAPI void GLAPIENTRY glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
 
 /* GL_EXT_packed_depth_stencil: DEPTH_STENCIL renderbuffers (core in 3.0, part of ARB_framebuffer_object) */
 #define GL_EXT_packed_depth_stencil 1

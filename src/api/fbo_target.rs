@@ -61,16 +61,19 @@ impl Context {
         }
         self.flush_deferred();
         let old = std::mem::replace(&mut self.fb, empty_fb());
+        let planes = std::mem::take(&mut self.fbo.planes);
         if self.fbo.current == 0 {
             self.fbo.window = Some(old);
         } else if self.fbo.assembled {
-            self.scatter(self.fbo.current, old);
+            self.scatter(self.fbo.current, std::iter::once(old).chain(planes).collect());
         }
         self.fbo.assembled = false;
         if want == 0 {
             self.fb = self.fbo.window.take().unwrap_or_else(empty_fb);
         } else if self.fbo_status(want) == gl::FRAMEBUFFER_COMPLETE {
-            self.fb = self.gather(want);
+            let mut fbs = self.gather(want).into_iter();
+            self.fb = fbs.next().unwrap_or_else(empty_fb);
+            self.fbo.planes = fbs.collect();
             self.fbo.assembled = true;
         }
         self.fbo.current = want;
@@ -130,6 +133,37 @@ impl Context {
         Ok(())
     }
 
+    /// [`Context::check_read_framebuffer`] for glReadPixels and glCopyTex*: they are also
+    /// INVALID_OPERATION from a multisample read framebuffer (ARB_framebuffer_object §4.3.2,
+    /// §3.8.2; resolve with glBlitFramebuffer first).
+    pub(crate) fn check_pixel_read(&self, color: bool) -> GlResult {
+        self.check_read_framebuffer(color)?;
+        if self.fbo_samples(self.fbo.table.read) > 0 {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
+    /// SAMPLES of the draw framebuffer as assembled (0: single-sample, the window, or
+    /// incomplete).
+    pub(crate) fn draw_samples(&self) -> u32 {
+        if self.fbo.planes.is_empty() || self.fbo.current != self.fbo.table.draw {
+            0
+        } else {
+            self.fbo.planes.len() as u32 + 1
+        }
+    }
+
+    /// SAMPLES of framebuffer object `name` (0 for the window, a single-sample or an
+    /// incomplete one): its first image's.
+    pub(crate) fn fbo_samples(&self, name: u32) -> u32 {
+        let Some(f) = self.fbo.table.framebuffer(name) else { return 0 };
+        if self.fbo_status(name) != gl::FRAMEBUFFER_COMPLETE {
+            return 0;
+        }
+        [f.color, f.depth, f.stencil].into_iter().find_map(|a| self.image_info(a)).map_or(0, |i| i.samples)
+    }
+
     /// What completeness needs to know about an attached image.
     fn image_info(&self, a: Attachment) -> Option<ImageInfo> {
         match a {
@@ -143,6 +177,7 @@ impl Context {
                     color: matches!(k, RbKind::Color { .. }),
                     depth: k.has_depth(),
                     stencil: k.has_stencil(),
+                    samples: rb.samples,
                 })
             }
             Attachment::Texture {
@@ -160,6 +195,7 @@ impl Context {
                     color: true,
                     depth: false,
                     stencil: false,
+                    samples: 0,
                 })
             }
         }
@@ -175,19 +211,25 @@ impl Context {
         }
     }
 
-    /// Move framebuffer `name`'s images into a `Framebuffer` (it is complete) of their
-    /// intersection's size.
-    fn gather(&mut self, name: u32) -> Framebuffer {
-        let Some(f) = self.fbo.table.framebuffer(name).cloned() else { return empty_fb() };
-        let dims = [f.color, f.depth, f.stencil].into_iter().filter_map(|a| self.image_info(a)).map(|i| (i.width, i.height));
-        let Some((w, h)) = dims.reduce(|a, b| (a.0.min(b.0), a.1.min(b.1))) else { return empty_fb() };
+    /// Move framebuffer `name`'s images into `Framebuffer`s (it is complete) of their
+    /// intersection's size: one, or one per sample of a multisample framebuffer.
+    fn gather(&mut self, name: u32) -> Vec<Framebuffer> {
+        let Some(f) = self.fbo.table.framebuffer(name).cloned() else { return vec![empty_fb()] };
+        let infos: Vec<ImageInfo> = [f.color, f.depth, f.stencil].into_iter().filter_map(|a| self.image_info(a)).collect();
+        let Some((w, h)) = infos.iter().map(|i| (i.width, i.height)).reduce(|a, b| (a.0.min(b.0), a.1.min(b.1))) else { return vec![empty_fb()] };
+        let np = infos.first().map_or(1, |i| i.samples.max(1)) as usize;
+        (0..np).map(|k| self.gather_plane(&f, k, np, w, h)).collect()
+    }
+
+    /// Plane `k` of `np` of framebuffer object `f`'s images, `w × h`.
+    fn gather_plane(&mut self, f: &fbs::FramebufferObject, k: usize, np: usize, w: u32, h: u32) -> Framebuffer {
         let mut p = Parts { width: w, height: h, ..Default::default() };
         let (w, h) = (w as usize, h as usize);
         match f.color {
             Attachment::Renderbuffer(n) => {
                 if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
                     p.format = if rb.kind == Some(RbKind::Color { alpha: false }) { ColorFormat::Rgb8 } else { ColorFormat::Rgba8 };
-                    p.color = take_region(&mut rb.color, rb.width as usize, rb.height as usize, w, h);
+                    p.color = take_plane(&mut rb.color, k, np, rb.width as usize, rb.height as usize, w, h);
                 }
             }
             Attachment::Texture { name, target, face, level } => {
@@ -203,27 +245,35 @@ impl Context {
         if let Attachment::Renderbuffer(n) = f.depth {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
                 p.depth_bits = rb.kind.map_or(0, |k| k.sizes()[4]);
-                p.depth = take_region(&mut rb.depth, rb.width as usize, rb.height as usize, w, h);
+                p.depth = take_plane(&mut rb.depth, k, np, rb.width as usize, rb.height as usize, w, h);
             }
         }
         if let Attachment::Renderbuffer(n) = f.stencil {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
                 p.stencil_bits = 8;
-                p.stencil = take_region(&mut rb.stencil, rb.width as usize, rb.height as usize, w, h);
+                p.stencil = take_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, w, h);
             }
         }
         Framebuffer::from_parts(p)
     }
 
-    /// Put the images of `fb` (assembled from framebuffer `name`) back home.
-    fn scatter(&mut self, name: u32, fb: Framebuffer) {
+    /// Put the images of `fbs` (assembled from framebuffer `name` by [`Context::gather`])
+    /// back home.
+    fn scatter(&mut self, name: u32, fbs: Vec<Framebuffer>) {
         let Some(f) = self.fbo.table.framebuffer(name).cloned() else { return };
+        let np = fbs.len();
+        for (k, fb) in fbs.into_iter().enumerate() {
+            self.scatter_plane(&f, k, np, fb);
+        }
+    }
+
+    fn scatter_plane(&mut self, f: &fbs::FramebufferObject, k: usize, np: usize, fb: Framebuffer) {
         let p = fb.into_parts();
         let (w, h) = (p.width as usize, p.height as usize);
         match f.color {
             Attachment::Renderbuffer(n) => {
                 if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                    put_region(&mut rb.color, rb.width as usize, rb.height as usize, p.color, w, h);
+                    put_plane(&mut rb.color, k, np, rb.width as usize, rb.height as usize, p.color, w, h);
                 }
             }
             Attachment::Texture { name, target, face, level } => {
@@ -245,13 +295,46 @@ impl Context {
         }
         if let Attachment::Renderbuffer(n) = f.depth {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                put_region(&mut rb.depth, rb.width as usize, rb.height as usize, p.depth, w, h);
+                put_plane(&mut rb.depth, k, np, rb.width as usize, rb.height as usize, p.depth, w, h);
             }
         }
         if let Attachment::Renderbuffer(n) = f.stencil {
             if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                put_region(&mut rb.stencil, rb.width as usize, rb.height as usize, p.stencil, w, h);
+                put_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, p.stencil, w, h);
             }
+        }
+    }
+}
+
+/// Plane `k` of the `np` planes of `sw × sh` values in `v`, its bottom-left `w × h` part:
+/// [`take_region`] of a single-sample image, a copy of one plane of a multisample one.
+fn take_plane<T: Copy>(v: &mut Vec<T>, k: usize, np: usize, sw: usize, sh: usize, w: usize, h: usize) -> Vec<T> {
+    if np == 1 {
+        return take_region(v, sw, sh, w, h);
+    }
+    let n = sw * sh;
+    match v.get_mut(k * n..(k + 1) * n) {
+        Some(plane) => {
+            let mut part = plane.to_vec();
+            take_region(&mut part, sw, sh, w, h)
+        }
+        None => Vec::new(),
+    }
+}
+
+/// Put back what [`take_plane`] took.
+#[allow(clippy::too_many_arguments)]
+fn put_plane<T: Copy>(v: &mut Vec<T>, k: usize, np: usize, sw: usize, sh: usize, part: Vec<T>, w: usize, h: usize) {
+    if np == 1 {
+        return put_region(v, sw, sh, part, w, h);
+    }
+    let n = sw * sh;
+    if let Some(plane) = v.get_mut(k * n..(k + 1) * n) {
+        if part.len() != w * h || w > sw || h > sh {
+            return;
+        }
+        for y in 0..h {
+            plane[y * sw..][..w].copy_from_slice(&part[y * w..][..w]);
         }
     }
 }

@@ -18,11 +18,24 @@
 //! glBlitFramebuffer) switch to the read framebuffer for the read ([`Context::with_read_target`]).
 //!
 //! ## Multisampling
-//! glemu has no multisample rasterization, so GL_MAX_SAMPLES is 0 and
-//! glRenderbufferStorageMultisample accepts only samples = 0 (INVALID_VALUE above
-//! MAX_SAMPLES, ARB_framebuffer_object §4.4.2.1); 0 is the minimum of ARB_framebuffer_object's
-//! "Framebuffer Dependent Values" table, so GL_EXTENSIONS names ARB_framebuffer_object (with
-//! EXT_framebuffer_object and EXT_framebuffer_blit). What ARB adds to EXT is here too:
+//! A multisample renderbuffer (glRenderbufferStorageMultisample, samples 1..=MAX_SAMPLES = 4,
+//! every request stored as 4 samples as llvmpipe does) keeps one plane per sample, and a
+//! framebuffer of such images is assembled as one single-sample `Framebuffer` per sample:
+//! plane 0 in `Context::fb`, the others in [`FboState::planes`] (`fbo_target.rs`). Every
+//! command that writes the draw framebuffer acts on each plane: clears, masks, scissor,
+//! the depth and stencil tests and blending per plane; primitives are rasterized once per
+//! plane, with GL_MULTISAMPLE enabled moved so that sample k's position (llvmpipe's
+//! standard 4-sample pattern, [`SAMPLE_POSITIONS`]) lands on the pixel centre: coverage and
+//! depth are those of the sample, while colours, texture coordinates and fog are still
+//! evaluated at the pixel centre (the planes are moved back, `raster/triangle.rs`), which
+//! is what llvmpipe's shade-once multisampling computes. Lines and points are then
+//! rectangles and squares (§3.4.4, §3.3.3). With GL_MULTISAMPLE disabled each plane gets
+//! the single-sample rasterization (§3.2.1: all samples take the fragment's values).
+//! glBlitFramebuffer resolves (the average of the samples, rounded as llvmpipe, `blit.rs`);
+//! glReadPixels and glCopyTex* from a multisample read framebuffer are INVALID_OPERATION
+//! (ARB_framebuffer_object §4.3.2). The window (the OSMesa buffer) stays single-sample.
+//!
+//! What ARB_framebuffer_object adds to EXT is here too:
 //! attachments of different sizes (their intersection, `fbo_target.rs`), glReadPixels of
 //! DEPTH_STENCIL / UNSIGNED_INT_24_8, INVALID_OPERATION from binding a name never generated
 //! (the EXT entry points keep EXT's rule: the bind creates it), glAccum refused while the draw
@@ -53,7 +66,14 @@ pub struct FboState {
     /// `current` is an object whose (complete) attachments are in `Context::fb`; false for
     /// the window and for an incomplete object (then `fb` is an empty placeholder).
     pub assembled: bool,
+    /// Samples 1.. of an assembled multisample framebuffer (sample 0 is `Context::fb`);
+    /// empty otherwise.
+    pub planes: Vec<Framebuffer>,
 }
+
+/// llvmpipe's 4-sample positions within a pixel (glGetMultisamplefv(GL_SAMPLE_POSITION) on
+/// Mesa 22.3.6), sample k being plane k.
+pub const SAMPLE_POSITIONS: [[f32; 2]; 4] = [[0.375, 0.125], [0.875, 0.375], [0.125, 0.625], [0.625, 0.875]];
 
 /// Which bindings a framebuffer target names.
 fn fb_target(t: u32) -> GlResult<(bool, bool)> {
@@ -194,8 +214,9 @@ impl Context {
         if !(0..=max).contains(&width) || !(0..=max).contains(&height) {
             return Err(GlError::InvalidValue);
         }
-        // MAX_SAMPLES is 0: no multisample storage (see the module note).
-        if samples != 0 {
+        // ARB_framebuffer_object §4.4.2.1: above MAX_SAMPLES is INVALID_VALUE (Mesa says
+        // INVALID_OPERATION, GL 4.2's per-format rule: tests/README.md).
+        if !(0..=fbs::MAX_SAMPLES as i32).contains(&samples) {
             return Err(GlError::InvalidValue);
         }
         let mut rb = Renderbuffer::default();
@@ -205,7 +226,11 @@ impl Context {
         {
             return Err(GlError::OutOfMemory);
         }
-        rb.allocate(internal_format, kind, width as u32, height as u32);
+        let samples = fbs::storage_samples(samples as u32);
+        if (width as usize * height as usize).saturating_mul(samples.max(1) as usize) > 1 << 26 {
+            return Err(GlError::OutOfMemory);
+        }
+        rb.allocate(internal_format, kind, width as u32, height as u32, samples);
         self.with_parked(|c| {
             if let Some(slot) = c.fbo.table.renderbuffer_mut(name) {
                 *slot = rb;
@@ -233,7 +258,7 @@ impl Context {
                 gl::RENDERBUFFER_WIDTH => rb.width as i64,
                 gl::RENDERBUFFER_HEIGHT => rb.height as i64,
                 gl::RENDERBUFFER_INTERNAL_FORMAT => return Ok(Got::enum_(rb.internal_format)),
-                gl::RENDERBUFFER_SAMPLES => 0,
+                gl::RENDERBUFFER_SAMPLES => rb.samples as i64,
                 gl::RENDERBUFFER_RED_SIZE..=gl::RENDERBUFFER_STENCIL_SIZE => {
                     sizes[(pname - gl::RENDERBUFFER_RED_SIZE) as usize] as i64
                 }
@@ -710,7 +735,7 @@ impl Context {
             gl::RENDERBUFFER_BINDING => Got::int(t.renderbuffer as i64),
             gl::MAX_RENDERBUFFER_SIZE => Got::int(fbs::MAX_RENDERBUFFER_SIZE as i64),
             gl::MAX_COLOR_ATTACHMENTS => Got::int(fbs::MAX_COLOR_ATTACHMENTS as i64),
-            gl::MAX_SAMPLES => Got::int(0),
+            gl::MAX_SAMPLES => Got::int(fbs::MAX_SAMPLES as i64),
             // An incomplete framebuffer object has no buffers to size (as Mesa reports).
             gl::RED_BITS
             | gl::GREEN_BITS

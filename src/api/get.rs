@@ -141,7 +141,10 @@ impl Context {
                 Got::int(if fbc.accum_bits > 0 { self.config.accum_mode.channel_bits() as i64 } else { 0 })
             }
             gl::ACCUM_CLEAR_VALUE => Got::color(&self.st.accum_clear),
-            gl::AUX_BUFFERS | gl::SAMPLE_BUFFERS | gl::SAMPLES => Got::int(0),
+            gl::AUX_BUFFERS => Got::int(0),
+            // Of the draw framebuffer (the window has none; ARB_framebuffer_object §6.1.3).
+            gl::SAMPLE_BUFFERS => Got::int((self.draw_samples() > 0) as i64),
+            gl::SAMPLES => Got::int(self.draw_samples() as i64),
             gl::SUBPIXEL_BITS => Got::int(8),
             gl::RENDER_MODE => Got::enum_(gl::RENDER),
             gl::PERSPECTIVE_CORRECTION_HINT => Got::enum_(self.st.hint.perspective_correction),

@@ -139,7 +139,7 @@ GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
 GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object \
 GL_EXT_secondary_color GL_EXT_fog_coord GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_ARB_occlusion_query GL_ARB_point_sprite GL_EXT_multi_draw_arrays GL_ARB_framebuffer_object \
-GL_EXT_framebuffer_object GL_EXT_framebuffer_blit";
+GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample";
 
 pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {

@@ -145,7 +145,7 @@ impl Context {
             return self.record(GlError::InvalidOperation);
         }
         let color = !matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::DEPTH_STENCIL);
-        if let Err(e) = self.check_read_framebuffer(color) {
+        if let Err(e) = self.check_pixel_read(color) {
             return self.record(e);
         }
         self.with_read_target(|c| c.read_pixels_from_target(x, y, w, h, format, ty, out));

@@ -5,6 +5,12 @@
 //! float positions. Checked against Mesa 22.3.6: 8 400 random triangles (vertices on
 //! 1/2, 1/4, 1/512 and 1/1024 grids, so ties and rounding ties occur) covered identically.
 //!
+//! Multisample rasterization (`api/framebuffers.rs`, "Multisampling") moves a triangle by
+//! `TriParams::shade_shift` so that a sample position lands on the pixel centre; its depth
+//! plane then gives the sample's depth, and the other planes are moved back
+//! ([`Gradients::plane_moved`]) so that colours and texture coordinates stay those of the
+//! pixel centre, as llvmpipe shades once per pixel.
+//!
 //! Polygon offset (§3.5.5) as llvmpipe's setup computes it for filled polygons:
 //! o = factor · max(|∂z/∂x|, |∂z/∂y|) + units · 2 · mrd, mrd = 1/(2^bits − 1) — the factor
 //! 2 is Mesa's (measured on Mesa 22.3.6: glPolygonOffset(0, 10) raises a Z24 depth at
@@ -33,11 +39,15 @@ pub struct TriParams {
     pub front_facing: bool,
     /// Copied into [`Planes::flat_colors`].
     pub flat_colors: Option<[f32; 8]>,
+    /// How far the vertices were moved (x, y) to rasterize one sample of a multisample
+    /// framebuffer; every plane but depth is evaluated as if they had not been. Zero
+    /// otherwise.
+    pub shade_shift: [f32; 2],
 }
 
 impl Default for TriParams {
     fn default() -> Self {
-        TriParams { n_var: 0, offset: None, depth_bits: 24, front_facing: true, flat_colors: None }
+        TriParams { n_var: 0, offset: None, depth_bits: 24, front_facing: true, flat_colors: None, shade_shift: [0.0; 2] }
     }
 }
 
@@ -128,11 +138,18 @@ impl Gradients {
 
     #[inline(always)]
     fn plane(&self, a0: f64, a1: f64, a2: f64) -> Plane {
+        self.plane_moved(a0, a1, a2, [0.0; 2])
+    }
+
+    /// The plane of the triangle as it was before its vertices were moved by `d`: the same
+    /// gradients, the value at vertex 0 found at its old position.
+    #[inline(always)]
+    fn plane_moved(&self, a0: f64, a1: f64, a2: f64, d: [f64; 2]) -> Plane {
         let (da01, da20) = (a0 - a1, a2 - a0);
         let [dy20, dy01, dx20, dx01] = self.k;
         let a = da01 * dy20 - da20 * dy01;
         let b = da20 * dx01 - da01 * dx20;
-        let c = a0 - a * self.x0 - b * self.y0;
+        let c = a0 - a * (self.x0 - d[0]) - b * (self.y0 - d[1]);
         Plane { a: a as f32, b: b as f32, c: c as f32 }
     }
 }
@@ -165,12 +182,14 @@ fn triangle_planes_body(v: &[WinVertex; 3], p: &TriParams) -> Planes {
     }
     planes.z = z;
     let w = [v[0].inv_w as f64, v[1].inv_w as f64, v[2].inv_w as f64];
-    planes.inv_w = g.plane(w[0], w[1], w[2]);
+    let d = p.shade_shift.map(|s| s as f64);
+    planes.inv_w = g.plane_moved(w[0], w[1], w[2], d);
     for i in 0..planes.n_var {
-        planes.var[i] = g.plane(
+        planes.var[i] = g.plane_moved(
             v[0].var[i] as f64 * w[0],
             v[1].var[i] as f64 * w[1],
             v[2].var[i] as f64 * w[2],
+            d,
         );
     }
     planes

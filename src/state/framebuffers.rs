@@ -5,6 +5,9 @@
 //! A renderbuffer owns its pixels here while no bound framebuffer uses it; while one
 //! does, the pixels are moved into the context's drawing `Framebuffer` (`api/framebuffers.rs`)
 //! and moved back when that framebuffer stops being the target.
+//!
+//! A multisample renderbuffer (`samples` > 0) holds `samples` planes of `width × height`
+//! values one after the other, plane k being sample k (see `api/framebuffers.rs`).
 
 use crate::gl_enums as gl;
 use crate::texture::Target;
@@ -14,6 +17,21 @@ use std::collections::HashMap;
 pub const MAX_RENDERBUFFER_SIZE: u32 = 4096;
 /// GL_MAX_COLOR_ATTACHMENTS (EXT_framebuffer_object's minimum is 1).
 pub const MAX_COLOR_ATTACHMENTS: u32 = 1;
+/// GL_MAX_SAMPLES: llvmpipe's (Mesa 22.3.6), and the only count a multisample renderbuffer
+/// gets ([`storage_samples`]).
+pub const MAX_SAMPLES: u32 = 4;
+
+/// The sample count storage gets for a requested `samples` (0..=MAX_SAMPLES): 0 stays
+/// single-sample, every other request gets MAX_SAMPLES, as on Mesa 22.3.6 llvmpipe
+/// (RENDERBUFFER_SAMPLES is 4 for 1, 2, 3 and 4); ARB_framebuffer_object §4.4.2.1 allows
+/// any count not below the request.
+pub fn storage_samples(samples: u32) -> u32 {
+    if samples == 0 {
+        0
+    } else {
+        MAX_SAMPLES
+    }
+}
 
 /// What a renderbuffer's storage holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -89,6 +107,8 @@ pub struct Renderbuffer {
     pub internal_format: u32,
     /// None until storage is allocated with a nonzero size (no image: attachment incomplete).
     pub kind: Option<RbKind>,
+    /// RENDERBUFFER_SAMPLES: 0, or the number of planes the vectors hold.
+    pub samples: u32,
     pub color: Vec<u32>,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
@@ -101,6 +121,7 @@ impl Default for Renderbuffer {
             height: 0,
             internal_format: gl::RGBA,
             kind: None,
+            samples: 0,
             color: Vec::new(),
             depth: Vec::new(),
             stencil: Vec::new(),
@@ -109,9 +130,10 @@ impl Default for Renderbuffer {
 }
 
 impl Renderbuffer {
-    /// New storage (contents undefined by the spec; zero here).
-    pub fn allocate(&mut self, internal_format: u32, kind: RbKind, w: u32, h: u32) {
-        let n = w as usize * h as usize;
+    /// New storage of `samples` planes (0: one; contents undefined by the spec, zero here).
+    pub fn allocate(&mut self, internal_format: u32, kind: RbKind, w: u32, h: u32, samples: u32) {
+        let n = w as usize * h as usize * samples.max(1) as usize;
+        self.samples = samples;
         self.width = w;
         self.height = h;
         self.internal_format = internal_format;
@@ -240,12 +262,16 @@ pub struct ImageInfo {
     pub color: bool,
     pub depth: bool,
     pub stencil: bool,
+    /// RENDERBUFFER_SAMPLES (0 for textures).
+    pub samples: u32,
 }
 
 /// glCheckFramebufferStatus of a framebuffer object (ARB_framebuffer_object §4.4.4.2): `image` describes each attachment (None: the attached object has no image, e.g.
 /// a texture level that was never specified or a renderbuffer of size zero).
 pub fn status(fbo: &FramebufferObject, image: impl Fn(Attachment) -> Option<ImageInfo>) -> u32 {
     let mut any = false;
+    let mut samples = None;
+    let mut mixed = false;
     for (p, a) in [
         (Point::Color0, fbo.color),
         (Point::Depth, fbo.depth),
@@ -269,6 +295,8 @@ pub fn status(fbo: &FramebufferObject, image: impl Fn(Attachment) -> Option<Imag
         // Sizes may differ (ARB_framebuffer_object §4.4.4.2 drops EXT's
         // INCOMPLETE_DIMENSIONS): the framebuffer is their intersection.
         any = true;
+        mixed |= samples.is_some_and(|s| s != i.samples);
+        samples = Some(i.samples);
     }
     if !any {
         return gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
@@ -278,6 +306,11 @@ pub fn status(fbo: &FramebufferObject, image: impl Fn(Attachment) -> Option<Imag
     }
     if fbo.read_buffer != gl::NONE && fbo.color == Attachment::None {
         return gl::FRAMEBUFFER_INCOMPLETE_READ_BUFFER;
+    }
+    // Every image must have the same RENDERBUFFER_SAMPLES (ARB_framebuffer_object §4.4.4.2;
+    // a texture has 0).
+    if mixed {
+        return gl::FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
     }
     gl::FRAMEBUFFER_COMPLETE
 }
@@ -346,7 +379,25 @@ mod tests {
             color,
             depth,
             stencil,
+            samples: 0,
         })
+    }
+
+    #[test]
+    fn sample_counts_must_agree() {
+        let mut f = FramebufferObject::default();
+        f.color = Attachment::Renderbuffer(1);
+        f.depth = Attachment::Renderbuffer(2);
+        let with = |c: u32, d: u32| {
+            move |a: Attachment| {
+                let s = if a.name() == 1 { c } else { d };
+                img(4, 4, a.name() == 1, a.name() == 2, false).map(|i| ImageInfo { samples: s, ..i })
+            }
+        };
+        assert_eq!(status(&f, with(4, 4)), gl::FRAMEBUFFER_COMPLETE);
+        assert_eq!(status(&f, with(4, 0)), gl::FRAMEBUFFER_INCOMPLETE_MULTISAMPLE);
+        assert_eq!(status(&f, with(0, 4)), gl::FRAMEBUFFER_INCOMPLETE_MULTISAMPLE);
+        assert_eq!((0..=4).map(storage_samples).collect::<Vec<_>>(), vec![0, 4, 4, 4, 4]);
     }
 
     #[test]

@@ -109,10 +109,10 @@ fn initial_state_and_limits() {
         gl::FRAMEBUFFER_BINDING,
         gl::READ_FRAMEBUFFER_BINDING,
         gl::RENDERBUFFER_BINDING,
-        gl::MAX_SAMPLES,
     ] {
         assert_eq!(int(&mut c, p), 0, "{p:#x}");
     }
+    assert_eq!(int(&mut c, gl::MAX_SAMPLES), 4, "llvmpipe's");
     assert_eq!(int(&mut c, gl::MAX_COLOR_ATTACHMENTS), 1);
     assert_eq!(int(&mut c, gl::MAX_RENDERBUFFER_SIZE), 4096);
     // The window is complete (as Mesa's OSMesa says; MuJoCo reads UNDEFINED as "no window").
@@ -186,10 +186,10 @@ fn renderbuffer_names_storage_and_queries() {
     assert_eq!(c.get_error(), gl::INVALID_VALUE);
     c.renderbuffer_storage(gl::RENDERBUFFER, 0, gl::RGBA8, 4097, 2);
     assert_eq!(c.get_error(), gl::INVALID_VALUE);
-    // MAX_SAMPLES is 0: any sample count above it is INVALID_VALUE (ARB_framebuffer_object §4.4.2.1).
-    c.renderbuffer_storage(gl::RENDERBUFFER, 1, gl::RGBA8, 2, 2);
+    // MAX_SAMPLES is 4: a sample count above it is INVALID_VALUE (ARB_framebuffer_object §4.4.2.1).
+    c.renderbuffer_storage(gl::RENDERBUFFER, 5, gl::RGBA8, 2, 2);
     assert_eq!(c.get_error(), gl::INVALID_VALUE);
-    c.renderbuffer_storage(gl::RENDERBUFFER, 4, gl::RGBA8, 2, 2);
+    c.renderbuffer_storage(gl::RENDERBUFFER, -1, gl::RGBA8, 2, 2);
     assert_eq!(c.get_error(), gl::INVALID_VALUE);
     assert_eq!(
         q(&mut c, gl::RENDERBUFFER_INTERNAL_FORMAT),

@@ -7,6 +7,7 @@ mod errors;
 mod gl14;
 mod framebuffers;
 mod lists;
+mod multisample;
 mod occlusion;
 mod points;
 mod queries;

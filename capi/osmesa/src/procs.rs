@@ -2,7 +2,7 @@
 // include/GL/osmesa.h -- do not edit.
 //! OSMesaGetProcAddress's table: every exported function by name.
 
-/// Every name OSMesaGetProcAddress knows (717), sorted.
+/// Every name OSMesaGetProcAddress knows (718), sorted.
 pub const NAMES: &[&str] = &[
     "OSMesaColorClamp",
     "OSMesaCreateContext",
@@ -506,6 +506,7 @@ pub const NAMES: &[&str] = &[
     "glRenderbufferStorage",
     "glRenderbufferStorageEXT",
     "glRenderbufferStorageMultisample",
+    "glRenderbufferStorageMultisampleEXT",
     "glResetHistogram",
     "glResetMinmax",
     "glRotated",
@@ -1228,6 +1229,7 @@ pub fn lookup(name: &[u8]) -> Option<*const ()> {
         b"glRenderbufferStorage" => crate::glRenderbufferStorage as *const (),
         b"glRenderbufferStorageEXT" => crate::glRenderbufferStorageEXT as *const (),
         b"glRenderbufferStorageMultisample" => crate::glRenderbufferStorageMultisample as *const (),
+        b"glRenderbufferStorageMultisampleEXT" => crate::glRenderbufferStorageMultisampleEXT as *const (),
         b"glResetHistogram" => crate::glResetHistogram as *const (),
         b"glResetMinmax" => crate::glResetMinmax as *const (),
         b"glRotated" => crate::glRotated as *const (),

@@ -180,7 +180,7 @@ impl Context {
     /// The colour buffer rectangle at window (x, y) as RGBA8, bottom row first; pixels
     /// outside the framebuffer read 0. The deferred queue was flushed (CopyTex* need the framebuffer).
     fn read_color_rect(&mut self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
-        self.check_read_framebuffer(true)?;
+        self.check_pixel_read(true)?;
         self.with_read_target(|c| c.read_color_rect_from_target(x, y, w, h))
     }
 

@@ -67,6 +67,18 @@ pub extern "C" fn glRenderbufferStorageMultisample(
     });
 }
 
+/// EXT_framebuffer_multisample's name for glRenderbufferStorageMultisample.
+#[no_mangle]
+pub extern "C" fn glRenderbufferStorageMultisampleEXT(
+    target: GLenum,
+    samples: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    glRenderbufferStorageMultisample(target, samples, internalformat, width, height)
+}
+
 /// # Safety
 /// `params` is NULL (ignored) or has room for one value.
 #[no_mangle]
