@@ -196,7 +196,8 @@ impl Context {
                     height: l.inner_height(),
                     color: !depth,
                     depth,
-                    stencil: false,
+                    // DEPTH_STENCIL is stencil-renderable too.
+                    stencil: l.has_stencil(),
                     samples: 0,
                 })
             }
@@ -237,9 +238,7 @@ impl Context {
             Attachment::Texture { name, target, face, level } => {
                 if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
                     p.format = texture_color_format(l.base);
-                    let (b, sw) = (l.border as usize, l.width as usize);
-                    let vb = if l.height <= 1 { 0 } else { b };
-                    p.color = (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied()).collect();
+                    p.color = read_texels(l, w, h, |t| t);
                 }
             }
             Attachment::None => {}
@@ -252,21 +251,31 @@ impl Context {
                 }
             }
             Attachment::Texture { name, target, face, level } => {
-                // A depth texture's texels are the depth buffer's values already.
+                // A depth texture's texels are the depth buffer's values already (a
+                // DEPTH_STENCIL texel's low 24 bits).
                 if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
                     p.depth_bits = l.depth_bits();
-                    let (b, sw) = (l.border as usize, l.width as usize);
-                    let vb = if l.height <= 1 { 0 } else { b };
-                    p.depth = (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().copied()).collect();
+                    let mask = l.depth_mask();
+                    p.depth = read_texels(l, w, h, |t| t & mask);
                 }
             }
             Attachment::None => {}
         }
-        if let Attachment::Renderbuffer(n) = f.stencil {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                p.stencil_bits = 8;
-                p.stencil = take_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, w, h);
+        match f.stencil {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    p.stencil_bits = 8;
+                    p.stencil = take_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, w, h);
+                }
             }
+            Attachment::Texture { name, target, face, level } => {
+                // Only a DEPTH_STENCIL texture is stencil-renderable (`image_info`).
+                if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
+                    p.stencil_bits = 8;
+                    p.stencil = read_texels(l, w, h, |t| (t >> 24) as u8);
+                }
+            }
+            Attachment::None => {}
         }
         Framebuffer::from_parts(p)
     }
@@ -290,21 +299,7 @@ impl Context {
                     put_plane(&mut rb.color, k, np, rb.width as usize, rb.height as usize, p.color, w, h);
                 }
             }
-            Attachment::Texture { name, target, face, level } => {
-                if let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) {
-                    let l = Arc::make_mut(slot);
-                    let (b, sw) = (l.border as usize, l.width as usize);
-                    let vb = if l.height <= 1 { 0 } else { b };
-                    if p.color.len() == w * h && w <= l.inner_width() as usize && h <= l.inner_height() as usize {
-                        for y in 0..h {
-                            let row = &mut l.texels[(y + vb) * sw + b..][..w];
-                            for (t, c) in row.iter_mut().zip(&p.color[y * w..(y + 1) * w]) {
-                                *t = to_texel(l.base, *c);
-                            }
-                        }
-                    }
-                }
-            }
+            Attachment::Texture { name, target, face, level } => self.write_texels(name, target, face, level, w, h, &p.color, |base, _, _, c| to_texel(base, c)),
             Attachment::None => {}
         }
         match f.depth {
@@ -314,25 +309,49 @@ impl Context {
                 }
             }
             Attachment::Texture { name, target, face, level } => {
-                if let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) {
-                    if p.depth.len() == w * h && w <= slot.inner_width() as usize && h <= slot.inner_height() as usize {
-                        let l = Arc::make_mut(slot);
-                        let (b, sw) = (l.border as usize, l.width as usize);
-                        let vb = if l.height <= 1 { 0 } else { b };
-                        for y in 0..h {
-                            l.texels[(y + vb) * sw + b..][..w].copy_from_slice(&p.depth[y * w..(y + 1) * w]);
-                        }
-                    }
-                }
+                self.write_texels(name, target, face, level, w, h, &p.depth, |_, mask, old, d| (old & !mask) | (d & mask))
             }
             Attachment::None => {}
         }
-        if let Attachment::Renderbuffer(n) = f.stencil {
-            if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
-                put_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, p.stencil, w, h);
+        match f.stencil {
+            Attachment::Renderbuffer(n) => {
+                if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
+                    put_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, p.stencil, w, h);
+                }
+            }
+            Attachment::Texture { name, target, face, level } => {
+                self.write_texels(name, target, face, level, w, h, &p.stencil, |_, mask, old, s| (old & mask) | (s as u32) << 24)
+            }
+            Attachment::None => {}
+        }
+    }
+
+    /// Write the bottom-left `w × h` inner texels of a texture level attached to a
+    /// framebuffer, each `put(base, depth mask, old texel, value)`; nothing when the level is gone or
+    /// smaller (it changed while the framebuffer was bound elsewhere).
+    #[allow(clippy::too_many_arguments)]
+    fn write_texels<T: Copy>(&mut self, name: u32, target: crate::texture::Target, face: usize, level: usize, w: usize, h: usize, v: &[T], put: impl Fn(BaseFormat, u32, u32, T) -> u32) {
+        let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) else { return };
+        if v.len() != w * h || w > slot.inner_width() as usize || h > slot.inner_height() as usize {
+            return;
+        }
+        let l = Arc::make_mut(slot);
+        let (b, sw, base, mask) = (l.border as usize, l.width as usize, l.base, l.depth_mask());
+        let vb = if l.height <= 1 { 0 } else { b };
+        for y in 0..h {
+            let row = &mut l.texels[(y + vb) * sw + b..][..w];
+            for (t, &x) in row.iter_mut().zip(&v[y * w..(y + 1) * w]) {
+                *t = put(base, mask, *t, x);
             }
         }
     }
+}
+
+/// The bottom-left `w × h` inner texels of a texture level, each through `f`.
+fn read_texels<T>(l: &crate::texture::Level, w: usize, h: usize, f: impl Fn(u32) -> T) -> Vec<T> {
+    let (b, sw) = (l.border as usize, l.width as usize);
+    let vb = if l.height <= 1 { 0 } else { b };
+    (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().map(|&t| f(t))).collect::<Vec<T>>()
 }
 
 /// Plane `k` of the `np` planes of `sw × sh` values in `v`, its bottom-left `w × h` part:

@@ -568,7 +568,10 @@ impl Context {
                 .and_then(|r| r.kind)
                 .map_or([0; 6], |k| k.sizes()),
             Attachment::Texture { .. } => match self.image_base(a) {
-                Some(BaseFormat::Depth) => [0, 0, 0, 0, self.image_depth_bits(a), 0],
+                Some(BaseFormat::Depth) => {
+                    let (d, s) = self.image_depth_stencil_bits(a);
+                    [0, 0, 0, 0, d, s]
+                }
                 Some(BaseFormat::Rgb) => [8, 8, 8, 0, 0, 0],
                 Some(BaseFormat::Alpha) => [0, 0, 0, 8, 0, 0],
                 Some(BaseFormat::Luminance) => [8, 0, 0, 0, 0, 0],
@@ -640,9 +643,10 @@ impl Context {
         Some(self.textures.get(name, target)?.level(face, level)?.base)
     }
 
-    fn image_depth_bits(&self, a: Attachment) -> u32 {
-        let Attachment::Texture { name, target, face, level } = a else { return 0 };
-        self.textures.get(name, target).and_then(|o| o.level(face, level)).map_or(0, |l| l.depth_bits())
+    /// The depth and stencil bits of an attached texture level.
+    fn image_depth_stencil_bits(&self, a: Attachment) -> (u32, u32) {
+        let Attachment::Texture { name, target, face, level } = a else { return (0, 0) };
+        self.textures.get(name, target).and_then(|o| o.level(face, level)).map_or((0, 0), |l| (l.depth_bits(), if l.has_stencil() { 8 } else { 0 }))
     }
 
     /// The window's attachments (ARB_framebuffer_object §6.1.17): FRAMEBUFFER_DEFAULT for

@@ -18,6 +18,9 @@
 //! - The generic compressed formats (COMPRESSED_RGB, …) are accepted and stored
 //!   uncompressed, which §3.8.1 allows; TEXTURE_COMPRESSED then reads FALSE.
 //! - Any other unknown internalformat is GL_INVALID_VALUE (GL 2.1 §3.8.1, as Mesa).
+//! - DEPTH_STENCIL / DEPTH24_STENCIL8 (ARB_framebuffer_object) keep 24 bits of depth and 8
+//!   of stencil in each texel; their client data is DEPTH_STENCIL / UNSIGNED_INT_24_8 or
+//!   DEPTH_COMPONENT (`check_depth_match`).
 
 use super::BaseFormat;
 use crate::error::{GlError, GlResult};
@@ -58,6 +61,10 @@ pub fn base_format(internal_format: i32) -> GlResult<BaseFormat> {
         gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 | gl::COMPRESSED_ALPHA => Alpha,
         gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 | gl::COMPRESSED_INTENSITY => Intensity,
         gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32 => Depth,
+        // DEPTH_STENCIL (ARB_framebuffer_object, from EXT_packed_depth_stencil): sampled
+        // as its depth, so a depth base format whose texels also carry stencil
+        // (`texture::has_stencil_of`).
+        gl::DEPTH_STENCIL | gl::DEPTH24_STENCIL8 => Depth,
         gl::SRGB
         | gl::SRGB8
         | gl::SRGB_ALPHA
@@ -117,6 +124,9 @@ pub enum Comp {
     L,
     /// A depth component (DEPTH_COMPONENT, depth textures only).
     D,
+    /// A stencil index: DEPTH_STENCIL's second component (packed with D in one
+    /// UNSIGNED_INT_24_8 element).
+    S,
 }
 
 /// The components of a client pixel `format` (Table 3.6), or INVALID_ENUM.
@@ -134,6 +144,7 @@ pub fn components(format: u32) -> GlResult<&'static [Comp]> {
         gl::LUMINANCE => &[L],
         gl::LUMINANCE_ALPHA => &[L, A],
         gl::DEPTH_COMPONENT => &[D],
+        gl::DEPTH_STENCIL => &[D, S],
         _ => return Err(GlError::InvalidEnum),
     })
 }
@@ -210,6 +221,7 @@ pub fn pix_type(ty: u32) -> GlResult<PixType> {
         gl::UNSIGNED_INT_8_8_8_8_REV => p(4, &[8, 8, 8, 8], true),
         gl::UNSIGNED_INT_10_10_10_2 => p(4, &[10, 10, 10, 2], false),
         gl::UNSIGNED_INT_2_10_10_10_REV => p(4, &[10, 10, 10, 2], true),
+        gl::UNSIGNED_INT_24_8 => p(4, &[24, 8], false),
         _ => return Err(GlError::InvalidEnum),
     })
 }
@@ -222,9 +234,14 @@ pub struct ClientFormat {
 }
 
 impl ClientFormat {
-    /// DEPTH_COMPONENT data.
+    /// DEPTH_COMPONENT or DEPTH_STENCIL data.
     pub fn is_depth(&self) -> bool {
-        self.comps == [Comp::D]
+        self.comps.first() == Some(&Comp::D)
+    }
+    /// DEPTH_STENCIL data (one UNSIGNED_INT_24_8 element per pixel: depth in the top 24
+    /// bits, stencil in the low 8).
+    pub fn is_depth_stencil(&self) -> bool {
+        self.comps == [Comp::D, Comp::S]
     }
     /// Elements per group: the component count, or 1 for a packed type.
     pub fn elements(&self) -> usize {
@@ -237,12 +254,18 @@ impl ClientFormat {
 
 /// Validate `format` / `ty` for texture images (§3.6.4, §3.8.1): unknown enums (and
 /// COLOR_INDEX, STENCIL_INDEX, BITMAP) are INVALID_ENUM; a packed type
-/// whose format is not one Table 3.8 lists for it is INVALID_OPERATION.
+/// whose format is not one Table 3.8 lists for it is INVALID_OPERATION. DEPTH_STENCIL
+/// takes UNSIGNED_INT_24_8 alone (another type is INVALID_ENUM, and UNSIGNED_INT_24_8
+/// with another format INVALID_OPERATION: EXT_packed_depth_stencil, as Mesa).
 pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
     let comps = components(format)?;
     let t = pix_type(ty)?;
+    if format == gl::DEPTH_STENCIL && ty != gl::UNSIGNED_INT_24_8 {
+        return Err(GlError::InvalidEnum);
+    }
     if let PixType::Packed(p) = t {
         let ok = match p.bits.len() {
+            2 => format == gl::DEPTH_STENCIL,
             3 => format == gl::RGB,
             _ => format == gl::RGBA || format == gl::BGRA,
         };
@@ -254,7 +277,10 @@ pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
 }
 
 /// §3.8.1: a depth base format takes DEPTH_COMPONENT client data and nothing else takes it
-/// (INVALID_OPERATION otherwise; glTexImage, glTexSubImage and glGetTexImage).
+/// (INVALID_OPERATION otherwise; glTexImage, glTexSubImage and glGetTexImage). With
+/// EXT_packed_depth_stencil's wording, depth and depth/stencil formats mix freely: a
+/// DEPTH_STENCIL level takes DEPTH_COMPONENT data and a DEPTH_COMPONENT level
+/// DEPTH_STENCIL data (as Mesa).
 pub fn check_depth_match(base: BaseFormat, cf: &ClientFormat) -> GlResult {
     if base.is_depth() == cf.is_depth() {
         Ok(())
@@ -309,5 +335,17 @@ mod tests {
         assert_eq!(check_depth_match(BaseFormat::Rgba, &depth), Err(GlError::InvalidOperation));
         assert_eq!(check_depth_match(BaseFormat::Depth, &rgba), Err(GlError::InvalidOperation));
         assert_eq!(check_depth_match(BaseFormat::Depth, &depth), Ok(()));
+        // DEPTH_STENCIL (probed on llvmpipe: the same errors).
+        let ds = client_format(gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8).unwrap();
+        assert!(ds.is_depth() && ds.is_depth_stencil() && !depth.is_depth_stencil());
+        assert_eq!(ds.elements(), 1);
+        assert_eq!(check_depth_match(BaseFormat::Depth, &ds), Ok(()));
+        assert_eq!(check_depth_match(BaseFormat::Rgba, &ds), Err(GlError::InvalidOperation));
+        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::UNSIGNED_INT), Err(GlError::InvalidEnum));
+        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::FLOAT), Err(GlError::InvalidEnum));
+        assert_eq!(client_format(gl::RGBA, gl::UNSIGNED_INT_24_8), Err(GlError::InvalidOperation));
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_INT_24_8), Err(GlError::InvalidOperation));
+        assert_eq!(base_format(gl::DEPTH24_STENCIL8 as i32), Ok(BaseFormat::Depth));
+        assert_eq!(base_format(gl::DEPTH_STENCIL as i32), Ok(BaseFormat::Depth));
     }
 }

@@ -44,6 +44,7 @@ pub fn next_level(l: &Level) -> Level {
     let sw = l.width as usize;
     let t = &l.texels;
     let mut texels = Vec::with_capacity(tx.len() * ty.len());
+    let mask = l.depth_mask();
     for &(r0, r1) in &ty {
         for &(c0, c1) in &tx {
             // Horizontal pairs first, then vertical, each rounding half up.
@@ -51,8 +52,11 @@ pub fn next_level(l: &Level) -> Level {
             // one gets 0 texels there rather than a panic.
             let at = |r: usize, c: usize| t.get(r * sw + c).copied().unwrap_or(0);
             if l.base.is_depth() {
-                let sum: u64 = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)].iter().map(|&v| v as u64).sum();
-                texels.push(((sum + 2) / 4) as u32);
+                // A DEPTH_STENCIL texel averages its depth and keeps the first tap's stencil
+                // index (an average of indices means nothing; Mesa refuses to generate).
+                let taps = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)];
+                let sum: u64 = taps.iter().map(|&v| (v & mask) as u64).sum();
+                texels.push(((sum + 2) / 4) as u32 | (taps[0] & !mask));
                 continue;
             }
             let top = avg(at(r0, c0), at(r0, c1));

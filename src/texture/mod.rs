@@ -204,12 +204,22 @@ pub struct Level {
     /// `width × height` RGBA8 texels (border included), row-major, row 0 at t = 0.
     /// For 1D textures with a border the one row holds the border texels at both ends.
     /// A depth level (`BaseFormat::Depth`) holds unsigned integers of `depth_bits()` bits
-    /// instead (the framebuffer's depth representation).
+    /// instead (the framebuffer's depth representation); a DEPTH_STENCIL level the 24-bit
+    /// depth in the low bits and the stencil index in the top 8 ([`DS_DEPTH_MASK`]).
     pub texels: Vec<u32>,
 }
 
+/// The depth bits of a DEPTH_STENCIL texel (its stencil index is `texel >> 24`).
+pub const DS_DEPTH_MASK: u32 = 0x00FF_FFFF;
+
+/// A DEPTH_STENCIL / DEPTH24_STENCIL8 internal format (texels carry stencil too).
+pub fn has_stencil_of(internal_format: i32) -> bool {
+    matches!(internal_format as u32, crate::gl_enums::DEPTH_STENCIL | crate::gl_enums::DEPTH24_STENCIL8)
+}
+
 /// The stored bits of a depth internal format: 16 for DEPTH_COMPONENT16, 32 for
-/// DEPTH_COMPONENT32, 24 otherwise (DEPTH_COMPONENT, DEPTH_COMPONENT24; as llvmpipe).
+/// DEPTH_COMPONENT32, 24 otherwise (DEPTH_COMPONENT, DEPTH_COMPONENT24, DEPTH_STENCIL,
+/// DEPTH24_STENCIL8; as llvmpipe).
 pub fn depth_bits_of(internal_format: i32) -> u32 {
     match internal_format as u32 {
         crate::gl_enums::DEPTH_COMPONENT16 => 16,
@@ -234,6 +244,20 @@ impl Level {
             depth_bits_of(self.internal_format)
         } else {
             0
+        }
+    }
+
+    /// A DEPTH_STENCIL level: 8 stencil bits in the top of each texel.
+    pub fn has_stencil(&self) -> bool {
+        self.base.is_depth() && has_stencil_of(self.internal_format)
+    }
+
+    /// The mask of a texel's depth bits (all of it but a DEPTH_STENCIL level's stencil).
+    pub fn depth_mask(&self) -> u32 {
+        if self.has_stencil() {
+            DS_DEPTH_MASK
+        } else {
+            u32::MAX
         }
     }
 

@@ -240,7 +240,7 @@ impl Sampler {
     pub fn new(target: Target, params: &Params, levels: Vec<Vec<LevelRef>>, seamless: bool) -> Sampler {
         let levels = normalise(target, levels);
         let base = levels[0][0].base;
-        let depth_bits = levels[0][0].depth_bits();
+        let (depth_bits, depth_mask) = (levels[0][0].depth_bits(), levels[0][0].depth_mask());
         let faces: Vec<Vec<Lvl>> = levels.iter().map(|f| f.iter().map(Lvl::new).collect()).collect();
         let l0 = &faces[0][0];
         let pot = (l0.w as u32).is_power_of_two() && (l0.h as u32).is_power_of_two();
@@ -267,7 +267,7 @@ impl Sampler {
         // A depth texture: its own kernel, no whole-triangle or joint fast path, and the
         // texture environment sees DEPTH_TEXTURE_MODE's format.
         let (kernel, joint, block16, depth, base) = if base.is_depth() {
-            let dk = depth::DepthK::new(&params.depth, depth_bits, params.border_color);
+            let dk = depth::DepthK::new(&params.depth, depth_bits, depth_mask, params.border_color);
             (depth::select(target, ws, wt), None, None, Some(dk), params.depth.mode.base())
         } else {
             (kernel, joint, block16, None, base)

@@ -45,6 +45,8 @@ pub(crate) struct DepthK {
     cmp: Cmp,
     /// 1 / (2^bits − 1).
     scale: f32,
+    /// The texel's depth bits (a DEPTH_STENCIL texel's stencil is masked off).
+    mask: u32,
     /// The border value D (TEXTURE_BORDER_COLOR's R, clamped).
     border: f32,
     mode: DepthMode,
@@ -87,11 +89,12 @@ impl Cmp {
 }
 
 impl DepthK {
-    pub(crate) fn new(p: &DepthParams, bits: u32, border_color: [f32; 4]) -> DepthK {
+    pub(crate) fn new(p: &DepthParams, bits: u32, mask: u32, border_color: [f32; 4]) -> DepthK {
         let r = border_color[0];
         DepthK {
             cmp: Cmp::new(p),
             scale: 1.0 / crate::texture::depth_max(bits) as f32,
+            mask,
             border: if r.is_nan() { 0.0 } else { r.max(0.0).min(1.0) },
             mode: p.mode,
             compare: p.compare,
@@ -169,7 +172,7 @@ fn fetch(l: &Lvl, k: &DepthK, i: i32, j: i32) -> f32 {
     }
     let idx = l.origin + j as isize * l.stride + i as isize;
     match l.texels.texels.get(idx as usize) {
-        Some(&v) => v as f32 * k.scale,
+        Some(&v) => (v & k.mask) as f32 * k.scale,
         None => k.border,
     }
 }

@@ -99,7 +99,9 @@ pub fn to_unorm8(x: f64) -> u8 {
 /// applied). None when `data` is shorter than [`layout`]'s total (nothing is read then).
 ///
 /// DEPTH_COMPONENT data gives each depth in [0, 1] (clamped, NaN → 0; §3.6.5's final
-/// clamp) as the bits of an f32 instead ([`depth_from_f32`] stores it in a level).
+/// clamp) as the bits of an f32 instead ([`depth_from_f32`] stores it in a level);
+/// DEPTH_STENCIL data its UNSIGNED_INT_24_8 element as it is (depth << 8 | stencil;
+/// [`ds_texel`] stores it).
 pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreModes) -> Option<Vec<u32>> {
     let lay = layout(m, w, h, cf)?;
     if data.len() < lay.total {
@@ -120,7 +122,7 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
     let read = element_reader(cf.ty);
     // Index into [R, G, B, A] of each component (L: R, copied to G and B afterwards).
     let slot: Vec<usize> = cf.comps.iter().map(|c| match c {
-        Comp::R | Comp::L | Comp::D => 0,
+        Comp::R | Comp::L | Comp::D | Comp::S => 0,
         Comp::G => 1,
         Comp::B => 2,
         Comp::A => 3,
@@ -175,7 +177,8 @@ pub fn unpack(data: &[u8], w: i32, h: i32, cf: &ClientFormat, m: &PixelStoreMode
 }
 
 /// DEPTH_COMPONENT client data (a single component of a non-packed type; packed types are
-/// refused by `client_format`) to f32 bits of the clamped depth.
+/// refused by `client_format`) to f32 bits of the clamped depth; DEPTH_STENCIL data (one
+/// UNSIGNED_INT_24_8 element) to its raw value.
 fn unpack_depth(data: &[u8], w: usize, h: usize, cf: &ClientFormat, m: &PixelStoreModes, lay: &Layout) -> Option<Vec<u32>> {
     let s = cf.ty.size();
     let swap = m.swap_bytes && s > 1;
@@ -183,12 +186,17 @@ fn unpack_depth(data: &[u8], w: usize, h: usize, cf: &ClientFormat, m: &PixelSto
     let mut out = Vec::new();
     out.try_reserve_exact(w.checked_mul(h)?).ok()?;
     let mut e = [0u8; 4];
+    let ds = cf.is_depth_stencil();
     for j in 0..h {
         let row = &data[lay.start + j * lay.stride..][..w * lay.group];
         for g in row.chunks_exact(lay.group) {
             e[..s].copy_from_slice(&g[..s]);
             if swap {
                 e[..s].reverse();
+            }
+            if ds {
+                out.push(u32::from_ne_bytes(e));
+                continue;
             }
             let d = read(&e[..s]);
             let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
@@ -207,6 +215,16 @@ pub fn depth_from_f32(raw: u32, bits: u32) -> u32 {
     (d * super::depth_max(bits) as f64) as u32
 }
 
+/// A raw UNSIGNED_INT_24_8 value (depth << 8 | stencil) as a stored texel: a DEPTH_STENCIL
+/// level's (depth | stencil << 24), or a depth level's `bits`-bit depth.
+pub fn ds_texel(raw: u32, stencil_level: bool, bits: u32) -> u32 {
+    if stencil_level {
+        (raw >> 8) | (raw << 24)
+    } else {
+        convert_depth(raw >> 8, 24, bits)
+    }
+}
+
 /// A `from`-bit depth value as a `to`-bit one, to nearest (glCopyTexImage from a depth
 /// buffer of other depth; probed: 24-bit 0.375 → 16-bit 24576).
 pub fn convert_depth(v: u32, from: u32, to: u32) -> u32 {
@@ -217,20 +235,33 @@ pub fn convert_depth(v: u32, from: u32, to: u32) -> u32 {
     ((v.min(super::depth_max(from)) as f64 / mf * mt).round()) as u32
 }
 
-/// Pack `w × h` depth texels of `bits` bits (bottom row first) as DEPTH_COMPONENT data of
-/// `cf`'s type into `out` by the pack modes `m` (glGetTexImage; the caller checked the
-/// size). Unsigned types scale d = v / (2^bits − 1) to their range to nearest, signed ones
-/// as [`pack`] does, FLOAT gives d.
-pub fn pack_depth(texels: &[u32], w: usize, h: usize, bits: u32, cf: &ClientFormat, m: &PixelStoreModes, out: &mut [u8]) {
+/// Pack `w × h` depth texels of `bits` bits (bottom row first; `stencil`: DEPTH_STENCIL
+/// texels, [`ds_texel`]) as DEPTH_COMPONENT data of `cf`'s type into `out` by the pack
+/// modes `m` (glGetTexImage; the caller checked the size). Unsigned types scale
+/// d = v / (2^bits − 1) to their range to nearest, signed ones as [`pack`] does, FLOAT
+/// gives d. DEPTH_STENCIL data is depth << 8 | stencil (a depth level's depth to 24 bits
+/// to nearest, stencil 0).
+#[allow(clippy::too_many_arguments)]
+pub fn pack_depth(texels: &[u32], w: usize, h: usize, bits: u32, stencil: bool, cf: &ClientFormat, m: &PixelStoreModes, out: &mut [u8]) {
     let Some(lay) = layout(m, w as i32, h as i32, cf) else { return };
     let s = cf.ty.size();
     let swap = m.swap_bytes && s > 1;
     let max = super::depth_max(bits) as f64;
+    let mask = if stencil { super::DS_DEPTH_MASK } else { u32::MAX };
     for j in 0..h {
         for i in 0..w {
-            let d = texels[j * w + i] as f64 / max;
+            let t = texels[j * w + i];
+            let d = (t & mask) as f64 / max;
             let o = lay.start + j * lay.stride + i * lay.group;
             let g = &mut out[o..o + s];
+            if cf.is_depth_stencil() {
+                let v = if stencil { ((t & mask) << 8) | (t >> 24) } else { convert_depth(t, bits, 24) << 8 };
+                g.copy_from_slice(&v.to_ne_bytes());
+                if swap {
+                    g.reverse();
+                }
+                continue;
+            }
             match cf.ty {
                 PixType::U8 => g[0] = (d * 255.0).round() as u8,
                 PixType::I8 => g[0] = (d * 127.0).round() as i8 as u8,
@@ -304,7 +335,7 @@ pub fn pack(texels: &[u32], w: usize, h: usize, base: BaseFormat, cf: &ClientFor
         for i in 0..w {
             let rgba = returned(texels[j * w + i], base);
             let comp = |c: Comp| match c {
-                Comp::R | Comp::L | Comp::D => rgba[0],
+                Comp::R | Comp::L | Comp::D | Comp::S => rgba[0],
                 Comp::G => rgba[1],
                 Comp::B => rgba[2],
                 Comp::A => rgba[3],

@@ -49,7 +49,7 @@ fn errors_of_3_8_1() {
     let mut c = ctx(4, 4);
     tex2d(&mut c);
     let z = [0u8; 64];
-    let mut e = |c: &mut Context, target: u32, ifmt: u32, f: u32, t: u32| {
+    let e = |c: &mut Context, target: u32, ifmt: u32, f: u32, t: u32| {
         c.tex_image(2, target, 0, ifmt as i32, 2, 2, 0, f, t, Some(&z));
         c.get_error()
     };

@@ -3,6 +3,7 @@
 //! the rig crate (rig/tests).
 
 mod buffers;
+mod depth_stencil_textures;
 mod depth_textures;
 mod errors;
 mod gl14;

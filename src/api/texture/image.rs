@@ -5,9 +5,9 @@ use super::{check_level, image_target, CopyTex, ImageTarget, Pixels, TexImage, T
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
-use crate::texture::format::{self, client_format};
+use crate::texture::format::{self, client_format, ClientFormat};
 use crate::texture::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
-use crate::texture::{depth_bits_of, mipmap, unpack, BaseFormat, Level, Target};
+use crate::texture::{depth_bits_of, has_stencil_of, mipmap, unpack, BaseFormat, Level, Target, DS_DEPTH_MASK};
 use std::rc::Rc;
 use std::sync::Arc;
 
@@ -54,17 +54,50 @@ fn check_depth_target(t: ImageTarget, base: BaseFormat) -> GlResult {
     Ok(())
 }
 
-/// How unpacked client pixels become stored texels of a level of `base` with `depth_bits`:
-/// raw RGBA8 through Table 3.15, or depths (f32 bits) to stored integers.
-fn texel_of(base: BaseFormat, depth_bits: u32) -> impl Fn(u32) -> u32 {
-    move |p| if base.is_depth() { unpack::depth_from_f32(p, depth_bits) } else { unpack::to_base(p, base) }
+/// How unpacked client pixels become stored texels of a level: raw RGBA8 through Table
+/// 3.15, depths (f32 bits) to stored integers, DEPTH_STENCIL elements (`ds_data`) to a
+/// level's depth (and stencil). DEPTH_COMPONENT data written into part of a DEPTH_STENCIL
+/// level keeps the stencil indices there (§3.8.1 leaves them undefined; llvmpipe writes
+/// garbage, probed); a whole new level starts at stencil 0.
+#[derive(Clone, Copy, Debug)]
+struct Store {
+    base: BaseFormat,
+    /// Depth bits of a depth level.
+    bits: u32,
+    /// A DEPTH_STENCIL level.
+    stencil: bool,
+    /// The client data is DEPTH_STENCIL.
+    ds_data: bool,
 }
 
-/// Unpacked pixels → stored texels of the level's base format.
-fn to_level(raw: &[u32], conv: impl Fn(u32) -> u32) -> GlResult<Vec<u32>> {
+impl Store {
+    fn new(base: BaseFormat, internal_format: i32, cf: Option<&ClientFormat>) -> Store {
+        let stencil = base.is_depth() && has_stencil_of(internal_format);
+        Store { base, bits: depth_bits_of(internal_format), stencil, ds_data: cf.is_some_and(|c| c.is_depth_stencil()) }
+    }
+
+    /// The texel replacing `old` for unpacked pixel `p`.
+    fn texel(&self, old: u32, p: u32) -> u32 {
+        if !self.base.is_depth() {
+            return unpack::to_base(p, self.base);
+        }
+        if self.ds_data {
+            return unpack::ds_texel(p, self.stencil, self.bits);
+        }
+        let d = unpack::depth_from_f32(p, self.bits);
+        if self.stencil {
+            d | (old & !DS_DEPTH_MASK)
+        } else {
+            d
+        }
+    }
+}
+
+/// Unpacked pixels → stored texels of a new level.
+fn to_level(raw: &[u32], store: Store) -> GlResult<Vec<u32>> {
     let mut v = Vec::new();
     v.try_reserve_exact(raw.len()).map_err(|_| GlError::OutOfMemory)?;
-    v.extend(raw.iter().map(|&p| conv(p)));
+    v.extend(raw.iter().map(|&p| store.texel(0, p)));
     Ok(v)
 }
 
@@ -114,11 +147,11 @@ impl Context {
                     return Err(GlError::InvalidValue);
                 }
                 let n = img.width as usize * height as usize;
-                let conv = texel_of(base, depth_bits_of(img.internal_format));
+                let store = Store::new(base, img.internal_format, client_format(img.format, img.ty).ok().as_ref());
                 let texels = match &img.pixels {
                     Pixels::Short => return Err(GlError::InvalidOperation),
                     Pixels::Invalid => return Err(GlError::InvalidOperation),
-                    Pixels::Data(raw) if raw.len() == n => to_level(raw, conv)?,
+                    Pixels::Data(raw) if raw.len() == n => to_level(raw, store)?,
                     Pixels::Data(_) => return Err(GlError::InvalidOperation),
                     Pixels::Null => {
                         let mut v = Vec::new();
@@ -144,10 +177,10 @@ impl Context {
         Ok(())
     }
 
-    /// The base format and depth bits of a defined level of the bound object.
-    fn level_format(&mut self, target: Target, face: usize, level: usize) -> GlResult<(BaseFormat, u32)> {
+    /// The base format and internal format of a defined level of the bound object.
+    fn level_format(&mut self, target: Target, face: usize, level: usize) -> GlResult<(BaseFormat, i32)> {
         let l = self.bound_mut(target)?.level(face, level).ok_or(GlError::InvalidOperation)?;
-        Ok((l.base, l.depth_bits()))
+        Ok((l.base, l.internal_format))
     }
 
     /// Check a sub-rectangle against the level: (level, stored x0, stored y0).
@@ -171,9 +204,10 @@ impl Context {
         Ok(((xo + b) as usize, (yo + b) as usize))
     }
 
-    /// Write texels, each `conv(raw)`, into a defined level (TexSubImage, CopyTexSubImage).
+    /// Write texels, each `conv(old texel, raw)`, into a defined level (TexSubImage,
+    /// CopyTexSubImage).
     #[allow(clippy::too_many_arguments)]
-    fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32], conv: impl Fn(u32) -> u32) -> GlResult {
+    fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32], conv: impl Fn(u32, u32) -> u32) -> GlResult {
         let o = self.bound_mut(target)?;
         let slot = o.faces[face][level].as_mut().ok_or(GlError::InvalidOperation)?;
         // Copies only when a queued draw still holds this level.
@@ -181,7 +215,8 @@ impl Context {
         let lw = l.width as usize;
         for j in 0..h {
             for i in 0..w {
-                l.texels[(y0 + j) * lw + x0 + i] = conv(raw[j * w + i]);
+                let t = &mut l.texels[(y0 + j) * lw + x0 + i];
+                *t = conv(*t, raw[j * w + i]);
             }
         }
         if o.params.generate_mipmap && level == o.params.base_level as usize {
@@ -197,7 +232,7 @@ impl Context {
         let cf = client_format(s.format, s.ty)?;
         let h = if s.dims == 1 { 1 } else { s.height };
         let (x0, y0) = self.sub_region(target, face, level, s.xoffset, s.yoffset, s.width, h, s.dims)?;
-        let (base, bits) = self.level_format(target, face, level)?;
+        let (base, ifmt) = self.level_format(target, face, level)?;
         format::check_depth_match(base, &cf)?;
         let raw = match &s.pixels {
             Pixels::Data(raw) => raw,
@@ -207,16 +242,19 @@ impl Context {
         if raw.len() != s.width as usize * h as usize {
             return Err(GlError::InvalidOperation);
         }
-        self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw, texel_of(base, bits))
+        let store = Store::new(base, ifmt, Some(&cf));
+        self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw, |old, p| store.texel(old, p))
     }
 
     /// The depth buffer rectangle at window (x, y) of the read framebuffer, bottom row first,
-    /// as stored values of `bits` bits; pixels outside the framebuffer read 0.
-    /// INVALID_OPERATION without a depth buffer (§3.8.2).
-    fn read_depth_rect(&mut self, x: i32, y: i32, w: usize, h: usize, bits: u32) -> GlResult<Vec<u32>> {
+    /// as stored values of `bits` bits (`stencil`: DEPTH_STENCIL texels, the stencil index
+    /// in the top 8 bits); pixels outside the framebuffer read 0. INVALID_OPERATION without
+    /// a depth buffer (§3.8.2), or without a stencil buffer for DEPTH_STENCIL
+    /// (EXT_packed_depth_stencil).
+    fn read_depth_rect(&mut self, x: i32, y: i32, w: usize, h: usize, bits: u32, stencil: bool) -> GlResult<Vec<u32>> {
         self.check_read_framebuffer(false)?;
         self.with_read_target(|c| {
-            if !c.fb.has_depth() {
+            if !c.fb.has_depth() || (stencil && !c.fb.has_stencil()) {
                 return Err(GlError::InvalidOperation);
             }
             let mut v = Vec::new();
@@ -226,8 +264,10 @@ impl Context {
                 for i in 0..w as i64 {
                     let (px, py) = (x as i64 + i, y as i64 + j);
                     let inside = px >= 0 && py >= 0 && px < fw && py < fh;
-                    let d = if inside { c.fb.depth.get((py * fw + px) as usize).copied().unwrap_or(0) } else { 0 };
-                    v.push(unpack::convert_depth(d, fb_bits, bits));
+                    let at = (py * fw + px) as usize;
+                    let d = if inside { c.fb.depth.get(at).copied().unwrap_or(0) } else { 0 };
+                    let s = if inside && stencil { c.fb.stencil.get(at).copied().unwrap_or(0) as u32 } else { 0 };
+                    v.push(unpack::convert_depth(d, fb_bits, bits) | s << 24);
                 }
             }
             Ok(v)
@@ -269,14 +309,15 @@ impl Context {
         let h = if c.dims == 1 { 1 } else { c.height };
         if c.sub {
             let (x0, y0) = self.sub_region(target, face, level, c.xoffset, c.yoffset, c.width, h, c.dims)?;
-            let (base, bits) = self.level_format(target, face, level)?;
+            let (base, ifmt) = self.level_format(target, face, level)?;
             let (w, hh) = (c.width as usize, h as usize);
             if base.is_depth() {
-                let raw = self.read_depth_rect(c.x, c.y, w, hh, bits)?;
-                return self.write_sub(target, face, level, x0, y0, w, hh, &raw, |v| v);
+                let raw = self.read_depth_rect(c.x, c.y, w, hh, depth_bits_of(ifmt), has_stencil_of(ifmt))?;
+                return self.write_sub(target, face, level, x0, y0, w, hh, &raw, |_, v| v);
             }
             let raw = self.read_color_rect(c.x, c.y, w, hh)?;
-            return self.write_sub(target, face, level, x0, y0, w, hh, &raw, texel_of(base, 0));
+            let store = Store::new(base, ifmt, None);
+            return self.write_sub(target, face, level, x0, y0, w, hh, &raw, |old, p| store.texel(old, p));
         }
         if (1..=4).contains(&c.internal_format) {
             return Err(GlError::InvalidEnum);
@@ -291,7 +332,7 @@ impl Context {
             // Depth values move as integers (no float round trip that could lose one step).
             let bits = depth_bits_of(c.internal_format);
             let border = c.border.max(0) as u32;
-            let texels = self.read_depth_rect(c.x, c.y, c.width as usize, h as usize, bits)?;
+            let texels = self.read_depth_rect(c.x, c.y, c.width as usize, h as usize, bits, has_stencil_of(c.internal_format))?;
             let l = Level { width: c.width as u32, height: stored_height(c.dims, h2.max(1)), border, internal_format: c.internal_format, base, texels };
             return self.put_level(target, face, level, l);
         }

@@ -78,7 +78,7 @@ impl Context {
                 gl::TEXTURE_LUMINANCE_SIZE => Got::int(sz.luminance as i64),
                 gl::TEXTURE_INTENSITY_SIZE => Got::int(sz.intensity as i64),
                 gl::TEXTURE_DEPTH_SIZE => Got::int(sz.depth as i64),
-                gl::TEXTURE_STENCIL_SIZE => Got::int(0),
+                gl::TEXTURE_STENCIL_SIZE => v(|l| if l.has_stencil() { 8 } else { 0 }),
                 // ARB_framebuffer_object's component types: unsigned normalized where the
                 // component exists, NONE where it does not.
                 gl::TEXTURE_RED_TYPE..=gl::TEXTURE_DEPTH_TYPE => {
@@ -123,7 +123,7 @@ impl Context {
             }
             let (w, h, m) = (l.width as usize, l.height as usize, &self.client.pixel.pack);
             if l.base.is_depth() {
-                unpack::pack_depth(&l.texels, w, h, l.depth_bits(), &cf, m, out);
+                unpack::pack_depth(&l.texels, w, h, l.depth_bits(), l.has_stencil(), &cf, m, out);
             } else {
                 unpack::pack(&l.texels, w, h, l.base, &cf, m, out);
             }
