@@ -10,13 +10,14 @@
 //! - Depth textures (DEPTH_COMPONENT{,16,24,32}) keep 24, 16, 24 and 32 bits (as llvmpipe
 //!   chooses and reports them); their client format is DEPTH_COMPONENT alone, and a depth
 //!   internal format with another client format, or the reverse, is INVALID_OPERATION
-//!   (§3.8.1). Not built, refused with GL_INVALID_ENUM: the SRGB / SLUMINANCE
-//!   internal formats (no sRGB decode). COLOR_INDEX client data is refused with
+//!   (§3.8.1). COLOR_INDEX client data is refused with
 //!   INVALID_ENUM as well (no pixel maps; Mesa accepts it), and so is BITMAP (§3.8.1
 //!   forbids it; Mesa agrees). Packed types take the formats Table 3.8 lists (3-component
 //!   types RGB only, as Mesa: BGR + 5_6_5 is INVALID_OPERATION).
-//! - The generic compressed formats (COMPRESSED_RGB, …) are accepted and stored
-//!   uncompressed, which §3.8.1 allows; TEXTURE_COMPRESSED then reads FALSE.
+//! - The generic compressed formats (COMPRESSED_RGB, …, COMPRESSED_SRGB, …) are accepted
+//!   and stored uncompressed, which §3.8.1 allows; TEXTURE_COMPRESSED then reads FALSE.
+//! - The SRGB / SLUMINANCE formats (Table 3.17) have the base format of their linear
+//!   counterparts; srgb.rs decodes them for sampling.
 //! - Any other unknown internalformat is GL_INVALID_VALUE (GL 2.1 §3.8.1, as Mesa).
 
 use super::BaseFormat;
@@ -28,6 +29,11 @@ pub fn base_format(internal_format: i32) -> GlResult<BaseFormat> {
     use BaseFormat::*;
     let f = internal_format as u32;
     Ok(match f {
+        // sRGB (Table 3.17): stored as given, decoded for sampling (srgb.rs).
+        gl::SRGB | gl::SRGB8 | gl::COMPRESSED_SRGB => Rgb,
+        gl::SRGB_ALPHA | gl::SRGB8_ALPHA8 | gl::COMPRESSED_SRGB_ALPHA => Rgba,
+        gl::SLUMINANCE | gl::SLUMINANCE8 | gl::COMPRESSED_SLUMINANCE => Luminance,
+        gl::SLUMINANCE_ALPHA | gl::SLUMINANCE8_ALPHA8 | gl::COMPRESSED_SLUMINANCE_ALPHA => LuminanceAlpha,
         1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 | gl::LUMINANCE12 | gl::LUMINANCE16 | gl::COMPRESSED_LUMINANCE => Luminance,
         2 | gl::LUMINANCE_ALPHA
         | gl::LUMINANCE4_ALPHA4
@@ -58,18 +64,6 @@ pub fn base_format(internal_format: i32) -> GlResult<BaseFormat> {
         gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 | gl::COMPRESSED_ALPHA => Alpha,
         gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 | gl::COMPRESSED_INTENSITY => Intensity,
         gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32 => Depth,
-        gl::SRGB
-        | gl::SRGB8
-        | gl::SRGB_ALPHA
-        | gl::SRGB8_ALPHA8
-        | gl::SLUMINANCE
-        | gl::SLUMINANCE8
-        | gl::SLUMINANCE_ALPHA
-        | gl::SLUMINANCE8_ALPHA8
-        | gl::COMPRESSED_SRGB
-        | gl::COMPRESSED_SRGB_ALPHA
-        | gl::COMPRESSED_SLUMINANCE
-        | gl::COMPRESSED_SLUMINANCE_ALPHA => return Err(GlError::InvalidEnum),
         _ => return Err(GlError::InvalidValue),
     })
 }
@@ -279,7 +273,10 @@ mod tests {
         assert_eq!(base_format(gl::BGRA as i32), Err(GlError::InvalidValue));
         assert_eq!(base_format(gl::DEPTH_COMPONENT24 as i32), Ok(BaseFormat::Depth));
         assert_eq!(base_format(gl::DEPTH_COMPONENT as i32), Ok(BaseFormat::Depth));
-        assert_eq!(base_format(gl::SRGB8_ALPHA8 as i32), Err(GlError::InvalidEnum));
+        assert_eq!(base_format(gl::SRGB8_ALPHA8 as i32), Ok(BaseFormat::Rgba));
+        assert_eq!(base_format(gl::COMPRESSED_SRGB as i32), Ok(BaseFormat::Rgb));
+        assert_eq!(base_format(gl::SLUMINANCE8 as i32), Ok(BaseFormat::Luminance));
+        assert_eq!(base_format(gl::COMPRESSED_SLUMINANCE_ALPHA as i32), Ok(BaseFormat::LuminanceAlpha));
     }
 
     #[test]

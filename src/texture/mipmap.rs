@@ -5,6 +5,7 @@
 //! round up more often than (sum + 2) / 4 would (B = 255, 255, 255, 0 gives 192).
 //! Border texels (border 1) come from the source border: edge texels average the two source border texels beside
 //! them, corners copy the source corner. Odd sizes drop the last row/column (sizes floor).
+//! sRGB levels average as Mesa does for them instead (srgb.rs: SRGB in linear space).
 
 use super::Level;
 
@@ -44,6 +45,7 @@ pub fn next_level(l: &Level) -> Level {
     let sw = l.width as usize;
     let t = &l.texels;
     let mut texels = Vec::with_capacity(tx.len() * ty.len());
+    let srgb = super::srgb::mipmap_average(l.internal_format);
     for &(r0, r1) in &ty {
         for &(c0, c1) in &tx {
             // Horizontal pairs first, then vertical, each rounding half up.
@@ -53,6 +55,11 @@ pub fn next_level(l: &Level) -> Level {
             if l.base.is_depth() {
                 let sum: u64 = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)].iter().map(|&v| v as u64).sum();
                 texels.push(((sum + 2) / 4) as u32);
+                continue;
+            }
+            if let Some(avg4) = srgb {
+                // Once over the four taps (srgb.rs); a single tap along an axis counts twice.
+                texels.push(avg4(&[at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)]));
                 continue;
             }
             let top = avg(at(r0, c0), at(r0, c1));

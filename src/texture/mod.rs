@@ -16,6 +16,9 @@
 //! with 8 (§3.8.1 lets an implementation choose the resolution; GetTexLevelParameter reports
 //! the sizes actually kept).
 //!
+//! sRGB levels (Table 3.17) keep their encoded texels; samplers read decoded copies cached
+//! per level in the object (srgb.rs).
+//!
 //! Levels are `Arc<Level>`: a Sampler holds the levels it samples, so a draw still waiting in
 //! the deferred queue keeps the images it was issued with; glTexSubImage uses
 //! `Arc::make_mut` (copy only when such a draw exists), glTexImage replaces the Arc.
@@ -25,6 +28,7 @@ pub mod format;
 pub mod mipmap;
 pub mod object;
 pub mod sample;
+pub mod srgb;
 pub mod units;
 pub mod unpack;
 

@@ -28,11 +28,13 @@ pub struct TextureObject {
     pub params: Params,
     /// `faces[face][level]`; one face unless the target is a cube map.
     pub faces: Vec<Vec<Option<LevelRef>>>,
+    /// Decoded copies of sRGB levels for samplers (srgb.rs).
+    pub linear: super::srgb::LinearCache,
 }
 
 impl TextureObject {
     pub fn new(target: Target) -> TextureObject {
-        TextureObject { target, params: Params::default(), faces: vec![vec![None; MAX_LEVELS]; target.faces()] }
+        TextureObject { target, params: Params::default(), faces: vec![vec![None; MAX_LEVELS]; target.faces()], linear: Default::default() }
     }
 
     pub fn level(&self, face: usize, level: usize) -> Option<&LevelRef> {

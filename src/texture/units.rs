@@ -30,6 +30,7 @@ pub fn resolve(st: &State, table: &TextureTable) -> (Option<TexRef>, u8) {
         };
         let Some(obj) = table.get(st.texunits[u].bound[target.index()], target) else { continue };
         let Some(levels) = obj.sampled_levels() else { continue };
+        let levels = obj.linear.sampled(levels);
         let seamless = st.enables.texture_cube_map_seamless;
         let sampler = Sampler::new(target, &obj.params, levels, seamless);
         let env = &st.texunits[u].env;

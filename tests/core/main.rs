@@ -11,6 +11,7 @@ mod lists;
 mod multisample;
 mod occlusion;
 mod points;
+mod srgb;
 mod queries;
 mod texenv;
 mod texgen;
