@@ -106,6 +106,8 @@ pub enum Cmd {
     PushAttrib(u32),
     PopAttrib,
     DrawBuffer(u32),
+    /// glDrawBuffers(n, bufs): n as given, the entries when 0 ≤ n ≤ MAX_DRAW_BUFFERS.
+    DrawBuffers(i32, Vec<u32>),
     ReadBuffer(u32),
     ActiveTexture(u32),
     /// glTexGen*(coord, pname, …); `vector`: a …v form (only those take the planes).
@@ -229,6 +231,7 @@ impl Cmd {
                 | Cmd::PushAttrib(_)
                 | Cmd::PopAttrib
                 | Cmd::DrawBuffer(_)
+                | Cmd::DrawBuffers(..)
                 | Cmd::ReadBuffer(_)
                 | Cmd::ActiveTexture(_)
                 | Cmd::TexGen { .. }
@@ -364,6 +367,7 @@ impl Context {
             Cmd::PushAttrib(mask) => self.push_attrib(mask),
             Cmd::PopAttrib => self.pop_attrib(),
             Cmd::DrawBuffer(b) => self.draw_buffer(b),
+            Cmd::DrawBuffers(n, bufs) => self.draw_buffers(n, &bufs),
             Cmd::ReadBuffer(b) => self.read_buffer(b),
             Cmd::ActiveTexture(t) => self.active_texture(t),
             Cmd::TexGen { coord, pname, p, vector } => self.tex_gen(coord, pname, p, vector),

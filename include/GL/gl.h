@@ -2004,6 +2004,17 @@ GLAPI void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const vo
 GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
 GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei primcount);
 
+/* GL_ARB_draw_buffers: the ARB spelling of glDrawBuffers, core in 2.0. glemu exports it
+ * but does not name the extension in GL_EXTENSIONS, which requires ARB_fragment_program or
+ * ARB_fragment_shader; GL_MAX_DRAW_BUFFERS is 1. */
+#define GL_ARB_draw_buffers 1
+#define GL_MAX_DRAW_BUFFERS_ARB                      0x8824
+#define GL_DRAW_BUFFER0_ARB                          0x8825
+#define GL_DRAW_BUFFER1_ARB                          0x8826
+#define GL_DRAW_BUFFER2_ARB                          0x8827
+#define GL_DRAW_BUFFER3_ARB                          0x8828
+GLAPI void GLAPIENTRY glDrawBuffersARB(GLsizei n, const GLenum *bufs);
+
 /* GL_ARB_point_parameters: point parameters, core in 1.4 */
 #define GL_ARB_point_parameters 1
 #define GL_POINT_SIZE_MIN_ARB                        0x8126

@@ -131,6 +131,7 @@ impl Context {
             gl::CLIENT_ATTRIB_STACK_DEPTH => Got::int(self.client_attrib_stack.len() as i64),
             gl::MAX_ATTRIB_STACK_DEPTH | gl::MAX_CLIENT_ATTRIB_STACK_DEPTH => Got::int(MAX_ATTRIB_STACK_DEPTH as i64),
             gl::MAX_CLIP_PLANES => Got::int(MAX_CLIP_PLANES as i64),
+            gl::MAX_DRAW_BUFFERS => Got::int(crate::api::draw_buffers::MAX_DRAW_BUFFERS as i64),
             gl::RGBA_MODE => Got::bool(true),
             gl::INDEX_MODE | gl::DOUBLEBUFFER | gl::STEREO => Got::bool(false),
             // Of the colour format (RGB 8/8/8/0, 565 5/6/5/0, 16-bit, float), as Mesa reports.

@@ -9,6 +9,7 @@ pub mod fragment;
 pub mod fbo_target;
 pub mod framebuffers;
 pub mod blit;
+pub mod draw_buffers;
 pub mod get;
 pub mod lighting;
 pub mod matrix;

@@ -417,7 +417,8 @@ impl ColorBufferState {
             gl::BLEND_COLOR => Got::color(&self.blend_color),
             gl::COLOR_WRITEMASK => Got::bools(&self.color_mask),
             gl::COLOR_CLEAR_VALUE => Got::color(&self.clear_color),
-            gl::DRAW_BUFFER => Got::enum_(self.draw_buffer),
+            // DRAW_BUFFER is DRAW_BUFFER0 (GL 2.0 Table 6.21; MAX_DRAW_BUFFERS 1, api::draw_buffers).
+            gl::DRAW_BUFFER | gl::DRAW_BUFFER0 => Got::enum_(self.draw_buffer),
             gl::READ_BUFFER => Got::enum_(self.read_buffer),
             gl::LOGIC_OP_MODE => Got::enum_(gl::COPY),
             _ => return None,

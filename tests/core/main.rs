@@ -4,6 +4,7 @@
 
 mod buffers;
 mod depth_textures;
+mod draw_buffers;
 mod errors;
 mod gl14;
 mod framebuffers;

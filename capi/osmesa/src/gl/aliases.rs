@@ -1,6 +1,7 @@
 //! The EXT and ARB spellings of GL 1.4 and 1.5 entry points (GL_EXT_secondary_color,
 //! GL_EXT_fog_coord, GL_EXT_multi_draw_arrays, GL_ARB_point_parameters,
-//! GL_EXT_point_parameters, GL_ARB_occlusion_query):
+//! GL_EXT_point_parameters, GL_ARB_occlusion_query) and glDrawBuffersARB (GL 2.0's,
+//! ARB_draw_buffers):
 //! each is the core function, called with the same arguments.
 
 use crate::types::*;
@@ -96,4 +97,9 @@ alias! {
     unsafe fn glGetQueryivARB = glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint);
     unsafe fn glGetQueryObjectivARB = glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint);
     unsafe fn glGetQueryObjectuivARB = glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint);
+}
+
+// GL_ARB_draw_buffers (exported, not named in GL_EXTENSIONS: include/GL/gl.h says why)
+alias! {
+    unsafe fn glDrawBuffersARB = glDrawBuffers(n: GLsizei, bufs: *const GLenum);
 }

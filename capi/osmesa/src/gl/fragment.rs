@@ -119,6 +119,19 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
 pub extern "C" fn glDrawBuffer(buf: GLenum) {
     with_gl(|c| c.submit(Cmd::DrawBuffer(buf)));
 }
+/// glDrawBuffers (GL 2.0 §4.2.1): the entries are read only when 0 ≤ n ≤
+/// MAX_DRAW_BUFFERS — any other n is INVALID_VALUE without touching `bufs`; NULL with
+/// n ≥ 1 reads nothing and is INVALID_VALUE (a short array, `api::draw_buffers`).
+///
+/// # Safety
+/// `bufs` is NULL or holds `n` GLenums.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawBuffers(n: GLsizei, bufs: *const GLenum) {
+    let k = if (0..=glemu::api::draw_buffers::MAX_DRAW_BUFFERS as GLsizei).contains(&n) { n } else { 0 };
+    // SAFETY: the function's contract; at most MAX_DRAW_BUFFERS entries are read.
+    let v = unsafe { ptr::read_n(bufs, k) };
+    with_gl(|c| c.submit(Cmd::DrawBuffers(n, v)));
+}
 #[no_mangle]
 pub extern "C" fn glReadBuffer(src: GLenum) {
     with_gl(|c| c.submit(Cmd::ReadBuffer(src)));

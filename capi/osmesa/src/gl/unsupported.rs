@@ -113,7 +113,6 @@ crate::unsupported! {
     fn glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, *const c_void);
     fn glGetCompressedTexImage(GLenum, GLint, *mut c_void);
     // GL_VERSION_2_0
-    fn glDrawBuffers(GLsizei, *const GLenum);
     fn glAttachShader(GLuint, GLuint);
     fn glBindAttribLocation(GLuint, GLuint, *const GLchar);
     fn glCompileShader(GLuint);

@@ -248,10 +248,12 @@ pub enum Call {
     GetRenderbufferParameteriv(u32),
     BlitFramebuffer([i32; 8], u32, u32),
     GenerateMipmap(u32),
+    /// glDrawBuffers(n, bufs) (or glDrawBuffersARB when the flag is set), n ≤ 4 entries.
+    DrawBuffers(i32, [u32; 4], bool),
 }
 
 /// Number of entries of the table ([`Call::decode`]'s opcode is taken modulo this).
-pub const OPS: u8 = 143;
+pub const OPS: u8 = 144;
 
 impl Call {
     /// The call numbered `op` (mod [`OPS`]), its arguments read from `s`.
@@ -449,6 +451,7 @@ impl Call {
                 let t = s.pick(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP, gl::TEXTURE_1D, BAD]);
                 if s.u8() < 128 { GenerateMipmap(t) } else { GetRenderbufferParameteriv(s.pick(RB_PARAMS)) }
             }
+            142 => DrawBuffers(s.int(-1, 3), [s.pick(DRAW_BUFFERS), s.pick(DRAW_BUFFERS), s.pick(DRAW_BUFFERS), s.pick(DRAW_BUFFERS)], s.u8() < 64),
             _ => {
                 let first = s.int(0, 8);
                 DrawArrays(s.pick(PRIMS), first, s.int(0, 40))
@@ -928,6 +931,16 @@ impl Harness {
                 }
                 BlitFramebuffer(r, mask, filter) => glBlitFramebuffer(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], mask, filter),
                 GenerateMipmap(t) => glGenerateMipmap(t),
+                DrawBuffers(n, bufs, arb) => {
+                    // SAFETY: n ≤ 3 < the 4 entries of `bufs`.
+                    unsafe {
+                        if arb {
+                            glDrawBuffersARB(n, bufs.as_ptr())
+                        } else {
+                            glDrawBuffers(n, bufs.as_ptr())
+                        }
+                    }
+                }
             }
         }
     }

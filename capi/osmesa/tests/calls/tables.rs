@@ -148,6 +148,11 @@ pub const POINT_PARAMS: &[u32] = &[
     gl::POINT_SIZE_MIN, gl::POINT_SIZE_MAX, gl::POINT_FADE_THRESHOLD_SIZE, gl::POINT_DISTANCE_ATTENUATION,
     gl::POINT_SPRITE_COORD_ORIGIN, BAD,
 ];
+/// glDrawBuffers entries: the window's, a framebuffer object's, names not allowed in the list, bad.
+pub const DRAW_BUFFERS: &[u32] = &[
+    gl::NONE, gl::FRONT_LEFT, gl::FRONT_LEFT, gl::COLOR_ATTACHMENT0, gl::FRONT, gl::BACK, gl::BACK_LEFT, gl::COLOR_ATTACHMENT1,
+    gl::AUX0, BAD,
+];
 pub const FB_TARGETS: &[u32] = &[gl::FRAMEBUFFER, gl::FRAMEBUFFER, gl::DRAW_FRAMEBUFFER, gl::READ_FRAMEBUFFER, BAD];
 pub const FB_ATTACHMENTS: &[u32] = &[
     gl::COLOR_ATTACHMENT0, gl::COLOR_ATTACHMENT0, gl::DEPTH_ATTACHMENT, gl::STENCIL_ATTACHMENT, gl::DEPTH_STENCIL_ATTACHMENT,
