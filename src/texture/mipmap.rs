@@ -5,6 +5,7 @@
 //! round up more often than (sum + 2) / 4 would (B = 255, 255, 255, 0 gives 192).
 //! Border texels (border 1) come from the source border: edge texels average the two source border texels beside
 //! them, corners copy the source corner. Odd sizes drop the last row/column (sizes floor).
+//! sRGB levels average as Mesa does for them instead (srgb.rs: SRGB in linear space).
 
 use super::Level;
 
@@ -45,6 +46,7 @@ pub fn next_level(l: &Level) -> Level {
     let t = &l.texels;
     let mut texels = Vec::with_capacity(tx.len() * ty.len());
     let mask = l.depth_mask();
+    let srgb = super::srgb::mipmap_average(l.internal_format);
     for &(r0, r1) in &ty {
         for &(c0, c1) in &tx {
             // Horizontal pairs first, then vertical, each rounding half up.
@@ -57,6 +59,11 @@ pub fn next_level(l: &Level) -> Level {
                 let taps = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)];
                 let sum: u64 = taps.iter().map(|&v| (v & mask) as u64).sum();
                 texels.push(((sum + 2) / 4) as u32 | (taps[0] & !mask));
+                continue;
+            }
+            if let Some(avg4) = srgb {
+                // Once over the four taps (srgb.rs); a single tap along an axis counts twice.
+                texels.push(avg4(&[at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)]));
                 continue;
             }
             let top = avg(at(r0, c0), at(r0, c1));

@@ -5,6 +5,7 @@
 mod buffers;
 mod depth_stencil_textures;
 mod depth_textures;
+mod draw_buffers;
 mod errors;
 mod gl14;
 mod framebuffers;
@@ -12,6 +13,7 @@ mod lists;
 mod multisample;
 mod occlusion;
 mod points;
+mod srgb;
 mod queries;
 mod texenv;
 mod texgen;
