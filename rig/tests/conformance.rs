@@ -166,6 +166,9 @@ scene_tests!(
     fog_coord,
     point_params,
     point_sprites,
+    fbo_chain,
+    shadow_map,
+    shadow_copy,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

@@ -12,12 +12,14 @@ pub mod accum;
 mod bitmaps;
 mod blend_stencil;
 mod clipping;
+mod fbo;
 mod gl14;
 mod lines_points;
 mod lit;
 mod paths;
 mod polygon_modes;
 mod quads;
+mod shadow_map;
 mod spot;
 mod sprites;
 pub mod chart;
@@ -107,6 +109,9 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "fog_coord", run: gl14::fog_coord },
     Scene { name: "point_params", run: gl14::point_params },
     Scene { name: "point_sprites", run: sprites::point_sprites },
+    Scene { name: "fbo_chain", run: fbo::fbo_chain },
+    Scene { name: "shadow_map", run: shadow_map::shadow_map },
+    Scene { name: "shadow_copy", run: shadow_map::shadow_copy },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).
