@@ -7,7 +7,7 @@ use glemu::gl_enums as gl;
 use glemu::{Cmd, Context};
 
 fn int(c: &mut Context, pname: u32) -> i64 {
-    c.get(pname).expect("valid query").to_ints().next().unwrap()
+    c.get(pname).expect("valid query").to_ints().next().unwrap() as i64
 }
 
 fn db(c: &mut Context, bufs: &[u32]) -> u32 {

@@ -931,14 +931,12 @@ impl Harness {
                 }
                 BlitFramebuffer(r, mask, filter) => glBlitFramebuffer(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], mask, filter),
                 GenerateMipmap(t) => glGenerateMipmap(t),
+                // n ≤ 3 < the 4 entries of `bufs` (the enclosing unsafe block's contract).
                 DrawBuffers(n, bufs, arb) => {
-                    // SAFETY: n ≤ 3 < the 4 entries of `bufs`.
-                    unsafe {
-                        if arb {
-                            glDrawBuffersARB(n, bufs.as_ptr())
-                        } else {
-                            glDrawBuffers(n, bufs.as_ptr())
-                        }
+                    if arb {
+                        glDrawBuffersARB(n, bufs.as_ptr())
+                    } else {
+                        glDrawBuffers(n, bufs.as_ptr())
                     }
                 }
             }
