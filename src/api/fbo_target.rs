@@ -5,6 +5,18 @@
 //! Attachments of different sizes (ARB_framebuffer_object §4.4.1) make a framebuffer of
 //! their intersection: an image of exactly that size moves in and out, a larger one has its
 //! bottom-left part copied in and written back (pixels outside the intersection are kept).
+//!
+//! Texture images move too: an RGBA level, or a depth level, of exactly the framebuffer's
+//! size and without a border lends its texel vector to the framebuffer and gets it back
+//! when the framebuffer stops being the target — no copy, whatever the size (a 4096²
+//! shadow map bound and unbound twice a frame, as MuJoCo does, used to copy 64 MiB each
+//! way). A DEPTH_STENCIL level moves as it is when its stencil bits are all zero and it is
+//! not the stencil attachment (its texels are then depth values already); as the stencil
+//! attachment too, its stencil bytes are split off into the stencil plane and merged back.
+//! While out, the level's texel vector is empty: the level is incomplete to the sampler
+//! (`TextureObject::sampled_levels`), which is how a feedback loop (sampling the texture
+//! being drawn into, §4.4.3: undefined results) reads; every command that reads or writes
+//! texture images runs parked (`api/framebuffers.rs`), so it finds the texels at home.
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
@@ -238,11 +250,14 @@ impl Context {
             Attachment::Texture { name, target, face, level } => {
                 if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
                     p.format = texture_color_format(l.base);
-                    p.color = read_texels(l, w, h, |t| t);
+                    // An RGBA texel is the colour buffer's value (`to_texel`): moved.
+                    let movable = np == 1 && l.base == BaseFormat::Rgba && fits(l, w, h);
+                    p.color = if movable { self.take_texels(name, target, face, level) } else { read_texels(l, w, h, |t| t) };
                 }
             }
             Attachment::None => {}
         }
+        let mut stencil_done = false;
         match f.depth {
             Attachment::Renderbuffer(n) => {
                 if let Some(rb) = self.fbo.table.renderbuffer_mut(n) {
@@ -256,7 +271,20 @@ impl Context {
                 if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
                     p.depth_bits = l.depth_bits();
                     let mask = l.depth_mask();
-                    p.depth = read_texels(l, w, h, |t| t & mask);
+                    let both = f.stencil == f.depth;
+                    let movable = np == 1 && fits(l, w, h) && (mask == u32::MAX || both || l.texels.iter().all(|&t| t & !mask == 0));
+                    if movable {
+                        let mut v = self.take_texels(name, target, face, level);
+                        if mask != u32::MAX && both {
+                            p.stencil_bits = 8;
+                            p.stencil = v.iter().map(|&t| (t >> 24) as u8).collect();
+                            v.iter_mut().for_each(|t| *t &= mask);
+                            stencil_done = true;
+                        }
+                        p.depth = v;
+                    } else {
+                        p.depth = read_texels(l, w, h, |t| t & mask);
+                    }
                 }
             }
             Attachment::None => {}
@@ -268,6 +296,7 @@ impl Context {
                     p.stencil = take_plane(&mut rb.stencil, k, np, rb.width as usize, rb.height as usize, w, h);
                 }
             }
+            Attachment::Texture { .. } if stencil_done => {}
             Attachment::Texture { name, target, face, level } => {
                 // Only a DEPTH_STENCIL texture is stencil-renderable (`image_info`).
                 if let Some(l) = self.textures.get(name, target).and_then(|o| o.level(face, level)) {
@@ -299,7 +328,11 @@ impl Context {
                     put_plane(&mut rb.color, k, np, rb.width as usize, rb.height as usize, p.color, w, h);
                 }
             }
-            Attachment::Texture { name, target, face, level } => self.write_texels(name, target, face, level, w, h, &p.color, |base, _, _, c| to_texel(base, c)),
+            Attachment::Texture { name, target, face, level } => {
+                if let Err(c) = self.put_texels(name, target, face, level, w, h, p.color) {
+                    self.write_texels(name, target, face, level, w, h, &c, |base, _, _, c| to_texel(base, c))
+                }
+            }
             Attachment::None => {}
         }
         match f.depth {
@@ -309,7 +342,9 @@ impl Context {
                 }
             }
             Attachment::Texture { name, target, face, level } => {
-                self.write_texels(name, target, face, level, w, h, &p.depth, |_, mask, old, d| (old & !mask) | (d & mask))
+                if let Err(d) = self.put_texels(name, target, face, level, w, h, p.depth) {
+                    self.write_texels(name, target, face, level, w, h, &d, |_, mask, old, d| (old & !mask) | (d & mask))
+                }
             }
             Attachment::None => {}
         }
@@ -326,13 +361,37 @@ impl Context {
         }
     }
 
+    /// The texel vector of a level [`fits`] to move into a framebuffer (module note), taken
+    /// out of the level. The derived state goes first: its samplers may hold the level, and
+    /// a shared level would be copied to be taken.
+    fn take_texels(&mut self, name: u32, target: crate::texture::Target, face: usize, level: usize) -> Vec<u32> {
+        self.derived.fragment = None;
+        let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) else { return Vec::new() };
+        std::mem::take(&mut Arc::make_mut(slot).texels)
+    }
+
+    /// Give a moved-out texel vector back to its level: `Err(v)` when the level's texels
+    /// were not taken (they were copied, so `v` is to be written back) or the level
+    /// changed size meanwhile.
+    #[allow(clippy::too_many_arguments)]
+    fn put_texels(&mut self, name: u32, target: crate::texture::Target, face: usize, level: usize, w: usize, h: usize, v: Vec<u32>) -> Result<(), Vec<u32>> {
+        let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) else { return Err(v) };
+        if !slot.texels.is_empty() || !fits(slot, w, h) || v.len() != w * h {
+            return Err(v);
+        }
+        Arc::make_mut(slot).texels = v;
+        self.dirty = true;
+        Ok(())
+    }
+
     /// Write the bottom-left `w × h` inner texels of a texture level attached to a
     /// framebuffer, each `put(base, depth mask, old texel, value)`; nothing when the level is gone or
     /// smaller (it changed while the framebuffer was bound elsewhere).
     #[allow(clippy::too_many_arguments)]
     fn write_texels<T: Copy>(&mut self, name: u32, target: crate::texture::Target, face: usize, level: usize, w: usize, h: usize, v: &[T], put: impl Fn(BaseFormat, u32, u32, T) -> u32) {
         let Some(slot) = self.textures.get_mut(name, target).and_then(|o| o.faces.get_mut(face)?.get_mut(level)?.as_mut()) else { return };
-        if v.len() != w * h || w > slot.inner_width() as usize || h > slot.inner_height() as usize {
+        // A level whose texels are out in a framebuffer (module note) is not written.
+        if v.len() != w * h || w > slot.inner_width() as usize || h > slot.inner_height() as usize || slot.texels.len() < slot.width as usize * slot.height as usize {
             return;
         }
         let l = Arc::make_mut(slot);
@@ -347,11 +406,17 @@ impl Context {
     }
 }
 
+/// A level whose texel vector is exactly a `w × h` framebuffer image: no border, its size.
+fn fits(l: &crate::texture::Level, w: usize, h: usize) -> bool {
+    l.border == 0 && l.width as usize == w && l.height as usize == h
+}
+
 /// The bottom-left `w × h` inner texels of a texture level, each through `f`.
 fn read_texels<T>(l: &crate::texture::Level, w: usize, h: usize, f: impl Fn(u32) -> T) -> Vec<T> {
     let (b, sw) = (l.border as usize, l.width as usize);
     let vb = if l.height <= 1 { 0 } else { b };
-    (0..h).flat_map(|y| l.texels[(y + vb) * sw + b..][..w].iter().map(|&t| f(t))).collect::<Vec<T>>()
+    // Zeros for a level whose texels are out in another image (module note).
+    (0..h).flat_map(|y| (0..w).map(move |x| (y + vb) * sw + b + x)).map(|i| f(l.texels.get(i).copied().unwrap_or(0))).collect::<Vec<T>>()
 }
 
 /// Plane `k` of the `np` planes of `sw × sh` values in `v`, its bottom-left `w × h` part:

@@ -266,3 +266,64 @@ fn mipmaps_average_the_depth_and_keep_a_stencil_index() {
     // (0x400000 + 0xC00000 + 0xFFFFFF + 0 + 2) / 4 = 0x800000.
     assert_eq!(ds_back(&mut c, 1, 1), [0x80_0000 << 8 | 0x55]);
 }
+
+/// A DEPTH_STENCIL texture at DEPTH_ATTACHMENT alone keeps its stencil bytes, whether they
+/// are zero (its texels then move into the framebuffer as they are) or not (copied in and
+/// merged back); a texture drawn into while it is also sampled (a feedback loop, §4.4.3:
+/// undefined results) and a copy from a framebuffer into its own attachment neither panic
+/// nor lose the drawing.
+#[test]
+fn attached_textures_move_and_come_back_whole() {
+    for stencil in [0u32, 0x5A] {
+        let mut c = ctx(4, 4);
+        let ds = tex2d(&mut c);
+        let init: Vec<u32> = (0..16).map(|_| 0x20_0000 << 8 | stencil).collect();
+        assert_eq!(ds_image(&mut c, gl::DEPTH24_STENCIL8, 4, 4, Some(&init)), gl::NO_ERROR);
+        let mut f = [0];
+        c.gen_framebuffers(1, &mut f);
+        c.bind_framebuffer(gl::FRAMEBUFFER, f[0]);
+        c.framebuffer_texture(2, gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, ds, 0);
+        run(&mut c, &[Cmd::DrawBuffer(gl::NONE), Cmd::ReadBuffer(gl::NONE)]);
+        assert_eq!(c.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+        let cmds = [Cmd::Viewport(0, 0, 4, 4), Cmd::ClearDepth(0.5), Cmd::Clear(gl::DEPTH_BUFFER_BIT)];
+        assert_eq!(run(&mut c, &cmds), gl::NO_ERROR);
+        // Bound, unbound, bound again: nothing is lost on the way.
+        c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        c.bind_framebuffer(gl::FRAMEBUFFER, f[0]);
+        c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        let want: Vec<u32> = (0..16).map(|_| 0x80_0000 << 8 | stencil).collect();
+        assert_eq!(ds_back(&mut c, 0, 16), want, "stencil {stencil:#x}");
+    }
+    // RGBA colour texture sampled while it is the colour attachment.
+    let mut c = ctx(4, 4);
+    let t = tex2d(&mut c);
+    let red: Vec<u8> = [255u8, 0, 0, 255].repeat(16);
+    c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&red));
+    run(&mut c, &[Cmd::TexParameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, i4(gl::NEAREST), false), Cmd::Enable(gl::TEXTURE_2D)]);
+    let mut f = [0];
+    c.gen_framebuffers(1, &mut f);
+    c.bind_framebuffer(gl::FRAMEBUFFER, f[0]);
+    c.framebuffer_texture(2, gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, t, 0);
+    assert_eq!(c.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+    let quad = [
+        Cmd::Viewport(0, 0, 4, 4),
+        Cmd::Color([0.0, 1.0, 0.0, 1.0]),
+        Cmd::Begin(gl::QUADS),
+        Cmd::TexCoord(gl::TEXTURE0, [0.5, 0.5, 0.0, 1.0]),
+        Cmd::Vertex([-1.0, -1.0, 0.0, 1.0]),
+        Cmd::Vertex([1.0, -1.0, 0.0, 1.0]),
+        Cmd::Vertex([1.0, 1.0, 0.0, 1.0]),
+        Cmd::Vertex([-1.0, 1.0, 0.0, 1.0]),
+        Cmd::End,
+    ];
+    assert_eq!(run(&mut c, &quad), gl::NO_ERROR, "a feedback loop draws");
+    // glCopyTexSubImage2D from the framebuffer into its own attachment: undefined, no panic.
+    run(&mut c, &[copy(0, true)]);
+    c.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    let mut b = vec![0u8; 64];
+    c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut b);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert!(b.chunks(4).all(|p| p[3] == 255 && p[2] == 0), "drawn or as uploaded, never zeros: {b:?}");
+    assert!(b.chunks(4).all(|p| p[..3] == [0, 255, 0]), "the quad's colour (the unit is incomplete while its image is drawn into): {b:?}");
+}
+

@@ -18,6 +18,16 @@
 //! and offsamples to 0 in every model (a check of everything else while depth textures or
 //! multisampling are missing). `mujoco_frame_times` times each frame on both, alternating
 //! rounds. Needs python3-venv and PyPI (tools/deps installs the first).
+//!
+//! Mesa runs with `MESA_EXTENSION_OVERRIDE=-GL_ARB_clip_control`. MuJoCo draws differently
+//! when GL_EXTENSIONS names ARB_clip_control (a GL 4.5 feature llvmpipe has and glemu, a GL
+//! 2.1 implementation, does not): it calls glClipControl(LOWER_LEFT, ZERO_TO_ONE), maps depth
+//! to [1, 0] instead of [1, −1] and offsets its shadow pass by glPolygonOffset(−1.5, −4)
+//! instead of (−16, −512). Compared as they come, the two renders are two different programs
+//! (measured: the shadows scene 99.927 % within ±2 with max 56, every one of the 87 pixels off
+//! by more than 2 brighter on glemu: smaller shadows from the larger offset; bodies 99.867 %,
+//! 229 of 230 brighter). With the extension hidden from Mesa both take MuJoCo's path for GL
+//! without clip control, and every run asserts that neither side reports it.
 
 #[path = "support/harness.rs"]
 mod harness;
@@ -72,7 +82,9 @@ const SCENES: [Scene; 7] = [
         width: 400,
         height: 300,
         max: 1,
-        why: "float rounding (±1), measured with GLEMU_MUJOCO_BASIC=1 until depth textures land",
+        why: "float rounding (±1) of lighting, fog and the shadow-map coordinates: two \
+              lights' 4096² DEPTH24_STENCIL8 shadow maps compared NEAREST, GEQUAL; measured \
+              100 % within ±2, max 1",
     },
     Scene {
         name: "reflection",
@@ -99,9 +111,12 @@ const SCENES: [Scene; 7] = [
         name: "bodies",
         width: 480,
         height: 360,
-        max: 1,
-        why: "float rounding (±1), measured with GLEMU_MUJOCO_BASIC=1 until depth textures \
-              and multisampling land",
+        max: 34,
+        why: "2 pixels of 172 800 in the first frame (max 34 and 16), each taking the colour \
+              of its shadowed neighbours on one side and of its lit neighbours on the other: \
+              the pixel's NEAREST lookup in the 4096² shadow map falls on the other side of a \
+              texel boundary (one lookup per pixel, so a whole pixel flips, not a sample); \
+              every other pixel within 2, the second frame max 2, with 4x multisampling",
     },
 ];
 
@@ -159,7 +174,7 @@ fn render(py: &Path, lib: Lib, scenes: &[&Scene], frames: usize, label: &str) ->
     }
     match lib {
         Lib::Glemu => cmd.env("LD_LIBRARY_PATH", must(lib_dir(Lib::Glemu))),
-        Lib::Llvmpipe => cmd.env("GALLIUM_DRIVER", "llvmpipe"),
+        Lib::Llvmpipe => cmd.env("GALLIUM_DRIVER", "llvmpipe").env("MESA_EXTENSION_OVERRIDE", "-GL_ARB_clip_control"),
     };
     let o = {
         let _g = RENDER.lock().unwrap_or_else(|e| e.into_inner());
@@ -174,6 +189,8 @@ fn render(py: &Path, lib: Lib, scenes: &[&Scene], frames: usize, label: &str) ->
         } else if let Some(t) = line.strip_prefix("time ") {
             let f: Vec<&str> = t.split(' ').collect();
             run.times.insert((f[0].to_string(), f[1].parse().unwrap()), f[2].parse().unwrap());
+        } else if let Some(c) = line.strip_prefix("clip_control: ") {
+            assert_eq!(c, "False", "{label}: GL_ARB_clip_control reported (module note)");
         } else if let Some(e) = line.strip_prefix("error ") {
             assert!(e.ends_with(" 0x0"), "{label}: GL error after the frames: {line}");
         }

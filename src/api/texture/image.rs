@@ -211,6 +211,11 @@ impl Context {
         let o = self.bound_mut(target)?;
         let slot = o.faces[face][level].as_mut().ok_or(GlError::InvalidOperation)?;
         // Copies only when a queued draw still holds this level.
+        // Texels lent to the read framebuffer (copying from a framebuffer into a texture
+        // it has attached: a feedback loop, undefined, §4.4.3) are not there to write.
+        if slot.texels.len() < slot.width as usize * slot.height as usize {
+            return Ok(());
+        }
         let l = Arc::make_mut(slot);
         let lw = l.width as usize;
         for j in 0..h {

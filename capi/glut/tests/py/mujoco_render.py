@@ -57,6 +57,9 @@ def render_scene(out_dir, name, width, height):
     gl.make_current()
     sys.stderr.write("renderer: %s\n" % GL.glGetString(GL.GL_RENDERER).decode())
     sys.stderr.write("version: %s\n" % GL.glGetString(GL.GL_VERSION).decode())
+    # MuJoCo chooses its depth mapping and shadow polygon offset by this extension.
+    exts = GL.glGetString(GL.GL_EXTENSIONS).decode().split()
+    sys.stderr.write("clip_control: %s\n" % ("GL_ARB_clip_control" in exts))
     con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
     mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, con)
     scn = mujoco.MjvScene(model, maxgeom=2000)
