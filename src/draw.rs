@@ -139,6 +139,18 @@ impl Context {
     /// see `fragment::deferred`), into the queue that renders them by bands on several
     /// threads when the framebuffer is next needed ([`Context::flush_deferred`]).
     pub(crate) fn draw_batch(&mut self, prim: Primitive, verts: &[VertexIn]) {
+        self.validate();
+        if verts.is_empty() || self.fb.width() == 0 || self.fb.height() == 0 {
+            return;
+        }
+        // Transformed and lit once; a multisample framebuffer rasterizes the clip-space
+        // vertices once per sample plane (only the viewport offset differs).
+        let mut sc = std::mem::take(&mut self.derived.scratch);
+        sc.clip_verts.clear();
+        if let Some(tnl) = &self.derived.tnl {
+            tnl.run(&self.st, verts, &mut sc.clip_verts);
+        }
+        self.derived.scratch = sc;
         if self.fbo.planes.is_empty() {
             self.draw_batch_once(prim, verts);
         } else {
@@ -175,18 +187,13 @@ impl Context {
         self.derived.sample_shapes = false;
     }
 
+    /// Rasterize one batch whose clip-space vertices [`Context::draw_batch`] left in the
+    /// scratch buffers into `Context::fb`.
     fn draw_batch_once(&mut self, prim: Primitive, verts: &[VertexIn]) {
         self.validate();
-        if verts.is_empty() || self.fb.width() == 0 || self.fb.height() == 0 {
-            return;
-        }
         let Some(path) = self.derived.fragment.take() else { return };
         let mut sc = std::mem::take(&mut self.derived.scratch);
         let mut queue = std::mem::take(&mut self.derived.queue);
-        sc.clip_verts.clear();
-        if let Some(tnl) = &self.derived.tnl {
-            tnl.run(&self.st, verts, &mut sc.clip_verts);
-        }
         let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
         let inv_projection = self.st.point.attenuated().then(|| crate::matrix::inverse(self.mats.projection.top()).unwrap_or(glam::Mat4::IDENTITY));
         let env = DrawEnv {
