@@ -265,7 +265,8 @@ fn framebuffer_rows_render_read_and_blit() {
         RenderbufferStorage(gl::RENDERBUFFER, 0, gl::RGBA8, 8, 8),
         FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1),
         BindRenderbuffer(gl::RENDERBUFFER, 2),
-        RenderbufferStorage(gl::RENDERBUFFER, 4, gl::DEPTH24_STENCIL8, 8, 8),
+        // 8 samples: above MAX_SAMPLES (4), INVALID_VALUE.
+        RenderbufferStorage(gl::RENDERBUFFER, 8, gl::DEPTH24_STENCIL8, 8, 8),
         GetError,
         RenderbufferStorage(gl::RENDERBUFFER, 0, gl::DEPTH24_STENCIL8, 8, 8),
         FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, 2),
@@ -286,7 +287,7 @@ fn framebuffer_rows_render_read_and_blit() {
     assert_eq!(&o.reads[8..12], &2i32.to_le_bytes(), "the depth-stencil attachment's name");
     assert_eq!(&o.reads[12..16], &8i32.to_le_bytes(), "8 stencil bits");
     assert_eq!(&o.reads[16..20], &[255, 0, 0, 255], "the framebuffer object's pixel");
-    assert_eq!(o.errors, [gl::INVALID_FRAMEBUFFER_OPERATION, gl::INVALID_VALUE, 0, 0], "incomplete clear, 4 samples, then none");
+    assert_eq!(o.errors, [gl::INVALID_FRAMEBUFFER_OPERATION, gl::INVALID_VALUE, 0, 0], "incomplete clear, 8 samples, then none");
     // The window: red where the blit wrote (4 × 4 at the origin), untouched (0x55) elsewhere.
     let w = 16usize;
     assert_eq!(&o.color[..4], &[255, 0, 0, 255], "blitted");

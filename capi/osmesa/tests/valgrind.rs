@@ -141,6 +141,25 @@ fn osm_fbo_is_clean_under_memcheck() {
     memcheck("osm_fbo");
 }
 
+/// Multisample renderbuffers (one plane per sample) and their resolving blit.
+#[test]
+fn osm_msaa_is_clean_under_memcheck() {
+    memcheck("osm_msaa");
+}
+
+/// Depth textures rendered into through a framebuffer (their texels lent to it and given
+/// back) and copied from the window's depth buffer, then compared while sampled.
+#[test]
+fn osm_shadow_is_clean_under_memcheck() {
+    memcheck("osm_shadow");
+}
+
+/// sRGB textures and their decoded copies.
+#[test]
+fn osm_srgb_is_clean_under_memcheck() {
+    memcheck("osm_srgb");
+}
+
 /// Every example program is covered above.
 #[test]
 fn every_example_is_checked() {
@@ -152,5 +171,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_formats", "osm_lit", "osm_occlusion", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_formats", "osm_lit", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
 }
