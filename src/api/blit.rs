@@ -17,6 +17,10 @@
 //! are multisample). Either way the rectangles must have the same size (a flip is allowed,
 //! as Mesa) and, for colour, the two framebuffers the same colour format, else
 //! INVALID_OPERATION.
+//!
+//! An 8-bit source blitted NEAREST into an 8-bit destination copies the packed pixels
+//! (`Source::color8`): unorm8 → float → unorm8 is the identity, so the copy is the float
+//! path's result, and a 1:1 rectangle is copied row by row.
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
@@ -28,6 +32,9 @@ struct Source {
     w: i64,
     h: i64,
     color: Vec<[f32; 4]>,
+    /// The packed RGBA8 pixels instead of `color`, for an 8-bit source copied NEAREST into
+    /// an 8-bit destination (module note).
+    color8: Vec<u32>,
     depth: Vec<u32>,
     depth_bits: u32,
     stencil: Vec<u8>,
@@ -48,35 +55,41 @@ impl Source {
         color: bool,
         depth: bool,
         stencil: bool,
+        packed: bool,
     ) -> Source {
-        let mut s = Source::of(fb, false, depth, stencil);
+        let mut s = Source::of(fb, false, depth, stencil, packed);
         if color {
             let n = rest.len() + 1;
-            s.color = (0..fb.color.len())
-                .map(|i| {
-                    let px = |p: &Framebuffer| crate::framebuffer::unpack_rgba(p.color[i]);
-                    let ch = |c: usize| {
-                        resolve_unorm8(std::iter::once(fb).chain(rest).map(|p| px(p)[c]), n)
-                    };
-                    wide::from_rgba8(pack_rgba([ch(0), ch(1), ch(2), ch(3)]))
-                })
-                .collect();
+            let resolved = (0..fb.color.len()).map(|i| {
+                let px = |p: &Framebuffer| crate::framebuffer::unpack_rgba(p.color[i]);
+                let ch = |c: usize| resolve_unorm8(std::iter::once(fb).chain(rest).map(|p| px(p)[c]), n);
+                pack_rgba([ch(0), ch(1), ch(2), ch(3)])
+            });
+            if packed {
+                s.color8 = resolved.collect();
+            } else {
+                s.color = resolved.map(wide::from_rgba8).collect();
+            }
         }
         s
     }
 
-    fn of(fb: &Framebuffer, color: bool, depth: bool, stencil: bool) -> Source {
-        let color = if !color {
-            Vec::new()
-        } else if fb.wide.is_empty() {
-            fb.color.iter().map(|p| wide::from_rgba8(*p)).collect()
-        } else {
-            fb.wide.clone()
-        };
+    /// `packed`: the blit copies RGBA8 pixels as they are (module note), so an 8-bit
+    /// source's colour goes to `color8`.
+    fn of(fb: &Framebuffer, color: bool, depth: bool, stencil: bool, packed: bool) -> Source {
+        let (mut color8, mut float) = (Vec::new(), Vec::new());
+        if color && fb.wide.is_empty() && packed {
+            color8 = fb.color.to_vec();
+        } else if color && fb.wide.is_empty() {
+            float = fb.color.iter().map(|p| wide::from_rgba8(*p)).collect();
+        } else if color {
+            float = fb.wide.clone();
+        }
         Source {
             w: fb.width() as i64,
             h: fb.height() as i64,
-            color,
+            color: float,
+            color8,
             depth: if depth { fb.depth.clone() } else { Vec::new() },
             depth_bits: fb.depth_bits(),
             stencil: if stencil {
@@ -128,6 +141,7 @@ impl Context {
         let draw_color = self.st.color.draw_buffer != gl::NONE;
         let draw_samples = self.draw_samples();
         let draw_format = self.fb.color_format();
+        let packed = !linear && !draw_format.is_wide();
         let read_samples = self.fbo_samples(self.fbo.table.read);
         if (draw_samples > 0 || read_samples > 0)
             && ((src[2] as i64 - src[0] as i64).abs() != (dst[2] as i64 - dst[0] as i64).abs()
@@ -160,12 +174,12 @@ impl Context {
             Ok(if read_samples > 0 && draw_samples > 0 {
                 std::iter::once(&c.fb)
                     .chain(&c.fbo.planes)
-                    .map(|p| Source::of(p, color, depth, stencil))
+                    .map(|p| Source::of(p, color, depth, stencil, packed))
                     .collect()
             } else if read_samples > 0 {
-                vec![Source::resolved(fb, &c.fbo.planes, color, depth, stencil)]
+                vec![Source::resolved(fb, &c.fbo.planes, color, depth, stencil, packed)]
             } else {
-                vec![Source::of(fb, color, depth, stencil)]
+                vec![Source::of(fb, color, depth, stencil, packed)]
             })
         })?;
         if sources[0].w == 0 || sources[0].h == 0 {
@@ -213,6 +227,9 @@ fn blit_into(
         .is_wide()
         .then(|| wide::Store::new(fb.color_format(), fb.color_clamp));
     let q = fb.color_format().quantize();
+    if !s.color8.is_empty() && store.is_none() && !linear {
+        return blit_packed(fb, s, src, dst, (x0, y0, x1, y1), q);
+    }
     let texel =
         |x: i64, y: i64| s.color[(y.clamp(0, s.h - 1) * s.w + x.clamp(0, s.w - 1)) as usize];
     for y in y0..y1 {
@@ -256,6 +273,108 @@ fn blit_into(
             }
             if inside && !s.stencil.is_empty() && s.stencil_bits == fb.stencil_bits() {
                 fb.stencil[di] = s.stencil[si];
+            }
+        }
+    }
+}
+
+/// [`blit_into`] of an 8-bit source, NEAREST, into an 8-bit destination: packed pixels
+/// copied (module note), depth and stencil as the general path copies them; `r` is the
+/// destination rectangle already clipped to the framebuffer and the scissor.
+fn blit_packed(fb: &mut Framebuffer, s: &Source, src: [i32; 4], dst: [i32; 4], r: (i64, i64, i64, i64), q: crate::framebuffer::Quantize) {
+    let (x0, y0, x1, y1) = r;
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    let fw = fb.width() as i64;
+    let depth = !s.depth.is_empty() && s.depth_bits == fb.depth_bits();
+    let stencil = !s.stencil.is_empty() && s.stencil_bits == fb.stencil_bits();
+    // Source column of every destination column (the same for every row); None outside.
+    let cols: Vec<Option<usize>> = (x0..x1)
+        .map(|x| {
+            let nx = map(x, dst[0], dst[2], src[0], src[2]).floor() as i64;
+            (0..s.w).contains(&nx).then_some(nx as usize)
+        })
+        .collect();
+    // A run of consecutive source columns that fills the row: copied as slices.
+    let run = cols[0].filter(|&c0| cols.iter().enumerate().all(|(i, c)| *c == Some(c0 + i)));
+    for y in y0..y1 {
+        let ny = map(y, dst[1], dst[3], src[1], src[3]).floor() as i64;
+        if !(0..s.h).contains(&ny) {
+            continue;
+        }
+        let (srow, drow) = ((ny * s.w) as usize, (y * fw + x0) as usize);
+        let n = (x1 - x0) as usize;
+        if let Some(c0) = run {
+            let (d, sr) = (&mut fb.color[drow..drow + n], &s.color8[srow + c0..srow + c0 + n]);
+            d.iter_mut().zip(sr).for_each(|(d, &v)| *d = q.apply(v));
+            if depth {
+                fb.depth[drow..drow + n].copy_from_slice(&s.depth[srow + c0..srow + c0 + n]);
+            }
+            if stencil {
+                fb.stencil[drow..drow + n].copy_from_slice(&s.stencil[srow + c0..srow + c0 + n]);
+            }
+            continue;
+        }
+        for (i, c) in cols.iter().enumerate() {
+            let Some(c) = c else { continue };
+            let (di, si) = (drow + i, srow + c);
+            fb.color[di] = q.apply(s.color8[si]);
+            if depth {
+                fb.depth[di] = s.depth[si];
+            }
+            if stencil {
+                fb.stencil[di] = s.stencil[si];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::FbConfig;
+
+    /// The packed NEAREST copy gives the float path's bytes: 1:1, flipped, scaled up and
+    /// down, partly outside the source and the destination, with a scissor, into RGBA8 and
+    /// RGB8 (whose alpha the quantization forces), depth and stencil alongside.
+    #[test]
+    fn packed_copy_is_the_float_path() {
+        let (w, h) = (13u32, 9u32);
+        let mut src = Framebuffer::new(w, h, FbConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
+        let mut seed = 0x1234_5678u32;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for i in 0..(w * h) as usize {
+            src.color[i] = next();
+            src.depth[i] = next() & 0xFF_FFFF;
+            src.stencil[i] = next() as u8;
+        }
+        let rects: [([i32; 4], [i32; 4]); 6] = [
+            ([0, 0, 13, 9], [0, 0, 13, 9]),
+            ([0, 0, 13, 9], [13, 9, 0, 0]),
+            ([2, 1, 7, 6], [0, 0, 15, 11]),
+            ([0, 0, 13, 9], [1, 2, 6, 5]),
+            ([-3, -2, 10, 12], [4, -1, 17, 12]),
+            ([5, 0, 1, 9], [0, 0, 8, 3]),
+        ];
+        for format in [crate::framebuffer::ColorFormat::Rgba8, crate::framebuffer::ColorFormat::Rgb8] {
+            for (sr, dr) in rects {
+                for scissor in [None, Some((1, 1, 9, 7))] {
+                    let mut a = Framebuffer::new(15, 11, FbConfig { depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
+                    a.set_color_format(format);
+                    let mut b = a.clone();
+                    blit_into(&mut a, &Source::of(&src, true, true, true, true), sr, dr, scissor, false);
+                    blit_into(&mut b, &Source::of(&src, true, true, true, false), sr, dr, scissor, false);
+                    assert!(!Source::of(&src, true, true, true, true).color8.is_empty());
+                    assert_eq!(&a.color[..], &b.color[..], "{format:?} {sr:?} → {dr:?} {scissor:?}");
+                    assert_eq!((&a.depth, &a.stencil), (&b.depth, &b.stencil), "{sr:?} → {dr:?}");
+                    assert!(a.color.iter().any(|&p| p != 0), "something was copied");
+                }
             }
         }
     }

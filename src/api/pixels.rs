@@ -219,6 +219,29 @@ impl Context {
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let dmax = fb.depth_max();
         let swap = m.swap_bytes && s > 1;
+        // RGBA or BGRA bytes of an 8-bit colour buffer: the stored pixels' bytes (what the
+        // per-component path below encodes, U8 to UNSIGNED_BYTE being the identity).
+        let bytes_order = match (format, ty) {
+            (gl::RGBA, gl::UNSIGNED_BYTE) => Some(false),
+            (gl::BGRA, gl::UNSIGNED_BYTE) => Some(true),
+            _ => None,
+        };
+        if let (Some(bgra), true) = (bytes_order, fb.wide.is_empty()) {
+            let (i0, i1) = ((-(x as i64)).max(0), (fw - x as i64).min(w as i64));
+            for j in 0..h as i64 {
+                let fy = y as i64 + j;
+                if fy < 0 || fy >= fh || i0 >= i1 {
+                    continue;
+                }
+                let row = &fb.color[(fy * fw + x as i64 + i0) as usize..(fy * fw + x as i64 + i1) as usize];
+                let o = start + j as usize * stride + i0 as usize * group;
+                for (d, &p) in out[o..o + row.len() * 4].chunks_exact_mut(4).zip(row) {
+                    let [r, g, b, a] = unpack_rgba(p);
+                    d.copy_from_slice(&if bgra { [b, g, r, a] } else { [r, g, b, a] });
+                }
+            }
+            return;
+        }
         for j in 0..h as i64 {
             let fy = y as i64 + j;
             if fy < 0 || fy >= fh {
@@ -351,6 +374,46 @@ mod tests {
         assert_eq!(&out[28..36], &[0, 0, 200, 100, 10, 0, 200, 101]);
         assert_eq!(&out[48..56], &[0, 20, 200, 101, 10, 20, 200, 102]);
         assert!(out[36..48].iter().all(|&b| b == 0xEE), "row padding untouched");
+    }
+
+    /// The RGBA / BGRA unsigned-byte copy gives the per-component path's bytes (FLOAT read
+    /// back and scaled to bytes; each stored byte v reads as v/255, exact), with the pack
+    /// state and partly outside the framebuffer.
+    #[test]
+    fn byte_copies_equal_the_component_path() {
+        let mut c = ctx();
+        c.pixel_store(gl::PACK_ALIGNMENT, 8.0);
+        c.pixel_store(gl::PACK_SKIP_PIXELS, 1.0);
+        for (x, y, w, h) in [(0, 0, 4, 3), (-1, -1, 6, 5), (2, 1, 1, 1)] {
+            let n = c.pixel_pack_size(w, h, gl::RGBA, gl::UNSIGNED_BYTE).unwrap();
+            let nf = c.pixel_pack_size(w, h, gl::RGBA, gl::FLOAT).unwrap();
+            let (mut rgba, mut bgra, mut f) = (vec![0xEEu8; n], vec![0xEEu8; n], vec![0u8; nf]);
+            c.read_pixels(x, y, w, h, gl::RGBA, gl::UNSIGNED_BYTE, &mut rgba);
+            c.read_pixels(x, y, w, h, gl::BGRA, gl::UNSIGNED_BYTE, &mut bgra);
+            c.read_pixels(x, y, w, h, gl::RGBA, gl::FLOAT, &mut f);
+            assert_eq!(c.get_error(), gl::NO_ERROR);
+            // Rows of w pixels padded to 8 bytes; SKIP_PIXELS moves the start by one pixel.
+            let stride = (w as usize * 4).div_ceil(8) * 8;
+            let fstride = w as usize * 16;
+            for j in 0..h as usize {
+                for i in 0..w as usize {
+                    let (fx, fy) = (x + i as i32, y + j as i32);
+                    let px = |b: &[u8]| b[4 + j * stride + i * 4..][..4].to_vec();
+                    if !(0..4).contains(&fx) || !(0..3).contains(&fy) {
+                        assert_eq!(px(&rgba), [0xEE; 4], "outside untouched");
+                        continue;
+                    }
+                    let want: Vec<u8> = (0..4)
+                        .map(|k| {
+                            let o = 16 + j * fstride + (i * 4 + k) * 4;
+                            (f32::from_ne_bytes(f[o..o + 4].try_into().unwrap()) * 255.0).round() as u8
+                        })
+                        .collect();
+                    assert_eq!(px(&rgba), want);
+                    assert_eq!(px(&bgra), [want[2], want[1], want[0], want[3]]);
+                }
+            }
+        }
     }
 
     #[test]
