@@ -118,6 +118,14 @@ impl NeBytes4 for u16 {
     }
 }
 
+/// The byte orders glReadPixels copies straight from an 8-bit colour buffer.
+#[derive(Clone, Copy)]
+enum Bytes {
+    Rgba,
+    Bgra,
+    Rgb,
+}
+
 impl Context {
     /// The number of bytes glReadPixels writes for a w × h rectangle in `format` / `ty`
     /// under the current pack modes (alignment, row length, skip pixels / rows); None when
@@ -219,14 +227,15 @@ impl Context {
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let dmax = fb.depth_max();
         let swap = m.swap_bytes && s > 1;
-        // RGBA or BGRA bytes of an 8-bit colour buffer: the stored pixels' bytes (what the
-        // per-component path below encodes, U8 to UNSIGNED_BYTE being the identity).
+        // RGBA, BGRA or RGB bytes of an 8-bit colour buffer: the stored pixels' bytes (what
+        // the per-component path below encodes, U8 to UNSIGNED_BYTE being the identity).
         let bytes_order = match (format, ty) {
-            (gl::RGBA, gl::UNSIGNED_BYTE) => Some(false),
-            (gl::BGRA, gl::UNSIGNED_BYTE) => Some(true),
+            (gl::RGBA, gl::UNSIGNED_BYTE) => Some(Bytes::Rgba),
+            (gl::BGRA, gl::UNSIGNED_BYTE) => Some(Bytes::Bgra),
+            (gl::RGB, gl::UNSIGNED_BYTE) => Some(Bytes::Rgb),
             _ => None,
         };
-        if let (Some(bgra), true) = (bytes_order, fb.wide.is_empty()) {
+        if let (Some(order), true) = (bytes_order, fb.wide.is_empty()) {
             let (i0, i1) = ((-(x as i64)).max(0), (fw - x as i64).min(w as i64));
             for j in 0..h as i64 {
                 let fy = y as i64 + j;
@@ -235,9 +244,14 @@ impl Context {
                 }
                 let row = &fb.color[(fy * fw + x as i64 + i0) as usize..(fy * fw + x as i64 + i1) as usize];
                 let o = start + j as usize * stride + i0 as usize * group;
-                for (d, &p) in out[o..o + row.len() * 4].chunks_exact_mut(4).zip(row) {
-                    let [r, g, b, a] = unpack_rgba(p);
-                    d.copy_from_slice(&if bgra { [b, g, r, a] } else { [r, g, b, a] });
+                let out = &mut out[o..o + row.len() * group];
+                match order {
+                    Bytes::Rgba => out.chunks_exact_mut(4).zip(row).for_each(|(d, &p)| d.copy_from_slice(&unpack_rgba(p))),
+                    Bytes::Bgra => out.chunks_exact_mut(4).zip(row).for_each(|(d, &p)| {
+                        let [r, g, b, a] = unpack_rgba(p);
+                        d.copy_from_slice(&[b, g, r, a])
+                    }),
+                    Bytes::Rgb => out.chunks_exact_mut(3).zip(row).for_each(|(d, &p)| d.copy_from_slice(&unpack_rgba(p)[..3])),
                 }
             }
             return;
@@ -387,6 +401,10 @@ mod tests {
         for (x, y, w, h) in [(0, 0, 4, 3), (-1, -1, 6, 5), (2, 1, 1, 1)] {
             let n = c.pixel_pack_size(w, h, gl::RGBA, gl::UNSIGNED_BYTE).unwrap();
             let nf = c.pixel_pack_size(w, h, gl::RGBA, gl::FLOAT).unwrap();
+            let n3 = c.pixel_pack_size(w, h, gl::RGB, gl::UNSIGNED_BYTE).unwrap();
+            let mut rgb = vec![0xEEu8; n3];
+            c.read_pixels(x, y, w, h, gl::RGB, gl::UNSIGNED_BYTE, &mut rgb);
+            let stride3 = (w as usize * 3).div_ceil(8) * 8;
             let (mut rgba, mut bgra, mut f) = (vec![0xEEu8; n], vec![0xEEu8; n], vec![0u8; nf]);
             c.read_pixels(x, y, w, h, gl::RGBA, gl::UNSIGNED_BYTE, &mut rgba);
             c.read_pixels(x, y, w, h, gl::BGRA, gl::UNSIGNED_BYTE, &mut bgra);
@@ -401,6 +419,7 @@ mod tests {
                     let px = |b: &[u8]| b[4 + j * stride + i * 4..][..4].to_vec();
                     if !(0..4).contains(&fx) || !(0..3).contains(&fy) {
                         assert_eq!(px(&rgba), [0xEE; 4], "outside untouched");
+                        assert_eq!(&rgb[3 + j * stride3 + i * 3..][..3], [0xEE; 3]);
                         continue;
                     }
                     let want: Vec<u8> = (0..4)
@@ -411,6 +430,7 @@ mod tests {
                         .collect();
                     assert_eq!(px(&rgba), want);
                     assert_eq!(px(&bgra), [want[2], want[1], want[0], want[3]]);
+                    assert_eq!(&rgb[3 + j * stride3 + i * 3..][..3], &want[..3]);
                 }
             }
         }
