@@ -373,12 +373,30 @@ impl Context {
         check_attachment_buffer(b)?;
         self.st.color.set_draw_buffer(b);
         let d = self.fbo.table.draw;
+        self.set_buffer_of(d, |f| &mut f.draw_buffer, b);
+        Ok(())
+    }
+
+    /// Set framebuffer `name`'s draw or read buffer (`field`) to `b`. The images of the
+    /// drawing target depend only on the attachments and on completeness, so when the
+    /// change leaves the completeness as it was the assembled target stays as it is; only
+    /// a change of status (INCOMPLETE_DRAW_BUFFER / _READ_BUFFER, §4.4.4) runs parked.
+    fn set_buffer_of(&mut self, name: u32, field: fn(&mut fbs::FramebufferObject) -> &mut u32, b: u32) {
+        let before = self.fbo_status(name);
+        let Some(f) = self.fbo.table.framebuffer_mut(name) else { return };
+        let old = std::mem::replace(field(f), b);
+        if self.fbo_status(name) == before {
+            self.dirty = true;
+            return;
+        }
+        if let Some(f) = self.fbo.table.framebuffer_mut(name) {
+            *field(f) = old;
+        }
         self.with_parked(|c| {
-            if let Some(f) = c.fbo.table.framebuffer_mut(d) {
-                f.draw_buffer = b;
+            if let Some(f) = c.fbo.table.framebuffer_mut(name) {
+                *field(f) = b;
             }
         });
-        Ok(())
     }
 
     /// glReadBuffer with a framebuffer object bound for reading.
@@ -386,11 +404,7 @@ impl Context {
         check_attachment_buffer(b)?;
         self.st.color.set_read_buffer(b);
         let r = self.fbo.table.read;
-        self.with_parked(|c| {
-            if let Some(f) = c.fbo.table.framebuffer_mut(r) {
-                f.read_buffer = b;
-            }
-        });
+        self.set_buffer_of(r, |f| &mut f.read_buffer, b);
         Ok(())
     }
 
