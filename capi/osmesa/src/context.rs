@@ -53,6 +53,17 @@ pub struct Bound {
     pub destroyed: bool,
     /// Whether the buffer is the colour buffer (rendered into directly, module note).
     pub direct: bool,
+    /// The depth buffer in Mesa's layout, once OSMesaGetDepthBuffer asked for a copy
+    /// (`export_depth`).
+    pub depth_export: Option<DepthExport>,
+}
+
+/// A copy of the depth buffer in Mesa's layout (OSMesaGetDepthBuffer).
+pub enum DepthExport {
+    /// 16-bit depth values.
+    D16(Vec<u16>),
+    /// Z24_S8: depth in the low 24 bits, stencil in the top 8.
+    D24S8(Vec<u32>),
 }
 
 // SAFETY: `glemu::Context` is not `Send` only because display lists are shared inside it
@@ -73,7 +84,7 @@ impl OsContext {
     pub fn new(format: u32, config: ContextConfig) -> OsContext {
         OsContext {
             format,
-            bound: Mutex::new(Bound { gl: Context::new(config, 0, 0), buffer: None, row_length: 0, y_up: true, destroyed: false, direct: false }),
+            bound: Mutex::new(Bound { gl: Context::new(config, 0, 0), buffer: None, row_length: 0, y_up: true, destroyed: false, direct: false, depth_export: None }),
         }
     }
 }
@@ -98,7 +109,41 @@ impl Bound {
 
     /// Bring the client buffer up to date: render what is pending (into it, when it is the
     /// colour buffer; otherwise copy the framebuffer's colour into it).
+    /// Bring the depth copy up to date (`create`: make it when there is none yet) and
+    /// give its bytes per value and address; None when the layout needs no copy.
+    pub fn export_depth(&mut self, create: bool) -> Option<(i32, *mut std::ffi::c_void)> {
+        if self.depth_export.is_none() && !create {
+            return None;
+        }
+        let fb = self.gl.framebuffer();
+        let (d, s, bits) = (&fb.depth, &fb.stencil, fb.depth_bits());
+        let e = match self.depth_export.take() {
+            Some(DepthExport::D16(mut v)) if bits == 16 => {
+                v.clear();
+                v.extend(d.iter().map(|&z| z as u16));
+                DepthExport::D16(v)
+            }
+            Some(DepthExport::D24S8(mut v)) if bits == 24 && s.len() == d.len() => {
+                v.clear();
+                v.extend(d.iter().zip(s).map(|(&z, &st)| z | (st as u32) << 24));
+                DepthExport::D24S8(v)
+            }
+            _ if bits == 16 => DepthExport::D16(d.iter().map(|&z| z as u16).collect()),
+            _ if bits == 24 && s.len() == d.len() && !d.is_empty() => DepthExport::D24S8(d.iter().zip(s).map(|(&z, &st)| z | (st as u32) << 24).collect()),
+            _ => return None,
+        };
+        let out = match &e {
+            DepthExport::D16(v) => (2, v.as_ptr() as *mut std::ffi::c_void),
+            DepthExport::D24S8(v) => (4, v.as_ptr() as *mut std::ffi::c_void),
+        };
+        self.depth_export = Some(e);
+        Some(out)
+    }
+
     pub fn export(&mut self) {
+        // The depth copy OSMesaGetDepthBuffer handed out, if any: refilled in place (its
+        // address stays the same while the size does).
+        let _ = self.export_depth(false);
         if self.direct {
             self.gl.render_pending();
             return;

@@ -63,19 +63,22 @@ pub const GLEMU_ACCUM_MESA: GLint = 0x7E02;
 /// Largest buffer OSMesaMakeCurrent accepts (the core's largest viewport).
 pub const MAX_SIZE: GLint = glemu::api::misc::MAX_VIEWPORT;
 
-/// The buffer sizes asked for → the core's configuration: depth 0 → none, ≤ 16 → 16,
-/// ≤ 24 → 24, else 32; any stencil → 8 bits; any accumulation → a 16-bit one (Mesa's
-/// storage whatever is asked; its arithmetic is `mode`, else the GLEMU_ACCUM environment
-/// variable, else float). Negative sizes fail, as in Mesa.
+/// The buffer sizes asked for → the core's configuration, as Mesa 22.3.6's OSMesa
+/// chooses its depth/stencil format (probed for depth 0–64 × stencil 0, 1, 8): with any
+/// stencil, a depth request > 0 gives 24 bits (Z24_S8) and 0 gives stencil alone; without
+/// stencil, ≥ 24 gives 24 bits, 16–23 gives 16, and 1–15 no depth buffer at all. Any
+/// stencil → 8 bits; any accumulation → a 16-bit one (Mesa's storage whatever is asked;
+/// its arithmetic is `mode`, else the GLEMU_ACCUM environment variable, else float).
+/// Negative sizes fail, as in Mesa.
 fn config(depth: GLint, stencil: GLint, accum: GLint, mode: Option<AccumMode>) -> Option<ContextConfig> {
     if depth < 0 || stencil < 0 || accum < 0 {
         return None;
     }
-    let depth_bits = match depth {
-        0 => 0,
-        1..=16 => 16,
-        17..=24 => 24,
-        _ => 32,
+    let depth_bits = match (depth, stencil > 0) {
+        (0, _) => 0,
+        (_, true) | (24.., false) => 24,
+        (16..=23, false) => 16,
+        _ => 0,
     };
     Some(ContextConfig {
         depth_bits,
@@ -316,10 +319,14 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     crate::types::from_bool(got.is_some())
 }
 
-/// The depth buffer of context `c`: glemu's own storage, one 32-bit unsigned value per
-/// pixel (`bytesPerValue` = 4) holding a depth of the context's depth bits, row 0 at the
-/// bottom. The pointer stays valid until the context is resized or destroyed. GL_FALSE
-/// (and zeros) without a depth buffer or a bound buffer.
+/// The depth buffer of context `c`, laid out as Mesa's: a 24-bit depth buffer is one
+/// 32-bit value per pixel (`bytesPerValue` = 4), the depth in the low 24 bits and, with a
+/// stencil buffer, the stencil index in the top 8 (Z24_S8); a 16-bit one is 16-bit values
+/// (2). Row 0 at the bottom. A 24-bit buffer without stencil is glemu's own storage; the
+/// other two are a copy made by this call and brought up to date at every glFinish /
+/// glFlush (`Bound::export`), as the colour buffer of a copied layout is. The pointer stays
+/// valid until the context is resized, made current with another buffer, or destroyed.
+/// GL_FALSE (and zeros) without a depth buffer or a bound buffer.
 ///
 /// # Safety
 /// Each output pointer is NULL (skipped) or has room for its value.
@@ -339,8 +346,12 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if !fb.has_depth() || fb.depth.is_empty() {
             return None;
         }
-        let bpv = std::mem::size_of_val(&fb.depth[0]) as GLint;
-        Some((fb.width() as GLint, fb.height() as GLint, bpv, fb.depth.as_ptr() as *mut c_void))
+        let (w, h) = (fb.width() as GLint, fb.height() as GLint);
+        if fb.depth_bits() == 24 && !fb.has_stencil() {
+            return Some((w, h, 4, fb.depth.as_ptr() as *mut c_void));
+        }
+        let (bpv, p) = b.export_depth(true)?;
+        Some((w, h, bpv, p))
     });
     let (w, h, n, p) = got.unwrap_or((0, 0, 0, std::ptr::null_mut()));
     // SAFETY: the function's contract; NULLs are skipped by `write`.

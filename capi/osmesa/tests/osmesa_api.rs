@@ -461,3 +461,69 @@ fn sixteen_bit_and_float_buffers() {
     assert_eq!(&px[12..15], &[19661, 65535, 45875]);
     OSMesaDestroyContext(ctx);
 }
+
+/// The depth and stencil buffers OSMesaCreateContextExt makes for each request, and
+/// OSMesaGetDepthBuffer's layout, as Mesa 22.3.6 (llvmpipe) answers — probed with the
+/// same calls: with stencil any depth > 0 is Z24_S8 (the stencil index in the top byte of
+/// each 32-bit value), without it ≥ 24 is 24 bits, 16–23 is 16 bits as 16-bit values, and
+/// 1–15 is no depth buffer. The copies follow later rendering at glFinish.
+#[test]
+fn depth_and_stencil_buffers_as_mesa_makes_them() {
+    let cases: [(i32, i32, i32, i32, i32, u32); 11] = [
+        // (depth asked, stencil asked) → DEPTH_BITS, STENCIL_BITS, bytes per value, value
+        // after clearing depth to 0.3 and stencil to 0x5A (0: no depth buffer)
+        (0, 0, 0, 0, 0, 0),
+        (0, 8, 0, 8, 0, 0),
+        (0, 1, 0, 8, 0, 0),
+        (8, 0, 0, 0, 0, 0),
+        (15, 0, 0, 0, 0, 0),
+        (16, 0, 16, 0, 2, 0x4ccc),
+        (17, 0, 16, 0, 2, 0x4ccc),
+        (16, 8, 24, 8, 4, 0x5a4c_cccc),
+        (24, 0, 24, 0, 4, 0x004c_cccc),
+        (32, 0, 24, 0, 4, 0x004c_cccc),
+        (32, 8, 24, 8, 4, 0x5a4c_cccc),
+    ];
+    for (depth, stencil, want_d, want_s, want_bpv, want_v) in cases {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, 0, null_mut());
+        assert!(!ctx.is_null());
+        let mut buf = vec![0u8; 4 * 4 * 4];
+        // SAFETY: a 4×4 RGBA buffer outliving the context; the outputs have room.
+        unsafe { assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 4, 4), GL_TRUE) };
+        let get = |p| {
+            let mut v = -1;
+            // SAFETY: room for one GLint.
+            unsafe { glGetIntegerv(p, &mut v) };
+            v
+        };
+        let what = format!("depth {depth} stencil {stencil}");
+        assert_eq!((get(gl::DEPTH_BITS), get(gl::STENCIL_BITS)), (want_d, want_s), "{what}");
+        glClearDepth(0.3);
+        glClearStencil(0x5A);
+        glClear(gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT);
+        glFinish();
+        let (mut w, mut h, mut bpv, mut p) = (0, 0, 0, null_mut());
+        // SAFETY: each output has room for its value.
+        let ok = unsafe { OSMesaGetDepthBuffer(ctx, &mut w, &mut h, &mut bpv, &mut p) };
+        assert_eq!((ok == GL_TRUE, bpv), (want_bpv > 0, want_bpv), "{what}");
+        if want_bpv > 0 {
+            assert_eq!((w, h), (4, 4));
+            // SAFETY: w × h values of bpv bytes while the context lives and keeps its size.
+            let read = |p: *mut std::ffi::c_void| unsafe {
+                if bpv == 2 {
+                    std::slice::from_raw_parts(p as *const u16, 16).iter().map(|&v| v as u32).collect::<Vec<u32>>()
+                } else {
+                    std::slice::from_raw_parts(p as *const u32, 16).to_vec()
+                }
+            };
+            assert!(read(p).iter().all(|&v| v == want_v), "{what}: {:x?}", read(p));
+            // Drawn into afterwards: the same address holds the new values after glFinish.
+            glClearDepth(1.0);
+            glClear(gl::DEPTH_BUFFER_BIT);
+            glFinish();
+            let one = if bpv == 2 { 0xffff } else { 0xff_ffff | (want_v & 0xff00_0000) };
+            assert!(read(p).iter().all(|&v| v == one), "{what} after glFinish: {:x?}", read(p));
+        }
+        OSMesaDestroyContext(ctx);
+    }
+}
