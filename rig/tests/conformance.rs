@@ -169,6 +169,7 @@ scene_tests!(
     fbo_chain,
     shadow_map,
     shadow_copy,
+    npot_textures,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

@@ -147,7 +147,7 @@ GL_EXT_secondary_color GL_EXT_fog_coord GL_ARB_point_parameters GL_EXT_point_par
 GL_ARB_occlusion_query GL_ARB_point_sprite GL_EXT_multi_draw_arrays GL_ARB_framebuffer_object \
 GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample \
 GL_ARB_depth_texture GL_ARB_shadow GL_EXT_shadow_funcs \
-GL_EXT_texture_sRGB";
+GL_EXT_texture_sRGB GL_ARB_texture_non_power_of_two";
 
 pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {

@@ -6,6 +6,15 @@
 //! Border texels (border 1) come from the source border: edge texels average the two source border texels beside
 //! them, corners copy the source corner. Odd sizes drop the last row/column (sizes floor).
 //! sRGB levels average as Mesa does for them instead (srgb.rs: SRGB in linear space).
+//!
+//! An odd dimension above 1 (a non-power-of-two image without a border) is resampled as
+//! llvmpipe generates it — a LINEAR, CLAMP_TO_EDGE blit of the level above into the next
+//! level's size, each destination texel sampled at its centre, s = (i + ½) · (1 / w′) in
+//! f32 (`sample::linear_edge`, llvmpipe's filtering arithmetic). Even sizes give the box
+//! filter above exactly (the blit's weights are then ½, whose rounding is (a + b + 1) >> 1);
+//! dropping the last row/column of an odd size, as the box filter would, is not what
+//! llvmpipe does (a 23 × 13 image with GENERATE_MIPMAP: 4 011 of 7 150 pixels of a minified
+//! quad off by more than 2, max 117, before this rule).
 
 use super::Level;
 
@@ -35,8 +44,28 @@ fn avg(a: u32, b: u32) -> u32 {
     (a | b) - (((a ^ b) & 0xFEFE_FEFE) >> 1)
 }
 
+/// The next level of a borderless colour image with an odd dimension above 1 (module
+/// note): llvmpipe's blit resample.
+fn resampled(l: &Level) -> Level {
+    let (sw, sh) = (l.width, l.height);
+    let (dw, dh) = ((sw / 2).max(1), (sh / 2).max(1));
+    let (ks, kt) = (1.0 / dw as f32, 1.0 / dh as f32);
+    let mut texels = Vec::with_capacity(dw as usize * dh as usize);
+    for j in 0..dh {
+        let t = (j as f32 + 0.5) * kt;
+        for i in 0..dw {
+            texels.push(super::sample::linear_edge(&l.texels, sw, sh, (i as f32 + 0.5) * ks, t));
+        }
+    }
+    Level { width: dw, height: dh, border: 0, internal_format: l.internal_format, base: l.base, texels }
+}
+
 /// The next level (half size) of `l`.
 pub fn next_level(l: &Level) -> Level {
+    let odd = |n: u32| n > 1 && n % 2 == 1;
+    if l.border == 0 && !l.base.is_depth() && super::srgb::mipmap_average(l.internal_format).is_none() && (odd(l.width) || odd(l.height)) && l.texels.len() >= l.width as usize * l.height as usize {
+        return resampled(l);
+    }
     // A 1D image (height 1) has no border rows.
     let vb = if l.height == 1 { 0 } else { l.border };
     let (w, h) = (l.inner_width(), if l.height == 1 { 1 } else { l.height - 2 * vb });
@@ -104,6 +133,35 @@ mod tests {
 
     fn level(w: u32, h: u32, border: u32, texels: Vec<u32>) -> Level {
         Level { width: w, height: h, border, internal_format: gl::RGBA as i32, base: BaseFormat::Rgba, texels }
+    }
+
+    /// Non-power-of-two images resample as llvmpipe generates them: every level of a 41 × 7
+    /// and a 5 × 3 image (texel (x, y) = R (37x + 33), G (53y + 87), B (17(x ^ y) + 3), A 255,
+    /// mod 256) against glGetTexImage of the levels glGenerateMipmap made on Mesa 22.3.6
+    /// llvmpipe (the first 12 texels of each level, RGB).
+    #[test]
+    fn npot_levels_are_llvmpipes() {
+        let image = |w: u32, h: u32| {
+            let t = (0..h).flat_map(|y| (0..w).map(move |x| u32::from_le_bytes([((x * 37 + 33) & 255) as u8, ((y * 53 + 87) & 255) as u8, (((x ^ y) * 17 + 3) & 255) as u8, 255])));
+            level(w, h, 0, t.collect())
+        };
+        // glGetTexImage's RGB bytes printed as rrggbb: r << 16 | g << 8 | b.
+        let rgb = |l: &Level| l.texels.iter().take(12).map(|t| t.to_le_bytes()).map(|[r, g, b, _]| (r as u32) << 16 | (g as u32) << 8 | b as u32).collect::<Vec<_>>();
+        let want41: [&[u32]; 5] = [
+            &[0x347a0b, 0x807a2d, 0xcc7a4f, 0x6b7a71, 0x647a92, 0xb07ab4, 0x287ad6, 0x477a98, 0x937a19, 0xdf7a3b, 0x2b7a5d, 0x777a82],
+            &[0x5af61c, 0x9cf65e, 0x8af6a1, 0x38f6cc, 0xb9f625, 0x51f66d, 0x69f69f, 0x80f679, 0x6ff648, 0xb0f691],
+            &[0x7bf63d, 0x61f6b7, 0x85f649, 0x75f68c, 0x90f66d],
+            &[0x68f699, 0x7cf684],
+            &[0x72f68f],
+        ];
+        let want5: [&[u32]; 2] = [&[0x3d8c07, 0x998c32], &[0x6b8c1d]];
+        for (img, want) in [(image(41, 7), &want41[..]), (image(5, 3), &want5[..])] {
+            let got = generate(&img);
+            assert_eq!(got.len(), want.len());
+            for (l, w) in got.iter().zip(want) {
+                assert_eq!(&rgb(l)[..], *w, "{}×{}", l.width, l.height);
+            }
+        }
     }
 
     /// Zero-size images (w × 0, or a border-1 image of inner width 0, as the proptest over

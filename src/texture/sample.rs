@@ -512,6 +512,17 @@ fn lin_axis<const W: u8, const POT: bool>(s: f32, n: i32, nf: f32) -> (i32, i32,
     }
 }
 
+/// The LINEAR, CLAMP_TO_EDGE value at (s, t) of a borderless `w × h` RGBA8 image
+/// (`texels`, row-major): what llvmpipe's blit computes for each destination pixel when it
+/// generates a mipmap level (`mipmap.rs`).
+pub(crate) fn linear_edge(texels: &[u32], w: u32, h: u32, s: f32, t: f32) -> u32 {
+    let (n, m) = (w as i32, h as i32);
+    let (i0, i1, ws) = lin_axis::<EDGE, false>(s, n, w as f32);
+    let (j0, j1, wt) = lin_axis::<EDGE, false>(t, m, h as f32);
+    let f = |i: i32, j: i32| texels.get((j * n + i) as usize).copied().unwrap_or(0);
+    bilerp(f(i0, j0), f(i1, j0), f(i0, j1), f(i1, j1), ws, wt)
+}
+
 const fn checks(w: u8) -> bool {
     w == CLAMP || w == BORDER
 }

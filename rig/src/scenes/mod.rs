@@ -16,6 +16,7 @@ mod fbo;
 mod gl14;
 mod lines_points;
 mod lit;
+mod npot;
 mod paths;
 mod polygon_modes;
 mod quads;
@@ -112,6 +113,7 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "fbo_chain", run: fbo::fbo_chain },
     Scene { name: "shadow_map", run: shadow_map::shadow_map },
     Scene { name: "shadow_copy", run: shadow_map::shadow_copy },
+    Scene { name: "npot_textures", run: npot::npot_textures },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).

@@ -64,7 +64,7 @@ pub fn filters(g: &Gl, target: GLenum, min: GLenum, mag: GLenum) {
     }
 }
 
-fn wrap(g: &Gl, target: GLenum, s: GLenum, t: GLenum) {
+pub(super) fn wrap(g: &Gl, target: GLenum, s: GLenum, t: GLenum) {
     unsafe {
         g.TexParameteri(target, gl::TEXTURE_WRAP_S, s as i32);
         g.TexParameteri(target, gl::TEXTURE_WRAP_T, t as i32);
@@ -87,7 +87,7 @@ pub fn checker(size: usize) -> Vec<u8> {
 /// A textured quad in the xy plane from (x0, y0) to (x1, y1) with texture coordinates (s0, t0)
 /// to (s1, t1) and vertex colours from `c0` (lower left) to `c1` (upper right).
 #[allow(clippy::too_many_arguments)]
-fn quad(g: &Gl, p0: [f32; 2], p1: [f32; 2], t0: [f32; 2], t1: [f32; 2], c0: [f32; 4], c1: [f32; 4]) {
+pub(super) fn quad(g: &Gl, p0: [f32; 2], p1: [f32; 2], t0: [f32; 2], t1: [f32; 2], c0: [f32; 4], c1: [f32; 4]) {
     unsafe {
         g.Begin(gl::QUADS);
         g.Color4fv(c0.as_ptr());
