@@ -272,7 +272,7 @@ impl Context {
                     p.depth_bits = l.depth_bits();
                     let mask = l.depth_mask();
                     let both = f.stencil == f.depth;
-                    let movable = np == 1 && fits(l, w, h) && (mask == u32::MAX || both || l.texels.iter().all(|&t| t & !mask == 0));
+                    let movable = np == 1 && fits(l, w, h) && (mask == u32::MAX || both || stencil_clear(&l.texels, mask));
                     if movable {
                         let mut v = self.take_texels(name, target, face, level);
                         if mask != u32::MAX && both {
@@ -404,6 +404,12 @@ impl Context {
             }
         }
     }
+}
+
+/// Whether no texel has bits outside `mask` (a DEPTH_STENCIL level whose stencil bytes are
+/// all zero): OR-folded a block at a time, so it vectorises and reads at memory speed.
+fn stencil_clear(texels: &[u32], mask: u32) -> bool {
+    texels.chunks(4096).all(|c| c.iter().fold(0, |a, &t| a | t) & !mask == 0)
 }
 
 /// A level whose texel vector is exactly a `w × h` framebuffer image: no border, its size.
