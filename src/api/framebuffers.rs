@@ -1,14 +1,15 @@
-//! Framebuffer objects (EXT_framebuffer_object, EXT_framebuffer_blit, the single-sample part
-//! of ARB_framebuffer_object; GL 3.0 §4.4): the gl*Framebuffer* / gl*Renderbuffer* commands,
+//! Framebuffer objects (EXT_framebuffer_object, EXT_framebuffer_blit, EXT_framebuffer_multisample,
+//! ARB_framebuffer_object; GL 3.0 §4.4): the gl*Framebuffer* / gl*Renderbuffer* commands,
 //! their errors, and how a framebuffer object becomes the drawing target.
 //!
 //! ## The drawing target
 //! Every drawing, clearing and reading path works on `Context::fb`. While a framebuffer
 //! object is bound for drawing its attachments are assembled into that `Framebuffer`
 //! (`framebuffer/parts.rs`) and the window framebuffer (the OSMesa buffer) waits in
-//! [`FboState::window`]: renderbuffer pixels move in and out, a texture image is copied in
-//! and written back into its level (render-to-texture: sampling the texture after the
-//! framebuffer stops being the target sees what was drawn). [`Context::switch_target`]
+//! [`FboState::window`]: renderbuffer pixels move in and out, and so does a texture image
+//! of the framebuffer's size (others are copied in and written back; `fbo_target.rs`), so
+//! sampling the texture after the framebuffer stops being the target sees what was drawn
+//! (render-to-texture). [`Context::switch_target`]
 //! does the exchange, always after rendering what the deferred queue holds.
 //!
 //! Any command that changes an object a bound framebuffer may use (attachments, storage,
