@@ -36,30 +36,12 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include "ppm.h"
+#include "check.h"
 
 #define WIDTH  256
 #define HEIGHT 256
 #define TEX    64
 #define PI 3.14159265358979323846
-
-static int failures = 0;
-
-static void check(int ok, const char *what)
-{
-    fprintf(stderr, "check %s: %s\n", ok ? "ok" : "FAILED", what);
-    if (!ok) {
-        failures++;
-    }
-}
-
-static void expect_error(GLenum want, const char *what)
-{
-    GLenum got = glGetError();
-    if (got != want) {
-        fprintf(stderr, "  %s: got 0x%04x, want 0x%04x\n", what, (unsigned) got, (unsigned) want);
-    }
-    check(got == want, what);
-}
 
 /* A renderbuffer of `samples` samples (0: glRenderbufferStorage). */
 static GLuint renderbuffer(GLsizei samples, GLenum format)

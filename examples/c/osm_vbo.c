@@ -41,6 +41,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include "ppm.h"
+#include "check.h"
 
 #define WIDTH  256
 #define HEIGHT 256
@@ -66,25 +67,6 @@ static GLfloat sphere_pos[NVERT][3];
 static GLubyte sphere_col[NVERT][4];
 static GLushort sphere_index[STACKS][STRIP];
 static Vertex interleaved[NVERT];
-
-static int failures = 0;
-
-static void check(int ok, const char *what)
-{
-    fprintf(stderr, "check %s: %s\n", ok ? "ok" : "FAILED", what);
-    if (!ok) {
-        failures++;
-    }
-}
-
-static void expect_error(GLenum want, const char *what)
-{
-    GLenum got = glGetError();
-    if (got != want) {
-        fprintf(stderr, "  %s: got 0x%04x, want 0x%04x\n", what, (unsigned) got, (unsigned) want);
-    }
-    check(got == want, what);
-}
 
 static void make_sphere(void)
 {

@@ -117,20 +117,26 @@ impl Bound {
         }
         let fb = self.gl.framebuffer();
         let (d, s, bits) = (&fb.depth, &fb.stencil, fb.depth_bits());
-        let e = match self.depth_export.take() {
-            Some(DepthExport::D16(mut v)) if bits == 16 => {
-                v.clear();
-                v.extend(d.iter().map(|&z| z as u16));
-                DepthExport::D16(v)
-            }
-            Some(DepthExport::D24S8(mut v)) if bits == 24 && s.len() == d.len() => {
-                v.clear();
-                v.extend(d.iter().zip(s).map(|(&z, &st)| z | (st as u32) << 24));
-                DepthExport::D24S8(v)
-            }
-            _ if bits == 16 => DepthExport::D16(d.iter().map(|&z| z as u16).collect()),
-            _ if bits == 24 && s.len() == d.len() && !d.is_empty() => DepthExport::D24S8(d.iter().zip(s).map(|(&z, &st)| z | (st as u32) << 24).collect()),
-            _ => return None,
+        // Refilled in place when the kind stays, so an address handed out stays valid.
+        let prev = self.depth_export.take();
+        let e = if bits == 16 {
+            let mut v = match prev {
+                Some(DepthExport::D16(v)) => v,
+                _ => Vec::new(),
+            };
+            v.clear();
+            v.extend(d.iter().map(|&z| z as u16));
+            DepthExport::D16(v)
+        } else if bits == 24 && s.len() == d.len() && !d.is_empty() {
+            let mut v = match prev {
+                Some(DepthExport::D24S8(v)) => v,
+                _ => Vec::new(),
+            };
+            v.clear();
+            v.extend(d.iter().zip(s).map(|(&z, &st)| z | (st as u32) << 24));
+            DepthExport::D24S8(v)
+        } else {
+            return None;
         };
         let out = match &e {
             DepthExport::D16(v) => (2, v.as_ptr() as *mut std::ffi::c_void),
