@@ -144,10 +144,8 @@ pub struct ReturnTarget {
     pub draws: bool,
 }
 
-/// Rectangles with at least this many pixels are split into row bands over the cores.
-/// Measured on the 2-core machine (glemu-accum-bench and a kernel loop): up to 768² (the
-/// buffers stay in the cache) one thread is faster than two, since a thread start costs about
-/// as much as the pass; at 1024² two threads are 1.4–1.6× faster.
+/// Rectangles with at least this many pixels are split into row bands over the cores; below,
+/// a thread start costs about as much as the pass (doc/tuning.md).
 pub const PARALLEL_MIN_PIXELS: usize = 1 << 20;
 
 /// Pixels per band handed to a thread.

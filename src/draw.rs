@@ -467,16 +467,11 @@ fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
 
 fn draw_tris(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
     // The same operations compiled for AVX2 (the window vertices' varyings eight at a time).
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::avx2() {
-        #[target_feature(enable = "avx2")]
-        fn wide(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
-            draw_tris_body(env, sc, sink)
-        }
-        // SAFETY: the CPU has AVX2 (checked above).
-        return unsafe { wide(env, sc, sink) };
-    }
-    draw_tris_body(env, sc, sink)
+    draw_tris_at(crate::simd::isa(), env, sc, sink)
+}
+
+crate::simd::multiversion! {
+    fn draw_tris_at(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) = draw_tris_body;
 }
 
 #[inline(always)]

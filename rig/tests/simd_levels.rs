@@ -1,8 +1,9 @@
 //! Every instruction-set level gives the same pixels: every scene rendered by glemu through
-//! the C ABI at the CPU's own level, with GLEMU_NO_AVX512 (AVX2 at most) and with
-//! GLEMU_NO_AVX2 (the SSE2 baseline instances), compared byte for byte. On a CPU without
-//! AVX-512 the first two are the same level, and without AVX2 all three are; the test then
-//! still checks what it can (it prints which levels the CPU has).
+//! the C ABI at the CPU's own level and at each level below it (GLEMU_SIMD=avx2, sse2,
+//! scalar; src/simd/), compared byte for byte. A level above the CPU's is capped to the CPU's
+//! by glemu itself, so on a CPU without AVX2 the avx2 run repeats the sse2 one; the test
+//! prints which levels the CPU has. (The AVX-512 instances run in the native pass on CPUs
+//! that have AVX-512.)
 //!
 //! Needs target/<profile>/(deps/)libOSMesa.so from package glemu-osmesa (a dev-dependency).
 
@@ -13,7 +14,7 @@ use std::path::{Path, PathBuf};
 const RENDER: &str = env!("CARGO_BIN_EXE_glemu-render");
 const W: u32 = 301;
 const H: u32 = 233;
-const LEVELS: [(&str, Option<&str>); 3] = [("native", None), ("no-avx512", Some("GLEMU_NO_AVX512")), ("sse2", Some("GLEMU_NO_AVX2"))];
+const LEVELS: [(&str, Option<&str>); 4] = [("native", None), ("avx2", Some("avx2")), ("sse2", Some("sse2")), ("scalar", Some("scalar"))];
 
 fn out(scene: &str, level: &str) -> PathBuf {
     impls::target_dir(Path::new(RENDER)).join("simd_levels").join(format!("{scene}-{level}.png"))
@@ -33,7 +34,7 @@ fn every_scene_is_identical_at_every_simd_level() {
         for (level, var) in LEVELS {
             let mut job = RenderJob::new(scene, W, H, out(scene, level));
             if let Some(v) = var {
-                job.env.push((v.into(), "1".into()));
+                job.env.push(("GLEMU_SIMD".into(), v.into()));
             }
             let r = impls::render(Impl::Glemu, Path::new(RENDER), &job).unwrap_or_else(|e| panic!("{scene} at {level}: {e}"));
             assert!(r.renderer.contains("glemu"), "{scene}: renderer {:?}", r.renderer);

@@ -84,35 +84,34 @@ pub fn stored16(a: f32) -> i16 {
 }
 
 
-/// Whether the kernels may use AVX2 (detected once; tests can force the baseline code).
-pub fn use_avx2() -> bool {
-    !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) && crate::cpu::avx2()
+/// The level the kernels run at: the run-time one (`crate::simd::isa`), or SSE2 at most
+/// while a test asks for the baseline build.
+pub fn isa() -> crate::simd::Isa {
+    let isa = crate::simd::isa();
+    if BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+        isa.cap(crate::simd::Level::Sse2)
+    } else {
+        isa
+    }
 }
 
 /// Set by tests to run the baseline (SSE2) build of every kernel.
 pub static BASELINE_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
-/// A kernel compiled twice: for the baseline target and with AVX2 (chosen per call). Both run
-/// the same IEEE f32 operations (FMA is not enabled, and Rust never contracts), so their
-/// results are identical; AVX2 only doubles the lanes. A test runs both and compares.
+/// A kernel compiled for every level by `simd::multiversion!` (chosen per call by [`isa`]).
+/// The instances run the same IEEE f32 operations (FMA is not enabled, and Rust never
+/// contracts), so their results are identical; wider levels only add lanes. A test runs the
+/// baseline and the CPU's level and compares.
 macro_rules! kernel {
     ($(#[$m:meta])* pub fn $name:ident($($a:ident: $t:ty),*) $body:block) => {
         $(#[$m])*
         pub fn $name($($a: $t),*) {
             #[inline(always)]
             fn imp($($a: $t),*) $body
-            #[cfg(target_arch = "x86_64")]
-            {
-                #[target_feature(enable = "avx2")]
-                unsafe fn wide($($a: $t),*) {
-                    imp($($a),*)
-                }
-                if use_avx2() {
-                    // SAFETY: the CPU has AVX2 (checked at run time just above).
-                    return unsafe { wide($($a),*) };
-                }
+            crate::simd::multiversion! {
+                fn at($($a: $t),*) = imp;
             }
-            imp($($a),*)
+            at(isa(), $($a),*)
         }
     };
 }

@@ -23,16 +23,17 @@ fn fill_value<T: Copy>(buf: &mut [T], w: usize, b: (usize, usize, usize, usize),
 /// [`fill_value`] for the 32-bit colour and depth buffers: with AVX2 where the CPU has it
 /// (the baseline build fills with 16-byte stores, the limit of a band's clear).
 fn fill_u32(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::avx2() {
-        #[target_feature(enable = "avx2")]
-        fn wide(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) {
-            fill_rows(buf, w, b, |run| run.fill(value));
-        }
-        // SAFETY: the CPU has AVX2 (checked just above).
-        return unsafe { wide(buf, w, b, value) };
-    }
-    fill_value(buf, w, b, value);
+    fill_u32_at(crate::simd::isa(), buf, w, b, value)
+}
+
+#[inline(always)]
+fn fill_u32_body(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) {
+    fill_rows(buf, w, b, |run| run.fill(value));
+}
+
+crate::simd::multiversion! {
+    /// The fill at each level (the wider stores of AVX2 and AVX-512).
+    fn fill_u32_at(buf: &mut [u32], w: usize, b: (usize, usize, usize, usize), value: u32) = fill_u32_body;
 }
 
 /// `f` on each row's run x0..x1 of rows y0..y1 (one run when the rows are whole).

@@ -37,7 +37,7 @@
 //! depth test against what the band already holds can be skipped whole (`hiz.rs`). A
 //! triangle kept as edges is walked row by row in the band; constant-colour ones and the
 //! common opaque textured ones go through a whole-triangle function instead of the span
-//! stages (`flat_simd.rs`, `tex_poly.rs`, AVX-512 CPUs).
+//! stages (simd/avx512/flat.rs and tex_poly.rs, at the AVX-512 level).
 
 use super::clear::{self, ClearOp};
 use crate::accum::RowOp;
@@ -56,12 +56,8 @@ mod overlap;
 use overlap::InFlight;
 
 /// Fragments (estimated: clears count a tenth per pixel, triangles half their bounding box)
-/// below which a flush stays on the calling thread. Measured on the 2-vCPU development VM
-/// (small depth-tested triangles in a 512² buffer, best of 300 flushes, with thread start
-/// per flush): 62 K fragments 119 µs on one thread vs 152 µs on two, 104 K 197 vs 230,
-/// 120 K 250 vs 211, 200 K 296 vs 219, 600 K 879 vs 494. With parked helper threads
-/// (`workers.rs`) the crossover moves down to about 6·10⁴, but on the loaded VM the means
-/// still favour one thread up to ~10⁵, so the threshold stays there.
+/// below which a flush stays on the calling thread, where handing work over costs more than
+/// it saves (doc/tuning.md).
 pub const PARALLEL_MIN_PIXELS: usize = 100_000;
 
 /// Largest number of threads used.
@@ -760,7 +756,7 @@ mod tests {
                 5 => c.submit(Cmd::PolygonMode(gl::FRONT_AND_BACK, gl::FILL)),
                 6 => {
                     // Flat shading on the plain opaque path: constant-colour triangles
-                    // (`flat_simd`'s whole-triangle path when deferred on AVX-512).
+                    // (simd/avx512/flat.rs's whole-triangle path when deferred on AVX-512).
                     c.submit(Cmd::ShadeModel(gl::FLAT));
                     c.submit(Cmd::DepthFunc(gl::LESS));
                 }
@@ -910,19 +906,19 @@ mod tests {
             assert_eq!(want.3, direct);
             for threads in [1, 2, 3] {
                 #[cfg(target_arch = "x86_64")]
-                let before = crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed);
+                let before = crate::simd::avx512::flat::FLAT_POLYS.load(Ordering::Relaxed);
                 #[cfg(target_arch = "x86_64")]
-                let tex_before = crate::fragment::tex_poly::TEX_POLYS.load(Ordering::Relaxed);
+                let tex_before = crate::simd::avx512::tex_poly::TEX_POLYS.load(Ordering::Relaxed);
                 #[cfg(target_arch = "x86_64")]
-                let joint_before = crate::fragment::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed);
+                let joint_before = crate::simd::avx512::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed);
                 let skips = HIZ_SKIPS.load(Ordering::Relaxed);
                 let got = render(threads, w, h);
                 assert!(HIZ_SKIPS.load(Ordering::Relaxed) > skips, "the coarse depth test skipped triangles");
                 #[cfg(target_arch = "x86_64")]
-                if crate::cpu::avx512() {
-                    assert!(crate::fragment::flat_simd::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");
-                    assert!(crate::fragment::tex_poly::TEX_POLYS.load(Ordering::Relaxed) > tex_before, "the whole-triangle textured path ran");
-                    assert!(crate::fragment::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed) > joint_before, "cube blocks on several faces ran");
+                if crate::simd::isa().avx512().is_some() {
+                    assert!(crate::simd::avx512::flat::FLAT_POLYS.load(Ordering::Relaxed) > before, "the whole-triangle flat path ran");
+                    assert!(crate::simd::avx512::tex_poly::TEX_POLYS.load(Ordering::Relaxed) > tex_before, "the whole-triangle textured path ran");
+                    assert!(crate::simd::avx512::tex_poly::JOINT_BLOCKS.load(Ordering::Relaxed) > joint_before, "cube blocks on several faces ran");
                 }
                 assert!(got.4 >= PARALLEL_MIN_PIXELS, "the scene must be large enough to use threads ({})", got.4);
                 // Two or more threads render batches in the background while recording

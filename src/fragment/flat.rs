@@ -113,21 +113,14 @@ fn to_f32(v: f64, up: bool) -> f32 {
 /// channel as one [`ratio_range`] each, so the same intervals, without a branch per
 /// channel).
 pub(crate) fn constant_color(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::avx2() {
-        // SAFETY: the CPU has AVX2 (`cpu::avx2`).
-        return unsafe { constant_color_avx2(p, bounds, spec) };
-    }
-    constant_color_body(p, bounds, spec)
+    constant_color_at(crate::simd::isa(), p, bounds, spec)
 }
 
-/// [`constant_color`] compiled for AVX2: the four channels' f64 arithmetic in one register.
-/// The same IEEE operations (Rust never contracts them into fused multiply-adds), so the
-/// same decisions.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn constant_color_avx2(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> {
-    constant_color_body(p, bounds, spec)
+crate::simd::multiversion! {
+    /// [`constant_color`] at each level (AVX2: the four channels' f64 arithmetic in one
+    /// register). The same IEEE operations (Rust never contracts them into fused
+    /// multiply-adds), so the same decisions.
+    fn constant_color_at(p: &Planes, bounds: (i32, i32, i32, i32), spec: bool) -> Option<u32> = constant_color_body;
 }
 
 #[inline(always)]

@@ -52,7 +52,7 @@ pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: us
             Some(c) => {
                 c.x0 = x;
                 c.n = 1;
-                shade_tex(k, p, &r, c);
+                shade_tex(crate::simd::Isa::SCALAR, k, p, &r, c);
                 [c.rgba[0][0], c.rgba[1][0], c.rgba[2][0], c.rgba[3][0]]
             }
             None => shade_pixel(k, p, &r, xc, k.color_sum, k.fog.map(|f| f.mode), fk),

@@ -24,9 +24,11 @@
 //! shading runs on every pixel of the chunk (dead ones too) and the depth test and the
 //! replace-mode colour write select instead of branching. The common opaque state (LESS or
 //! LEQUAL depth test with writes, ≤ 24-bit depth, no alpha / stencil / fog / blending, all
-//! channels written) has one fused stage doing depth, shading and write in two loops, built
-//! for SSE2 and, chosen at run time when the CPU has it, AVX2 — the same IEEE operations in
-//! the same order (Rust never contracts into FMA), so the same bits. Spans may be rendered
+//! channels written) has one fused stage doing depth, shading and write in two loops. Every
+//! stage that gains from wider vectors is compiled for each level by `simd::multiversion!`
+//! and runs at the level the path was chosen for (`crate::simd::isa`) — the same IEEE
+//! operations in the same order (Rust never contracts into FMA), so the same bits; the
+//! AVX-512 stages written by hand are in simd/avx512/. Spans may be rendered
 //! immediately or recorded and rendered later by bands on several threads (`deferred.rs`).
 //!
 //! ## Occlusion queries
@@ -47,16 +49,8 @@ pub mod convert;
 pub mod deferred;
 pub mod fog;
 mod flat;
-#[cfg(target_arch = "x86_64")]
-mod flat_simd;
-#[cfg(target_arch = "x86_64")]
-mod depth_simd;
-#[cfg(target_arch = "x86_64")]
-mod write_simd;
-#[cfg(target_arch = "x86_64")]
-pub(crate) mod tex_poly;
 mod general;
-mod stages;
+pub(crate) mod stages;
 pub mod stencil;
 pub mod texturing;
 #[cfg(test)]
@@ -195,10 +189,11 @@ impl FragmentPath {
         let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select(&k)) };
         FragmentPath { k, imp, count: None }
     }
-    /// The specialised path without the AVX2 variants (the tests check both builds).
-    pub fn new_sse2(st: &State, fb: &Framebuffer, inp: &FragmentInputs) -> FragmentPath {
+    /// The specialised path at level `isa` (the tests compare the levels).
+    #[cfg(test)]
+    pub(crate) fn new_at(st: &State, fb: &Framebuffer, inp: &FragmentInputs, isa: crate::simd::Isa) -> FragmentPath {
         let k = Consts::new(st, fb, inp);
-        let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select_simd(&k, false)) };
+        let imp = if k.wide.is_some() { Impl::Wide } else { Impl::Staged(stages::Stages::select_at(&k, isa)) };
         FragmentPath { k, imp, count: None }
     }
     /// The general (reference) path: every op decided per pixel from [`Consts`].
@@ -339,9 +334,9 @@ impl FragmentPath {
     }
 
     /// The whole-triangle textured path with this path's constants, if it has one (see
-    /// `tex_poly.rs`): the same pixels as the triangle's spans through [`FragmentPath::span`].
+    /// simd/avx512/tex_poly.rs): the same pixels as the triangle's spans through [`FragmentPath::span`].
     #[cfg(target_arch = "x86_64")]
-    pub(crate) fn tex_poly(&self) -> Option<(tex_poly::TexPolyFn, &Consts)> {
+    pub(crate) fn tex_poly(&self) -> Option<(crate::simd::avx512::tex_poly::TexPolyFn, &Consts)> {
         match &self.imp {
             Impl::Staged(s) => s.tex_poly().map(|f| (f, &self.k)),
             Impl::General | Impl::Wide => None,

@@ -12,10 +12,9 @@ use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
 use super::fog::{self, FogK};
 use super::texturing::{self, TexScratch};
 use super::{eval, row_part, Consts, CHUNK};
-#[cfg(target_arch = "x86_64")]
-use super::flat_simd::fused_flat_avx512;
 use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat, FbView};
 use crate::raster::{var, Planes};
+use crate::simd::{multiversion, Isa};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
 
 /// Row parts (b·yc + c) of every plane a span needs.
@@ -126,17 +125,20 @@ impl Chunk {
 
 const FOG_NONE: FogK = FogK { mode: FogMode::Exp, density: 0.0, end: 0.0, scale: 0.0, color: [0.0; 3] };
 
-type ShadeFn = fn(&Consts, &Planes, &Rows, &mut Chunk);
+/// The stage types whose instances are compiled per level (`multiversion!`) take the level
+/// the stages were chosen for first.
+type ShadeFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk);
 type AlphaFn = fn(&Consts, &mut Chunk);
 /// (consts, planes, rows, chunk, depth row, stencil row, face: 0 front / 1 back)
 /// Returns whether any fragment of the chunk is still alive.
-type ZsFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
-type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
+type ZsFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
+pub(crate) type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
 
 /// Shades every pixel of the chunk, dead or alive (no branch per pixel, so the loop
 /// vectorises; the colour of a dead pixel is never written). FOG: 0 = off, 1 + FogMode
 /// discriminant.
-fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
+#[inline(always)]
+fn shade_body<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     let mode = if FOG == 0 { None } else { Some(FogMode::from_u8(FOG - 1)) };
     let fk = k.fog.as_ref().unwrap_or(&FOG_NONE);
     let n = c.len();
@@ -152,22 +154,13 @@ fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &
     }
 }
 
+multiversion! {
 /// Shading with texturing (§3.8–3.10), one chunk at a time: the primary colour of every
 /// pixel, the texture units (`texturing::apply`), then the colour sum, the clamp and fog as
 /// in [`shade_pixel`]. Which of those run is decided once per chunk, not per pixel.
-/// Compiled twice: for the baseline and for AVX-512 ([`texturing::wide`]); the same float
-/// operations lane for lane (Rust never contracts a·b + c into an FMA), so the same bits.
-pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-    #[cfg(target_arch = "x86_64")]
-    if texturing::wide() {
-        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-            shade_tex_body(k, p, r, c)
-        }
-        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
-        return unsafe { avx512(k, p, r, c) };
-    }
-    shade_tex_body(k, p, r, c)
+/// Compiled for every level; the same float operations lane for lane (Rust never contracts
+/// a·b + c into an FMA), so the same bits.
+pub(crate) fn shade_tex(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) = shade_tex_body;
 }
 
 #[inline(always)]
@@ -213,21 +206,17 @@ fn shade_tex_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     }
 }
 
+multiversion! {
 /// [`shade_tex`] for one unit with the classic MODULATE ([`texturing::TexK::is_modulate`]),
 /// no colour sum and no fog: the texels first, then the primary colour, the modulation and
 /// both clamps in one pass over the chunk (`shade_tex` makes four). The same operations on
 /// the same values in the same order, so the same bits (tested against the general path).
-pub(crate) fn shade_modulate(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-    #[cfg(target_arch = "x86_64")]
-    if texturing::wide() {
-        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
-            shade_modulate_body(k, p, r, c)
-        }
-        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
-        return unsafe { avx512(k, p, r, c) };
-    }
-    shade_modulate_body(k, p, r, c)
+pub(crate) fn shade_modulate(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) = shade_modulate_body;
+}
+
+multiversion! {
+/// [`shade_body`] at every level.
+fn shade<const SPEC: bool, const FOG: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) = shade_body;
 }
 
 #[inline(always)]
@@ -261,31 +250,20 @@ fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
 }
 
 /// Depth test for buffers of up to 24 bits (`NARROW`, see [`depth_fixed_narrow`]) or 32.
-/// Branch-free: the stored value is rewritten with itself where the test fails.
-/// `ISA`: 0 baseline (SSE2), 1 AVX2, 2 AVX-512 — the same operations, so the same bits;
-/// `Stages::select` picks the widest the CPU has.
-fn depth<const F: u8, const WRITE: bool, const NARROW: bool, const ISA: u8>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
+/// Branch-free: the stored value is rewritten with itself where the test fails. At AVX-512
+/// the ≤ 24-bit test is the hand-written one (simd/avx512/depth.rs); otherwise
+/// [`depth_body`] at the level given — the same operations, so the same bits.
+#[allow(clippy::too_many_arguments)]
+fn depth<const F: u8, const WRITE: bool, const NARROW: bool>(isa: Isa, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
     #[cfg(target_arch = "x86_64")]
-    {
-        #[target_feature(enable = "avx2")]
-        fn avx2<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
-            depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
-        }
-        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-        fn avx512<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
-            depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
-        }
-        // SAFETY: the ISA > 0 instances are selected only after run-time detection
-        // (`use_avx2`, `use_avx512`).
-        match ISA {
-            1 => return unsafe { avx2::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
-            // ≤ 24 bits: by hand, masked (`depth_simd.rs`).
-            2 if NARROW => return super::depth_simd::depth_avx512::<F, WRITE>(k, p, r, c, d),
-            2 => return unsafe { avx512::<F, WRITE, NARROW>(k, p, r, c, d, s, face) },
-            _ => {}
-        }
+    if let (true, Some(t)) = (NARROW, isa.avx512()) {
+        return crate::simd::avx512::depth::depth_avx512::<F, WRITE>(t, k, p, r, c, d);
     }
-    depth_body::<F, WRITE, NARROW>(k, p, r, c, d, s, face)
+    depth_at::<F, WRITE, NARROW>(isa, k, p, r, c, d, s, face)
+}
+
+multiversion! {
+fn depth_at<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool = depth_body;
 }
 
 #[inline(always)]
@@ -315,7 +293,8 @@ fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p:
 
 /// Stencil test, then the depth test if enabled, then the stencil update (§4.1.5–4.1.6).
 /// Runtime stencil state (the face is chosen per span): the stencil path is the general one.
-pub(crate) fn stencil_depth(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn stencil_depth(_: Isa, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
     stencil_depth_body(k, p, r, c, d, s, face);
     c.any_alive()
 }
@@ -418,46 +397,17 @@ fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]
 fn write_none(_: &Consts, _: &Chunk, _: &mut [u32]) {}
 
 /// (consts, planes, rows, chunk, depth row, colour row)
-type FusedFn = fn(&Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u32]);
+type FusedFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u32]);
 
+multiversion! {
 /// The common opaque path in one stage: the depth test of [`depth`] (≤ 24 bits, depth
 /// writes on), then shading and an unmasked, unblended colour write in a single loop (the
 /// colour never goes through the chunk). The same operations as the separate stages, so
 /// the same pixels (the equivalence tests cover it like every other path).
 /// `QUANT`: the colour format needs quantisation (RGB, 565); RGBA8 skips the identity.
-fn fused<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
-}
-
-/// [`fused`] compiled for AVX2 (eight pixels per instruction instead of four). Rust never
-/// contracts a·b + c into a fused multiply-add and the other operations are exact IEEE ones,
-/// so the results are bit-identical to the SSE2 build; `Stages::select` picks it only
-/// when the CPU has AVX2.
-#[cfg(target_arch = "x86_64")]
-fn fused_avx2<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    #[target_feature(enable = "avx2")]
-    fn inner<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-        fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
-    }
-    // SAFETY: selected only after `cpu::avx2` (see `Stages::select`).
-    unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
-}
-
-/// [`fused`] compiled for AVX-512 (F, BW, VL).
-#[cfg(target_arch = "x86_64")]
-fn fused_avx512<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-    fn inner<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-        fused_body::<F, SPEC, QUANT>(k, p, r, c, d, row)
-    }
-    // SAFETY: selected only after `use_avx512` detected the features.
-    unsafe { inner::<F, SPEC, QUANT>(k, p, r, c, d, row) }
-}
-
-/// Whether the AVX2 variants may be chosen: the CPU has AVX2 (the tests also turn it off to
-/// check the SSE2 build against the general path).
-fn use_avx2(allow: bool) -> bool {
-    allow && crate::cpu::avx2()
+/// Compiled for every level (eight pixels per instruction at AVX2); the same IEEE
+/// operations, so the same bits.
+fn fused<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) = fused_body;
 }
 
 #[inline(always)]
@@ -484,27 +434,12 @@ fn fused_body<const F: u8, const SPEC: bool, const QUANT: bool>(k: &Consts, p: &
 pub(crate) type FlatPolyFn = fn(&Consts, &crate::raster::Plane, u32, &[crate::raster::edge::Edge; 3], (i32, i32, i32, i32), &mut FbView);
 
 /// (consts, planes, z row part, packed colour, chunk, depth row, colour row)
-type FusedFlatFn = fn(&Consts, &Planes, f32, u32, &mut Chunk, &mut [u32], &mut [u32]);
+pub(crate) type FusedFlatFn = fn(Isa, &Consts, &Planes, f32, u32, &mut Chunk, &mut [u32], &mut [u32]);
 
+multiversion! {
 /// [`fused`] for a primitive of constant colour `v` ([`super::flat`] proved every fragment
 /// gets it): the same depth test, then `v` written where it passed — no 1/w, no colour planes.
-fn fused_flat<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
-}
-
-#[cfg(target_arch = "x86_64")]
-fn fused_flat_avx2<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-    #[target_feature(enable = "avx2")]
-    fn inner<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
-        fused_flat_body::<F, QUANT>(k, p, rz, v, c, d, row)
-    }
-    // SAFETY: selected only after `cpu::avx2` (see `Stages::select`).
-    unsafe { inner::<F, QUANT>(k, p, rz, v, c, d, row) }
-}
-
-/// Whether the AVX-512 variants may be chosen (with AVX2 allowed).
-fn use_avx512(allow: bool) -> bool {
-    allow && crate::cpu::avx512()
+fn fused_flat<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) = fused_flat_body;
 }
 
 #[inline(always)]
@@ -528,20 +463,11 @@ fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
     }
 }
 
+multiversion! {
 /// The direct textured write ([`texturing::TexK::is_direct`]): where the depth / stencil
 /// stage let the fragment live, the texel is the colour (quantised to the buffer's format).
 /// Compiled for AVX-512 as well, as [`shade_tex`] (the same bits).
-fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
-    #[cfg(target_arch = "x86_64")]
-    if texturing::wide() {
-        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-        fn avx512(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
-            write_direct_body(k, p, r, c, row)
-        }
-        // SAFETY: `wide` checked that the CPU has AVX-512 F/BW/VL and AVX2.
-        return unsafe { avx512(k, p, r, c, row) };
-    }
-    write_direct_body(k, p, r, c, row)
+fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) = write_direct_body;
 }
 
 #[inline(always)]
@@ -587,10 +513,12 @@ pub(crate) struct Stages {
     fused_flat: Option<FusedFlatFn>,
     /// With `fused_flat`: the same for a whole triangle at once (AVX-512 CPUs).
     flat_poly: Option<FlatPolyFn>,
-    /// The whole-triangle textured path for this state, if it fits (`tex_poly.rs`).
+    /// The whole-triangle textured path for this state, if it fits (simd/avx512/tex_poly.rs).
     #[cfg(target_arch = "x86_64")]
-    tex_poly: Option<super::tex_poly::TexPolyFn>,
+    tex_poly: Option<crate::simd::avx512::tex_poly::TexPolyFn>,
     early_z: bool,
+    /// The level the stages were chosen for, passed to every per-level stage.
+    isa: Isa,
     names: [&'static str; 4],
 }
 
@@ -606,11 +534,13 @@ impl Stages {
     }
 
     pub fn select(k: &Consts) -> Stages {
-        Stages::select_simd(k, true)
+        Stages::select_at(k, crate::simd::isa())
     }
 
-    /// [`Stages::select`], with the AVX2 variants allowed or not.
-    pub fn select_simd(k: &Consts, allow_avx2: bool) -> Stages {
+    /// [`Stages::select`] at level `isa` (the tests compare the levels).
+    pub fn select_at(k: &Consts, isa: Isa) -> Stages {
+        #[cfg(target_arch = "x86_64")]
+        let avx512 = isa.avx512();
         let fog = k.fog.map_or(0, |f| 1 + f.mode as u8);
         let shade: ShadeFn = match (k.color_sum, fog) {
             (false, 0) => shade::<false, 0>,
@@ -641,16 +571,7 @@ impl Stages {
                 if d.func == CompareFunc::Always && !d.write {
                     return None;
                 }
-                let narrow = d.max <= NARROW_MAX as f64;
-                let isa = if use_avx512(allow_avx2) { 2 } else if use_avx2(allow_avx2) { 1 } else { 0 };
-                Some(match (narrow, isa) {
-                    (true, 0) => depth_fn::<true, 0>(d.func, d.write),
-                    (true, 1) => depth_fn::<true, 1>(d.func, d.write),
-                    (true, _) => depth_fn::<true, 2>(d.func, d.write),
-                    (false, 0) => depth_fn::<false, 0>(d.func, d.write),
-                    (false, 1) => depth_fn::<false, 1>(d.func, d.write),
-                    (false, _) => depth_fn::<false, 2>(d.func, d.write),
-                })
+                Some(if d.max <= NARROW_MAX as f64 { depth_fn::<true>(d.func, d.write) } else { depth_fn::<false>(d.func, d.write) })
             })
         };
         let bmode = match &k.blend {
@@ -673,16 +594,10 @@ impl Stages {
             (_, _, false) => write::<{ mode::GENERAL }, false>,
             (_, _, true) => write::<{ mode::GENERAL }, true>,
         };
-        // REPLACE by hand on AVX-512 (`write_simd.rs`): masked tails.
+        // REPLACE by hand on AVX-512 (simd/avx512/write.rs): masked tails.
         #[cfg(target_arch = "x86_64")]
-        let write: WriteFn = match (k.color_mask == 0, bmode, masked) {
-            (false, mode::REPLACE, m) if use_avx2(allow_avx2) && use_avx512(true) => {
-                if m {
-                    super::write_simd::write_replace_avx512::<true>
-                } else {
-                    super::write_simd::write_replace_avx512::<false>
-                }
-            }
+        let write: WriteFn = match (k.color_mask == 0, bmode, avx512) {
+            (false, mode::REPLACE, Some(t)) => crate::simd::avx512::write::replace(t, masked),
             _ => write,
         };
         let textured = k.tex.is_some();
@@ -717,15 +632,19 @@ impl Stages {
         let fused: Option<FusedFn> = match (k.depth, plain) {
             (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
                 let quant = k.quant != ColorFormat::Rgba8.quantize();
-                fused_fn(d.func, k.color_sum, quant, use_avx2(allow_avx2))
+                fused_fn(d.func, k.color_sum, quant)
             }
             _ => None,
         };
-        let fused_flat = if fused.is_some() { k.depth.and_then(|d| fused_flat_fn(d.func, k.quant != ColorFormat::Rgba8.quantize(), use_avx2(allow_avx2))) } else { None };
+        let fused_flat = if fused.is_some() { k.depth.and_then(|d| fused_flat_fn(isa, d.func, k.quant != ColorFormat::Rgba8.quantize())) } else { None };
         let mut names = names;
         if fused.is_some() {
-            let isa = if use_avx512(allow_avx2) { "fused-avx512" } else if use_avx2(allow_avx2) { "fused-avx2" } else { "fused" };
-            names = [isa, "shade", "depth", "write"];
+            let level = match isa.level() {
+                crate::simd::Level::Avx512 => "fused-avx512",
+                crate::simd::Level::Avx2 => "fused-avx2",
+                _ => "fused",
+            };
+            names = [level, "shade", "depth", "write"];
         }
         let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == mode::REPLACE && !masked;
         if direct {
@@ -733,8 +652,8 @@ impl Stages {
             names[3] = "write";
         }
         #[cfg(target_arch = "x86_64")]
-        let flat_poly = match (fused_flat.is_some() && use_avx2(allow_avx2) && use_avx512(true), k.depth) {
-            (true, Some(d)) => super::flat_simd::flat_poly_fn(d.func, k.quant != ColorFormat::Rgba8.quantize()),
+        let flat_poly = match (fused_flat.is_some(), avx512, k.depth) {
+            (true, Some(t), Some(d)) => crate::simd::avx512::flat::flat_poly_fn(t, d.func, k.quant != ColorFormat::Rgba8.quantize()),
             _ => None,
         };
         #[cfg(not(target_arch = "x86_64"))]
@@ -750,7 +669,10 @@ impl Stages {
             });
             let opaque = plain_write && !k.color_sum && k.quant == ColorFormat::Rgba8.quantize();
             match (unit, k.depth) {
-                (Some((w, cube)), Some(d)) if opaque && d.write && d.max <= NARROW_MAX as f64 && use_avx2(allow_avx2) && use_avx512(true) => super::tex_poly::tex_poly_fn(d.func, w, cube, modulate),
+                (Some((w, cube)), Some(d)) if opaque && d.write && d.max <= NARROW_MAX as f64 => match avx512 {
+                    Some(t) => crate::simd::avx512::tex_poly::tex_poly_fn(t, d.func, w, cube, modulate),
+                    None => None,
+                },
                 _ => None,
             }
         };
@@ -766,18 +688,19 @@ impl Stages {
             #[cfg(target_arch = "x86_64")]
             tex_poly,
             early_z: alpha.is_none(),
+            isa,
             names,
         }
     }
 
-    /// The whole-triangle textured path, when this state has one (`tex_poly.rs`).
+    /// The whole-triangle textured path, when this state has one (simd/avx512/tex_poly.rs).
     #[cfg(target_arch = "x86_64")]
-    pub fn tex_poly(&self) -> Option<super::tex_poly::TexPolyFn> {
+    pub fn tex_poly(&self) -> Option<crate::simd::avx512::tex_poly::TexPolyFn> {
         self.tex_poly
     }
 
     /// The whole-triangle form of the constant-colour path, when there is one (see
-    /// `flat_simd::flat_poly_avx512`).
+    /// `simd::avx512::flat::flat_poly_fn`).
     pub fn flat_poly(&self) -> Option<FlatPolyFn> {
         self.flat_poly
     }
@@ -798,7 +721,7 @@ impl Stages {
                 c.n = n;
                 let o = off + x as usize;
                 x += n as i32;
-                ff(k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
+                ff(self.isa, k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
             }
             return;
         }
@@ -823,22 +746,22 @@ impl Stages {
             );
             x += n as i32;
             if let Some(f) = self.fused {
-                f(k, p, &r, c, drow, &mut fb.color[o..o + n]);
+                f(self.isa, k, p, &r, c, drow, &mut fb.color[o..o + n]);
                 continue;
             }
             if self.direct {
                 if let Some(zs) = self.zs {
-                    if !zs(k, p, &r, c, drow, srow, face) {
+                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
                         continue;
                     }
                 }
                 // The texel is the colour: no row part but y is read (`write_direct`).
-                write_direct(k, p, &r, c, &mut fb.color[o..o + n]);
+                write_direct(self.isa, k, p, &r, c, &mut fb.color[o..o + n]);
                 continue;
             }
             if self.early_z {
                 if let Some(zs) = self.zs {
-                    if !zs(k, p, &r, c, drow, srow, face) {
+                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
                         continue;
                     }
                 }
@@ -847,17 +770,17 @@ impl Stages {
                     complete = true;
                 }
                 if let Some(sh) = self.shade {
-                    sh(k, p, &r, c);
+                    sh(self.isa, k, p, &r, c);
                 }
             } else {
                 if let Some(sh) = self.shade {
-                    sh(k, p, &r, c);
+                    sh(self.isa, k, p, &r, c);
                 }
                 if let Some(a) = self.alpha {
                     a(k, c);
                 }
                 if let Some(zs) = self.zs {
-                    let _ = zs(k, p, &r, c, drow, srow, face);
+                    let _ = zs(self.isa, k, p, &r, c, drow, srow, face);
                 }
             }
             (self.write)(k, c, &mut fb.color[o..o + n]);
@@ -867,77 +790,55 @@ impl Stages {
 
 /// The fused instance for `func` (LESS and LEQUAL have one), the colour sum and whether
 /// writes are quantised.
-fn fused_fn(func: CompareFunc, spec: bool, quant: bool, avx2: bool) -> Option<FusedFn> {
-    macro_rules! pick {
-        ($f:ident) => {
-            match (func, spec, quant) {
-                (CompareFunc::Less, false, false) => Some($f::<1, false, false>),
-                (CompareFunc::Less, false, true) => Some($f::<1, false, true>),
-                (CompareFunc::Less, true, false) => Some($f::<1, true, false>),
-                (CompareFunc::Less, true, true) => Some($f::<1, true, true>),
-                (CompareFunc::Lequal, false, false) => Some($f::<3, false, false>),
-                (CompareFunc::Lequal, false, true) => Some($f::<3, false, true>),
-                (CompareFunc::Lequal, true, false) => Some($f::<3, true, false>),
-                (CompareFunc::Lequal, true, true) => Some($f::<3, true, true>),
-                _ => None,
-            }
-        };
+fn fused_fn(func: CompareFunc, spec: bool, quant: bool) -> Option<FusedFn> {
+    match (func, spec, quant) {
+        (CompareFunc::Less, false, false) => Some(fused::<1, false, false>),
+        (CompareFunc::Less, false, true) => Some(fused::<1, false, true>),
+        (CompareFunc::Less, true, false) => Some(fused::<1, true, false>),
+        (CompareFunc::Less, true, true) => Some(fused::<1, true, true>),
+        (CompareFunc::Lequal, false, false) => Some(fused::<3, false, false>),
+        (CompareFunc::Lequal, false, true) => Some(fused::<3, false, true>),
+        (CompareFunc::Lequal, true, false) => Some(fused::<3, true, false>),
+        (CompareFunc::Lequal, true, true) => Some(fused::<3, true, true>),
+        _ => None,
     }
-    #[cfg(target_arch = "x86_64")]
-    if avx2 && use_avx512(true) {
-        return pick!(fused_avx512);
-    }
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        return pick!(fused_avx2);
-    }
-    let _ = avx2;
-    pick!(fused)
 }
 
-/// The constant-colour fused instance for `func` (LESS, LEQUAL) and quantisation.
-fn fused_flat_fn(func: CompareFunc, quant: bool, avx2: bool) -> Option<FusedFlatFn> {
-    macro_rules! pick {
-        ($f:ident) => {
-            match (func, quant) {
-                (CompareFunc::Less, false) => Some($f::<1, false>),
-                (CompareFunc::Less, true) => Some($f::<1, true>),
-                (CompareFunc::Lequal, false) => Some($f::<3, false>),
-                (CompareFunc::Lequal, true) => Some($f::<3, true>),
-                _ => None,
-            }
-        };
-    }
+/// The constant-colour fused instance for `func` (LESS, LEQUAL) and quantisation: at
+/// AVX-512 the hand-written one (simd/avx512/flat.rs).
+fn fused_flat_fn(isa: Isa, func: CompareFunc, quant: bool) -> Option<FusedFlatFn> {
     #[cfg(target_arch = "x86_64")]
-    if avx2 && use_avx512(true) {
-        return pick!(fused_flat_avx512);
+    if let Some(t) = isa.avx512() {
+        return crate::simd::avx512::flat::fused_flat_fn(t, func, quant);
     }
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        return pick!(fused_flat_avx2);
+    let _ = isa;
+    match (func, quant) {
+        (CompareFunc::Less, false) => Some(fused_flat::<1, false>),
+        (CompareFunc::Less, true) => Some(fused_flat::<1, true>),
+        (CompareFunc::Lequal, false) => Some(fused_flat::<3, false>),
+        (CompareFunc::Lequal, true) => Some(fused_flat::<3, true>),
+        _ => None,
     }
-    let _ = avx2;
-    pick!(fused_flat)
 }
 
 /// The depth stage instance for `func` and the write mask.
-fn depth_fn<const NARROW: bool, const ISA: u8>(func: CompareFunc, write: bool) -> ZsFn {
+fn depth_fn<const NARROW: bool>(func: CompareFunc, write: bool) -> ZsFn {
     match (func, write) {
-        (CompareFunc::Never, _) => depth::<0, false, NARROW, ISA>,
-        (CompareFunc::Less, false) => depth::<1, false, NARROW, ISA>,
-        (CompareFunc::Less, true) => depth::<1, true, NARROW, ISA>,
-        (CompareFunc::Equal, false) => depth::<2, false, NARROW, ISA>,
-        (CompareFunc::Equal, true) => depth::<2, true, NARROW, ISA>,
-        (CompareFunc::Lequal, false) => depth::<3, false, NARROW, ISA>,
-        (CompareFunc::Lequal, true) => depth::<3, true, NARROW, ISA>,
-        (CompareFunc::Greater, false) => depth::<4, false, NARROW, ISA>,
-        (CompareFunc::Greater, true) => depth::<4, true, NARROW, ISA>,
-        (CompareFunc::Notequal, false) => depth::<5, false, NARROW, ISA>,
-        (CompareFunc::Notequal, true) => depth::<5, true, NARROW, ISA>,
-        (CompareFunc::Gequal, false) => depth::<6, false, NARROW, ISA>,
-        (CompareFunc::Gequal, true) => depth::<6, true, NARROW, ISA>,
-        (CompareFunc::Always, false) => depth::<7, false, NARROW, ISA>,
-        (CompareFunc::Always, true) => depth::<7, true, NARROW, ISA>,
+        (CompareFunc::Never, _) => depth::<0, false, NARROW>,
+        (CompareFunc::Less, false) => depth::<1, false, NARROW>,
+        (CompareFunc::Less, true) => depth::<1, true, NARROW>,
+        (CompareFunc::Equal, false) => depth::<2, false, NARROW>,
+        (CompareFunc::Equal, true) => depth::<2, true, NARROW>,
+        (CompareFunc::Lequal, false) => depth::<3, false, NARROW>,
+        (CompareFunc::Lequal, true) => depth::<3, true, NARROW>,
+        (CompareFunc::Greater, false) => depth::<4, false, NARROW>,
+        (CompareFunc::Greater, true) => depth::<4, true, NARROW>,
+        (CompareFunc::Notequal, false) => depth::<5, false, NARROW>,
+        (CompareFunc::Notequal, true) => depth::<5, true, NARROW>,
+        (CompareFunc::Gequal, false) => depth::<6, false, NARROW>,
+        (CompareFunc::Gequal, true) => depth::<6, true, NARROW>,
+        (CompareFunc::Always, false) => depth::<7, false, NARROW>,
+        (CompareFunc::Always, true) => depth::<7, true, NARROW>,
     }
 }
 

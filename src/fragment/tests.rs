@@ -149,7 +149,7 @@ fn specialised_paths_match_general_path() {
             fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
         }
         let fast = FragmentPath::new(&st, &fb0, &inp);
-        let sse2 = FragmentPath::new_sse2(&st, &fb0, &inp);
+        let sse2 = FragmentPath::new_at(&st, &fb0, &inp, crate::simd::Isa::SCALAR);
         let general = FragmentPath::general(&st, &fb0, &inp);
         names.insert(fast.describe());
         names.insert(sse2.describe());
@@ -191,7 +191,7 @@ fn fused_path_matches_general_path() {
             use crate::framebuffer::ColorFormat;
             fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
         }
-        let paths = [FragmentPath::new(&st, &fb0, &inp), FragmentPath::new_sse2(&st, &fb0, &inp)];
+        let paths: Vec<FragmentPath> = crate::simd::isa().levels().into_iter().map(|l| FragmentPath::new_at(&st, &fb0, &inp, l)).collect();
         let general = FragmentPath::general(&st, &fb0, &inp);
         // Spans of every length from 1 to W (vector bodies and scalar tails).
         let spans: Vec<(i32, i32, i32)> = (0..H as i32).map(|y| (y, (case as i32 * 7 + y * 11) % W as i32, W as i32)).collect();
@@ -519,7 +519,7 @@ fn constant_colour_triangles_match_general_path() {
         for t in &tris {
             rasterize(t, &p, &clip, &mut FragmentSink::new(&general, &mut want));
         }
-        for path in [FragmentPath::new(&st, &fb0, &inp), FragmentPath::new_sse2(&st, &fb0, &inp)] {
+        for path in crate::simd::isa().levels().into_iter().map(|l| FragmentPath::new_at(&st, &fb0, &inp, l)) {
             assert!(path.flat_spec().is_some(), "{}", path.describe());
             let mut got = fb0.clone();
             for t in &tris {
@@ -534,8 +534,9 @@ fn constant_colour_triangles_match_general_path() {
             assert_eq!(got.depth, want.depth, "case {case}: {}", path.describe());
         }
     }
-    // Most triangles take the constant path; the ties are refused.
-    assert!(flat_tris > 900 && refused > 300, "{flat_tris} constant, {refused} refused");
+    // Most triangles take the constant path; the ties are refused (counts over every level).
+    let paths = crate::simd::isa().levels().len();
+    assert!(flat_tris > 450 * paths && refused > 150 * paths, "{flat_tris} constant, {refused} refused over {paths} levels");
 }
 
 /// Textured shading, one unit: the fused MODULATE pass (`stages::shade_modulate`) and the

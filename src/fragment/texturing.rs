@@ -244,12 +244,6 @@ macro_rules! lanes16 {
 }
 pub(crate) use lanes16;
 
-/// Whether the fragment stage's textured paths run their AVX-512 instances (`shade_tex`
-/// and `write_direct` in stages.rs, which inline everything here): [`crate::cpu::avx512`].
-pub(crate) fn wide() -> bool {
-    crate::cpu::avx512()
-}
-
 /// Fill `c` with unit `u`'s coordinates for pixels x0 .. x0 + n of row y (and their
 /// derivatives when the sampler needs them).
 #[inline(always)]

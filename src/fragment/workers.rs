@@ -1,9 +1,8 @@
 //! Helper threads kept for the deferred renderer (`deferred.rs`).
 //!
-//! Starting and joining a thread for every flush costs 25–80 µs on the development VM
-//! (measured: `std::thread::scope` spawn + join of an empty closure, best 26 µs, mean
-//! 63–80 µs), a few percent of a 512² frame. Helpers started once and parked on a condition
-//! variable between flushes are woken instead.
+//! Starting and joining a thread for every flush costs a few percent of a 512² frame
+//! (doc/tuning.md); helpers started once and parked on a condition variable between flushes
+//! are woken instead.
 //!
 //! [`run`] lends a borrowed closure to the helpers, so its lifetime is erased when it is
 //! handed over; that is sound because `run` does not return, or unwind, before every helper

@@ -218,7 +218,7 @@ impl Walk {
 /// Call `f(y, x0, x1)` (x1 exclusive) for the covered run of every row of GL pixels in
 /// `bounds` (inclusive, from [`pixel_bounds`]). Convex polygons have one run per row.
 /// Always inlined: `f` then inlines into the row loop, also in callers compiled for wider
-/// vector units (`fragment::flat_simd`).
+/// vector units (`simd::avx512::flat`).
 #[inline(always)]
 pub fn for_each_span(edges: &[Edge], bounds: (i32, i32, i32, i32), f: impl FnMut(i32, i32, i32)) {
     let (_, by0, _, by1) = bounds;

@@ -158,16 +158,11 @@ impl Gradients {
 pub fn triangle_planes(v: &[WinVertex; 3], p: &TriParams) -> Planes {
     // The same f64 operations compiled for AVX2 (four varyings per instruction instead of
     // two): the same values.
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::avx2() {
-        #[target_feature(enable = "avx2")]
-        fn wide(v: &[WinVertex; 3], p: &TriParams) -> Planes {
-            triangle_planes_body(v, p)
-        }
-        // SAFETY: the CPU has AVX2 (checked above).
-        return unsafe { wide(v, p) };
-    }
-    triangle_planes_body(v, p)
+    triangle_planes_at(crate::simd::isa(), v, p)
+}
+
+crate::simd::multiversion! {
+    fn triangle_planes_at(v: &[WinVertex; 3], p: &TriParams) -> Planes = triangle_planes_body;
 }
 
 #[inline(always)]

@@ -214,7 +214,7 @@ pub fn project_chunk(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [
 }
 
 /// [`project_chunk`] inlined into its caller, so that a caller compiled for AVX2 or
-/// AVX-512 (the cube kernels' `#[target_feature]` instances) vectorises it at that width:
+/// AVX-512 (the cube kernel's `simd::multiversion!` instances) vectorises it at that width:
 /// the same operations lane for lane (Rust never fuses a·b + c), so the same bits.
 #[inline(always)]
 pub(crate) fn project_chunk_body(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [f32], t: &mut [f32]) {

@@ -192,16 +192,7 @@ impl HiZ {
     /// too (x86-64's baseline SSE2 has no 32-bit max: the compiler emulated it with
     /// compares and masks, which made this a visible share of the frame).
     fn tile_max(&self, depth: &[u32], tx: usize, ty: usize) -> u32 {
-        #[cfg(target_arch = "x86_64")]
-        if crate::cpu::avx2() {
-            #[target_feature(enable = "avx2")]
-            fn avx2(h: &HiZ, depth: &[u32], tx: usize, ty: usize) -> u32 {
-                h.tile_max_body(depth, tx, ty)
-            }
-            // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { avx2(self, depth, tx, ty) };
-        }
-        self.tile_max_body(depth, tx, ty)
+        tile_max_at(crate::simd::isa(), self, depth, tx, ty)
     }
 
     #[inline(always)]
@@ -316,4 +307,14 @@ mod tests {
         // Outside the band: nothing to test.
         assert!(!h.all_below(&depth, (0, 0, 39, 10), u32::MAX, false));
     }
+}
+
+#[inline(always)]
+fn tile_max_of(h: &HiZ, depth: &[u32], tx: usize, ty: usize) -> u32 {
+    h.tile_max_body(depth, tx, ty)
+}
+
+crate::simd::multiversion! {
+    /// [`HiZ::tile_max`] at each level.
+    fn tile_max_at(h: &HiZ, depth: &[u32], tx: usize, ty: usize) -> u32 = tile_max_of;
 }

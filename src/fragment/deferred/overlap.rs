@@ -42,35 +42,13 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 
 /// Recorded work (estimated fragments, as [`Queue`] counts them) from which a batch is
-/// handed to a helper. Each hand-over used to cost a wake-up and a wait (futex calls and
-/// the scheduler's latency, tens of µs on the 2-vCPU VM), which put this at 5·10⁵: at 10⁵
-/// the 32-pass 512² antialiased frame made ~2 800 context switches and took ~20 % more
-/// CPU and wall time. Since helpers poll before they sleep (`workers::SPIN`) a hand-over is
-/// cheap, and 1.5·10⁵ let the 768-triangle sphere frames at 512² (about 3·10⁵ estimated
-/// fragments, one draw call per strip) render their first half while the second is set up:
-/// `perf stat`, 2 threads, alternating rounds against 5·10⁵, the four lowest wall medians
-/// of each — spheremap 512² 0.71–0.74 ms against 0.76–1.06, reflect 512² 0.85–0.93
-/// against 0.90–1.07; spheremap and reflect at 1024², aa8 at 512² and 1024² within the
-/// noise of each other. Since a kick no longer interrupts the recording while the helper
-/// works (module note), 8·10⁴: the helper idled about 0.1 ms of the 0.6 ms sphere frame
-/// (perf), mostly before its first batch. `st2.sh` (2 threads, wall median per round) against
-/// 1.5·10⁵ with the old kick: spheremap 512² 0.567–0.612 ms against 0.606–0.657 (4 rounds),
-/// aa8 512² 2.95–3.44 against 3.18–4.03 (3), reflect 512² 0.709 against 0.711–0.731 (3),
-/// spheremap 1024² 2.01–2.05 against 1.97–2.10 (3).
+/// handed to a helper: enough to keep it busy while the caller records the rest (the
+/// measurements: doc/tuning.md).
 pub(super) const OVERLAP_MIN_PIXELS: usize = 80_000;
 
 /// Recording time (ns, since the last dispatch or flush) per estimated fragment below which
-/// a batch stays queued. A batch splits the frame into passes over the framebuffer, and
-/// every later pass finds the bands it touches out of the cache; that pays only while the
-/// caller is slow to record, i.e. has vertex work (or work of its own) to overlap.
-/// Measured (`perf stat`, 2 threads, four alternating rounds against a build without
-/// batches): the 8-pass antialiased 512² frame records at ~0.5 ns per estimated fragment
-/// and gains from batches (wall 4.3–5.2 ms against 5.4–6.5); the same frame at 1024²
-/// records at ~0.16 ns and lost (CPU 26–42 ms per frame against 17–24, wall 12–22 ms
-/// against 9–14), as did the REFLECTION_MAP sphere at 1024² (0.08–0.15 ns; CPU 9.5–13.6
-/// ms against 8.9–10.7) and the 100 bilinear quads (< 0.01 ns). The threshold sits near the
-/// geometric middle of 0.5 and 0.16, so a machine somewhat faster or slower than this one
-/// keeps both decisions.
+/// a batch stays queued: batches split the frame into passes that find the bands out of the
+/// cache, which pays only while the caller is slow to record (doc/tuning.md).
 pub(super) const OVERLAP_MIN_NS_PER_FRAGMENT: f64 = 0.25;
 
 /// Start and length of one buffer of the storage in flight.

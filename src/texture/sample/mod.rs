@@ -4,7 +4,7 @@
 //! ## Design
 //! [`Sampler::new`] picks, per (target, filter set, wrap S, wrap T, power-of-two, border),
 //! one chunk kernel and two whole-chunk level functions (NEAREST, LINEAR) by
-//! monomorphisation (const generics; sample_kernels.rs), so no loop branches on GL state:
+//! monomorphisation (const generics; kernels.rs), so no loop branches on GL state:
 //! - `k_fixed`: min = mag (NEAREST or LINEAR, no mipmaps) on 1D/2D: no λ at all.
 //! - `k_lod`: 1D/2D with λ: λ for the chunk, then the whole chunk through the level
 //!   functions when every fragment takes the same path (all magnified, or all on the same
@@ -18,16 +18,15 @@
 //! Texels are filtered in 8.8 fixed point exactly as llvmpipe does (below), four channels
 //! at once in the 16-bit lanes of a u64 (SWAR: `spread`/`lerp`/`pack`). 2D LINEAR and
 //! NEAREST with REPEAT (power of two) or CLAMP_TO_EDGE and no border have SSE2/AVX2 level
-//! functions (sample_simd.rs; AVX2 chosen at run time; LINEAR also AVX-512,
-//! sample_simd512.rs), bit-identical to the scalar ones.
+//! functions (simd/sse2/sample.rs, simd/avx2/sample.rs; LINEAR also AVX-512,
+//! simd/avx512/sample.rs), bit-identical to the scalar ones (simd/sample_tests.rs); the
+//! level is the run-time one (`crate::simd::isa`).
 //!
-//! Throughput (one core, shared machine, `sample_bench.rs`, Zen 4 with AVX-512): bilinear
-//! ≈ 370–500 M/s (a sphere's varying t: ≈ 320–360), NEAREST ≈ 550 M/s, LINEAR_MIPMAP_LINEAR
-//! minified ≈ 75 M/s, cube LINEAR ≈ 300 M/s (a sphere's reflection vectors: ≈ 190).
+//! Throughput per kernel: bench.rs (figures in doc/tuning.md).
 //!
-//! Files: sample_kernels.rs (kernels, selection), sample_cube.rs (the cube kernel),
-//! sample_simd.rs / sample_simd512.rs (level functions), sample_ref.rs (f64 reference),
-//! sample_tests.rs, sample_fuzz.rs, cube_tests.rs, sample_bench.rs.
+//! Files: kernels.rs (kernels, selection), cube_kernel.rs (the cube kernel), depth.rs
+//! (depth comparison), reference.rs (f64 reference), tests.rs, fuzz.rs, cube_tests.rs,
+//! bench.rs; the hand-written level functions are in simd/<level>/sample.rs.
 //!
 //! ## Coordinates, and what NaN/Inf do
 //! Per axis (u = s·w, w = inner width): REPEAT and MIRRORED_REPEAT reduce s to [0, 1] in
@@ -81,6 +80,7 @@
 
 use super::cube;
 use super::{BaseFormat, Filter, LevelRef, Params, Target, Wrap};
+use crate::simd::Isa;
 use std::sync::Arc;
 
 pub const CHUNK: usize = crate::fragment::CHUNK;
@@ -106,11 +106,11 @@ impl Default for TexCoords {
 }
 
 // Wrap modes as const-generic parameters.
-const REPEAT: u8 = 0;
-const CLAMP: u8 = 1;
-const EDGE: u8 = 2;
-const BORDER: u8 = 3;
-const MIRROR: u8 = 4;
+pub(crate) const REPEAT: u8 = 0;
+pub(crate) const CLAMP: u8 = 1;
+pub(crate) const EDGE: u8 = 2;
+pub(crate) const BORDER: u8 = 3;
+pub(crate) const MIRROR: u8 = 4;
 
 fn wrap_code(w: Wrap) -> u8 {
     match w {
@@ -182,15 +182,17 @@ pub(crate) struct Inner {
     lin: LevelFn,
     /// Cube maps sampled with LINEAR on level 0 only (no λ, not seamless) on AVX-512 CPUs:
     /// the bilinear of a chunk's fragments on several faces in one pass, and the faces'
-    /// element offsets it needs (`simd512::cube_offsets`; sample_kernels.rs).
+    /// element offsets it needs (`avx512::sample::cube_offsets`; kernels.rs).
     joint: Option<(JointFn, [i64; 6])>,
-    /// Set when the whole sampler is `simd512::Block16` on level 0 (see [`Sampler::block16`]).
+    /// Set when the whole sampler is `avx512::sample::Block16` on level 0 (see [`Sampler::block16`]).
     block16: Option<Block16Wrap>,
     /// A depth texture's comparison and mode (sample_depth.rs; `kernel` is its kernel).
     pub(crate) depth: Option<depth::DepthK>,
+    /// The level the kernels were chosen for (the cube kernel dispatches on it).
+    pub(crate) isa: Isa,
 }
 
-/// The wrap modes of a sampler that is one bilinear level on AVX-512 (`simd512::Block16`'s
+/// The wrap modes of a sampler that is one bilinear level on AVX-512 (`avx512::sample::Block16`'s
 /// `REP` and `NPOT`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Block16Wrap {
@@ -202,11 +204,11 @@ pub(crate) enum Block16Wrap {
     Edge,
 }
 
-type Kernel = fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK]);
+pub(crate) type Kernel = fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK]);
 /// (level, border colour, coordinates, n, out)
-type LevelFn = fn(&Lvl, u32, &TexCoords, usize, &mut [u32; CHUNK]);
+pub(crate) type LevelFn = fn(&Lvl, u32, &TexCoords, usize, &mut [u32; CHUNK]);
 /// (faces, their element offsets, each fragment's face, face coordinates, n, out)
-type JointFn = fn(&[Vec<Lvl>], &[i64; 6], &[u8; CHUNK], &TexCoords, usize, &mut [u32; CHUNK]);
+pub(crate) type JointFn = fn(&[Vec<Lvl>], &[i64; 6], &[u8; CHUNK], &TexCoords, usize, &mut [u32; CHUNK]);
 
 /// A complete texture ready to be sampled (built when state is validated).
 #[derive(Clone)]
@@ -238,6 +240,11 @@ impl Sampler {
     /// empty face list or face becomes a 1×1 (0, 0, 0, 1) image, missing cube faces repeat
     /// face 0, and every face keeps as many levels as the shortest one.
     pub fn new(target: Target, params: &Params, levels: Vec<Vec<LevelRef>>, seamless: bool) -> Sampler {
+        Sampler::new_at(crate::simd::isa(), target, params, levels, seamless)
+    }
+
+    /// [`Sampler::new`] with the kernels of level `isa` (the tests compare the levels).
+    pub(crate) fn new_at(isa: Isa, target: Target, params: &Params, levels: Vec<Vec<LevelRef>>, seamless: bool) -> Sampler {
         let levels = normalise(target, levels);
         let base = levels[0][0].base;
         let (depth_bits, depth_mask) = (levels[0][0].depth_bits(), levels[0][0].depth_mask());
@@ -251,19 +258,16 @@ impl Sampler {
         let wt = if target == Target::T1D { EDGE } else { wrap_code(params.wrap[1]) };
         let needs = min.is_mipmap() || min != mag;
         let border0 = faces[0][0].b == 0;
-        let (kernel, near, lin) = select_kernel(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0);
-        let joint = select_joint(target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0, &faces);
-        // What `select_kernel` chose in this case: k_fixed with level_bilinear_avx512.
-        #[cfg(target_arch = "x86_64")]
-        // Or with `joint`: the cube's faces by `simd512::CubeBlock16` (its wraps).
-        let block16 = match ((target == Target::T2D || joint.is_some()) && !needs && mag == Filter::Linear && border0 && simd512::have_avx512(), ws, wt) {
+        let (kernel, near, lin) = select_kernel(isa, target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0);
+        let joint = select_joint(isa, target, needs, mag == Filter::Linear, ws, wt, pot, seamless, border0, &faces);
+        // What `select_kernel` chose in this case: k_fixed with the AVX-512 bilinear level.
+        // Or with `joint`: the cube's faces by `avx512::sample::CubeBlock16` (its wraps).
+        let block16 = match ((target == Target::T2D || joint.is_some()) && !needs && mag == Filter::Linear && border0 && isa.level() == crate::simd::Level::Avx512, ws, wt) {
             (true, REPEAT, REPEAT) if pot => Some(Block16Wrap::RepeatPot),
             (true, REPEAT, REPEAT) => Some(Block16Wrap::RepeatNpot),
             (true, EDGE, EDGE) => Some(Block16Wrap::Edge),
             _ => None,
         };
-        #[cfg(not(target_arch = "x86_64"))]
-        let block16 = None;
         // A depth texture: its own kernel, no whole-triangle or joint fast path, and the
         // texture environment sees DEPTH_TEXTURE_MODE's format.
         let (kernel, joint, block16, depth, base) = if base.is_depth() {
@@ -289,6 +293,7 @@ impl Sampler {
             joint,
             block16,
             depth,
+            isa,
         };
         Sampler { inner: Arc::new(inner) }
     }
@@ -318,7 +323,7 @@ impl Sampler {
         (k.kernel)(k, c, n.min(CHUNK), b, out)
     }
 
-    /// When sampling is exactly the bilinear of level 0 by `simd512::Block16` (2D, LINEAR
+    /// When sampling is exactly the bilinear of level 0 by `avx512::sample::Block16` (2D, LINEAR
     /// for both filters, no mipmaps, no border, REPEAT or CLAMP_TO_EDGE on both axes, an
     /// AVX-512 CPU): its wrap modes and the level, for callers that sample block by block.
     pub(crate) fn block16(&self) -> Option<(Block16Wrap, &Lvl)> {
@@ -327,7 +332,7 @@ impl Sampler {
     }
 
     /// When sampling a cube map is exactly its faces' bilinear on level 0 by
-    /// `simd512::CubeBlock16` (the `joint` kernel's case: LINEAR for both filters, no
+    /// `avx512::sample::CubeBlock16` (the `joint` kernel's case: LINEAR for both filters, no
     /// mipmaps, not seamless, no border, REPEAT or CLAMP_TO_EDGE on both axes, faces of one
     /// layout, an AVX-512 CPU) — and, for blocks on one face, by `Block16` on that face: the
     /// wraps, the faces and their element offsets.
@@ -528,14 +533,14 @@ const fn checks(w: u8) -> bool {
 }
 
 #[inline(always)]
-fn nearest<const WS: u8, const WT: u8, const POT: bool, const D2: bool>(l: &Lvl, bc: u32, s: f32, t: f32) -> u32 {
+pub(crate) fn nearest<const WS: u8, const WT: u8, const POT: bool, const D2: bool>(l: &Lvl, bc: u32, s: f32, t: f32) -> u32 {
     let i = near_axis::<WS, POT>(s, l.w, l.wf);
     let j = if D2 { near_axis::<WT, POT>(t, l.h, l.hf) } else { 0 };
     l.fetch(i, j, bc, checks(WS), D2 && checks(WT))
 }
 
 #[inline(always)]
-fn linear<const WS: u8, const WT: u8, const POT: bool, const D2: bool>(l: &Lvl, bc: u32, s: f32, t: f32) -> u32 {
+pub(crate) fn linear<const WS: u8, const WT: u8, const POT: bool, const D2: bool>(l: &Lvl, bc: u32, s: f32, t: f32) -> u32 {
     let (i0, i1, ws) = lin_axis::<WS, POT>(s, l.w, l.wf);
     if D2 {
         let (j0, j1, wt) = lin_axis::<WT, POT>(t, l.h, l.hf);
@@ -619,39 +624,23 @@ fn filtered<const WS: u8, const WT: u8, const POT: bool, const D2: bool, const S
     }
 }
 
-#[path = "sample_kernels.rs"]
 mod kernels;
-#[path = "sample_depth.rs"]
 pub(crate) mod depth;
-#[path = "sample_cube.rs"]
-mod cube_kernel;
+pub(crate) mod cube_kernel;
 use cube_kernel::seamless_linear;
 use kernels::{select_joint, select_kernel};
 
-#[cfg(target_arch = "x86_64")]
-#[path = "sample_simd.rs"]
-mod simd;
-
-#[cfg(target_arch = "x86_64")]
-#[path = "sample_simd512.rs"]
-pub(crate) mod simd512;
-
 #[cfg(test)]
-#[path = "sample_ref.rs"]
 pub(crate) mod reference;
 
 #[cfg(test)]
-#[path = "sample_tests.rs"]
 pub(crate) mod tests;
 
 #[cfg(test)]
-#[path = "cube_tests.rs"]
 mod cube_tests;
 
 #[cfg(test)]
-#[path = "sample_fuzz.rs"]
 mod fuzz;
 
 #[cfg(test)]
-#[path = "sample_bench.rs"]
 mod bench;

@@ -220,12 +220,13 @@ fn cube_lambda_matches_llvmpipe_probe() {
 /// faces in one pass (`Inner::joint`): the test requires that it was chosen there.
 #[test]
 fn cube_kernel_instances_match_baseline_and_per_fragment() {
-    use super::cube_kernel::{k_cube, ISA_AVX2, ISA_AVX512, ISA_BASE};
     let mut rnd = super::tests::xorshift(0x2545_F491_4F6C_DD1Du64);
     let unit = |r: u64| (r >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0;
     let special = [0.0f32, -0.0, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e-30];
-    // As the kernel selection: AVX-512 unless GLEMU_NO_AVX512.
-    let (avx2, avx512) = (crate::cpu::avx2(), crate::cpu::avx512());
+    // Every level up to the run-time one (GLEMU_SIMD caps it).
+    let levels = crate::simd::isa().levels();
+    let avx2 = levels.len() > 2;
+    let avx512 = levels.last().is_some_and(|l| l.level() == crate::simd::Level::Avx512);
     let (mut compared, mut joint_cases) = (0usize, 0usize);
     for case in 0..240 {
         let size = [1u32, 2, 3, 4, 8, 16][case % 6];
@@ -246,10 +247,11 @@ fn cube_kernel_instances_match_baseline_and_per_fragment() {
         let faces: Vec<Vec<LevelRef>> = (0..6).map(|_| chain(&mut rnd)).collect();
         let wrap = if repeat { Wrap::Repeat } else { Wrap::ClampToEdge };
         let min = if mip { Filter::LinearMipmapLinear } else { Filter::Linear };
-        let sm = Sampler::new(Target::Cube, &params(min, Filter::Linear, wrap), faces, seamless);
-        let k = sm.inner();
+        // One sampler per level (its kernels are that level's); the first is scalar.
+        let sms: Vec<Sampler> = levels.iter().map(|&l| Sampler::new_at(l, Target::Cube, &params(min, Filter::Linear, wrap), faces.clone(), seamless)).collect();
+        let k = sms[0].inner();
         if avx512 && !mip && !seamless {
-            assert!(k.joint.is_some(), "size {size} repeat {repeat}");
+            assert!(sms.last().is_some_and(|s| s.inner().joint.is_some()), "size {size} repeat {repeat}");
             joint_cases += 1;
         }
         let mut c = TexCoords::default();
@@ -269,39 +271,16 @@ fn cube_kernel_instances_match_baseline_and_per_fragment() {
                     c.dy[a][i] = unit(rnd()) / size as f32;
                 }
             }
-            // (isa, output) of every instance this CPU runs, for (repeat, seamless, mip).
-            macro_rules! run {
-                ($ws:ident, $seam:tt, $lod:tt) => {
-                    run!($ws, true, $seam, $lod)
-                };
-                ($ws:ident, $pot:tt, $seam:tt, $lod:tt) => {{
-                    let mut outs = vec![];
-                    let mut go = |f: fn(&Inner, &TexCoords, usize, f32, &mut [u32; CHUNK])| {
-                        let mut o = [0u32; CHUNK];
-                        f(k, &c, n, 0.0, &mut o);
-                        outs.push(o);
-                    };
-                    go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_BASE>);
-                    if avx2 {
-                        go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_AVX2>);
-                    }
-                    if avx512 {
-                        go(k_cube::<$ws, $ws, $pot, $seam, $lod, ISA_AVX512>);
-                    }
-                    outs
-                }};
-            }
-            // Seamless filtering ignores the wrap modes (CLAMP_TO_EDGE instances).
-            let outs = match (repeat && !seamless, seamless, mip) {
-                (true, _, false) if pot => run!(REPEAT, false, false),
-                (true, _, true) if pot => run!(REPEAT, false, true),
-                (true, _, false) => run!(REPEAT, false, false, false),
-                (true, _, true) => run!(REPEAT, false, false, true),
-                (false, false, false) => run!(EDGE, false, false),
-                (false, false, true) => run!(EDGE, false, true),
-                (false, true, false) => run!(EDGE, true, false),
-                (false, true, true) => run!(EDGE, true, true),
-            };
+            // The output of every level's kernel.
+            let outs: Vec<[u32; CHUNK]> = sms
+                .iter()
+                .map(|sm| {
+                    let inner = sm.inner();
+                    let mut o = [0u32; CHUNK];
+                    (inner.kernel)(inner, &c, n, 0.0, &mut o);
+                    o
+                })
+                .collect();
             for (v, o) in outs.iter().enumerate().skip(1) {
                 assert_eq!(&o[..n], &outs[0][..n], "instance {v}: size {size} seamless {seamless} mip {mip} repeat {repeat}");
                 compared += n;

@@ -1,6 +1,6 @@
 //! The unblended colour write (`stages::write` in REPLACE mode) written for AVX-512 by
 //! hand: every 16 pixels, the last partial group included, in one masked step (see
-//! `depth_simd.rs` for why short spans want that).
+//! `depth.rs` for why short spans want that).
 //!
 //! The same operations as `stages::write`: `unorm8` per channel (max(c, 0) — NaN → 0 as
 //! `f32::max` — then min(·, 1), ×255, + 2^23 and the low byte of the bits), packed RGBA8,
@@ -8,16 +8,26 @@
 //! the fragment lives. The path equivalence tests (fragment/tests.rs) run it against the
 //! general path.
 
-use super::depth_simd::lanes;
-use super::stages::Chunk;
-use super::{Consts, CHUNK};
+use super::depth::lanes;
+use crate::fragment::stages::{Chunk, WriteFn};
+use crate::fragment::{Consts, CHUNK};
+use crate::simd::Avx512;
 use std::arch::x86_64::*;
 
-/// A `stages::WriteFn` for REPLACE; `MASKED`: some colour channel is not written.
-/// Chosen only on CPUs with AVX-512 F/BW/VL.
-pub(super) fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
+/// The REPLACE write; `masked`: some colour channel is not written.
+pub(crate) fn replace(_: Avx512, masked: bool) -> WriteFn {
+    if masked {
+        write_replace_avx512::<true>
+    } else {
+        write_replace_avx512::<false>
+    }
+}
+
+/// A `stages::WriteFn` for REPLACE; `MASKED`: some colour channel is not written. Reached
+/// only through [`replace`], which takes the Avx512 token.
+fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
     let n = c.n.min(CHUNK).min(row.len());
-    // SAFETY: selected only after run-time detection of the features; the chunk's arrays
+    // SAFETY: reached only through `replace` (the token: the CPU has the features); the chunk's arrays
     // are CHUNK long (whole 16-lane groups are read from them), the row is read and written
     // under the mask of its first n elements only.
     unsafe { body::<MASKED>(k, c, n, row.as_mut_ptr()) }
@@ -27,14 +37,14 @@ pub(super) fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, ro
 /// low byte of the bits, one per 32-bit lane. Shared with the whole-triangle textured path.
 /// Inlined into callers compiled with AVX-512 F.
 #[inline(always)]
-pub(super) unsafe fn unit_to_byte(v: __m512) -> __m512i {
+pub(crate) unsafe fn unit_to_byte(v: __m512) -> __m512i {
     unsafe { _mm512_and_si512(unit_to_bits(v), _mm512_set1_epi32(0xFF)) }
 }
 
 /// [`unit_to_byte`] before the mask: the byte is the low eight bits of each lane (the
 /// textured path masks it as it packs the channels).
 #[inline(always)]
-pub(super) unsafe fn unit_to_bits(v: __m512) -> __m512i {
+pub(crate) unsafe fn unit_to_bits(v: __m512) -> __m512i {
     unsafe { _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0))) }
 }
 

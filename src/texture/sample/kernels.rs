@@ -10,7 +10,7 @@
 // Kernels index several parallel per-fragment arrays by one index.
 #![allow(clippy::needless_range_loop)]
 
-use super::cube_kernel::{k_cube, ISA_AVX2, ISA_AVX512, ISA_BASE};
+use super::cube_kernel::k_cube;
 use super::*;
 
 /// Whole-chunk sampling of one level with a fixed filter (`LIN`: LINEAR).
@@ -135,36 +135,22 @@ pub(super) fn whole_chunk(k: &Inner, face: usize, lam: &[f32], c: &TexCoords, n:
 // ---- kernel selection ----
 
 /// [`Inner::joint`]: for a cube map sampled LINEAR on level 0 only (no λ), not seamless,
-/// without border, REPEAT (any size) or CLAMP_TO_EDGE on both axes, on the CPUs whose cube
-/// kernel is the AVX-512 instance, when the faces share one layout (`cube_offsets`).
+/// without border, REPEAT (any size) or CLAMP_TO_EDGE on both axes, at the AVX-512 level,
+/// when the faces share one layout (`cube_offsets`).
 #[allow(clippy::too_many_arguments)]
-pub(super) fn select_joint(target: Target, needs: bool, mag_lin: bool, ws: u8, wt: u8, pot: bool, seamless: bool, border0: bool, faces: &[Vec<Lvl>]) -> Option<(JointFn, [i64; 6])> {
+pub(super) fn select_joint(isa: Isa, target: Target, needs: bool, mag_lin: bool, ws: u8, wt: u8, pot: bool, seamless: bool, border0: bool, faces: &[Vec<Lvl>]) -> Option<(JointFn, [i64; 6])> {
     #[cfg(target_arch = "x86_64")]
-    if target == Target::Cube && !needs && mag_lin && !seamless && border0 && cube_isa() == ISA_AVX512 {
-        let f: JointFn = match (ws, wt) {
-            (EDGE, EDGE) => simd512::cube_bilinear_avx512::<false, false>,
-            (REPEAT, REPEAT) if pot => simd512::cube_bilinear_avx512::<true, false>,
-            (REPEAT, REPEAT) => simd512::cube_bilinear_avx512::<true, true>,
-            _ => return None,
-        };
-        return simd512::cube_offsets(faces).map(|o| (f, o));
+    if let Some(t) = isa.avx512() {
+        if target == Target::Cube && !needs && mag_lin && !seamless && border0 {
+            return match (ws, wt) {
+                (EDGE, EDGE) => crate::simd::avx512::sample::cube_bilinear(t, false, false, faces),
+                (REPEAT, REPEAT) => crate::simd::avx512::sample::cube_bilinear(t, true, !pot, faces),
+                _ => None,
+            };
+        }
     }
-    let _ = (target, needs, mag_lin, ws, wt, pot, seamless, border0, faces);
+    let _ = (isa, target, needs, mag_lin, ws, wt, pot, seamless, border0, faces);
     None
-}
-
-/// The instance of the cube kernel this CPU runs.
-fn cube_isa() -> u8 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if simd512::have_avx512() {
-            return ISA_AVX512;
-        }
-        if simd::have_avx2() {
-            return ISA_AVX2;
-        }
-    }
-    ISA_BASE
 }
 
 /// `wrap2!(Type; ws, wt, f, [pre generics], [post generics])`: `f::<pre, WS, WT, post>` as
@@ -202,7 +188,7 @@ macro_rules! pot {
 
 /// (chunk kernel, NEAREST level fn, LINEAR level fn) for this state.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn select_kernel(target: Target, needs: bool, mag_lin: bool, ws: u8, wt: u8, pot: bool, seamless: bool, border0: bool) -> (Kernel, LevelFn, LevelFn) {
+pub(super) fn select_kernel(isa: Isa, target: Target, needs: bool, mag_lin: bool, ws: u8, wt: u8, pot: bool, seamless: bool, border0: bool) -> (Kernel, LevelFn, LevelFn) {
     let d2 = target != Target::T1D;
     // Seamless cube maps ignore the wrap modes: their level functions clamp to the edge.
     let (ws, wt) = if target == Target::Cube && seamless { (EDGE, EDGE) } else { (ws, wt) };
@@ -216,53 +202,33 @@ pub(super) fn select_kernel(target: Target, needs: bool, mag_lin: bool, ws: u8, 
         };
     }
     let (mut near, mut lin): (LevelFn, LevelFn) = if pot { (lv!(false, true), lv!(true, true)) } else { (lv!(false, false), lv!(true, false)) };
+    // The hand-written level functions of the highest level that has one for this case.
     #[cfg(target_arch = "x86_64")]
-    if target != Target::T1D && border0 {
-        let avx2 = simd::have_avx2();
-        if ws == REPEAT && wt == REPEAT {
-            if avx2 {
-                (near, lin) = if pot {
-                    (simd::level_nearest_avx2::<true, false> as LevelFn, simd::level_bilinear_avx2::<true, false> as LevelFn)
-                } else {
-                    (simd::level_nearest_avx2::<true, true> as LevelFn, simd::level_bilinear_avx2::<true, true> as LevelFn)
-                };
-            } else if pot {
-                lin = simd::level_bilinear::<true>;
-            }
-        } else if ws == EDGE && wt == EDGE {
-            if avx2 {
-                (near, lin) = (simd::level_nearest_avx2::<false, false>, simd::level_bilinear_avx2::<false, false>);
-            } else {
-                lin = simd::level_bilinear::<false>;
+    if target != Target::T1D && border0 && ((ws == REPEAT && wt == REPEAT) || (ws == EDGE && wt == EDGE)) {
+        use crate::simd::{avx2, avx512, sse2};
+        let rep = ws == REPEAT;
+        let npot = rep && !pot;
+        if let Some(t) = isa.avx2() {
+            (near, lin) = (avx2::sample::nearest(t, rep, npot), avx2::sample::bilinear(t, rep, npot));
+        } else if let Some(t) = isa.sse2() {
+            // SSE2: REPEAT only on a power of two.
+            if !npot {
+                lin = sse2::sample::bilinear(t, rep);
             }
         }
-        if simd512::have_avx512() {
-            match (ws, wt) {
-                (REPEAT, REPEAT) if pot => lin = simd512::level_bilinear_avx512::<true, false>,
-                (REPEAT, REPEAT) => lin = simd512::level_bilinear_avx512::<true, true>,
-                (EDGE, EDGE) => lin = simd512::level_bilinear_avx512::<false, false>,
-                _ => {}
-            }
+        if let Some(t) = isa.avx512() {
+            lin = avx512::sample::bilinear(t, rep, npot);
         }
     }
     let _ = (border0, &mut lin, &mut near);
-    let isa = cube_isa();
-    // `cube!(ws, wt, pot, seam, lod)`: that k_cube for the ISA found above (`cube!(EDGE, …)`:
-    // CLAMP_TO_EDGE on both axes, for seamless filtering).
+    // `cube!(ws, wt, pot, seam, lod)`: that k_cube (`cube!(EDGE, …)`: CLAMP_TO_EDGE on both
+    // axes, for seamless filtering); it runs the instance of the sampler's level (`Inner::isa`).
     macro_rules! cube {
         (EDGE, $p:tt, $seam:tt, $lod:tt) => {
-            match isa {
-                ISA_AVX512 => k_cube::<EDGE, EDGE, $p, $seam, $lod, ISA_AVX512> as Kernel,
-                ISA_AVX2 => k_cube::<EDGE, EDGE, $p, $seam, $lod, ISA_AVX2>,
-                _ => k_cube::<EDGE, EDGE, $p, $seam, $lod, ISA_BASE>,
-            }
+            k_cube::<EDGE, EDGE, $p, $seam, $lod> as Kernel
         };
         ($ws:expr, $wt:expr, $p:tt, $seam:tt, $lod:tt) => {
-            match isa {
-                ISA_AVX512 => wrap2!(Kernel; $ws, $wt, k_cube, [], [$p, $seam, $lod, ISA_AVX512]),
-                ISA_AVX2 => wrap2!(Kernel; $ws, $wt, k_cube, [], [$p, $seam, $lod, ISA_AVX2]),
-                _ => wrap2!(Kernel; $ws, $wt, k_cube, [], [$p, $seam, $lod, ISA_BASE]),
-            }
+            wrap2!(Kernel; $ws, $wt, k_cube, [], [$p, $seam, $lod])
         };
     }
     let kernel: Kernel = match target {

@@ -6,31 +6,32 @@
 //! masked loads and stores never touch the depth row past the span.
 //!
 //! The same arithmetic as `depth_body` with `depth_fixed_narrow`, operation for operation
-//! (see `flat_simd.rs`: a product and a sum each rounded, max(z, 0) then min(·, 1), ×max,
+//! (see `flat.rs`: a product and a sum each rounded, max(z, 0) then min(·, 1), ×max,
 //! round half to even through + 2^23), and the compare function's unsigned comparison, so
 //! the same bits; the path equivalence tests (fragment/tests.rs) run it against the
 //! general path.
 
-use super::stages::{Chunk, Rows};
-use super::{Consts, CHUNK};
+use crate::fragment::stages::{Chunk, Rows};
+use crate::fragment::{Consts, CHUNK};
 use crate::raster::Planes;
+use crate::simd::Avx512;
 use std::arch::x86_64::*;
 
 /// `stages::depth` for ≤ 24-bit buffers: `F` is the compare function's discriminant,
-/// `WRITE` whether depth writes are on. Chosen only on CPUs with AVX-512 F/BW/VL.
-pub(super) fn depth_avx512<const F: u8, const WRITE: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32]) -> bool {
+/// `WRITE` whether depth writes are on.
+pub(crate) fn depth_avx512<const F: u8, const WRITE: bool>(_: Avx512, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32]) -> bool {
     let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
     let n = c.n.min(CHUNK).min(d.len());
     let x0 = c.x0;
-    // SAFETY: selected only after run-time detection of the features; every access of `d`
+    // SAFETY: the token proves the CPU has the features; every access of `d`
     // is masked to its first n elements; `c.alive` is accessed in whole groups of 16 below
     // CHUNK (a multiple of 16).
     unsafe { body::<F, WRITE>(p.z.a, r.z, maxf, x0, n, d.as_mut_ptr(), c.alive.as_mut_ptr()) }
 }
 
 /// Window depths of sixteen pixels of a row in the buffer's fixed point: the arithmetic
-/// of `depth_fixed_narrow(eval(z, x_c, row), max)` (module note), shared with `flat_simd`.
-pub(super) struct Depth16 {
+/// of `depth_fixed_narrow(eval(z, x_c, row), max)` (module note), shared with `flat.rs`.
+pub(crate) struct Depth16 {
     a: __m512,
     r: __m512,
     m: __m512,
@@ -38,14 +39,14 @@ pub(super) struct Depth16 {
 
 impl Depth16 {
     #[inline(always)]
-    pub(super) unsafe fn new(za: f32, rz: f32, maxf: f32) -> Depth16 {
+    pub(crate) unsafe fn new(za: f32, rz: f32, maxf: f32) -> Depth16 {
         // SAFETY (all intrinsics here): callers are compiled with AVX-512 F/BW/VL.
         unsafe { Depth16 { a: _mm512_set1_ps(za), r: _mm512_set1_ps(rz), m: _mm512_set1_ps(maxf) } }
     }
 
     /// Pixels x .. x + 16.
     #[inline(always)]
-    pub(super) unsafe fn at(&self, x: i32) -> __m512i {
+    pub(crate) unsafe fn at(&self, x: i32) -> __m512i {
         unsafe {
             let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
             let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), _mm512_set1_ps(0.5));
@@ -58,7 +59,7 @@ impl Depth16 {
 /// largest value is `m` (in every lane): [`Depth16::at`]'s conversion, also taken by the
 /// textured path for blocks whose lanes come from several rows.
 #[inline(always)]
-pub(super) unsafe fn fixed16(z: __m512, m: __m512) -> __m512i {
+pub(crate) unsafe fn fixed16(z: __m512, m: __m512) -> __m512i {
     // SAFETY: callers are compiled with AVX-512 F/BW/VL.
     unsafe {
         let two23 = _mm512_set1_ps(8_388_608.0);
@@ -73,7 +74,7 @@ pub(super) unsafe fn fixed16(z: __m512, m: __m512) -> __m512i {
 
 /// The lanes of the 16-pixel group starting `left` pixels before the end of a span.
 #[inline(always)]
-pub(super) fn lanes(left: usize) -> __mmask16 {
+pub(crate) fn lanes(left: usize) -> __mmask16 {
     if left >= 16 {
         0xFFFF
     } else {
@@ -119,4 +120,4 @@ unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: 
 }
 
 // `body` accesses `alive` in whole groups of 16.
-const _: () = assert!(CHUNK % 16 == 0);
+const _: () = assert!(CHUNK.is_multiple_of(16));

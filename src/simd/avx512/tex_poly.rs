@@ -30,26 +30,27 @@
 //! The operations of the staged path, lane for lane, in its order (pixels of one
 //! triangle never overlap, so which block shades a pixel, and when, changes nothing): the
 //! spans of `edge::for_each_span` clipped as `FragmentPath::span` clips them; `Depth16` and the
-//! compare of `depth_simd`; the coordinates of `texturing::fill_coords` (s = (a·x + row)·iq
+//! compare of depth.rs; the coordinates of `texturing::fill_coords` (s = (a·x + row)·iq
 //! with iq = 1/(q plane) — per row when q/w is constant over the triangle, as there; for a
 //! cube map (S, T, R) as the direction and `cube::project_chunk_body`'s faces);
 //! `Block16`, the step of the AVX-512 level function (a cube block on one face: that face's;
 //! on several: `CubeBlock16`, the step of the joint cube kernel, which gives each lane the
 //! texels and weights of its face's level function); `stages::shade_modulate`'s
-//! 1/(1/w), colour·w, × unorm texel × scale, clamp; `write_simd`'s unorm8 and packing. No
+//! 1/(1/w), colour·w, × unorm texel × scale, clamp; write.rs's unorm8 and packing. No
 //! fused multiply-add anywhere (Rust never contracts, and the intrinsics here are separate
 //! multiplies and adds). The deferred tests render 2D and cube textured passes (every
 //! wrap, q mode and environment here) through it and through immediate rendering (the
 //! staged path), compare the bytes and check that it ran; `Block16` with dead lanes is
-//! tested against the scalar filter (sample_simd512.rs).
+//! tested against the scalar filter (simd/avx512/sample.rs).
 
-use super::depth_simd::{fixed16, lanes};
-use super::Consts;
+use super::depth::{fixed16, lanes};
+use super::sample::{Block16, CubeBlock16};
+use crate::fragment::Consts;
+use crate::simd::Avx512;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
 use crate::raster::{var, Plane};
 use crate::state::fragment::CompareFunc;
-use crate::texture::sample::simd512::{Block16, CubeBlock16};
 use crate::texture::sample::{Block16Wrap, Sampler};
 use std::arch::x86_64::*;
 
@@ -69,7 +70,7 @@ pub(crate) static JOINT_BLOCKS: std::sync::atomic::AtomicUsize = std::sync::atom
 /// The instance for the depth function (LESS, LEQUAL), the sampler's wraps, the target
 /// (a cube map, else 2D) and MODULATE (else the texel is the colour). The caller has checked
 /// everything else (module note).
-pub(super) fn tex_poly_fn(func: CompareFunc, wrap: Block16Wrap, cube: bool, modulate: bool) -> Option<TexPolyFn> {
+pub(crate) fn tex_poly_fn(_: Avx512, func: CompareFunc, wrap: Block16Wrap, cube: bool, modulate: bool) -> Option<TexPolyFn> {
     macro_rules! pick {
         ($f:literal, $c:literal) => {
             match (wrap, modulate) {
@@ -108,7 +109,7 @@ fn tex_poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, con
         color: [var(var::COLOR), var(var::COLOR + 1), var(var::COLOR + 2), var(var::COLOR + 3)],
         scale: [u.env.rgb.scale, u.env.rgb.scale, u.env.rgb.scale, u.env.alpha.scale],
     };
-    // SAFETY: chosen only after run-time detection of the features (`Stages::select`).
+    // SAFETY: reached only through `tex_poly_fn`, which takes the Avx512 token.
     unsafe { poly::<F, REP, NPOT, MOD, CUBE>(&t, &u.sampler, edges, bounds, view) }
 }
 
@@ -342,7 +343,7 @@ unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>
             let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(b), inv255);
             // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
             let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), set(t.scale[ch])), zero), one);
-            *bits = unsafe { super::write_simd::unit_to_bits(c) };
+            *bits = unsafe { super::write::unit_to_bits(c) };
         }
         // The low byte of each channel's bits into its byte: a | (b & mask) is one
         // ternary-logic operation (0xF8).

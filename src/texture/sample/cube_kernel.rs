@@ -4,13 +4,12 @@
 //! derivatives when mipmapped, then the 2D level functions on each face's fragments (one
 //! face: the whole chunk; several: a batch per face, gathered and scattered back), or
 //! fragment by fragment where a batch cannot be used (seamless footprints off the face).
-//! The body is compiled three times — baseline, AVX2 and AVX-512 (`#[target_feature]`
-//! instances of one `#[inline(always)]` function) — and select_kernel picks the CPU's: the
-//! projection then runs eight or sixteen lanes wide with the same float operations lane for
+//! The body is compiled at every level by `simd::multiversion!` and runs at the sampler's
+//! level (`Inner::isa`): the projection then runs eight or sixteen lanes wide with the same float operations lane for
 //! lane (Rust never contracts a·b + c into an FMA), so every instance gives the same bits
 //! (test `cube_kernel_instances_match_baseline_and_per_fragment`). The AVX-512 instance
 //! batches faces by compress / expand and, for LINEAR without λ and not seamless, samples a
-//! chunk on several faces in one pass (`Inner::joint`, sample_simd512.rs).
+//! chunk on several faces in one pass (`Inner::joint`, simd/avx512/sample.rs; the face batches: simd/avx512/cube.rs).
 
 // Kernels index several parallel per-fragment arrays by one index.
 #![allow(clippy::needless_range_loop)]
@@ -22,7 +21,7 @@ use super::*;
 /// 64-fragment chunk they cost a 5 KB memset each time, ~6 % of a reflection frame. Every
 /// element a chunk reads below `n` is written first; lanes past `n` may hold an earlier
 /// chunk's values, which the level functions read only as clamped, ignored SIMD lanes.
-struct CubeScratch {
+pub(crate) struct CubeScratch {
     fc: TexCoords,
     sub: TexCoords,
     face: [u8; CHUNK],
@@ -52,16 +51,11 @@ thread_local! {
 
 /// One fragment's filtered sample on a cube face: (inner, face, λ, s, t); the per-fragment
 /// fallback of the cube kernel, which is all that depends on the wrap modes.
-type SlowFn = fn(&Inner, usize, f32, f32, f32) -> u32;
+pub(crate) type SlowFn = fn(&Inner, usize, f32, f32, f32) -> u32;
 
-/// Instruction sets of the cube kernel's instances (chosen by [`select_kernel`]).
-pub(super) const ISA_BASE: u8 = 0;
-pub(super) const ISA_AVX2: u8 = 1;
-pub(super) const ISA_AVX512: u8 = 2;
-
-/// Cube maps: face selection per fragment, λ from the face-coordinate derivatives. `ISA`:
-/// which instance of [`cube_chunk`] runs (the CPU was checked when it was chosen).
-pub(super) fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const LOD: bool, const ISA: u8>(
+/// Cube maps: face selection per fragment, λ from the face-coordinate derivatives, by the
+/// instance of [`cube_chunk`] of the sampler's level (`Inner::isa`).
+pub(super) fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bool, const LOD: bool>(
     k: &Inner,
     c: &TexCoords,
     n: usize,
@@ -69,14 +63,7 @@ pub(super) fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bo
     out: &mut [u32; CHUNK],
 ) {
     let slow: SlowFn = filtered::<WS, WT, POT, true, SEAM>;
-    let mut run = |sc: &mut CubeScratch| match ISA {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: ISA_AVX512 / ISA_AVX2 are selected only after the CPU check (select_kernel).
-        ISA_AVX512 => unsafe { cube_chunk_avx512::<SEAM, LOD>(k, c, n, bias, out, sc, slow) },
-        #[cfg(target_arch = "x86_64")]
-        ISA_AVX2 => unsafe { cube_chunk_avx2::<SEAM, LOD>(k, c, n, bias, out, sc, slow) },
-        _ => cube_chunk::<SEAM, LOD, ISA_BASE>(k, c, n, bias, out, sc, slow),
-    };
+    let mut run = |sc: &mut CubeScratch| cube_chunk_at::<SEAM, LOD>(k.isa, k, c, n, bias, out, sc, slow);
     // The thread's scratch; a fresh one if it is somehow in use (never re-entered today).
     let done = CUBE_SCRATCH.try_with(|cell| cell.try_borrow_mut().map(|mut g| run(&mut g)).is_ok()).unwrap_or(false);
     if !done {
@@ -84,25 +71,15 @@ pub(super) fn k_cube<const WS: u8, const WT: u8, const POT: bool, const SEAM: bo
     }
 }
 
-/// [`cube_chunk`] compiled for AVX-512 (F, BW, VL): the projection sixteen lanes wide and the
-/// face batches made by compress / expand. The float operations are the baseline's lane for
-/// lane (Rust never contracts a·b + c into an FMA), so the results are the same bits (the
-/// cube tests and the conformance scenes run whichever instance the CPU allows).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-unsafe fn cube_chunk_avx512<const SEAM: bool, const LOD: bool>(k: &Inner, c: &TexCoords, n: usize, bias: f32, out: &mut [u32; CHUNK], sc: &mut CubeScratch, slow: SlowFn) {
-    cube_chunk::<SEAM, LOD, ISA_AVX512>(k, c, n, bias, out, sc, slow)
-}
-
-/// [`cube_chunk`] compiled for AVX2 (eight lanes; the same bits, as above).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn cube_chunk_avx2<const SEAM: bool, const LOD: bool>(k: &Inner, c: &TexCoords, n: usize, bias: f32, out: &mut [u32; CHUNK], sc: &mut CubeScratch, slow: SlowFn) {
-    cube_chunk::<SEAM, LOD, ISA_AVX2>(k, c, n, bias, out, sc, slow)
+crate::simd::multiversion! {
+    /// [`cube_chunk`] at each level: AVX2 and AVX-512 run the projection eight or sixteen
+    /// lanes wide with the baseline's float operations lane for lane, so the same bits (the
+    /// cube tests compare the levels); AVX-512 also batches faces by compress / expand.
+    fn cube_chunk_at<const SEAM: bool, const LOD: bool>(k: &Inner, c: &TexCoords, n: usize, bias: f32, out: &mut [u32; CHUNK], sc: &mut CubeScratch, slow: SlowFn) = cube_chunk;
 }
 
 #[inline(always)]
-fn cube_chunk<const SEAM: bool, const LOD: bool, const ISA: u8>(
+fn cube_chunk<const SEAM: bool, const LOD: bool>(
     k: &Inner,
     c: &TexCoords,
     n: usize,
@@ -149,15 +126,14 @@ fn cube_chunk<const SEAM: bool, const LOD: bool, const ISA: u8>(
         return;
     }
     #[cfg(target_arch = "x86_64")]
-    if ISA == ISA_AVX512 {
+    if let Some(t) = k.isa.avx512() {
         // No λ, not seamless, LINEAR: all faces in one pass (`select_joint`), the same
         // texels and weights as a batch per face.
         if let (false, false, Some((joint, off))) = (LOD, SEAM, &k.joint) {
             joint(&k.faces, off, face, fc, n, out);
             return;
         }
-        // SAFETY: this instance runs only inside `cube_chunk_avx512` (the CPU has AVX-512).
-        unsafe { faces_avx512(k, fc, face, lam, n, out, sub, sl, so, SEAM, LOD, slow) };
+        crate::simd::avx512::cube::faces(t, k, fc, face, lam, n, out, sub, sl, so, SEAM, LOD, slow);
         return;
     }
     // Several faces (a curved mirror): the fragments of each face gathered into a batch of
@@ -192,88 +168,11 @@ fn cube_chunk<const SEAM: bool, const LOD: bool, const ISA: u8>(
     }
 }
 
-/// The several-faces part of [`cube_chunk`] with AVX-512: per face, each sixteen-fragment
-/// block's fragments on it are compressed (in order) into the batch, and the batch's results
-/// expanded back into their lanes — the same batches, in the same order, as the scalar code.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
-#[allow(clippy::too_many_arguments)]
-unsafe fn faces_avx512(
-    k: &Inner,
-    fc: &TexCoords,
-    face: &[u8; CHUNK],
-    lam: &[f32; CHUNK],
-    n: usize,
-    out: &mut [u32; CHUNK],
-    sub: &mut TexCoords,
-    sl: &mut [f32; CHUNK],
-    so: &mut [u32; CHUNK],
-    seam: bool,
-    lod: bool,
-    slow: SlowFn,
-) {
-    use std::arch::x86_64::*;
-    const B: usize = CHUNK / 16;
-    let blocks = n.div_ceil(16);
-    // Lanes of each block below n.
-    let valid = |b: usize| -> u16 { if 16 * b + 16 <= n { 0xFFFF } else { ((1u32 << (n - 16 * b)) - 1) as u16 } };
-    let mut fv = [_mm_setzero_si128(); B];
-    for b in 0..blocks {
-        fv[b] = _mm_loadu_si128(face.as_ptr().add(16 * b) as *const __m128i);
-    }
-    for f in 0..6u8 {
-        let mut masks = [0u16; B];
-        let mut m = 0;
-        for b in 0..blocks {
-            masks[b] = _mm_cmpeq_epi8_mask(fv[b], _mm_set1_epi8(f as i8)) & valid(b);
-            // SAFETY (all the masked loads and stores below): the batch position m plus the
-            // popcount of a block's lanes on this face never exceeds n ≤ CHUNK.
-            let (mk, cnt) = (masks[b], masks[b].count_ones() as usize);
-            if cnt == 0 {
-                continue;
-            }
-            let dst = ((1u32 << cnt) - 1) as u16;
-            let ld = |v: &[f32; CHUNK]| _mm512_maskz_compress_ps(mk, _mm512_loadu_ps(v.as_ptr().add(16 * b)));
-            _mm512_mask_storeu_ps(sub.s.as_mut_ptr().add(m), dst, ld(&fc.s));
-            _mm512_mask_storeu_ps(sub.t.as_mut_ptr().add(m), dst, ld(&fc.t));
-            if lod {
-                _mm512_mask_storeu_ps(sl.as_mut_ptr().add(m), dst, ld(lam));
-            }
-            m += cnt;
-        }
-        if m == 0 {
-            continue;
-        }
-        if face_batch(k, f as usize, sub, sl, m, so, seam, lod) {
-            let mut j = 0;
-            for b in 0..blocks {
-                let (mk, cnt) = (masks[b], masks[b].count_ones() as usize);
-                if cnt == 0 {
-                    continue;
-                }
-                let v = _mm512_maskz_loadu_epi32(((1u32 << cnt) - 1) as u16, so.as_ptr().add(j) as *const i32);
-                let o = out.as_mut_ptr().add(16 * b) as *mut i32;
-                _mm512_storeu_si512(o as *mut _, _mm512_mask_expand_epi32(_mm512_loadu_si512(o as *const _), mk, v));
-                j += cnt;
-            }
-        } else {
-            for b in 0..blocks {
-                let mut mk = masks[b];
-                while mk != 0 {
-                    let i = 16 * b + mk.trailing_zeros() as usize;
-                    out[i] = slow(k, f as usize, if lod { lam[i] } else { 0.0 }, fc.s[i], fc.t[i]);
-                    mk &= mk - 1;
-                }
-            }
-        }
-    }
-}
-
 /// Fragments 0..n all on face `f` (face coordinates in `fc`) through [`whole_chunk`]; with
 /// seamless filtering only when no footprint leaves the face: u = s·n within [½, n − ½] on
 /// every level used, where CLAMP_TO_EDGE's clamp does nothing and the seamless fetch would
 /// stay on the face — the same texels and weights. False: not done, sample one by one.
-fn face_batch(k: &Inner, f: usize, fc: &TexCoords, lam: &[f32; CHUNK], n: usize, out: &mut [u32; CHUNK], seam: bool, lod: bool) -> bool {
+pub(crate) fn face_batch(k: &Inner, f: usize, fc: &TexCoords, lam: &[f32; CHUNK], n: usize, out: &mut [u32; CHUNK], seam: bool, lod: bool) -> bool {
     let levels = &k.faces[f];
     // The footprint's bounds matter only to seamless filtering.
     let mm = |v: &[f32]| v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));

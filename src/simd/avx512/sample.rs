@@ -3,7 +3,7 @@
 //! kernel's coordinates lane for lane (the same float ops, cvtps2dq round-half-even) and
 //! its lerp in fewer operations (`lerp`: a + mulhrs(b − a, 128·w), an exact identity), so
 //! the same bits (tests `simd_matches_scalar` and `window_path_matches_scalar` in
-//! sample_simd.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
+//! simd/sample_tests.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
 //! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
 //! loads those texels once and permutes (the textured path's blocks, which span two rows
 //! of a triangle, use a window of three texel rows, `window3`); otherwise each row's texel
@@ -11,21 +11,39 @@
 //! gathers, which is what costs on Zen 4 — with a masked 32-bit gather for the lanes
 //! whose right texel is not the next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
 //! plain gathers when a pair could reach past the storage. `cube_bilinear_avx512` does the
-//! same for a cube chunk's fragments on several faces in one pass. Chosen at run time when
-//! the CPU has AVX-512F/BW and GLEMU_NO_AVX512 is unset.
+//! same for a cube chunk's fragments on several faces in one pass. Reached only through
+//! [`bilinear`] and [`cube_bilinear`], which take the Avx512 token, and by the whole-triangle
+//! textured path (tex_poly.rs, itself behind the token).
 
-use super::*;
+use crate::simd::Avx512;
+use crate::texture::sample::*;
 use std::arch::x86_64::*;
 
-/// Whether the AVX-512 level function may be chosen (checked once per Sampler::new).
-pub(super) fn have_avx512() -> bool {
-    crate::cpu::avx512()
+/// The AVX-512 bilinear level function: `rep` REPEAT (`npot`: not a power of two), else
+/// CLAMP_TO_EDGE.
+pub(crate) fn bilinear(_: Avx512, rep: bool, npot: bool) -> LevelFn {
+    match (rep, npot) {
+        (true, false) => level_bilinear_avx512::<true, false>,
+        (true, true) => level_bilinear_avx512::<true, true>,
+        _ => level_bilinear_avx512::<false, false>,
+    }
+}
+
+/// The joint cube bilinear ([`cube_bilinear_avx512`]) for these faces, with their offsets
+/// (None when the faces' layouts differ); wraps as [`bilinear`].
+pub(crate) fn cube_bilinear(_: Avx512, rep: bool, npot: bool, faces: &[Vec<Lvl>]) -> Option<(JointFn, [i64; 6])> {
+    let f: JointFn = match (rep, npot) {
+        (true, false) => cube_bilinear_avx512::<true, false>,
+        (true, true) => cube_bilinear_avx512::<true, true>,
+        _ => cube_bilinear_avx512::<false, false>,
+    };
+    cube_offsets(faces).map(|o| (f, o))
 }
 
 /// A [`LevelFn`]; `REP`: REPEAT (`NPOT`: not a power of two), else CLAMP_TO_EDGE.
-pub(super) fn level_bilinear_avx512<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+fn level_bilinear_avx512<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
     let n16 = ((n + 15) & !15).min(CHUNK);
-    // SAFETY: chosen only after `have_avx512` (sample_kernels.rs). Lanes n..n16 hold whatever
+    // SAFETY: reached only through `bilinear`, which takes the Avx512 token. Lanes n..n16 hold whatever
     // coordinates are there; every index is clamped into the image, and their results,
     // written to out[n..], are never read.
     unsafe {
@@ -340,7 +358,7 @@ impl<'a> Block16<'a> {
 /// f's texel i is element `off[f] + i` counted from face 0's first texel (u32 elements, so
 /// 64-bit: the faces may lie in different heaps). Some when every face has the same layout
 /// (size, stride, origin, storage length).
-pub(super) fn cube_offsets(faces: &[Vec<Lvl>]) -> Option<[i64; 6]> {
+pub(crate) fn cube_offsets(faces: &[Vec<Lvl>]) -> Option<[i64; 6]> {
     let l0 = faces.first()?.first()?;
     let len = l0.texels.texels.len();
     if faces.len() != 6 || len == 0 || len > i32::MAX as usize {
@@ -366,10 +384,10 @@ pub(super) fn cube_offsets(faces: &[Vec<Lvl>]) -> Option<[i64; 6]> {
 /// take 64-bit element numbers, the face's offset (`cube_offsets`) plus the in-face index
 /// once that index is known to lie inside the face's storage (else the face's clamped
 /// index, as in `body`), so that each reads its own face's texels.
-pub(super) fn cube_bilinear_avx512<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+fn cube_bilinear_avx512<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
     let n16 = ((n + 15) & !15).min(CHUNK);
-    // SAFETY: chosen only after `have_avx512` (sample_kernels.rs); `off` comes from
-    // `cube_offsets` on these faces. Lanes n..n16 hold stale faces (0..5) and coordinates:
+    // SAFETY: reached only through `cube_bilinear`, which takes the Avx512 token and pairs
+    // the function with `cube_offsets` of these faces (Inner keeps the two together). Lanes n..n16 hold stale faces (0..5) and coordinates:
     // every index is clamped into its face, and their results are never read.
     unsafe { cube_body::<REP, NPOT>(faces, off, face, c, n16, out) }
 }
@@ -484,20 +502,21 @@ impl<'a> CubeBlock16<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::texture::{Filter, Params, Target, Wrap};
 
     /// `Block16::at` with some lanes dead: the live ones equal the scalar filter, also when
     /// only the live lanes read one row pair (the window) and the dead ones — the first
     /// among them — lie elsewhere, or hold NaN and huge values.
     #[test]
     fn block16_live_lanes_match_scalar() {
-        if !have_avx512() {
+        if crate::simd::isa().avx512().is_none() {
             return println!("SKIPPED: no AVX-512 on this CPU");
         }
-        let mut rnd = super::super::tests::xorshift(0x0DDB_1A5E_5BAD_5EEDu64);
+        let mut rnd = crate::texture::sample::tests::xorshift(0x0DDB_1A5E_5BAD_5EEDu64);
         let (mut windows, mut checked) = (0, 0);
         let rows3 = ROWS3_BLOCKS.load(std::sync::atomic::Ordering::Relaxed);
         for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (32, 8, Wrap::Repeat), (12, 5, Wrap::Repeat), (24, 10, Wrap::ClampToEdge), (1, 1, Wrap::Repeat), (64, 64, Wrap::ClampToEdge)] {
-            let tex = super::super::tests::level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
+            let tex = crate::texture::sample::tests::level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
             let p = Params { min_filter: Filter::Linear, mag_filter: Filter::Linear, wrap: [wrap; 3], ..Params::default() };
             let k = Sampler::new(Target::T2D, &p, vec![vec![tex]], false);
             let (kind, l0) = k.block16().expect("a single bilinear level");
@@ -568,7 +587,7 @@ mod tests {
     /// [`lerp`] equals llvmpipe's formula for every a, b (0..=255) and w (0..=255).
     #[test]
     fn lerp_mulhrs_is_exact() {
-        if !have_avx512() {
+        if crate::simd::isa().avx512().is_none() {
             return println!("SKIPPED: no AVX-512 on this CPU");
         }
         // a·256 + (b − a)·w + 128 = a·(256 − w) + b·w + 128 ≥ 0: no overflow in i32.

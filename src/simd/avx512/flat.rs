@@ -13,24 +13,37 @@
 //! of LESS or LEQUAL. The path equivalence tests (fragment/tests.rs) run it against the
 //! general path.
 
-use super::depth_simd::{lanes, Depth16};
-use super::stages::{Chunk, FlatPolyFn};
-use super::{row_part, Consts, CHUNK};
+use super::depth::{lanes, Depth16};
+use crate::fragment::stages::{Chunk, FlatPolyFn, FusedFlatFn};
+use crate::fragment::{row_part, Consts, CHUNK};
+use crate::simd::Avx512;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
 use crate::raster::{Plane, Planes};
 use crate::state::fragment::CompareFunc;
 use std::arch::x86_64::*;
 
+/// The `FusedFlatFn` instance for `func` (LESS, LEQUAL) and quantisation.
+pub(crate) fn fused_flat_fn(_: Avx512, func: CompareFunc, quant: bool) -> Option<FusedFlatFn> {
+    match (func, quant) {
+        (CompareFunc::Less, false) => Some(fused_flat_avx512::<1, false>),
+        (CompareFunc::Less, true) => Some(fused_flat_avx512::<1, true>),
+        (CompareFunc::Lequal, false) => Some(fused_flat_avx512::<3, false>),
+        (CompareFunc::Lequal, true) => Some(fused_flat_avx512::<3, true>),
+        _ => None,
+    }
+}
+
 /// A `stages::FusedFlatFn`: `F` is the compare function's discriminant (1 LESS, 3 LEQUAL),
-/// `QUANT` whether the colour is quantised. Chosen only on CPUs with AVX-512 F/BW/VL
-/// (`stages::use_avx512`).
-pub(super) fn fused_flat_avx512<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
+/// `QUANT` whether the colour is quantised. Reached only through [`fused_flat_fn`], which
+/// takes the Avx512 token (the level argument of the stage type is not needed).
+#[allow(clippy::too_many_arguments)]
+fn fused_flat_avx512<const F: u8, const QUANT: bool>(_: crate::simd::Isa, k: &Consts, p: &Planes, rz: f32, v: u32, c: &mut Chunk, d: &mut [u32], row: &mut [u32]) {
     let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
     let v = if QUANT { k.quant.apply(v) } else { v };
     let n = c.n.min(CHUNK).min(d.len()).min(row.len());
-    // SAFETY: selected only after run-time detection of the features; every access is
-    // masked to the first n elements of `d` and `row`.
+    // SAFETY: reached only through `fused_flat_fn` (the token: the CPU has the features);
+    // every access is masked to the first n elements of `d` and `row`.
     unsafe { body::<F>(p.z.a, rz, maxf, v, c.x0, n, d.as_mut_ptr(), row.as_mut_ptr()) }
 }
 
@@ -39,7 +52,7 @@ pub(super) fn fused_flat_avx512<const F: u8, const QUANT: bool>(k: &Consts, p: &
 pub(crate) static FLAT_POLYS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// The `FlatPolyFn` instance for `func` (LESS, LEQUAL) and quantisation.
-pub(super) fn flat_poly_fn(func: CompareFunc, quant: bool) -> Option<FlatPolyFn> {
+pub(crate) fn flat_poly_fn(_: Avx512, func: CompareFunc, quant: bool) -> Option<FlatPolyFn> {
     match (func, quant) {
         (CompareFunc::Less, false) => Some(flat_poly_avx512::<1, false>),
         (CompareFunc::Less, true) => Some(flat_poly_avx512::<1, true>),
@@ -60,7 +73,7 @@ fn flat_poly_avx512<const F: u8, const QUANT: bool>(k: &Consts, z: &Plane, v: u3
     FLAT_POLYS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let maxf = k.depth.map_or(0.0, |d| d.max) as f32;
     let v = if QUANT { k.quant.apply(v) } else { v };
-    // SAFETY: chosen only after run-time detection of the features (`Stages::select`).
+    // SAFETY: reached only through `flat_poly_fn`, which takes the Avx512 token.
     unsafe { poly::<F>(z, v, maxf, edges, bounds, view) }
 }
 
