@@ -336,11 +336,8 @@ pub extern "C" fn glutBitmapHeight(font_handle: *mut c_void) -> c_int {
 }
 
 unsafe fn c_bytes<'a>(s: *const c_uchar) -> &'a [u8] {
-    if s.is_null() {
-        &[]
-    } else {
-        std::ffi::CStr::from_ptr(s as *const std::ffi::c_char).to_bytes()
-    }
+    // SAFETY: the callers' contract: NULL or a NUL-terminated string.
+    unsafe { glemu_ffi::ptr::cstr(s as *const std::ffi::c_char) }.map_or(&[], |c| c.to_bytes())
 }
 
 /// Widest line of `s` (lines split at '\n', as freeglut measures).

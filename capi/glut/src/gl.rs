@@ -148,13 +148,8 @@ fn load() -> Result<Gl, String> {
     let lib = unsafe { libc::dlopen(OSMESA_SONAME.as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL) };
     if lib.is_null() {
         let err = unsafe { libc::dlerror() };
-        let msg = if err.is_null() {
-            String::new()
-        } else {
-            unsafe { CStr::from_ptr(err) }
-                .to_string_lossy()
-                .into_owned()
-        };
+        // SAFETY: dlerror gives NULL or a NUL-terminated message.
+        let msg = unsafe { glemu_ffi::ptr::text(err) };
         return Err(format!("cannot open libOSMesa.so.8: {msg}"));
     }
     load_table(lib)
@@ -177,13 +172,8 @@ pub fn gl() -> &'static Gl {
 /// `glGetString` as Rust text ("" for NULL).
 pub fn string(name: GLenum) -> String {
     let p = unsafe { (gl().get_string)(name) };
-    if p.is_null() {
-        String::new()
-    } else {
-        unsafe { CStr::from_ptr(p as *const c_char) }
-            .to_string_lossy()
-            .into_owned()
-    }
+    // SAFETY: glGetString gives NULL or a NUL-terminated string.
+    unsafe { glemu_ffi::ptr::text(p as *const c_char) }
 }
 
 /// `glGetIntegerv` of one value; `None` when the implementation left it untouched (an

@@ -3,7 +3,8 @@
 use crate::boundary::guard;
 use crate::state::{self, mode};
 use crate::window;
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
+use glemu_ffi::ptr;
+use std::ffi::{c_char, c_int, c_uint, c_void};
 
 /// (size, position) from a geometry string, each optional.
 pub type Geometry = (Option<(c_int, c_int)>, Option<(c_int, c_int)>);
@@ -31,18 +32,15 @@ pub fn parse_geometry(g: &str) -> Geometry {
 /// Removes GLUT's own options from argv (`-geometry G`, `-display D`, `-direct`,
 /// `-indirect`, `-iconic`, `-gldebug`, `-sync`), returning the geometry.
 unsafe fn strip_options(argcp: *mut c_int, argv: *mut *mut c_char) -> Option<String> {
-    if argcp.is_null() || argv.is_null() {
+    if argv.is_null() {
         return None;
     }
-    let argc = (*argcp).max(0) as usize;
-    let args: Vec<*mut c_char> = (0..argc).map(|i| *argv.add(i)).collect();
-    let text = |p: *mut c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
+    // SAFETY (the reads and writes of argcp and argv below): glutInit's contract, argv holds
+    // *argcp strings (and room for a NULL after them).
+    let argc = unsafe { ptr::read_at(argcp, 0) }?.max(0) as usize;
+    let args: Vec<*mut c_char> = (0..argc).map(|i| unsafe { ptr::read_at(argv, i) }.unwrap_or(std::ptr::null_mut())).collect();
+    // SAFETY: each argument is a NUL-terminated string (or NULL).
+    let text = |p: *mut c_char| unsafe { ptr::text(p) };
     let mut kept = Vec::with_capacity(argc);
     let mut geometry = None;
     let mut i = 0;
@@ -65,23 +63,22 @@ unsafe fn strip_options(argcp: *mut c_int, argv: *mut *mut c_char) -> Option<Str
         i += 1;
     }
     for (k, p) in kept.iter().enumerate() {
-        *argv.add(k) = *p;
+        unsafe { ptr::write_at(argv, k, *p) };
     }
     if kept.len() < argc {
-        *argv.add(kept.len()) = std::ptr::null_mut();
+        unsafe { ptr::write_at(argv, kept.len(), std::ptr::null_mut()) };
     }
-    *argcp = kept.len() as c_int;
+    unsafe { ptr::write_one(argcp, kept.len() as c_int) };
     geometry
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
     guard(|| {
-        let program = if !argcp.is_null() && *argcp > 0 && !argv.is_null() && !(*argv).is_null() {
-            let a0 = CStr::from_ptr(*argv).to_string_lossy().into_owned();
-            a0.rsplit('/').next().unwrap_or("").to_string()
-        } else {
-            String::new()
+        // SAFETY: glutInit's contract (argcp and argv NULL, or *argcp strings in argv).
+        let program = match unsafe { (ptr::read_at(argcp, 0), ptr::read_at(argv as *const *mut c_char, 0)) } {
+            (Some(n), Some(a0)) if n > 0 => unsafe { ptr::text(a0) }.rsplit('/').next().unwrap_or("").to_string(),
+            _ => String::new(),
         };
         let geometry = strip_options(argcp, argv);
         let mut s = state::lock();
@@ -117,9 +114,8 @@ pub unsafe extern "C" fn glutInitDisplayString(string: *const c_char) {
         if string.is_null() {
             return;
         }
-        let text = CStr::from_ptr(string)
-            .to_string_lossy()
-            .to_ascii_lowercase();
+        // SAFETY: the function's contract: a NUL-terminated string.
+        let text = unsafe { ptr::text(string) }.to_ascii_lowercase();
         let mut m = 0;
         for word in text.split_whitespace() {
             let name: String = word
@@ -350,9 +346,8 @@ mod tests {
         assert_eq!(argc, 3);
         let left: Vec<String> = (0..3)
             .map(|i| {
-                unsafe { CStr::from_ptr(ptrs[i]) }
-                    .to_string_lossy()
-                    .into_owned()
+                // SAFETY: the test's own strings.
+                unsafe { ptr::text(ptrs[i]) }
             })
             .collect();
         assert_eq!(left, ["prog", "-x", "file"]);

@@ -5,7 +5,7 @@
 use crate::boundary::guard;
 use crate::gl;
 use crate::state::{self, mode};
-use std::ffi::{c_char, c_int, c_void, CStr};
+use std::ffi::{c_char, c_int, c_void};
 
 /// A virtual screen (glutGet(GLUT_SCREEN_*)).
 pub const SCREEN_W: c_int = 1920;
@@ -147,7 +147,8 @@ pub unsafe extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
         if name.is_null() || state::lock().current == 0 {
             return 0;
         }
-        let name = CStr::from_ptr(name).to_string_lossy().into_owned();
+        // SAFETY: the function's contract: a NUL-terminated string.
+        let name = unsafe { glemu_ffi::ptr::text(name) };
         if name.is_empty() || name.contains(' ') {
             return 0;
         }

@@ -1,7 +1,7 @@
 //! The one boundary every `extern "C"` function goes through.
 //!
-//! * No panic crosses into C: the work runs under `catch_unwind`; a panic (a bug in glemu)
-//!   turns into the return type's default value ([`CDefault`]).
+//! * No panic crosses into C: the work runs under glemu_ffi's guard (shared with libglut);
+//!   a panic (a bug in glemu) turns into the return type's default value ([`CDefault`]).
 //! * The current context is thread-local ([`CURRENT`]), as OSMesa's is. With no current
 //!   context a GL call does nothing and returns the default (0, GL_FALSE, NULL).
 //! * The context is locked for the call (`Mutex`), so one context made current on two
@@ -13,37 +13,9 @@
 use crate::context::{Bound, OsContext};
 use glemu::Context;
 use std::cell::RefCell;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Mutex, MutexGuard};
 
-/// The value an export returns when it cannot do its work.
-pub trait CDefault {
-    fn c_default() -> Self;
-}
-
-macro_rules! c_default_zero {
-    ($($t:ty),*) => { $(impl CDefault for $t { fn c_default() -> Self { 0 as $t } })* };
-}
-c_default_zero!(u8, i8, u16, i16, u32, i32, u64, i64, usize, isize, f32, f64);
-
-impl CDefault for () {
-    fn c_default() {}
-}
-impl<T> CDefault for *const T {
-    fn c_default() -> Self {
-        std::ptr::null()
-    }
-}
-impl<T> CDefault for *mut T {
-    fn c_default() -> Self {
-        std::ptr::null_mut()
-    }
-}
-impl<T> CDefault for Option<T> {
-    fn c_default() -> Self {
-        None
-    }
-}
+pub use glemu_ffi::CDefault;
 
 thread_local! {
     /// This thread's current context (OSMesaMakeCurrent), holding it alive while current.
@@ -59,9 +31,9 @@ fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Run `f`, turning a panic into `R::c_default()`.
+/// Run `f`, turning a panic into `R::c_default()` (glemu_ffi's guard).
 pub fn guard<R: CDefault>(f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| R::c_default())
+    glemu_ffi::guard("libOSMesa (glemu)", f)
 }
 
 /// Run `f` on the locked current context and its binding; default without one.

@@ -160,7 +160,7 @@ impl Bound {
         // by the application while rendering may be in progress (GL calls and after them
         // until glFinish / glFlush), while bound. `extent` spans exactly those bytes and is
         // checked not to wrap.
-        let dst = unsafe { std::slice::from_raw_parts_mut(b.addr as *mut u8, len) };
+        let dst = unsafe { crate::ptr::bytes_mut(b.addr as *mut u8, len) };
         let _ = self.gl.export_color(dst, b.format, row, self.y_up);
     }
 
@@ -220,7 +220,7 @@ impl Bound {
     pub fn import(&mut self) {
         let Some((b, row, len)) = self.extent() else { return };
         // SAFETY: as in `export`; only read here.
-        let src = unsafe { std::slice::from_raw_parts(b.addr as *const u8, len) };
+        let src = unsafe { crate::ptr::bytes(b.addr as *const u8, len) };
         let _ = self.gl.framebuffer_mut().import(src, b.format, row, self.y_up);
     }
 }

@@ -70,8 +70,8 @@ fn check_ptr<T>(p: *const T) -> R<()> {
 unsafe fn read_image(p: *const c_float, w: u32, h: u32) -> R<EnvImage> {
     let n = floats(w, h)?;
     check_ptr(p)?;
-    // SAFETY: the caller's promise; the slice is copied and dropped at once.
-    let s = unsafe { std::slice::from_raw_parts(p, n) };
+    // SAFETY: the caller's promise; the values are copied and dropped at once.
+    let s = unsafe { crate::ptr::values(p, n) };
     Ok(EnvImage { width: w, height: h, data: s.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect() })
 }
 
@@ -111,7 +111,7 @@ unsafe fn out_cube_ok(faces: *const *mut c_float, n: u32) -> R<[*mut c_float; 6]
 /// `p` has room for the image's floats (checked by `out_ok`).
 unsafe fn write_image(p: *mut c_float, img: &EnvImage) {
     // SAFETY: `img.data` is our own memory; `p` has room for it.
-    unsafe { std::ptr::copy_nonoverlapping(img.data.as_ptr() as *const c_float, p, img.data.len() * 4) };
+    unsafe { crate::ptr::copy_out(img.data.as_flattened(), p) };
 }
 
 /// # Safety
@@ -273,7 +273,7 @@ pub unsafe extern "C" fn glemuIrradianceSH9(face_size: c_int, faces: *const *con
         unsafe { write_cube(outs, &e) };
         if !coeffs.is_null() {
             // SAFETY: room for 36 floats; the coefficients are our own memory.
-            unsafe { std::ptr::copy_nonoverlapping(sh.coeffs.as_ptr() as *const c_float, coeffs, 36) };
+            unsafe { crate::ptr::copy_out(sh.coeffs.as_flattened(), coeffs) };
         }
         Ok(())
     })

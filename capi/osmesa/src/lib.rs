@@ -1,10 +1,11 @@
 //! glemu's C ABI: a drop-in `libOSMesa.so.8` exporting the OSMesa API (osmesa.h) and every
 //! function of `GL/gl.h`.
 //!
-//! This crate only adapts: C pointers become slices and values (`ptr`), C variants become
-//! the core's canonical commands (`gl/`), and every export runs through one boundary
-//! (`boundary`): panics are caught, the thread's current context is locked for the call,
-//! and without a current context a call does nothing. GL semantics — validation, errors,
+//! This crate only adapts: C pointers become slices and values (`ptr`, glemu_ffi's reads and
+//! writes), C variants become the core's canonical commands (`gl/`), and every export runs
+//! through one boundary (`boundary`, on glemu_ffi's panic guard, which libglut shares):
+//! panics are caught, the thread's current context is locked for the call, and without a
+//! current context a call does nothing. GL semantics — validation, errors,
 //! state, rendering — are the core's (`glemu`).
 //!
 //! ```text

@@ -21,7 +21,7 @@ use crate::types::*;
 use glemu::gl_enums as gl;
 use glemu::accum::AccumMode;
 use glemu::ContextConfig;
-use std::ffi::CStr;
+use crate::ptr;
 
 /// The opaque context type of osmesa.h (`typedef struct osmesa_context *OSMesaContext`).
 pub enum osmesa_context {}
@@ -125,14 +125,13 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const c_int, _
         let (mut major, mut minor) = (1, 0);
         let mut mode = None;
         let mut i = 0;
-        while !attrib_list.is_null() {
-            // SAFETY: the list is 0-terminated pairs; a key other than 0 has a value after it.
-            let key = unsafe { attrib_list.add(i).read_unaligned() };
+        // SAFETY: the list is NULL or 0-terminated pairs; a key other than 0 has a value after it.
+        while let Some(key) = unsafe { ptr::read_at(attrib_list, i) } {
             if key == 0 {
                 break;
             }
             // SAFETY: as above.
-            let value = unsafe { attrib_list.add(i + 1).read_unaligned() };
+            let value = unsafe { ptr::read_at(attrib_list, i + 1) }.unwrap_or(0);
             match key {
                 OSMESA_FORMAT => format = value as GLenum,
                 OSMESA_DEPTH_BITS => depth = value,
@@ -286,8 +285,8 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
         })
     });
     if let Some(v) = v {
-        // SAFETY: non-NULL, room for one GLint by contract.
-        unsafe { value.write_unaligned(v) };
+        // SAFETY: room for one GLint by contract.
+        unsafe { ptr::write_one(value, v) };
     }
 }
 
@@ -370,11 +369,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
 /// `func_name` is NULL (→ NULL) or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetProcAddress(func_name: *const c_char) -> OSMESAproc {
-    if func_name.is_null() {
-        return None;
-    }
     // SAFETY: the function's contract.
-    let name = unsafe { CStr::from_ptr(func_name) };
+    let Some(name) = (unsafe { ptr::cstr(func_name) }) else { return None };
     guard(|| {
         let p = crate::procs::lookup(name.to_bytes())?;
         // SAFETY: `p` is the address of an `extern "C"` function; the caller casts it

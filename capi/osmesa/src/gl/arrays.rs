@@ -118,12 +118,9 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
             // The error of a negative count (INVALID_VALUE, after the mode check).
             return c.draw_arrays(mode, 0, drawcount, &ArraySlices::default());
         }
-        if first.is_null() || count.is_null() {
-            return;
-        }
         for i in 0..drawcount as usize {
             // SAFETY: the function's contract; i < drawcount.
-            let (f, n) = unsafe { (first.add(i).read_unaligned(), count.add(i).read_unaligned()) };
+            let (Some(f), Some(n)) = (unsafe { (ptr::read_at(first, i), ptr::read_at(count, i)) }) else { return };
             draw_arrays(c, mode, f, n);
         }
     });
@@ -142,15 +139,11 @@ pub unsafe extern "C" fn glMultiDrawElements(mode: GLenum, count: *const GLsizei
         }
         // `indices` is an array of pointers (offsets with an element buffer) in client
         // memory either way (GL 1.5 §2.9.2).
-        if count.is_null() || indices.is_null() {
-            return;
-        }
         for i in 0..drawcount as usize {
             // SAFETY: the function's contract; i < drawcount.
-            unsafe {
-                let (n, idx) = (count.add(i).read_unaligned(), indices.add(i).read_unaligned());
-                draw_elements(c, mode, n, ty, idx, None);
-            }
+            let (Some(n), Some(idx)) = (unsafe { (ptr::read_at(count, i), ptr::read_at(indices, i)) }) else { return };
+            // SAFETY: each index pointer as for glDrawElements (the function's contract).
+            unsafe { draw_elements(c, mode, n, ty, idx, None) };
         }
     });
 }

@@ -9,7 +9,6 @@ use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
 use glemu::api::texture::CopyTex;
-use glemu::gl_enums as gl;
 use glemu::{Cmd, P4};
 
 use crate::ptr::read_n;
@@ -70,13 +69,10 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 fn tex_parameter(target: GLenum, pname: GLenum, p: P4, vector: bool) {
     with_gl(|c| c.submit(Cmd::TexParameter(target, pname, p, vector)));
 }
-/// Components a glTexParameter*v reads for `pname`.
+/// Components a glTexParameter*v reads for `pname` (the core's table; none for a pname the
+/// command refuses).
 fn param_count(pname: GLenum) -> usize {
-    if pname == gl::TEXTURE_BORDER_COLOR {
-        4
-    } else {
-        1
-    }
+    glemu::api::params::tex_parameter(pname).unwrap_or(0)
 }
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
