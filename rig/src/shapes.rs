@@ -233,6 +233,8 @@ impl Mesh {
     /// Draws with client vertex arrays: glVertexPointer/glNormalPointer (+glColorPointer), then
     /// one glDrawElements (GL_UNSIGNED_SHORT) or glDrawArrays per batch.
     pub fn draw_arrays(&self, gl: &Gl) {
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         unsafe {
             gl.EnableClientState(gl::VERTEX_ARRAY);
             gl.EnableClientState(gl::NORMAL_ARRAY);
@@ -263,6 +265,8 @@ impl Mesh {
 
     /// Draws the same batches with glBegin/glNormal3fv/(glColor4fv)/glVertex3fv/glEnd.
     pub fn draw_immediate(&self, gl: &Gl) {
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         unsafe {
             for b in &self.batches {
                 gl.Begin(b.mode);

@@ -164,6 +164,8 @@ mod tests {
             stencil(&mut fb, rect, 0x5 & want.stencil_max(), want.stencil_max());
             depth(&mut fb, rect, 77);
             let (w, b) = (want.width() as usize, bounds(&want, rect).unwrap());
+            // The masked write's formula with every bit written (mask u32::MAX).
+            #[allow(clippy::erasing_op)]
             fill(&mut want.color, w, b, |old| (0x1122_3344 & u32::MAX) | (old & !u32::MAX));
             let (v, m) = (0x5 & want.stencil_max(), want.stencil_max());
             fill(&mut want.stencil, w, b, |old| (v & m) | (old & !m));

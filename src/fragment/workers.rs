@@ -162,7 +162,7 @@ pub fn run(extra: usize, f: &(dyn Fn() + Sync)) {
             None => break,
         }
     }
-    // SAFETY (lifetime erasure): `join` below waits for every helper before this function
+    // SAFETY: (lifetime erasure): `join` below waits for every helper before this function
     // returns or unwinds, so `f` outlives their use of it.
     let task = Task(unsafe { std::mem::transmute::<*const (dyn Fn() + Sync + '_), *const (dyn Fn() + Sync + 'static)>(f) });
     let mut join = Join { helpers: &helpers, panicked: false };
@@ -195,7 +195,7 @@ pub fn spawn(f: Arc<dyn Fn() + Send + Sync>) -> Option<Detached> {
     let parked = IDLE.lock().unwrap_or_else(|e| e.into_inner()).pop();
     let helper = parked.or_else(Helper::spawn)?;
     let p: *const (dyn Fn() + Send + Sync) = Arc::as_ptr(&f);
-    // SAFETY (lifetime erasure): the `Detached` below owns an `Arc` of the task and waits
+    // SAFETY: (lifetime erasure): the `Detached` below owns an `Arc` of the task and waits
     // for the helper before dropping it (`finish`, also run by `Drop`).
     let task = Task(unsafe { std::mem::transmute::<*const (dyn Fn() + Send + Sync + '_), *const (dyn Fn() + Sync + 'static)>(p) });
     helper.start(task);

@@ -257,6 +257,8 @@ mod chunk_tests {
     /// Every interesting component value (ties, ±0, NaN, ±Inf, huge and tiny) in every
     /// combination: the chunk projection gives `project`'s bits.
     #[test]
+    // 0.7071 is a component value near a face diagonal, not 1/√2 itself.
+    #[allow(clippy::approx_constant)]
     fn project_chunk_matches_project() {
         let vals = [0.0f32, -0.0, 1.0, -1.0, 0.5, -0.5, 2.0, -3.0, 1e30, -1e-30, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 0.7071, -0.7071];
         let mut rs = Vec::new();

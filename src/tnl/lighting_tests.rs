@@ -3,6 +3,10 @@
 //! operations (far below 1/255). Where noted, the same scene was drawn with llvmpipe
 //! (Mesa 22.3.6) as a GL_POINT and read back; those bytes are asserted too.
 
+// Normals such as (0.7071, 0, −0.7071) are written to four decimals on purpose, not as
+// 1/√2.
+#![allow(clippy::approx_constant)]
+
 use super::super::{slot, transform::TnlSetup};
 use crate::state::lighting::{ColorControl, ColorMaterialMode, Faces};
 use crate::state::State;

@@ -200,6 +200,7 @@ fn arrays_feed_secondary_colour_and_fog_coordinate() {
     let pos: [f32; 8] = [-1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
     let sec: [u8; 12] = [255, 0, 102, 255, 0, 102, 255, 0, 102, 255, 0, 102];
     let fogc: [f64; 4] = [1.0; 4];
+    // SAFETY: called with pointers to the local arrays above and their byte lengths.
     let bytes = |p: *const u8, n: usize| unsafe { std::slice::from_raw_parts(p, n) };
     let s = ArraySlices::default()
         .set(ArrayKind::Vertex, bytes(pos.as_ptr().cast(), 32))

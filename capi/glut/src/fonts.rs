@@ -204,6 +204,8 @@ pub fn font(handle: *const c_void) -> Option<Font> {
         id
     } else if p.is_multiple_of(std::mem::align_of::<usize>()) {
         // A copy of one of our symbols holds MARKER | id.
+        // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+        // pointers passed are to live data of the sizes the calls read.
         let v = unsafe { *(handle as *const usize) };
         if v & !0xF != MARKER {
             return None;
@@ -234,6 +236,8 @@ fn stroke_xy((x, y): (f32, f32)) -> (f32, f32) {
 fn stroke_char(c: c_int) {
     let g = gl::gl();
     for s in strokes(c) {
+        // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+        // pointers passed are to live data of the sizes the calls read.
         unsafe {
             (g.begin)(GL_LINE_STRIP);
             for p in s {
@@ -243,6 +247,8 @@ fn stroke_char(c: c_int) {
             (g.end)();
         }
     }
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe { (g.translatef)(STROKE_ADVANCE, 0.0, 0.0) };
 }
 
@@ -285,6 +291,8 @@ pub fn bitmap(c: c_int, cell: Cell) -> Vec<u8> {
 fn bitmap_char(c: c_int, cell: Cell) {
     let g = gl::gl();
     let bits = bitmap(c, cell);
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe {
         (g.push_client_attrib)(GL_CLIENT_PIXEL_STORE_BIT);
         (g.pixel_storei)(GL_UNPACK_SWAP_BYTES, 0);
@@ -347,17 +355,22 @@ fn longest_line(s: &[u8], width: impl Fn(u8) -> f32) -> f32 {
         .fold(0.0, f32::max)
 }
 
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutBitmapLength(
     font_handle: *mut c_void,
     string: *const c_uchar,
 ) -> c_int {
     guard(|| match font(font_handle) {
-        Some(Font::Bitmap(cell)) => longest_line(c_bytes(string), |_| cell.width as f32) as c_int,
+        // SAFETY: the function's contract: `string` is NULL or a NUL-terminated string.
+        Some(Font::Bitmap(cell)) => longest_line(unsafe { c_bytes(string) }, |_| cell.width as f32) as c_int,
         _ => 0,
     })
 }
 
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutBitmapString(font_handle: *mut c_void, string: *const c_uchar) {
     guard(|| {
@@ -365,8 +378,11 @@ pub unsafe extern "C" fn glutBitmapString(font_handle: *mut c_void, string: *con
             return;
         };
         let mut x = 0;
-        for &b in c_bytes(string) {
+        // SAFETY: the function's contract: `string` is NULL or a NUL-terminated string.
+        for &b in unsafe { c_bytes(string) } {
             if b == b'\n' {
+                // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's
+                // context; the pointers passed are to live data of the sizes the calls read.
                 unsafe {
                     (gl::gl().bitmap)(
                         0,
@@ -423,28 +439,36 @@ pub extern "C" fn glutStrokeHeight(font_handle: *mut c_void) -> f32 {
     })
 }
 
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeLength(
     font_handle: *mut c_void,
     string: *const c_uchar,
 ) -> c_int {
     guard(|| match font(font_handle) {
-        Some(Font::Stroke) => (longest_line(c_bytes(string), |_| STROKE_ADVANCE) + 0.5) as c_int,
+        // SAFETY: the function's contract: `string` is NULL or a NUL-terminated string.
+        Some(Font::Stroke) => (longest_line(unsafe { c_bytes(string) }, |_| STROKE_ADVANCE) + 0.5) as c_int,
         _ => 0,
     })
 }
 
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeLengthf(
     font_handle: *mut c_void,
     string: *const c_uchar,
 ) -> f32 {
     guard(|| match font(font_handle) {
-        Some(Font::Stroke) => longest_line(c_bytes(string), |_| STROKE_ADVANCE),
+        // SAFETY: the function's contract: `string` is NULL or a NUL-terminated string.
+        Some(Font::Stroke) => longest_line(unsafe { c_bytes(string) }, |_| STROKE_ADVANCE),
         _ => 0.0,
     })
 }
 
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeString(font_handle: *mut c_void, string: *const c_uchar) {
     guard(|| {
@@ -452,8 +476,11 @@ pub unsafe extern "C" fn glutStrokeString(font_handle: *mut c_void, string: *con
             return;
         }
         let mut x = 0.0;
-        for &b in c_bytes(string) {
+        // SAFETY: the function's contract: `string` is NULL or a NUL-terminated string.
+        for &b in unsafe { c_bytes(string) } {
             if b == b'\n' {
+                // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's
+                // context; the pointers passed are to live data of the sizes the calls read.
                 unsafe { (gl::gl().translatef)(-x, -STROKE_HEIGHT, 0.0) };
                 x = 0.0;
             } else {
@@ -518,6 +545,7 @@ mod tests {
         );
         assert_eq!(glutBitmapWidth(3 as *mut c_void, b'x' as c_int), 8);
         assert_eq!(
+            // SAFETY: a NUL-terminated string literal.
             unsafe { glutBitmapLength(3 as *mut c_void, c"ab\nxyz".as_ptr() as *const c_uchar) },
             24
         );

@@ -75,6 +75,8 @@ pub fn frame_path(program: &str, id: c_int, frame: u32) -> PathBuf {
 
 /// Finishes rendering of window `id` (its context must be current) and writes its picture.
 pub fn write(id: c_int) {
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe { (gl::gl().finish)() };
     let mut s = state::lock();
     let program = s.program.clone();

@@ -82,6 +82,8 @@ macro_rules! gl_table {
         // The target types are the table's field types, spelled once in the struct.
         #[allow(clippy::missing_transmute_annotations)]
         fn load_table(lib: *mut c_void) -> Result<Gl, String> {
+            // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context;
+            // the pointers passed are to live data of the sizes the calls read.
             unsafe {
                 let osmesa = |name: &CStr| -> Result<*mut c_void, String> {
                     let p = libc::dlsym(lib, name.as_ptr());
@@ -145,8 +147,10 @@ static GL: OnceLock<Result<Gl, String>> = OnceLock::new();
 
 fn load() -> Result<Gl, String> {
     // RTLD_GLOBAL: the program's own -lGL resolution and ours must be one library.
+    // SAFETY: a NUL-terminated soname.
     let lib = unsafe { libc::dlopen(OSMESA_SONAME.as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL) };
     if lib.is_null() {
+        // SAFETY: dlerror takes no arguments; its message is read at once.
         let err = unsafe { libc::dlerror() };
         // SAFETY: dlerror gives NULL or a NUL-terminated message.
         let msg = unsafe { glemu_ffi::ptr::text(err) };
@@ -171,6 +175,8 @@ pub fn gl() -> &'static Gl {
 
 /// `glGetString` as Rust text ("" for NULL).
 pub fn string(name: GLenum) -> String {
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     let p = unsafe { (gl().get_string)(name) };
     // SAFETY: glGetString gives NULL or a NUL-terminated string.
     unsafe { glemu_ffi::ptr::text(p as *const c_char) }
@@ -181,6 +187,8 @@ pub fn string(name: GLenum) -> String {
 pub fn integer(name: GLenum) -> Option<GLint> {
     const SENTINEL: GLint = i32::MIN + 7;
     let mut v = [SENTINEL; 4];
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe { (gl().get_integerv)(name, v.as_mut_ptr()) };
     (v[0] != SENTINEL).then_some(v[0])
 }

@@ -35,9 +35,13 @@ unsafe fn strip_options(argcp: *mut c_int, argv: *mut *mut c_char) -> Option<Str
     if argv.is_null() {
         return None;
     }
-    // SAFETY (the reads and writes of argcp and argv below): glutInit's contract, argv holds
+    // SAFETY: (the reads and writes of argcp and argv below): glutInit's contract, argv holds
     // *argcp strings (and room for a NULL after them).
+    // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room for the
+    // NULL after them).
     let argc = unsafe { ptr::read_at(argcp, 0) }?.max(0) as usize;
+    // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room for the
+    // NULL after them).
     let args: Vec<*mut c_char> = (0..argc).map(|i| unsafe { ptr::read_at(argv, i) }.unwrap_or(std::ptr::null_mut())).collect();
     // SAFETY: each argument is a NUL-terminated string (or NULL).
     let text = |p: *mut c_char| unsafe { ptr::text(p) };
@@ -63,24 +67,36 @@ unsafe fn strip_options(argcp: *mut c_int, argv: *mut *mut c_char) -> Option<Str
         i += 1;
     }
     for (k, p) in kept.iter().enumerate() {
+        // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room for
+        // the NULL after them).
         unsafe { ptr::write_at(argv, k, *p) };
     }
     if kept.len() < argc {
+        // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room for
+        // the NULL after them).
         unsafe { ptr::write_at(argv, kept.len(), std::ptr::null_mut()) };
     }
+    // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room for the
+    // NULL after them).
     unsafe { ptr::write_one(argcp, kept.len() as c_int) };
     geometry
 }
 
+/// # Safety
+/// `argcp` and `argv` are NULL, or `argv` holds `*argcp` NUL-terminated strings (and
+/// room for a NULL after them), as `main` receives them.
 #[no_mangle]
 pub unsafe extern "C" fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
     guard(|| {
         // SAFETY: glutInit's contract (argcp and argv NULL, or *argcp strings in argv).
         let program = match unsafe { (ptr::read_at(argcp, 0), ptr::read_at(argv as *const *mut c_char, 0)) } {
+            // SAFETY: glutInit's contract: argcp and argv are NULL or hold *argcp strings (and room
+            // for the NULL after them).
             (Some(n), Some(a0)) if n > 0 => unsafe { ptr::text(a0) }.rsplit('/').next().unwrap_or("").to_string(),
             _ => String::new(),
         };
-        let geometry = strip_options(argcp, argv);
+        // SAFETY: glutInit's contract (as above).
+        let geometry = unsafe { strip_options(argcp, argv) };
         let mut s = state::lock();
         s.initialised = true;
         s.program = program;
@@ -108,6 +124,9 @@ pub extern "C" fn glutInitDisplayMode(display_mode: c_uint) {
 
 /// Accepts a display string by its words: `double`, `single`, `depth`, `stencil`, `acc`,
 /// `alpha`, `samples`, `rgb`, `rgba`; comparisons (`depth>=16`) count as the word.
+///
+/// # Safety
+/// `string` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutInitDisplayString(string: *const c_char) {
     guard(|| {
@@ -157,6 +176,8 @@ pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
     })
 }
 
+/// # Safety
+/// `title` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
     guard(|| {
@@ -179,6 +200,8 @@ pub extern "C" fn glutDestroyWindow(win: c_int) {
         let close = state::lock().window(win).and_then(|w| w.cb.close);
         if let Some(f) = close {
             if state::make_current(win) {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 unsafe { f() };
             }
         }
@@ -243,6 +266,8 @@ pub extern "C" fn glutSwapBuffers() {
             crate::frame::write(id);
             state::with_current(|w| w.swapped = true);
         } else {
+            // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context;
+            // the pointers passed are to live data of the sizes the calls read.
             unsafe { (crate::gl::gl().flush)() };
         }
     })
@@ -341,6 +366,7 @@ mod tests {
         let mut ptrs: Vec<*mut c_char> = owned.iter().map(|s| s.as_ptr() as *mut c_char).collect();
         ptrs.push(std::ptr::null_mut());
         let mut argc: c_int = 6;
+        // SAFETY: argc strings in ptrs, and the NULL after them.
         let g = unsafe { strip_options(&mut argc, ptrs.as_mut_ptr()) };
         assert_eq!(g.as_deref(), Some("64x32+1+2"));
         assert_eq!(argc, 3);

@@ -36,9 +36,7 @@
 //! windows, game mode, joystick/spaceball/tablet input, a real screen.
 
 #![allow(non_snake_case, non_upper_case_globals)]
-// The exports are C functions; their safety contract is GLUT's C API (valid pointers and
-// NUL-terminated strings where the header says so), documented in include/GL/glut.h.
-#![allow(clippy::missing_safety_doc)]
+
 
 pub mod boundary;
 pub mod callbacks;
@@ -59,6 +57,7 @@ use boundary::guard;
 /// A fatal GLUT error: message on stderr, exit status 1 (GLUT's own behaviour).
 pub fn fatal(msg: &str) -> ! {
     eprintln!("glemu-glut: {msg}");
+    // SAFETY: ends the process (the atexit handlers, frames included, run), as GLUT's exit does.
     unsafe { libc::exit(1) }
 }
 

@@ -92,14 +92,22 @@ fn window_events() {
         };
         if show {
             if let Some(f) = cb.window_status {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(id, || unsafe { f(GLUT_FULLY_RETAINED) });
             } else if let Some(f) = cb.visibility {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(id, || unsafe { f(GLUT_VISIBLE) });
             }
         }
         if reshape {
             match cb.reshape {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 Some(f) => on_window(id, || unsafe { f(w, h) }),
+                // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's
+                // context; the pointers passed are to live data of the sizes the calls read.
                 None => on_window(id, || unsafe { (gl::gl().viewport)(0, 0, w, h) }),
             }
         }
@@ -123,6 +131,8 @@ fn fire_due_timers() {
         match due {
             Some(t) => {
                 if let Some(f) = t.func {
+                    // SAFETY: a callback the application registered with GLUT, called with the
+                    // arguments GLUT's documentation gives.
                     unsafe { f(t.value) };
                 }
             }
@@ -144,6 +154,8 @@ pub fn display(id: c_int) {
         w.in_display = true;
         w.swapped = false;
     }
+    // SAFETY: a callback the application registered with GLUT, called with the arguments GLUT's
+    // documentation gives.
     on_window(id, || unsafe { (cb.display.expect("checked"))() });
     let single = {
         let mut s = state::lock();
@@ -197,9 +209,13 @@ fn deliver(ev: &Event, target: &mut c_int) {
         Event::Key { key, modifiers } => {
             set_modifiers(modifiers);
             if let Some(f) = cb.keyboard {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(key, mx, my) });
             }
             if let Some(f) = callbacks_of(win_id).and_then(|c| c.keyboard_up) {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(key, mx, my) });
             }
             set_modifiers(0);
@@ -207,9 +223,13 @@ fn deliver(ev: &Event, target: &mut c_int) {
         Event::Special { key, modifiers } => {
             set_modifiers(modifiers);
             if let Some(f) = cb.special {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(key, mx, my) });
             }
             if let Some(f) = callbacks_of(win_id).and_then(|c| c.special_up) {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(key, mx, my) });
             }
             set_modifiers(0);
@@ -228,6 +248,8 @@ fn deliver(ev: &Event, target: &mut c_int) {
             }
             if let Some(f) = cb.mouse {
                 let st = if down { GLUT_DOWN } else { GLUT_UP };
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(button, st, x, y) });
             }
         }
@@ -243,6 +265,8 @@ fn deliver(ev: &Event, target: &mut c_int) {
                 cb.passive_motion
             };
             if let Some(f) = f {
+                // SAFETY: a callback the application registered with GLUT, called with the
+                // arguments GLUT's documentation gives.
                 on_window(win_id, || unsafe { f(x, y) });
             }
         }
@@ -266,6 +290,8 @@ fn iterate() -> bool {
     // (The guard must be gone before the callback runs: it calls back into GLUT.)
     let idle = state::lock().idle;
     if let Some(idle) = idle {
+        // SAFETY: a callback the application registered with GLUT, called with the arguments GLUT's
+        // documentation gives.
         unsafe { idle() };
     }
     window_events();
@@ -327,6 +353,8 @@ pub extern "C" fn glutMainLoop() {
         (s.leave || s.action_on_close != GLUT_ACTION_EXIT) as i32
     });
     if returns == 0 {
+        // SAFETY: ends the process (the atexit handlers, frames included, run), as GLUT's exit
+        // does.
         unsafe { libc::exit(0) };
     }
     state::lock().leave = false;

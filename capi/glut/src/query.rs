@@ -141,6 +141,9 @@ pub extern "C" fn glutGetModifiers() -> c_int {
 }
 
 /// Whether `name` is one of the words of glGetString(GL_EXTENSIONS) of the current window.
+///
+/// # Safety
+/// `name` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
     guard(|| {
@@ -177,6 +180,9 @@ pub extern "C" fn glutSetOption(what: c_int, value: c_int) {
 }
 
 /// A GL function by name (from the OSMesa library GLUT uses).
+///
+/// # Safety
+/// `name` is NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> *const c_void {
     guard(|| {
@@ -184,7 +190,9 @@ pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> *const c_voi
             return std::ptr::null();
         }
         match gl::try_gl() {
-            Ok(g) => (g.OSMesaGetProcAddress)(name),
+            // SAFETY: `name` is NULL or NUL-terminated (the function's contract), as
+            // OSMesaGetProcAddress takes it.
+            Ok(g) => unsafe { (g.OSMesaGetProcAddress)(name) },
             Err(_) => std::ptr::null(),
         }
     })

@@ -33,6 +33,8 @@ pub fn draw_solid(
     per_part: usize,
 ) {
     let g = gl::gl();
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe {
         (g.enable_client_state)(GL_VERTEX_ARRAY);
         (g.enable_client_state)(GL_NORMAL_ARRAY);
@@ -85,6 +87,8 @@ pub fn draw_wire(
     per_part2: usize,
 ) {
     let g = gl::gl();
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe {
         (g.enable_client_state)(GL_VERTEX_ARRAY);
         (g.enable_client_state)(GL_NORMAL_ARRAY);

@@ -124,7 +124,8 @@ pub struct State {
     pub atexit_registered: bool,
 }
 
-// Raw context pointers: GLUT is used from one thread; the Mutex only guards re-entry.
+// SAFETY: the raw pointers are the windows' OSMesa context handles, owned by the windows;
+// GLUT is used from one thread, and the Mutex only guards re-entry.
 unsafe impl Send for State {}
 
 impl State {
@@ -192,6 +193,8 @@ pub fn make_current(id: c_int) -> bool {
     let (ctx, ptr, ww, hh) = (w.ctx, w.buf.as_mut_ptr(), w.w, w.h);
     s.current = id;
     drop(s);
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     unsafe {
         (gl::gl().OSMesaMakeCurrent)(ctx, ptr.cast(), gl::GL_UNSIGNED_BYTE, ww, hh);
         (gl::gl().OSMesaPixelStore)(gl::OSMESA_Y_UP, 1);

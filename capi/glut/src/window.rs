@@ -57,6 +57,8 @@ pub fn create(
     let g = gl::gl();
     let display_mode = state::lock().init_mode;
     let (depth, stencil, accum) = buffer_bits(display_mode);
+    // SAFETY: GL and OSMesa calls of the loaded libOSMesa on the current window's context; the
+    // pointers passed are to live data of the sizes the calls read.
     let ctx = unsafe {
         (g.OSMesaCreateContextExt)(gl::OSMESA_RGBA, depth, stencil, accum, std::ptr::null_mut())
     };
@@ -97,6 +99,7 @@ pub fn create(
     // reverse order, so ours runs before the teardown handlers the GL library registers
     // while creating its first context (Mesa stops its worker threads in one).
     if register_atexit {
+        // SAFETY: registers an extern "C" fn() that lives for the whole program.
         unsafe { libc::atexit(write_frames_at_exit) };
     }
     id
@@ -123,6 +126,7 @@ pub fn destroy(id: c_int) {
     // The contexts go first: an implementation may still write a context's picture into its
     // buffer until the context is destroyed, so each buffer outlives its context.
     for w in &gone {
+        // SAFETY: the window's own context, destroyed once as the window goes.
         unsafe { (gl::gl().OSMesaDestroyContext)(w.ctx) };
     }
     drop(gone);

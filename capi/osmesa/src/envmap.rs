@@ -151,6 +151,8 @@ pub unsafe extern "C" fn glemuCubeToSphere(face_size: c_int, faces: *const *cons
         // SAFETY: the header's contract.
         let cube = unsafe { read_cube(faces, n)? };
         let s = envmap::cube_to_sphere(&cube, m, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_image(out, &s.0) };
         Ok(())
     })
@@ -165,8 +167,12 @@ pub unsafe extern "C" fn glemuSphereToCube(in_size: c_int, sphere: *const c_floa
         samples(6, m, m, ss)?;
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(faces, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let img = unsafe { read_image(sphere, n, n)? };
         let cube = envmap::sphere_to_cube(&SphereMap(img), m, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &cube) };
         Ok(())
     })
@@ -183,6 +189,8 @@ pub unsafe extern "C" fn glemuCubeToLatLong(face_size: c_int, faces: *const *con
         // SAFETY: the header's contract.
         let cube = unsafe { read_cube(faces, n)? };
         let ll = envmap::cube_to_latlong(&cube, w, h, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_image(out, &ll.0) };
         Ok(())
     })
@@ -197,8 +205,12 @@ pub unsafe extern "C" fn glemuLatLongToCube(in_width: c_int, in_height: c_int, l
         samples(6, m, m, ss)?;
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(faces, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let img = unsafe { read_image(latlong, w, h)? };
         let cube = envmap::latlong_to_cube(&LatLongMap(img), m, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &cube) };
         Ok(())
     })
@@ -216,6 +228,8 @@ pub unsafe extern "C" fn glemuCubeToParaboloid(face_size: c_int, faces: *const *
         // SAFETY: the header's contract.
         let cube = unsafe { read_cube(faces, n)? };
         let p = envmap::cube_to_paraboloid(&cube, m, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe {
             write_image(front, &p.front);
             write_image(back, &p.back);
@@ -233,8 +247,12 @@ pub unsafe extern "C" fn glemuParaboloidToCube(in_size: c_int, front: *const c_f
         samples(6, m, m, ss)?;
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(faces, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let p = unsafe { DualParaboloid { front: read_image(front, n, n)?, back: read_image(back, n, n)? } };
         let cube = envmap::paraboloid_to_cube(&p, m, ss);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &cube) };
         Ok(())
     })
@@ -249,8 +267,12 @@ pub unsafe extern "C" fn glemuIrradianceBruteForce(face_size: c_int, faces: *con
         work(n, m, MAX_PAIRS)?;
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(out, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let cube = unsafe { read_cube(faces, n)? };
         let e = envmap::irradiance_brute_force(&cube, m);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &e) };
         Ok(())
     })
@@ -267,9 +289,13 @@ pub unsafe extern "C" fn glemuIrradianceSH9(face_size: c_int, faces: *const *con
         }
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(out, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let cube = unsafe { read_cube(faces, n)? };
         let sh = envmap::Sh9::project(&cube);
         let e = sh.irradiance_cube(m);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &e) };
         if !coeffs.is_null() {
             // SAFETY: room for 36 floats; the coefficients are our own memory.
@@ -291,8 +317,12 @@ pub unsafe extern "C" fn glemuGlossy(face_size: c_int, faces: *const *const c_fl
         work(n, m, MAX_GLOSSY_PAIRS)?;
         // SAFETY: the header's contract.
         let outs = unsafe { out_cube_ok(out, m)? };
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         let cube = unsafe { read_cube(faces, n)? };
         let g = envmap::prefilter_glossy(&cube, m, exponent);
+        // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+        // (checked for NULL and sizes above).
         unsafe { write_cube(outs, &g) };
         Ok(())
     })
@@ -327,6 +357,7 @@ mod tests {
         let o6: Vec<*mut f32> = outs6.iter_mut().map(|f| f.as_mut_ptr()).collect();
         // SAFETY: as above.
         assert_eq!(unsafe { glemuGlossy(4, ins.as_ptr(), 2, f32::INFINITY, o6.as_ptr()) }, OK);
+        // SAFETY: the arrays passed hold the floats of the sizes given.
         assert_eq!(unsafe { glemuIrradianceBruteForce(4, ins.as_ptr(), 2, o6.as_ptr()) }, OK);
         // A misaligned output pointer is refused before anything is written.
         let faces = cube(4, 0.5);
@@ -397,6 +428,8 @@ pub unsafe extern "C" fn glemuCaptureCube(
     let (Some(draw), n) = (draw, face_size) else { return NULL_POINTER };
     // SAFETY: checked above (non-null, six writable faces).
     let c = unsafe { std::ptr::read(center as *const [c_float; 3]) };
+    // SAFETY: the header's contract: the caller's arrays hold the images of the sizes given
+    // (checked for NULL and sizes above).
     let outs: [*mut c_float; 6] = unsafe { std::ptr::read(faces as *const [*mut c_float; 6]) };
     let (near, far) = (znear as f64, zfar as f64);
     state::glPushAttrib(gl::VIEWPORT_BIT | gl::TRANSFORM_BIT);

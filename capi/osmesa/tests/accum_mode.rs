@@ -11,6 +11,8 @@ use OSMesa::osmesa::{GLEMU_ACCUM_FLOAT, GLEMU_ACCUM_MESA, GLEMU_ACCUM_MODE, OSME
 /// RETURN 1): 16 and 127 in Mesa mode, 32 and 128 in float mode.
 fn probe(attribs: Option<&[i32]>) -> Option<(i32, u8)> {
     let ctx = match attribs {
+        // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and
+        // writes.
         Some(a) => unsafe { OSMesaCreateContextAttribs(a.as_ptr(), std::ptr::null_mut()) },
         None => OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 16, std::ptr::null_mut()),
     };
@@ -21,6 +23,7 @@ fn probe(attribs: Option<&[i32]>) -> Option<(i32, u8)> {
     // SAFETY: a 1×1 RGBA buffer that outlives the binding (destroyed below).
     assert_eq!(unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1) }, GL_TRUE);
     let mut bits = -1;
+    // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and writes.
     unsafe { glGetIntegerv(gl::ACCUM_RED_BITS, &mut bits) };
     glClearAccum(0.5, 0.5, 0.5, 0.5);
     glClear(gl::ACCUM_BUFFER_BIT);

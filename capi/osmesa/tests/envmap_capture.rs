@@ -71,9 +71,11 @@ fn faces_have_gl_orientation_and_state_is_restored() {
     unsafe { glGetIntegerv(gl::VIEWPORT, vp.as_mut_ptr()) };
     assert_eq!(vp, [3, 4, 50, 40]);
     let mut mode = 0;
+    // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and writes.
     unsafe { glGetIntegerv(gl::MATRIX_MODE, &mut mode) };
     assert_eq!(mode as u32, gl::TEXTURE);
     let mut p = [0f32; 16];
+    // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and writes.
     unsafe { glGetFloatv(gl::PROJECTION_MATRIX, p.as_mut_ptr()) };
     assert_eq!(p[0], 0.5, "glOrtho(−2, 2, …) still on the projection stack");
 }

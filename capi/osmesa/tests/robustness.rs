@@ -33,6 +33,7 @@ fn without_a_current_context_calls_do_nothing() {
     // SAFETY: room for one GLint.
     unsafe { OSMesaGetIntegerv(OSMESA_WIDTH, &mut w) };
     assert_eq!(w, 0);
+    // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and writes.
     unsafe { OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &mut w) };
     assert_eq!(w, 16384);
     OSMesaPixelStore(OSMESA_Y_UP, 0);

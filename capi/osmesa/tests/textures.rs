@@ -42,6 +42,7 @@ fn round_trip_through_pointers() {
     assert_eq!(b, 2);
     // SAFETY: one name.
     unsafe { glDeleteTextures(1, &names[1]) };
+    // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and writes.
     unsafe { glGetIntegerv(gl::TEXTURE_BINDING_2D, &mut b) };
     assert_eq!(b, 0);
     assert_eq!(glGetError(), 0);

@@ -110,6 +110,8 @@ fn child(args: &[String]) -> Result<(), String> {
     };
     let osm = OsMesa::open(Path::new(lib)).map_err(|e| format!("cannot load {lib}: {e:?}"))?;
     let mut color = vec![0u8; n as usize * n as usize * 4];
+    // SAFETY: OSMesa and GL calls of the library loaded above; `color` holds the n × n RGBA
+    // buffer bound by OSMesaMakeCurrent and outlives the context's use of it.
     unsafe {
         let ctx = (osm.OSMesaCreateContextExt)(OSMESA_RGBA, 0, 0, 16, std::ptr::null_mut());
         if ctx.is_null() || (osm.OSMesaMakeCurrent)(ctx, color.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, n, n) == 0 {

@@ -97,6 +97,8 @@ fn run() -> Result<(), String> {
         .map_err(|e| format!("cannot load {}: {e:?}", args.lib.display()))?;
     let (w, h) = (args.width, args.height);
     let mut color = vec![0u8; w as usize * h as usize * 4];
+    // SAFETY: OSMesa and GL calls of the library loaded above; `color` holds the w × h RGBA
+    // buffer bound by OSMesaMakeCurrent and outlives the context's use of it.
     unsafe {
         let ctx =
             (osm.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, args.accum_bits, std::ptr::null_mut());
@@ -199,11 +201,15 @@ fn run() -> Result<(), String> {
 }
 
 unsafe fn gl_string(g: &Gl, name: gl::types::GLenum) -> String {
-    let p = g.GetString(name);
-    if p.is_null() {
-        return "(null)".into();
+    // SAFETY: a GL call on the current context (this function's contract); glGetString gives NULL
+    // or a NUL-terminated string that stays valid while the context lives.
+    unsafe {
+        let p = g.GetString(name);
+        if p.is_null() {
+            return "(null)".into();
+        }
+        CStr::from_ptr(p as *const c_char)
+            .to_string_lossy()
+            .into_owned()
     }
-    CStr::from_ptr(p as *const c_char)
-        .to_string_lossy()
-        .into_owned()
 }

@@ -118,6 +118,8 @@ pub fn coverage(card: &[Tri], w: u32, h: u32, side: u32) -> Vec<[f32; 3]> {
 /// Draws the card once through an orthographic view shifted by (jx, jy) pixels.
 fn draw(g: &Gl, w: i32, h: i32, jx: f64, jy: f64, tris: &[Tri]) {
     let (dx, dy) = (jx / w as f64, jy / h as f64);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -142,6 +144,8 @@ pub fn scene(pattern: Pattern, n: usize) -> Option<crate::scenes::Runner> {
     let tris = card();
     Some(Box::new(move |g: &Gl, w: i32, h: i32| {
         begin_frame(g, w, h, [BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1.0]);
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         unsafe {
             g.ShadeModel(gl::FLAT);
             if jitter.len() == 1 {

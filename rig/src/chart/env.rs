@@ -165,6 +165,8 @@ fn upload(g: &Gl, target: GLenum, chain: &[EnvImage]) {
 
 fn filters_and_wrap(g: &Gl, target: GLenum, f: Filter, wrap: GLenum) {
     let (min, mag) = f.gl();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.TexParameteri(target, gl::TEXTURE_MIN_FILTER, min as i32);
         g.TexParameteri(target, gl::TEXTURE_MAG_FILTER, mag as i32);
@@ -200,6 +202,8 @@ pub fn scene(kind: MapKind, size: u32, filter: Filter, slices: usize) -> Option<
     Some(Box::new(move |g: &Gl, w: i32, h: i32| {
         begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
         reset_units(g);
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         unsafe {
             perspective(g, FOVY_DEG, w as f64 / h as f64, 1.0, 20.0);
             g.Enable(gl::DEPTH_TEST);

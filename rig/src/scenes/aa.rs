@@ -38,6 +38,8 @@ fn aa(g: &Gl, w: i32, h: i32, n: usize) {
     let (near, far) = (1.0, 15.0);
     let top = near * (50.0f64.to_radians() / 2.0).tan();
     let right = top * w as f64 / h as f64;
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.ClearAccum(0.0, 0.0, 0.0, 0.0);
         g.Clear(gl::ACCUM_BUFFER_BIT);

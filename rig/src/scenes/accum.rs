@@ -76,6 +76,8 @@ pub fn column_color(x: i32, k: usize) -> [u8; 4] {
 
 pub fn accum_ops(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 0.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         super::textures::pixel_ortho(g, w, h);
         g.ShadeModel(gl::FLAT);
@@ -110,21 +112,25 @@ pub fn accum_ops(g: &Gl, w: i32, h: i32) {
 }
 
 unsafe fn run_step(g: &Gl, s: Step) {
-    match s {
-        Clear(c) => {
-            g.ClearAccum(c[0], c[1], c[2], c[3]);
-            g.Clear(gl::ACCUM_BUFFER_BIT);
-        }
-        Load(v) => g.Accum(gl::LOAD, v),
-        Accum(v) => g.Accum(gl::ACCUM, v),
-        Mult(v) => g.Accum(gl::MULT, v),
-        Add(v) => g.Accum(gl::ADD, v),
-        Return(v) => g.Accum(gl::RETURN, v),
-        Mask(m) => g.ColorMask(m[0] as u8, m[1] as u8, m[2] as u8, m[3] as u8),
-        Draw(on) => g.DrawBuffer(if on { gl::FRONT } else { gl::NONE }),
-        Repeat32 => {
-            for _ in 0..32 {
-                g.Accum(gl::ACCUM, 1.0 / 32.0);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        match s {
+            Clear(c) => {
+                g.ClearAccum(c[0], c[1], c[2], c[3]);
+                g.Clear(gl::ACCUM_BUFFER_BIT);
+            }
+            Load(v) => g.Accum(gl::LOAD, v),
+            Accum(v) => g.Accum(gl::ACCUM, v),
+            Mult(v) => g.Accum(gl::MULT, v),
+            Add(v) => g.Accum(gl::ADD, v),
+            Return(v) => g.Accum(gl::RETURN, v),
+            Mask(m) => g.ColorMask(m[0] as u8, m[1] as u8, m[2] as u8, m[3] as u8),
+            Draw(on) => g.DrawBuffer(if on { gl::FRONT } else { gl::NONE }),
+            Repeat32 => {
+                for _ in 0..32 {
+                    g.Accum(gl::ACCUM, 1.0 / 32.0);
+                }
             }
         }
     }

@@ -46,6 +46,8 @@ fn pack(
 }
 
 fn store(g: &Gl, align: i32, lsb: bool, skip: (i32, i32), row_len: i32) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.PixelStorei(gl::UNPACK_ALIGNMENT, align);
         g.PixelStorei(gl::UNPACK_LSB_FIRST, lsb as i32);
@@ -74,6 +76,8 @@ fn glyph(c: usize) -> impl Fn(usize, usize) -> bool {
 
 pub fn bitmaps(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.05, 0.05, 0.1, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();

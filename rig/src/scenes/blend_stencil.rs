@@ -18,6 +18,8 @@ fn quad(g: &Gl, x0: f32, y0: f32, x1: f32, y1: f32, c: [[f32; 4]; 3]) {
         (x1, y1, c11),
         (x0, y1, c[2]),
     ];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Begin(gl::QUADS);
         for (x, y, c) in corners {
@@ -34,6 +36,8 @@ fn flat(c: [f32; 4]) -> [[f32; 4]; 3] {
 
 pub fn blend_stencil(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.2, 0.2, 0.25, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();

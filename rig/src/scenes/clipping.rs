@@ -6,6 +6,8 @@ use super::{begin_frame, meshes, perspective};
 use crate::gl::{self, Gl};
 
 fn vertex(g: &Gl, c: [f32; 3], p: [f32; 3]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Color3f(c[0], c[1], c[2]);
         g.Vertex3f(p[0], p[1], p[2]);
@@ -15,6 +17,8 @@ fn vertex(g: &Gl, c: [f32; 3], p: [f32; 3]) {
 pub fn clipping(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     perspective(g, 60.0, w as f64 / h as f64, 1.0, 6.0);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Enable(gl::DEPTH_TEST);
 

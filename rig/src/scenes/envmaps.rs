@@ -88,6 +88,8 @@ fn env_cube(g: &Gl, name: u32, size: usize, min: GLenum, mag: GLenum, mip: bool)
 /// at a face edge blends in texels from the face's opposite edge (the spec's rule, a visible
 /// seam; softpipe does it, llvmpipe always clamps to the edge) — `cube_seams` shows that.
 pub fn edge_clamp(g: &Gl) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T, gl::TEXTURE_WRAP_R] {
             g.TexParameteri(gl::TEXTURE_CUBE_MAP, p, gl::CLAMP_TO_EDGE as i32);
@@ -114,6 +116,8 @@ fn env_sphere_map(g: &Gl, name: u32, size: usize) {
 
 /// glTexGen `mode` on `coords` (S, T, R, Q) and their enables.
 pub fn texgen_all(g: &Gl, mode: GLenum, coords: &[GLenum]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for &c in coords {
             g.TexGeni(c, gl::TEXTURE_GEN_MODE, mode as i32);
@@ -128,6 +132,8 @@ pub fn texgen_all(g: &Gl, mode: GLenum, coords: &[GLenum]) {
 }
 
 fn lit_white(g: &Gl) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         light(g, gl::LIGHT0, gl::POSITION, [0.3, 0.8, 1.0, 0.0]);
         g.Enable(gl::LIGHTING);
@@ -142,6 +148,8 @@ pub fn cube_reflect(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -180,6 +188,8 @@ pub fn sphere_map(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.05, 0.05, 0.08, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -201,6 +211,8 @@ pub fn cube_normal(g: &Gl, w: i32, h: i32) {
     reset_units(g);
     let m = meshes();
     let colors: [[u8; 4]; 6] = [[255, 0, 0, 255], [0, 255, 255, 255], [0, 255, 0, 255], [255, 0, 255, 255], [0, 0, 255, 255], [255, 255, 0, 255]];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -236,6 +248,8 @@ pub fn cube_dynamic(g: &Gl, w: i32, h: i32) {
         ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0]),
     ];
     let size = 64;
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.BindTexture(gl::TEXTURE_CUBE_MAP, NAME_BASE + 70);
         filters(g, gl::TEXTURE_CUBE_MAP, gl::LINEAR, gl::LINEAR);
@@ -285,6 +299,8 @@ pub fn cube_dynamic(g: &Gl, w: i32, h: i32) {
 /// Draws `mesh` translated to `at` and rotated by `angle` degrees about `axis` (in that
 /// order), leaving the modelview as it was.
 fn placed(g: &Gl, mesh: &crate::shapes::Mesh, at: [f32; 3], angle: f32, axis: [f32; 3]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.PushMatrix();
         g.Translatef(at[0], at[1], at[2]);
@@ -301,6 +317,8 @@ fn look_along(g: &Gl, dir: [f32; 3], up: [f32; 3]) {
     let s = [f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]];
     let u = [s[1] * f[2] - s[2] * f[1], s[2] * f[0] - s[0] * f[2], s[0] * f[1] - s[1] * f[0]];
     let m = [s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0, 0.0, 0.0, 1.0f32];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe { g.MultMatrixf(m.as_ptr()) }
 }
 
@@ -314,6 +332,8 @@ fn surroundings(g: &Gl) {
         ([-0.4, 0.5, -2.6], [0.95, 0.85, 0.2, 1.0]),
         ([0.0, 2.7, 0.0], [0.9, 0.3, 0.9, 1.0]),
     ];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for (at, c) in items {
             g.Color4fv(c.as_ptr());
@@ -335,6 +355,8 @@ fn surroundings(g: &Gl) {
 pub fn mirror_ortho(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -377,6 +399,8 @@ pub fn mirror_ortho(g: &Gl, w: i32, h: i32) {
 pub fn bench_reflect(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 40.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -394,6 +418,8 @@ pub fn bench_reflect(g: &Gl, w: i32, h: i32) {
 pub fn bench_spheremap(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 40.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -412,6 +438,8 @@ pub fn bench_spheremap(g: &Gl, w: i32, h: i32) {
 pub fn bench_bilinear(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         texture(g, gl::TEXTURE_2D, NAME_BASE + 92, |g| {
             image_2d(g, gl::TEXTURE_2D, 0, gl::RGBA, 256, 256, gl::RGBA, &super::textures::checker(256));
@@ -458,6 +486,8 @@ fn seams(g: &Gl, w: i32, h: i32, seamless: bool) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);

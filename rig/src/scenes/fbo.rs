@@ -34,10 +34,14 @@ static READBACK: Mutex<Vec<u8>> = Mutex::new(Vec::new());
 fn targets(g: &Gl, w: i32, h: i32) -> Targets {
     let mut t = TARGETS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(x) = *t {
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         if x.size == (w, h) && unsafe { g.IsFramebuffer(x.fb_a) } == gl::TRUE {
             return x;
         }
     }
+    // SAFETY: make_targets' contract: GL calls on the context the harness made current; every
+    // pointer passed points to live local data of the length the call reads.
     let x = unsafe { make_targets(g, w, h) };
     *t = Some(x);
     x
@@ -46,42 +50,52 @@ fn targets(g: &Gl, w: i32, h: i32) -> Targets {
 /// Makes A and B; panics (naming the status) when either is not complete, so a broken
 /// framebuffer never passes for a drawn frame.
 unsafe fn make_targets(g: &Gl, w: i32, h: i32) -> Targets {
-    let (mut fbs, mut rbs, mut tex) = ([0u32; 2], [0u32; 2], 0u32);
-    g.GenFramebuffers(2, fbs.as_mut_ptr());
-    g.GenRenderbuffers(2, rbs.as_mut_ptr());
-    g.GenTextures(1, &mut tex);
-    g.BindTexture(gl::TEXTURE_2D, tex);
-    g.TexImage2D(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, std::ptr::null());
-    filters(g, gl::TEXTURE_2D, gl::LINEAR, gl::LINEAR);
-    for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
-        g.TexParameteri(gl::TEXTURE_2D, p, gl::CLAMP_TO_EDGE as i32);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let (mut fbs, mut rbs, mut tex) = ([0u32; 2], [0u32; 2], 0u32);
+        g.GenFramebuffers(2, fbs.as_mut_ptr());
+        g.GenRenderbuffers(2, rbs.as_mut_ptr());
+        g.GenTextures(1, &mut tex);
+        g.BindTexture(gl::TEXTURE_2D, tex);
+        g.TexImage2D(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, std::ptr::null());
+        filters(g, gl::TEXTURE_2D, gl::LINEAR, gl::LINEAR);
+        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
+            g.TexParameteri(gl::TEXTURE_2D, p, gl::CLAMP_TO_EDGE as i32);
+        }
+        g.BindTexture(gl::TEXTURE_2D, 0);
+        g.BindRenderbuffer(gl::RENDERBUFFER, rbs[0]);
+        g.RenderbufferStorage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, w, h);
+        g.BindRenderbuffer(gl::RENDERBUFFER, rbs[1]);
+        g.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, w, h);
+        g.BindRenderbuffer(gl::RENDERBUFFER, 0);
+        g.BindFramebuffer(gl::FRAMEBUFFER, fbs[0]);
+        g.FramebufferTexture2D(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, 0);
+        g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rbs[0]);
+        complete(g, "A (RGBA8 texture + DEPTH_COMPONENT24 renderbuffer)");
+        g.BindFramebuffer(gl::FRAMEBUFFER, fbs[1]);
+        g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rbs[1]);
+        complete(g, "B (RGBA8 renderbuffer)");
+        g.BindFramebuffer(gl::FRAMEBUFFER, 0);
+        Targets { size: (w, h), fb_a: fbs[0], tex_a: tex, fb_b: fbs[1] }
     }
-    g.BindTexture(gl::TEXTURE_2D, 0);
-    g.BindRenderbuffer(gl::RENDERBUFFER, rbs[0]);
-    g.RenderbufferStorage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, w, h);
-    g.BindRenderbuffer(gl::RENDERBUFFER, rbs[1]);
-    g.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, w, h);
-    g.BindRenderbuffer(gl::RENDERBUFFER, 0);
-    g.BindFramebuffer(gl::FRAMEBUFFER, fbs[0]);
-    g.FramebufferTexture2D(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, 0);
-    g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rbs[0]);
-    complete(g, "A (RGBA8 texture + DEPTH_COMPONENT24 renderbuffer)");
-    g.BindFramebuffer(gl::FRAMEBUFFER, fbs[1]);
-    g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rbs[1]);
-    complete(g, "B (RGBA8 renderbuffer)");
-    g.BindFramebuffer(gl::FRAMEBUFFER, 0);
-    Targets { size: (w, h), fb_a: fbs[0], tex_a: tex, fb_b: fbs[1] }
 }
 
 /// Panics unless the bound framebuffer is complete.
 pub(super) unsafe fn complete(g: &Gl, what: &str) {
-    let s = g.CheckFramebufferStatus(gl::FRAMEBUFFER);
-    assert_eq!(s, gl::FRAMEBUFFER_COMPLETE, "framebuffer {what} is not complete: 0x{s:04x}");
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let s = g.CheckFramebufferStatus(gl::FRAMEBUFFER);
+        assert_eq!(s, gl::FRAMEBUFFER_COMPLETE, "framebuffer {what} is not complete: 0x{s:04x}");
+    }
 }
 
 pub fn fbo_chain(g: &Gl, w: i32, h: i32) {
     let t = targets(g, w, h);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         // 1. The lit, textured scene into A.
         g.BindFramebuffer(gl::FRAMEBUFFER, t.fb_a);

@@ -21,6 +21,8 @@ const SECONDARY: [[f32; 3]; 3] = [[0.1, 0.5, 0.7], [0.8, 0.1, 0.5], [0.3, 0.6, 0
 
 fn immediate_tri(g: &Gl, cell: usize) {
     let v = tri(cell);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Begin(gl::TRIANGLES);
         for i in 0..3 {
@@ -40,6 +42,8 @@ fn checker(g: &Gl) -> u32 {
         let on = ((i % 8) + (i / 8)) % 2 == 0;
         t.copy_from_slice(if on { &[230, 220, 200] } else { &[90, 120, 160] });
     }
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.GenTextures(1, &mut tex);
         g.BindTexture(gl::TEXTURE_2D, tex);
@@ -53,6 +57,8 @@ fn checker(g: &Gl) -> u32 {
 
 pub fn color_sum(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.05, 0.05, 0.08, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.Ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
@@ -178,6 +184,8 @@ const FOG_COORDS: [f32; 4] = [0.5, 3.0, 9.5, 5.0];
 
 pub fn fog_coord(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.Ortho(0.0, 1.0, 0.0, 1.0, 0.0, 10.0);
@@ -301,6 +309,8 @@ pub fn point_params(g: &Gl, w: i32, h: i32) {
         (25.0, [0.0, 0.0, 0.08], 0.0, 255.0),
     ];
     let pos: Vec<f32> = vec![0.0; 8 * 3];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         super::perspective(g, 90.0, 1.0, 1.0, 30.0);
         let list = g.GenLists(1);

@@ -56,6 +56,8 @@ fn upload_cube(g: &Gl, cube: &CubeMap) {
 }
 
 fn normal_map(g: &Gl) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for (c, cap) in [(gl::S, gl::TEXTURE_GEN_S), (gl::T, gl::TEXTURE_GEN_T), (gl::R, gl::TEXTURE_GEN_R)] {
             g.TexGeni(c, gl::TEXTURE_GEN_MODE, gl::NORMAL_MAP as i32);
@@ -69,6 +71,8 @@ pub fn irradiance(g: &Gl, w: i32, h: i32) {
     reset_units(g);
     let m = meshes();
     let maps = maps();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -111,6 +115,8 @@ pub fn paraboloid(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let maps = maps();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         g.Enable(gl::DEPTH_TEST);
@@ -140,6 +146,8 @@ pub fn paraboloid(g: &Gl, w: i32, h: i32) {
         }
     }
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Disable(gl::ALPHA_TEST);
         g.DepthFunc(gl::LESS);

@@ -7,6 +7,8 @@ use crate::gl::{self, Gl};
 use std::f32::consts::PI;
 
 fn v(g: &Gl, c: [f32; 3], x: f32, y: f32) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Color3f(c[0], c[1], c[2]);
         g.Vertex2f(x, y);
@@ -20,6 +22,8 @@ fn hue(t: f32) -> [f32; 3] {
 
 pub fn lines_points(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();

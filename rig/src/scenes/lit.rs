@@ -29,6 +29,8 @@ fn lit(g: &Gl, w: i32, h: i32, shade: gl::types::GLenum) {
 /// The light, lighting model and toggles of the scene (the modelview must be the identity:
 /// the light is placed in eye space).
 pub(super) fn setup(g: &Gl, shade: gl::types::GLenum) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         light(g, gl::LIGHT0, gl::POSITION, [0.0, 0.0, 10.0, 1.0]);
         g.LightModelfv(gl::LIGHT_MODEL_AMBIENT, [0.2f32, 0.2, 0.2, 1.0].as_ptr());
@@ -42,6 +44,8 @@ pub(super) fn setup(g: &Gl, shade: gl::types::GLenum) {
 /// The four objects, each with its material; leaves the modelview matrix as it found it.
 pub(super) fn draw_objects(g: &Gl) {
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.PushMatrix();
         // Nonintegral offsets keep vertices off exact pixel centres.
@@ -95,6 +99,8 @@ pub(super) fn draw_objects(g: &Gl) {
 /// them.
 pub fn flat_ties(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         super::perspective(g, 60.0, w as f64 / h as f64, 0.5, 50.0);
         g.Enable(gl::DEPTH_TEST);

@@ -226,6 +226,8 @@ const TOGGLES: &[GLenum] = &[
 
 /// Resets the state the scenes touch, sets the viewport and clears colour, depth and stencil.
 pub fn begin_frame(g: &Gl, w: i32, h: i32, clear: [f32; 4]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for &cap in TOGGLES {
             g.Disable(cap);
@@ -258,6 +260,8 @@ pub fn begin_frame(g: &Gl, w: i32, h: i32, clear: [f32; 4]) {
 /// glFrustum for a vertical field of view in degrees and the viewport's aspect ratio.
 pub fn perspective(g: &Gl, fovy_deg: f64, aspect: f64, near: f64, far: f64) {
     let top = near * (fovy_deg.to_radians() / 2.0).tan();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -293,6 +297,8 @@ impl Material {
     }
 
     pub fn apply(&self, g: &Gl, face: GLenum) {
+        // SAFETY: GL calls on the context the harness made current; every pointer passed points to
+        // live local data of the length the call reads.
         unsafe {
             g.Materialfv(face, gl::AMBIENT, self.ambient.as_ptr());
             g.Materialfv(face, gl::DIFFUSE, self.diffuse.as_ptr());
@@ -305,5 +311,7 @@ impl Material {
 
 /// glLightfv for a vector parameter.
 pub fn light(g: &Gl, light: GLenum, pname: GLenum, v: [f32; 4]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe { g.Lightfv(light, pname, v.as_ptr()) }
 }

@@ -19,7 +19,9 @@ fn texels(w: usize, h: usize, seed: usize) -> Vec<u8> {
     pixels(w, h, |x, y| [((x * 37 + seed * 11) & 255) as u8, ((y * 53 + seed * 29) & 255) as u8, (((x ^ y) * 17 + seed) & 255) as u8, 255])
 }
 
-/// The image drawn at three scales side by side from (x0, y0), `size` high.
+/// The image drawn at three scales side by side from (x0, y0), `size` high. (The texture
+/// coordinates are chosen off the texel grid: 1.4142 is one of them, not √2.)
+#[allow(clippy::approx_constant)]
 fn three_scales(g: &Gl, x0: f32, y0: f32, size: f32, scales: [f32; 3]) {
     let mut x = x0;
     for (k, s) in scales.into_iter().enumerate() {
@@ -29,11 +31,15 @@ fn three_scales(g: &Gl, x0: f32, y0: f32, size: f32, scales: [f32; 3]) {
     }
 }
 
+// The coordinates of `three_scales` again (1.4142 is not √2).
+#[allow(clippy::approx_constant)]
 pub fn npot_textures(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     reset_units(g);
     pixel_ortho(g, w, h);
     let (fw, fh) = (w as f32, h as f32);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Enable(gl::TEXTURE_2D);
         g.TexEnvi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);

@@ -23,6 +23,8 @@ fn submit(g: &Gl, mesh: &Mesh, path: Path) {
 fn setup(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.02, 0.02, 0.05, 1.0]);
     perspective(g, 40.0, w as f64 / h as f64, 2.0, 12.0);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         light(g, gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 1.0]);
         g.LightModelfv(gl::LIGHT_MODEL_AMBIENT, [0.2f32, 0.2, 0.2, 1.0].as_ptr());
@@ -39,6 +41,8 @@ fn setup(g: &Gl, w: i32, h: i32) {
 fn group(g: &Gl, path: Path) {
     let m = meshes();
     let spec = [0.9, 0.9, 0.9, 1.0];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.PushMatrix();
         g.Translatef(-0.1, 0.25, 0.0);
@@ -77,6 +81,8 @@ pub fn paths_arrays(g: &Gl, w: i32, h: i32) {
 
 pub fn paths_list(g: &Gl, w: i32, h: i32) {
     setup(g, w, h);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         let list = g.GenLists(1);
         g.NewList(list, gl::COMPILE);

@@ -18,6 +18,8 @@ fn cell(g: &Gl, w: i32, h: i32, col: i32, row: i32, light_pos: [f32; 4]) {
     let near = 1.0;
     let t = near * top.tan();
     let a = cw as f64 / ch as f64;
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Viewport(col * cw, h - (row + 1) * ch, cw, ch);
         g.MatrixMode(gl::PROJECTION);
@@ -38,6 +40,8 @@ fn mat(g: &Gl, diffuse: [f32; 4]) {
 pub fn polygon_modes(g: &Gl, w: i32, h: i32) {
     super::begin_frame(g, w, h, [0.15, 0.15, 0.2, 1.0]);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Enable(gl::DEPTH_TEST);
         g.Enable(gl::LIGHTING);

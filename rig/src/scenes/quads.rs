@@ -15,6 +15,8 @@ fn corners(cell: usize) -> [[f32; 2]; 4] {
 }
 
 fn immediate(g: &Gl, prim: u32, v: &[[f32; 2]; 4], order: &[usize]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Begin(prim);
         for &i in order {
@@ -29,6 +31,8 @@ pub fn quad_split(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     let quad = [0usize, 1, 2, 3];
     let strip = [0usize, 1, 3, 2];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.Ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
@@ -79,6 +83,8 @@ pub fn quad_split(g: &Gl, w: i32, h: i32) {
 pub fn quad_split_clipped(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     let quad = [0usize, 1, 2, 3];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for half in 0..2 {
             g.Viewport(half * w / 2, h / 2, w / 2, h / 2);

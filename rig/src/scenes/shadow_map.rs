@@ -49,47 +49,59 @@ static TARGET: Mutex<Option<(u32, u32)>> = Mutex::new(None);
 
 /// The `shadow_map` framebuffer (bound on return) and its depth texture.
 unsafe fn depth_target(g: &Gl) -> (u32, u32) {
-    let mut t = TARGET.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((fb, tex)) = *t {
-        if g.IsFramebuffer(fb) == gl::TRUE {
-            g.BindFramebuffer(gl::FRAMEBUFFER, fb);
-            return (fb, tex);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let mut t = TARGET.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((fb, tex)) = *t {
+            if g.IsFramebuffer(fb) == gl::TRUE {
+                g.BindFramebuffer(gl::FRAMEBUFFER, fb);
+                return (fb, tex);
+            }
         }
+        let (mut fb, mut rb, mut tex) = (0u32, 0u32, 0u32);
+        g.GenFramebuffers(1, &mut fb);
+        g.GenRenderbuffers(1, &mut rb);
+        g.GenTextures(1, &mut tex);
+        g.BindTexture(gl::TEXTURE_2D, tex);
+        g.TexImage2D(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT24 as i32, SIZE, SIZE, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, std::ptr::null());
+        shadow_parameters(g);
+        g.BindRenderbuffer(gl::RENDERBUFFER, rb);
+        g.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, SIZE, SIZE);
+        g.BindRenderbuffer(gl::RENDERBUFFER, 0);
+        g.BindFramebuffer(gl::FRAMEBUFFER, fb);
+        g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
+        g.FramebufferTexture2D(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, tex, 0);
+        complete(g, "of the shadow map (DEPTH_COMPONENT24 texture + RGBA8 renderbuffer)");
+        *t = Some((fb, tex));
+        (fb, tex)
     }
-    let (mut fb, mut rb, mut tex) = (0u32, 0u32, 0u32);
-    g.GenFramebuffers(1, &mut fb);
-    g.GenRenderbuffers(1, &mut rb);
-    g.GenTextures(1, &mut tex);
-    g.BindTexture(gl::TEXTURE_2D, tex);
-    g.TexImage2D(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT24 as i32, SIZE, SIZE, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, std::ptr::null());
-    shadow_parameters(g);
-    g.BindRenderbuffer(gl::RENDERBUFFER, rb);
-    g.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, SIZE, SIZE);
-    g.BindRenderbuffer(gl::RENDERBUFFER, 0);
-    g.BindFramebuffer(gl::FRAMEBUFFER, fb);
-    g.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
-    g.FramebufferTexture2D(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, tex, 0);
-    complete(g, "of the shadow map (DEPTH_COMPONENT24 texture + RGBA8 renderbuffer)");
-    *t = Some((fb, tex));
-    (fb, tex)
 }
 
 /// NEAREST, CLAMP_TO_EDGE, R compared LEQUAL to the texel, the result as luminance.
 unsafe fn shadow_parameters(g: &Gl) {
-    filters(g, gl::TEXTURE_2D, gl::NEAREST, gl::NEAREST);
-    for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
-        g.TexParameteri(gl::TEXTURE_2D, p, gl::CLAMP_TO_EDGE as i32);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        filters(g, gl::TEXTURE_2D, gl::NEAREST, gl::NEAREST);
+        for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T] {
+            g.TexParameteri(gl::TEXTURE_2D, p, gl::CLAMP_TO_EDGE as i32);
+        }
+        g.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_COMPARE_MODE, gl::COMPARE_R_TO_TEXTURE as i32);
+        g.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_COMPARE_FUNC, gl::LEQUAL as i32);
+        g.TexParameteri(gl::TEXTURE_2D, gl::DEPTH_TEXTURE_MODE, gl::LUMINANCE as i32);
     }
-    g.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_COMPARE_MODE, gl::COMPARE_R_TO_TEXTURE as i32);
-    g.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_COMPARE_FUNC, gl::LEQUAL as i32);
-    g.TexParameteri(gl::TEXTURE_2D, gl::DEPTH_TEXTURE_MODE, gl::LUMINANCE as i32);
 }
 
 /// The `shadow_copy` depth texture (bound on return), made once per context.
 unsafe fn copy_texture(g: &Gl) -> u32 {
-    let name = NAME_BASE + 131;
-    texture(g, gl::TEXTURE_2D, name, |g| shadow_parameters(g));
-    name
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let name = NAME_BASE + 131;
+        texture(g, gl::TEXTURE_2D, name, |g| shadow_parameters(g));
+        name
+    }
 }
 
 /// gluLookAt's matrix, column-major for glMultMatrixf.
@@ -113,84 +125,102 @@ fn look_at(eye: [f32; 3], at: [f32; 3], up: [f32; 3]) -> [f32; 16] {
 
 /// glFrustum for `fovy` degrees, `aspect`, near and far, on the current matrix.
 unsafe fn frustum(g: &Gl, fovy: f64, aspect: f64, near: f64, far: f64) {
-    let top = near * (fovy.to_radians() / 2.0).tan();
-    g.Frustum(-top * aspect, top * aspect, -top, top, near, far);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let top = near * (fovy.to_radians() / 2.0).tan();
+        g.Frustum(-top * aspect, top * aspect, -top, top, near, far);
+    }
 }
 
 /// The light's projection and view on the current matrix.
 unsafe fn light_transform(g: &Gl) {
-    frustum(g, 62.0, 1.0, 2.5, 11.0);
-    g.MultMatrixf(look_at(LIGHT_POS, LIGHT_AT, [0.0, 1.0, 0.0]).as_ptr());
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        frustum(g, 62.0, 1.0, 2.5, 11.0);
+        g.MultMatrixf(look_at(LIGHT_POS, LIGHT_AT, [0.0, 1.0, 0.0]).as_ptr());
+    }
 }
 
 /// The floor (checker on unit 0 when `textured`), a torus, a sphere and a cube, in world
 /// coordinates under the current modelview.
 unsafe fn geometry(g: &Gl, textured: bool) {
-    let m = meshes();
-    let grey = Material::new([1.0, 1.0, 1.0, 1.0], [0.85, 0.85, 0.8, 1.0], [0.3, 0.3, 0.3, 1.0], 16.0);
-    grey.apply(g, gl::FRONT);
-    if textured {
-        g.ActiveTexture(gl::TEXTURE0);
-        texture(g, gl::TEXTURE_2D, NAME_BASE + 130, |g| {
-            image_2d(g, gl::TEXTURE_2D, 0, gl::RGBA, 64, 64, gl::RGBA, &checker(64));
-            filters(g, gl::TEXTURE_2D, gl::LINEAR, gl::LINEAR);
-        });
-        g.Enable(gl::TEXTURE_2D);
-        object_linear(g, [0.4, 0.0, 0.0, 0.013], [0.0, 0.4, 0.0, 0.007]);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        let m = meshes();
+        let grey = Material::new([1.0, 1.0, 1.0, 1.0], [0.85, 0.85, 0.8, 1.0], [0.3, 0.3, 0.3, 1.0], 16.0);
+        grey.apply(g, gl::FRONT);
+        if textured {
+            g.ActiveTexture(gl::TEXTURE0);
+            texture(g, gl::TEXTURE_2D, NAME_BASE + 130, |g| {
+                image_2d(g, gl::TEXTURE_2D, 0, gl::RGBA, 64, 64, gl::RGBA, &checker(64));
+                filters(g, gl::TEXTURE_2D, gl::LINEAR, gl::LINEAR);
+            });
+            g.Enable(gl::TEXTURE_2D);
+            object_linear(g, [0.4, 0.0, 0.0, 0.013], [0.0, 0.4, 0.0, 0.007]);
+        }
+        g.PushMatrix();
+        g.Translatef(0.0, -1.0, 0.0);
+        g.Rotatef(-90.0, 1.0, 0.0, 0.0);
+        m.floor.draw_arrays(g);
+        g.PopMatrix();
+        if textured {
+            g.ActiveTexture(gl::TEXTURE0);
+            g.Disable(gl::TEXTURE_2D);
+            g.Disable(gl::TEXTURE_GEN_S);
+            g.Disable(gl::TEXTURE_GEN_T);
+        }
+        Material::new([1.0, 0.5, 0.3, 1.0], [0.9, 0.45, 0.25, 1.0], [0.6, 0.6, 0.6, 1.0], 40.0).apply(g, gl::FRONT);
+        g.PushMatrix();
+        g.Translatef(-0.7, 0.1, 0.2);
+        g.Rotatef(60.0, 1.0, 0.2, 0.0);
+        m.fine_torus.draw_arrays(g);
+        g.PopMatrix();
+        Material::new([0.3, 0.5, 1.0, 1.0], [0.3, 0.5, 0.95, 1.0], [0.6, 0.6, 0.6, 1.0], 40.0).apply(g, gl::FRONT);
+        g.PushMatrix();
+        g.Translatef(1.0, -0.35, 0.6);
+        g.Scalef(0.6, 0.6, 0.6);
+        m.fine_sphere.draw_arrays(g);
+        g.PopMatrix();
+        Material::new([0.4, 0.9, 0.4, 1.0], [0.35, 0.8, 0.35, 1.0], [0.2, 0.2, 0.2, 1.0], 10.0).apply(g, gl::FRONT);
+        g.PushMatrix();
+        g.Translatef(0.5, -0.55, -1.1);
+        g.Rotatef(25.0, 0.0, 1.0, 0.0);
+        g.Scalef(0.6, 0.6, 0.6);
+        m.cube.draw_arrays(g);
+        g.PopMatrix();
     }
-    g.PushMatrix();
-    g.Translatef(0.0, -1.0, 0.0);
-    g.Rotatef(-90.0, 1.0, 0.0, 0.0);
-    m.floor.draw_arrays(g);
-    g.PopMatrix();
-    if textured {
-        g.ActiveTexture(gl::TEXTURE0);
-        g.Disable(gl::TEXTURE_2D);
-        g.Disable(gl::TEXTURE_GEN_S);
-        g.Disable(gl::TEXTURE_GEN_T);
-    }
-    Material::new([1.0, 0.5, 0.3, 1.0], [0.9, 0.45, 0.25, 1.0], [0.6, 0.6, 0.6, 1.0], 40.0).apply(g, gl::FRONT);
-    g.PushMatrix();
-    g.Translatef(-0.7, 0.1, 0.2);
-    g.Rotatef(60.0, 1.0, 0.2, 0.0);
-    m.fine_torus.draw_arrays(g);
-    g.PopMatrix();
-    Material::new([0.3, 0.5, 1.0, 1.0], [0.3, 0.5, 0.95, 1.0], [0.6, 0.6, 0.6, 1.0], 40.0).apply(g, gl::FRONT);
-    g.PushMatrix();
-    g.Translatef(1.0, -0.35, 0.6);
-    g.Scalef(0.6, 0.6, 0.6);
-    m.fine_sphere.draw_arrays(g);
-    g.PopMatrix();
-    Material::new([0.4, 0.9, 0.4, 1.0], [0.35, 0.8, 0.35, 1.0], [0.2, 0.2, 0.2, 1.0], 10.0).apply(g, gl::FRONT);
-    g.PushMatrix();
-    g.Translatef(0.5, -0.55, -1.1);
-    g.Rotatef(25.0, 0.0, 1.0, 0.0);
-    g.Scalef(0.6, 0.6, 0.6);
-    m.cube.draw_arrays(g);
-    g.PopMatrix();
 }
 
 /// The depth pass from the light into the bound framebuffer's SIZE² (or `size`²) corner.
 unsafe fn depth_pass(g: &Gl, size: i32) {
-    g.Viewport(0, 0, size, size);
-    g.ColorMask(gl::FALSE, gl::FALSE, gl::FALSE, gl::FALSE);
-    g.Disable(gl::LIGHTING);
-    g.Enable(gl::DEPTH_TEST);
-    g.DepthFunc(gl::LESS);
-    g.Clear(gl::DEPTH_BUFFER_BIT);
-    g.Enable(gl::POLYGON_OFFSET_FILL);
-    g.PolygonOffset(2.0, 4.0);
-    g.MatrixMode(gl::PROJECTION);
-    g.LoadIdentity();
-    g.MatrixMode(gl::MODELVIEW);
-    g.LoadIdentity();
-    light_transform(g);
-    geometry(g, false);
-    g.Disable(gl::POLYGON_OFFSET_FILL);
-    g.ColorMask(gl::TRUE, gl::TRUE, gl::TRUE, gl::TRUE);
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        g.Viewport(0, 0, size, size);
+        g.ColorMask(gl::FALSE, gl::FALSE, gl::FALSE, gl::FALSE);
+        g.Disable(gl::LIGHTING);
+        g.Enable(gl::DEPTH_TEST);
+        g.DepthFunc(gl::LESS);
+        g.Clear(gl::DEPTH_BUFFER_BIT);
+        g.Enable(gl::POLYGON_OFFSET_FILL);
+        g.PolygonOffset(2.0, 4.0);
+        g.MatrixMode(gl::PROJECTION);
+        g.LoadIdentity();
+        g.MatrixMode(gl::MODELVIEW);
+        g.LoadIdentity();
+        light_transform(g);
+        geometry(g, false);
+        g.Disable(gl::POLYGON_OFFSET_FILL);
+        g.ColorMask(gl::TRUE, gl::TRUE, gl::TRUE, gl::TRUE);
+    }
 }
 
 fn scene(g: &Gl, w: i32, h: i32, source: Source) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         // The depth map.
         let depth_tex = match source {

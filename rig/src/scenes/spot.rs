@@ -14,6 +14,8 @@ pub fn spot_twoside(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.05, 0.05, 0.1, 1.0]);
     perspective(g, 45.0, w as f64 / h as f64, 1.5, 20.0);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Enable(gl::DEPTH_TEST);
         g.Enable(gl::LIGHTING);

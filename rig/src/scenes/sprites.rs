@@ -24,6 +24,8 @@ fn quadrants(n: usize, shade: u8) -> Vec<u8> {
 
 pub fn point_sprites(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.12, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.Ortho(0.0, w as f64, 0.0, h as f64, -10.0, 10.0);

@@ -117,6 +117,8 @@ pub(super) fn panel(g: &Gl, w: i32, h: i32, cols: i32, rows: i32, i: i32) -> (i3
     let (x0, x1) = (w * c / cols, w * (c + 1) / cols);
     let (y0, y1) = (h * r / rows, h * (r + 1) / rows);
     let grey = if i % 2 == 0 { 0.16 } else { 0.24 };
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Enable(gl::SCISSOR_TEST);
         g.Scissor(x0, y0, x1 - x0, y1 - y0);
@@ -131,6 +133,8 @@ pub(super) fn panel(g: &Gl, w: i32, h: i32, cols: i32, rows: i32, i: i32) -> (i3
 /// the vertical half-extent at the near plane, widened by the current viewport's aspect.
 pub(super) fn frustum(g: &Gl, half: f64) {
     let a = aspect(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -143,6 +147,8 @@ pub(super) fn frustum(g: &Gl, half: f64) {
 /// Width over height of the current viewport (1 for an empty one).
 pub(super) fn aspect(g: &Gl) -> f64 {
     let mut v = [0i32; 4];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe { g.GetIntegerv(gl::VIEWPORT, v.as_mut_ptr()) };
     if v[2] > 0 && v[3] > 0 {
         v[2] as f64 / v[3] as f64
@@ -154,6 +160,8 @@ pub(super) fn aspect(g: &Gl) -> f64 {
 /// Projection glOrtho(±r vertically, widened by the viewport's aspect), identity modelview.
 pub(super) fn ortho_square(g: &Gl, r: f64) {
     let a = aspect(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -165,6 +173,8 @@ pub(super) fn ortho_square(g: &Gl, r: f64) {
 
 /// Projection glOrtho(±r), identity modelview.
 pub(super) fn ortho(g: &Gl, r: f64) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -178,12 +188,16 @@ pub(super) use super::envmaps::texgen_all as texgen;
 
 /// Quad (x0, y0)–(x1, y1) at z with constant normal n.
 pub(super) unsafe fn quad(g: &Gl, x0: f32, y0: f32, x1: f32, y1: f32, z: f32) {
-    g.Begin(gl::QUADS);
-    g.Vertex3f(x0, y0, z);
-    g.Vertex3f(x1, y0, z);
-    g.Vertex3f(x1, y1, z);
-    g.Vertex3f(x0, y1, z);
-    g.End();
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        g.Begin(gl::QUADS);
+        g.Vertex3f(x0, y0, z);
+        g.Vertex3f(x1, y0, z);
+        g.Vertex3f(x1, y1, z);
+        g.Vertex3f(x0, y1, z);
+        g.End();
+    }
 }
 
 #[cfg(test)]

@@ -14,6 +14,8 @@ pub const NAME_BASE: u32 = 7000;
 /// Puts every texture unit back to its defaults (disabled, no texgen, MODULATE, identity
 /// texture matrix) and selects unit 0.
 pub fn reset_units(g: &Gl) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for u in (0..4).rev() {
             g.ActiveTexture(gl::TEXTURE0 + u);
@@ -30,6 +32,8 @@ pub fn reset_units(g: &Gl) {
 
 /// Binds texture `name` to `target`; runs `make` (uploads) only the first time.
 pub fn texture(g: &Gl, target: GLenum, name: u32, make: impl FnOnce(&Gl)) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         let fresh = g.IsTexture(name) == gl::FALSE;
         g.BindTexture(target, name);
@@ -51,6 +55,8 @@ pub fn pixels(w: usize, h: usize, f: impl Fn(usize, usize) -> [u8; 4]) -> Vec<u8
 }
 
 pub fn image_2d(g: &Gl, target: GLenum, level: i32, internal: GLenum, w: usize, h: usize, format: GLenum, data: &[u8]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.PixelStorei(gl::UNPACK_ALIGNMENT, 1);
         g.TexImage2D(target, level, internal as i32, w as i32, h as i32, 0, format, gl::UNSIGNED_BYTE, data.as_ptr().cast());
@@ -58,6 +64,8 @@ pub fn image_2d(g: &Gl, target: GLenum, level: i32, internal: GLenum, w: usize, 
 }
 
 pub fn filters(g: &Gl, target: GLenum, min: GLenum, mag: GLenum) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.TexParameteri(target, gl::TEXTURE_MIN_FILTER, min as i32);
         g.TexParameteri(target, gl::TEXTURE_MAG_FILTER, mag as i32);
@@ -65,6 +73,8 @@ pub fn filters(g: &Gl, target: GLenum, min: GLenum, mag: GLenum) {
 }
 
 pub(super) fn wrap(g: &Gl, target: GLenum, s: GLenum, t: GLenum) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.TexParameteri(target, gl::TEXTURE_WRAP_S, s as i32);
         g.TexParameteri(target, gl::TEXTURE_WRAP_T, t as i32);
@@ -88,6 +98,8 @@ pub fn checker(size: usize) -> Vec<u8> {
 /// to (s1, t1) and vertex colours from `c0` (lower left) to `c1` (upper right).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn quad(g: &Gl, p0: [f32; 2], p1: [f32; 2], t0: [f32; 2], t1: [f32; 2], c0: [f32; 4], c1: [f32; 4]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.Begin(gl::QUADS);
         g.Color4fv(c0.as_ptr());
@@ -106,6 +118,8 @@ pub(super) fn quad(g: &Gl, p0: [f32; 2], p1: [f32; 2], t0: [f32; 2], t1: [f32; 2
 
 /// One unit per pixel: window coordinates (0, 0)–(w, h), identity modelview.
 pub(super) fn pixel_ortho(g: &Gl, w: i32, h: i32) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.MatrixMode(gl::PROJECTION);
         g.LoadIdentity();
@@ -121,6 +135,8 @@ pub(super) fn pixel_ortho(g: &Gl, w: i32, h: i32) {
 pub fn tex_filters(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         // The mipmapped floor: 64² base, each level tinted (the tint shows which level λ picks).
         texture(g, gl::TEXTURE_2D, NAME_BASE, |g| {
@@ -182,6 +198,8 @@ pub fn tex_env_formats(g: &Gl, w: i32, h: i32) {
         (gl::RGBA, gl::RGBA),
     ];
     let envs = [gl::REPLACE, gl::MODULATE, gl::DECAL, gl::BLEND, gl::ADD];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         pixel_ortho(g, w, h);
         g.Enable(gl::BLEND);
@@ -232,6 +250,8 @@ pub fn tex_combine(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.05, 0.05, 0.05, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 45.0, w as f64 / h as f64, 1.0, 20.0);
         light(g, gl::LIGHT0, gl::POSITION, [1.0, 2.0, 4.0, 0.0]);
@@ -291,6 +311,8 @@ pub fn tex_combine(g: &Gl, w: i32, h: i32) {
 
 /// OBJECT_LINEAR texgen on S and T of the active unit with the given planes.
 pub fn object_linear(g: &Gl, s: [f32; 4], t: [f32; 4]) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         g.TexGeni(gl::S, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32);
         g.TexGeni(gl::T, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32);
@@ -308,6 +330,8 @@ pub fn texgen_stripes(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         perspective(g, 40.0, w as f64 / h as f64, 1.0, 30.0);
         light(g, gl::LIGHT0, gl::POSITION, [0.5, 1.0, 2.0, 0.0]);

@@ -84,6 +84,7 @@ struct Raw {
 // SAFETY: the pointers are only turned into slices of disjoint bands, one thread per band
 // (module note); the element types are plain data.
 unsafe impl Send for Raw {}
+// SAFETY: as for Send: each band's slices are used by one thread.
 unsafe impl Sync for Raw {}
 
 impl Raw {

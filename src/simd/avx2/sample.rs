@@ -52,7 +52,7 @@ fn level_bilinear_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: 
 }
 
 #[target_feature(enable = "avx2")]
-unsafe fn axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> (__m256i, __m256i, __m256i) {
+fn axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> (__m256i, __m256i, __m256i) {
     let nfv = _mm256_set1_ps(nf);
     let u = if REP {
         let abs = _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFF_FFFF)));
@@ -79,14 +79,14 @@ unsafe fn axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -
 
 /// `rep::<false>` eight wide: i < 0 → i + n, then i ≥ n → i − n.
 #[target_feature(enable = "avx2")]
-unsafe fn rep8(i: __m256i, n: i32) -> __m256i {
+fn rep8(i: __m256i, n: i32) -> __m256i {
     let nv = _mm256_set1_epi32(n);
     let i = _mm256_add_epi32(i, _mm256_and_si256(nv, _mm256_cmpgt_epi32(_mm256_setzero_si256(), i)));
     _mm256_sub_epi32(i, _mm256_and_si256(nv, _mm256_cmpgt_epi32(i, _mm256_set1_epi32(n - 1))))
 }
 
 #[target_feature(enable = "avx2")]
-unsafe fn spread_w8(w: __m256i) -> (__m256i, __m256i) {
+fn spread_w8(w: __m256i) -> (__m256i, __m256i) {
     let p = _mm256_packs_epi32(w, w);
     let p = _mm256_unpacklo_epi16(p, p);
     (_mm256_unpacklo_epi32(p, p), _mm256_unpackhi_epi32(p, p))
@@ -97,7 +97,7 @@ unsafe fn spread_w8(w: __m256i) -> (__m256i, __m256i) {
 /// [128, 65408], so computing it modulo 2^16 (mullo's low half of the signed product)
 /// loses nothing and the logical shift gives the same bits (test `lerp_one_multiply`).
 #[target_feature(enable = "avx2")]
-unsafe fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
+fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
     let d = _mm256_mullo_epi16(_mm256_sub_epi16(b, a), w);
     let r = _mm256_add_epi16(_mm256_add_epi16(_mm256_slli_epi16::<8>(a), d), _mm256_set1_epi16(128));
     _mm256_srli_epi16::<8>(r)
@@ -109,7 +109,7 @@ unsafe fn lerp16x(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
 /// window in both rows and the window's first column; None otherwise (or if a window would
 /// reach past the image's storage).
 #[target_feature(enable = "avx2")]
-unsafe fn window8(j0: __m256i, j1: __m256i, i0: __m256i, i1: __m256i, origin: i64, stride: i64, len: usize) -> Option<(usize, usize, __m256i)> {
+fn window8(j0: __m256i, j1: __m256i, i0: __m256i, i1: __m256i, origin: i64, stride: i64, len: usize) -> Option<(usize, usize, __m256i)> {
     let lo = hmin8(_mm256_min_epi32(i0, i1));
     let hi = hmax8(_mm256_max_epi32(i0, i1));
     if lo < 0 || hi - lo >= 8 {
@@ -123,7 +123,7 @@ unsafe fn window8(j0: __m256i, j1: __m256i, i0: __m256i, i1: __m256i, origin: i6
 
 /// The smallest of eight lanes.
 #[target_feature(enable = "avx2")]
-unsafe fn hmin8(v: __m256i) -> i32 {
+fn hmin8(v: __m256i) -> i32 {
     let m = _mm256_min_epi32(v, _mm256_permute2x128_si256::<1>(v, v));
     let m = _mm256_min_epi32(m, _mm256_shuffle_epi32::<0b01_00_11_10>(m));
     let m = _mm256_min_epi32(m, _mm256_shuffle_epi32::<0b10_11_00_01>(m));
@@ -132,7 +132,7 @@ unsafe fn hmin8(v: __m256i) -> i32 {
 
 /// The largest of eight lanes.
 #[target_feature(enable = "avx2")]
-unsafe fn hmax8(v: __m256i) -> i32 {
+fn hmax8(v: __m256i) -> i32 {
     let m = _mm256_max_epi32(v, _mm256_permute2x128_si256::<1>(v, v));
     let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b01_00_11_10>(m));
     let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b10_11_00_01>(m));
@@ -142,14 +142,15 @@ unsafe fn hmax8(v: __m256i) -> i32 {
 
 /// Whether t of fragments 0..n all have fragment 0's bits.
 #[target_feature(enable = "avx2")]
-unsafe fn one_t_avx2(c: &TexCoords, n: usize) -> bool {
+fn one_t_avx2(c: &TexCoords, n: usize) -> bool {
     let t0 = c.t[0].to_bits();
     let first = _mm256_set1_epi32(t0 as i32);
     let mut acc = _mm256_set1_epi32(-1);
     let n8 = n & !7;
     let mut q = 0;
     while q < n8 {
-        let v = _mm256_loadu_si256(c.t[q..q + 8].as_ptr() as *const __m256i);
+        // SAFETY: 32 bytes from a slice of eight f32.
+        let v = unsafe { _mm256_loadu_si256(c.t[q..q + 8].as_ptr() as *const __m256i) };
         acc = _mm256_and_si256(acc, _mm256_cmpeq_epi32(v, first));
         q += 8;
     }
@@ -158,7 +159,7 @@ unsafe fn one_t_avx2(c: &TexCoords, n: usize) -> bool {
 
 /// `ONE_T`: every fragment of the chunk has the t of fragment 0.
 #[target_feature(enable = "avx2")]
-unsafe fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
+fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
     if tex.is_empty() {
         return;
@@ -173,17 +174,20 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lv
     let row_w = spread_w8(row_t.2);
     let mut q = 0;
     while q < n8 {
-        let s = _mm256_loadu_ps(c.s[q..q + 8].as_ptr());
+        // SAFETY: 32 bytes from a slice of eight f32.
+        let s = unsafe { _mm256_loadu_ps(c.s[q..q + 8].as_ptr()) };
         let (i0, i1, ws) = axis8::<REP, NPOT>(s, l.w, l.wf);
         let ((j0, j1, _), (wtl, wth)) = if ONE_T {
             (row_t, row_w)
         } else {
-            let t = axis8::<REP, NPOT>(_mm256_loadu_ps(c.t[q..q + 8].as_ptr()), l.h, l.hf);
+            // SAFETY: 32 bytes from a slice of eight f32.
+            let t = axis8::<REP, NPOT>(unsafe { _mm256_loadu_ps(c.t[q..q + 8].as_ptr()) }, l.h, l.hf);
             (t, spread_w8(t.2))
         };
         let g = |r: __m256i, i: __m256i| {
             let idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(r, i), zero), last);
-            _mm256_i32gather_epi32::<4>(base, idx)
+            // SAFETY: every index is clamped into tex just above (0 ≤ idx ≤ len − 1).
+            unsafe { _mm256_i32gather_epi32::<4>(base, idx) }
         };
         let rows_same = ONE_T || (same8(j0) && same8(j1));
         let window = if rows_same { window8(j0, j1, i0, i1, l.origin as i64, l.stride as i64, tex.len()) } else { None };
@@ -193,8 +197,7 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lv
             // fragment's with a permute instead of four gathers — the same texels.
             Some((a0, a1, lo)) => {
                 // SAFETY: `window8` checked a0 + 8 and a1 + 8 ≤ tex.len().
-                let row0 = _mm256_loadu_si256(tex.as_ptr().add(a0) as *const __m256i);
-                let row1 = _mm256_loadu_si256(tex.as_ptr().add(a1) as *const __m256i);
+                let (row0, row1) = unsafe { (_mm256_loadu_si256(tex.as_ptr().add(a0) as *const __m256i), _mm256_loadu_si256(tex.as_ptr().add(a1) as *const __m256i)) };
                 let (k0, k1) = (_mm256_sub_epi32(i0, lo), _mm256_sub_epi32(i1, lo));
                 (
                     _mm256_permutevar8x32_epi32(row0, k0),
@@ -214,14 +217,15 @@ unsafe fn body_avx2<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lv
         let hi = |v| _mm256_unpackhi_epi8(v, zero);
         let rl = lerp16x(lerp16x(lo(t00), lo(t10), wsl), lerp16x(lo(t01), lo(t11), wsl), wtl);
         let rh = lerp16x(lerp16x(hi(t00), hi(t10), wsh), lerp16x(hi(t01), hi(t11), wsh), wth);
-        _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(rl, rh));
+        // SAFETY: 32 bytes into a slice of eight u32.
+        unsafe { _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(rl, rh)) };
         q += 8;
     }
 }
 
 /// Whether all eight lanes equal lane 0.
 #[target_feature(enable = "avx2")]
-unsafe fn same8(v: __m256i) -> bool {
+fn same8(v: __m256i) -> bool {
     let first = _mm256_permutevar8x32_epi32(v, _mm256_setzero_si256());
     _mm256_movemask_epi8(_mm256_cmpeq_epi32(v, first)) == -1
 }
@@ -236,7 +240,7 @@ fn level_nearest_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c: &
 }
 
 #[target_feature(enable = "avx2")]
-unsafe fn near_axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> __m256i {
+fn near_axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f32) -> __m256i {
     let nfv = _mm256_set1_ps(nf);
     if REP {
         let abs = _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFF_FFFF)));
@@ -256,7 +260,7 @@ unsafe fn near_axis8<const REP: bool, const NPOT: bool>(s: __m256, n: i32, nf: f
 }
 
 #[target_feature(enable = "avx2")]
-unsafe fn near_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
+fn near_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n8: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
     if tex.is_empty() {
         return;
@@ -266,11 +270,14 @@ unsafe fn near_avx2<const REP: bool, const NPOT: bool>(l: &Lvl, c: &TexCoords, n
     let (stride, origin) = (_mm256_set1_epi32(l.stride as i32), _mm256_set1_epi32(l.origin as i32));
     let mut q = 0;
     while q < n8 {
-        let i = near_axis8::<REP, NPOT>(_mm256_loadu_ps(c.s[q..q + 8].as_ptr()), l.w, l.wf);
-        let j = near_axis8::<REP, NPOT>(_mm256_loadu_ps(c.t[q..q + 8].as_ptr()), l.h, l.hf);
+        // SAFETY: 32 bytes from each of two slices of eight f32.
+        let (s, t) = unsafe { (_mm256_loadu_ps(c.s[q..q + 8].as_ptr()), _mm256_loadu_ps(c.t[q..q + 8].as_ptr())) };
+        let i = near_axis8::<REP, NPOT>(s, l.w, l.wf);
+        let j = near_axis8::<REP, NPOT>(t, l.h, l.hf);
         let idx = _mm256_add_epi32(_mm256_add_epi32(origin, _mm256_mullo_epi32(j, stride)), i);
         let idx = _mm256_min_epi32(_mm256_max_epi32(idx, _mm256_setzero_si256()), last);
-        _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_i32gather_epi32::<4>(base, idx));
+        // SAFETY: the indices are clamped into tex just above; 32 bytes into a slice of eight u32.
+        unsafe { _mm256_storeu_si256(out[q..q + 8].as_mut_ptr() as *mut __m256i, _mm256_i32gather_epi32::<4>(base, idx)) };
         q += 8;
     }
 }

@@ -40,13 +40,14 @@ pub(crate) struct Depth16 {
 impl Depth16 {
     #[inline(always)]
     pub(crate) unsafe fn new(za: f32, rz: f32, maxf: f32) -> Depth16 {
-        // SAFETY (all intrinsics here): callers are compiled with AVX-512 F/BW/VL.
+        // SAFETY: (all intrinsics here): callers are compiled with AVX-512 F/BW/VL.
         unsafe { Depth16 { a: _mm512_set1_ps(za), r: _mm512_set1_ps(rz), m: _mm512_set1_ps(maxf) } }
     }
 
     /// Pixels x .. x + 16.
     #[inline(always)]
     pub(crate) unsafe fn at(&self, x: i32) -> __m512i {
+        // SAFETY: callers are compiled with AVX-512 F/BW/VL (this method's contract).
         unsafe {
             let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
             let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x), iota)), _mm512_set1_ps(0.5));
@@ -84,16 +85,21 @@ pub(crate) fn lanes(left: usize) -> __mmask16 {
 
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
 unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: i32, n: usize, d: *mut u32, alive: *mut bool) -> bool {
+    // SAFETY: this function has AVX-512 F/BW/VL, which Depth16's methods need.
     let depth = unsafe { Depth16::new(za, rz, maxf) };
     let mut q = 0;
     let mut any: __mmask16 = 0;
     while q < n {
         let lanes = lanes(n - q);
+        // SAFETY: this function has AVX-512 F/BW/VL, which Depth16's methods need.
         let zi = unsafe { depth.at(x0 + q as i32) };
-        let old = _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _);
+        // SAFETY: masked to the span's lanes: values q .. n of the n at `d` (the contract).
+        let old = unsafe { _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _) };
         // Whole 16-byte accesses of `alive` (q + 16 ≤ CHUNK): a masked load cannot take its
         // bytes from the stores that just wrote them and waits for them to reach the cache.
-        let live = _mm_loadu_si128(alive.add(q) as *const __m128i);
+        // SAFETY: `alive` holds CHUNK bytes and q + 16 ≤ CHUNK (the contract; CHUNK is a
+        // multiple of 16).
+        let live = unsafe { _mm_loadu_si128(alive.add(q) as *const __m128i) };
         let live = _mm_test_epi8_mask(live, live) & lanes;
         // CompareFunc's discriminants: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
         // GEQUAL, ALWAYS.
@@ -110,10 +116,12 @@ unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: 
         let pass = live & test;
         any |= pass;
         if WRITE {
-            _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi);
+            // SAFETY: masked to passing lanes of the span, as the load above.
+            unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
         }
         // bool is one byte, 0 or 1; lanes past the span get false (nobody reads them).
-        _mm_storeu_si128(alive.add(q) as *mut __m128i, _mm_maskz_set1_epi8(pass, 1));
+        // SAFETY: 16 bytes of `alive` below CHUNK, as the load above.
+        unsafe { _mm_storeu_si128(alive.add(q) as *mut __m128i, _mm_maskz_set1_epi8(pass, 1)) };
         q += 16;
     }
     any != 0

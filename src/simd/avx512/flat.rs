@@ -91,21 +91,26 @@ unsafe fn poly<const F: u8>(z: &Plane, v: u32, maxf: f32, edges: &[Edge; 3], bou
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
 #[allow(clippy::too_many_arguments)]
 unsafe fn body<const F: u8>(za: f32, rz: f32, maxf: f32, v: u32, x0: i32, n: usize, d: *mut u32, row: *mut u32) {
+    // SAFETY: this function has AVX-512 F/BW/VL, which Depth16's methods need.
     let depth = unsafe { Depth16::new(za, rz, maxf) };
     let colour = _mm512_set1_epi32(v as i32);
     let mut q = 0;
     while q < n {
         let lanes = lanes(n - q);
+        // SAFETY: this function has AVX-512 F/BW/VL, which Depth16's methods need.
         let zi = unsafe { depth.at(x0 + q as i32) };
-        let old = _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _);
+        // SAFETY: masked to the span's lanes: values q .. n of the n at `d` (the contract).
+        let old = unsafe { _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _) };
         let pass = lanes
             & if F == 1 {
                 _mm512_cmplt_epu32_mask(zi, old)
             } else {
                 _mm512_cmple_epu32_mask(zi, old)
             };
-        _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi);
-        _mm512_mask_storeu_epi32(row.add(q) as *mut _, pass, colour);
+        // SAFETY: masked to passing lanes of the span, in `d` and in `row` (n values each).
+        unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
+        // SAFETY: as above.
+        unsafe { _mm512_mask_storeu_epi32(row.add(q) as *mut _, pass, colour) };
         q += 16;
     }
 }

@@ -56,14 +56,15 @@ fn level_bilinear_avx512<const REP: bool, const NPOT: bool>(l: &Lvl, _bc: u32, c
 }
 
 #[target_feature(enable = "avx512f")]
-unsafe fn one_t(c: &TexCoords, n: usize) -> bool {
+fn one_t(c: &TexCoords, n: usize) -> bool {
     let t0 = c.t[0].to_bits();
     let first = _mm512_set1_epi32(t0 as i32);
     let n16 = n & !15;
     let mut all: u16 = 0xFFFF;
     let mut q = 0;
     while q < n16 {
-        let v = _mm512_loadu_si512(c.t[q..q + 16].as_ptr() as *const _);
+        // SAFETY: 64 bytes from a slice of sixteen f32.
+        let v = unsafe { _mm512_loadu_si512(c.t[q..q + 16].as_ptr() as *const _) };
         all &= _mm512_cmpeq_epi32_mask(v, first);
         q += 16;
     }
@@ -71,7 +72,7 @@ unsafe fn one_t(c: &TexCoords, n: usize) -> bool {
 }
 
 #[target_feature(enable = "avx512f")]
-unsafe fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) -> (__m512i, __m512i, __m512i) {
+fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) -> (__m512i, __m512i, __m512i) {
     let nfv = _mm512_set1_ps(nf);
     let u = if REP {
         let abs = _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(s), _mm512_set1_epi32(0x7FFF_FFFF)));
@@ -105,7 +106,7 @@ unsafe fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) 
 /// Per-pixel weights (0..=255 in 32-bit lanes) as [`lerp`] takes them on the channel
 /// halves of [`bilerp`]: 128·w in both 16-bit halves of the pixel's lane.
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn w128(w: __m512i) -> __m512i {
+fn w128(w: __m512i) -> __m512i {
     let w = _mm512_slli_epi32::<7>(w);
     _mm512_or_si512(w, _mm512_slli_epi32::<16>(w))
 }
@@ -115,7 +116,7 @@ unsafe fn w128(w: __m512i) -> __m512i {
 /// lerps are per channel, so the same values as unpacking bytes, without the shuffles that
 /// bound this loop on Zen 4 — lerped s first then t (llvmpipe's order), and joined again.
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn bilerp(t00: __m512i, t10: __m512i, t01: __m512i, t11: __m512i, ws: __m512i, wt: __m512i) -> __m512i {
+fn bilerp(t00: __m512i, t10: __m512i, t01: __m512i, t11: __m512i, ws: __m512i, wt: __m512i) -> __m512i {
     let m = _mm512_set1_epi32(0x00FF_00FF);
     let ev = |v: __m512i| _mm512_and_si512(v, m);
     let od = |v: __m512i| _mm512_and_si512(_mm512_srli_epi32::<8>(v), m);
@@ -131,7 +132,7 @@ unsafe fn bilerp(t00: __m512i, t10: __m512i, t01: __m512i, t11: __m512i, ws: __m
 /// gives ⌊(x·y + 2^14) / 2^15⌋ = ⌊((b − a)·w + 128) / 256⌋ for y = 128·w (the product fits
 /// its 32 bits; test `lerp_mulhrs_is_exact` checks every a, b, w).
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
+fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
     _mm512_add_epi16(a, _mm512_mulhrs_epi16(_mm512_sub_epi16(b, a), w128))
 }
 
@@ -139,7 +140,7 @@ unsafe fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
 /// when every i0, i1 of the `live` lanes lies in [lo, lo + 16) with lo ≥ 0 and both windows
 /// inside the storage.
 #[target_feature(enable = "avx512f")]
-unsafe fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<(usize, usize, i32)> {
+fn window16(r0: i64, r1: i64, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<(usize, usize, i32)> {
     // The smallest column of the first and the last live lane (a row's columns run one way
     // in a block), then every live column checked against it: it passes only when it is the
     // smallest of all, as a full reduction would find — without the reduction's shuffles.
@@ -169,7 +170,7 @@ static ROWS3_BLOCKS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicU
 /// every i0, i1 lies in [lo, lo + 16) (lo the smallest), and the three rows of the window
 /// lie inside the storage.
 #[target_feature(enable = "avx512f")]
-unsafe fn window3(l: &Lvl, j0: __m512i, j1: __m512i, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<([usize; 3], i32, __m512i)> {
+fn window3(l: &Lvl, j0: __m512i, j1: __m512i, i0: __m512i, i1: __m512i, live: __mmask16, len: usize) -> Option<([usize; 3], i32, __m512i)> {
     let jm = _mm512_mask_reduce_min_epi32(live, j0);
     let jv = _mm512_set1_epi32(jm);
     let next = _mm512_mask_cmpeq_epi32_mask(live, j1, _mm512_add_epi32(j0, _mm512_set1_epi32(1)));
@@ -196,29 +197,37 @@ unsafe fn window3(l: &Lvl, j0: __m512i, j1: __m512i, i0: __m512i, i1: __m512i, l
 /// Zen 4 — split into (tex[a], tex[a + 1]) vectors by two permutes.
 #[target_feature(enable = "avx512f")]
 unsafe fn pairs(a: __m512i, base: *const i32) -> (__m512i, __m512i) {
-    let b = base as *const i64;
-    let g0 = _mm512_i32gather_epi64::<4>(_mm512_castsi512_si256(a), b);
-    let g1 = _mm512_i32gather_epi64::<4>(_mm512_extracti64x4_epi64::<1>(a), b);
-    let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-    let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
-    (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+    // SAFETY: the caller's contract: each pair a, a + 1 of the lanes lies inside the storage at `base`
+    // (checked by the caller against `pair_last`); this function has AVX-512 F.
+    unsafe {
+        let b = base as *const i64;
+        let g0 = _mm512_i32gather_epi64::<4>(_mm512_castsi512_si256(a), b);
+        let g1 = _mm512_i32gather_epi64::<4>(_mm512_extracti64x4_epi64::<1>(a), b);
+        let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+        let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+        (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+    }
 }
 
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
-    let Some(b) = Block16::new(l) else { return };
+fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
+    // SAFETY: Block16's methods need AVX-512 F/BW, which this function has.
+    let Some(b) = (unsafe { Block16::new(l) }) else { return };
     let row_t = axis16::<REP, NPOT>(_mm512_set1_ps(c.t[0]), l.h, l.hf);
     let row_w = w128(row_t.2);
     let mut q = 0;
     while q < n16 {
-        let s = axis16::<REP, NPOT>(_mm512_loadu_ps(c.s[q..q + 16].as_ptr()), l.w, l.wf);
+        // SAFETY: 64 bytes from a slice of sixteen f32.
+        let s = axis16::<REP, NPOT>(unsafe { _mm512_loadu_ps(c.s[q..q + 16].as_ptr()) }, l.w, l.wf);
         let (t, wt) = if ONE_T {
             (row_t, row_w)
         } else {
-            let t = axis16::<REP, NPOT>(_mm512_loadu_ps(c.t[q..q + 16].as_ptr()), l.h, l.hf);
+            // SAFETY: as above.
+            let t = axis16::<REP, NPOT>(unsafe { _mm512_loadu_ps(c.t[q..q + 16].as_ptr()) }, l.h, l.hf);
             (t, w128(t.2))
         };
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter::<false>(s, (t.0, t.1), wt, ONE_T, 0xFFFF));
+        // SAFETY: Block16 as above; 64 bytes into a slice of sixteen u32.
+        unsafe { _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter::<false>(s, (t.0, t.1), wt, ONE_T, 0xFFFF)) };
         q += 16;
     }
 }
@@ -246,7 +255,7 @@ impl<'a> Block16<'a> {
         if tex.is_empty() {
             return None;
         }
-        // SAFETY (every intrinsic in these methods): the caller has AVX-512 F/BW.
+        // SAFETY: (every intrinsic in these methods): the caller has AVX-512 F/BW.
         unsafe { Some(Block16 {
             l,
             tex,
@@ -261,6 +270,7 @@ impl<'a> Block16<'a> {
     #[inline(always)]
     pub(crate) unsafe fn at<const REP: bool, const NPOT: bool>(&self, s: __m512, t: __m512, live: __mmask16) -> __m512i {
         let l = self.l;
+        // SAFETY: the caller has AVX-512 F/BW (this method's contract).
         unsafe {
             let s = axis16::<REP, NPOT>(s, l.w, l.wf);
             let t = axis16::<REP, NPOT>(t, l.h, l.hf);
@@ -273,84 +283,88 @@ impl<'a> Block16<'a> {
     /// [`window3`]'s (the textured path's blocks over two rows), else [`window16`]'s.
     #[inline(always)]
     unsafe fn filter<const ROWS3: bool>(&self, s: (__m512i, __m512i, __m512i), t: (__m512i, __m512i), wt: __m512i, one_row: bool, live: __mmask16) -> __m512i {
-        let (l, tex) = (self.l, self.tex);
-        let base = tex.as_ptr() as *const i32;
-        let zero = _mm512_setzero_si512();
-        let ((i0, i1, ws), (j0, j1)) = (s, t);
-        // The first live lane's value in every lane.
-        let first = _mm512_set1_epi32(live.trailing_zeros().min(15) as i32);
-        let same = |v: __m512i| _mm512_mask_cmpeq_epi32_mask(live, v, _mm512_permutexvar_epi32(first, v)) == live;
-        let window = if !ROWS3 && (one_row || (same(j0) && same(j1))) {
-            let row = |j: __m512i| l.origin as i64 + _mm512_cvtsi512_si32(_mm512_permutexvar_epi32(first, j)) as i64 * l.stride as i64;
-            window16(row(j0), row(j1), i0, i1, live, tex.len())
-        } else {
-            None
-        };
-        let rows3 = if ROWS3 { window3(l, j0, j1, i0, i1, live, tex.len()) } else { None };
-        let (t00, t10, t01, t11) = match (rows3, window) {
-            (Some(([a, b, c], lo, jm)), _) => {
-                #[cfg(test)]
-                ROWS3_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                // SAFETY: `window3` checked each row's a + 16 ≤ tex.len().
-                let load = |a: usize| _mm512_loadu_si512(tex.as_ptr().add(a) as *const _);
-                let (ra, rb, rc) = (load(a), load(b), load(c));
-                let lo = _mm512_set1_epi32(lo);
-                let (k0, k1) = (_mm512_sub_epi32(i0, lo), _mm512_sub_epi32(i1, lo));
-                // Bit 4 of a two-table permute's index picks the second row: row j0 from
-                // (J, J + 1), row j1 = j0 + 1 from (J + 1, J + 2).
-                let sel = _mm512_slli_epi32::<4>(_mm512_sub_epi32(j0, jm));
-                let (k0, k1) = (_mm512_or_si512(k0, sel), _mm512_or_si512(k1, sel));
-                (
-                    _mm512_permutex2var_epi32(ra, k0, rb),
-                    _mm512_permutex2var_epi32(ra, k1, rb),
-                    _mm512_permutex2var_epi32(rb, k0, rc),
-                    _mm512_permutex2var_epi32(rb, k1, rc),
-                )
-            }
-            (None, Some((a0, a1, lo))) => {
-                // SAFETY: `window16` checked a0 + 16 and a1 + 16 ≤ tex.len().
-                let row0 = _mm512_loadu_si512(tex.as_ptr().add(a0) as *const _);
-                let row1 = _mm512_loadu_si512(tex.as_ptr().add(a1) as *const _);
-                let lo = _mm512_set1_epi32(lo);
-                let (k0, k1) = (_mm512_sub_epi32(i0, lo), _mm512_sub_epi32(i1, lo));
-                (
-                    _mm512_permutexvar_epi32(k0, row0),
-                    _mm512_permutexvar_epi32(k1, row0),
-                    _mm512_permutexvar_epi32(k0, row1),
-                    _mm512_permutexvar_epi32(k1, row1),
-                )
-            }
-            (None, None) => {
-                let last = self.last;
-                let g = |r: __m512i, i: __m512i| {
-                    let idx = _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last);
-                    _mm512_i32gather_epi32::<4>(idx, base)
-                };
-                let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
-                let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
-                let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
-                // Pairs (i0, i0 + 1) need both texels inside the storage: a in [0, len − 2]
-                // (in every lane: the pair gathers are not masked).
-                let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
-                if out_of(a0) | out_of(a1) == 0 {
-                    let (t00, mut t10) = pairs(a0, base);
-                    let (t01, mut t11) = pairs(a1, base);
-                    // Lanes whose right texel is not the next one (i0 = w − 1: REPEAT's wrap to
-                    // column 0, CLAMP_TO_EDGE's i1 = i0; a 1-texel-wide level): that texel by
-                    // a masked gather, clamped as `g` does.
-                    let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
-                    if fix != 0 {
-                        let idx = |r: __m512i| _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i1), zero), last);
-                        t10 = _mm512_mask_i32gather_epi32::<4>(t10, fix, idx(r0), base);
-                        t11 = _mm512_mask_i32gather_epi32::<4>(t11, fix, idx(r1), base);
-                    }
-                    (t00, t10, t01, t11)
-                } else {
-                    (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+        // SAFETY: the caller has AVX-512 F/BW (this method's contract, as `new`'s); the loads are
+        // bounded by `window3` / `window16` and the gathers' indices are clamped, as noted below.
+        unsafe {
+            let (l, tex) = (self.l, self.tex);
+            let base = tex.as_ptr() as *const i32;
+            let zero = _mm512_setzero_si512();
+            let ((i0, i1, ws), (j0, j1)) = (s, t);
+            // The first live lane's value in every lane.
+            let first = _mm512_set1_epi32(live.trailing_zeros().min(15) as i32);
+            let same = |v: __m512i| _mm512_mask_cmpeq_epi32_mask(live, v, _mm512_permutexvar_epi32(first, v)) == live;
+            let window = if !ROWS3 && (one_row || (same(j0) && same(j1))) {
+                let row = |j: __m512i| l.origin as i64 + _mm512_cvtsi512_si32(_mm512_permutexvar_epi32(first, j)) as i64 * l.stride as i64;
+                window16(row(j0), row(j1), i0, i1, live, tex.len())
+            } else {
+                None
+            };
+            let rows3 = if ROWS3 { window3(l, j0, j1, i0, i1, live, tex.len()) } else { None };
+            let (t00, t10, t01, t11) = match (rows3, window) {
+                (Some(([a, b, c], lo, jm)), _) => {
+                    #[cfg(test)]
+                    ROWS3_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    // SAFETY: `window3` checked each row's a + 16 ≤ tex.len().
+                    let load = |a: usize| _mm512_loadu_si512(tex.as_ptr().add(a) as *const _);
+                    let (ra, rb, rc) = (load(a), load(b), load(c));
+                    let lo = _mm512_set1_epi32(lo);
+                    let (k0, k1) = (_mm512_sub_epi32(i0, lo), _mm512_sub_epi32(i1, lo));
+                    // Bit 4 of a two-table permute's index picks the second row: row j0 from
+                    // (J, J + 1), row j1 = j0 + 1 from (J + 1, J + 2).
+                    let sel = _mm512_slli_epi32::<4>(_mm512_sub_epi32(j0, jm));
+                    let (k0, k1) = (_mm512_or_si512(k0, sel), _mm512_or_si512(k1, sel));
+                    (
+                        _mm512_permutex2var_epi32(ra, k0, rb),
+                        _mm512_permutex2var_epi32(ra, k1, rb),
+                        _mm512_permutex2var_epi32(rb, k0, rc),
+                        _mm512_permutex2var_epi32(rb, k1, rc),
+                    )
                 }
-            }
-        };
-        bilerp(t00, t10, t01, t11, w128(ws), wt)
+                (None, Some((a0, a1, lo))) => {
+                    // SAFETY: `window16` checked a0 + 16 and a1 + 16 ≤ tex.len().
+                    let row0 = _mm512_loadu_si512(tex.as_ptr().add(a0) as *const _);
+                    let row1 = _mm512_loadu_si512(tex.as_ptr().add(a1) as *const _);
+                    let lo = _mm512_set1_epi32(lo);
+                    let (k0, k1) = (_mm512_sub_epi32(i0, lo), _mm512_sub_epi32(i1, lo));
+                    (
+                        _mm512_permutexvar_epi32(k0, row0),
+                        _mm512_permutexvar_epi32(k1, row0),
+                        _mm512_permutexvar_epi32(k0, row1),
+                        _mm512_permutexvar_epi32(k1, row1),
+                    )
+                }
+                (None, None) => {
+                    let last = self.last;
+                    let g = |r: __m512i, i: __m512i| {
+                        let idx = _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last);
+                        _mm512_i32gather_epi32::<4>(idx, base)
+                    };
+                    let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
+                    let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
+                    let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
+                    // Pairs (i0, i0 + 1) need both texels inside the storage: a in [0, len − 2]
+                    // (in every lane: the pair gathers are not masked).
+                    let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
+                    if out_of(a0) | out_of(a1) == 0 {
+                        let (t00, mut t10) = pairs(a0, base);
+                        let (t01, mut t11) = pairs(a1, base);
+                        // Lanes whose right texel is not the next one (i0 = w − 1: REPEAT's wrap to
+                        // column 0, CLAMP_TO_EDGE's i1 = i0; a 1-texel-wide level): that texel by
+                        // a masked gather, clamped as `g` does.
+                        let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
+                        if fix != 0 {
+                            let idx = |r: __m512i| _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i1), zero), last);
+                            t10 = _mm512_mask_i32gather_epi32::<4>(t10, fix, idx(r0), base);
+                            t11 = _mm512_mask_i32gather_epi32::<4>(t11, fix, idx(r1), base);
+                        }
+                        (t00, t10, t01, t11)
+                    } else {
+                        (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+                    }
+                }
+            };
+            bilerp(t00, t10, t01, t11, w128(ws), wt)
+        }
     }
 }
 
@@ -395,7 +409,7 @@ fn cube_bilinear_avx512<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], o
 /// 64-bit element numbers (two halves of eight) of in-face indices `a` on faces with
 /// element offsets `fo`.
 #[target_feature(enable = "avx512f")]
-unsafe fn wide(a: __m512i, fo: (__m512i, __m512i)) -> (__m512i, __m512i) {
+fn wide(a: __m512i, fo: (__m512i, __m512i)) -> (__m512i, __m512i) {
     (
         _mm512_add_epi64(_mm512_cvtepi32_epi64(_mm512_castsi512_si256(a)), fo.0),
         _mm512_add_epi64(_mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64::<1>(a)), fo.1),
@@ -405,30 +419,42 @@ unsafe fn wide(a: __m512i, fo: (__m512i, __m512i)) -> (__m512i, __m512i) {
 /// [`pairs`] at 64-bit element numbers.
 #[target_feature(enable = "avx512f")]
 unsafe fn pairs_wide(ix: (__m512i, __m512i), base: *const i32) -> (__m512i, __m512i) {
-    let b = base as *const i64;
-    let (g0, g1) = (_mm512_i64gather_epi64::<4>(ix.0, b), _mm512_i64gather_epi64::<4>(ix.1, b));
-    let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-    let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
-    (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+    // SAFETY: as for `pairs`, at the 64-bit element numbers the caller made from in-face indices
+    // checked against `pair_last` and the faces' offsets.
+    unsafe {
+        let b = base as *const i64;
+        let (g0, g1) = (_mm512_i64gather_epi64::<4>(ix.0, b), _mm512_i64gather_epi64::<4>(ix.1, b));
+        let even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+        let odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+        (_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1))
+    }
 }
 
 /// Texels at 64-bit element numbers for the lanes of `mask`, `src`'s elsewhere.
 #[target_feature(enable = "avx512f")]
 unsafe fn gather_wide(src: __m512i, mask: u16, ix: (__m512i, __m512i), base: *const i32) -> __m512i {
-    let lo = _mm512_mask_i64gather_epi32::<4>(_mm512_castsi512_si256(src), mask as u8, ix.0, base);
-    let hi = _mm512_mask_i64gather_epi32::<4>(_mm512_extracti64x4_epi64::<1>(src), (mask >> 8) as u8, ix.1, base);
-    _mm512_inserti64x4::<1>(_mm512_castsi256_si512(lo), hi)
+    // SAFETY: the caller's contract: the element numbers of the `mask` lanes address texels of the
+    // faces (clamped in-face indices plus the faces' offsets).
+    unsafe {
+        let lo = _mm512_mask_i64gather_epi32::<4>(_mm512_castsi512_si256(src), mask as u8, ix.0, base);
+        let hi = _mm512_mask_i64gather_epi32::<4>(_mm512_extracti64x4_epi64::<1>(src), (mask >> 8) as u8, ix.1, base);
+        _mm512_inserti64x4::<1>(_mm512_castsi256_si512(lo), hi)
+    }
 }
 
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn cube_body<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: &[i64; 6], face: &[u8; CHUNK], c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
-    let Some(b) = CubeBlock16::new(faces, off) else { return };
-    let mut q = 0;
-    while q < n16 {
-        let (s, t) = (_mm512_loadu_ps(c.s[q..q + 16].as_ptr()), _mm512_loadu_ps(c.t[q..q + 16].as_ptr()));
-        let f: &[u8; 16] = face[q..q + 16].try_into().unwrap();
-        _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.at::<REP, NPOT>(s, t, f));
-        q += 16;
+    // SAFETY: the caller's contract: `off` is `cube_offsets` of these faces; the loads and stores are
+    // of slices of sixteen values; CubeBlock16 needs AVX-512 F/BW, which this function has.
+    unsafe {
+        let Some(b) = CubeBlock16::new(faces, off) else { return };
+        let mut q = 0;
+        while q < n16 {
+            let (s, t) = (_mm512_loadu_ps(c.s[q..q + 16].as_ptr()), _mm512_loadu_ps(c.t[q..q + 16].as_ptr()));
+            let f: &[u8; 16] = face[q..q + 16].try_into().unwrap();
+            _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.at::<REP, NPOT>(s, t, f));
+            q += 16;
+        }
     }
 }
 
@@ -449,53 +475,61 @@ impl<'a> CubeBlock16<'a> {
     /// empty face 0. Always inlined, into callers compiled with AVX-512 F/BW.
     #[inline(always)]
     pub(crate) unsafe fn new(faces: &'a [Vec<Lvl>], off: &[i64; 6]) -> Option<CubeBlock16<'a>> {
-        let l = faces.first()?.first()?;
-        let tex: &[u32] = &l.texels.texels;
-        if tex.is_empty() {
-            return None;
+        // SAFETY: the caller has AVX-512 F/BW (this method's contract).
+        unsafe {
+            let l = faces.first()?.first()?;
+            let tex: &[u32] = &l.texels.texels;
+            if tex.is_empty() {
+                return None;
+            }
+            Some(CubeBlock16 {
+                l,
+                base: tex.as_ptr() as *const i32,
+                last: _mm512_set1_epi32(tex.len() as i32 - 1),
+                pair_last: _mm512_set1_epi32(tex.len() as i32 - 2),
+                offs: _mm512_setr_epi64(off[0], off[1], off[2], off[3], off[4], off[5], 0, 0),
+                stride: _mm512_set1_epi32(l.stride as i32),
+                origin: _mm512_set1_epi32(l.origin as i32),
+            })
         }
-        Some(CubeBlock16 {
-            l,
-            base: tex.as_ptr() as *const i32,
-            last: _mm512_set1_epi32(tex.len() as i32 - 1),
-            pair_last: _mm512_set1_epi32(tex.len() as i32 - 2),
-            offs: _mm512_setr_epi64(off[0], off[1], off[2], off[3], off[4], off[5], 0, 0),
-            stride: _mm512_set1_epi32(l.stride as i32),
-            origin: _mm512_set1_epi32(l.origin as i32),
-        })
     }
 
     /// Face coordinates (s, t) of sixteen fragments on faces `face` (each 0..5).
     #[inline(always)]
     pub(crate) unsafe fn at<const REP: bool, const NPOT: bool>(&self, s: __m512, t: __m512, face: &[u8; 16]) -> __m512i {
-        let l = self.l;
-        let (base, last, zero) = (self.base, self.last, _mm512_setzero_si512());
-        let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
-        let (j0, j1, wt) = axis16::<REP, NPOT>(t, l.h, l.hf);
-        let wt = w128(wt);
-        // Each lane's face offset (only 0..5 are ever stored; 6 and 7 would read 0: face 0).
-        let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[k..k + 8].as_ptr() as *const __m128i));
-        let fo = (_mm512_permutexvar_epi64(fb(0), self.offs), _mm512_permutexvar_epi64(fb(8), self.offs));
-        let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
-        let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
-        let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
-        let clamped = |r: __m512i, i: __m512i| wide(_mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last), fo);
-        let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
-        let (t00, t10, t01, t11) = if out_of(a0) | out_of(a1) == 0 {
-            let (t00, mut t10) = pairs_wide(wide(a0, fo), base);
-            let (t01, mut t11) = pairs_wide(wide(a1, fo), base);
-            // Lanes whose right texel is not the next one (as in `Block16::filter`).
-            let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
-            if fix != 0 {
-                t10 = gather_wide(t10, fix, clamped(r0, i1), base);
-                t11 = gather_wide(t11, fix, clamped(r1, i1), base);
-            }
-            (t00, t10, t01, t11)
-        } else {
-            let g = |r: __m512i, i: __m512i| gather_wide(zero, 0xFFFF, clamped(r, i), base);
-            (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
-        };
-        bilerp(t00, t10, t01, t11, w128(ws), wt)
+        // SAFETY: the caller has AVX-512 F/BW (this method's contract); the face loads are of slices of
+        // eight bytes; the gathers' indices are checked or clamped as in `Block16::filter`, plus
+        // the faces' offsets (`cube_offsets`, given to `new`).
+        unsafe {
+            let l = self.l;
+            let (base, last, zero) = (self.base, self.last, _mm512_setzero_si512());
+            let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
+            let (j0, j1, wt) = axis16::<REP, NPOT>(t, l.h, l.hf);
+            let wt = w128(wt);
+            // Each lane's face offset (only 0..5 are ever stored; 6 and 7 would read 0: face 0).
+            let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[k..k + 8].as_ptr() as *const __m128i));
+            let fo = (_mm512_permutexvar_epi64(fb(0), self.offs), _mm512_permutexvar_epi64(fb(8), self.offs));
+            let r0 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j0, self.stride));
+            let r1 = _mm512_add_epi32(self.origin, _mm512_mullo_epi32(j1, self.stride));
+            let (a0, a1) = (_mm512_add_epi32(r0, i0), _mm512_add_epi32(r1, i0));
+            let clamped = |r: __m512i, i: __m512i| wide(_mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(r, i), zero), last), fo);
+            let out_of = |a: __m512i| _mm512_cmplt_epi32_mask(a, zero) | _mm512_cmpgt_epi32_mask(a, self.pair_last);
+            let (t00, t10, t01, t11) = if out_of(a0) | out_of(a1) == 0 {
+                let (t00, mut t10) = pairs_wide(wide(a0, fo), base);
+                let (t01, mut t11) = pairs_wide(wide(a1, fo), base);
+                // Lanes whose right texel is not the next one (as in `Block16::filter`).
+                let fix = _mm512_cmpneq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
+                if fix != 0 {
+                    t10 = gather_wide(t10, fix, clamped(r0, i1), base);
+                    t11 = gather_wide(t11, fix, clamped(r1, i1), base);
+                }
+                (t00, t10, t01, t11)
+            } else {
+                let g = |r: __m512i, i: __m512i| gather_wide(zero, 0xFFFF, clamped(r, i), base);
+                (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
+            };
+            bilerp(t00, t10, t01, t11, w128(ws), wt)
+        }
     }
 }
 
@@ -551,19 +585,24 @@ mod tests {
                         st[1][i] = odd[rnd() as usize % 4];
                     }
                 }
-                // SAFETY: AVX-512 checked above; the test is compiled without it, so the
-                // block runs inside a function that enables it.
+                // The test is compiled without AVX-512, so the block runs inside a function
+                // that enables it.
                 #[target_feature(enable = "avx512f,avx512bw")]
                 unsafe fn run(l: &Lvl, kind: Block16Wrap, st: &[[f32; 16]; 2], live: u16) -> [u32; 16] {
-                    let b = Block16::new(l).unwrap();
-                    let (s, t) = (_mm512_loadu_ps(st[0].as_ptr()), _mm512_loadu_ps(st[1].as_ptr()));
-                    let v = match kind {
-                        Block16Wrap::RepeatPot => b.at::<true, false>(s, t, live),
-                        Block16Wrap::RepeatNpot => b.at::<true, true>(s, t, live),
-                        Block16Wrap::Edge => b.at::<false, false>(s, t, live),
-                    };
-                    std::mem::transmute(v)
+                    // SAFETY: this function has AVX-512 F/BW (Block16's contract); the loads are of the two
+                    // sixteen-value arrays of `st`; a vector of sixteen u32 is [u32; 16].
+                    unsafe {
+                        let b = Block16::new(l).unwrap();
+                        let (s, t) = (_mm512_loadu_ps(st[0].as_ptr()), _mm512_loadu_ps(st[1].as_ptr()));
+                        let v = match kind {
+                            Block16Wrap::RepeatPot => b.at::<true, false>(s, t, live),
+                            Block16Wrap::RepeatNpot => b.at::<true, true>(s, t, live),
+                            Block16Wrap::Edge => b.at::<false, false>(s, t, live),
+                        };
+                        std::mem::transmute(v)
+                    }
                 }
+                // SAFETY: AVX-512 checked at the start of the test.
                 let got = unsafe { run(l0, kind, &st, live) };
                 if round % 4 != 0 {
                     windows += 1;

@@ -148,15 +148,19 @@ unsafe fn poly<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool, 
     // Built here, where the intrinsics inline (the block types hold vectors).
     let s = if CUBE {
         let Some((_, faces, off)) = sampler.cube_block16() else { return };
-        let Some(joint) = CubeBlock16::new(faces, off) else { return };
+        // SAFETY: (the blocks made here): this function has AVX-512 F/BW, which their methods
+        // need; `off` is the sampler's `cube_offsets` of `faces` (Sampler::cube_block16).
+        let Some(joint) = (unsafe { CubeBlock16::new(faces, off) }) else { return };
         // (Not array::from_fn: its closure would not inline Block16::new's intrinsics.)
         let face = |f: usize| faces.get(f).and_then(|l| l.first());
         let (Some(l0), Some(l1), Some(l2), Some(l3), Some(l4), Some(l5)) = (face(0), face(1), face(2), face(3), face(4), face(5)) else { return };
-        let (Some(b0), Some(b1), Some(b2), Some(b3), Some(b4), Some(b5)) = (Block16::new(l0), Block16::new(l1), Block16::new(l2), Block16::new(l3), Block16::new(l4), Block16::new(l5)) else { return };
+        // SAFETY: as above.
+        let (Some(b0), Some(b1), Some(b2), Some(b3), Some(b4), Some(b5)) = (unsafe { (Block16::new(l0), Block16::new(l1), Block16::new(l2), Block16::new(l3), Block16::new(l4), Block16::new(l5)) }) else { return };
         Sampling::Cube { one: [b0, b1, b2, b3, b4, b5], joint }
     } else {
         let Some((_, l)) = sampler.block16() else { return };
-        let Some(b) = Block16::new(l) else { return };
+        // SAFETY: as for the cube map's blocks.
+        let Some(b) = (unsafe { Block16::new(l) }) else { return };
         Sampling::Flat(b)
     };
     let s = &s;
@@ -257,104 +261,109 @@ impl Pack {
 /// them), so that the triangle's constants are set up once, not per block.
 #[inline(always)]
 unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>(t: &Tri, smp: &Sampling, qm: u8, pk: &Pack) {
-    let set = _mm512_set1_ps;
-    let segs = &pk.segs;
-    // Each lane's x and row centre; then the planes' row parts b·y_c + c, the operations
-    // of `row_part` on each lane's own row.
-    let [g0, g1] = segs;
-    let xv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.x), g1.m, _mm512_set1_epi32(g1.x));
-    let yv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.y), g1.m, _mm512_set1_epi32(g1.y));
-    let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    let yc = _mm512_add_ps(_mm512_cvtepi32_ps(yv), set(0.5));
-    // A function, not a closure: a closure defined here would not have the features
-    // (`block` has none of its own) and, when not inlined, would call the intrinsics.
-    #[inline(always)]
-    fn row_parts(p: &Plane, yc: __m512) -> __m512 {
-        // SAFETY: inlined into `poly`, which has the features.
-        unsafe { _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(p.b), yc), _mm512_set1_ps(p.c)) }
-    }
-    let row = |p: &Plane| row_parts(p, yc);
-    let [ps, pt, pr] = &t.str_;
-    let (sa, ta, ra, qa, wa) = (set(ps.a), set(pt.a), set(pr.a), set(t.q.a), set(t.inv_w.a));
-    let (zero, one, inv255) = (_mm512_setzero_ps(), set(1.0), set(1.0 / 255.0));
-    let byte = _mm512_set1_epi32(0xFF);
-    let lanes = lanes(pk.filled);
-    let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(xv, iota)), set(0.5));
-    let zi = unsafe { fixed16(_mm512_add_ps(_mm512_mul_ps(set(t.z.a), xc), row(&t.z)), set(t.maxf)) };
-    let old = unsafe { _mm512_mask_loadu_epi32(_mm512_maskz_loadu_epi32(g0.m, g0.d as *const _), g1.m, g1.d as *const _) };
-    let pass = lanes
-        & if F == 1 {
-            _mm512_cmplt_epu32_mask(zi, old)
-        } else {
-            _mm512_cmple_epu32_mask(zi, old)
-        };
-    if pass == 0 {
-        return;
-    }
-    for g in segs {
-        unsafe { _mm512_mask_storeu_epi32(g.d as *mut _, g.m & pass, zi) };
-    }
-    // 1/(1/w): the shading's, and the 2D coordinates' when q = 1.
-    let w = if MOD || qm == Q_W { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), row(&t.inv_w))) } else { one };
-    let (sr, tr) = (row(ps), row(pt));
-    let texel = match smp {
-        Sampling::Flat(b) => {
-            let iq = match qm {
-                // q/w constant over the triangle: one reciprocal per row (as
-                // `fill_coords`), here in each lane.
-                Q_CONST => _mm512_div_ps(one, row(&t.q)),
-                Q_W => w,
-                _ => _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), row(&t.q))),
-            };
-            let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
-            let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
-            unsafe { b.at::<REP, NPOT>(s, tt, pass) }
+    // SAFETY: `block` is inlined into `poly`, which has AVX-512 F/BW/VL (this function's contract); the
+    // depth and colour accesses are masked to the segments' lanes, whose pointers address
+    // their pixels (`Pack::add`); the other loads and stores are of local arrays of sixteen.
+    unsafe {
+        let set = _mm512_set1_ps;
+        let segs = &pk.segs;
+        // Each lane's x and row centre; then the planes' row parts b·y_c + c, the operations
+        // of `row_part` on each lane's own row.
+        let [g0, g1] = segs;
+        let xv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.x), g1.m, _mm512_set1_epi32(g1.x));
+        let yv = _mm512_mask_mov_epi32(_mm512_set1_epi32(g0.y), g1.m, _mm512_set1_epi32(g1.y));
+        let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        let yc = _mm512_add_ps(_mm512_cvtepi32_ps(yv), set(0.5));
+        // A function, not a closure: a closure defined here would not have the features
+        // (`block` has none of its own) and, when not inlined, would call the intrinsics.
+        #[inline(always)]
+        fn row_parts(p: &Plane, yc: __m512) -> __m512 {
+            // SAFETY: inlined into `poly`, which has the features.
+            unsafe { _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(p.b), yc), _mm512_set1_ps(p.c)) }
         }
-        Sampling::Cube { one, joint } => {
-            // The direction (S, T, R; q and w only scale it), projected as
-            // `cube::project_chunk_body` does in the staged kernel.
-            let mut dir = [[0f32; 16]; 3];
-            for (v, (a, r)) in dir.iter_mut().zip([(sa, sr), (ta, tr), (ra, row(pr))]) {
-                unsafe { _mm512_storeu_ps(v.as_mut_ptr(), _mm512_add_ps(_mm512_mul_ps(a, xc), r)) };
-            }
-            let (mut face, mut fs, mut ft) = ([0u8; 16], [0f32; 16], [0f32; 16]);
-            crate::texture::cube::project_chunk_body(&dir[0], &dir[1], &dir[2], &mut face, &mut fs, &mut ft);
-            let (fs, ft) = unsafe { (_mm512_loadu_ps(fs.as_ptr()), _mm512_loadu_ps(ft.as_ptr())) };
-            let fv = unsafe { _mm_loadu_si128(face.as_ptr() as *const __m128i) };
-            let f0 = face[pass.trailing_zeros() as usize & 15];
-            if _mm_mask_cmpeq_epi8_mask(pass, fv, _mm_set1_epi8(f0 as i8)) == pass {
-                unsafe { one[f0 as usize % 6].at::<REP, NPOT>(fs, ft, pass) }
+        let row = |p: &Plane| row_parts(p, yc);
+        let [ps, pt, pr] = &t.str_;
+        let (sa, ta, ra, qa, wa) = (set(ps.a), set(pt.a), set(pr.a), set(t.q.a), set(t.inv_w.a));
+        let (zero, one, inv255) = (_mm512_setzero_ps(), set(1.0), set(1.0 / 255.0));
+        let byte = _mm512_set1_epi32(0xFF);
+        let lanes = lanes(pk.filled);
+        let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(xv, iota)), set(0.5));
+        let zi = fixed16(_mm512_add_ps(_mm512_mul_ps(set(t.z.a), xc), row(&t.z)), set(t.maxf));
+        let old = _mm512_mask_loadu_epi32(_mm512_maskz_loadu_epi32(g0.m, g0.d as *const _), g1.m, g1.d as *const _);
+        let pass = lanes
+            & if F == 1 {
+                _mm512_cmplt_epu32_mask(zi, old)
             } else {
-                #[cfg(test)]
-                JOINT_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                unsafe { joint.at::<REP, NPOT>(fs, ft, &face) }
+                _mm512_cmple_epu32_mask(zi, old)
+            };
+        if pass == 0 {
+            return;
+        }
+        for g in segs {
+            _mm512_mask_storeu_epi32(g.d as *mut _, g.m & pass, zi);
+        }
+        // 1/(1/w): the shading's, and the 2D coordinates' when q = 1.
+        let w = if MOD || qm == Q_W { _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(wa, xc), row(&t.inv_w))) } else { one };
+        let (sr, tr) = (row(ps), row(pt));
+        let texel = match smp {
+            Sampling::Flat(b) => {
+                let iq = match qm {
+                    // q/w constant over the triangle: one reciprocal per row (as
+                    // `fill_coords`), here in each lane.
+                    Q_CONST => _mm512_div_ps(one, row(&t.q)),
+                    Q_W => w,
+                    _ => _mm512_div_ps(one, _mm512_add_ps(_mm512_mul_ps(qa, xc), row(&t.q))),
+                };
+                let s = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(sa, xc), sr), iq);
+                let tt = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ta, xc), tr), iq);
+                b.at::<REP, NPOT>(s, tt, pass)
             }
+            Sampling::Cube { one, joint } => {
+                // The direction (S, T, R; q and w only scale it), projected as
+                // `cube::project_chunk_body` does in the staged kernel.
+                let mut dir = [[0f32; 16]; 3];
+                for (v, (a, r)) in dir.iter_mut().zip([(sa, sr), (ta, tr), (ra, row(pr))]) {
+                    _mm512_storeu_ps(v.as_mut_ptr(), _mm512_add_ps(_mm512_mul_ps(a, xc), r));
+                }
+                let (mut face, mut fs, mut ft) = ([0u8; 16], [0f32; 16], [0f32; 16]);
+                crate::texture::cube::project_chunk_body(&dir[0], &dir[1], &dir[2], &mut face, &mut fs, &mut ft);
+                let (fs, ft) = (_mm512_loadu_ps(fs.as_ptr()), _mm512_loadu_ps(ft.as_ptr()));
+                let fv = _mm_loadu_si128(face.as_ptr() as *const __m128i);
+                let f0 = face[pass.trailing_zeros() as usize & 15];
+                if _mm_mask_cmpeq_epi8_mask(pass, fv, _mm_set1_epi8(f0 as i8)) == pass {
+                    one[f0 as usize % 6].at::<REP, NPOT>(fs, ft, pass)
+                } else {
+                    #[cfg(test)]
+                    JOINT_BLOCKS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    joint.at::<REP, NPOT>(fs, ft, &face)
+                }
+            }
+        };
+        let v = if MOD {
+            // (A loop, not array::from_fn: its closure would not inherit the features.)
+            let mut bits = [_mm512_setzero_si512(); 4];
+            for (ch, bits) in bits.iter_mut().enumerate() {
+                let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(set(t.color[ch].a), xc), row(&t.color[ch])), w);
+                // Byte ch of each texel into its lane (indices within each 16-byte lane; the
+                // other bytes' have bit 7 set: zeros).
+                let ix = |k: u32| (0x8080_8000 | (4 * k + ch as u32)) as i32;
+                let b = _mm512_shuffle_epi8(texel, _mm512_setr4_epi32(ix(0), ix(1), ix(2), ix(3)));
+                let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(b), inv255);
+                // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
+                let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), set(t.scale[ch])), zero), one);
+                *bits = super::write::unit_to_bits(c);
+            }
+            // The low byte of each channel's bits into its byte: a | (b & mask) is one
+            // ternary-logic operation (0xF8).
+            let v = _mm512_and_si512(bits[0], byte);
+            let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<8>(bits[1]), _mm512_set1_epi32(0xFF00));
+            let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<16>(bits[2]), _mm512_set1_epi32(0xFF_0000));
+            _mm512_or_si512(v, _mm512_slli_epi32::<24>(bits[3]))
+        } else {
+            texel
+        };
+        for g in segs {
+            _mm512_mask_storeu_epi32(g.c as *mut _, g.m & pass, v);
         }
-    };
-    let v = if MOD {
-        // (A loop, not array::from_fn: its closure would not inherit the features.)
-        let mut bits = [_mm512_setzero_si512(); 4];
-        for (ch, bits) in bits.iter_mut().enumerate() {
-            let col = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(set(t.color[ch].a), xc), row(&t.color[ch])), w);
-            // Byte ch of each texel into its lane (indices within each 16-byte lane; the
-            // other bytes' have bit 7 set: zeros).
-            let ix = |k: u32| (0x8080_8000 | (4 * k + ch as u32)) as i32;
-            let b = _mm512_shuffle_epi8(texel, _mm512_setr4_epi32(ix(0), ix(1), ix(2), ix(3)));
-            let tex = _mm512_mul_ps(_mm512_cvtepi32_ps(b), inv255);
-            // clamp(0, 1) then sat01: NaN → 0 (vmaxps returns its second operand).
-            let c = _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(_mm512_mul_ps(col, tex), set(t.scale[ch])), zero), one);
-            *bits = unsafe { super::write::unit_to_bits(c) };
-        }
-        // The low byte of each channel's bits into its byte: a | (b & mask) is one
-        // ternary-logic operation (0xF8).
-        let v = _mm512_and_si512(bits[0], byte);
-        let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<8>(bits[1]), _mm512_set1_epi32(0xFF00));
-        let v = _mm512_ternarylogic_epi32::<0xF8>(v, _mm512_slli_epi32::<16>(bits[2]), _mm512_set1_epi32(0xFF_0000));
-        _mm512_or_si512(v, _mm512_slli_epi32::<24>(bits[3]))
-    } else {
-        texel
-    };
-    for g in segs {
-        unsafe { _mm512_mask_storeu_epi32(g.c as *mut _, g.m & pass, v) };
     }
 }

@@ -38,6 +38,7 @@ fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u3
 /// Inlined into callers compiled with AVX-512 F.
 #[inline(always)]
 pub(crate) unsafe fn unit_to_byte(v: __m512) -> __m512i {
+    // SAFETY: inlined into callers compiled with AVX-512 F (this function's contract).
     unsafe { _mm512_and_si512(unit_to_bits(v), _mm512_set1_epi32(0xFF)) }
 }
 
@@ -45,6 +46,7 @@ pub(crate) unsafe fn unit_to_byte(v: __m512) -> __m512i {
 /// textured path masks it as it packs the channels).
 #[inline(always)]
 pub(crate) unsafe fn unit_to_bits(v: __m512) -> __m512i {
+    // SAFETY: inlined into callers compiled with AVX-512 F (this function's contract).
     unsafe { _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0))) }
 }
 
@@ -54,20 +56,22 @@ unsafe fn body<const MASKED: bool>(k: &Consts, c: &Chunk, n: usize, row: *mut u3
     let q = k.quant;
     let (keep, lo5, lo6, force) = (_mm512_set1_epi32(q.keep as i32), _mm512_set1_epi32(q.lo5 as i32), _mm512_set1_epi32(q.lo6 as i32), _mm512_set1_epi32(q.force as i32));
     let m = _mm512_set1_epi32(k.color_mask as i32);
-    let unorm = |v: __m512| unit_to_byte(_mm512_min_ps(_mm512_max_ps(v, zero), one));
+    // SAFETY: this function has AVX-512 F, which unit_to_byte needs.
+    let unorm = |v: __m512| unsafe { unit_to_byte(_mm512_min_ps(_mm512_max_ps(v, zero), one)) };
     let [cr, cg, cb, ca] = &c.rgba;
     let mut i = 0;
     while i < n {
         let lanes = lanes(n - i);
-        let live = _mm_loadu_si128(c.alive.as_ptr().add(i) as *const __m128i);
+        // SAFETY: the chunk's arrays are CHUNK long and i + 16 ≤ CHUNK (the contract).
+        let live = unsafe { _mm_loadu_si128(c.alive.as_ptr().add(i) as *const __m128i) };
         let live = _mm_test_epi8_mask(live, live) & lanes;
-        let r = unorm(_mm512_loadu_ps(cr.as_ptr().add(i)));
-        let g = unorm(_mm512_loadu_ps(cg.as_ptr().add(i)));
-        let b = unorm(_mm512_loadu_ps(cb.as_ptr().add(i)));
-        let a = unorm(_mm512_loadu_ps(ca.as_ptr().add(i)));
+        // SAFETY: as above, sixteen f32 of each channel array.
+        let (r, g, b, a) = unsafe { (_mm512_loadu_ps(cr.as_ptr().add(i)), _mm512_loadu_ps(cg.as_ptr().add(i)), _mm512_loadu_ps(cb.as_ptr().add(i)), _mm512_loadu_ps(ca.as_ptr().add(i))) };
+        let (r, g, b, a) = (unorm(r), unorm(g), unorm(b), unorm(a));
         let mut v = _mm512_or_si512(_mm512_or_si512(r, _mm512_slli_epi32::<8>(g)), _mm512_or_si512(_mm512_slli_epi32::<16>(b), _mm512_slli_epi32::<24>(a)));
         if MASKED {
-            let old = _mm512_maskz_loadu_epi32(lanes, row.add(i) as *const _);
+            // SAFETY: masked to the first n values at `row` (the contract).
+            let old = unsafe { _mm512_maskz_loadu_epi32(lanes, row.add(i) as *const _) };
             // m ? v : old, bit by bit (imm 0xCA = a ? b : c).
             v = _mm512_ternarylogic_epi32::<0xCA>(m, v, old);
         }
@@ -76,7 +80,8 @@ unsafe fn body<const MASKED: bool>(k: &Consts, c: &Chunk, n: usize, row: *mut u3
             _mm512_or_si512(_mm512_and_si512(v, keep), _mm512_and_si512(_mm512_srli_epi32::<5>(v), lo5)),
             _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32::<6>(v), lo6), force),
         );
-        _mm512_mask_storeu_epi32(row.add(i) as *mut _, live, qv);
+        // SAFETY: masked to live lanes among the first n values at `row`.
+        unsafe { _mm512_mask_storeu_epi32(row.add(i) as *mut _, live, qv) };
         i += 16;
     }
 }

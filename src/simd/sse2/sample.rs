@@ -26,8 +26,8 @@ pub(crate) fn bilinear(_: Sse2, rep: bool) -> LevelFn {
 /// `REP`: REPEAT (power of two) on S and T; otherwise CLAMP_TO_EDGE on both. A [`LevelFn`].
 fn level_bilinear<const REP: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
     let n4 = n & !3;
-    // SAFETY: reached only through `bilinear`, which takes the Sse2 token (and SSE2 is part
-    // of the x86_64 baseline); the body only reads in-bounds memory.
+    // SAFETY: reached only through `bilinear`, which takes the Sse2 token (SSE2 is part of
+    // the x86_64 baseline anyway).
     unsafe { body::<REP>(l, c, n4, out) };
     for i in n4..n {
         out[i] = if REP {
@@ -39,8 +39,9 @@ fn level_bilinear<const REP: bool>(l: &Lvl, bc: u32, c: &TexCoords, n: usize, ou
 }
 
 /// (i0, i1, weight) for four coordinates along an axis of `n` texels.
-#[inline(always)]
-unsafe fn axis<const REP: bool>(s: __m128, n: i32, nf: f32) -> (__m128i, __m128i, __m128i) {
+#[inline]
+#[target_feature(enable = "sse2")]
+fn axis<const REP: bool>(s: __m128, n: i32, nf: f32) -> (__m128i, __m128i, __m128i) {
     let nfv = _mm_set1_ps(nf);
     let u = if REP {
         // frac(s): ⌊s⌋ via truncation and a correction; |s| ≥ 2^23 (integers), ±Inf and NaN → 0.
@@ -67,35 +68,42 @@ unsafe fn axis<const REP: bool>(s: __m128, n: i32, nf: f32) -> (__m128i, __m128i
 }
 
 /// Per-pixel weights [w0 ×4, w1 ×4] and [w2 ×4, w3 ×4] as 16-bit lanes.
-#[inline(always)]
-unsafe fn spread_w(w: __m128i) -> (__m128i, __m128i) {
+#[inline]
+#[target_feature(enable = "sse2")]
+fn spread_w(w: __m128i) -> (__m128i, __m128i) {
     let p = _mm_packs_epi32(w, w);
     let p = _mm_unpacklo_epi16(p, p);
     (_mm_unpacklo_epi32(p, p), _mm_unpackhi_epi32(p, p))
 }
 
 /// [`lerp16x`] four pixels wide: one multiply, the same bits.
-#[inline(always)]
-unsafe fn lerp16(a: __m128i, b: __m128i, w: __m128i) -> __m128i {
+#[inline]
+#[target_feature(enable = "sse2")]
+fn lerp16(a: __m128i, b: __m128i, w: __m128i) -> __m128i {
     let d = _mm_mullo_epi16(_mm_sub_epi16(b, a), w);
     let r = _mm_add_epi16(_mm_add_epi16(_mm_slli_epi16(a, 8), d), _mm_set1_epi16(128));
     _mm_srli_epi16(r, 8)
 }
 
-#[inline(always)]
-unsafe fn store(v: __m128i) -> [i32; 4] {
+#[inline]
+#[target_feature(enable = "sse2")]
+fn store(v: __m128i) -> [i32; 4] {
     let mut a = [0i32; 4];
-    _mm_storeu_si128(a.as_mut_ptr() as *mut __m128i, v);
+    // SAFETY: 16 bytes into the 16 of `a` (unaligned store).
+    unsafe { _mm_storeu_si128(a.as_mut_ptr() as *mut __m128i, v) };
     a
 }
 
-unsafe fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u32; CHUNK]) {
+/// Fragments 0..n4 (a multiple of four, at most CHUNK) four at a time; the loads and stores
+/// are of slices of exactly four values.
+#[target_feature(enable = "sse2")]
+fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u32; CHUNK]) {
     let tex: &[u32] = &l.texels.texels;
     let z = _mm_setzero_si128();
     let mut q = 0;
     while q < n4 {
-        let s = _mm_loadu_ps(c.s[q..q + 4].as_ptr());
-        let t = _mm_loadu_ps(c.t[q..q + 4].as_ptr());
+        // SAFETY: 16 bytes from slices of four f32 (unaligned loads).
+        let (s, t) = unsafe { (_mm_loadu_ps(c.s[q..q + 4].as_ptr()), _mm_loadu_ps(c.t[q..q + 4].as_ptr())) };
         let (i0, i1, ws) = axis::<REP>(s, l.w, l.wf);
         let (j0, j1, wt) = axis::<REP>(t, l.h, l.hf);
         let (i0, i1, j0, j1) = (store(i0), store(i1), store(j0), store(j1));
@@ -109,7 +117,8 @@ unsafe fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u3
             tx[2][p] = g(r1 + i0[p] as isize);
             tx[3][p] = g(r1 + i1[p] as isize);
         }
-        let ld = |k: usize| _mm_loadu_si128(tx[k].as_ptr() as *const __m128i);
+        // SAFETY: 16 bytes from each row of four u32 of `tx`.
+        let ld = |k: usize| unsafe { _mm_loadu_si128(tx[k].as_ptr() as *const __m128i) };
         let (t00, t10, t01, t11) = (ld(0), ld(1), ld(2), ld(3));
         let (wsl, wsh) = spread_w(ws);
         let (wtl, wth) = spread_w(wt);
@@ -117,7 +126,8 @@ unsafe fn body<const REP: bool>(l: &Lvl, c: &TexCoords, n4: usize, out: &mut [u3
         let hi = |v| _mm_unpackhi_epi8(v, z);
         let rl = lerp16(lerp16(lo(t00), lo(t10), wsl), lerp16(lo(t01), lo(t11), wsl), wtl);
         let rh = lerp16(lerp16(hi(t00), hi(t10), wsh), lerp16(hi(t01), hi(t11), wsh), wth);
-        _mm_storeu_si128(out[q..q + 4].as_mut_ptr() as *mut __m128i, _mm_packus_epi16(rl, rh));
+        // SAFETY: 16 bytes into a slice of four u32.
+        unsafe { _mm_storeu_si128(out[q..q + 4].as_mut_ptr() as *mut __m128i, _mm_packus_epi16(rl, rh)) };
         q += 4;
     }
 }

@@ -141,6 +141,8 @@ mod tests {
         let m: Vec<f64> = (0..16).map(|i| i as f64).collect();
         // SAFETY: 16 readable doubles.
         let plain = unsafe { matrix(m.as_ptr(), false) }.unwrap();
+        // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and
+        // writes.
         let t = unsafe { matrix(m.as_ptr(), true) }.unwrap();
         assert_eq!(plain, std::array::from_fn(|i| i as f32));
         // Row-major in → column-major out: element (row r, column c) at c·4 + r.

@@ -649,8 +649,10 @@ impl Harness {
         if self.avoid_known_bugs && known_bug(c) {
             return;
         }
-        // SAFETY (every unsafe call below): pointers are NULL or into this harness's buffers,
+        // SAFETY: (every unsafe call below): pointers are NULL or into this harness's buffers,
         // which are large enough for what the call reads or writes (module note).
+        // SAFETY: a call of the C ABI with pointers to live locals of the sizes it reads and
+        // writes.
         unsafe {
             match *c {
                 Enable(x) => glEnable(x),

@@ -59,6 +59,8 @@ fn face_cube(g: &Gl, name: u32, n: usize, filter: GLenum) {
 }
 
 fn clamp_edges(g: &Gl) {
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for p in [gl::TEXTURE_WRAP_S, gl::TEXTURE_WRAP_T, gl::TEXTURE_WRAP_R] {
             g.TexParameteri(gl::TEXTURE_CUBE_MAP, p, gl::CLAMP_TO_EDGE as i32);
@@ -71,6 +73,8 @@ pub fn sphere_map(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         ring_map(g);
         g.Enable(gl::TEXTURE_2D);
@@ -151,6 +155,8 @@ fn tie_directions() -> Vec<[f32; 3]> {
 pub fn cube_ties(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.1, 0.1, 0.1, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         face_cube(g, NAME_BASE + 201, 2, gl::NEAREST);
         g.Enable(gl::TEXTURE_CUBE_MAP);
@@ -181,6 +187,8 @@ pub fn cube_ties(g: &Gl, w: i32, h: i32) {
 pub fn cube_seams(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         face_cube(g, NAME_BASE + 202, 4, gl::LINEAR);
         g.Enable(gl::TEXTURE_CUBE_MAP);
@@ -260,6 +268,8 @@ pub fn texgen_normals(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     reset_units(g);
     let m = meshes();
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         face_cube(g, NAME_BASE + 201, 2, gl::NEAREST);
         for (i, mode) in [

@@ -10,6 +10,8 @@ use crate::scenes::begin_frame;
 pub fn accum(g: &Gl, w: i32, h: i32) {
     const BANDS: i32 = 7;
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         crate::scenes::textures::pixel_ortho(g, w, h);
         g.DrawBuffer(gl::FRONT);
@@ -103,6 +105,8 @@ pub fn shadows(g: &Gl, w: i32, h: i32) {
         ([1.0, 0.7, -3.0, 1.0], true, 1.0),  // −M
         ([0.5, 0.4, 2.5, 1.0], false, 3.5),  // occluder reaching above the light
     ];
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         for (i, (l, negate, top)) in cases.iter().enumerate() {
             panel(g, w, h, 3, 2, i as i32);
@@ -142,14 +146,18 @@ pub fn shadows(g: &Gl, w: i32, h: i32) {
 }
 
 unsafe fn occluder(g: &Gl, top: f32) {
-    if top == 1.0 {
-        quad(g, -1.1, -1.1, 1.1, 1.1, 2.0);
-    } else {
-        g.Begin(gl::TRIANGLES);
-        g.Vertex3f(-1.6, -1.3, 1.0);
-        g.Vertex3f(1.4, -1.1, 1.0);
-        g.Vertex3f(-0.2, 1.7, top);
-        g.End();
+    // SAFETY: GL calls on the context the harness made current (this function's contract); every
+    // pointer passed points to live local data of the length the call reads.
+    unsafe {
+        if top == 1.0 {
+            quad(g, -1.1, -1.1, 1.1, 1.1, 2.0);
+        } else {
+            g.Begin(gl::TRIANGLES);
+            g.Vertex3f(-1.6, -1.3, 1.0);
+            g.Vertex3f(1.4, -1.1, 1.0);
+            g.Vertex3f(-0.2, 1.7, top);
+            g.End();
+        }
     }
 }
 
@@ -157,6 +165,8 @@ unsafe fn occluder(g: &Gl, top: f32) {
 pub fn geometry(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
     let (nan, inf) = (f32::NAN, f32::INFINITY);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         // 1. NaN / Inf vertices: a triangle (nothing), a line loop (its finite edge), points.
         panel(g, w, h, 3, 2, 0);
@@ -251,6 +261,8 @@ pub fn geometry(g: &Gl, w: i32, h: i32) {
 /// `stab_viewport`: zero-size, huge and clamped viewports, and a zero-width depth range.
 pub fn viewport(g: &Gl, w: i32, h: i32) {
     begin_frame(g, w, h, [0.0, 0.0, 0.0, 1.0]);
+    // SAFETY: GL calls on the context the harness made current; every pointer passed points to live
+    // local data of the length the call reads.
     unsafe {
         let draw_all = |g: &Gl| {
             g.Color3f(1.0, 0.4, 0.2);
