@@ -8,6 +8,7 @@ pub mod enable;
 pub mod fragment;
 pub mod fbo_target;
 pub mod framebuffers;
+pub mod renderbuffers;
 pub mod blit;
 pub mod draw_buffers;
 pub mod get;

@@ -377,5 +377,4 @@ fn mul3(a: [Vec3; 3], b: [Vec3; 3]) -> [Vec3; 3] {
 }
 
 #[cfg(test)]
-#[path = "lighting_tests.rs"]
 mod tests;

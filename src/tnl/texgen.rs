@@ -169,5 +169,4 @@ fn reflection(eye: Vec4, n: Vec3) -> (Vec3, f32) {
 }
 
 #[cfg(test)]
-#[path = "texgen_tests.rs"]
 mod tests;

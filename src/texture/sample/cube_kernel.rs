@@ -1,4 +1,4 @@
-//! The cube map chunk kernel (`k_cube`; see sample.rs's design note) and seamless LINEAR.
+//! The cube map chunk kernel (`k_cube`; see the design note of texture/sample/mod.rs) and seamless LINEAR.
 //!
 //! Per chunk: project every direction to (face, s, t) (cube.rs), λ from the face-coordinate
 //! derivatives when mipmapped, then the 2D level functions on each face's fragments (one

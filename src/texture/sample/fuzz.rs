@@ -1,4 +1,4 @@
-//! Every kernel against the f64 reference (sample_ref.rs) on random textures, parameters
+//! Every kernel against the f64 reference (reference.rs) on random textures, parameters
 //! and coordinates; and NaN/Inf/huge coordinates through every kernel.
 
 use super::reference::RefTex;
@@ -88,7 +88,7 @@ fn kernels_match_reference_on_random_inputs() {
         let mut c = TexCoords::default();
         let n = 1 + rng.below(CHUNK as u64) as usize;
         // Half the chunks share one derivative (like a 64-pixel span of one primitive), so
-        // the whole-chunk paths of sample_kernels.rs run; the rest vary per fragment.
+        // the whole-chunk paths of kernels.rs run; the rest vary per fragment.
         let uniform = rng.below(2) == 0;
         let (ud, uscale) = ([0; 6].map(|_| rng.f(-1.0, 1.0)), 2f32.powf(rng.f(-4.0, 4.0)) / w as f32);
         for i in 0..n {

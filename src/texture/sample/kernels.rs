@@ -1,5 +1,5 @@
-//! The chunk kernels of [`super::Sampler`] and their selection (see sample.rs's design note;
-//! the cube map kernel is in sample_cube.rs).
+//! The chunk kernels of [`super::Sampler`] and their selection (see the design note of texture/sample/mod.rs;
+//! the cube map kernel is in cube_kernel.rs).
 //!
 //! λ kernels first compute λ for the whole chunk; when every fragment magnifies, or every
 //! fragment minifies with λ spanning at most `MAX_PASSES` levels, each level needed goes

@@ -1,0 +1,366 @@
+//! [`Stages`]: the stage functions chosen for one state (`Stages::select`, once per state
+//! change) and the loop that runs them over a span's chunks (`Stages::run`).
+
+use super::*;
+
+/// The stage functions chosen for one state.
+#[derive(Clone, Copy)]
+pub(crate) struct Stages {
+    /// Texels written as they are (no shading, no blending, every channel written).
+    direct: bool,
+    shade: Option<ShadeFn>,
+    alpha: Option<AlphaFn>,
+    zs: Option<ZsFn>,
+    write: WriteFn,
+    /// Replaces all the above for the common opaque state (see [`fused`]).
+    fused: Option<FusedFn>,
+    /// With `fused`: its variant for primitives of constant colour (see [`fused_flat`]).
+    fused_flat: Option<FusedFlatFn>,
+    /// With `fused_flat`: the same for a whole triangle at once (AVX-512 CPUs).
+    flat_poly: Option<FlatPolyFn>,
+    /// The whole-triangle textured path for this state, if it fits (simd/avx512/tex_poly.rs).
+    #[cfg(target_arch = "x86_64")]
+    tex_poly: Option<crate::simd::avx512::tex_poly::TexPolyFn>,
+    early_z: bool,
+    /// The level the stages were chosen for, passed to every per-level stage.
+    isa: Isa,
+    names: [&'static str; 4],
+}
+
+impl std::fmt::Debug for Stages {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.describe())
+    }
+}
+
+impl Stages {
+    pub fn describe(&self) -> String {
+        format!("{}{}", if self.early_z { "early-z " } else { "" }, self.names.join(" "))
+    }
+
+    pub fn select(k: &Consts) -> Stages {
+        Stages::select_at(k, crate::simd::isa())
+    }
+
+    /// [`Stages::select`] at level `isa` (the tests compare the levels).
+    pub fn select_at(k: &Consts, isa: Isa) -> Stages {
+        #[cfg(target_arch = "x86_64")]
+        let avx512 = isa.avx512();
+        let fog = k.fog.map_or(0, |f| 1 + f.mode as u8);
+        let shade: ShadeFn = match (k.color_sum, fog) {
+            (false, 0) => shade::<false, 0>,
+            (false, 1) => shade::<false, 1>,
+            (false, 2) => shade::<false, 2>,
+            (false, _) => shade::<false, 3>,
+            (true, 0) => shade::<true, 0>,
+            (true, 1) => shade::<true, 1>,
+            (true, 2) => shade::<true, 2>,
+            (true, _) => shade::<true, 3>,
+        };
+        let alpha: Option<AlphaFn> = k.alpha.map(|(f, _)| -> AlphaFn {
+            match f {
+                CompareFunc::Never => alpha::<0>,
+                CompareFunc::Less => alpha::<1>,
+                CompareFunc::Equal => alpha::<2>,
+                CompareFunc::Lequal => alpha::<3>,
+                CompareFunc::Greater => alpha::<4>,
+                CompareFunc::Notequal => alpha::<5>,
+                CompareFunc::Gequal => alpha::<6>,
+                CompareFunc::Always => alpha::<7>,
+            }
+        });
+        let zs: Option<ZsFn> = if k.stencil.is_some() {
+            Some(stencil_depth)
+        } else {
+            k.depth.and_then(|d| -> Option<ZsFn> {
+                if d.func == CompareFunc::Always && !d.write {
+                    return None;
+                }
+                Some(if d.max <= NARROW_MAX as f64 { depth_fn::<true>(d.func, d.write) } else { depth_fn::<false>(d.func, d.write) })
+            })
+        };
+        let bmode = match &k.blend {
+            None => mode::REPLACE,
+            Some(b) => classify_blend(b),
+        };
+        let masked = k.color_mask != u32::MAX;
+        let write: WriteFn = match (k.color_mask == 0, bmode, masked) {
+            (true, _, _) => write_none,
+            (_, mode::REPLACE, false) => write::<{ mode::REPLACE }, false>,
+            (_, mode::REPLACE, true) => write::<{ mode::REPLACE }, true>,
+            (_, mode::ALPHA, false) => write::<{ mode::ALPHA }, false>,
+            (_, mode::ALPHA, true) => write::<{ mode::ALPHA }, true>,
+            (_, mode::ADD, false) => write::<{ mode::ADD }, false>,
+            (_, mode::ADD, true) => write::<{ mode::ADD }, true>,
+            (_, mode::PREMUL, false) => write::<{ mode::PREMUL }, false>,
+            (_, mode::PREMUL, true) => write::<{ mode::PREMUL }, true>,
+            (_, mode::MODULATE, false) => write::<{ mode::MODULATE }, false>,
+            (_, mode::MODULATE, true) => write::<{ mode::MODULATE }, true>,
+            (_, _, false) => write::<{ mode::GENERAL }, false>,
+            (_, _, true) => write::<{ mode::GENERAL }, true>,
+        };
+        // REPLACE by hand on AVX-512 (simd/avx512/write.rs): masked tails.
+        #[cfg(target_arch = "x86_64")]
+        let write: WriteFn = match (k.color_mask == 0, bmode, avx512) {
+            (false, mode::REPLACE, Some(t)) => crate::simd::avx512::write::replace(t, masked),
+            _ => write,
+        };
+        let textured = k.tex.is_some();
+        let modulate = fog == 0 && !k.color_sum && k.tex.as_ref().is_some_and(|t| t.0.is_modulate());
+        let shade: ShadeFn = match (textured, modulate) {
+            (true, true) => shade_modulate,
+            (true, false) => shade_tex,
+            _ => shade,
+        };
+        let needs_color = k.color_mask != 0 || alpha.is_some();
+        let names = [
+            match (needs_color, textured, fog > 0) {
+                (false, _, _) => "-",
+                (true, true, _) if modulate => "shade+tex(modulate)",
+                (true, true, _) => "shade+tex",
+                (true, false, true) => "shade+fog",
+                (true, false, false) => "shade",
+            },
+            if alpha.is_some() { "alpha" } else { "-" },
+            if k.stencil.is_some() { "stencil+depth" } else if zs.is_some() { "depth" } else { "-" },
+            match (k.color_mask == 0, bmode) {
+                (true, _) => "no-write",
+                (_, mode::REPLACE) => "write",
+                (_, mode::GENERAL) => "blend-general",
+                _ => "blend-fixed",
+            },
+        ];
+        // The fused path: plain depth test that writes (≤ 24 bits), no alpha or stencil
+        // test, no fog, no blending, every colour channel written.
+        let plain_write = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
+        let plain = plain_write && !textured;
+        let fused: Option<FusedFn> = match (k.depth, plain) {
+            (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
+                let quant = k.quant != ColorFormat::Rgba8.quantize();
+                fused_fn(d.func, k.color_sum, quant)
+            }
+            _ => None,
+        };
+        let fused_flat = if fused.is_some() { k.depth.and_then(|d| fused_flat_fn(isa, d.func, k.quant != ColorFormat::Rgba8.quantize())) } else { None };
+        let mut names = names;
+        if fused.is_some() {
+            let level = match isa.level() {
+                crate::simd::Level::Avx512 => "fused-avx512",
+                crate::simd::Level::Avx2 => "fused-avx2",
+                _ => "fused",
+            };
+            names = [level, "shade", "depth", "write"];
+        }
+        let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == mode::REPLACE && !masked;
+        if direct {
+            names[0] = "texel-direct";
+            names[3] = "write";
+        }
+        #[cfg(target_arch = "x86_64")]
+        let flat_poly = match (fused_flat.is_some(), avx512, k.depth) {
+            (true, Some(t), Some(d)) => crate::simd::avx512::flat::flat_poly_fn(t, d.func, k.quant != ColorFormat::Rgba8.quantize()),
+            _ => None,
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let flat_poly = None;
+        #[cfg(target_arch = "x86_64")]
+        let tex_poly = {
+            // The texture part: one 2D unit sampled by one bilinear level, its texel or MODULATE.
+            use crate::texture::Target;
+            let unit = k.tex.as_ref().and_then(|t| match t.0.units.as_slice() {
+                [u] if u.target == Target::T2D && (direct || modulate) => u.sampler.block16().map(|(w, _)| (w, false)),
+                [u] if u.target == Target::Cube && (direct || modulate) => u.sampler.cube_block16().map(|(w, ..)| (w, true)),
+                _ => None,
+            });
+            let opaque = plain_write && !k.color_sum && k.quant == ColorFormat::Rgba8.quantize();
+            match (unit, k.depth) {
+                (Some((w, cube)), Some(d)) if opaque && d.write && d.max <= NARROW_MAX as f64 => match avx512 {
+                    Some(t) => crate::simd::avx512::tex_poly::tex_poly_fn(t, d.func, w, cube, modulate),
+                    None => None,
+                },
+                _ => None,
+            }
+        };
+        Stages {
+            direct,
+            shade: needs_color.then_some(shade),
+            alpha,
+            zs,
+            write,
+            fused,
+            fused_flat,
+            flat_poly,
+            #[cfg(target_arch = "x86_64")]
+            tex_poly,
+            early_z: alpha.is_none(),
+            isa,
+            names,
+        }
+    }
+
+    /// The whole-triangle textured path, when this state has one (simd/avx512/tex_poly.rs).
+    #[cfg(target_arch = "x86_64")]
+    pub fn tex_poly(&self) -> Option<crate::simd::avx512::tex_poly::TexPolyFn> {
+        self.tex_poly
+    }
+
+    /// The whole-triangle form of the constant-colour path, when there is one (see
+    /// `simd::avx512::flat::flat_poly_fn`).
+    pub fn flat_poly(&self) -> Option<FlatPolyFn> {
+        self.flat_poly
+    }
+
+    /// Whether primitives of constant colour have their own path.
+    pub fn has_flat(&self) -> bool {
+        self.fused_flat.is_some()
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn run(&self, k: &Consts, p: &Planes, fb: &mut FbView, c: &mut Chunk, off: usize, y: i32, x0: i32, x1: i32) {
+        if let (Some(v), Some(ff)) = (c.flat, self.fused_flat) {
+            let rz = row_part(&p.z, y as f32 + 0.5);
+            let mut x = x0;
+            while x < x1 {
+                let n = ((x1 - x) as usize).min(CHUNK);
+                c.x0 = x;
+                c.n = n;
+                let o = off + x as usize;
+                x += n as i32;
+                ff(self.isa, k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
+            }
+            return;
+        }
+        // Early depth: a span the depth test rejects whole (the far side of a closed mesh)
+        // needs the depth plane only, so the other row parts wait for a survivor; the
+        // direct texel path never needs them.
+        let lazy = self.fused.is_none() && (self.direct || (self.early_z && self.zs.is_some()));
+        let mut r = if lazy { Rows::depth_only(p, y) } else { Rows::new(p, y) };
+        let mut complete = !lazy;
+        let face = if p.front_facing { 0 } else { 1 };
+        let mut x = x0;
+        while x < x1 {
+            let n = ((x1 - x) as usize).min(CHUNK);
+            c.x0 = x;
+            c.n = n;
+            // The whole array (one vector store, no memset call); lanes n.. are never read.
+            c.alive = [true; CHUNK];
+            let o = off + x as usize;
+            let (drow, srow): (&mut [u32], &mut [u8]) = (
+                if fb.depth.is_empty() { &mut [] } else { &mut fb.depth[o..o + n] },
+                if fb.stencil.is_empty() { &mut [] } else { &mut fb.stencil[o..o + n] },
+            );
+            x += n as i32;
+            if let Some(f) = self.fused {
+                f(self.isa, k, p, &r, c, drow, &mut fb.color[o..o + n]);
+                continue;
+            }
+            if self.direct {
+                if let Some(zs) = self.zs {
+                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
+                        continue;
+                    }
+                }
+                // The texel is the colour: no row part but y is read (`write_direct`).
+                write_direct(self.isa, k, p, &r, c, &mut fb.color[o..o + n]);
+                continue;
+            }
+            if self.early_z {
+                if let Some(zs) = self.zs {
+                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
+                        continue;
+                    }
+                }
+                if !complete {
+                    r.complete(p);
+                    complete = true;
+                }
+                if let Some(sh) = self.shade {
+                    sh(self.isa, k, p, &r, c);
+                }
+            } else {
+                if let Some(sh) = self.shade {
+                    sh(self.isa, k, p, &r, c);
+                }
+                if let Some(a) = self.alpha {
+                    a(k, c);
+                }
+                if let Some(zs) = self.zs {
+                    let _ = zs(self.isa, k, p, &r, c, drow, srow, face);
+                }
+            }
+            (self.write)(k, c, &mut fb.color[o..o + n]);
+        }
+    }
+}
+
+/// The fused instance for `func` (LESS and LEQUAL have one), the colour sum and whether
+/// writes are quantised.
+fn fused_fn(func: CompareFunc, spec: bool, quant: bool) -> Option<FusedFn> {
+    match (func, spec, quant) {
+        (CompareFunc::Less, false, false) => Some(fused::<1, false, false>),
+        (CompareFunc::Less, false, true) => Some(fused::<1, false, true>),
+        (CompareFunc::Less, true, false) => Some(fused::<1, true, false>),
+        (CompareFunc::Less, true, true) => Some(fused::<1, true, true>),
+        (CompareFunc::Lequal, false, false) => Some(fused::<3, false, false>),
+        (CompareFunc::Lequal, false, true) => Some(fused::<3, false, true>),
+        (CompareFunc::Lequal, true, false) => Some(fused::<3, true, false>),
+        (CompareFunc::Lequal, true, true) => Some(fused::<3, true, true>),
+        _ => None,
+    }
+}
+
+/// The constant-colour fused instance for `func` (LESS, LEQUAL) and quantisation: at
+/// AVX-512 the hand-written one (simd/avx512/flat.rs).
+fn fused_flat_fn(isa: Isa, func: CompareFunc, quant: bool) -> Option<FusedFlatFn> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(t) = isa.avx512() {
+        return crate::simd::avx512::flat::fused_flat_fn(t, func, quant);
+    }
+    let _ = isa;
+    match (func, quant) {
+        (CompareFunc::Less, false) => Some(fused_flat::<1, false>),
+        (CompareFunc::Less, true) => Some(fused_flat::<1, true>),
+        (CompareFunc::Lequal, false) => Some(fused_flat::<3, false>),
+        (CompareFunc::Lequal, true) => Some(fused_flat::<3, true>),
+        _ => None,
+    }
+}
+
+/// The depth stage instance for `func` and the write mask.
+fn depth_fn<const NARROW: bool>(func: CompareFunc, write: bool) -> ZsFn {
+    match (func, write) {
+        (CompareFunc::Never, _) => depth::<0, false, NARROW>,
+        (CompareFunc::Less, false) => depth::<1, false, NARROW>,
+        (CompareFunc::Less, true) => depth::<1, true, NARROW>,
+        (CompareFunc::Equal, false) => depth::<2, false, NARROW>,
+        (CompareFunc::Equal, true) => depth::<2, true, NARROW>,
+        (CompareFunc::Lequal, false) => depth::<3, false, NARROW>,
+        (CompareFunc::Lequal, true) => depth::<3, true, NARROW>,
+        (CompareFunc::Greater, false) => depth::<4, false, NARROW>,
+        (CompareFunc::Greater, true) => depth::<4, true, NARROW>,
+        (CompareFunc::Notequal, false) => depth::<5, false, NARROW>,
+        (CompareFunc::Notequal, true) => depth::<5, true, NARROW>,
+        (CompareFunc::Gequal, false) => depth::<6, false, NARROW>,
+        (CompareFunc::Gequal, true) => depth::<6, true, NARROW>,
+        (CompareFunc::Always, false) => depth::<7, false, NARROW>,
+        (CompareFunc::Always, true) => depth::<7, true, NARROW>,
+    }
+}
+
+/// Which blend instance fits `b`.
+fn classify_blend(b: &BlendK) -> u8 {
+    use BlendFactor::*;
+    let same = b.src_rgb == b.src_alpha && b.dst_rgb == b.dst_alpha;
+    let add = b.eq_rgb == BlendEquation::Add && b.eq_alpha == BlendEquation::Add;
+    if !(same && add) {
+        return mode::GENERAL;
+    }
+    match (b.src_rgb, b.dst_rgb) {
+        (One, Zero) => mode::REPLACE,
+        (SrcAlpha, OneMinusSrcAlpha) => mode::ALPHA,
+        (One, One) => mode::ADD,
+        (One, OneMinusSrcAlpha) => mode::PREMUL,
+        (DstColor, Zero) => mode::MODULATE,
+        _ => mode::GENERAL,
+    }
+}
