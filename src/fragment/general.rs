@@ -8,7 +8,8 @@
 
 use super::blend;
 use super::convert::unorm8x4;
-use super::stages::{frag_depth, shade_pixel, shade_tex, Chunk, Rows};
+use super::ops::depth::frag_depth;
+use super::stages::{shade_pixel, shade_tex, Chunk, Rows};
 use super::Consts;
 use crate::framebuffer::{pack_rgba, unpack_rgba, FbView};
 use crate::raster::Planes;
@@ -20,7 +21,7 @@ pub(crate) trait ColorOut {
 }
 
 /// The RGBA8 colour buffer: the fragment colour to unorm8, blending in 8-bit unorm
-/// arithmetic as llvmpipe (`blend.rs`), then quantised to the colour format.
+/// arithmetic as llvmpipe (`ops/blend.rs`), then quantised to the colour format.
 pub(crate) struct Rgba8Out;
 
 impl ColorOut for Rgba8Out {

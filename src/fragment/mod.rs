@@ -1,5 +1,11 @@
 //! The per-fragment pipeline (§3.8–§4.1), run on the spans the rasterizer produces.
 //!
+//! Files: one per fragment operation in `ops/` (fog, alpha, stencil, depth, blend, write),
+//! `texturing.rs` (coordinates and environments), `stages/` (the stage chunk loops and their
+//! selection), `general.rs` (the per-pixel reference path), `flat.rs` (constant-colour
+//! primitives), `wide.rs` (16-bit and float colour buffers), `deferred/` (banded and threaded
+//! rendering), `clear.rs`, `convert.rs`.
+//!
 //! ## Order (spec order; scissor and pixel ownership are the rasterizer's clip rectangle)
 //! ```text
 //!  colour = var·w (perspective-correct) ─► texturing (texturing.rs) ─► colour sum
@@ -39,19 +45,20 @@
 //!
 //! ## Precision
 //! Colour math in f32 until the write; conversion to unorm8 rounds ties to even and
-//! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `blend.rs`).
+//! blending is 8-bit unorm arithmetic, both as llvmpipe does (see `convert.rs`, `ops/blend.rs`).
 //! Depth compares in the buffer's fixed point (16/24/32 bits, rounded to nearest).
 //! No dithering (Mesa does not dither either).
 
-pub mod blend;
+pub use ops::blend;
 pub mod clear;
 pub mod convert;
 pub mod deferred;
-pub mod fog;
+pub use ops::fog;
+pub mod ops;
 mod flat;
 mod general;
 pub(crate) mod stages;
-pub mod stencil;
+pub use ops::stencil;
 pub mod texturing;
 #[cfg(test)]
 mod tests;

@@ -8,15 +8,16 @@
 //! runtime-parameterised variant of the same stage. The selection and the chunk loop that
 //! runs the chosen stages are select.rs.
 
-use super::blend::{self, BlendK};
-use super::convert::{depth_fixed, depth_fixed_narrow, unorm8x4, NARROW_MAX};
-use super::fog::{self, FogK};
+use super::convert::{depth_fixed_narrow, unorm8x4, NARROW_MAX};
+use super::ops::depth::depth_body;
+use super::ops::fog::{self, FogK};
+use super::ops::{alpha, blend, depth, stencil, write};
 use super::texturing::{self, TexScratch};
 use super::{eval, row_part, Consts, CHUNK};
-use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat, FbView};
+use crate::framebuffer::{pack_rgba, ColorFormat, FbView};
 use crate::raster::{var, Planes};
 use crate::simd::{multiversion, Isa};
-use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, FogMode};
+use crate::state::fragment::{CompareFunc, FogMode};
 
 mod select;
 pub(crate) use select::Stages;
@@ -79,11 +80,6 @@ pub(crate) fn shade_pixel(_k: &Consts, p: &Planes, r: &Rows, xc: f32, color_sum:
     c
 }
 
-/// Window depth of a fragment in the buffer's fixed point.
-#[inline(always)]
-pub(crate) fn frag_depth(p: &Planes, r: &Rows, xc: f32, max: f64) -> u32 {
-    depth_fixed(eval(&p.z, xc, r.z), max)
-}
 
 /// One chunk of a span: pixels x0 .. x0 + n of row y. The colour is kept as one array per
 /// channel (structure of arrays) so that the stage loops vectorise. It lives in the
@@ -106,17 +102,17 @@ impl Chunk {
         Chunk { x0: 0, n: 0, alive: [false; CHUNK], rgba: [[0.0; CHUNK]; 4], flat: None, tex: TexScratch::new() }
     }
     #[inline(always)]
-    fn xc(&self, i: usize) -> f32 {
+    pub(crate) fn xc(&self, i: usize) -> f32 {
         (self.x0 + i as i32) as f32 + 0.5
     }
     /// `n`, known to the compiler to be at most [`CHUNK`] (no bounds checks in the loops).
     #[inline(always)]
-    fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.n.min(CHUNK)
     }
     /// Eight flags per step (the byte-wise fold was a tenth of a short-span frame's
     /// stage time).
-    fn any_alive(&self) -> bool {
+    pub(crate) fn any_alive(&self) -> bool {
         let a = &self.alive[..self.len()];
         let mut words = a.chunks_exact(8);
         let mut any = 0u64;
@@ -131,11 +127,11 @@ const FOG_NONE: FogK = FogK { mode: FogMode::Exp, density: 0.0, end: 0.0, scale:
 
 /// The stage types whose instances are compiled per level (`multiversion!`) take the level
 /// the stages were chosen for first.
-type ShadeFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk);
-type AlphaFn = fn(&Consts, &mut Chunk);
+pub(crate) type ShadeFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk);
+pub(crate) type AlphaFn = fn(&Consts, &mut Chunk);
 /// (consts, planes, rows, chunk, depth row, stencil row, face: 0 front / 1 back)
 /// Returns whether any fragment of the chunk is still alive.
-type ZsFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
+pub(crate) type ZsFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
 pub(crate) type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
 
 /// Shades every pixel of the chunk, dead or alive (no branch per pixel, so the loop
@@ -244,162 +240,6 @@ fn shade_modulate_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk) {
     });
 }
 
-fn alpha<const F: u8>(k: &Consts, c: &mut Chunk) {
-    let f = CompareFunc::from_u8(F);
-    let reference = k.alpha.map_or(0.0, |a| a.1);
-    let n = c.len();
-    for i in 0..n {
-        c.alive[i] &= f.test(c.rgba[3][i], reference);
-    }
-}
-
-/// Depth test for buffers of up to 24 bits (`NARROW`, see [`depth_fixed_narrow`]) or 32.
-/// Branch-free: the stored value is rewritten with itself where the test fails. At AVX-512
-/// the ≤ 24-bit test is the hand-written one (simd/avx512/depth.rs); otherwise
-/// [`depth_body`] at the level given — the same operations, so the same bits.
-#[allow(clippy::too_many_arguments)]
-fn depth<const F: u8, const WRITE: bool, const NARROW: bool>(isa: Isa, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if let (true, Some(t)) = (NARROW, isa.avx512()) {
-        return crate::simd::avx512::depth::depth_avx512::<F, WRITE>(t, k, p, r, c, d);
-    }
-    depth_at::<F, WRITE, NARROW>(isa, k, p, r, c, d, s, face)
-}
-
-multiversion! {
-fn depth_at<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool = depth_body;
-}
-
-#[inline(always)]
-fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], _s: &mut [u8], _face: usize) -> bool {
-    let f = CompareFunc::from_u8(F);
-    let max = k.depth.map_or(0.0, |d| d.max);
-    let maxf = max as f32;
-    let n = c.len();
-    let x0 = c.x0;
-    let d = &mut d[..n];
-    let alive = &mut c.alive[..n];
-    let mut any = false;
-    for i in 0..n {
-        let xc = (x0 + i as i32) as f32 + 0.5;
-        let zw = eval(&p.z, xc, r.z);
-        let z = if NARROW { depth_fixed_narrow(zw, maxf) } else { depth_fixed(zw, max) };
-        let old = d[i];
-        let pass = alive[i] & f.test(z, old);
-        if WRITE {
-            d[i] = if pass { z } else { old };
-        }
-        alive[i] = pass;
-        any |= pass;
-    }
-    any
-}
-
-/// Stencil test, then the depth test if enabled, then the stencil update (§4.1.5–4.1.6).
-/// Runtime stencil state (the face is chosen per span): the stencil path is the general one.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn stencil_depth(_: Isa, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
-    stencil_depth_body(k, p, r, c, d, s, face);
-    c.any_alive()
-}
-
-fn stencil_depth_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
-    let Some(faces) = &k.stencil else { return };
-    let sk = &faces[face];
-    match k.depth {
-        Some(dk) => {
-            for i in 0..c.n {
-                if c.alive[i] {
-                    if !sk.test(s[i]) {
-                        s[i] = sk.update(sk.sfail, s[i]);
-                        c.alive[i] = false;
-                        continue;
-                    }
-                    let z = frag_depth(p, r, c.xc(i), dk.max);
-                    if dk.func.test(z, d[i]) {
-                        if dk.write {
-                            d[i] = z;
-                        }
-                        s[i] = sk.update(sk.dppass, s[i]);
-                    } else {
-                        s[i] = sk.update(sk.dpfail, s[i]);
-                        c.alive[i] = false;
-                    }
-                }
-            }
-        }
-        None => {
-            for i in 0..c.n {
-                if c.alive[i] {
-                    if sk.test(s[i]) {
-                        s[i] = sk.update(sk.dppass, s[i]);
-                    } else {
-                        s[i] = sk.update(sk.sfail, s[i]);
-                        c.alive[i] = false;
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Blend modes with their own instances; `GENERAL` reads the factors from `Consts`.
-mod mode {
-    pub const REPLACE: u8 = 0;
-    /// SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD for RGB and alpha.
-    pub const ALPHA: u8 = 1;
-    /// ONE, ONE, FUNC_ADD.
-    pub const ADD: u8 = 2;
-    /// ONE, ONE_MINUS_SRC_ALPHA, FUNC_ADD (premultiplied alpha).
-    pub const PREMUL: u8 = 3;
-    /// DST_COLOR, ZERO, FUNC_ADD (modulate).
-    pub const MODULATE: u8 = 4;
-    pub const GENERAL: u8 = 5;
-}
-
-fn fixed_blend(b: u8, color: [u8; 4]) -> BlendK {
-    use BlendFactor::*;
-    let (s, d) = match b {
-        mode::ALPHA => (SrcAlpha, OneMinusSrcAlpha),
-        mode::ADD => (One, One),
-        mode::PREMUL => (One, OneMinusSrcAlpha),
-        _ => (DstColor, Zero),
-    };
-    BlendK { src_rgb: s, dst_rgb: d, src_alpha: s, dst_alpha: d, eq_rgb: BlendEquation::Add, eq_alpha: BlendEquation::Add, color }
-}
-
-/// Colour write (blend, mask, quantisation). The replace modes are branch-free (dead
-/// pixels keep their value); blending stays per live pixel (its factors are not cheap).
-fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
-    let bk = match (B, &k.blend) {
-        (mode::GENERAL, Some(b)) => *b,
-        _ => fixed_blend(B, k.blend.map_or([0; 4], |b| b.color)),
-    };
-    let (m, q) = (k.color_mask, k.quant);
-    let n = c.len();
-    let row = &mut row[..n];
-    let [cr, cg, cb, ca] = &c.rgba;
-    if B == mode::REPLACE {
-        for i in 0..n {
-            let old = row[i];
-            let v = pack_rgba(unorm8x4([cr[i], cg[i], cb[i], ca[i]]));
-            let v = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
-            row[i] = if c.alive[i] { v } else { old };
-        }
-        return;
-    }
-    for i in 0..n {
-        if c.alive[i] {
-            let old = row[i];
-            let s = unorm8x4([cr[i], cg[i], cb[i], ca[i]]);
-            let v = pack_rgba(blend::blend(&bk, s, unpack_rgba(old)));
-            row[i] = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
-        }
-    }
-}
-
-fn write_none(_: &Consts, _: &Chunk, _: &mut [u32]) {}
-
 /// (consts, planes, rows, chunk, depth row, colour row)
 type FusedFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u32]);
 
@@ -464,40 +304,5 @@ fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
         d[i] = if pass { z } else { old };
         let oc = row[i];
         row[i] = if pass { v } else { oc };
-    }
-}
-
-multiversion! {
-/// The direct textured write ([`texturing::TexK::is_direct`]): where the depth / stencil
-/// stage let the fragment live, the texel is the colour (quantised to the buffer's format).
-/// Compiled for AVX-512 as well, as [`shade_tex`] (the same bits).
-fn write_direct(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) = write_direct_body;
-}
-
-#[inline(always)]
-fn write_direct_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, row: &mut [u32]) {
-    let Some(tk) = &k.tex else { return };
-    let mut t = [0u32; CHUNK];
-    texturing::sample_direct(&tk.0, p, c.x0, r.y, c.len(), &mut c.tex, &mut t);
-    let q = k.quant;
-    let n = c.len();
-    let row = &mut row[..n];
-    let alive = &c.alive[..n];
-    if q == ColorFormat::Rgba8.quantize() {
-        // RGBA8 buffers keep every bit: no quantisation. Every fragment alive (no depth or
-        // stencil test, or all passed): a plain copy; else a select the compiler vectorises.
-        if alive.iter().fold(true, |a, &b| a & b) {
-            row.copy_from_slice(&t[..n]);
-        } else {
-            for ((o, &v), &a) in row.iter_mut().zip(&t[..n]).zip(alive) {
-                let m = 0u32.wrapping_sub(a as u32);
-                *o = (v & m) | (*o & !m);
-            }
-        }
-    } else {
-        for i in 0..n {
-            let old = row[i];
-            row[i] = if alive[i] { q.apply(t[i]) } else { old };
-        }
     }
 }

@@ -59,50 +59,50 @@ impl Stages {
         };
         let alpha: Option<AlphaFn> = k.alpha.map(|(f, _)| -> AlphaFn {
             match f {
-                CompareFunc::Never => alpha::<0>,
-                CompareFunc::Less => alpha::<1>,
-                CompareFunc::Equal => alpha::<2>,
-                CompareFunc::Lequal => alpha::<3>,
-                CompareFunc::Greater => alpha::<4>,
-                CompareFunc::Notequal => alpha::<5>,
-                CompareFunc::Gequal => alpha::<6>,
-                CompareFunc::Always => alpha::<7>,
+                CompareFunc::Never => alpha::alpha::<0>,
+                CompareFunc::Less => alpha::alpha::<1>,
+                CompareFunc::Equal => alpha::alpha::<2>,
+                CompareFunc::Lequal => alpha::alpha::<3>,
+                CompareFunc::Greater => alpha::alpha::<4>,
+                CompareFunc::Notequal => alpha::alpha::<5>,
+                CompareFunc::Gequal => alpha::alpha::<6>,
+                CompareFunc::Always => alpha::alpha::<7>,
             }
         });
         let zs: Option<ZsFn> = if k.stencil.is_some() {
-            Some(stencil_depth)
+            Some(stencil::stencil_depth)
         } else {
             k.depth.and_then(|d| -> Option<ZsFn> {
                 if d.func == CompareFunc::Always && !d.write {
                     return None;
                 }
-                Some(if d.max <= NARROW_MAX as f64 { depth_fn::<true>(d.func, d.write) } else { depth_fn::<false>(d.func, d.write) })
+                Some(if d.max <= NARROW_MAX as f64 { depth::depth_fn::<true>(d.func, d.write) } else { depth::depth_fn::<false>(d.func, d.write) })
             })
         };
         let bmode = match &k.blend {
-            None => mode::REPLACE,
-            Some(b) => classify_blend(b),
+            None => blend::mode::REPLACE,
+            Some(b) => blend::classify_blend(b),
         };
         let masked = k.color_mask != u32::MAX;
         let write: WriteFn = match (k.color_mask == 0, bmode, masked) {
-            (true, _, _) => write_none,
-            (_, mode::REPLACE, false) => write::<{ mode::REPLACE }, false>,
-            (_, mode::REPLACE, true) => write::<{ mode::REPLACE }, true>,
-            (_, mode::ALPHA, false) => write::<{ mode::ALPHA }, false>,
-            (_, mode::ALPHA, true) => write::<{ mode::ALPHA }, true>,
-            (_, mode::ADD, false) => write::<{ mode::ADD }, false>,
-            (_, mode::ADD, true) => write::<{ mode::ADD }, true>,
-            (_, mode::PREMUL, false) => write::<{ mode::PREMUL }, false>,
-            (_, mode::PREMUL, true) => write::<{ mode::PREMUL }, true>,
-            (_, mode::MODULATE, false) => write::<{ mode::MODULATE }, false>,
-            (_, mode::MODULATE, true) => write::<{ mode::MODULATE }, true>,
-            (_, _, false) => write::<{ mode::GENERAL }, false>,
-            (_, _, true) => write::<{ mode::GENERAL }, true>,
+            (true, _, _) => write::write_none,
+            (_, blend::mode::REPLACE, false) => write::write::<{ blend::mode::REPLACE }, false>,
+            (_, blend::mode::REPLACE, true) => write::write::<{ blend::mode::REPLACE }, true>,
+            (_, blend::mode::ALPHA, false) => write::write::<{ blend::mode::ALPHA }, false>,
+            (_, blend::mode::ALPHA, true) => write::write::<{ blend::mode::ALPHA }, true>,
+            (_, blend::mode::ADD, false) => write::write::<{ blend::mode::ADD }, false>,
+            (_, blend::mode::ADD, true) => write::write::<{ blend::mode::ADD }, true>,
+            (_, blend::mode::PREMUL, false) => write::write::<{ blend::mode::PREMUL }, false>,
+            (_, blend::mode::PREMUL, true) => write::write::<{ blend::mode::PREMUL }, true>,
+            (_, blend::mode::MODULATE, false) => write::write::<{ blend::mode::MODULATE }, false>,
+            (_, blend::mode::MODULATE, true) => write::write::<{ blend::mode::MODULATE }, true>,
+            (_, _, false) => write::write::<{ blend::mode::GENERAL }, false>,
+            (_, _, true) => write::write::<{ blend::mode::GENERAL }, true>,
         };
         // REPLACE by hand on AVX-512 (simd/avx512/write.rs): masked tails.
         #[cfg(target_arch = "x86_64")]
         let write: WriteFn = match (k.color_mask == 0, bmode, avx512) {
-            (false, mode::REPLACE, Some(t)) => crate::simd::avx512::write::replace(t, masked),
+            (false, blend::mode::REPLACE, Some(t)) => crate::simd::avx512::write::replace(t, masked),
             _ => write,
         };
         let textured = k.tex.is_some();
@@ -125,14 +125,14 @@ impl Stages {
             if k.stencil.is_some() { "stencil+depth" } else if zs.is_some() { "depth" } else { "-" },
             match (k.color_mask == 0, bmode) {
                 (true, _) => "no-write",
-                (_, mode::REPLACE) => "write",
-                (_, mode::GENERAL) => "blend-general",
+                (_, blend::mode::REPLACE) => "write",
+                (_, blend::mode::GENERAL) => "blend-general",
                 _ => "blend-fixed",
             },
         ];
         // The fused path: plain depth test that writes (≤ 24 bits), no alpha or stencil
         // test, no fog, no blending, every colour channel written.
-        let plain_write = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == mode::REPLACE && !masked;
+        let plain_write = alpha.is_none() && k.stencil.is_none() && fog == 0 && bmode == blend::mode::REPLACE && !masked;
         let plain = plain_write && !textured;
         let fused: Option<FusedFn> = match (k.depth, plain) {
             (Some(d), true) if d.write && d.max <= NARROW_MAX as f64 => {
@@ -151,7 +151,7 @@ impl Stages {
             };
             names = [level, "shade", "depth", "write"];
         }
-        let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == mode::REPLACE && !masked;
+        let direct = textured && k.tex.as_ref().is_some_and(|t| t.0.is_direct()) && alpha.is_none() && !k.color_sum && fog == 0 && bmode == blend::mode::REPLACE && !masked;
         if direct {
             names[0] = "texel-direct";
             names[3] = "write";
@@ -261,7 +261,7 @@ impl Stages {
                     }
                 }
                 // The texel is the colour: no row part but y is read (`write_direct`).
-                write_direct(self.isa, k, p, &r, c, &mut fb.color[o..o + n]);
+                write::write_direct(self.isa, k, p, &r, c, &mut fb.color[o..o + n]);
                 continue;
             }
             if self.early_z {
@@ -323,44 +323,5 @@ fn fused_flat_fn(isa: Isa, func: CompareFunc, quant: bool) -> Option<FusedFlatFn
         (CompareFunc::Lequal, false) => Some(fused_flat::<3, false>),
         (CompareFunc::Lequal, true) => Some(fused_flat::<3, true>),
         _ => None,
-    }
-}
-
-/// The depth stage instance for `func` and the write mask.
-fn depth_fn<const NARROW: bool>(func: CompareFunc, write: bool) -> ZsFn {
-    match (func, write) {
-        (CompareFunc::Never, _) => depth::<0, false, NARROW>,
-        (CompareFunc::Less, false) => depth::<1, false, NARROW>,
-        (CompareFunc::Less, true) => depth::<1, true, NARROW>,
-        (CompareFunc::Equal, false) => depth::<2, false, NARROW>,
-        (CompareFunc::Equal, true) => depth::<2, true, NARROW>,
-        (CompareFunc::Lequal, false) => depth::<3, false, NARROW>,
-        (CompareFunc::Lequal, true) => depth::<3, true, NARROW>,
-        (CompareFunc::Greater, false) => depth::<4, false, NARROW>,
-        (CompareFunc::Greater, true) => depth::<4, true, NARROW>,
-        (CompareFunc::Notequal, false) => depth::<5, false, NARROW>,
-        (CompareFunc::Notequal, true) => depth::<5, true, NARROW>,
-        (CompareFunc::Gequal, false) => depth::<6, false, NARROW>,
-        (CompareFunc::Gequal, true) => depth::<6, true, NARROW>,
-        (CompareFunc::Always, false) => depth::<7, false, NARROW>,
-        (CompareFunc::Always, true) => depth::<7, true, NARROW>,
-    }
-}
-
-/// Which blend instance fits `b`.
-fn classify_blend(b: &BlendK) -> u8 {
-    use BlendFactor::*;
-    let same = b.src_rgb == b.src_alpha && b.dst_rgb == b.dst_alpha;
-    let add = b.eq_rgb == BlendEquation::Add && b.eq_alpha == BlendEquation::Add;
-    if !(same && add) {
-        return mode::GENERAL;
-    }
-    match (b.src_rgb, b.dst_rgb) {
-        (One, Zero) => mode::REPLACE,
-        (SrcAlpha, OneMinusSrcAlpha) => mode::ALPHA,
-        (One, One) => mode::ADD,
-        (One, OneMinusSrcAlpha) => mode::PREMUL,
-        (DstColor, Zero) => mode::MODULATE,
-        _ => mode::GENERAL,
     }
 }

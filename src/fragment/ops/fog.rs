@@ -45,7 +45,7 @@ pub fn factor(mode: FogMode, k: &FogK, c: f32) -> f32 {
             (-(d * d)).exp()
         }
     };
-    super::convert::sat01(f)
+    crate::fragment::convert::sat01(f)
 }
 
 /// Blend `rgba` toward the fog colour by fog factor f.

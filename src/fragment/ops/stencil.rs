@@ -124,3 +124,59 @@ mod tests {
         assert!(less.test(6) && !less.test(5), "ref < stored");
     }
 }
+
+// ----- the stencil stage (the stencil test, the depth test, the stencil update)
+
+use super::depth::frag_depth;
+use crate::fragment::stages::{Chunk, Rows};
+use crate::fragment::Consts;
+use crate::raster::Planes;
+use crate::simd::Isa;
+
+/// Stencil test, then the depth test if enabled, then the stencil update (§4.1.5–4.1.6).
+/// Runtime stencil state (the face is chosen per span): the stencil path is the general one.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn stencil_depth(_: Isa, k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) -> bool {
+    stencil_depth_body(k, p, r, c, d, s, face);
+    c.any_alive()
+}
+
+pub(crate) fn stencil_depth_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk, d: &mut [u32], s: &mut [u8], face: usize) {
+    let Some(faces) = &k.stencil else { return };
+    let sk = &faces[face];
+    match k.depth {
+        Some(dk) => {
+            for i in 0..c.n {
+                if c.alive[i] {
+                    if !sk.test(s[i]) {
+                        s[i] = sk.update(sk.sfail, s[i]);
+                        c.alive[i] = false;
+                        continue;
+                    }
+                    let z = frag_depth(p, r, c.xc(i), dk.max);
+                    if dk.func.test(z, d[i]) {
+                        if dk.write {
+                            d[i] = z;
+                        }
+                        s[i] = sk.update(sk.dppass, s[i]);
+                    } else {
+                        s[i] = sk.update(sk.dpfail, s[i]);
+                        c.alive[i] = false;
+                    }
+                }
+            }
+        }
+        None => {
+            for i in 0..c.n {
+                if c.alive[i] {
+                    if sk.test(s[i]) {
+                        s[i] = sk.update(sk.dppass, s[i]);
+                    } else {
+                        s[i] = sk.update(sk.sfail, s[i]);
+                        c.alive[i] = false;
+                    }
+                }
+            }
+        }
+    }
+}

@@ -177,3 +177,48 @@ mod tests {
         assert_eq!(blend(&bk, [0, 0, 0, 100], [0, 0, 0, 50]), [0, 0, 0, r(100, 205) + 50]);
     }
 }
+
+// ----- the instances of the colour write (ops/write.rs) and their choice
+
+/// Blend modes with their own instances; `GENERAL` reads the factors from `Consts`.
+pub(crate) mod mode {
+    pub const REPLACE: u8 = 0;
+    /// SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD for RGB and alpha.
+    pub const ALPHA: u8 = 1;
+    /// ONE, ONE, FUNC_ADD.
+    pub const ADD: u8 = 2;
+    /// ONE, ONE_MINUS_SRC_ALPHA, FUNC_ADD (premultiplied alpha).
+    pub const PREMUL: u8 = 3;
+    /// DST_COLOR, ZERO, FUNC_ADD (modulate).
+    pub const MODULATE: u8 = 4;
+    pub const GENERAL: u8 = 5;
+}
+
+pub(crate) fn fixed_blend(b: u8, color: [u8; 4]) -> BlendK {
+    use BlendFactor::*;
+    let (s, d) = match b {
+        mode::ALPHA => (SrcAlpha, OneMinusSrcAlpha),
+        mode::ADD => (One, One),
+        mode::PREMUL => (One, OneMinusSrcAlpha),
+        _ => (DstColor, Zero),
+    };
+    BlendK { src_rgb: s, dst_rgb: d, src_alpha: s, dst_alpha: d, eq_rgb: BlendEquation::Add, eq_alpha: BlendEquation::Add, color }
+}
+
+/// Which blend instance fits `b`.
+pub(crate) fn classify_blend(b: &BlendK) -> u8 {
+    use BlendFactor::*;
+    let same = b.src_rgb == b.src_alpha && b.dst_rgb == b.dst_alpha;
+    let add = b.eq_rgb == BlendEquation::Add && b.eq_alpha == BlendEquation::Add;
+    if !(same && add) {
+        return mode::GENERAL;
+    }
+    match (b.src_rgb, b.dst_rgb) {
+        (One, Zero) => mode::REPLACE,
+        (SrcAlpha, OneMinusSrcAlpha) => mode::ALPHA,
+        (One, One) => mode::ADD,
+        (One, OneMinusSrcAlpha) => mode::PREMUL,
+        (DstColor, Zero) => mode::MODULATE,
+        _ => mode::GENERAL,
+    }
+}
