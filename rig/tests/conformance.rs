@@ -170,6 +170,8 @@ scene_tests!(
     shadow_map,
     shadow_copy,
     npot_textures,
+    lod_bias,
+    blend_equations,
 );
 
 /// Flat shading gives every fragment the provoking vertex's colour exactly (§2.14.7), as

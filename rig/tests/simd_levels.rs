@@ -48,5 +48,5 @@ fn every_scene_is_identical_at_every_simd_level() {
         }
         checked += 1;
     }
-    assert!(checked >= 35, "the 35 scenes of the table ran ({checked})");
+    assert!(checked >= 37, "the 37 scenes of the table ran ({checked})");
 }

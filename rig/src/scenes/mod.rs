@@ -16,6 +16,7 @@ mod fbo;
 mod gl14;
 mod lines_points;
 mod lit;
+mod lod_blend;
 mod npot;
 mod paths;
 mod polygon_modes;
@@ -114,6 +115,8 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "shadow_map", run: shadow_map::shadow_map },
     Scene { name: "shadow_copy", run: shadow_map::shadow_copy },
     Scene { name: "npot_textures", run: npot::npot_textures },
+    Scene { name: "lod_bias", run: lod_blend::lod_bias },
+    Scene { name: "blend_equations", run: lod_blend::blend_equations },
 ];
 
 /// The textures issue's benchmark frames (glemu-bench `--scenes bench_reflect,…`).
