@@ -13,7 +13,7 @@
 //!   (ONE, ONE; ONE_MINUS_DST_ALPHA, SRC_ALPHA), (CONSTANT_COLOR, ONE_MINUS_CONSTANT_ALPHA;
 //!   CONSTANT_ALPHA, ONE) with glBlendColor. MIN and MAX ignore the factors (§4.1.8).
 
-use super::textures::{checker, filters, image_2d, pixel_ortho, pixels, quad, reset_units, texture, NAME_BASE};
+use super::textures::{filters, pixel_ortho, quad, reset_units, texture, tinted_mipmaps, NAME_BASE};
 use super::{begin_frame, perspective};
 use crate::gl::{self, Gl};
 
@@ -27,19 +27,7 @@ pub fn lod_bias(g: &Gl, w: i32, h: i32) {
     // SAFETY: GL calls on the context the harness made current; every pointer passed points to
     // live local data of the length the call reads.
     unsafe {
-        // 64² base, each level tinted: the tint shows which level λ' picks.
-        texture(g, gl::TEXTURE_2D, NAME_BASE + 150, |g| {
-            let tints = [[255, 255, 255], [255, 80, 80], [80, 255, 80], [80, 80, 255], [255, 255, 80], [255, 80, 255], [80, 255, 255]];
-            for (level, tint) in tints.iter().enumerate() {
-                let size = 64 >> level;
-                let base = checker(64);
-                let data = pixels(size, size, |i, j| {
-                    let t = &base[((j << level) * 64 + (i << level)) * 4..][..4];
-                    [(t[0] as u32 * tint[0] / 255) as u8, (t[1] as u32 * tint[1] / 255) as u8, (t[2] as u32 * tint[2] / 255) as u8, 255]
-                });
-                image_2d(g, gl::TEXTURE_2D, level as i32, gl::RGBA, size, size, gl::RGBA, &data);
-            }
-        });
+        texture(g, gl::TEXTURE_2D, NAME_BASE + 150, tinted_mipmaps);
         g.Enable(gl::TEXTURE_2D);
         g.TexEnvi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
         // NEAREST_MIPMAP_NEAREST with NEAREST magnification: with LINEAR the switch-over c

@@ -129,6 +129,21 @@ pub(super) fn pixel_ortho(g: &Gl, w: i32, h: i32) {
     }
 }
 
+/// The 64² checker and its six smaller levels into the bound TEXTURE_2D, each level tinted
+/// (white, red, green, blue, yellow, magenta, cyan): the tint shows which level λ picks.
+pub(super) fn tinted_mipmaps(g: &Gl) {
+    let tints = [[255, 255, 255], [255, 80, 80], [80, 255, 80], [80, 80, 255], [255, 255, 80], [255, 80, 255], [80, 255, 255]];
+    let base = checker(64);
+    for (level, tint) in tints.iter().enumerate() {
+        let size = 64 >> level;
+        let data = pixels(size, size, |i, j| {
+            let t = &base[((j << level) * 64 + (i << level)) * 4..][..4];
+            [(t[0] as u32 * tint[0] / 255) as u8, (t[1] as u32 * tint[1] / 255) as u8, (t[2] as u32 * tint[2] / 255) as u8, 255]
+        });
+        image_2d(g, gl::TEXTURE_2D, level as i32, gl::RGBA, size, size, gl::RGBA, &data);
+    }
+}
+
 /// `tex_filters`: a receding checker floor with trilinear mipmaps whose levels are distinct
 /// colours (the classic mipmap.c test of λ), and a strip of magnified quads with every wrap
 /// mode under NEAREST and LINEAR.
@@ -140,16 +155,7 @@ pub fn tex_filters(g: &Gl, w: i32, h: i32) {
     unsafe {
         // The mipmapped floor: 64² base, each level tinted (the tint shows which level λ picks).
         texture(g, gl::TEXTURE_2D, NAME_BASE, |g| {
-            let tints = [[255, 255, 255], [255, 80, 80], [80, 255, 80], [80, 80, 255], [255, 255, 80], [255, 80, 255], [80, 255, 255]];
-            for (level, tint) in tints.iter().enumerate() {
-                let size = 64 >> level;
-                let base = checker(64);
-                let data = pixels(size, size, |i, j| {
-                    let t = &base[((j << level) * 64 + (i << level)) * 4..][..4];
-                    [(t[0] as u32 * tint[0] / 255) as u8, (t[1] as u32 * tint[1] / 255) as u8, (t[2] as u32 * tint[2] / 255) as u8, 255]
-                });
-                image_2d(g, gl::TEXTURE_2D, level as i32, gl::RGBA, size, size, gl::RGBA, &data);
-            }
+            tinted_mipmaps(g);
             filters(g, gl::TEXTURE_2D, gl::LINEAR_MIPMAP_LINEAR, gl::LINEAR);
         });
         perspective(g, 60.0, w as f64 / h as f64, 0.5, 40.0);
