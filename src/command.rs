@@ -4,6 +4,11 @@
 //!
 //! The C layer converts each gl* variant (f/d/i/s/b/ub, v) to its canonical form here;
 //! GL semantics (validation, errors, state changes) live in `crate::api`.
+//!
+//! The table is one `commands!` row per command (below): the variant, its legality inside
+//! glBegin/glEnd, whether it may touch pixels, and its handler are written once, and the
+//! macro makes [`Cmd`], [`Cmd::allowed_in_begin`], [`Cmd::needs_framebuffer`] and the
+//! dispatch of [`Context::execute`] from them.
 
 use crate::context::Context;
 use crate::error::GlResult;
@@ -33,224 +38,188 @@ impl P4 {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
-pub enum Cmd {
-    // --- vertex specification (§2.6–2.7): allowed between Begin and End
-    Begin(u32),
-    End,
-    Vertex([f32; 4]),
-    Normal([f32; 3]),
-    Color([f32; 4]),
-    /// glMultiTexCoord(target, …); glTexCoord is unit TEXTURE0.
-    TexCoord(u32, [f32; 4]),
-    EdgeFlag(bool),
-    /// glSecondaryColor3 (r, g, b), integers already normalised (Table 2.9).
-    SecondaryColor([f32; 3]),
-    /// glFogCoord.
-    FogCoord(f32),
-    Material(u32, u32, P4),
-    CallList(u32),
-    /// glCallLists: list names before adding the list base, which applies at execution.
-    CallLists(Vec<u32>),
-    // --- everything else: INVALID_OPERATION between Begin and End
-    Rect([f32; 4]),
-    Enable(u32),
-    Disable(u32),
-    MatrixMode(u32),
-    LoadIdentity,
-    LoadMatrix([f32; 16]),
-    MultMatrix([f32; 16]),
-    Translate([f32; 3]),
-    Rotate(f32, [f32; 3]),
-    Scale([f32; 3]),
-    Frustum([f64; 6]),
-    Ortho([f64; 6]),
-    PushMatrix,
-    PopMatrix,
-    Viewport(i32, i32, i32, i32),
-    DepthRange(f64, f64),
-    ClipPlane(u32, [f64; 4]),
-    ShadeModel(u32),
-    Light(u32, u32, P4),
-    LightModel(u32, P4),
-    ColorMaterial(u32, u32),
-    CullFace(u32),
-    FrontFace(u32),
-    PolygonMode(u32, u32),
-    PolygonOffset(f32, f32),
-    LineWidth(f32),
-    PointSize(f32),
-    /// glPointParameter{f,i}[v](pname, …); `vector`: a …v form (only those take the
-    /// attenuation's three values).
-    PointParameter { pname: u32, p: P4, vector: bool },
-    DepthFunc(u32),
-    DepthMask(bool),
-    ClearDepth(f64),
-    StencilFuncSeparate(u32, u32, i32, u32),
-    StencilOpSeparate(u32, u32, u32, u32),
-    StencilMaskSeparate(u32, u32),
-    ClearStencil(i32),
-    AlphaFunc(u32, f32),
-    BlendFuncSeparate(u32, u32, u32, u32),
-    BlendEquationSeparate(u32, u32),
-    BlendColor([f32; 4]),
-    ColorMask([bool; 4]),
-    ClearColor([f32; 4]),
-    Scissor(i32, i32, i32, i32),
-    Fog(u32, P4),
-    Hint(u32, u32),
-    Clear(u32),
-    ClearAccum([f32; 4]),
-    Accum(u32, f32),
-    ListBase(u32),
-    PushAttrib(u32),
-    PopAttrib,
-    DrawBuffer(u32),
-    /// glDrawBuffers(n, bufs): n as given, the entries when 0 ≤ n ≤ MAX_DRAW_BUFFERS.
-    DrawBuffers(i32, Vec<u32>),
-    ReadBuffer(u32),
-    ActiveTexture(u32),
-    /// glTexGen*(coord, pname, …); `vector`: a …v form (only those take the planes).
-    /// The eye plane is transformed when the command executes (`api::texgen`).
-    TexGen { coord: u32, pname: u32, p: P4, vector: bool },
-    /// glTexEnv*(target, pname, …); `vector`: a …v form (only those take the colour).
-    TexEnv { target: u32, pname: u32, p: P4, vector: bool },
-    /// glRasterPos: object coordinates (x, y, z, w).
-    RasterPos([f32; 4]),
-    /// glWindowPos: window coordinates (x, y, z).
-    WindowPos([f32; 3]),
-    /// glBitmap with its bits already unpacked (`Context::bitmap` makes it).
-    Bitmap(std::rc::Rc<crate::raster::bitmap::BitmapImage>),
-    // --- textures (api/texture.rs)
-    /// glBindTexture(target, name).
-    BindTexture(u32, u32),
-    /// glTexParameter(target, pname, value(s), vector form?).
-    TexParameter(u32, u32, P4, bool),
-    /// glPrioritizeTextures: (name, priority) pairs.
-    PrioritizeTextures(Vec<(u32, f32)>),
-    /// glTexImage1D/2D with the client pixels already unpacked (`Context::tex_image`).
-    TexImage(std::rc::Rc<crate::api::texture::TexImage>),
-    /// glTexSubImage1D/2D with the pixels already unpacked (`Context::tex_sub_image`).
-    TexSubImage(std::rc::Rc<crate::api::texture::TexSubImage>),
-    /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
-    CopyTex(crate::api::texture::CopyTex),
-    // --- occlusion queries (api/query.rs)
-    /// glBeginQuery(target, id).
-    BeginQuery(u32, u32),
-    /// glEndQuery(target).
-    EndQuery(u32),
+/// The command table, one row per command:
+/// `Name(field: Type, …) [begin|outside, state|pixels] => handler,` (or `Name { … }`, or a
+/// bare `Name`). The row makes the [`Cmd`] variant (its doc comments above it), its legality
+/// between glBegin and glEnd (`begin`: allowed there, §2.6.3; `outside`: INVALID_OPERATION),
+/// whether it leaves the framebuffer's pixels alone (`state`: the deferred spans need not be
+/// rendered first; `pixels`: they must, see [`Cmd::needs_framebuffer`]) and its handler, an
+/// expression on the context `ctx` and the fields — so the variant, recording, replay and
+/// the flags cannot drift apart.
+macro_rules! commands {
+    (
+        $ctx:ident;
+        $(
+            $(#[$m:meta])*
+            $name:ident $( ( $($f:ident : $t:ty),* $(,)? ) )? $( { $($sf:ident : $st:ty),* $(,)? } )?
+            [$where:ident, $fb:ident] => $handler:expr
+        ),* $(,)?
+    ) => {
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Cmd {
+            $( $(#[$m])* $name $( ( $($t),* ) )? $( { $($sf: $st),* } )?, )*
+        }
+
+        impl Cmd {
+            /// Commands allowed between glBegin and glEnd (§2.6.3).
+            pub fn allowed_in_begin(&self) -> bool {
+                match self {
+                    $( Cmd::$name { .. } => commands!(@begin $where), )*
+                }
+            }
+
+            /// Whether the command reads or writes framebuffer pixels other than by drawing,
+            /// so that deferred spans (`fragment::deferred`) must be rendered before it runs.
+            /// Only the rows marked `state` (known to touch state alone, or to draw through
+            /// the queue) say no.
+            pub fn needs_framebuffer(&self) -> bool {
+                match self {
+                    $( Cmd::$name { .. } => commands!(@pixels $fb), )*
+                }
+            }
+        }
+
+        impl Context {
+            fn execute_inner(&mut self, cmd: Cmd) -> GlResult {
+                let $ctx = self;
+                match cmd {
+                    $( Cmd::$name $( ( $($f),* ) )? $( { $($sf),* } )? => $handler, )*
+                }
+            }
+        }
+    };
+    (@begin begin) => { true };
+    (@begin outside) => { false };
+    (@pixels state) => { false };
+    (@pixels pixels) => { true };
 }
 
-impl Cmd {
-    /// Commands allowed between glBegin and glEnd (§2.6.3).
-    pub fn allowed_in_begin(&self) -> bool {
-        matches!(
-            self,
-            Cmd::End
-                | Cmd::Vertex(_)
-                | Cmd::Normal(_)
-                | Cmd::Color(_)
-                | Cmd::TexCoord(..)
-                | Cmd::EdgeFlag(_)
-                | Cmd::SecondaryColor(_)
-                | Cmd::FogCoord(_)
-                | Cmd::Material(..)
-                | Cmd::CallList(_)
-                | Cmd::CallLists(_)
-        )
-    }
-
-    /// Whether the command reads or writes framebuffer pixels other than by drawing, so
-    /// that deferred spans (`fragment::deferred`) must be rendered before it runs. Only
-    /// commands known to touch state alone (or to draw) say no; any other command, including
-    /// one added later, flushes.
-    pub fn needs_framebuffer(&self) -> bool {
-        !matches!(
-            self,
-            Cmd::Begin(_)
-                | Cmd::End
-                | Cmd::Vertex(_)
-                | Cmd::Normal(_)
-                | Cmd::Color(_)
-                | Cmd::TexCoord(..)
-                | Cmd::EdgeFlag(_)
-                | Cmd::SecondaryColor(_)
-                | Cmd::FogCoord(_)
-                | Cmd::Material(..)
-                | Cmd::CallList(_)
-                | Cmd::CallLists(_)
-                | Cmd::Rect(_)
-                | Cmd::Enable(_)
-                | Cmd::Disable(_)
-                | Cmd::MatrixMode(_)
-                | Cmd::LoadIdentity
-                | Cmd::LoadMatrix(_)
-                | Cmd::MultMatrix(_)
-                | Cmd::Translate(_)
-                | Cmd::Rotate(..)
-                | Cmd::Scale(_)
-                | Cmd::Frustum(_)
-                | Cmd::Ortho(_)
-                | Cmd::PushMatrix
-                | Cmd::PopMatrix
-                | Cmd::Viewport(..)
-                | Cmd::DepthRange(..)
-                | Cmd::ClipPlane(..)
-                | Cmd::ShadeModel(_)
-                | Cmd::Light(..)
-                | Cmd::LightModel(..)
-                | Cmd::ColorMaterial(..)
-                | Cmd::CullFace(_)
-                | Cmd::FrontFace(_)
-                | Cmd::PolygonMode(..)
-                | Cmd::PolygonOffset(..)
-                | Cmd::LineWidth(_)
-                | Cmd::PointSize(_)
-                | Cmd::PointParameter { .. }
-                | Cmd::DepthFunc(_)
-                | Cmd::DepthMask(_)
-                | Cmd::ClearDepth(_)
-                | Cmd::StencilFuncSeparate(..)
-                | Cmd::StencilOpSeparate(..)
-                | Cmd::StencilMaskSeparate(..)
-                | Cmd::ClearStencil(_)
-                | Cmd::AlphaFunc(..)
-                | Cmd::BlendFuncSeparate(..)
-                | Cmd::BlendEquationSeparate(..)
-                | Cmd::BlendColor(_)
-                | Cmd::ColorMask(_)
-                | Cmd::ClearColor(_)
-                | Cmd::Scissor(..)
-                | Cmd::Fog(..)
-                | Cmd::Hint(..)
-                // Clears (accumulation buffer included) and glAccum join the queue.
-                | Cmd::Clear(_)
-                | Cmd::ClearAccum(_)
-                | Cmd::Accum(..)
-                | Cmd::ListBase(_)
-                | Cmd::PushAttrib(_)
-                | Cmd::PopAttrib
-                | Cmd::DrawBuffer(_)
-                | Cmd::DrawBuffers(..)
-                | Cmd::ReadBuffer(_)
-                | Cmd::ActiveTexture(_)
-                | Cmd::TexGen { .. }
-                | Cmd::TexEnv { .. }
-                | Cmd::RasterPos(_)
-                | Cmd::WindowPos(_)
-                // Bitmaps are drawn through the queue like primitives.
-                | Cmd::Bitmap(_)
-                // Texture state and images: queued draws keep their own Arc'd levels.
-                | Cmd::BindTexture(..)
-                | Cmd::TexParameter(..)
-                | Cmd::PrioritizeTextures(_)
-                | Cmd::TexImage(_)
-                | Cmd::TexSubImage(_)
-                // Queued draws keep the counter of the query active when they were drawn.
-                | Cmd::BeginQuery(..)
-                | Cmd::EndQuery(_)
-        )
-    }
+commands! {
+    ctx;
+    // --- vertex specification (§2.6–2.7): allowed between Begin and End
+    Begin(mode: u32) [outside, state] => ctx.begin(mode),
+    End [begin, state] => ctx.end(),
+    Vertex(v: [f32; 4]) [begin, state] => {
+        ctx.vertex(v);
+        Ok(())
+    },
+    Normal(n: [f32; 3]) [begin, state] => {
+        ctx.st.current.normal = n;
+        Ok(())
+    },
+    Color(c: [f32; 4]) [begin, state] => ctx.color(c),
+    /// glMultiTexCoord(target, …); glTexCoord is unit TEXTURE0.
+    TexCoord(unit: u32, t: [f32; 4]) [begin, state] => ctx.tex_coord(unit, t),
+    EdgeFlag(e: bool) [begin, state] => {
+        ctx.st.current.edge_flag = e;
+        Ok(())
+    },
+    /// glSecondaryColor3 (r, g, b), integers already normalised (Table 2.9).
+    SecondaryColor(c: [f32; 3]) [begin, state] => {
+        ctx.st.current.secondary = [c[0], c[1], c[2], 1.0];
+        Ok(())
+    },
+    /// glFogCoord.
+    FogCoord(f: f32) [begin, state] => {
+        ctx.st.current.fog_coord = f;
+        Ok(())
+    },
+    Material(face: u32, pname: u32, p: P4) [begin, state] => ctx.material(face, pname, p),
+    CallList(l: u32) [begin, state] => ctx.call_list(l),
+    /// glCallLists: list names before adding the list base, which applies at execution.
+    CallLists(ls: Vec<u32>) [begin, state] => ctx.call_lists(&ls),
+    // --- everything else: INVALID_OPERATION between Begin and End
+    Rect(r: [f32; 4]) [outside, state] => ctx.rect(r),
+    Enable(cap: u32) [outside, state] => ctx.set_enabled(cap, true),
+    Disable(cap: u32) [outside, state] => ctx.set_enabled(cap, false),
+    MatrixMode(m: u32) [outside, state] => ctx.matrix_mode(m),
+    LoadIdentity [outside, state] => ctx.load_identity(),
+    LoadMatrix(m: [f32; 16]) [outside, state] => ctx.load_matrix(m),
+    MultMatrix(m: [f32; 16]) [outside, state] => ctx.mult_matrix(m),
+    Translate(v: [f32; 3]) [outside, state] => ctx.translate(v),
+    Rotate(a: f32, v: [f32; 3]) [outside, state] => ctx.rotate(a, v),
+    Scale(v: [f32; 3]) [outside, state] => ctx.scale(v),
+    Frustum(p: [f64; 6]) [outside, state] => ctx.frustum(p),
+    Ortho(p: [f64; 6]) [outside, state] => ctx.ortho(p),
+    PushMatrix [outside, state] => ctx.push_matrix(),
+    PopMatrix [outside, state] => ctx.pop_matrix(),
+    Viewport(x: i32, y: i32, w: i32, h: i32) [outside, state] => ctx.viewport(x, y, w, h),
+    DepthRange(n: f64, f: f64) [outside, state] => ctx.depth_range(n, f),
+    ClipPlane(p: u32, eq: [f64; 4]) [outside, state] => ctx.clip_plane(p, eq),
+    ShadeModel(m: u32) [outside, state] => ctx.shade_model(m),
+    Light(l: u32, pname: u32, p: P4) [outside, state] => ctx.light(l, pname, p),
+    LightModel(pname: u32, p: P4) [outside, state] => ctx.light_model(pname, p),
+    ColorMaterial(face: u32, mode: u32) [outside, state] => ctx.color_material(face, mode),
+    CullFace(m: u32) [outside, state] => ctx.cull_face(m),
+    FrontFace(m: u32) [outside, state] => ctx.front_face(m),
+    PolygonMode(face: u32, mode: u32) [outside, state] => ctx.polygon_mode(face, mode),
+    PolygonOffset(f: f32, u: f32) [outside, state] => ctx.polygon_offset(f, u),
+    LineWidth(w: f32) [outside, state] => ctx.line_width(w),
+    PointSize(s: f32) [outside, state] => ctx.point_size(s),
+    /// glPointParameter{f,i}[v](pname, …); `vector`: a …v form (only those take the
+    /// attenuation's three values).
+    PointParameter { pname: u32, p: P4, vector: bool } [outside, state] => ctx.point_parameter(pname, p, vector),
+    DepthFunc(f: u32) [outside, state] => ctx.depth_func(f),
+    DepthMask(m: bool) [outside, state] => ctx.depth_mask(m),
+    ClearDepth(d: f64) [outside, state] => ctx.clear_depth(d),
+    StencilFuncSeparate(face: u32, f: u32, r: i32, m: u32) [outside, state] => ctx.stencil_func_separate(face, f, r, m),
+    StencilOpSeparate(face: u32, a: u32, b: u32, c: u32) [outside, state] => ctx.stencil_op_separate(face, a, b, c),
+    StencilMaskSeparate(face: u32, m: u32) [outside, state] => ctx.stencil_mask_separate(face, m),
+    ClearStencil(s: i32) [outside, state] => ctx.clear_stencil(s),
+    AlphaFunc(f: u32, r: f32) [outside, state] => ctx.alpha_func(f, r),
+    BlendFuncSeparate(a: u32, b: u32, c: u32, d: u32) [outside, state] => ctx.blend_func_separate(a, b, c, d),
+    BlendEquationSeparate(a: u32, b: u32) [outside, state] => ctx.blend_equation_separate(a, b),
+    BlendColor(c: [f32; 4]) [outside, state] => ctx.blend_color(c),
+    ColorMask(m: [bool; 4]) [outside, state] => ctx.color_mask(m),
+    ClearColor(c: [f32; 4]) [outside, state] => ctx.clear_color(c),
+    Scissor(x: i32, y: i32, w: i32, h: i32) [outside, state] => ctx.scissor(x, y, w, h),
+    Fog(pname: u32, p: P4) [outside, state] => ctx.fog(pname, p),
+    Hint(t: u32, m: u32) [outside, state] => ctx.hint(t, m),
+    Clear(mask: u32) [outside, state] => ctx.clear(mask),
+    ClearAccum(c: [f32; 4]) [outside, state] => ctx.clear_accum(c),
+    Accum(op: u32, v: f32) [outside, state] => ctx.accum(op, v),
+    ListBase(b: u32) [outside, state] => {
+        ctx.st.list_base = b;
+        Ok(())
+    },
+    PushAttrib(mask: u32) [outside, state] => ctx.push_attrib(mask),
+    PopAttrib [outside, state] => ctx.pop_attrib(),
+    DrawBuffer(b: u32) [outside, state] => ctx.draw_buffer(b),
+    /// glDrawBuffers(n, bufs): n as given, the entries when 0 ≤ n ≤ MAX_DRAW_BUFFERS.
+    DrawBuffers(n: i32, bufs: Vec<u32>) [outside, state] => ctx.draw_buffers(n, &bufs),
+    ReadBuffer(b: u32) [outside, state] => ctx.read_buffer(b),
+    ActiveTexture(t: u32) [outside, state] => ctx.active_texture(t),
+    /// glTexGen*(coord, pname, …); `vector`: a …v form (only those take the planes).
+    /// The eye plane is transformed when the command executes (`api::texgen`).
+    TexGen { coord: u32, pname: u32, p: P4, vector: bool } [outside, state] => ctx.tex_gen(coord, pname, p, vector),
+    /// glTexEnv*(target, pname, …); `vector`: a …v form (only those take the colour).
+    TexEnv { target: u32, pname: u32, p: P4, vector: bool } [outside, state] => ctx.tex_env(target, pname, p, vector),
+    /// glRasterPos: object coordinates (x, y, z, w).
+    RasterPos(v: [f32; 4]) [outside, state] => ctx.raster_pos(v),
+    /// glWindowPos: window coordinates (x, y, z).
+    WindowPos(p: [f32; 3]) [outside, state] => ctx.window_pos(p),
+    /// glBitmap with its bits already unpacked (`Context::bitmap` makes it).
+    Bitmap(img: std::rc::Rc<crate::raster::bitmap::BitmapImage>) [outside, state] => ctx.draw_bitmap(&img),
+    // --- textures (api/texture.rs)
+    /// glBindTexture(target, name).
+    BindTexture(t: u32, name: u32) [outside, state] => ctx.bind_texture(t, name),
+    /// glTexParameter(target, pname, value(s), vector form?).
+    TexParameter(t: u32, pname: u32, p: P4, v: bool) [outside, state] => ctx.tex_parameter(t, pname, p, v),
+    /// glPrioritizeTextures: (name, priority) pairs.
+    PrioritizeTextures(p: Vec<(u32, f32)>) [outside, state] => ctx.prioritize_textures(&p),
+    /// glTexImage1D/2D with the client pixels already unpacked (`Context::tex_image`).
+            // Texture images may be a bound framebuffer's attachments: changed parked
+            // (`api/framebuffers.rs`).
+    TexImage(img: std::rc::Rc<crate::api::texture::TexImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_image(&img)),
+    /// glTexSubImage1D/2D with the pixels already unpacked (`Context::tex_sub_image`).
+    TexSubImage(s: std::rc::Rc<crate::api::texture::TexSubImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_sub_image(&s)),
+    /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
+    CopyTex(c: crate::api::texture::CopyTex) [outside, pixels] => ctx.with_parked(|ctx| ctx.exec_copy_tex(&c)),
+    // --- occlusion queries (api/query.rs)
+    /// glBeginQuery(target, id).
+    BeginQuery(t: u32, id: u32) [outside, state] => ctx.begin_query(t, id),
+    /// glEndQuery(target).
+    EndQuery(t: u32) [outside, state] => ctx.end_query(t),
 }
 
 impl Context {
@@ -281,110 +250,6 @@ impl Context {
         let r = self.execute_inner(cmd);
         if let Err(e) = r {
             self.record(e);
-        }
-    }
-
-    fn execute_inner(&mut self, cmd: Cmd) -> GlResult {
-        match cmd {
-            Cmd::Begin(mode) => self.begin(mode),
-            Cmd::End => self.end(),
-            Cmd::Vertex(v) => {
-                self.vertex(v);
-                Ok(())
-            }
-            Cmd::Normal(n) => {
-                self.st.current.normal = n;
-                Ok(())
-            }
-            Cmd::Color(c) => self.color(c),
-            Cmd::TexCoord(unit, t) => self.tex_coord(unit, t),
-            Cmd::EdgeFlag(e) => {
-                self.st.current.edge_flag = e;
-                Ok(())
-            }
-            Cmd::SecondaryColor([r, g, b]) => {
-                self.st.current.secondary = [r, g, b, 1.0];
-                Ok(())
-            }
-            Cmd::FogCoord(f) => {
-                self.st.current.fog_coord = f;
-                Ok(())
-            }
-            Cmd::Material(face, pname, p) => self.material(face, pname, p),
-            Cmd::CallList(l) => self.call_list(l),
-            Cmd::CallLists(ls) => self.call_lists(&ls),
-            Cmd::Rect(r) => self.rect(r),
-            Cmd::Enable(cap) => self.set_enabled(cap, true),
-            Cmd::Disable(cap) => self.set_enabled(cap, false),
-            Cmd::MatrixMode(m) => self.matrix_mode(m),
-            Cmd::LoadIdentity => self.load_identity(),
-            Cmd::LoadMatrix(m) => self.load_matrix(m),
-            Cmd::MultMatrix(m) => self.mult_matrix(m),
-            Cmd::Translate(v) => self.translate(v),
-            Cmd::Rotate(a, v) => self.rotate(a, v),
-            Cmd::Scale(v) => self.scale(v),
-            Cmd::Frustum(p) => self.frustum(p),
-            Cmd::Ortho(p) => self.ortho(p),
-            Cmd::PushMatrix => self.push_matrix(),
-            Cmd::PopMatrix => self.pop_matrix(),
-            Cmd::Viewport(x, y, w, h) => self.viewport(x, y, w, h),
-            Cmd::DepthRange(n, f) => self.depth_range(n, f),
-            Cmd::ClipPlane(p, eq) => self.clip_plane(p, eq),
-            Cmd::ShadeModel(m) => self.shade_model(m),
-            Cmd::Light(l, pname, p) => self.light(l, pname, p),
-            Cmd::LightModel(pname, p) => self.light_model(pname, p),
-            Cmd::ColorMaterial(face, mode) => self.color_material(face, mode),
-            Cmd::CullFace(m) => self.cull_face(m),
-            Cmd::FrontFace(m) => self.front_face(m),
-            Cmd::PolygonMode(face, mode) => self.polygon_mode(face, mode),
-            Cmd::PolygonOffset(f, u) => self.polygon_offset(f, u),
-            Cmd::LineWidth(w) => self.line_width(w),
-            Cmd::PointSize(s) => self.point_size(s),
-            Cmd::PointParameter { pname, p, vector } => self.point_parameter(pname, p, vector),
-            Cmd::DepthFunc(f) => self.depth_func(f),
-            Cmd::DepthMask(m) => self.depth_mask(m),
-            Cmd::ClearDepth(d) => self.clear_depth(d),
-            Cmd::StencilFuncSeparate(face, f, r, m) => self.stencil_func_separate(face, f, r, m),
-            Cmd::StencilOpSeparate(face, a, b, c) => self.stencil_op_separate(face, a, b, c),
-            Cmd::StencilMaskSeparate(face, m) => self.stencil_mask_separate(face, m),
-            Cmd::ClearStencil(s) => self.clear_stencil(s),
-            Cmd::AlphaFunc(f, r) => self.alpha_func(f, r),
-            Cmd::BlendFuncSeparate(a, b, c, d) => self.blend_func_separate(a, b, c, d),
-            Cmd::BlendEquationSeparate(a, b) => self.blend_equation_separate(a, b),
-            Cmd::BlendColor(c) => self.blend_color(c),
-            Cmd::ColorMask(m) => self.color_mask(m),
-            Cmd::ClearColor(c) => self.clear_color(c),
-            Cmd::Scissor(x, y, w, h) => self.scissor(x, y, w, h),
-            Cmd::Fog(pname, p) => self.fog(pname, p),
-            Cmd::Hint(t, m) => self.hint(t, m),
-            Cmd::Clear(mask) => self.clear(mask),
-            Cmd::ClearAccum(c) => self.clear_accum(c),
-            Cmd::Accum(op, v) => self.accum(op, v),
-            Cmd::ListBase(b) => {
-                self.st.list_base = b;
-                Ok(())
-            }
-            Cmd::PushAttrib(mask) => self.push_attrib(mask),
-            Cmd::PopAttrib => self.pop_attrib(),
-            Cmd::DrawBuffer(b) => self.draw_buffer(b),
-            Cmd::DrawBuffers(n, bufs) => self.draw_buffers(n, &bufs),
-            Cmd::ReadBuffer(b) => self.read_buffer(b),
-            Cmd::ActiveTexture(t) => self.active_texture(t),
-            Cmd::TexGen { coord, pname, p, vector } => self.tex_gen(coord, pname, p, vector),
-            Cmd::TexEnv { target, pname, p, vector } => self.tex_env(target, pname, p, vector),
-            Cmd::RasterPos(v) => self.raster_pos(v),
-            Cmd::WindowPos(p) => self.window_pos(p),
-            Cmd::Bitmap(img) => self.draw_bitmap(&img),
-            Cmd::BindTexture(t, name) => self.bind_texture(t, name),
-            Cmd::TexParameter(t, pname, p, v) => self.tex_parameter(t, pname, p, v),
-            Cmd::PrioritizeTextures(p) => self.prioritize_textures(&p),
-            // Texture images may be a bound framebuffer's attachments: changed parked
-            // (`api/framebuffers.rs`).
-            Cmd::TexImage(img) => self.with_parked(|c| c.exec_tex_image(&img)),
-            Cmd::TexSubImage(s) => self.with_parked(|c| c.exec_tex_sub_image(&s)),
-            Cmd::CopyTex(c) => self.with_parked(|ctx| ctx.exec_copy_tex(&c)),
-            Cmd::BeginQuery(t, id) => self.begin_query(t, id),
-            Cmd::EndQuery(t) => self.end_query(t),
         }
     }
 }
