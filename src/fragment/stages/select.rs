@@ -1,27 +1,40 @@
-//! [`Stages`]: the stage functions chosen for one state (`Stages::select`, once per state
-//! change) and the loop that runs them over a span's chunks (`Stages::run`).
+//! [`Stages`]: the plan chosen for one state (`Stages::select`, once per state change) and
+//! the loop that runs it over a span's chunks (`Stages::run`).
+//!
+//! One function decides (Mesa's `_swrast_choose_triangle` is the model): the span plan is
+//! the first of [`SpanPlan`]'s kinds that fits the state, and beside it the whole-triangle
+//! paths a primitive may take instead of its spans (constant colour, one bilinear texture),
+//! when the state and the level have them.
 
 use super::*;
 
-/// The stage functions chosen for one state.
+/// How a span's chunks are rendered: the first kind that fits the state, in this order.
+#[derive(Clone, Copy)]
+enum SpanPlan {
+    /// The common opaque state (depth LESS / LEQUAL with writes, ≤ 24 bits, no alpha or
+    /// stencil test, no fog, no texture, no blending, every channel written) in one stage
+    /// ([`fused`]); `flat`: its variant for primitives of constant colour ([`fused_flat`]).
+    Fused { f: FusedFn, flat: Option<FusedFlatFn> },
+    /// Texels written as they are ([`texturing::TexK::is_direct`]), after the depth /
+    /// stencil stage if any.
+    Direct { zs: Option<ZsFn> },
+    /// No alpha test: depth / stencil first (colour cannot change them), then shading and
+    /// the write; a span the depth test rejects whole needs no other row part.
+    EarlyZ { zs: Option<ZsFn>, shade: Option<ShadeFn>, write: WriteFn },
+    /// With an alpha test: shading, the alpha test, depth / stencil and the write, in the
+    /// spec's order.
+    Staged { shade: Option<ShadeFn>, alpha: AlphaFn, zs: Option<ZsFn>, write: WriteFn },
+}
+
+/// The plan for one state: how spans are rendered, and the whole-triangle paths.
 #[derive(Clone, Copy)]
 pub(crate) struct Stages {
-    /// Texels written as they are (no shading, no blending, every channel written).
-    direct: bool,
-    shade: Option<ShadeFn>,
-    alpha: Option<AlphaFn>,
-    zs: Option<ZsFn>,
-    write: WriteFn,
-    /// Replaces all the above for the common opaque state (see [`fused`]).
-    fused: Option<FusedFn>,
-    /// With `fused`: its variant for primitives of constant colour (see [`fused_flat`]).
-    fused_flat: Option<FusedFlatFn>,
-    /// With `fused_flat`: the same for a whole triangle at once (AVX-512 CPUs).
+    plan: SpanPlan,
+    /// With a constant-colour fused variant: the same for a whole triangle at once (AVX-512).
     flat_poly: Option<FlatPolyFn>,
     /// The whole-triangle textured path for this state, if it fits (simd/avx512/tex_poly.rs).
     #[cfg(target_arch = "x86_64")]
     tex_poly: Option<crate::simd::avx512::tex_poly::TexPolyFn>,
-    early_z: bool,
     /// The level the stages were chosen for, passed to every per-level stage.
     isa: Isa,
     names: [&'static str; 4],
@@ -35,7 +48,8 @@ impl std::fmt::Debug for Stages {
 
 impl Stages {
     pub fn describe(&self) -> String {
-        format!("{}{}", if self.early_z { "early-z " } else { "" }, self.names.join(" "))
+        let early_z = !matches!(self.plan, SpanPlan::Staged { .. });
+        format!("{}{}", if early_z { "early-z " } else { "" }, self.names.join(" "))
     }
 
     pub fn select(k: &Consts) -> Stages {
@@ -181,18 +195,18 @@ impl Stages {
                 _ => None,
             }
         };
+        let shade = needs_color.then_some(shade);
+        let plan = match (fused, direct, alpha) {
+            (Some(f), _, _) => SpanPlan::Fused { f, flat: fused_flat },
+            (None, true, _) => SpanPlan::Direct { zs },
+            (None, false, None) => SpanPlan::EarlyZ { zs, shade, write },
+            (None, false, Some(alpha)) => SpanPlan::Staged { shade, alpha, zs, write },
+        };
         Stages {
-            direct,
-            shade: needs_color.then_some(shade),
-            alpha,
-            zs,
-            write,
-            fused,
-            fused_flat,
+            plan,
             flat_poly,
             #[cfg(target_arch = "x86_64")]
             tex_poly,
-            early_z: alpha.is_none(),
             isa,
             names,
         }
@@ -212,12 +226,13 @@ impl Stages {
 
     /// Whether primitives of constant colour have their own path.
     pub fn has_flat(&self) -> bool {
-        self.fused_flat.is_some()
+        matches!(self.plan, SpanPlan::Fused { flat: Some(_), .. })
     }
 
     #[allow(clippy::too_many_arguments)]
     pub fn run(&self, k: &Consts, p: &Planes, fb: &mut FbView, c: &mut Chunk, off: usize, y: i32, x0: i32, x1: i32) {
-        if let (Some(v), Some(ff)) = (c.flat, self.fused_flat) {
+        let isa = self.isa;
+        if let (Some(v), SpanPlan::Fused { flat: Some(ff), .. }) = (c.flat, self.plan) {
             let rz = row_part(&p.z, y as f32 + 0.5);
             let mut x = x0;
             while x < x1 {
@@ -226,14 +241,14 @@ impl Stages {
                 c.n = n;
                 let o = off + x as usize;
                 x += n as i32;
-                ff(self.isa, k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
+                ff(isa, k, p, rz, v, c, &mut fb.depth[o..o + n], &mut fb.color[o..o + n]);
             }
             return;
         }
         // Early depth: a span the depth test rejects whole (the far side of a closed mesh)
         // needs the depth plane only, so the other row parts wait for a survivor; the
         // direct texel path never needs them.
-        let lazy = self.fused.is_none() && (self.direct || (self.early_z && self.zs.is_some()));
+        let lazy = matches!(self.plan, SpanPlan::Direct { .. } | SpanPlan::EarlyZ { zs: Some(_), .. });
         let mut r = if lazy { Rows::depth_only(p, y) } else { Rows::new(p, y) };
         let mut complete = !lazy;
         let face = if p.front_facing { 0 } else { 1 };
@@ -250,45 +265,39 @@ impl Stages {
                 if fb.stencil.is_empty() { &mut [] } else { &mut fb.stencil[o..o + n] },
             );
             x += n as i32;
-            if let Some(f) = self.fused {
-                f(self.isa, k, p, &r, c, drow, &mut fb.color[o..o + n]);
-                continue;
-            }
-            if self.direct {
-                if let Some(zs) = self.zs {
-                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
-                        continue;
+            let row = &mut fb.color[o..o + n];
+            match self.plan {
+                SpanPlan::Fused { f, .. } => f(isa, k, p, &r, c, drow, row),
+                SpanPlan::Direct { zs } => {
+                    if zs.is_none_or(|zs| zs(isa, k, p, &r, c, drow, srow, face)) {
+                        // The texel is the colour: no row part but y is read (`write_direct`).
+                        write::write_direct(isa, k, p, &r, c, row);
                     }
                 }
-                // The texel is the colour: no row part but y is read (`write_direct`).
-                write::write_direct(self.isa, k, p, &r, c, &mut fb.color[o..o + n]);
-                continue;
-            }
-            if self.early_z {
-                if let Some(zs) = self.zs {
-                    if !zs(self.isa, k, p, &r, c, drow, srow, face) {
+                SpanPlan::EarlyZ { zs, shade, write } => {
+                    if zs.is_some_and(|zs| !zs(isa, k, p, &r, c, drow, srow, face)) {
                         continue;
                     }
+                    if !complete {
+                        r.complete(p);
+                        complete = true;
+                    }
+                    if let Some(sh) = shade {
+                        sh(isa, k, p, &r, c);
+                    }
+                    write(k, c, row);
                 }
-                if !complete {
-                    r.complete(p);
-                    complete = true;
-                }
-                if let Some(sh) = self.shade {
-                    sh(self.isa, k, p, &r, c);
-                }
-            } else {
-                if let Some(sh) = self.shade {
-                    sh(self.isa, k, p, &r, c);
-                }
-                if let Some(a) = self.alpha {
-                    a(k, c);
-                }
-                if let Some(zs) = self.zs {
-                    let _ = zs(self.isa, k, p, &r, c, drow, srow, face);
+                SpanPlan::Staged { shade, alpha, zs, write } => {
+                    if let Some(sh) = shade {
+                        sh(isa, k, p, &r, c);
+                    }
+                    alpha(k, c);
+                    if let Some(zs) = zs {
+                        let _ = zs(isa, k, p, &r, c, drow, srow, face);
+                    }
+                    write(k, c, row);
                 }
             }
-            (self.write)(k, c, &mut fb.color[o..o + n]);
         }
     }
 }
