@@ -149,10 +149,10 @@ fn specialised_paths_match_general_path() {
             fb0.set_color_format(rng.pick(&[ColorFormat::Rgb8, ColorFormat::Rgb565]));
         }
         let fast = FragmentPath::new(&st, &fb0, &inp);
-        let sse2 = FragmentPath::new_at(&st, &fb0, &inp, crate::simd::Isa::SCALAR);
+        let scalar = FragmentPath::new_at(&st, &fb0, &inp, crate::simd::Isa::SCALAR);
         let general = FragmentPath::general(&st, &fb0, &inp);
         names.insert(fast.describe());
-        names.insert(sse2.describe());
+        names.insert(scalar.describe());
         // Two overlapping primitives so the second sees the first's depth/stencil writes.
         let spans: Vec<(i32, i32, i32)> = (0..H as i32).map(|y| (y, y * 3 - 4, W as i32 - y)).collect();
         let (p1, p2) = (random_planes(&mut rng), random_planes(&mut rng));
@@ -160,9 +160,9 @@ fn specialised_paths_match_general_path() {
         for p in [&p1, &p2] {
             draw(&fast, &mut a, p, &spans);
             draw(&general, &mut b, p, &spans);
-            draw(&sse2, &mut c, p, &spans);
+            draw(&scalar, &mut c, p, &spans);
         }
-        for (x, name) in [(&a, fast.describe()), (&c, sse2.describe())] {
+        for (x, name) in [(&a, fast.describe()), (&c, scalar.describe())] {
             let ctx = format!("case {case}: {name} state {:?}", fast.k);
             let first = |x: &[u32], y: &[u32]| x.iter().zip(y).position(|(p, q)| p != q);
             assert_eq!(first(&x.color, &b.color), None, "colour differs, {ctx}");
@@ -175,7 +175,7 @@ fn specialised_paths_match_general_path() {
 }
 
 /// The fused opaque path (LESS / LEQUAL depth test with writes, 16 or 24 bits, optional
-/// colour sum, RGBA / RGB / 565 buffers), in its AVX2 and SSE2 builds, against the general path.
+/// colour sum, RGBA / RGB / 565 buffers), at every SIMD level up to the run-time one, against the general path.
 #[test]
 fn fused_path_matches_general_path() {
     let mut rng = Rng(0x5EED_F00D);

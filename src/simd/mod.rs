@@ -161,14 +161,6 @@ pub struct Avx2(());
 #[derive(Clone, Copy, Debug)]
 pub struct Avx512(());
 
-#[cfg(target_arch = "x86_64")]
-impl Avx512 {
-    /// AVX-512 implies AVX2.
-    pub fn avx2(self) -> Avx2 {
-        Avx2(())
-    }
-}
-
 /// An `#[inline(always)]` body compiled for the baseline, AVX2 and AVX-512, behind one
 /// dispatcher that takes the [`Isa`] as its first argument:
 ///
