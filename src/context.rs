@@ -12,6 +12,7 @@ use crate::matrix::MatrixStacks;
 use crate::state::{ClientState, State};
 use crate::vertex::assemble::Assembler;
 use crate::vertex::lists::DisplayLists;
+use crate::state::dirty::Dirty;
 
 /// What a context is created with (OSMesaCreateContextExt's arguments).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,8 +51,12 @@ pub struct Context {
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
     pub(crate) error: Option<GlError>,
     pub(crate) derived: Derived,
-    /// Set by every state change; derived state is rebuilt before the next draw.
-    pub(crate) dirty: bool,
+    /// The attribute groups changed since the last draw (`state/dirty.rs`); the derived
+    /// pieces that read them are rebuilt before the next one.
+    pub(crate) dirty: crate::state::dirty::Dirty,
+    /// Rebuild every derived piece at every draw, whatever changed: what the tests compare
+    /// the partial rebuild with.
+    pub(crate) full_rebuild: bool,
     /// The viewport is set to the buffer size on the first MakeCurrent only (§2.11.1 / OSMesa).
     pub(crate) viewport_initialized: bool,
 }
@@ -81,7 +86,8 @@ impl Context {
             client_attrib_stack: Vec::new(),
             error: None,
             derived: Derived::default(),
-            dirty: true,
+            dirty: Dirty::ALL,
+            full_rebuild: false,
             viewport_initialized: false,
         };
         ctx.resize(width, height);
@@ -107,7 +113,7 @@ impl Context {
             self.st.viewport.h = h;
             self.st.scissor.set_box(0, 0, w, h);
         }
-        self.dirty = true;
+        self.touch(Dirty::FRAMEBUFFER);
     }
 
     /// The colour buffer's format (what an OSMesa client format can hold: RGBA8, RGB8, 565,
@@ -118,7 +124,7 @@ impl Context {
         let win = self.window_fb_mut();
         if win.color_format() != f {
             win.set_color_format(f);
-            self.dirty = true;
+            self.touch(Dirty::FRAMEBUFFER);
         }
     }
 
@@ -129,8 +135,14 @@ impl Context {
         if self.window_fb_mut().color_clamp != on {
             self.flush_deferred();
             self.window_fb_mut().color_clamp = on;
-            self.dirty = true;
+            self.touch(Dirty::FRAMEBUFFER);
         }
+    }
+
+    /// Mark attribute groups changed: the derived state reading them is rebuilt before
+    /// the next draw.
+    pub(crate) fn touch(&mut self, groups: crate::state::dirty::Dirty) {
+        self.dirty |= groups;
     }
 
     /// Record an error: the first one sticks until glGetError (§2.5).
@@ -190,7 +202,7 @@ impl Context {
     /// The window framebuffer, mutably (the C layer imports a client buffer through it).
     pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
         self.flush_deferred();
-        self.dirty = true;
+        self.touch(Dirty::FRAMEBUFFER);
         self.window_fb_mut()
     }
 }

@@ -1,13 +1,15 @@
 //! Derived state: values computed from GL state when it changes, never stored in it.
-//! Rebuilt by [`Context::validate`] before a draw when `dirty` is set: the prepared
-//! per-vertex stages, the fragment path, the varyings to interpolate, the viewport
-//! transform and the rectangle fragments may land in.
+//! Rebuilt by [`Context::validate`] before a draw, each piece only when an attribute group
+//! it reads changed (`state/dirty.rs`): the prepared per-vertex stages, the fragment path,
+//! the varyings to interpolate, the viewport transform and the rectangle fragments may
+//! land in.
 
 use crate::context::Context;
 use crate::draw::DrawScratch;
 use crate::fragment::deferred::Queue;
 use crate::fragment::{FragmentInputs, FragmentPath};
 use crate::raster::{var, ClipRect};
+use crate::state::dirty::Dirty;
 use crate::state::lighting::{ColorControl, ShadeModel};
 use crate::tnl::transform::TnlSetup;
 
@@ -38,6 +40,15 @@ pub struct Derived {
     pub scratch: DrawScratch,
     /// Spans waiting to be rendered (`fragment::deferred`); not derived state either.
     pub queue: Queue,
+    /// How often each piece was rebuilt (the tests check what a change rebuilds).
+    pub rebuilds: Rebuilds,
+}
+
+/// Counts of [`Context::validate`]'s rebuilds, per derived piece.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Rebuilds {
+    pub tnl: u64,
+    pub fragment: u64,
 }
 
 impl Default for ClipRect {
@@ -46,26 +57,63 @@ impl Default for ClipRect {
     }
 }
 
+/// The groups [`TnlSetup`] is built from (besides the matrices: clip planes, normal
+/// handling, lighting, texgen and the texture units it computes, the fog coordinate source).
+pub const TNL_READS: Dirty = Dirty::MATRICES
+    .union(Dirty::TRANSFORM)
+    .union(Dirty::LIGHTING)
+    .union(Dirty::TEXTURE)
+    .union(Dirty::FOG);
+
+/// The groups [`FragmentPath`] is built from: the per-fragment operations after the
+/// scissor test (which is the clip rectangle's), the texture units it samples, the colour
+/// sum (lighting's colour control), the framebuffer it writes and the occlusion query it
+/// counts for. Not the matrices, viewport, clip planes or the rasterizer's point, line and
+/// polygon state (its constructor is not given them).
+pub const FRAGMENT_READS: Dirty = Dirty::LIGHTING
+    .union(Dirty::TEXTURE)
+    .union(Dirty::FOG)
+    .union(Dirty::COLOR_BUFFER)
+    .union(Dirty::DEPTH_BUFFER)
+    .union(Dirty::STENCIL_BUFFER)
+    .union(Dirty::FRAMEBUFFER)
+    .union(Dirty::QUERY);
+
 impl Context {
-    /// Rebuild derived state if any state changed since the last draw.
+    /// Rebuild the derived state that reads a group changed since the last draw: the
+    /// per-vertex setup for [`TNL_READS`], the fragment path for [`FRAGMENT_READS`], the
+    /// cheap rest (viewport transform, clip rectangle, varyings) for any change.
     pub(crate) fn validate(&mut self) {
-        if !self.dirty {
+        let dirty = if self.full_rebuild { Dirty::ALL } else { self.dirty };
+        if dirty.is_empty() {
             return;
         }
-        self.dirty = false;
+        self.dirty = Dirty::NONE;
         let st = &self.st;
         let d = &mut self.derived;
-        let tex_matrices = std::array::from_fn(|u| *self.mats.texture[u].top());
-        // Texture coordinates are computed only for the units that texture.
-        let (tex, tex_mask) = crate::texture::units::resolve(st, &self.textures);
-        d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, tex_mask));
+        let rebuild_tnl = dirty.any(TNL_READS) || d.tnl.is_none();
+        let rebuild_fragment = dirty.any(FRAGMENT_READS) || d.fragment.is_none();
         let separate = st.enables.lighting && st.lighting.model.color_control == ColorControl::SeparateSpecular;
         // §3.9: with lighting the sum always applies (its secondary colour is zero unless
         // SEPARATE_SPECULAR_COLOR); without, when COLOR_SUM is enabled.
         let color_sum = separate || (!st.enables.lighting && st.enables.color_sum);
-        let count = self.queries.active().map(|(_, c)| c.clone());
-        let inputs = FragmentInputs { color_sum, tex, count };
-        d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
+        if rebuild_tnl || rebuild_fragment {
+            // Texture coordinates are computed only for the units that texture.
+            let (tex, tex_mask) = crate::texture::units::resolve(st, &self.textures);
+            d.tex_mask = tex_mask;
+            if rebuild_fragment {
+                let count = self.queries.active().map(|(_, c)| c.clone());
+                let inputs = FragmentInputs { color_sum, tex, count };
+                d.fragment = Some(FragmentPath::new(st, &self.fb, &inputs));
+                d.rebuilds.fragment += 1;
+            }
+        }
+        if rebuild_tnl {
+            let tex_matrices = std::array::from_fn(|u| *self.mats.texture[u].top());
+            d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, d.tex_mask));
+            d.rebuilds.tnl += 1;
+        }
+        let tex_mask = d.tex_mask;
         d.user_clip_mask = st
             .enables
             .clip_plane
@@ -94,3 +142,6 @@ impl Context {
         d.clip_rect = if st.enables.scissor_test { fb.intersect(&st.scissor.rect()) } else { fb };
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -7,6 +7,7 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::state::{ClientState, Enables, State};
+use crate::state::dirty::Dirty;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH.
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
@@ -197,7 +198,7 @@ impl Context {
             self.restore_fb_buffers(buffers_before);
         }
         self.restore_texture_params(&saved.textures);
-        self.dirty = true;
+        self.touch(Dirty::ALL);
         Ok(())
     }
 

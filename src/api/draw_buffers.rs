@@ -29,6 +29,7 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::state::framebuffers::MAX_COLOR_ATTACHMENTS;
+use crate::state::dirty::Dirty;
 
 /// GL_MAX_DRAW_BUFFERS (module note).
 pub const MAX_DRAW_BUFFERS: usize = 1;
@@ -74,7 +75,7 @@ impl Context {
             return self.fbo_draw_buffer(b0);
         }
         self.st.color.set_draw_buffer(b0);
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 }

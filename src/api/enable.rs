@@ -2,6 +2,7 @@
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
+use crate::state::dirty::Dirty;
 
 impl Context {
     pub(crate) fn set_enabled(&mut self, cap: u32, on: bool) -> GlResult {
@@ -9,7 +10,7 @@ impl Context {
         let flag = self.st.enables.flag_mut(cap, unit).ok_or(GlError::InvalidEnum)?;
         if *flag != on {
             *flag = on;
-            self.dirty = true;
+            self.touch(Dirty::of_cap(cap));
             if cap == crate::gl_enums::COLOR_MATERIAL {
                 self.update_color_material();
             }

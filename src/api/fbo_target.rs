@@ -26,6 +26,7 @@ use crate::gl_enums as gl;
 use crate::state::framebuffers::{self as fbs, Attachment, ImageInfo, RbKind};
 use crate::texture::BaseFormat;
 use std::sync::Arc;
+use crate::state::dirty::Dirty;
 
 pub(crate) fn empty_fb() -> Framebuffer {
     Framebuffer::new(0, 0, FbConfig::default())
@@ -90,7 +91,7 @@ impl Context {
             self.fbo.assembled = true;
         }
         self.fbo.current = want;
-        self.dirty = true;
+        self.touch(Dirty::FRAMEBUFFER);
     }
 
     /// Run `f` with every image home and the window as the target, then make the draw
@@ -380,7 +381,7 @@ impl Context {
             return Err(v);
         }
         Arc::make_mut(slot).texels = v;
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 

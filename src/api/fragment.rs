@@ -15,6 +15,7 @@ use crate::state::fragment::{
 
 // Clamp to [0, 1]; NaN → 0.
 use crate::fragment::convert::sat01 as clamp01;
+use crate::state::dirty::Dirty;
 
 /// Which faces a glStencil*Separate call changes: (front, back).
 fn faces(face: u32) -> GlResult<(bool, bool)> {
@@ -31,14 +32,18 @@ impl Context {
         let f = CompareFunc::from_gl(f).ok_or(GlError::InvalidEnum)?;
         let ch = self.st.depth.func != f;
         self.st.depth.func = f;
-        self.dirty |= ch;
+        if ch {
+            self.touch(Dirty::DEPTH_BUFFER);
+        }
         Ok(())
     }
 
     pub(crate) fn depth_mask(&mut self, m: bool) -> GlResult {
         let ch = self.st.depth.write != m;
         self.st.depth.write = m;
-        self.dirty |= ch;
+        if ch {
+            self.touch(Dirty::DEPTH_BUFFER);
+        }
         Ok(())
     }
 
@@ -60,7 +65,7 @@ impl Context {
                 st.value_mask = m;
             }
         }
-        self.dirty = true;
+        self.touch(Dirty::STENCIL_BUFFER);
         Ok(())
     }
 
@@ -75,7 +80,7 @@ impl Context {
                 st.dppass = c;
             }
         }
-        self.dirty = true;
+        self.touch(Dirty::STENCIL_BUFFER);
         Ok(())
     }
 
@@ -87,7 +92,7 @@ impl Context {
         if back {
             self.st.stencil.back.write_mask = m;
         }
-        self.dirty = true;
+        self.touch(Dirty::STENCIL_BUFFER);
         Ok(())
     }
 
@@ -100,7 +105,7 @@ impl Context {
         let f = CompareFunc::from_gl(f).ok_or(GlError::InvalidEnum)?;
         self.st.color.alpha_func = f;
         self.st.color.alpha_ref = clamp01(r);
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 
@@ -117,7 +122,7 @@ impl Context {
         cb.dst_rgb = b;
         cb.src_alpha = c;
         cb.dst_alpha = d;
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 
@@ -126,21 +131,23 @@ impl Context {
         let (a, b) = (e(rgb)?, e(alpha)?);
         self.st.color.eq_rgb = a;
         self.st.color.eq_alpha = b;
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 
     /// glBlendColor: components clamped to [0, 1] (GL 2.1 §4.1.8).
     pub(crate) fn blend_color(&mut self, c: [f32; 4]) -> GlResult {
         self.st.color.blend_color = c.map(clamp01);
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 
     pub(crate) fn color_mask(&mut self, m: [bool; 4]) -> GlResult {
         let ch = self.st.color.color_mask != m;
         self.st.color.color_mask = m;
-        self.dirty |= ch;
+        if ch {
+            self.touch(Dirty::COLOR_BUFFER);
+        }
         Ok(())
     }
 
@@ -155,7 +162,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.st.scissor.set_box(x, y, w, h);
-        self.dirty = true;
+        self.touch(Dirty::SCISSOR);
         Ok(())
     }
 
@@ -185,7 +192,7 @@ impl Context {
             }
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::FOG);
         Ok(())
     }
 
@@ -419,9 +426,9 @@ mod tests {
         assert_eq!(run(&mut c, Cmd::Fog(gl::LINE_WIDTH, P4::F([1.0; 4]))), gl::INVALID_ENUM);
         run(&mut c, Cmd::ClearDepth(7.0));
         assert_eq!(c.st.depth.clear, 1.0);
-        c.dirty = false;
+        c.dirty = crate::state::dirty::Dirty::NONE;
         run(&mut c, Cmd::ColorMask([false; 4]));
-        assert!(c.dirty, "state changes mark derived state dirty");
+        assert_eq!(c.dirty, crate::state::dirty::Dirty::COLOR_BUFFER, "a state change marks its group");
     }
 
     #[test]

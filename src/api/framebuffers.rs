@@ -56,6 +56,7 @@ use crate::state::framebuffers::{
 };
 use crate::state::Got;
 use crate::texture::{BaseFormat, Target};
+use crate::state::dirty::Dirty;
 
 /// Framebuffer objects and the drawing target's bookkeeping.
 #[derive(Debug, Default)]
@@ -218,7 +219,7 @@ impl Context {
         let Some(f) = self.fbo.table.framebuffer_mut(name) else { return };
         let old = std::mem::replace(field(f), b);
         if self.fbo_status(name) == before {
-            self.dirty = true;
+            self.touch(Dirty::FRAMEBUFFER);
             return;
         }
         if let Some(f) = self.fbo.table.framebuffer_mut(name) {
@@ -576,7 +577,7 @@ impl Context {
                         crate::api::texture::image::regenerate(o, face);
                     }
                 }
-                c.dirty = true;
+                c.touch(Dirty::TEXTURE);
             }),
             Err(e) => self.record(e),
         }

@@ -11,6 +11,7 @@ use crate::state::lighting::{
 };
 use crate::state::{Got, MAX_LIGHTS};
 use glam::{Vec3, Vec4};
+use crate::state::dirty::Dirty;
 
 fn light_index(l: u32) -> GlResult<usize> {
     let i = l.wrapping_sub(gl::LIGHT0) as usize;
@@ -41,7 +42,7 @@ impl Context {
                         self.st.lighting.materials[side].shininess = s;
                     }
                 }
-                self.dirty = true;
+                self.touch(Dirty::LIGHTING);
                 return Ok(());
             }
             // Colour-index lighting is not supported: accepted and ignored.
@@ -60,7 +61,7 @@ impl Context {
                 self.st.lighting.materials[side].set_colors(bits & !tracked, c);
             }
         }
-        self.dirty = true;
+        self.touch(Dirty::LIGHTING);
         Ok(())
     }
 
@@ -99,7 +100,7 @@ impl Context {
             }
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::LIGHTING);
         Ok(())
     }
 
@@ -124,7 +125,7 @@ impl Context {
             }
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::LIGHTING);
         Ok(())
     }
 
@@ -136,7 +137,7 @@ impl Context {
         self.st.lighting.color_material_face = faces;
         self.st.lighting.color_material_mode = mode;
         self.update_color_material();
-        self.dirty = true;
+        self.touch(Dirty::LIGHTING);
         Ok(())
     }
 
@@ -147,7 +148,7 @@ impl Context {
         if self.st.enables.color_material {
             let c = self.st.current.color;
             self.st.lighting.track_color(c);
-            self.dirty = true;
+            self.touch(Dirty::LIGHTING);
         }
     }
 
@@ -158,7 +159,7 @@ impl Context {
             gl::SMOOTH => ShadeModel::Smooth,
             _ => return Err(GlError::InvalidEnum),
         };
-        self.dirty = true;
+        self.touch(Dirty::LIGHTING);
         Ok(())
     }
 

@@ -6,6 +6,7 @@ use crate::gl_enums as gl;
 use crate::matrix::{self, Stack};
 use crate::state::transform::MatrixMode;
 use glam::{Mat4, Vec3};
+use crate::state::dirty::Dirty;
 
 impl Context {
     fn current_stack(&mut self) -> &mut Stack {
@@ -18,7 +19,7 @@ impl Context {
 
     fn change_top(&mut self, f: impl FnOnce(&mut Mat4)) -> GlResult {
         f(self.current_stack().top_mut());
-        self.dirty = true;
+        self.touch(Dirty::MATRICES);
         Ok(())
     }
 
@@ -83,7 +84,7 @@ impl Context {
             return Err(GlError::StackUnderflow);
         }
         s.items.pop();
-        self.dirty = true;
+        self.touch(Dirty::MATRICES);
         Ok(())
     }
 

@@ -4,6 +4,7 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::state::{MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
+use crate::state::dirty::Dirty;
 
 /// Largest viewport and framebuffer dimension (GL_MAX_VIEWPORT_DIMS, OSMESA_MAX_WIDTH).
 pub const MAX_VIEWPORT: i32 = 16384;
@@ -18,7 +19,7 @@ impl Context {
         v.y = y;
         v.w = w.min(MAX_VIEWPORT);
         v.h = h.min(MAX_VIEWPORT);
-        self.dirty = true;
+        self.touch(Dirty::VIEWPORT);
         Ok(())
     }
 
@@ -26,7 +27,7 @@ impl Context {
         let clamp = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
         self.st.viewport.near = clamp(n);
         self.st.viewport.far = clamp(f);
-        self.dirty = true;
+        self.touch(Dirty::VIEWPORT);
         Ok(())
     }
 
@@ -45,7 +46,7 @@ impl Context {
             e[j] = (0..4).map(|i| eq[i] * col[i]).sum();
         }
         self.st.transform.clip_planes[i] = e;
-        self.dirty = true;
+        self.touch(Dirty::TRANSFORM);
         Ok(())
     }
 
@@ -64,7 +65,7 @@ impl Context {
             return self.fbo_draw_buffer(b);
         }
         self.st.color.set_draw_buffer(check_buffer(b)?);
-        self.dirty = true;
+        self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }
 

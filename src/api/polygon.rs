@@ -5,13 +5,14 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::state::polygon::{CullFaceMode, FrontFace, PolygonFill};
+use crate::state::dirty::Dirty;
 
 impl Context {
     /// glCullFace.
     pub(crate) fn cull_face(&mut self, m: u32) -> GlResult {
         let m = CullFaceMode::from_gl(m).ok_or(GlError::InvalidEnum)?;
         self.st.polygon.cull_face_mode = m;
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -19,7 +20,7 @@ impl Context {
     pub(crate) fn front_face(&mut self, m: u32) -> GlResult {
         let m = FrontFace::from_gl(m).ok_or(GlError::InvalidEnum)?;
         self.st.polygon.front_face = m;
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -38,7 +39,7 @@ impl Context {
         if back {
             self.st.polygon.back_mode = mode;
         }
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -46,7 +47,7 @@ impl Context {
     pub(crate) fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
         self.st.polygon.offset_factor = factor;
         self.st.polygon.offset_units = units;
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -56,7 +57,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.st.line.width = w;
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -89,7 +90,7 @@ impl Context {
             }
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 
@@ -98,7 +99,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.st.point.size = s;
-        self.dirty = true;
+        self.touch(Dirty::RASTER);
         Ok(())
     }
 }
@@ -148,9 +149,9 @@ mod tests {
         assert_eq!(c.get_error(), gl::NO_ERROR);
         assert_eq!((c.st.line.width, c.st.point.size), (2.5, 1000.0));
 
-        c.dirty = false;
+        c.dirty = crate::state::dirty::Dirty::NONE;
         c.execute(Cmd::PolygonOffset(1.0, 2.0));
-        assert!(c.dirty);
+        assert_eq!(c.dirty, crate::state::dirty::Dirty::RASTER);
         assert_eq!((c.st.polygon.offset_factor, c.st.polygon.offset_units), (1.0, 2.0));
     }
 }

@@ -6,6 +6,7 @@
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
+use crate::state::dirty::Dirty;
 
 /// A value of glGetQueryObject: the caller converts it to GLint or GLuint (clamped).
 pub type QueryValue = u64;
@@ -33,7 +34,7 @@ impl Context {
         }
         for &name in names.iter().take(n as usize) {
             if self.queries.active().is_some_and(|(a, _)| *a == name) {
-                self.dirty = true;
+                self.touch(Dirty::QUERY);
             }
             self.queries.delete(name);
         }
@@ -59,7 +60,7 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         self.queries.begin(name);
-        self.dirty = true;
+        self.touch(Dirty::QUERY);
         Ok(())
     }
 
@@ -72,7 +73,7 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         self.queries.end();
-        self.dirty = true;
+        self.touch(Dirty::QUERY);
         Ok(())
     }
 

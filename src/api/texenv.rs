@@ -22,6 +22,7 @@ use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::state::texenv::{nth, CombineFunc, EnvMode, Operand, Source};
 use crate::state::Got;
+use crate::state::dirty::Dirty;
 
 impl Context {
     /// glTexEnv{i,f}{,v}: `vector` for the …v forms.
@@ -32,7 +33,7 @@ impl Context {
             gl::TEXTURE_ENV => {}
             gl::TEXTURE_FILTER_CONTROL if pname == gl::TEXTURE_LOD_BIAS => {
                 env.lod_bias = p.floats()[0];
-                self.dirty = true;
+                self.touch(Dirty::TEXTURE);
                 return Ok(());
             }
             gl::POINT_SPRITE if pname == gl::COORD_REPLACE => {
@@ -42,7 +43,7 @@ impl Context {
                     _ => return Err(GlError::InvalidValue),
                 };
                 self.st.point.coord_replace[unit] = on;
-                self.dirty = true;
+                self.touch(Dirty::TEXTURE);
                 return Ok(());
             }
             _ => return Err(GlError::InvalidEnum),
@@ -79,7 +80,7 @@ impl Context {
                 }
             }
         }
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 

@@ -18,6 +18,7 @@ use crate::gl_enums as gl;
 use crate::state::texgen::{coord_index, TexGenMode};
 use crate::state::Got;
 use glam::Mat4;
+use crate::state::dirty::Dirty;
 
 /// An enum parameter given through a P4: integers as is, floats truncated (as Mesa).
 pub(crate) fn enum_param(p: &P4) -> u32 {
@@ -53,7 +54,7 @@ impl Context {
             gl::EYE_PLANE if vector => c.eye_plane = eye_plane(p.floats(), &mv),
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 

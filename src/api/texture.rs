@@ -35,6 +35,7 @@ use crate::gl_enums as gl;
 use crate::texture::object::{TextureObject, MAX_LEVELS};
 use crate::state::fragment::CompareFunc;
 use crate::texture::{DepthMode, Filter, Target, Wrap};
+use crate::state::dirty::Dirty;
 
 /// The unpacked pixels of a glTexImage / glTexSubImage command.
 #[derive(Clone, Debug, PartialEq)]
@@ -240,7 +241,7 @@ impl Context {
                         }
                     }
                 }
-                self.dirty = true;
+                self.touch(Dirty::TEXTURE);
             }
         }
         let d = self.fbo.table.draw;
@@ -291,7 +292,7 @@ impl Context {
         self.textures.bind(name, t).map_err(|_| GlError::InvalidOperation)?;
         let unit = self.st.active_texture;
         self.st.texunits[unit].bound[t.index()] = name;
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 
@@ -365,7 +366,7 @@ impl Context {
             gl::TEXTURE_COMPARE_FUNC => prm.depth.func = CompareFunc::from_gl(e).ok_or(GlError::InvalidEnum)?,
             _ => return Err(GlError::InvalidEnum),
         }
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 

@@ -7,6 +7,7 @@
 
 pub mod buffers;
 pub mod current;
+pub mod dirty;
 pub mod enable;
 pub mod fragment;
 pub mod framebuffers;

@@ -10,6 +10,7 @@ use crate::texture::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
 use crate::texture::{depth_bits_of, has_stencil_of, mipmap, unpack, BaseFormat, Level, Target, DS_DEPTH_MASK};
 use std::rc::Rc;
 use std::sync::Arc;
+use crate::state::dirty::Dirty;
 
 
 /// The size checks of glTexImage / glCopyTexImage: Err for an invalid value, Ok(false) when
@@ -173,7 +174,7 @@ impl Context {
         if o.params.generate_mipmap && level == o.params.base_level as usize {
             regenerate(o, face);
         }
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 
@@ -227,7 +228,7 @@ impl Context {
         if o.params.generate_mipmap && level == o.params.base_level as usize {
             regenerate(o, face);
         }
-        self.dirty = true;
+        self.touch(Dirty::TEXTURE);
         Ok(())
     }
 
