@@ -80,18 +80,10 @@ pub(crate) fn normalize(v: [f32; 3]) -> [f32; 3] {
     }
 }
 
-/// The face a direction selects (major axis; ties Z, Y, X).
+/// The face a direction selects: the sampler's rule (`texture::cube::face_of`: major axis,
+/// ties Z, Y, X, ±0 positive).
 pub fn select_face(r: [f32; 3]) -> Face {
-    let [ax, ay, az] = r.map(f32::abs);
-    if az >= ax && az >= ay {
-        if r[2] >= 0.0 { Face::PosZ } else { Face::NegZ }
-    } else if ay >= ax {
-        if r[1] >= 0.0 { Face::PosY } else { Face::NegY }
-    } else if r[0] >= 0.0 {
-        Face::PosX
-    } else {
-        Face::NegX
-    }
+    Face::ALL[crate::texture::cube::face_of(r)]
 }
 
 /// Table 3.19: the face and (s, t) a direction (any length) looks up.

@@ -76,10 +76,7 @@ pub(crate) fn span<C: ColorOut>(k: &Consts, p: &Planes, fb: &mut FbView, off: us
         let mut pass = true;
         if let Some(dk) = k.depth {
             let z = frag_depth(p, &r, xc, dk.max);
-            pass = dk.func.test(z, fb.depth[i]);
-            if pass && dk.write {
-                fb.depth[i] = z;
-            }
+            pass = crate::fragment::ops::depth::test_one(dk.func, dk.write, true, z, &mut fb.depth[i]);
         }
         if let Some(sk) = sk {
             let op = if pass { sk.dppass } else { sk.dpfail };

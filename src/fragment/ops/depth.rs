@@ -19,6 +19,20 @@ pub(crate) fn frag_depth(p: &Planes, r: &Rows, xc: f32, max: f64) -> u32 {
     depth_fixed(eval(&p.z, xc, r.z), max)
 }
 
+/// The depth test of one fragment of window depth `z` (fixed point) against `stored`: the
+/// rule every path applies (the SIMD instances in simd/ are its lane forms). `alive` false
+/// fails it. With `write` (glDepthMask) the stored value becomes z where it passes and is
+/// rewritten with itself elsewhere (branch-free; callers pass constants where they can).
+#[inline(always)]
+pub(crate) fn test_one(f: CompareFunc, write: bool, alive: bool, z: u32, stored: &mut u32) -> bool {
+    let old = *stored;
+    let pass = alive & f.test(z, old);
+    if write {
+        *stored = if pass { z } else { old };
+    }
+    pass
+}
+
 /// Depth test for buffers of up to 24 bits (`NARROW`, see [`depth_fixed_narrow`]) or 32.
 /// Branch-free: the stored value is rewritten with itself where the test fails. At AVX-512
 /// the ≤ 24-bit test is the hand-written one (simd/avx512/depth.rs); otherwise
@@ -50,11 +64,7 @@ pub(crate) fn depth_body<const F: u8, const WRITE: bool, const NARROW: bool>(k: 
         let xc = (x0 + i as i32) as f32 + 0.5;
         let zw = eval(&p.z, xc, r.z);
         let z = if NARROW { depth_fixed_narrow(zw, maxf) } else { depth_fixed(zw, max) };
-        let old = d[i];
-        let pass = alive[i] & f.test(z, old);
-        if WRITE {
-            d[i] = if pass { z } else { old };
-        }
+        let pass = test_one(f, WRITE, alive[i], z, &mut d[i]);
         alive[i] = pass;
         any |= pass;
     }

@@ -1,7 +1,8 @@
 //! The per-fragment operations, one file each, in the spec's order: fog (§3.10), the alpha
 //! test (§4.1.4), the stencil test (§4.1.5), the depth test (§4.1.6), blending and the
-//! colour write (§4.1.8, §4.2.2). Each holds its rule and its specialised stage instances;
-//! texturing (§3.8.13) is fragment/texturing.rs, and which instances run for a state is
+//! colour write (§4.1.8, §4.2.2), with the texture environment (§3.8.13) that comes before
+//! them. Each holds its rule and its specialised stage instances; texture coordinates and
+//! sampling are fragment/texturing.rs, and which instances run for a state is
 //! fragment/stages/select.rs.
 
 pub mod alpha;
@@ -9,4 +10,5 @@ pub mod blend;
 pub mod depth;
 pub mod fog;
 pub mod stencil;
+pub mod texenv;
 pub mod write;

@@ -154,10 +154,7 @@ pub(crate) fn stencil_depth_body(k: &Consts, p: &Planes, r: &Rows, c: &mut Chunk
                         continue;
                     }
                     let z = frag_depth(p, r, c.xc(i), dk.max);
-                    if dk.func.test(z, d[i]) {
-                        if dk.write {
-                            d[i] = z;
-                        }
+                    if super::depth::test_one(dk.func, dk.write, true, z, &mut d[i]) {
                         s[i] = sk.update(sk.dppass, s[i]);
                     } else {
                         s[i] = sk.update(sk.dpfail, s[i]);

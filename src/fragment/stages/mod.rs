@@ -295,13 +295,11 @@ fn fused_flat_body<const F: u8, const QUANT: bool>(k: &Consts, p: &Planes, rz: f
     let x0 = c.x0;
     let d = &mut d[..n];
     let row = &mut row[..n];
-    // The depth loop of `depth_body` (same operations), with the colour write folded in.
+    // The depth loop of `depth_body` (the same test), with the colour write folded in.
     for i in 0..n {
         let xc = (x0 + i as i32) as f32 + 0.5;
         let z = depth_fixed_narrow(eval(&p.z, xc, rz), maxf);
-        let old = d[i];
-        let pass = f.test(z, old);
-        d[i] = if pass { z } else { old };
+        let pass = depth::test_one(f, true, true, z, &mut d[i]);
         let oc = row[i];
         row[i] = if pass { v } else { oc };
     }
