@@ -21,7 +21,6 @@
 //! a failed comparison writes target/glut-effects/<label>-vs-llvmpipe.png
 //! = "glemu | llvmpipe | difference ×16".
 
-#[path = "support/harness.rs"]
 mod harness;
 
 /// This file's folder under target/ (libraries, binaries, pictures).

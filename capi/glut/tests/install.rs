@@ -4,7 +4,6 @@
 //! `pkg-config --cflags --libs glut gl osmesa` (and -lGLU -lm) and run without
 //! LD_LIBRARY_PATH: its GL_RENDERER must name glemu and its frame must be written.
 
-#[path = "support/harness.rs"]
 mod harness;
 use harness::*;
 use std::path::Path;

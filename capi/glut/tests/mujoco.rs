@@ -29,7 +29,6 @@
 //! 229 of 230 brighter). With the extension hidden from Mesa both take MuJoCo's path for GL
 //! without clip control, and every run asserts that neither side reports it.
 
-#[path = "support/harness.rs"]
 mod harness;
 use glemu_rig::picture::Picture;
 use harness::*;

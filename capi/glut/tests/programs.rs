@@ -30,7 +30,6 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 
-#[path = "support/harness.rs"]
 mod harness;
 
 /// This file's folder under target/ (libraries, binaries, pictures).
@@ -324,7 +323,7 @@ fn bitmap_text_matches_mesa() {
 
 // ---------------------------------------------------------------------------------------------
 // Against the real freeglut 3.4 (Debian's freeglut3-dev) under Xvfb with Mesa's GLX (llvmpipe):
-// the same program built against freeglut, its frame read back by tests/support/capture.c
+// the same program built against freeglut, its frame read back by tests/harness/capture.c
 // (LD_PRELOAD, wraps glFlush / glutSwapBuffers). Compared with our GLUT over Mesa's OSMesa —
 // the same llvmpipe — the pictures must be identical: that is what "tessellated vertex for
 // vertex as freeglut" means. Needs `apt-get install xvfb xauth freeglut3-dev`.
@@ -348,7 +347,7 @@ fn freeglut_binary(prog: &str) -> Result<(PathBuf, PathBuf), String> {
             run_tool(
                 Command::new(cc())
                     .args(["-shared", "-fPIC", "-Wall", "-Werror"])
-                    .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/support/capture.c"))
+                    .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/harness/capture.c"))
                     .args(["-ldl", "-o"])
                     .arg(&tmp),
                 "building the capture library",

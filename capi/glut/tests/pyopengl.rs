@@ -7,7 +7,6 @@
 //! Debian's libOSMesa.so; GL_RENDERER names llvmpipe) within the project's goal.
 //! Needs python3-venv and PyPI (tools/deps installs the first).
 
-#[path = "support/harness.rs"]
 mod harness;
 use glemu_rig::compare::compare;
 use glemu_rig::picture::Picture;

@@ -19,7 +19,6 @@
 //! comparison writes target/glut-textures/<label>-vs-llvmpipe.png
 //! = "glemu | llvmpipe | difference ×16".
 
-#[path = "support/harness.rs"]
 mod harness;
 
 /// This file's folder under target/ (libraries, binaries, pictures).
