@@ -199,7 +199,7 @@ commands! {
     /// glWindowPos: window coordinates (x, y, z).
     WindowPos(p: [f32; 3]) [outside, state] => ctx.window_pos(p),
     /// glBitmap with its bits already unpacked (`Context::bitmap` makes it).
-    Bitmap(img: std::rc::Rc<crate::raster::bitmap::BitmapImage>) [outside, state] => ctx.draw_bitmap(&img),
+    Bitmap(img: std::sync::Arc<crate::raster::bitmap::BitmapImage>) [outside, state] => ctx.draw_bitmap(&img),
     // --- textures (api/texture.rs)
     /// glBindTexture(target, name).
     BindTexture(t: u32, name: u32) [outside, state] => ctx.bind_texture(t, name),
@@ -210,9 +210,9 @@ commands! {
     /// glTexImage1D/2D with the client pixels already unpacked (`Context::tex_image`).
             // Texture images may be a bound framebuffer's attachments: changed parked
             // (`api/framebuffers.rs`).
-    TexImage(img: std::rc::Rc<crate::api::texture::TexImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_image(&img)),
+    TexImage(img: std::sync::Arc<crate::api::texture::TexImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_image(&img)),
     /// glTexSubImage1D/2D with the pixels already unpacked (`Context::tex_sub_image`).
-    TexSubImage(s: std::rc::Rc<crate::api::texture::TexSubImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_sub_image(&s)),
+    TexSubImage(s: std::sync::Arc<crate::api::texture::TexSubImage>) [outside, state] => ctx.with_parked(|c| c.exec_tex_sub_image(&s)),
     /// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D (these read the framebuffer).
     CopyTex(c: crate::api::texture::CopyTex) [outside, pixels] => ctx.with_parked(|ctx| ctx.exec_copy_tex(&c)),
     // --- occlusion queries (api/query.rs)
@@ -241,7 +241,7 @@ impl Context {
     /// Execute one command, recording the GL error it raises.
     pub fn execute(&mut self, cmd: Cmd) {
         if self.in_begin() && !cmd.allowed_in_begin() {
-            self.record(crate::error::GlError::InvalidOperation);
+            self.record(crate::error::ErrorCode::InvalidOperation);
             return;
         }
         if cmd.needs_framebuffer() {

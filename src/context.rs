@@ -6,7 +6,7 @@
 //! turns pointers into slices before it calls in.
 
 use crate::derived::Derived;
-use crate::error::GlError;
+use crate::error::ErrorCode;
 use crate::framebuffer::{FbConfig, Framebuffer};
 use crate::matrix::MatrixStacks;
 use crate::state::{ClientState, State};
@@ -49,7 +49,7 @@ pub struct Context {
     pub(crate) fbo: crate::api::framebuffers::FboState,
     pub(crate) attrib_stack: Vec<crate::api::attrib::SavedAttrib>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::SavedClientAttrib>,
-    pub(crate) error: Option<GlError>,
+    pub(crate) error: Option<ErrorCode>,
     pub(crate) derived: Derived,
     /// The attribute groups changed since the last draw (`state/dirty.rs`); the derived
     /// pieces that read them are rebuilt before the next one.
@@ -146,7 +146,7 @@ impl Context {
     }
 
     /// Record an error: the first one sticks until glGetError (§2.5).
-    pub(crate) fn record(&mut self, e: GlError) {
+    pub(crate) fn record(&mut self, e: ErrorCode) {
         if self.error.is_none() {
             self.error = Some(e);
         }
@@ -154,7 +154,7 @@ impl Context {
 
     /// glGetError.
     pub fn get_error(&mut self) -> u32 {
-        self.error.take().map_or(crate::gl_enums::NO_ERROR, GlError::to_gl)
+        self.error.take().map_or(crate::gl_enums::NO_ERROR, ErrorCode::to_gl)
     }
 
     pub(crate) fn in_begin(&self) -> bool {
@@ -206,3 +206,10 @@ impl Context {
         self.window_fb_mut()
     }
 }
+
+// A context moves between threads with everything it owns (display lists, textures,
+// framebuffers); tests/core/send.rs renders across a move.
+const _: () = {
+    const fn send<T: Send>() {}
+    send::<Context>()
+};

@@ -54,8 +54,12 @@ pub mod simd;
 pub mod state;
 pub mod texture;
 pub mod tnl;
+pub mod typed;
 pub mod vertex;
 
 pub use command::{Cmd, P4};
 pub use context::{Context, ContextConfig};
-pub use error::GlError;
+pub use error::{ErrorCode, GlError};
+pub use typed::Gl;
+/// The raw GL enums (`gl::TRIANGLES` …) the raw [`Context`] and [`Cmd`] take.
+pub use gl_enums as gl;

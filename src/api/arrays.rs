@@ -3,7 +3,7 @@
 
 use crate::command::Cmd;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::vertex::arrays::{ArrayDesc, ArrayKind, ArraySlices, CompType};
 use crate::vertex::{Primitive, VertexIn};
@@ -68,10 +68,10 @@ fn valid_pointer(kind: ArrayKind, size: i32, ty: CompType) -> GlResult {
         ArrayKind::FogCoord => (&[1], &[Float, Double]),
     };
     if !types.contains(&ty) {
-        return Err(GlError::InvalidEnum);
+        return Err(ErrorCode::InvalidEnum);
     }
     if !sizes.contains(&size) {
-        return Err(GlError::InvalidValue);
+        return Err(ErrorCode::InvalidValue);
     }
     Ok(())
 }
@@ -86,10 +86,10 @@ impl Context {
             k => k,
         };
         let r = (|| {
-            let t = CompType::from_gl(ty).ok_or(GlError::InvalidEnum)?;
+            let t = CompType::from_gl(ty).ok_or(ErrorCode::InvalidEnum)?;
             valid_pointer(kind, size, t)?;
             if stride < 0 {
-                return Err(GlError::InvalidValue);
+                return Err(ErrorCode::InvalidValue);
             }
             Ok(t)
         })();
@@ -111,7 +111,7 @@ impl Context {
     /// glInterleavedArrays (§2.8, Table 2.5).
     pub fn interleaved_arrays(&mut self, format: u32, stride: i32, ptr: usize) {
         if stride < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         // (tex size, colour size, colour is ubyte, normal, vertex size)
         let (tc, cs, cub, n, vs) = match format {
@@ -129,7 +129,7 @@ impl Context {
             gl::T2F_N3F_V3F => (2, 0, false, true, 3),
             gl::T2F_C4F_N3F_V3F => (2, 4, false, true, 3),
             gl::T4F_C4F_N3F_V4F => (4, 4, false, true, 4),
-            _ => return self.record(GlError::InvalidEnum),
+            _ => return self.record(ErrorCode::InvalidEnum),
         };
         let f = 4usize;
         let pc = tc * f;
@@ -163,7 +163,7 @@ impl Context {
     /// INVALID_OPERATION when an enabled array reads from a mapped buffer object.
     fn check_array_sources(&self) -> GlResult {
         if self.client.arrays.source_buffers().any(|b| self.buffer_mapped(b)) {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         Ok(())
     }
@@ -237,15 +237,15 @@ impl Context {
 
     fn check_draw(&mut self, mode: u32, count: i32) -> Option<Primitive> {
         let Some(p) = Primitive::from_gl(mode) else {
-            self.record(GlError::InvalidEnum);
+            self.record(ErrorCode::InvalidEnum);
             return None;
         };
         if count < 0 {
-            self.record(GlError::InvalidValue);
+            self.record(ErrorCode::InvalidValue);
             return None;
         }
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         if let Err(e) = self.check_draw_framebuffer() {
@@ -258,7 +258,7 @@ impl Context {
     /// glDrawArrays.
     pub fn draw_arrays(&mut self, mode: u32, first: i32, count: i32, s: &ArraySlices) {
         if first < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let Some(p) = self.check_draw(mode, count) else { return };
         let first = first as usize;
@@ -286,9 +286,9 @@ impl Context {
     /// of them); from a mapped element buffer it is INVALID_OPERATION.
     pub fn draw_elements(&mut self, mode: u32, count: i32, ty: u32, indices: Indices, s: &ArraySlices) {
         let Some(p) = self.check_draw(mode, count) else { return };
-        let Some(it) = IndexType::from_gl(ty) else { return self.record(GlError::InvalidEnum) };
+        let Some(it) = IndexType::from_gl(ty) else { return self.record(ErrorCode::InvalidEnum) };
         if matches!(indices, Indices::Buffer(_)) && self.buffer_mapped(self.client.arrays.element_buffer) {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let idx = self.decode_indices(it, indices, count as usize);
         self.asm.indexed = true;
@@ -300,7 +300,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn draw_range_elements(&mut self, mode: u32, start: u32, end: u32, count: i32, ty: u32, indices: Indices, s: &ArraySlices) {
         if end < start {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         self.draw_elements(mode, count, ty, indices, s);
     }
@@ -308,7 +308,7 @@ impl Context {
     /// glArrayElement: one vertex from the arrays, as if by the immediate-mode commands.
     pub fn array_element(&mut self, i: i32, s: &ArraySlices) {
         if i < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         if let Err(e) = self.check_array_sources() {
             return self.record(e);
@@ -360,7 +360,7 @@ impl Context {
             gl::SECONDARY_COLOR_ARRAY_POINTER => a.secondary.ptr,
             gl::FOG_COORD_ARRAY_POINTER => a.fog.ptr,
             _ => {
-                self.record(GlError::InvalidEnum);
+                self.record(ErrorCode::InvalidEnum);
                 return None;
             }
         })
@@ -377,6 +377,6 @@ impl Context {
         if std::env::var_os("GLEMU_DEBUG").is_some() {
             eprintln!("glemu: {name} is not implemented");
         }
-        self.record(GlError::InvalidOperation);
+        self.record(ErrorCode::InvalidOperation);
     }
 }

@@ -4,7 +4,7 @@
 //! a pop writes back only the groups in the mask, including the enables each group owns.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::{ClientState, Enables, State};
 use crate::state::dirty::Dirty;
@@ -183,7 +183,7 @@ impl Context {
 
     pub(crate) fn push_attrib(&mut self, mask: u32) -> GlResult {
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
-            return Err(GlError::StackOverflow);
+            return Err(ErrorCode::StackOverflow);
         }
         let textures = if mask & gl::TEXTURE_BIT != 0 { self.saved_texture_params() } else { Vec::new() };
         self.attrib_stack.push(SavedAttrib { mask, st: Box::new(self.st.clone()), textures });
@@ -191,7 +191,7 @@ impl Context {
     }
 
     pub(crate) fn pop_attrib(&mut self) -> GlResult {
-        let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
+        let saved = self.attrib_stack.pop().ok_or(ErrorCode::StackUnderflow)?;
         let buffers_before = (self.st.color.draw_buffer, self.st.color.read_buffer);
         restore(saved.mask, &mut self.st, *saved.st);
         if saved.mask & gl::COLOR_BUFFER_BIT != 0 {
@@ -222,10 +222,10 @@ impl Context {
     /// glPushClientAttrib.
     pub fn push_client_attrib(&mut self, mask: u32) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if self.client_attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
-            return self.record(GlError::StackOverflow);
+            return self.record(ErrorCode::StackOverflow);
         }
         self.client_attrib_stack.push(SavedClientAttrib { mask, client: Box::new(self.client.clone()) });
     }
@@ -233,10 +233,10 @@ impl Context {
     /// glPopClientAttrib.
     pub fn pop_client_attrib(&mut self) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let Some(saved) = self.client_attrib_stack.pop() else {
-            return self.record(GlError::StackUnderflow);
+            return self.record(ErrorCode::StackUnderflow);
         };
         let c = *saved.client;
         if saved.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {

@@ -23,7 +23,7 @@
 //! path's result, and a 1:1 rectangle is copied row by row.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::framebuffer::{pack_rgba, wide, Framebuffer};
 use crate::gl_enums as gl;
 
@@ -118,18 +118,18 @@ impl Context {
 
     fn try_blit(&mut self, src: [i32; 4], dst: [i32; 4], mask: u32, filter: u32) -> GlResult {
         if self.in_begin() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         if mask & !(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT) != 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         let linear = match filter {
             gl::NEAREST => false,
             gl::LINEAR => true,
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         if linear && mask & (gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT) != 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         self.check_draw_framebuffer()?;
         self.check_read_framebuffer(false)?;
@@ -148,7 +148,7 @@ impl Context {
                 || (src[3] as i64 - src[1] as i64).abs() != (dst[3] as i64 - dst[1] as i64).abs()
                 || (draw_samples > 0 && read_samples > 0 && draw_samples != read_samples))
         {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let sources = self.with_read_target(|c| {
             let fb = &c.fb;
@@ -164,7 +164,7 @@ impl Context {
                     && mask & gl::COLOR_BUFFER_BIT != 0
                     && fb.color_format() != draw_format)
             {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let (color, depth, stencil) = (
                 mask & gl::COLOR_BUFFER_BIT != 0 && !read_none && draw_color,

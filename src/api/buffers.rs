@@ -11,7 +11,7 @@
 //! and back after it (also when it panics); those commands never touch buffer objects.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::buffers::{Access, BufferTable, BufferTarget, Usage};
 use crate::state::Got;
@@ -41,11 +41,11 @@ impl Context {
     /// glBegin/glEnd or with none bound, INVALID_ENUM for a target that is not one.
     fn bound_buffer(&self, target: u32) -> GlResult<u32> {
         if self.in_begin() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
-        let t = BufferTarget::from_gl(target).ok_or(GlError::InvalidEnum)?;
+        let t = BufferTarget::from_gl(target).ok_or(ErrorCode::InvalidEnum)?;
         match self.buffer_binding(t) {
-            0 => Err(GlError::InvalidOperation),
+            0 => Err(ErrorCode::InvalidOperation),
             name => Ok(name),
         }
     }
@@ -53,10 +53,10 @@ impl Context {
     /// glGenBuffers: `out.len()` names (n must equal it; negative is INVALID_VALUE).
     pub fn gen_buffers(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         self.buffers.gen(out);
     }
@@ -67,10 +67,10 @@ impl Context {
     /// array whose buffer is gone reads nothing rather than arbitrary memory.
     pub fn delete_buffers(&mut self, n: i32, names: &[u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         for &name in names {
             if name == 0 || !self.buffers.delete(name) {
@@ -117,7 +117,7 @@ impl Context {
     /// glIsBuffer: true only for a name that has been bound and not deleted since.
     pub fn is_buffer(&mut self, name: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.buffers.exists(name)
@@ -126,9 +126,9 @@ impl Context {
     /// glBindBuffer: binding a name for the first time makes it a buffer object.
     pub fn bind_buffer(&mut self, target: u32, name: u32) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
-        let Some(t) = BufferTarget::from_gl(target) else { return self.record(GlError::InvalidEnum) };
+        let Some(t) = BufferTarget::from_gl(target) else { return self.record(ErrorCode::InvalidEnum) };
         self.buffers.create(name);
         *self.buffer_binding_mut(t) = name;
     }
@@ -140,17 +140,17 @@ impl Context {
     pub fn buffer_data(&mut self, target: u32, size: isize, data: Option<&[u8]>, usage: u32) {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
-            let t = BufferTarget::from_gl(target).ok_or(GlError::InvalidEnum)?;
+            let t = BufferTarget::from_gl(target).ok_or(ErrorCode::InvalidEnum)?;
             if size < 0 {
-                return Err(GlError::InvalidValue);
+                return Err(ErrorCode::InvalidValue);
             }
-            let usage = Usage::from_gl(usage).ok_or(GlError::InvalidEnum)?;
+            let usage = Usage::from_gl(usage).ok_or(ErrorCode::InvalidEnum)?;
             let name = self.buffer_binding(t);
-            let b = self.buffers.get_mut(name).ok_or(GlError::InvalidOperation)?;
+            let b = self.buffers.get_mut(name).ok_or(ErrorCode::InvalidOperation)?;
             let mut store = Vec::new();
-            store.try_reserve_exact(size as usize).map_err(|_| GlError::OutOfMemory)?;
+            store.try_reserve_exact(size as usize).map_err(|_| ErrorCode::OutOfMemory)?;
             let src = data.unwrap_or(&[]);
             let n = src.len().min(size as usize);
             store.extend_from_slice(&src[..n]);
@@ -171,15 +171,15 @@ impl Context {
     fn sub_data_range(&self, target: u32, offset: isize, size: isize) -> GlResult<(u32, std::ops::Range<usize>)> {
         let name = self.bound_buffer(target)?;
         if offset < 0 || size < 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
-        let b = self.buffers.get(name).ok_or(GlError::InvalidOperation)?;
-        let end = (offset as usize).checked_add(size as usize).ok_or(GlError::InvalidValue)?;
+        let b = self.buffers.get(name).ok_or(ErrorCode::InvalidOperation)?;
+        let end = (offset as usize).checked_add(size as usize).ok_or(ErrorCode::InvalidValue)?;
         if end > b.data.len() {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         if b.mapped {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         Ok((name, offset as usize..end))
     }
@@ -215,14 +215,14 @@ impl Context {
     pub fn map_buffer(&mut self, target: u32, access: u32) -> Option<*mut u8> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
-            let t = BufferTarget::from_gl(target).ok_or(GlError::InvalidEnum)?;
-            let access = Access::from_gl(access).ok_or(GlError::InvalidEnum)?;
+            let t = BufferTarget::from_gl(target).ok_or(ErrorCode::InvalidEnum)?;
+            let access = Access::from_gl(access).ok_or(ErrorCode::InvalidEnum)?;
             let name = self.buffer_binding(t);
-            let b = self.buffers.get_mut(name).ok_or(GlError::InvalidOperation)?;
+            let b = self.buffers.get_mut(name).ok_or(ErrorCode::InvalidOperation)?;
             if b.mapped {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             b.mapped = true;
             b.access = access;
@@ -235,9 +235,9 @@ impl Context {
     /// buffer is not mapped or none is bound.
     pub fn unmap_buffer(&mut self, target: u32) -> bool {
         let r = self.bound_buffer(target).and_then(|name| {
-            let b = self.buffers.get_mut(name).ok_or(GlError::InvalidOperation)?;
+            let b = self.buffers.get_mut(name).ok_or(ErrorCode::InvalidOperation)?;
             if !b.mapped {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             b.mapped = false;
             Ok(())
@@ -249,14 +249,14 @@ impl Context {
     pub fn get_buffer_parameter(&mut self, target: u32, pname: u32) -> Option<Got> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
-            BufferTarget::from_gl(target).ok_or(GlError::InvalidEnum)?;
+            BufferTarget::from_gl(target).ok_or(ErrorCode::InvalidEnum)?;
             if !matches!(pname, gl::BUFFER_SIZE | gl::BUFFER_USAGE | gl::BUFFER_ACCESS | gl::BUFFER_MAPPED) {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             let name = self.bound_buffer(target)?;
-            let b = self.buffers.get(name).ok_or(GlError::InvalidOperation)?;
+            let b = self.buffers.get(name).ok_or(ErrorCode::InvalidOperation)?;
             Ok(match pname {
                 gl::BUFFER_SIZE => Got::int(b.data.len() as i64),
                 gl::BUFFER_USAGE => Got::enum_(b.usage.to_gl()),
@@ -271,14 +271,14 @@ impl Context {
     pub fn get_buffer_pointer(&mut self, target: u32, pname: u32) -> Option<*mut u8> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
-            BufferTarget::from_gl(target).ok_or(GlError::InvalidEnum)?;
+            BufferTarget::from_gl(target).ok_or(ErrorCode::InvalidEnum)?;
             if pname != gl::BUFFER_MAP_POINTER {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             let name = self.bound_buffer(target)?;
-            let b = self.buffers.get_mut(name).ok_or(GlError::InvalidOperation)?;
+            let b = self.buffers.get_mut(name).ok_or(ErrorCode::InvalidOperation)?;
             Ok(if b.mapped { b.data.as_mut_ptr() } else { std::ptr::null_mut() })
         })();
         r.map_err(|e| self.record(e)).ok()
@@ -304,9 +304,9 @@ impl Context {
     /// of the size of one datum of `ty` (Table 3.5). `len` None (bad arguments, which the
     /// command itself reports) gives the rest of the store from `offset`.
     fn pixel_buffer_range(&self, name: u32, offset: usize, len: Option<usize>, ty: u32) -> GlResult<std::ops::Range<usize>> {
-        let b = self.buffers.get(name).ok_or(GlError::InvalidOperation)?;
+        let b = self.buffers.get(name).ok_or(ErrorCode::InvalidOperation)?;
         if b.mapped || offset % datum_bytes(ty) != 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let size = b.data.len();
         match len {
@@ -314,7 +314,7 @@ impl Context {
             Some(0) => Ok(offset.min(size)..offset.min(size)),
             Some(n) => match offset.checked_add(n) {
                 Some(end) if end <= size => Ok(offset..end),
-                _ => Err(GlError::InvalidOperation),
+                _ => Err(ErrorCode::InvalidOperation),
             },
             None => Ok(offset.min(size)..size),
         }

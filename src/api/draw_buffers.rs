@@ -26,7 +26,7 @@
 //! errors raised when the list runs (as Mesa: a compiled n = −1 errs at glCallList).
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::framebuffers::MAX_COLOR_ATTACHMENTS;
 use crate::state::dirty::Dirty;
@@ -40,17 +40,17 @@ fn check_entry(b: u32, fbo: bool) -> GlResult {
     let window_name = matches!(b, gl::FRONT_LEFT | gl::FRONT_RIGHT | gl::BACK_LEFT | gl::BACK_RIGHT | gl::AUX0 | gl::AUX1 | gl::AUX2 | gl::AUX3);
     match b {
         gl::NONE => Ok(()),
-        gl::FRONT | gl::BACK | gl::LEFT | gl::RIGHT | gl::FRONT_AND_BACK => Err(GlError::InvalidEnum),
+        gl::FRONT | gl::BACK | gl::LEFT | gl::RIGHT | gl::FRONT_AND_BACK => Err(ErrorCode::InvalidEnum),
         _ if fbo && attachment => {
             if b - gl::COLOR_ATTACHMENT0 < MAX_COLOR_ATTACHMENTS {
                 Ok(())
             } else {
-                Err(GlError::InvalidOperation)
+                Err(ErrorCode::InvalidOperation)
             }
         }
         gl::FRONT_LEFT if !fbo => Ok(()),
-        _ if window_name || attachment => Err(GlError::InvalidOperation),
-        _ => Err(GlError::InvalidEnum),
+        _ if window_name || attachment => Err(ErrorCode::InvalidOperation),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }
 
@@ -59,14 +59,14 @@ impl Context {
     /// 0 ≤ n ≤ MAX_DRAW_BUFFERS; fewer than n is a caller's short array: INVALID_VALUE).
     pub(crate) fn draw_buffers(&mut self, n: i32, bufs: &[u32]) -> GlResult {
         if n < 0 || n as usize > MAX_DRAW_BUFFERS || bufs.len() < n as usize {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         let bufs = &bufs[..n as usize];
         let fbo = self.fbo.table.draw != 0;
         for (i, &b) in bufs.iter().enumerate() {
             check_entry(b, fbo)?;
             if b != gl::NONE && bufs[..i].contains(&b) {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
         }
         // Fragment colour 0 goes to bufs[0]; the (nonexistent) colours beyond n to NONE.
@@ -89,15 +89,15 @@ mod tests {
         assert_eq!(check_entry(gl::FRONT_LEFT, false), Ok(()));
         assert_eq!(check_entry(gl::NONE, true), Ok(()));
         assert_eq!(check_entry(gl::COLOR_ATTACHMENT0, true), Ok(()));
-        assert_eq!(check_entry(gl::COLOR_ATTACHMENT1, true), Err(GlError::InvalidOperation));
-        assert_eq!(check_entry(gl::COLOR_ATTACHMENT0, false), Err(GlError::InvalidOperation));
-        assert_eq!(check_entry(gl::FRONT_LEFT, true), Err(GlError::InvalidOperation));
-        assert_eq!(check_entry(gl::BACK_LEFT, false), Err(GlError::InvalidOperation));
-        assert_eq!(check_entry(gl::AUX0, false), Err(GlError::InvalidOperation));
+        assert_eq!(check_entry(gl::COLOR_ATTACHMENT1, true), Err(ErrorCode::InvalidOperation));
+        assert_eq!(check_entry(gl::COLOR_ATTACHMENT0, false), Err(ErrorCode::InvalidOperation));
+        assert_eq!(check_entry(gl::FRONT_LEFT, true), Err(ErrorCode::InvalidOperation));
+        assert_eq!(check_entry(gl::BACK_LEFT, false), Err(ErrorCode::InvalidOperation));
+        assert_eq!(check_entry(gl::AUX0, false), Err(ErrorCode::InvalidOperation));
         for b in [gl::FRONT, gl::BACK, gl::LEFT, gl::RIGHT, gl::FRONT_AND_BACK] {
-            assert_eq!(check_entry(b, false), Err(GlError::InvalidEnum));
-            assert_eq!(check_entry(b, true), Err(GlError::InvalidEnum));
+            assert_eq!(check_entry(b, false), Err(ErrorCode::InvalidEnum));
+            assert_eq!(check_entry(b, true), Err(ErrorCode::InvalidEnum));
         }
-        assert_eq!(check_entry(0x1234, false), Err(GlError::InvalidEnum));
+        assert_eq!(check_entry(0x1234, false), Err(ErrorCode::InvalidEnum));
     }
 }

@@ -19,7 +19,7 @@
 //! texture images runs parked (`api/framebuffers.rs`), so it finds the texels at home.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::framebuffer::parts::Parts;
 use crate::framebuffer::{ColorFormat, FbConfig, Framebuffer};
 use crate::gl_enums as gl;
@@ -121,7 +121,7 @@ impl Context {
         {
             Ok(())
         } else {
-            Err(GlError::InvalidFramebufferOperation)
+            Err(ErrorCode::InvalidFramebufferOperation)
         }
     }
 
@@ -133,7 +133,7 @@ impl Context {
             return Ok(());
         }
         if self.fbo_status(r) != gl::FRAMEBUFFER_COMPLETE {
-            return Err(GlError::InvalidFramebufferOperation);
+            return Err(ErrorCode::InvalidFramebufferOperation);
         }
         if color
             && self
@@ -142,7 +142,7 @@ impl Context {
                 .framebuffer(r)
                 .is_some_and(|f| f.read_buffer == gl::NONE)
         {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         Ok(())
     }
@@ -153,7 +153,7 @@ impl Context {
     pub(crate) fn check_pixel_read(&self, color: bool) -> GlResult {
         self.check_read_framebuffer(color)?;
         if self.fbo_samples(self.fbo.table.read) > 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         Ok(())
     }

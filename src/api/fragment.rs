@@ -5,7 +5,7 @@
 
 use crate::command::P4;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::fragment::{clear, convert};
 use crate::gl_enums as gl;
 use crate::state::fragment::{
@@ -23,13 +23,13 @@ fn faces(face: u32) -> GlResult<(bool, bool)> {
         gl::FRONT => Ok((true, false)),
         gl::BACK => Ok((false, true)),
         gl::FRONT_AND_BACK => Ok((true, true)),
-        _ => Err(GlError::InvalidEnum),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }
 
 impl Context {
     pub(crate) fn depth_func(&mut self, f: u32) -> GlResult {
-        let f = CompareFunc::from_gl(f).ok_or(GlError::InvalidEnum)?;
+        let f = CompareFunc::from_gl(f).ok_or(ErrorCode::InvalidEnum)?;
         let ch = self.st.depth.func != f;
         self.st.depth.func = f;
         if ch {
@@ -54,7 +54,7 @@ impl Context {
 
     pub(crate) fn stencil_func_separate(&mut self, face: u32, f: u32, r: i32, m: u32) -> GlResult {
         let (front, back) = faces(face)?;
-        let func = CompareFunc::from_gl(f).ok_or(GlError::InvalidEnum)?;
+        let func = CompareFunc::from_gl(f).ok_or(ErrorCode::InvalidEnum)?;
         // §4.1.5: ref is clamped to [0, 2^s − 1].
         let max = self.fb.stencil_max() as i32;
         let reference = r.clamp(0, max);
@@ -71,7 +71,7 @@ impl Context {
 
     pub(crate) fn stencil_op_separate(&mut self, face: u32, sfail: u32, dpfail: u32, dppass: u32) -> GlResult {
         let (front, back) = faces(face)?;
-        let op = |e| StencilOp::from_gl(e).ok_or(GlError::InvalidEnum);
+        let op = |e| StencilOp::from_gl(e).ok_or(ErrorCode::InvalidEnum);
         let (a, b, c) = (op(sfail)?, op(dpfail)?, op(dppass)?);
         for (on, st) in [(front, &mut self.st.stencil.front), (back, &mut self.st.stencil.back)] {
             if on {
@@ -102,7 +102,7 @@ impl Context {
     }
 
     pub(crate) fn alpha_func(&mut self, f: u32, r: f32) -> GlResult {
-        let f = CompareFunc::from_gl(f).ok_or(GlError::InvalidEnum)?;
+        let f = CompareFunc::from_gl(f).ok_or(ErrorCode::InvalidEnum)?;
         self.st.color.alpha_func = f;
         self.st.color.alpha_ref = clamp01(r);
         self.touch(Dirty::COLOR_BUFFER);
@@ -111,9 +111,9 @@ impl Context {
 
     /// glBlendFunc(Separate). GL 2.1 Table 4.2: SRC_ALPHA_SATURATE is a source factor only.
     pub(crate) fn blend_func_separate(&mut self, src_rgb: u32, dst_rgb: u32, src_a: u32, dst_a: u32) -> GlResult {
-        let src = |e| BlendFactor::from_gl(e).ok_or(GlError::InvalidEnum);
+        let src = |e| BlendFactor::from_gl(e).ok_or(ErrorCode::InvalidEnum);
         let dst = |e| match BlendFactor::from_gl(e) {
-            Some(BlendFactor::SrcAlphaSaturate) | None => Err(GlError::InvalidEnum),
+            Some(BlendFactor::SrcAlphaSaturate) | None => Err(ErrorCode::InvalidEnum),
             Some(f) => Ok(f),
         };
         let (a, b, c, d) = (src(src_rgb)?, dst(dst_rgb)?, src(src_a)?, dst(dst_a)?);
@@ -127,7 +127,7 @@ impl Context {
     }
 
     pub(crate) fn blend_equation_separate(&mut self, rgb: u32, alpha: u32) -> GlResult {
-        let e = |v| BlendEquation::from_gl(v).ok_or(GlError::InvalidEnum);
+        let e = |v| BlendEquation::from_gl(v).ok_or(ErrorCode::InvalidEnum);
         let (a, b) = (e(rgb)?, e(alpha)?);
         self.st.color.eq_rgb = a;
         self.st.color.eq_alpha = b;
@@ -159,7 +159,7 @@ impl Context {
 
     pub(crate) fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
         if w < 0 || h < 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         self.st.scissor.set_box(x, y, w, h);
         self.touch(Dirty::SCISSOR);
@@ -172,10 +172,10 @@ impl Context {
         let v = p.floats()[0];
         let f = &mut self.st.fog;
         match pname {
-            gl::FOG_MODE => f.mode = FogMode::from_gl(v as u32).ok_or(GlError::InvalidEnum)?,
+            gl::FOG_MODE => f.mode = FogMode::from_gl(v as u32).ok_or(ErrorCode::InvalidEnum)?,
             gl::FOG_DENSITY => {
                 if v.is_nan() || v < 0.0 {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 f.density = v;
             }
@@ -187,10 +187,10 @@ impl Context {
                 f.coord_src = match v as u32 {
                     gl::FOG_COORD => FogCoordSrc::FogCoord,
                     gl::FRAGMENT_DEPTH => FogCoordSrc::FragmentDepth,
-                    _ => return Err(GlError::InvalidEnum),
+                    _ => return Err(ErrorCode::InvalidEnum),
                 }
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::FOG);
         Ok(())
@@ -200,7 +200,7 @@ impl Context {
     pub(crate) fn clear(&mut self, mask: u32) -> GlResult {
         let known = gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         self.check_draw_framebuffer()?;
         let rect = if self.st.enables.scissor_test {
@@ -256,12 +256,12 @@ impl Context {
     /// accumulation buffer (inside glBegin/glEnd the command table refuses it). The op runs
     /// over the scissor box when the scissor test is on; the work is in `crate::accum`.
     pub(crate) fn accum(&mut self, op: u32, value: f32) -> GlResult {
-        let op = crate::accum::AccumOp::from_gl(op).ok_or(GlError::InvalidEnum)?;
+        let op = crate::accum::AccumOp::from_gl(op).ok_or(ErrorCode::InvalidEnum)?;
         self.check_draw_framebuffer()?;
         // A framebuffer object has no accumulation buffer, and the draw and read framebuffers
         // must be one (EXT_framebuffer_blit, ARB_framebuffer_object §4.2.4): INVALID_OPERATION.
         if !self.fb.has_accum() || self.fbo.table.draw != self.fbo.table.read {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let rect = if self.st.enables.scissor_test {
             self.st.scissor.rect()
@@ -295,10 +295,10 @@ impl Context {
     /// nearest integer, as Mesa does; booleans are "nonzero".
     pub fn pixel_store(&mut self, pname: u32, v: f32) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let Some((pack, p)) = PixelStoreState::param(pname) else {
-            return self.record(GlError::InvalidEnum);
+            return self.record(ErrorCode::InvalidEnum);
         };
         let i = if v.is_nan() { 0 } else { v.round().clamp(i32::MIN as f32, i32::MAX as f32) as i32 };
         let m = if pack { &mut self.client.pixel.pack } else { &mut self.client.pixel.unpack };
@@ -307,11 +307,11 @@ impl Context {
             PixelStoreParam::LsbFirst => m.lsb_first = v != 0.0,
             PixelStoreParam::Alignment => {
                 if !matches!(i, 1 | 2 | 4 | 8) {
-                    return self.record(GlError::InvalidValue);
+                    return self.record(ErrorCode::InvalidValue);
                 }
                 m.alignment = i;
             }
-            _ if i < 0 => self.record(GlError::InvalidValue),
+            _ if i < 0 => self.record(ErrorCode::InvalidValue),
             PixelStoreParam::RowLength => m.row_length = i,
             PixelStoreParam::ImageHeight => m.image_height = i,
             PixelStoreParam::SkipRows => m.skip_rows = i,

@@ -48,7 +48,7 @@
 //! to Chapter 5"): they execute at once, and inside glBegin/glEnd they are INVALID_OPERATION.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::framebuffer::Framebuffer;
 use crate::gl_enums as gl;
 use crate::state::framebuffers::{
@@ -84,7 +84,7 @@ fn fb_target(t: u32) -> GlResult<(bool, bool)> {
         gl::FRAMEBUFFER => Ok((true, true)),
         gl::DRAW_FRAMEBUFFER => Ok((true, false)),
         gl::READ_FRAMEBUFFER => Ok((false, true)),
-        _ => Err(GlError::InvalidEnum),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }
 
@@ -105,10 +105,10 @@ impl Context {
 
     pub fn gen_framebuffers(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let names = self.fbo.table.gen_framebuffers((n as usize).min(out.len()));
         out[..names.len()].copy_from_slice(&names);
@@ -117,10 +117,10 @@ impl Context {
     /// glDeleteFramebuffers: a bound framebuffer's bindings revert to the window (§4.4.1).
     pub fn delete_framebuffers(&mut self, n: i32, names: &[u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         for &name in names.iter().take(n as usize) {
             if name == 0 || !self.fbo.table.framebuffers.contains_key(&name) {
@@ -136,7 +136,7 @@ impl Context {
 
     pub fn is_framebuffer(&mut self, name: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.fbo.table.framebuffer(name).is_some()
@@ -155,7 +155,7 @@ impl Context {
 
     fn bind_framebuffer_as(&mut self, target: u32, name: u32, any_name: bool) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let (draw, read) = match fb_target(target) {
             Ok(t) => t,
@@ -163,7 +163,7 @@ impl Context {
         };
         if name != 0 {
             if !any_name && !self.fbo.table.framebuffers.contains_key(&name) {
-                return self.record(GlError::InvalidOperation);
+                return self.record(ErrorCode::InvalidOperation);
             }
             self.fbo.table.framebuffers.entry(name).or_insert(None).get_or_insert_with(Default::default);
         }
@@ -244,7 +244,7 @@ impl Context {
     /// glCheckFramebufferStatus (0 with an error recorded).
     pub fn check_framebuffer_status(&mut self, target: u32) -> u32 {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return 0;
         }
         match fb_target(target) {
@@ -261,7 +261,7 @@ impl Context {
     /// when it is the window).
     fn attach_target(&self, target: u32) -> GlResult<u32> {
         if self.in_begin() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let (draw, _) = fb_target(target)?;
         let name = if draw {
@@ -270,7 +270,7 @@ impl Context {
             self.fbo.table.read
         };
         if name == 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         Ok(name)
     }
@@ -301,10 +301,10 @@ impl Context {
             let fb = self.attach_target(target)?;
             let p = Point::from_gl(attachment)?;
             if rb_target != gl::RENDERBUFFER {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             if rb != 0 && self.fbo.table.renderbuffer(rb).is_none() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             Ok((fb, p))
         })();
@@ -341,18 +341,18 @@ impl Context {
             }
             if dims == 3 || dims == 0 {
                 // No 3D or array texture exists: `texture` cannot name one.
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let crate::api::texture::ImageTarget::Object { target: t, face } =
                 crate::api::texture::image_target(textarget, dims, false)?
             else {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             };
             if self.textures.get(texture, t).is_none() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             if level < 0 || level as usize >= crate::texture::object::MAX_LEVELS {
-                return Err(GlError::InvalidValue);
+                return Err(ErrorCode::InvalidValue);
             }
             Ok((
                 fb,
@@ -384,7 +384,7 @@ impl Context {
 
     fn attachment_parameter(&self, target: u32, attachment: u32, pname: u32) -> GlResult<Got> {
         if self.in_begin() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let (draw, _) = fb_target(target)?;
         let name = if draw {
@@ -397,7 +397,7 @@ impl Context {
         };
         let a = match Point::from_gl(attachment)? {
             Some(p) => f.get(p),
-            None if f.depth != f.stencil => return Err(GlError::InvalidOperation),
+            None if f.depth != f.stencil => return Err(ErrorCode::InvalidOperation),
             None => f.depth,
         };
         let sizes = match a {
@@ -405,7 +405,7 @@ impl Context {
                 return match pname {
                     gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(Got::enum_(gl::NONE)),
                     gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(Got::int(0)),
-                    _ => Err(GlError::InvalidEnum),
+                    _ => Err(ErrorCode::InvalidEnum),
                 }
             }
             Attachment::Renderbuffer(n) => self
@@ -436,7 +436,7 @@ impl Context {
                 ..
             } = a
             else {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             };
             Ok(match what {
                 gl::FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL => Got::int(level as i64),
@@ -473,7 +473,7 @@ impl Context {
                 })
             }
             gl::FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => Got::enum_(gl::LINEAR),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         })
     }
 
@@ -513,15 +513,15 @@ impl Context {
                     gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
                 ) =>
             {
-                return Err(GlError::InvalidOperation)
+                return Err(ErrorCode::InvalidOperation)
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         if sizes == [0; 6] {
             return match pname {
                 gl::FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(Got::enum_(gl::NONE)),
                 gl::FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(Got::int(0)),
-                _ => Err(GlError::InvalidEnum),
+                _ => Err(ErrorCode::InvalidEnum),
             };
         }
         Ok(match pname {
@@ -535,7 +535,7 @@ impl Context {
                 gl::UNSIGNED_NORMALIZED
             }),
             gl::FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => Got::enum_(gl::LINEAR),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         })
     }
 
@@ -544,18 +544,18 @@ impl Context {
     pub fn generate_mipmap(&mut self, target: u32) {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let t = crate::api::texture::object_target(target)?;
             let name = self.st.texunits[self.st.active_texture].bound[t.index()];
             let o = self
                 .textures
                 .get(name, t)
-                .ok_or(GlError::InvalidOperation)?;
+                .ok_or(ErrorCode::InvalidOperation)?;
             let b = o.params.base_level as usize;
             if t == Target::Cube {
                 // Cube complete (§3.8.10): six square base images of one size and format.
-                let first = o.level(0, b).ok_or(GlError::InvalidOperation)?;
+                let first = o.level(0, b).ok_or(ErrorCode::InvalidOperation)?;
                 let same = (0..6).all(|f| {
                     o.level(f, b).is_some_and(|l| {
                         l.width == first.width
@@ -565,7 +565,7 @@ impl Context {
                     })
                 });
                 if !same {
-                    return Err(GlError::InvalidOperation);
+                    return Err(ErrorCode::InvalidOperation);
                 }
             }
             Ok((t, name))
@@ -616,7 +616,7 @@ fn check_attachment_buffer(b: u32) -> GlResult {
     match b {
         gl::NONE | gl::COLOR_ATTACHMENT0 => Ok(()),
         _ if (gl::COLOR_ATTACHMENT1..=gl::COLOR_ATTACHMENT15).contains(&b) => {
-            Err(GlError::InvalidValue)
+            Err(ErrorCode::InvalidValue)
         }
         gl::FRONT
         | gl::FRONT_LEFT
@@ -630,7 +630,7 @@ fn check_attachment_buffer(b: u32) -> GlResult {
         | gl::AUX0
         | gl::AUX1
         | gl::AUX2
-        | gl::AUX3 => Err(GlError::InvalidOperation),
-        _ => Err(GlError::InvalidEnum),
+        | gl::AUX3 => Err(ErrorCode::InvalidOperation),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }

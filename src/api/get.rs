@@ -4,7 +4,7 @@
 
 use crate::api::attrib::MAX_ATTRIB_STACK_DEPTH;
 use crate::context::Context;
-use crate::error::GlError;
+use crate::error::ErrorCode;
 use crate::gl_enums as gl;
 use crate::state::transform::MatrixMode;
 use crate::state::{Got, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
@@ -15,7 +15,7 @@ impl Context {
     /// GL_INVALID_ENUM (or INVALID_OPERATION inside glBegin/glEnd) recorded.
     pub fn get(&mut self, pname: u32) -> Option<Got> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let unit = self.st.active_texture;
@@ -35,7 +35,7 @@ impl Context {
             .or_else(|| self.st.scissor.get(pname))
             .or_else(|| self.client.pixel.get(pname));
         if got.is_none() {
-            self.record(GlError::InvalidEnum);
+            self.record(ErrorCode::InvalidEnum);
         }
         got
     }
@@ -165,14 +165,14 @@ impl Context {
     /// glGetClipPlane: the plane in eye coordinates.
     pub fn get_clip_plane(&mut self, plane: u32) -> Option<[f64; 4]> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let i = plane.wrapping_sub(gl::CLIP_PLANE0) as usize;
         match self.st.transform.clip_planes.get(i) {
             Some(p) => Some(*p),
             None => {
-                self.record(GlError::InvalidEnum);
+                self.record(ErrorCode::InvalidEnum);
                 None
             }
         }

@@ -3,7 +3,7 @@
 
 use crate::command::P4;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::lighting::{
     ColorControl, ColorMaterialMode, Faces, ShadeModel, MAT_AMBIENT, MAT_DIFFUSE, MAT_EMISSION,
@@ -18,14 +18,14 @@ fn light_index(l: u32) -> GlResult<usize> {
     if i < MAX_LIGHTS {
         Ok(i)
     } else {
-        Err(GlError::InvalidEnum)
+        Err(ErrorCode::InvalidEnum)
     }
 }
 
 impl Context {
     /// glMaterial. Allowed between Begin and End; takes effect immediately.
     pub(crate) fn material(&mut self, face: u32, pname: u32, p: P4) -> GlResult {
-        let faces = Faces::from_gl(face).ok_or(GlError::InvalidEnum)?;
+        let faces = Faces::from_gl(face).ok_or(ErrorCode::InvalidEnum)?;
         let bits = match pname {
             gl::AMBIENT => MAT_AMBIENT,
             gl::DIFFUSE => MAT_DIFFUSE,
@@ -35,7 +35,7 @@ impl Context {
             gl::SHININESS => {
                 let s = p.floats()[0];
                 if !(0.0..=128.0).contains(&s) {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 for side in 0..2 {
                     if faces.has(side) {
@@ -47,7 +47,7 @@ impl Context {
             }
             // Colour-index lighting is not supported: accepted and ignored.
             gl::COLOR_INDEXES => return Ok(()),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         let c = p.colors();
         for side in 0..2 {
@@ -82,23 +82,23 @@ impl Context {
             }
             gl::SPOT_EXPONENT => {
                 if !(0.0..=128.0).contains(&f[0]) {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 light.spot_exponent = f[0];
             }
             gl::SPOT_CUTOFF => {
                 if !((0.0..=90.0).contains(&f[0]) || f[0] == 180.0) {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 light.spot_cutoff = f[0];
             }
             gl::CONSTANT_ATTENUATION | gl::LINEAR_ATTENUATION | gl::QUADRATIC_ATTENUATION => {
                 if !(f[0] >= 0.0) {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 light.attenuation[(pname - gl::CONSTANT_ATTENUATION) as usize] = f[0];
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::LIGHTING);
         Ok(())
@@ -120,10 +120,10 @@ impl Context {
                 m.color_control = match e {
                     gl::SINGLE_COLOR => ColorControl::SingleColor,
                     gl::SEPARATE_SPECULAR_COLOR => ColorControl::SeparateSpecular,
-                    _ => return Err(GlError::InvalidEnum),
+                    _ => return Err(ErrorCode::InvalidEnum),
                 };
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::LIGHTING);
         Ok(())
@@ -132,8 +132,8 @@ impl Context {
     /// glColorMaterial. While COLOR_MATERIAL is enabled the newly tracked colours take the
     /// current colour at once (as Mesa does).
     pub(crate) fn color_material(&mut self, face: u32, mode: u32) -> GlResult {
-        let faces = Faces::from_gl(face).ok_or(GlError::InvalidEnum)?;
-        let mode = ColorMaterialMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let faces = Faces::from_gl(face).ok_or(ErrorCode::InvalidEnum)?;
+        let mode = ColorMaterialMode::from_gl(mode).ok_or(ErrorCode::InvalidEnum)?;
         self.st.lighting.color_material_face = faces;
         self.st.lighting.color_material_mode = mode;
         self.update_color_material();
@@ -157,7 +157,7 @@ impl Context {
         self.st.lighting.shade_model = match m {
             gl::FLAT => ShadeModel::Flat,
             gl::SMOOTH => ShadeModel::Smooth,
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         self.touch(Dirty::LIGHTING);
         Ok(())
@@ -167,11 +167,11 @@ impl Context {
     /// Begin and End.
     pub fn get_light(&mut self, light: u32, pname: u32) -> Option<Got> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let r = light_index(light)
-            .and_then(|i| self.st.lighting.get_light(i, pname).ok_or(GlError::InvalidEnum));
+            .and_then(|i| self.st.lighting.get_light(i, pname).ok_or(ErrorCode::InvalidEnum));
         match r {
             Ok(g) => Some(g),
             Err(e) => {
@@ -184,12 +184,12 @@ impl Context {
     /// glGetMaterial*: `face` is FRONT or BACK.
     pub fn get_material(&mut self, face: u32, pname: u32) -> Option<Got> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let g = self.st.lighting.get_material(face, pname);
         if g.is_none() {
-            self.record(GlError::InvalidEnum);
+            self.record(ErrorCode::InvalidEnum);
         }
         g
     }

@@ -1,7 +1,7 @@
 //! Matrix commands (§2.11.2): mode, load, multiply, the stacks.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::matrix::{self, Stack};
 use crate::state::transform::MatrixMode;
@@ -28,7 +28,7 @@ impl Context {
             gl::MODELVIEW => MatrixMode::ModelView,
             gl::PROJECTION => MatrixMode::Projection,
             gl::TEXTURE => MatrixMode::Texture,
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         Ok(())
     }
@@ -59,19 +59,19 @@ impl Context {
     }
 
     pub(crate) fn frustum(&mut self, p: [f64; 6]) -> GlResult {
-        let m = matrix::frustum(p[0], p[1], p[2], p[3], p[4], p[5]).ok_or(GlError::InvalidValue)?;
+        let m = matrix::frustum(p[0], p[1], p[2], p[3], p[4], p[5]).ok_or(ErrorCode::InvalidValue)?;
         self.change_top(|t| *t *= m)
     }
 
     pub(crate) fn ortho(&mut self, p: [f64; 6]) -> GlResult {
-        let m = matrix::ortho(p[0], p[1], p[2], p[3], p[4], p[5]).ok_or(GlError::InvalidValue)?;
+        let m = matrix::ortho(p[0], p[1], p[2], p[3], p[4], p[5]).ok_or(ErrorCode::InvalidValue)?;
         self.change_top(|t| *t *= m)
     }
 
     pub(crate) fn push_matrix(&mut self) -> GlResult {
         let s = self.current_stack();
         if s.depth() >= s.max {
-            return Err(GlError::StackOverflow);
+            return Err(ErrorCode::StackOverflow);
         }
         let top = *s.top();
         s.items.push(top);
@@ -81,7 +81,7 @@ impl Context {
     pub(crate) fn pop_matrix(&mut self) -> GlResult {
         let s = self.current_stack();
         if s.depth() <= 1 {
-            return Err(GlError::StackUnderflow);
+            return Err(ErrorCode::StackUnderflow);
         }
         s.items.pop();
         self.touch(Dirty::MATRICES);

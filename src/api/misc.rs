@@ -1,7 +1,7 @@
 //! Viewport, depth range, clip planes, hints, buffers, strings, flush/finish.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::{MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
 use crate::state::dirty::Dirty;
@@ -12,7 +12,7 @@ pub const MAX_VIEWPORT: i32 = 16384;
 impl Context {
     pub(crate) fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
         if w < 0 || h < 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         let v = &mut self.st.viewport;
         v.x = x;
@@ -35,7 +35,7 @@ impl Context {
     pub(crate) fn clip_plane(&mut self, plane: u32, eq: [f64; 4]) -> GlResult {
         let i = plane.wrapping_sub(gl::CLIP_PLANE0) as usize;
         if i >= MAX_CLIP_PLANES {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         let inv = crate::matrix::inverse(self.mats.modelview.top()).unwrap_or(glam::Mat4::ZERO);
         let inv = inv.as_dmat4();
@@ -52,9 +52,9 @@ impl Context {
 
     pub(crate) fn hint(&mut self, target: u32, mode: u32) -> GlResult {
         if !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
-        *self.st.hint.slot(target).ok_or(GlError::InvalidEnum)? = mode;
+        *self.st.hint.slot(target).ok_or(ErrorCode::InvalidEnum)? = mode;
         Ok(())
     }
 
@@ -74,7 +74,7 @@ impl Context {
             return self.fbo_read_buffer(b);
         }
         if b == gl::NONE {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         self.st.color.set_read_buffer(check_buffer(b)?);
         Ok(())
@@ -83,7 +83,7 @@ impl Context {
     pub(crate) fn active_texture(&mut self, t: u32) -> GlResult {
         let u = t.wrapping_sub(gl::TEXTURE0) as usize;
         if u >= MAX_TEXTURE_UNITS {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         self.st.active_texture = u;
         Ok(())
@@ -93,7 +93,7 @@ impl Context {
     pub fn client_active_texture(&mut self, t: u32) {
         let u = t.wrapping_sub(gl::TEXTURE0) as usize;
         if u >= MAX_TEXTURE_UNITS {
-            return self.record(GlError::InvalidEnum);
+            return self.record(ErrorCode::InvalidEnum);
         }
         self.client.arrays.client_active_texture = u;
     }
@@ -101,7 +101,7 @@ impl Context {
     /// glGetString.
     pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         match name {
@@ -116,11 +116,11 @@ impl Context {
             gl::VERSION => Some(concat!("1.5 glemu ", env!("CARGO_PKG_VERSION"))),
             gl::EXTENSIONS => Some(EXTENSIONS),
             gl::SHADING_LANGUAGE_VERSION => None.or_else(|| {
-                self.record(GlError::InvalidEnum);
+                self.record(ErrorCode::InvalidEnum);
                 None
             }),
             _ => {
-                self.record(GlError::InvalidEnum);
+                self.record(ErrorCode::InvalidEnum);
                 None
             }
         }
@@ -132,7 +132,7 @@ impl Context {
     /// client buffer ([`Context::export_color`], which renders pending spans with the copy).
     pub fn finish(&mut self) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         true
@@ -154,9 +154,9 @@ pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {
         gl::NONE | gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(b),
         gl::BACK | gl::BACK_LEFT | gl::RIGHT | gl::FRONT_RIGHT | gl::BACK_RIGHT | gl::AUX0
-        | gl::AUX1 | gl::AUX2 | gl::AUX3 => Err(GlError::InvalidOperation),
+        | gl::AUX1 | gl::AUX2 | gl::AUX3 => Err(ErrorCode::InvalidOperation),
         // A framebuffer object's buffers, with the window bound (§4.2.1).
-        _ if (gl::COLOR_ATTACHMENT0..=gl::COLOR_ATTACHMENT15).contains(&b) => Err(GlError::InvalidOperation),
-        _ => Err(GlError::InvalidEnum),
+        _ if (gl::COLOR_ATTACHMENT0..=gl::COLOR_ATTACHMENT15).contains(&b) => Err(ErrorCode::InvalidOperation),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }

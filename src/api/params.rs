@@ -13,7 +13,7 @@
 
 use crate::command::Cmd;
 use crate::context::Context;
-use crate::error::GlError;
+use crate::error::ErrorCode;
 use crate::gl_enums as gl;
 
 /// glLight*v / glGetLight*v (Table 2.10).
@@ -170,10 +170,10 @@ impl Context {
     /// INVALID_ENUM (also while compiling a list, as Mesa), else Cmd::CallLists.
     pub fn call_lists_typed(&mut self, n: i32, ty: u32, data: &[u8]) {
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         if list_name_bytes(ty).is_none() {
-            return self.record(GlError::InvalidEnum);
+            return self.record(ErrorCode::InvalidEnum);
         }
         let names = list_names(ty, data, n as usize);
         if !names.is_empty() {

@@ -7,7 +7,7 @@
 //! the rectangle outside the framebuffer leave the client memory untouched.
 
 use crate::context::Context;
-use crate::error::GlError;
+use crate::error::ErrorCode;
 use crate::framebuffer::unpack_rgba;
 use crate::gl_enums as gl;
 use crate::state::fragment::PixelStoreModes;
@@ -150,7 +150,7 @@ impl Context {
     pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
         self.flush_deferred();
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let color = !matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::DEPTH_STENCIL);
         if let Err(e) = self.check_pixel_read(color) {
@@ -164,18 +164,18 @@ impl Context {
     /// depth and a stencil buffer (else INVALID_OPERATION); each pixel is depth in the top 24
     /// bits, stencil in the low 8, laid out as one 4-byte element by the pack modes.
     #[allow(clippy::too_many_arguments)]
-    fn read_depth_stencil(&mut self, x: i32, y: i32, w: i32, h: i32, ty: u32, out: &mut [u8]) -> Result<(), GlError> {
+    fn read_depth_stencil(&mut self, x: i32, y: i32, w: i32, h: i32, ty: u32, out: &mut [u8]) -> Result<(), ErrorCode> {
         if ty != gl::UNSIGNED_INT_24_8 {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         let fb = &self.fb;
         if !fb.has_depth() || !fb.has_stencil() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let m = self.client.pixel.pack;
         let (start, stride, group, total) = layout(&m, w as usize, h as usize, 1, 4);
         if out.len() < total {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let dmax = fb.depth_max().max(1) as f64;
@@ -206,22 +206,22 @@ impl Context {
             return;
         }
         if w < 0 || h < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         if format == gl::COLOR_INDEX {
             // An RGBA framebuffer has no colour indices (§4.3.2).
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let (Some(comps), Some(s)) = (components(format), type_size(ty)) else {
-            return self.record(GlError::InvalidEnum);
+            return self.record(ErrorCode::InvalidEnum);
         };
         if (comps[0] == Comp::Depth && !self.fb.has_depth()) || (comps[0] == Comp::Stencil && !self.fb.has_stencil()) {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let m = self.client.pixel.pack;
         let (start, stride, group, total) = layout(&m, w as usize, h as usize, comps.len(), s);
         if out.len() < total {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         let fb = &self.fb;
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);

@@ -2,7 +2,7 @@
 //! (§3.3–3.5). Sizes are stored as given; the rasterizer clamps them to what it supports.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::polygon::{CullFaceMode, FrontFace, PolygonFill};
 use crate::state::dirty::Dirty;
@@ -10,7 +10,7 @@ use crate::state::dirty::Dirty;
 impl Context {
     /// glCullFace.
     pub(crate) fn cull_face(&mut self, m: u32) -> GlResult {
-        let m = CullFaceMode::from_gl(m).ok_or(GlError::InvalidEnum)?;
+        let m = CullFaceMode::from_gl(m).ok_or(ErrorCode::InvalidEnum)?;
         self.st.polygon.cull_face_mode = m;
         self.touch(Dirty::RASTER);
         Ok(())
@@ -18,7 +18,7 @@ impl Context {
 
     /// glFrontFace.
     pub(crate) fn front_face(&mut self, m: u32) -> GlResult {
-        let m = FrontFace::from_gl(m).ok_or(GlError::InvalidEnum)?;
+        let m = FrontFace::from_gl(m).ok_or(ErrorCode::InvalidEnum)?;
         self.st.polygon.front_face = m;
         self.touch(Dirty::RASTER);
         Ok(())
@@ -26,12 +26,12 @@ impl Context {
 
     /// glPolygonMode.
     pub(crate) fn polygon_mode(&mut self, face: u32, mode: u32) -> GlResult {
-        let mode = PolygonFill::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let mode = PolygonFill::from_gl(mode).ok_or(ErrorCode::InvalidEnum)?;
         let (front, back) = match face {
             gl::FRONT => (true, false),
             gl::BACK => (false, true),
             gl::FRONT_AND_BACK => (true, true),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         };
         if front {
             self.st.polygon.front_mode = mode;
@@ -54,7 +54,7 @@ impl Context {
     /// glLineWidth: GL_INVALID_VALUE for width ≤ 0.
     pub(crate) fn line_width(&mut self, w: f32) -> GlResult {
         if w <= 0.0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         self.st.line.width = w;
         self.touch(Dirty::RASTER);
@@ -72,7 +72,7 @@ impl Context {
         match pname {
             gl::POINT_SIZE_MIN | gl::POINT_SIZE_MAX | gl::POINT_FADE_THRESHOLD_SIZE => {
                 if v[0].is_nan() || v[0] < 0.0 {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 match pname {
                     gl::POINT_SIZE_MIN => pt.min = v[0],
@@ -85,10 +85,10 @@ impl Context {
                 pt.sprite_upper_left = match crate::api::texgen::enum_param(&p) {
                     gl::UPPER_LEFT => true,
                     gl::LOWER_LEFT => false,
-                    _ => return Err(GlError::InvalidValue),
+                    _ => return Err(ErrorCode::InvalidValue),
                 }
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::RASTER);
         Ok(())
@@ -96,7 +96,7 @@ impl Context {
 
     pub(crate) fn point_size(&mut self, s: f32) -> GlResult {
         if s <= 0.0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         self.st.point.size = s;
         self.touch(Dirty::RASTER);

@@ -4,7 +4,7 @@
 //! counted: `crate::query`.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::dirty::Dirty;
 
@@ -15,10 +15,10 @@ impl Context {
     /// glGenQueries: `out.len()` names (n < 0 → INVALID_VALUE).
     pub fn gen_queries(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let names = self.queries.gen((n as usize).min(out.len()));
         out[..names.len()].copy_from_slice(&names);
@@ -27,10 +27,10 @@ impl Context {
     /// glDeleteQueries: unused names and 0 are ignored; the active query is ended first.
     pub fn delete_queries(&mut self, n: i32, names: &[u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         for &name in names.iter().take(n as usize) {
             if self.queries.active().is_some_and(|(a, _)| *a == name) {
@@ -43,7 +43,7 @@ impl Context {
     /// glIsQuery.
     pub fn is_query(&mut self, name: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.queries.is_query(name)
@@ -54,10 +54,10 @@ impl Context {
     /// becomes a query object (GL 2.1 does not require glGenQueries).
     pub(crate) fn begin_query(&mut self, target: u32, name: u32) -> GlResult {
         if target != gl::SAMPLES_PASSED {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         if self.queries.active().is_some() || name == 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         self.queries.begin(name);
         self.touch(Dirty::QUERY);
@@ -67,10 +67,10 @@ impl Context {
     /// glEndQuery: INVALID_ENUM for a bad target, INVALID_OPERATION when none is active.
     pub(crate) fn end_query(&mut self, target: u32) -> GlResult {
         if target != gl::SAMPLES_PASSED {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         if self.queries.active().is_none() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         self.queries.end();
         self.touch(Dirty::QUERY);
@@ -81,15 +81,15 @@ impl Context {
     pub fn get_query(&mut self, target: u32, pname: u32) -> Option<i32> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             if target != gl::SAMPLES_PASSED {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             match pname {
                 gl::CURRENT_QUERY => Ok(self.queries.active().map_or(0, |(n, _)| *n as i32)),
                 gl::QUERY_COUNTER_BITS => Ok(crate::query::COUNTER_BITS as i32),
-                _ => Err(GlError::InvalidEnum),
+                _ => Err(ErrorCode::InvalidEnum),
             }
         })();
         r.map_err(|e| self.record(e)).ok()
@@ -102,16 +102,16 @@ impl Context {
     pub fn get_query_object(&mut self, name: u32, pname: u32) -> Option<QueryValue> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             if pname != gl::QUERY_RESULT && pname != gl::QUERY_RESULT_AVAILABLE {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             if self.queries.active().is_some_and(|(a, _)| *a == name) {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let Some(counter) = self.queries.counter(name).cloned() else {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             };
             self.flush_deferred();
             Ok(if pname == gl::QUERY_RESULT { counter.get() } else { 1 })

@@ -22,13 +22,13 @@
 //! receives one fragment instead of one per bitmap (visible only with blending).
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::raster::bitmap::{self, BitmapImage};
 use crate::raster::{var, WinVertex};
 use crate::state::current::RasterPos;
 use crate::tnl::{clip, slot};
 use crate::vertex::VertexIn;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// Mesa's offset before taking the floor of a bitmap's corner (main/drawpix.c).
 const BITMAP_EPSILON: f32 = 1e-4;
@@ -125,13 +125,13 @@ impl Context {
     pub fn bitmap(&mut self, width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, data: Option<&[u8]>) {
         let bits = data.and_then(|d| bitmap::unpack(&self.client.pixel.unpack, width, height, d)).unwrap_or_default();
         let img = BitmapImage { width, height, orig: [xorig, yorig], advance: [xmove, ymove], bits };
-        self.submit(crate::Cmd::Bitmap(Rc::new(img)));
+        self.submit(crate::Cmd::Bitmap(Arc::new(img)));
     }
 
     /// Execute a glBitmap command.
     pub(crate) fn draw_bitmap(&mut self, img: &BitmapImage) -> GlResult {
         if img.width < 0 || img.height < 0 {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         self.check_draw_framebuffer()?;
         let r = &self.st.current.raster;

@@ -3,7 +3,7 @@
 //! framebuffers.rs.
 
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::framebuffers::{self as fbs, Attachment, RbKind, Renderbuffer};
 use crate::state::Got;
@@ -14,10 +14,10 @@ impl Context {
     /// glGenRenderbuffers: fills `out` (n must equal its length; negative is INVALID_VALUE).
     pub fn gen_renderbuffers(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let names = self
             .fbo
@@ -30,10 +30,10 @@ impl Context {
     /// framebuffer is detached from it (§4.4.2.1).
     pub fn delete_renderbuffers(&mut self, n: i32, names: &[u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         self.with_parked(|c| {
             for &name in names.iter().take(n as usize) {
@@ -51,7 +51,7 @@ impl Context {
     /// glIsRenderbuffer: true for a name bound at least once and not deleted.
     pub fn is_renderbuffer(&mut self, name: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.fbo.table.renderbuffer(name).is_some()
@@ -71,14 +71,14 @@ impl Context {
 
     fn bind_renderbuffer_as(&mut self, target: u32, name: u32, any_name: bool) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if target != gl::RENDERBUFFER {
-            return self.record(GlError::InvalidEnum);
+            return self.record(ErrorCode::InvalidEnum);
         }
         if name != 0 {
             if !any_name && !self.fbo.table.renderbuffers.contains_key(&name) {
-                return self.record(GlError::InvalidOperation);
+                return self.record(ErrorCode::InvalidOperation);
             }
             self.fbo.table.renderbuffers.entry(name).or_insert(None).get_or_insert_with(Renderbuffer::default);
         }
@@ -110,35 +110,35 @@ impl Context {
         height: i32,
     ) -> GlResult {
         if self.in_begin() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         if target != gl::RENDERBUFFER {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         let name = self.fbo.table.renderbuffer;
         if name == 0 {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
-        let kind = RbKind::from_gl(internal_format).ok_or(GlError::InvalidEnum)?;
+        let kind = RbKind::from_gl(internal_format).ok_or(ErrorCode::InvalidEnum)?;
         let max = fbs::MAX_RENDERBUFFER_SIZE as i32;
         if !(0..=max).contains(&width) || !(0..=max).contains(&height) {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         // ARB_framebuffer_object §4.4.2.1: above MAX_SAMPLES is INVALID_VALUE (Mesa says
         // INVALID_OPERATION, GL 4.2's per-format rule: tests/README.md).
         if !(0..=fbs::MAX_SAMPLES as i32).contains(&samples) {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         let mut rb = Renderbuffer::default();
         if (width as usize)
             .checked_mul(height as usize)
             .map_or(true, |n| n > 1 << 26)
         {
-            return Err(GlError::OutOfMemory);
+            return Err(ErrorCode::OutOfMemory);
         }
         let samples = fbs::storage_samples(samples as u32);
         if (width as usize * height as usize).saturating_mul(samples.max(1) as usize) > 1 << 26 {
-            return Err(GlError::OutOfMemory);
+            return Err(ErrorCode::OutOfMemory);
         }
         rb.allocate(internal_format, kind, width as u32, height as u32, samples);
         self.with_parked(|c| {
@@ -153,16 +153,16 @@ impl Context {
     pub fn get_renderbuffer_parameter(&mut self, target: u32, pname: u32) -> Option<Got> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             if target != gl::RENDERBUFFER {
-                return Err(GlError::InvalidEnum);
+                return Err(ErrorCode::InvalidEnum);
             }
             let rb = self
                 .fbo
                 .table
                 .renderbuffer(self.fbo.table.renderbuffer)
-                .ok_or(GlError::InvalidOperation)?;
+                .ok_or(ErrorCode::InvalidOperation)?;
             let sizes = rb.kind.map_or([0; 6], |k| k.sizes());
             Ok(Got::int(match pname {
                 gl::RENDERBUFFER_WIDTH => rb.width as i64,
@@ -172,7 +172,7 @@ impl Context {
                 gl::RENDERBUFFER_RED_SIZE..=gl::RENDERBUFFER_STENCIL_SIZE => {
                     sizes[(pname - gl::RENDERBUFFER_RED_SIZE) as usize] as i64
                 }
-                _ => return Err(GlError::InvalidEnum),
+                _ => return Err(ErrorCode::InvalidEnum),
             }))
         })();
         r.map_err(|e| self.record(e)).ok()

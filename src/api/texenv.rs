@@ -18,7 +18,7 @@
 use crate::api::texgen::enum_param;
 use crate::command::P4;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::texenv::{nth, CombineFunc, EnvMode, Operand, Source};
 use crate::state::Got;
@@ -40,16 +40,16 @@ impl Context {
                 let on = match enum_param(&p) {
                     0 => false,
                     1 => true,
-                    _ => return Err(GlError::InvalidValue),
+                    _ => return Err(ErrorCode::InvalidValue),
                 };
                 self.st.point.coord_replace[unit] = on;
                 self.touch(Dirty::TEXTURE);
                 return Ok(());
             }
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         let e = enum_param(&p);
-        let bad = GlError::InvalidEnum;
+        let bad = ErrorCode::InvalidEnum;
         match pname {
             gl::TEXTURE_ENV_MODE => env.mode = EnvMode::from_gl(e).ok_or(bad)?,
             gl::TEXTURE_ENV_COLOR if vector => env.color = p.colors().map(|x| x.max(0.0).min(1.0)),
@@ -58,7 +58,7 @@ impl Context {
             gl::RGB_SCALE | gl::ALPHA_SCALE => {
                 let s = p.floats()[0];
                 if s != 1.0 && s != 2.0 && s != 4.0 {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 if pname == gl::RGB_SCALE {
                     env.rgb_scale = s;
@@ -88,7 +88,7 @@ impl Context {
     /// between Begin and End.
     pub fn get_tex_env(&mut self, target: u32, pname: u32) -> Option<Got> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let unit = self.st.active_texture;
@@ -98,7 +98,7 @@ impl Context {
             self.st.texunits[unit].env.get(target, pname)
         };
         if g.is_none() {
-            self.record(GlError::InvalidEnum);
+            self.record(ErrorCode::InvalidEnum);
         }
         g
     }

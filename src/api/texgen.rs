@@ -13,7 +13,7 @@
 
 use crate::command::P4;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::texgen::{coord_index, TexGenMode};
 use crate::state::Got;
@@ -38,21 +38,21 @@ pub fn eye_plane(p: [f32; 4], modelview: &Mat4) -> [f32; 4] {
 impl Context {
     /// glTexGen{i,f,d}{,v}: `vector` for the …v forms.
     pub(crate) fn tex_gen(&mut self, coord: u32, pname: u32, p: P4, vector: bool) -> GlResult {
-        let i = coord_index(coord).ok_or(GlError::InvalidEnum)?;
+        let i = coord_index(coord).ok_or(ErrorCode::InvalidEnum)?;
         let unit = self.st.active_texture;
         let mv = *self.mats.modelview.top();
         let c = &mut self.st.texunits[unit].gen.coords[i];
         match pname {
             gl::TEXTURE_GEN_MODE => {
-                let mode = TexGenMode::from_gl(enum_param(&p)).ok_or(GlError::InvalidEnum)?;
+                let mode = TexGenMode::from_gl(enum_param(&p)).ok_or(ErrorCode::InvalidEnum)?;
                 if !mode.allowed_for(i) {
-                    return Err(GlError::InvalidEnum);
+                    return Err(ErrorCode::InvalidEnum);
                 }
                 c.mode = mode;
             }
             gl::OBJECT_PLANE if vector => c.object_plane = p.floats(),
             gl::EYE_PLANE if vector => c.eye_plane = eye_plane(p.floats(), &mv),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::TEXTURE);
         Ok(())
@@ -62,13 +62,13 @@ impl Context {
     /// between Begin and End.
     pub fn get_tex_gen(&mut self, coord: u32, pname: u32) -> Option<Got> {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return None;
         }
         let unit = self.st.active_texture;
         let g = coord_index(coord).and_then(|i| self.st.texunits[unit].gen.get(i, pname));
         if g.is_none() {
-            self.record(GlError::InvalidEnum);
+            self.record(ErrorCode::InvalidEnum);
         }
         g
     }

@@ -30,7 +30,7 @@ mod query;
 
 use crate::command::P4;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::texture::object::{TextureObject, MAX_LEVELS};
 use crate::state::fragment::CompareFunc;
@@ -119,10 +119,10 @@ pub fn image_target(target: u32, dims: u8, proxy_ok: bool) -> GlResult<ImageTarg
         (2, t) if (gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&t) => {
             Object { target: Target::Cube, face: (t - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize }
         }
-        _ => return Err(GlError::InvalidEnum),
+        _ => return Err(ErrorCode::InvalidEnum),
     };
     if matches!(t, Proxy(_)) && !proxy_ok {
-        return Err(GlError::InvalidEnum);
+        return Err(ErrorCode::InvalidEnum);
     }
     Ok(t)
 }
@@ -133,7 +133,7 @@ pub fn object_target(target: u32) -> GlResult<Target> {
         gl::TEXTURE_1D => Ok(Target::T1D),
         gl::TEXTURE_2D => Ok(Target::T2D),
         gl::TEXTURE_CUBE_MAP => Ok(Target::Cube),
-        _ => Err(GlError::InvalidEnum),
+        _ => Err(ErrorCode::InvalidEnum),
     }
 }
 
@@ -183,7 +183,7 @@ pub fn wrap_to_gl(w: Wrap) -> u32 {
 
 fn check_level(level: i32) -> GlResult<usize> {
     if level < 0 || level as usize >= MAX_LEVELS {
-        return Err(GlError::InvalidValue);
+        return Err(ErrorCode::InvalidValue);
     }
     Ok(level as usize)
 }
@@ -201,7 +201,7 @@ impl Context {
 
     fn bound_mut(&mut self, t: Target) -> GlResult<&mut TextureObject> {
         let name = self.bound_name(t);
-        self.textures.get_mut(name, t).ok_or(GlError::InvalidOperation)
+        self.textures.get_mut(name, t).ok_or(ErrorCode::InvalidOperation)
     }
 
     // ----- objects (not listable)
@@ -209,10 +209,10 @@ impl Context {
     /// glGenTextures: fills `out` (at most `n` names). n < 0 is INVALID_VALUE.
     pub fn gen_textures(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let names = self.textures.gen((n as usize).min(out.len()));
         out[..names.len()].copy_from_slice(&names);
@@ -221,10 +221,10 @@ impl Context {
     /// glDeleteTextures: deleted objects bound on any unit revert to the default object.
     pub fn delete_textures(&mut self, n: i32, names: &[u32]) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         // Deleted textures are detached from the bound framebuffers (§4.4.2.3); parked so
         // that no image of theirs is out.
@@ -251,7 +251,7 @@ impl Context {
     /// glIsTexture.
     pub fn is_texture(&mut self, name: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.textures.is_texture(name)
@@ -261,15 +261,15 @@ impl Context {
     /// 0 or an unknown name is INVALID_VALUE.
     pub fn are_textures_resident(&mut self, n: i32, names: &[u32]) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         if n < 0 {
-            self.record(GlError::InvalidValue);
+            self.record(ErrorCode::InvalidValue);
             return false;
         }
         if names.iter().take(n as usize).any(|&t| !self.textures.is_texture(t)) {
-            self.record(GlError::InvalidValue);
+            self.record(ErrorCode::InvalidValue);
             return false;
         }
         true
@@ -279,7 +279,7 @@ impl Context {
     /// (name, priority) pairs (names without a priority, or the reverse, are dropped).
     pub fn prioritize(&mut self, n: i32, names: &[u32], priorities: &[f32]) {
         if n < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let pairs = names.iter().copied().zip(priorities.iter().copied()).take(n as usize).collect();
         self.submit(crate::Cmd::PrioritizeTextures(pairs));
@@ -289,7 +289,7 @@ impl Context {
 
     pub(crate) fn bind_texture(&mut self, target: u32, name: u32) -> GlResult {
         let t = object_target(target)?;
-        self.textures.bind(name, t).map_err(|_| GlError::InvalidOperation)?;
+        self.textures.bind(name, t).map_err(|_| ErrorCode::InvalidOperation)?;
         let unit = self.st.active_texture;
         self.st.texunits[unit].bound[t.index()] = name;
         self.touch(Dirty::TEXTURE);
@@ -319,12 +319,12 @@ impl Context {
         let o = self.bound_mut(t)?;
         let prm = &mut o.params;
         match pname {
-            gl::TEXTURE_MIN_FILTER => prm.min_filter = filter_from_gl(e).ok_or(GlError::InvalidEnum)?,
+            gl::TEXTURE_MIN_FILTER => prm.min_filter = filter_from_gl(e).ok_or(ErrorCode::InvalidEnum)?,
             gl::TEXTURE_MAG_FILTER => {
                 prm.mag_filter = match e {
                     gl::NEAREST => Filter::Nearest,
                     gl::LINEAR => Filter::Linear,
-                    _ => return Err(GlError::InvalidEnum),
+                    _ => return Err(ErrorCode::InvalidEnum),
                 }
             }
             gl::TEXTURE_WRAP_S | gl::TEXTURE_WRAP_T | gl::TEXTURE_WRAP_R => {
@@ -333,7 +333,7 @@ impl Context {
                     gl::TEXTURE_WRAP_T => 1,
                     _ => 2,
                 };
-                prm.wrap[k] = wrap_from_gl(e).ok_or(GlError::InvalidEnum)?;
+                prm.wrap[k] = wrap_from_gl(e).ok_or(ErrorCode::InvalidEnum)?;
             }
             gl::TEXTURE_BORDER_COLOR if vector => {
                 prm.border_color = p.colors().map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
@@ -344,7 +344,7 @@ impl Context {
             gl::TEXTURE_LOD_BIAS => prm.lod_bias = f,
             gl::TEXTURE_BASE_LEVEL | gl::TEXTURE_MAX_LEVEL => {
                 if i < 0 {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 let v = i.min(u32::MAX as i64) as u32;
                 if pname == gl::TEXTURE_BASE_LEVEL {
@@ -355,16 +355,16 @@ impl Context {
             }
             gl::GENERATE_MIPMAP => prm.generate_mipmap = f != 0.0,
             // GL 2.1 takes LUMINANCE, INTENSITY and ALPHA (Mesa also takes GL 3.0's RED).
-            gl::DEPTH_TEXTURE_MODE => prm.depth.mode = DepthMode::from_gl(e).ok_or(GlError::InvalidEnum)?,
+            gl::DEPTH_TEXTURE_MODE => prm.depth.mode = DepthMode::from_gl(e).ok_or(ErrorCode::InvalidEnum)?,
             gl::TEXTURE_COMPARE_MODE => {
                 prm.depth.compare = match e {
                     gl::NONE => false,
                     gl::COMPARE_R_TO_TEXTURE => true,
-                    _ => return Err(GlError::InvalidEnum),
+                    _ => return Err(ErrorCode::InvalidEnum),
                 }
             }
-            gl::TEXTURE_COMPARE_FUNC => prm.depth.func = CompareFunc::from_gl(e).ok_or(GlError::InvalidEnum)?,
-            _ => return Err(GlError::InvalidEnum),
+            gl::TEXTURE_COMPARE_FUNC => prm.depth.func = CompareFunc::from_gl(e).ok_or(ErrorCode::InvalidEnum)?,
+            _ => return Err(ErrorCode::InvalidEnum),
         }
         self.touch(Dirty::TEXTURE);
         Ok(())

@@ -198,17 +198,17 @@ impl Point {
     /// The attachment point of a GLenum: Ok(None) for DEPTH_STENCIL_ATTACHMENT (both), Err
     /// for a COLOR_ATTACHMENTi past MAX_COLOR_ATTACHMENTS (INVALID_OPERATION as Mesa, see
     /// tests/README.md) and for non-attachments (INVALID_ENUM).
-    pub fn from_gl(a: u32) -> Result<Option<Point>, crate::error::GlError> {
-        use crate::error::GlError;
+    pub fn from_gl(a: u32) -> Result<Option<Point>, crate::error::ErrorCode> {
+        use crate::error::ErrorCode;
         match a {
             gl::COLOR_ATTACHMENT0 => Ok(Some(Point::Color0)),
             gl::DEPTH_ATTACHMENT => Ok(Some(Point::Depth)),
             gl::STENCIL_ATTACHMENT => Ok(Some(Point::Stencil)),
             gl::DEPTH_STENCIL_ATTACHMENT => Ok(None),
             _ if (gl::COLOR_ATTACHMENT1..=gl::COLOR_ATTACHMENT15).contains(&a) => {
-                Err(GlError::InvalidOperation)
+                Err(ErrorCode::InvalidOperation)
             }
-            _ => Err(GlError::InvalidEnum),
+            _ => Err(ErrorCode::InvalidEnum),
         }
     }
 }

@@ -24,7 +24,7 @@
 //!   DEPTH_COMPONENT (`check_depth_match`).
 
 use super::BaseFormat;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 
 /// The base format of a glTexImage `internalformat`.
@@ -71,7 +71,7 @@ pub fn base_format(internal_format: i32) -> GlResult<BaseFormat> {
         // as its depth, so a depth base format whose texels also carry stencil
         // (`texture::has_stencil_of`).
         gl::DEPTH_STENCIL | gl::DEPTH24_STENCIL8 => Depth,
-        _ => return Err(GlError::InvalidValue),
+        _ => return Err(ErrorCode::InvalidValue),
     })
 }
 
@@ -139,7 +139,7 @@ pub fn components(format: u32) -> GlResult<&'static [Comp]> {
         gl::LUMINANCE_ALPHA => &[L, A],
         gl::DEPTH_COMPONENT => &[D],
         gl::DEPTH_STENCIL => &[D, S],
-        _ => return Err(GlError::InvalidEnum),
+        _ => return Err(ErrorCode::InvalidEnum),
     })
 }
 
@@ -216,7 +216,7 @@ pub fn pix_type(ty: u32) -> GlResult<PixType> {
         gl::UNSIGNED_INT_10_10_10_2 => p(4, &[10, 10, 10, 2], false),
         gl::UNSIGNED_INT_2_10_10_10_REV => p(4, &[10, 10, 10, 2], true),
         gl::UNSIGNED_INT_24_8 => p(4, &[24, 8], false),
-        _ => return Err(GlError::InvalidEnum),
+        _ => return Err(ErrorCode::InvalidEnum),
     })
 }
 
@@ -255,7 +255,7 @@ pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
     let comps = components(format)?;
     let t = pix_type(ty)?;
     if format == gl::DEPTH_STENCIL && ty != gl::UNSIGNED_INT_24_8 {
-        return Err(GlError::InvalidEnum);
+        return Err(ErrorCode::InvalidEnum);
     }
     if let PixType::Packed(p) = t {
         let ok = match p.bits.len() {
@@ -264,7 +264,7 @@ pub fn client_format(format: u32, ty: u32) -> GlResult<ClientFormat> {
             _ => format == gl::RGBA || format == gl::BGRA,
         };
         if !ok {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
     }
     Ok(ClientFormat { comps, ty: t })
@@ -279,7 +279,7 @@ pub fn check_depth_match(base: BaseFormat, cf: &ClientFormat) -> GlResult {
     if base.is_depth() == cf.is_depth() {
         Ok(())
     } else {
-        Err(GlError::InvalidOperation)
+        Err(ErrorCode::InvalidOperation)
     }
 }
 
@@ -294,9 +294,9 @@ mod tests {
         assert_eq!(base_format(gl::INTENSITY16 as i32), Ok(BaseFormat::Intensity));
         assert_eq!(base_format(gl::R3_G3_B2 as i32), Ok(BaseFormat::Rgb));
         assert_eq!(base_format(gl::RGB10_A2 as i32), Ok(BaseFormat::Rgba));
-        assert_eq!(base_format(0), Err(GlError::InvalidValue));
-        assert_eq!(base_format(5), Err(GlError::InvalidValue));
-        assert_eq!(base_format(gl::BGRA as i32), Err(GlError::InvalidValue));
+        assert_eq!(base_format(0), Err(ErrorCode::InvalidValue));
+        assert_eq!(base_format(5), Err(ErrorCode::InvalidValue));
+        assert_eq!(base_format(gl::BGRA as i32), Err(ErrorCode::InvalidValue));
         assert_eq!(base_format(gl::DEPTH_COMPONENT24 as i32), Ok(BaseFormat::Depth));
         assert_eq!(base_format(gl::DEPTH_COMPONENT as i32), Ok(BaseFormat::Depth));
         assert_eq!(base_format(gl::SRGB8_ALPHA8 as i32), Ok(BaseFormat::Rgba));
@@ -318,30 +318,30 @@ mod tests {
     #[test]
     fn format_type_pairs() {
         assert!(client_format(gl::RGB, gl::UNSIGNED_SHORT_5_6_5).is_ok());
-        assert_eq!(client_format(gl::BGR, gl::UNSIGNED_SHORT_5_6_5), Err(GlError::InvalidOperation));
-        assert_eq!(client_format(gl::RGBA, gl::UNSIGNED_BYTE_3_3_2), Err(GlError::InvalidOperation));
-        assert_eq!(client_format(gl::RGB, gl::UNSIGNED_INT_8_8_8_8), Err(GlError::InvalidOperation));
+        assert_eq!(client_format(gl::BGR, gl::UNSIGNED_SHORT_5_6_5), Err(ErrorCode::InvalidOperation));
+        assert_eq!(client_format(gl::RGBA, gl::UNSIGNED_BYTE_3_3_2), Err(ErrorCode::InvalidOperation));
+        assert_eq!(client_format(gl::RGB, gl::UNSIGNED_INT_8_8_8_8), Err(ErrorCode::InvalidOperation));
         assert!(client_format(gl::BGRA, gl::UNSIGNED_INT_2_10_10_10_REV).is_ok());
-        assert_eq!(client_format(gl::RGBA, gl::BITMAP), Err(GlError::InvalidEnum));
-        assert_eq!(client_format(gl::COLOR_INDEX, gl::UNSIGNED_BYTE), Err(GlError::InvalidEnum));
+        assert_eq!(client_format(gl::RGBA, gl::BITMAP), Err(ErrorCode::InvalidEnum));
+        assert_eq!(client_format(gl::COLOR_INDEX, gl::UNSIGNED_BYTE), Err(ErrorCode::InvalidEnum));
         assert!(client_format(gl::DEPTH_COMPONENT, gl::FLOAT).is_ok_and(|c| c.is_depth()));
-        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT_5_6_5), Err(GlError::InvalidOperation), "as Mesa");
-        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::BITMAP), Err(GlError::InvalidEnum), "as Mesa");
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT_5_6_5), Err(ErrorCode::InvalidOperation), "as Mesa");
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::BITMAP), Err(ErrorCode::InvalidEnum), "as Mesa");
         let rgba = client_format(gl::RGBA, gl::FLOAT).unwrap();
         let depth = client_format(gl::DEPTH_COMPONENT, gl::FLOAT).unwrap();
-        assert_eq!(check_depth_match(BaseFormat::Rgba, &depth), Err(GlError::InvalidOperation));
-        assert_eq!(check_depth_match(BaseFormat::Depth, &rgba), Err(GlError::InvalidOperation));
+        assert_eq!(check_depth_match(BaseFormat::Rgba, &depth), Err(ErrorCode::InvalidOperation));
+        assert_eq!(check_depth_match(BaseFormat::Depth, &rgba), Err(ErrorCode::InvalidOperation));
         assert_eq!(check_depth_match(BaseFormat::Depth, &depth), Ok(()));
         // DEPTH_STENCIL (probed on llvmpipe: the same errors).
         let ds = client_format(gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8).unwrap();
         assert!(ds.is_depth() && ds.is_depth_stencil() && !depth.is_depth_stencil());
         assert_eq!(ds.elements(), 1);
         assert_eq!(check_depth_match(BaseFormat::Depth, &ds), Ok(()));
-        assert_eq!(check_depth_match(BaseFormat::Rgba, &ds), Err(GlError::InvalidOperation));
-        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::UNSIGNED_INT), Err(GlError::InvalidEnum));
-        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::FLOAT), Err(GlError::InvalidEnum));
-        assert_eq!(client_format(gl::RGBA, gl::UNSIGNED_INT_24_8), Err(GlError::InvalidOperation));
-        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_INT_24_8), Err(GlError::InvalidOperation));
+        assert_eq!(check_depth_match(BaseFormat::Rgba, &ds), Err(ErrorCode::InvalidOperation));
+        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::UNSIGNED_INT), Err(ErrorCode::InvalidEnum));
+        assert_eq!(client_format(gl::DEPTH_STENCIL, gl::FLOAT), Err(ErrorCode::InvalidEnum));
+        assert_eq!(client_format(gl::RGBA, gl::UNSIGNED_INT_24_8), Err(ErrorCode::InvalidOperation));
+        assert_eq!(client_format(gl::DEPTH_COMPONENT, gl::UNSIGNED_INT_24_8), Err(ErrorCode::InvalidOperation));
         assert_eq!(base_format(gl::DEPTH24_STENCIL8 as i32), Ok(BaseFormat::Depth));
         assert_eq!(base_format(gl::DEPTH_STENCIL as i32), Ok(BaseFormat::Depth));
     }

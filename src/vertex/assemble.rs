@@ -4,7 +4,7 @@
 
 use super::{Primitive, VertexIn};
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::state::MAX_TEXTURE_UNITS;
 
@@ -32,9 +32,9 @@ impl Context {
 
     pub(crate) fn begin(&mut self, mode: u32) -> GlResult {
         if self.asm.active() {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
-        let p = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let p = Primitive::from_gl(mode).ok_or(ErrorCode::InvalidEnum)?;
         // An incomplete framebuffer object: the error at glBegin, no primitive begins (§4.4.4.4).
         self.check_draw_framebuffer()?;
         self.asm.mode = Some(p);
@@ -43,7 +43,7 @@ impl Context {
     }
 
     pub(crate) fn end(&mut self) -> GlResult {
-        let Some(mode) = self.asm.mode.take() else { return Err(GlError::InvalidOperation) };
+        let Some(mode) = self.asm.mode.take() else { return Err(ErrorCode::InvalidOperation) };
         let verts = std::mem::take(&mut self.asm.verts);
         self.draw_batch(mode, &verts);
         self.asm.verts = verts;
@@ -71,7 +71,7 @@ impl Context {
     pub(crate) fn tex_coord(&mut self, unit: u32, t: [f32; 4]) -> GlResult {
         let u = unit.wrapping_sub(gl::TEXTURE0) as usize;
         if u >= MAX_TEXTURE_UNITS {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         self.st.current.tex[u] = t;
         Ok(())

@@ -2,17 +2,17 @@
 
 use crate::command::Cmd;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use std::collections::HashMap;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// Nesting limit of glCallList (GL_MAX_LIST_NESTING, at least 64).
 pub const MAX_LIST_NESTING: usize = 64;
 
 #[derive(Default)]
 pub struct DisplayLists {
-    lists: HashMap<u32, Rc<Vec<Cmd>>>,
+    lists: HashMap<u32, Arc<Vec<Cmd>>>,
     /// The list being compiled: name, mode COMPILE_AND_EXECUTE?, commands.
     compiling: Option<(u32, bool, Vec<Cmd>)>,
     nesting: usize,
@@ -50,11 +50,11 @@ impl Context {
     /// glGenLists: `range` consecutive unused names, or 0.
     pub fn gen_lists(&mut self, range: i32) -> u32 {
         if range < 0 {
-            self.record(GlError::InvalidValue);
+            self.record(ErrorCode::InvalidValue);
             return 0;
         }
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return 0;
         }
         if range == 0 {
@@ -70,7 +70,7 @@ impl Context {
                 }
             }
             for n in base..end {
-                self.lists.lists.insert(n, Rc::new(Vec::new()));
+                self.lists.lists.insert(n, Arc::new(Vec::new()));
             }
             return base;
         }
@@ -79,7 +79,7 @@ impl Context {
 
     pub fn is_list(&mut self, list: u32) -> bool {
         if self.in_begin() {
-            self.record(GlError::InvalidOperation);
+            self.record(ErrorCode::InvalidOperation);
             return false;
         }
         self.lists.lists.contains_key(&list)
@@ -87,10 +87,10 @@ impl Context {
 
     pub fn delete_lists(&mut self, list: u32, range: i32) {
         if range < 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         for n in list..list.saturating_add(range as u32) {
             self.lists.lists.remove(&n);
@@ -99,28 +99,28 @@ impl Context {
 
     pub fn new_list(&mut self, list: u32, mode: u32) {
         if self.in_begin() || self.lists.compiling() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         if list == 0 {
-            return self.record(GlError::InvalidValue);
+            return self.record(ErrorCode::InvalidValue);
         }
         let and_execute = match mode {
             gl::COMPILE => false,
             gl::COMPILE_AND_EXECUTE => true,
-            _ => return self.record(GlError::InvalidEnum),
+            _ => return self.record(ErrorCode::InvalidEnum),
         };
         self.lists.compiling = Some((list, and_execute, Vec::new()));
     }
 
     pub fn end_list(&mut self) {
         if self.in_begin() {
-            return self.record(GlError::InvalidOperation);
+            return self.record(ErrorCode::InvalidOperation);
         }
         match self.lists.compiling.take() {
             Some((name, _, cmds)) => {
-                self.lists.lists.insert(name, Rc::new(cmds));
+                self.lists.lists.insert(name, Arc::new(cmds));
             }
-            None => self.record(GlError::InvalidOperation),
+            None => self.record(ErrorCode::InvalidOperation),
         }
     }
 

@@ -7,6 +7,7 @@ mod depth_stencil_textures;
 mod depth_textures;
 mod draw_buffers;
 mod errors;
+mod external;
 mod gl14;
 mod framebuffers;
 mod lists;
@@ -18,6 +19,7 @@ mod queries;
 mod texenv;
 mod texgen;
 mod textures;
+mod typed;
 mod texturing;
 
 use glemu::{Cmd, Context, ContextConfig};

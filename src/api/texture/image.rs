@@ -3,12 +3,11 @@
 
 use super::{check_level, image_target, CopyTex, ImageTarget, Pixels, TexImage, TexSubImage};
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{ErrorCode, GlResult};
 use crate::gl_enums as gl;
 use crate::texture::format::{self, client_format, ClientFormat};
 use crate::texture::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
 use crate::texture::{depth_bits_of, has_stencil_of, mipmap, unpack, BaseFormat, Level, Target, DS_DEPTH_MASK};
-use std::rc::Rc;
 use std::sync::Arc;
 use crate::state::dirty::Dirty;
 
@@ -18,14 +17,14 @@ use crate::state::dirty::Dirty;
 /// a real target gets INVALID_VALUE).
 fn check_size(t: ImageTarget, level: usize, w: i32, h: i32, border: i32) -> GlResult<bool> {
     if border != 0 && border != 1 {
-        return Err(GlError::InvalidValue);
+        return Err(ErrorCode::InvalidValue);
     }
     let cube = matches!(t, ImageTarget::Object { target: Target::Cube, .. } | ImageTarget::Proxy(Target::Cube));
     if w < 2 * border || h < 2 * border || w < 0 || h < 0 {
-        return Err(GlError::InvalidValue);
+        return Err(ErrorCode::InvalidValue);
     }
     if cube && w != h {
-        return Err(GlError::InvalidValue);
+        return Err(ErrorCode::InvalidValue);
     }
     let max = (MAX_TEXTURE_SIZE >> level) as i64 + 2 * border as i64;
     Ok(w as i64 <= max && h as i64 <= max)
@@ -50,7 +49,7 @@ impl TexImage {
 fn check_depth_target(t: ImageTarget, base: BaseFormat) -> GlResult {
     let cube = matches!(t, ImageTarget::Object { target: Target::Cube, .. } | ImageTarget::Proxy(Target::Cube));
     if cube && base.is_depth() {
-        return Err(GlError::InvalidOperation);
+        return Err(ErrorCode::InvalidOperation);
     }
     Ok(())
 }
@@ -97,7 +96,7 @@ impl Store {
 /// Unpacked pixels → stored texels of a new level.
 fn to_level(raw: &[u32], store: Store) -> GlResult<Vec<u32>> {
     let mut v = Vec::new();
-    v.try_reserve_exact(raw.len()).map_err(|_| GlError::OutOfMemory)?;
+    v.try_reserve_exact(raw.len()).map_err(|_| ErrorCode::OutOfMemory)?;
     v.extend(raw.iter().map(|&p| store.texel(0, p)));
     Ok(v)
 }
@@ -145,18 +144,18 @@ impl Context {
             }
             ImageTarget::Object { target, face } => {
                 if !fits {
-                    return Err(GlError::InvalidValue);
+                    return Err(ErrorCode::InvalidValue);
                 }
                 let n = img.width as usize * height as usize;
                 let store = Store::new(base, img.internal_format, client_format(img.format, img.ty).ok().as_ref());
                 let texels = match &img.pixels {
-                    Pixels::Short => return Err(GlError::InvalidOperation),
-                    Pixels::Invalid => return Err(GlError::InvalidOperation),
+                    Pixels::Short => return Err(ErrorCode::InvalidOperation),
+                    Pixels::Invalid => return Err(ErrorCode::InvalidOperation),
                     Pixels::Data(raw) if raw.len() == n => to_level(raw, store)?,
-                    Pixels::Data(_) => return Err(GlError::InvalidOperation),
+                    Pixels::Data(_) => return Err(ErrorCode::InvalidOperation),
                     Pixels::Null => {
                         let mut v = Vec::new();
-                        v.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
+                        v.try_reserve_exact(n).map_err(|_| ErrorCode::OutOfMemory)?;
                         v.resize(n, if base.is_depth() { 0 } else { unpack::to_base(0, base) });
                         v
                     }
@@ -180,7 +179,7 @@ impl Context {
 
     /// The base format and internal format of a defined level of the bound object.
     fn level_format(&mut self, target: Target, face: usize, level: usize) -> GlResult<(BaseFormat, i32)> {
-        let l = self.bound_mut(target)?.level(face, level).ok_or(GlError::InvalidOperation)?;
+        let l = self.bound_mut(target)?.level(face, level).ok_or(ErrorCode::InvalidOperation)?;
         Ok((l.base, l.internal_format))
     }
 
@@ -188,19 +187,19 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     fn sub_region(&mut self, target: Target, face: usize, level: usize, xo: i32, yo: i32, w: i32, h: i32, dims: u8) -> GlResult<(usize, usize)> {
         let o = self.bound_mut(target)?;
-        let l = o.level(face, level).ok_or(GlError::InvalidOperation)?;
+        let l = o.level(face, level).ok_or(ErrorCode::InvalidOperation)?;
         let b = l.border as i64;
         let (lw, lh) = (l.width as i64, l.height as i64);
         let (xo, w) = (xo as i64, w as i64);
         if w < 0 || h < 0 || xo < -b || xo + w > lw - b {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         if dims == 1 {
             return Ok(((xo + b) as usize, 0));
         }
         let (yo, h) = (yo as i64, h as i64);
         if yo < -b || yo + h > lh - b {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         Ok(((xo + b) as usize, (yo + b) as usize))
     }
@@ -210,7 +209,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     fn write_sub(&mut self, target: Target, face: usize, level: usize, x0: usize, y0: usize, w: usize, h: usize, raw: &[u32], conv: impl Fn(u32, u32) -> u32) -> GlResult {
         let o = self.bound_mut(target)?;
-        let slot = o.faces[face][level].as_mut().ok_or(GlError::InvalidOperation)?;
+        let slot = o.faces[face][level].as_mut().ok_or(ErrorCode::InvalidOperation)?;
         // Copies only when a queued draw still holds this level.
         // Texels lent to the read framebuffer (copying from a framebuffer into a texture
         // it has attached: a feedback loop, undefined, §4.4.3) are not there to write.
@@ -243,10 +242,10 @@ impl Context {
         let raw = match &s.pixels {
             Pixels::Data(raw) => raw,
             Pixels::Null => return Ok(()),
-            _ => return Err(GlError::InvalidOperation),
+            _ => return Err(ErrorCode::InvalidOperation),
         };
         if raw.len() != s.width as usize * h as usize {
-            return Err(GlError::InvalidOperation);
+            return Err(ErrorCode::InvalidOperation);
         }
         let store = Store::new(base, ifmt, Some(&cf));
         self.write_sub(target, face, level, x0, y0, s.width as usize, h as usize, raw, |old, p| store.texel(old, p))
@@ -261,10 +260,10 @@ impl Context {
         self.check_read_framebuffer(false)?;
         self.with_read_target(|c| {
             if !c.fb.has_depth() || (stencil && !c.fb.has_stencil()) {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let mut v = Vec::new();
-            v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
+            v.try_reserve_exact(w * h).map_err(|_| ErrorCode::OutOfMemory)?;
             let (fw, fh, fb_bits) = (c.fb.width() as i64, c.fb.height() as i64, c.fb.depth_bits());
             for j in 0..h as i64 {
                 for i in 0..w as i64 {
@@ -290,7 +289,7 @@ impl Context {
     /// [`Self::read_color_rect`] once the read framebuffer is `self.fb`.
     fn read_color_rect_from_target(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<u32>> {
         let mut v = Vec::new();
-        v.try_reserve_exact(w * h).map_err(|_| GlError::OutOfMemory)?;
+        v.try_reserve_exact(w * h).map_err(|_| ErrorCode::OutOfMemory)?;
         let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
         for j in 0..h as i64 {
             for i in 0..w as i64 {
@@ -326,13 +325,13 @@ impl Context {
             return self.write_sub(target, face, level, x0, y0, w, hh, &raw, |old, p| store.texel(old, p));
         }
         if (1..=4).contains(&c.internal_format) {
-            return Err(GlError::InvalidEnum);
+            return Err(ErrorCode::InvalidEnum);
         }
         let base = format::base_format(c.internal_format)?;
         check_depth_target(ImageTarget::Object { target, face }, base)?;
         let h2 = if c.dims == 1 { 2 * c.border } else { c.height };
         if !check_size(ImageTarget::Object { target, face }, level, c.width, h2, c.border)? {
-            return Err(GlError::InvalidValue);
+            return Err(ErrorCode::InvalidValue);
         }
         if base.is_depth() {
             // Depth values move as integers (no float round trip that could lose one step).
@@ -392,7 +391,7 @@ impl Context {
             img.pixels = self.unpack_pixels(width, rows, format, ty, data);
         }
         let proxy = matches!(image_target(target, dims, true), Ok(ImageTarget::Proxy(_)));
-        let cmd = crate::Cmd::TexImage(Rc::new(img));
+        let cmd = crate::Cmd::TexImage(Arc::new(img));
         if proxy {
             self.execute(cmd);
         } else {
@@ -409,7 +408,7 @@ impl Context {
         let small = (0..=limit).contains(&width) && (0..=limit).contains(&height);
         let pixels = if small { self.unpack_pixels(width, height, format, ty, data) } else { Pixels::Invalid };
         let s = TexSubImage { dims, target, level, xoffset, yoffset, width, height, format, ty, pixels };
-        self.submit(crate::Cmd::TexSubImage(Rc::new(s)));
+        self.submit(crate::Cmd::TexSubImage(Arc::new(s)));
     }
 
 }

@@ -2,7 +2,7 @@
 
 use super::{check_level, filter_to_gl, image_target, object_target, wrap_to_gl, ImageTarget};
 use crate::context::Context;
-use crate::error::GlError;
+use crate::error::ErrorCode;
 use crate::gl_enums as gl;
 use crate::state::Got;
 use crate::texture::format::{self, client_format};
@@ -16,10 +16,10 @@ impl Context {
     pub fn get_tex_parameter(&mut self, target: u32, pname: u32) -> Option<Got> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let t = object_target(target)?;
-            let o = self.textures.get(self.bound_name(t), t).ok_or(GlError::InvalidOperation)?;
+            let o = self.textures.get(self.bound_name(t), t).ok_or(ErrorCode::InvalidOperation)?;
             let p = &o.params;
             Ok(match pname {
                 gl::TEXTURE_MIN_FILTER => Got::enum_(filter_to_gl(p.min_filter)),
@@ -39,7 +39,7 @@ impl Context {
                 gl::DEPTH_TEXTURE_MODE => Got::enum_(p.depth.mode.to_gl()),
                 gl::TEXTURE_COMPARE_MODE => Got::enum_(if p.depth.compare { gl::COMPARE_R_TO_TEXTURE } else { gl::NONE }),
                 gl::TEXTURE_COMPARE_FUNC => Got::enum_(p.depth.func.to_gl()),
-                _ => return Err(GlError::InvalidEnum),
+                _ => return Err(ErrorCode::InvalidEnum),
             })
         })();
         r.map_err(|e| self.record(e)).ok()
@@ -57,7 +57,7 @@ impl Context {
     pub fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> Option<Got> {
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let dims = if matches!(target, gl::TEXTURE_1D | gl::PROXY_TEXTURE_1D) { 1 } else { 2 };
             let t = image_target(target, dims, true)?;
@@ -86,8 +86,8 @@ impl Context {
                     Got::enum_(if bits > 0 { gl::UNSIGNED_NORMALIZED } else { gl::NONE })
                 }
                 gl::TEXTURE_COMPRESSED => Got::bool(false),
-                gl::TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GlError::InvalidOperation),
-                _ => return Err(GlError::InvalidEnum),
+                gl::TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(ErrorCode::InvalidOperation),
+                _ => return Err(ErrorCode::InvalidEnum),
             })
         })();
         r.map_err(|e| self.record(e)).ok()
@@ -109,17 +109,17 @@ impl Context {
         self.switch_target(0);
         let r = (|| {
             if self.in_begin() {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let dims = if target == gl::TEXTURE_1D { 1 } else { 2 };
             let t = image_target(target, dims, false)?;
             let level = check_level(level)?;
             let cf = client_format(format, ty)?;
             let Some(l) = self.query_level(t, level).cloned() else { return Ok(()) };
-            let lay = unpack::layout(&self.client.pixel.pack, l.width as i32, l.height as i32, &cf).ok_or(GlError::InvalidOperation)?;
+            let lay = unpack::layout(&self.client.pixel.pack, l.width as i32, l.height as i32, &cf).ok_or(ErrorCode::InvalidOperation)?;
             format::check_depth_match(l.base, &cf)?;
             if out.len() < lay.total {
-                return Err(GlError::InvalidOperation);
+                return Err(ErrorCode::InvalidOperation);
             }
             let (w, h, m) = (l.width as usize, l.height as usize, &self.client.pixel.pack);
             if l.base.is_depth() {

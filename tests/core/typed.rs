@@ -1,0 +1,110 @@
+//! The typed API (`glemu::Gl`): the example program's lit, textured, accumulated scene
+//! against values computed here from the spec's formulas, errors as values, and a context
+//! that moves between threads mid-frame.
+
+#[path = "../../examples/typed_scene.rs"]
+#[allow(dead_code)]
+mod typed_scene;
+
+use glemu::typed::*;
+use glemu::{ErrorCode, Gl, GlError};
+use typed_scene::{context, pass, render, setup, JITTER4};
+
+const SIZE: i32 = 128;
+
+fn frame(gl: &mut Gl) -> Vec<u8> {
+    gl.read_rgba().2
+}
+
+/// The lit colour of the quad, computed from §2.14.1 for the example's state: scene
+/// ambient 0.2 × material 0.8, plus light 0's diffuse 1 × material 0.8 × N·L, with N the
+/// quad's normal rotated by the modelview (Rz(20°) leaves it alone, Rx(−35°) tilts it)
+/// and L = (1, 1, 2)/√6; the texture modulates it.
+fn lit_factor() -> f32 {
+    let a = (-35.0f32).to_radians();
+    let n = [0.0, -a.sin(), a.cos()];
+    let l = [1.0, 1.0, 2.0].map(|c: f32| c / 6.0f32.sqrt());
+    let ndotl = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+    0.2 * 0.8 + 0.8 * ndotl
+}
+
+#[test]
+fn the_example_scene_is_lit_textured_and_antialiased() {
+    let mut gl = context(SIZE as u32);
+    render(&mut gl, SIZE, &JITTER4).unwrap();
+    let px = |gl: &mut Gl, x, y| gl.pixel(x, y).unwrap();
+    // The clear colour 0.1 (→ 25.5) outside the quad, through the 16-bit accumulation.
+    let bg = px(&mut gl, 1, 1);
+    assert!(bg[0] == bg[1] && bg[1] == bg[2] && (25..=26).contains(&bg[0]), "{bg:?}");
+    // Inside: orange and blue texels times the lit factor (±2: the accumulation buffer's
+    // 16-bit steps and the texel's 8-bit rounding).
+    let f = lit_factor();
+    let (orange, blue) = ([255.0 * f, 140.0 * f, 0.0], [30.0 * f, 60.0 * f, 200.0 * f]);
+    let near = |p: [u8; 4], c: [f32; 3]| (0..3).all(|i| (p[i] as f32 - c[i]).abs() <= 2.0);
+    let (mut n_orange, mut n_blue) = (0, 0);
+    for y in 40..90 {
+        for x in 40..90 {
+            let p = px(&mut gl, x, y);
+            n_orange += near(p, orange) as u32;
+            n_blue += near(p, blue) as u32;
+        }
+    }
+    assert!(n_orange > 800 && n_blue > 800, "checker squares: {n_orange} orange, {n_blue} blue (factor {f})");
+    // Antialiasing: one unjittered pass has exactly three colours (background, lit orange,
+    // lit blue); four jittered passes add the edge mixes — ¼, ½ and ¾ of background with
+    // each texel colour and of the two texel colours at the checker's edges — so at least
+    // 3 + 9.
+    let distinct = |v: &[u8]| v.chunks(4).collect::<std::collections::BTreeSet<_>>().len();
+    let aa = distinct(&frame(&mut gl));
+    let mut one = context(SIZE as u32);
+    render(&mut one, SIZE, &[[0.0, 0.0]]).unwrap();
+    let single = distinct(&frame(&mut one));
+    assert!(single == 3 && aa >= 12, "{single} colours in one pass, {aa} with four");
+}
+
+#[test]
+fn errors_are_values_that_name_the_call() {
+    let mut gl = Gl::new(8, 8);
+    let e = gl.tex_parameter(TextureTarget::Texture2D, TexParam::MagFilter(Filter::LinearMipmapLinear)).unwrap_err();
+    assert_eq!(e, GlError { code: ErrorCode::InvalidEnum, call: "glTexParameter" });
+    assert_eq!(gl.light(8, LightParam::SpotExponent(1.0)).unwrap_err().code, ErrorCode::InvalidEnum);
+    assert_eq!(gl.light(0, LightParam::SpotExponent(200.0)).unwrap_err().code, ErrorCode::InvalidValue);
+    assert_eq!(gl.tex_env(TexEnv::SourceRgb(3, CombineSource::Texture)).unwrap_err().code, ErrorCode::InvalidEnum);
+    gl.begin(Primitive::Triangles).unwrap();
+    let e = gl.enable(Capability::Lighting).unwrap_err();
+    assert_eq!(e.to_string(), "GL_INVALID_OPERATION in glEnable");
+    gl.end().unwrap();
+    // The failed glEnable changed nothing (§2.5), and the error was not left in the flag.
+    assert_eq!(gl.is_enabled(Capability::Lighting), Ok(false));
+    assert_eq!(gl.context_mut().get_error(), glemu::gl::NO_ERROR);
+    assert_eq!(gl.pop_matrix().unwrap_err().code, ErrorCode::StackUnderflow);
+    let short = gl.tex_image_2d(ImageTarget::Texture2D, 0, InternalFormat::Rgba, 4, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[0; 63]);
+    assert_eq!(short.unwrap_err(), GlError { code: ErrorCode::InvalidValue, call: "glTexImage2D" });
+    let boxed: Box<dyn std::error::Error> = Box::new(e);
+    assert_eq!(boxed.to_string(), "GL_INVALID_OPERATION in glEnable");
+}
+
+#[test]
+fn a_context_moves_between_threads_mid_frame() {
+    // Texture, display list and the first two passes on one thread; the other two and the
+    // result on another: the same bytes as one thread doing all.
+    let mut gl = context(SIZE as u32);
+    let list = setup(&mut gl, SIZE).unwrap();
+    for &j in &JITTER4[..2] {
+        pass(&mut gl, SIZE, list, j, 0.25).unwrap();
+    }
+    let moved = std::thread::spawn(move || {
+        for &j in &JITTER4[2..] {
+            pass(&mut gl, SIZE, list, j, 0.25).unwrap();
+        }
+        gl.accum(AccumOp::Return, 1.0).unwrap();
+        gl.finish().unwrap();
+        gl
+    })
+    .join()
+    .unwrap();
+    let mut moved = moved;
+    let mut here = context(SIZE as u32);
+    render(&mut here, SIZE, &JITTER4).unwrap();
+    assert!(frame(&mut moved) == frame(&mut here));
+}
