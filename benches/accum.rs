@@ -1,4 +1,4 @@
-//! The accumulation buffer's operations (`glemu::accum::apply`, what glAccum runs) over a
+//! The accumulation buffer's operations (`glemu::internals::accum::apply`, what glAccum runs) over a
 //! whole 1024×1024 RGBA8 buffer, in both storage modes: `float` (f32 per channel) and `mesa`
 //! (Mesa's SNORM16 arithmetic, bit-exact). Two thread settings: `auto` is what glAccum
 //! uses (1024² reaches `PARALLEL_MIN_PIXELS`, so one band-taking thread per core, at most 8,
@@ -10,9 +10,9 @@
 //! See benches/README.md for the command and measured figures.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use glemu::accum::{apply, apply_with_threads, default_threads, AccumMode, AccumOp, ReturnTarget};
-use glemu::framebuffer::{FbConfig, Framebuffer};
-use glemu::raster::ClipRect;
+use glemu::internals::accum::{apply, apply_with_threads, default_threads, AccumMode, AccumOp, ReturnTarget};
+use glemu::internals::framebuffer::{FbConfig, Framebuffer};
+use glemu::internals::raster::ClipRect;
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Span fill per fragment path (`glemu::fragment::FragmentPath` through `FragmentSink`): a
+//! Span fill per fragment path (`glemu::internals::fragment::FragmentPath` through `FragmentSink`): a
 //! 256×256 region drawn as two triangles (rasterized by `raster::triangle::rasterize`, whose
 //! setup is < 1 % of the time here) into a 256² RGBA8 framebuffer with 24-bit depth, for each
 //! specialised path the state selects. The bench id names the state; the chosen stages
@@ -6,15 +6,15 @@
 //! See benches/README.md for the command and measured figures.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use glemu::fragment::texturing::{ClassicMode, CombineK, TexK, TexRef, UnitK};
-use glemu::fragment::{FragmentInputs, FragmentPath, FragmentSink};
-use glemu::framebuffer::{FbConfig, Framebuffer};
-use glemu::raster::triangle::{rasterize, TriParams};
-use glemu::raster::{var, ClipRect, WinVertex};
-use glemu::state::fragment::{BlendFactor, CompareFunc, FogMode};
-use glemu::state::State;
-use glemu::texture::sample::Sampler;
-use glemu::texture::{BaseFormat, Filter, Level, Params, Target, Wrap};
+use glemu::internals::fragment::texturing::{ClassicMode, CombineK, TexK, TexRef, UnitK};
+use glemu::internals::fragment::{FragmentInputs, FragmentPath, FragmentSink};
+use glemu::internals::framebuffer::{FbConfig, Framebuffer};
+use glemu::internals::raster::triangle::{rasterize, TriParams};
+use glemu::internals::raster::{var, ClipRect, WinVertex};
+use glemu::internals::state::fragment::{BlendFactor, CompareFunc, FogMode};
+use glemu::internals::state::State;
+use glemu::internals::texture::sample::Sampler;
+use glemu::internals::texture::{BaseFormat, Filter, Level, Params, Target, Wrap};
 use std::sync::Arc;
 
 mod common;

@@ -1,4 +1,4 @@
-//! Triangle setup (`glemu::raster::triangle::rasterize`): snapping, facing, edge functions,
+//! Triangle setup (`glemu::internals::raster::triangle::rasterize`): snapping, facing, edge functions,
 //! pixel bounds and the attribute planes, for batches of 256 triangles of about 50 and 5000
 //! pixels at varied sub-pixel positions.
 //! - `setup`: the sink keeps the edges without walking them (setup cost alone).
@@ -8,9 +8,9 @@
 //! See benches/README.md for the command and measured figures.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use glemu::raster::edge::Edge;
-use glemu::raster::triangle::{rasterize, TriParams};
-use glemu::raster::{var, ClipRect, Planes, SpanSink, WinVertex};
+use glemu::internals::raster::edge::Edge;
+use glemu::internals::raster::triangle::{rasterize, TriParams};
+use glemu::internals::raster::{var, ClipRect, Planes, SpanSink, WinVertex};
 
 mod common;
 

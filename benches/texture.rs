@@ -1,4 +1,4 @@
-//! Texture sampling per filter (`glemu::texture::sample::Sampler::sample`): a 256×256 screen
+//! Texture sampling per filter (`glemu::internals::texture::sample::Sampler::sample`): a 256×256 screen
 //! of fragments, in chunks of `CHUNK`, sampling a 256² RGBA8 texture (REPEAT; mipmapped
 //! filters get the full chain down to 1×1). The coordinates (and their derivatives) are
 //! computed before timing, so only the sampler is measured.
@@ -9,9 +9,9 @@
 //! See benches/README.md for the command and measured figures.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use glemu::texture::mipmap;
-use glemu::texture::sample::{Sampler, TexCoords, CHUNK};
-use glemu::texture::{BaseFormat, Filter, Level, LevelRef, Params, Target, Wrap};
+use glemu::internals::texture::mipmap;
+use glemu::internals::texture::sample::{Sampler, TexCoords, CHUNK};
+use glemu::internals::texture::{BaseFormat, Filter, Level, LevelRef, Params, Target, Wrap};
 use std::sync::Arc;
 
 mod common;

@@ -1,14 +1,14 @@
-//! Transform and lighting (`glemu::tnl::transform::TnlSetup::run`): 1024 distinct vertices
+//! Transform and lighting (`glemu::internals::tnl::transform::TnlSetup::run`): 1024 distinct vertices
 //! of a tessellated sphere (so the vertex-reuse cache never hits) through modelview,
 //! projection, normal transform with GL_NORMALIZE and lighting, into clip vertices.
 //! See benches/README.md for the command and measured figures.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{Mat4, Vec3};
-use glemu::state::{State, MAX_TEXTURE_UNITS};
-use glemu::tnl::transform::TnlSetup;
-use glemu::tnl::ClipVertex;
-use glemu::vertex::VertexIn;
+use glemu::internals::state::{State, MAX_TEXTURE_UNITS};
+use glemu::internals::tnl::transform::TnlSetup;
+use glemu::internals::tnl::ClipVertex;
+use glemu::internals::vertex::VertexIn;
 
 mod common;
 

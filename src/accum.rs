@@ -243,6 +243,7 @@ impl RowOp {
     }
 
     /// Whether the op writes the colour buffer (RETURN) rather than only reading it.
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn writes_color(&self) -> bool {
         self.op == AccumOp::Return
     }

@@ -17,7 +17,9 @@ use crate::error::GlResult;
 /// integer colours differently from integer positions, so the form is kept).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum P4 {
+    /// Float values (the …f and …fv forms).
     F([f32; 4]),
+    /// Integer values (the …i and …iv forms).
     I([i32; 4]),
 }
 
@@ -55,9 +57,11 @@ macro_rules! commands {
             [$where:ident, $fb:ident] => $handler:expr
         ),* $(,)?
     ) => {
+        /// A GL command in canonical form (the module note): what [`Context::submit`]
+        /// executes and display lists record. Each variant is the GL command of its name.
         #[derive(Clone, Debug, PartialEq)]
         pub enum Cmd {
-            $( $(#[$m])* $name $( ( $($t),* ) )? $( { $($sf: $st),* } )?, )*
+            $( #[doc = concat!("`gl", stringify!($name), "`.")] $(#[$m])* $name $( ( $($t),* ) )? $( { $( #[doc = concat!("The `", stringify!($sf), "` argument.")] $sf: $st),* } )?, )*
         }
 
         impl Cmd {
@@ -156,7 +160,7 @@ commands! {
     PolygonOffset(f: f32, u: f32) [outside, state] => ctx.polygon_offset(f, u),
     LineWidth(w: f32) [outside, state] => ctx.line_width(w),
     PointSize(s: f32) [outside, state] => ctx.point_size(s),
-    /// glPointParameter{f,i}[v](pname, …); `vector`: a …v form (only those take the
+    /// `glPointParameter{f,i}[v](pname, …)`; `vector`: a …v form (only those take the
     /// attenuation's three values).
     PointParameter { pname: u32, p: P4, vector: bool } [outside, state] => ctx.point_parameter(pname, p, vector),
     DepthFunc(f: u32) [outside, state] => ctx.depth_func(f),

@@ -17,8 +17,11 @@ use crate::state::dirty::Dirty;
 /// What a context is created with (OSMesaCreateContextExt's arguments).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ContextConfig {
+    /// Depth buffer bits (0: none; 16, 24 or 32).
     pub depth_bits: u32,
+    /// Stencil buffer bits (0: none, or 8).
     pub stencil_bits: u32,
+    /// Accumulation buffer bits per channel (0: none).
     pub accum_bits: u32,
     /// How the accumulation buffer computes (float, or Mesa's SNORM16 exactly; `crate::accum`).
     pub accum_mode: crate::accum::AccumMode,
@@ -30,6 +33,9 @@ impl Default for ContextConfig {
     }
 }
 
+/// A GL context with its framebuffer: the raw API, taking GL's enums as `u32` and recording errors in the GL error flag (glGetError). [`crate::Gl`] wraps it with typed, `Result`-returning calls.
+///
+/// `Context` is `Send` (it may move to another thread with everything it owns) but not `Sync`.
 pub struct Context {
     pub(crate) config: ContextConfig,
     pub(crate) st: State,
@@ -94,6 +100,7 @@ impl Context {
         ctx
     }
 
+    /// What the context was created with.
     pub fn config(&self) -> ContextConfig {
         self.config
     }

@@ -1,1299 +1,2587 @@
 // @generated from include/GL/gl.h by tools/gen_enums.py -- do not edit by hand.
 // Regenerate with: python3 tools/gen_enums.py
 //
-// OpenGL enumerant values (GL 1.0 to 2.1 plus the legacy extension aliases
-// declared in gl.h), with the GL_ prefix removed. Names that would begin
-// with a digit keep a leading underscore (GL_2D -> _2D).
 
+//! OpenGL enumerant values (GL 1.0 to 2.1 plus the legacy extension aliases
+//! declared in gl.h), with the `GL_` prefix removed: what the raw `Context` and
+//! `Cmd` take. Names that would begin with a digit keep a leading underscore
+//! (`GL_2D` is `_2D`). Generated from include/GL/gl.h by tools/gen_enums.py.
+
+/// `GL_DEPTH_BUFFER_BIT`
 pub const DEPTH_BUFFER_BIT: u32 = 0x0100;
+/// `GL_STENCIL_BUFFER_BIT`
 pub const STENCIL_BUFFER_BIT: u32 = 0x0400;
+/// `GL_COLOR_BUFFER_BIT`
 pub const COLOR_BUFFER_BIT: u32 = 0x4000;
+/// `GL_FALSE`
 pub const FALSE: u32 = 0x0000;
+/// `GL_TRUE`
 pub const TRUE: u32 = 0x0001;
+/// `GL_POINTS`
 pub const POINTS: u32 = 0x0000;
+/// `GL_LINES`
 pub const LINES: u32 = 0x0001;
+/// `GL_LINE_LOOP`
 pub const LINE_LOOP: u32 = 0x0002;
+/// `GL_LINE_STRIP`
 pub const LINE_STRIP: u32 = 0x0003;
+/// `GL_TRIANGLES`
 pub const TRIANGLES: u32 = 0x0004;
+/// `GL_TRIANGLE_STRIP`
 pub const TRIANGLE_STRIP: u32 = 0x0005;
+/// `GL_TRIANGLE_FAN`
 pub const TRIANGLE_FAN: u32 = 0x0006;
+/// `GL_QUADS`
 pub const QUADS: u32 = 0x0007;
+/// `GL_NEVER`
 pub const NEVER: u32 = 0x0200;
+/// `GL_LESS`
 pub const LESS: u32 = 0x0201;
+/// `GL_EQUAL`
 pub const EQUAL: u32 = 0x0202;
+/// `GL_LEQUAL`
 pub const LEQUAL: u32 = 0x0203;
+/// `GL_GREATER`
 pub const GREATER: u32 = 0x0204;
+/// `GL_NOTEQUAL`
 pub const NOTEQUAL: u32 = 0x0205;
+/// `GL_GEQUAL`
 pub const GEQUAL: u32 = 0x0206;
+/// `GL_ALWAYS`
 pub const ALWAYS: u32 = 0x0207;
+/// `GL_ZERO`
 pub const ZERO: u32 = 0x0000;
+/// `GL_ONE`
 pub const ONE: u32 = 0x0001;
+/// `GL_SRC_COLOR`
 pub const SRC_COLOR: u32 = 0x0300;
+/// `GL_ONE_MINUS_SRC_COLOR`
 pub const ONE_MINUS_SRC_COLOR: u32 = 0x0301;
+/// `GL_SRC_ALPHA`
 pub const SRC_ALPHA: u32 = 0x0302;
+/// `GL_ONE_MINUS_SRC_ALPHA`
 pub const ONE_MINUS_SRC_ALPHA: u32 = 0x0303;
+/// `GL_DST_ALPHA`
 pub const DST_ALPHA: u32 = 0x0304;
+/// `GL_ONE_MINUS_DST_ALPHA`
 pub const ONE_MINUS_DST_ALPHA: u32 = 0x0305;
+/// `GL_DST_COLOR`
 pub const DST_COLOR: u32 = 0x0306;
+/// `GL_ONE_MINUS_DST_COLOR`
 pub const ONE_MINUS_DST_COLOR: u32 = 0x0307;
+/// `GL_SRC_ALPHA_SATURATE`
 pub const SRC_ALPHA_SATURATE: u32 = 0x0308;
+/// `GL_NONE`
 pub const NONE: u32 = 0x0000;
+/// `GL_FRONT_LEFT`
 pub const FRONT_LEFT: u32 = 0x0400;
+/// `GL_FRONT_RIGHT`
 pub const FRONT_RIGHT: u32 = 0x0401;
+/// `GL_BACK_LEFT`
 pub const BACK_LEFT: u32 = 0x0402;
+/// `GL_BACK_RIGHT`
 pub const BACK_RIGHT: u32 = 0x0403;
+/// `GL_FRONT`
 pub const FRONT: u32 = 0x0404;
+/// `GL_BACK`
 pub const BACK: u32 = 0x0405;
+/// `GL_LEFT`
 pub const LEFT: u32 = 0x0406;
+/// `GL_RIGHT`
 pub const RIGHT: u32 = 0x0407;
+/// `GL_FRONT_AND_BACK`
 pub const FRONT_AND_BACK: u32 = 0x0408;
+/// `GL_NO_ERROR`
 pub const NO_ERROR: u32 = 0x0000;
+/// `GL_INVALID_ENUM`
 pub const INVALID_ENUM: u32 = 0x0500;
+/// `GL_INVALID_VALUE`
 pub const INVALID_VALUE: u32 = 0x0501;
+/// `GL_INVALID_OPERATION`
 pub const INVALID_OPERATION: u32 = 0x0502;
+/// `GL_OUT_OF_MEMORY`
 pub const OUT_OF_MEMORY: u32 = 0x0505;
+/// `GL_CW`
 pub const CW: u32 = 0x0900;
+/// `GL_CCW`
 pub const CCW: u32 = 0x0901;
+/// `GL_POINT_SIZE`
 pub const POINT_SIZE: u32 = 0x0B11;
+/// `GL_POINT_SIZE_RANGE`
 pub const POINT_SIZE_RANGE: u32 = 0x0B12;
+/// `GL_POINT_SIZE_GRANULARITY`
 pub const POINT_SIZE_GRANULARITY: u32 = 0x0B13;
+/// `GL_LINE_SMOOTH`
 pub const LINE_SMOOTH: u32 = 0x0B20;
+/// `GL_LINE_WIDTH`
 pub const LINE_WIDTH: u32 = 0x0B21;
+/// `GL_LINE_WIDTH_RANGE`
 pub const LINE_WIDTH_RANGE: u32 = 0x0B22;
+/// `GL_LINE_WIDTH_GRANULARITY`
 pub const LINE_WIDTH_GRANULARITY: u32 = 0x0B23;
+/// `GL_POLYGON_MODE`
 pub const POLYGON_MODE: u32 = 0x0B40;
+/// `GL_POLYGON_SMOOTH`
 pub const POLYGON_SMOOTH: u32 = 0x0B41;
+/// `GL_CULL_FACE`
 pub const CULL_FACE: u32 = 0x0B44;
+/// `GL_CULL_FACE_MODE`
 pub const CULL_FACE_MODE: u32 = 0x0B45;
+/// `GL_FRONT_FACE`
 pub const FRONT_FACE: u32 = 0x0B46;
+/// `GL_DEPTH_RANGE`
 pub const DEPTH_RANGE: u32 = 0x0B70;
+/// `GL_DEPTH_TEST`
 pub const DEPTH_TEST: u32 = 0x0B71;
+/// `GL_DEPTH_WRITEMASK`
 pub const DEPTH_WRITEMASK: u32 = 0x0B72;
+/// `GL_DEPTH_CLEAR_VALUE`
 pub const DEPTH_CLEAR_VALUE: u32 = 0x0B73;
+/// `GL_DEPTH_FUNC`
 pub const DEPTH_FUNC: u32 = 0x0B74;
+/// `GL_STENCIL_TEST`
 pub const STENCIL_TEST: u32 = 0x0B90;
+/// `GL_STENCIL_CLEAR_VALUE`
 pub const STENCIL_CLEAR_VALUE: u32 = 0x0B91;
+/// `GL_STENCIL_FUNC`
 pub const STENCIL_FUNC: u32 = 0x0B92;
+/// `GL_STENCIL_VALUE_MASK`
 pub const STENCIL_VALUE_MASK: u32 = 0x0B93;
+/// `GL_STENCIL_FAIL`
 pub const STENCIL_FAIL: u32 = 0x0B94;
+/// `GL_STENCIL_PASS_DEPTH_FAIL`
 pub const STENCIL_PASS_DEPTH_FAIL: u32 = 0x0B95;
+/// `GL_STENCIL_PASS_DEPTH_PASS`
 pub const STENCIL_PASS_DEPTH_PASS: u32 = 0x0B96;
+/// `GL_STENCIL_REF`
 pub const STENCIL_REF: u32 = 0x0B97;
+/// `GL_STENCIL_WRITEMASK`
 pub const STENCIL_WRITEMASK: u32 = 0x0B98;
+/// `GL_VIEWPORT`
 pub const VIEWPORT: u32 = 0x0BA2;
+/// `GL_DITHER`
 pub const DITHER: u32 = 0x0BD0;
+/// `GL_BLEND_DST`
 pub const BLEND_DST: u32 = 0x0BE0;
+/// `GL_BLEND_SRC`
 pub const BLEND_SRC: u32 = 0x0BE1;
+/// `GL_BLEND`
 pub const BLEND: u32 = 0x0BE2;
+/// `GL_LOGIC_OP_MODE`
 pub const LOGIC_OP_MODE: u32 = 0x0BF0;
+/// `GL_DRAW_BUFFER`
 pub const DRAW_BUFFER: u32 = 0x0C01;
+/// `GL_READ_BUFFER`
 pub const READ_BUFFER: u32 = 0x0C02;
+/// `GL_SCISSOR_BOX`
 pub const SCISSOR_BOX: u32 = 0x0C10;
+/// `GL_SCISSOR_TEST`
 pub const SCISSOR_TEST: u32 = 0x0C11;
+/// `GL_COLOR_CLEAR_VALUE`
 pub const COLOR_CLEAR_VALUE: u32 = 0x0C22;
+/// `GL_COLOR_WRITEMASK`
 pub const COLOR_WRITEMASK: u32 = 0x0C23;
+/// `GL_DOUBLEBUFFER`
 pub const DOUBLEBUFFER: u32 = 0x0C32;
+/// `GL_STEREO`
 pub const STEREO: u32 = 0x0C33;
+/// `GL_LINE_SMOOTH_HINT`
 pub const LINE_SMOOTH_HINT: u32 = 0x0C52;
+/// `GL_POLYGON_SMOOTH_HINT`
 pub const POLYGON_SMOOTH_HINT: u32 = 0x0C53;
+/// `GL_UNPACK_SWAP_BYTES`
 pub const UNPACK_SWAP_BYTES: u32 = 0x0CF0;
+/// `GL_UNPACK_LSB_FIRST`
 pub const UNPACK_LSB_FIRST: u32 = 0x0CF1;
+/// `GL_UNPACK_ROW_LENGTH`
 pub const UNPACK_ROW_LENGTH: u32 = 0x0CF2;
+/// `GL_UNPACK_SKIP_ROWS`
 pub const UNPACK_SKIP_ROWS: u32 = 0x0CF3;
+/// `GL_UNPACK_SKIP_PIXELS`
 pub const UNPACK_SKIP_PIXELS: u32 = 0x0CF4;
+/// `GL_UNPACK_ALIGNMENT`
 pub const UNPACK_ALIGNMENT: u32 = 0x0CF5;
+/// `GL_PACK_SWAP_BYTES`
 pub const PACK_SWAP_BYTES: u32 = 0x0D00;
+/// `GL_PACK_LSB_FIRST`
 pub const PACK_LSB_FIRST: u32 = 0x0D01;
+/// `GL_PACK_ROW_LENGTH`
 pub const PACK_ROW_LENGTH: u32 = 0x0D02;
+/// `GL_PACK_SKIP_ROWS`
 pub const PACK_SKIP_ROWS: u32 = 0x0D03;
+/// `GL_PACK_SKIP_PIXELS`
 pub const PACK_SKIP_PIXELS: u32 = 0x0D04;
+/// `GL_PACK_ALIGNMENT`
 pub const PACK_ALIGNMENT: u32 = 0x0D05;
+/// `GL_MAX_TEXTURE_SIZE`
 pub const MAX_TEXTURE_SIZE: u32 = 0x0D33;
+/// `GL_MAX_VIEWPORT_DIMS`
 pub const MAX_VIEWPORT_DIMS: u32 = 0x0D3A;
+/// `GL_SUBPIXEL_BITS`
 pub const SUBPIXEL_BITS: u32 = 0x0D50;
+/// `GL_TEXTURE_1D`
 pub const TEXTURE_1D: u32 = 0x0DE0;
+/// `GL_TEXTURE_2D`
 pub const TEXTURE_2D: u32 = 0x0DE1;
+/// `GL_TEXTURE_WIDTH`
 pub const TEXTURE_WIDTH: u32 = 0x1000;
+/// `GL_TEXTURE_HEIGHT`
 pub const TEXTURE_HEIGHT: u32 = 0x1001;
+/// `GL_TEXTURE_BORDER_COLOR`
 pub const TEXTURE_BORDER_COLOR: u32 = 0x1004;
+/// `GL_DONT_CARE`
 pub const DONT_CARE: u32 = 0x1100;
+/// `GL_FASTEST`
 pub const FASTEST: u32 = 0x1101;
+/// `GL_NICEST`
 pub const NICEST: u32 = 0x1102;
+/// `GL_BYTE`
 pub const BYTE: u32 = 0x1400;
+/// `GL_UNSIGNED_BYTE`
 pub const UNSIGNED_BYTE: u32 = 0x1401;
+/// `GL_SHORT`
 pub const SHORT: u32 = 0x1402;
+/// `GL_UNSIGNED_SHORT`
 pub const UNSIGNED_SHORT: u32 = 0x1403;
+/// `GL_INT`
 pub const INT: u32 = 0x1404;
+/// `GL_UNSIGNED_INT`
 pub const UNSIGNED_INT: u32 = 0x1405;
+/// `GL_FLOAT`
 pub const FLOAT: u32 = 0x1406;
+/// `GL_STACK_OVERFLOW`
 pub const STACK_OVERFLOW: u32 = 0x0503;
+/// `GL_STACK_UNDERFLOW`
 pub const STACK_UNDERFLOW: u32 = 0x0504;
+/// `GL_CLEAR`
 pub const CLEAR: u32 = 0x1500;
+/// `GL_AND`
 pub const AND: u32 = 0x1501;
+/// `GL_AND_REVERSE`
 pub const AND_REVERSE: u32 = 0x1502;
+/// `GL_COPY`
 pub const COPY: u32 = 0x1503;
+/// `GL_AND_INVERTED`
 pub const AND_INVERTED: u32 = 0x1504;
+/// `GL_NOOP`
 pub const NOOP: u32 = 0x1505;
+/// `GL_XOR`
 pub const XOR: u32 = 0x1506;
+/// `GL_OR`
 pub const OR: u32 = 0x1507;
+/// `GL_NOR`
 pub const NOR: u32 = 0x1508;
+/// `GL_EQUIV`
 pub const EQUIV: u32 = 0x1509;
+/// `GL_INVERT`
 pub const INVERT: u32 = 0x150A;
+/// `GL_OR_REVERSE`
 pub const OR_REVERSE: u32 = 0x150B;
+/// `GL_COPY_INVERTED`
 pub const COPY_INVERTED: u32 = 0x150C;
+/// `GL_OR_INVERTED`
 pub const OR_INVERTED: u32 = 0x150D;
+/// `GL_NAND`
 pub const NAND: u32 = 0x150E;
+/// `GL_SET`
 pub const SET: u32 = 0x150F;
+/// `GL_TEXTURE`
 pub const TEXTURE: u32 = 0x1702;
+/// `GL_COLOR`
 pub const COLOR: u32 = 0x1800;
+/// `GL_DEPTH`
 pub const DEPTH: u32 = 0x1801;
+/// `GL_STENCIL`
 pub const STENCIL: u32 = 0x1802;
+/// `GL_STENCIL_INDEX`
 pub const STENCIL_INDEX: u32 = 0x1901;
+/// `GL_DEPTH_COMPONENT`
 pub const DEPTH_COMPONENT: u32 = 0x1902;
+/// `GL_RED`
 pub const RED: u32 = 0x1903;
+/// `GL_GREEN`
 pub const GREEN: u32 = 0x1904;
+/// `GL_BLUE`
 pub const BLUE: u32 = 0x1905;
+/// `GL_ALPHA`
 pub const ALPHA: u32 = 0x1906;
+/// `GL_RGB`
 pub const RGB: u32 = 0x1907;
+/// `GL_RGBA`
 pub const RGBA: u32 = 0x1908;
+/// `GL_POINT`
 pub const POINT: u32 = 0x1B00;
+/// `GL_LINE`
 pub const LINE: u32 = 0x1B01;
+/// `GL_FILL`
 pub const FILL: u32 = 0x1B02;
+/// `GL_KEEP`
 pub const KEEP: u32 = 0x1E00;
+/// `GL_REPLACE`
 pub const REPLACE: u32 = 0x1E01;
+/// `GL_INCR`
 pub const INCR: u32 = 0x1E02;
+/// `GL_DECR`
 pub const DECR: u32 = 0x1E03;
+/// `GL_VENDOR`
 pub const VENDOR: u32 = 0x1F00;
+/// `GL_RENDERER`
 pub const RENDERER: u32 = 0x1F01;
+/// `GL_VERSION`
 pub const VERSION: u32 = 0x1F02;
+/// `GL_EXTENSIONS`
 pub const EXTENSIONS: u32 = 0x1F03;
+/// `GL_NEAREST`
 pub const NEAREST: u32 = 0x2600;
+/// `GL_LINEAR`
 pub const LINEAR: u32 = 0x2601;
+/// `GL_NEAREST_MIPMAP_NEAREST`
 pub const NEAREST_MIPMAP_NEAREST: u32 = 0x2700;
+/// `GL_LINEAR_MIPMAP_NEAREST`
 pub const LINEAR_MIPMAP_NEAREST: u32 = 0x2701;
+/// `GL_NEAREST_MIPMAP_LINEAR`
 pub const NEAREST_MIPMAP_LINEAR: u32 = 0x2702;
+/// `GL_LINEAR_MIPMAP_LINEAR`
 pub const LINEAR_MIPMAP_LINEAR: u32 = 0x2703;
+/// `GL_TEXTURE_MAG_FILTER`
 pub const TEXTURE_MAG_FILTER: u32 = 0x2800;
+/// `GL_TEXTURE_MIN_FILTER`
 pub const TEXTURE_MIN_FILTER: u32 = 0x2801;
+/// `GL_TEXTURE_WRAP_S`
 pub const TEXTURE_WRAP_S: u32 = 0x2802;
+/// `GL_TEXTURE_WRAP_T`
 pub const TEXTURE_WRAP_T: u32 = 0x2803;
+/// `GL_REPEAT`
 pub const REPEAT: u32 = 0x2901;
+/// `GL_CURRENT_BIT`
 pub const CURRENT_BIT: u32 = 0x0001;
+/// `GL_POINT_BIT`
 pub const POINT_BIT: u32 = 0x0002;
+/// `GL_LINE_BIT`
 pub const LINE_BIT: u32 = 0x0004;
+/// `GL_POLYGON_BIT`
 pub const POLYGON_BIT: u32 = 0x0008;
+/// `GL_POLYGON_STIPPLE_BIT`
 pub const POLYGON_STIPPLE_BIT: u32 = 0x0010;
+/// `GL_PIXEL_MODE_BIT`
 pub const PIXEL_MODE_BIT: u32 = 0x0020;
+/// `GL_LIGHTING_BIT`
 pub const LIGHTING_BIT: u32 = 0x0040;
+/// `GL_FOG_BIT`
 pub const FOG_BIT: u32 = 0x0080;
+/// `GL_ACCUM_BUFFER_BIT`
 pub const ACCUM_BUFFER_BIT: u32 = 0x0200;
+/// `GL_VIEWPORT_BIT`
 pub const VIEWPORT_BIT: u32 = 0x0800;
+/// `GL_TRANSFORM_BIT`
 pub const TRANSFORM_BIT: u32 = 0x1000;
+/// `GL_ENABLE_BIT`
 pub const ENABLE_BIT: u32 = 0x2000;
+/// `GL_HINT_BIT`
 pub const HINT_BIT: u32 = 0x8000;
+/// `GL_EVAL_BIT`
 pub const EVAL_BIT: u32 = 0x10000;
+/// `GL_LIST_BIT`
 pub const LIST_BIT: u32 = 0x20000;
+/// `GL_TEXTURE_BIT`
 pub const TEXTURE_BIT: u32 = 0x40000;
+/// `GL_SCISSOR_BIT`
 pub const SCISSOR_BIT: u32 = 0x80000;
+/// `GL_ALL_ATTRIB_BITS`
 pub const ALL_ATTRIB_BITS: u32 = 0xFFFFFFFF;
+/// `GL_QUAD_STRIP`
 pub const QUAD_STRIP: u32 = 0x0008;
+/// `GL_POLYGON`
 pub const POLYGON: u32 = 0x0009;
+/// `GL_ACCUM`
 pub const ACCUM: u32 = 0x0100;
+/// `GL_LOAD`
 pub const LOAD: u32 = 0x0101;
+/// `GL_RETURN`
 pub const RETURN: u32 = 0x0102;
+/// `GL_MULT`
 pub const MULT: u32 = 0x0103;
+/// `GL_ADD`
 pub const ADD: u32 = 0x0104;
+/// `GL_AUX0`
 pub const AUX0: u32 = 0x0409;
+/// `GL_AUX1`
 pub const AUX1: u32 = 0x040A;
+/// `GL_AUX2`
 pub const AUX2: u32 = 0x040B;
+/// `GL_AUX3`
 pub const AUX3: u32 = 0x040C;
+/// `GL_2D`
 pub const _2D: u32 = 0x0600;
+/// `GL_3D`
 pub const _3D: u32 = 0x0601;
+/// `GL_3D_COLOR`
 pub const _3D_COLOR: u32 = 0x0602;
+/// `GL_3D_COLOR_TEXTURE`
 pub const _3D_COLOR_TEXTURE: u32 = 0x0603;
+/// `GL_4D_COLOR_TEXTURE`
 pub const _4D_COLOR_TEXTURE: u32 = 0x0604;
+/// `GL_PASS_THROUGH_TOKEN`
 pub const PASS_THROUGH_TOKEN: u32 = 0x0700;
+/// `GL_POINT_TOKEN`
 pub const POINT_TOKEN: u32 = 0x0701;
+/// `GL_LINE_TOKEN`
 pub const LINE_TOKEN: u32 = 0x0702;
+/// `GL_POLYGON_TOKEN`
 pub const POLYGON_TOKEN: u32 = 0x0703;
+/// `GL_BITMAP_TOKEN`
 pub const BITMAP_TOKEN: u32 = 0x0704;
+/// `GL_DRAW_PIXEL_TOKEN`
 pub const DRAW_PIXEL_TOKEN: u32 = 0x0705;
+/// `GL_COPY_PIXEL_TOKEN`
 pub const COPY_PIXEL_TOKEN: u32 = 0x0706;
+/// `GL_LINE_RESET_TOKEN`
 pub const LINE_RESET_TOKEN: u32 = 0x0707;
+/// `GL_EXP`
 pub const EXP: u32 = 0x0800;
+/// `GL_EXP2`
 pub const EXP2: u32 = 0x0801;
+/// `GL_COEFF`
 pub const COEFF: u32 = 0x0A00;
+/// `GL_ORDER`
 pub const ORDER: u32 = 0x0A01;
+/// `GL_DOMAIN`
 pub const DOMAIN: u32 = 0x0A02;
+/// `GL_PIXEL_MAP_I_TO_I`
 pub const PIXEL_MAP_I_TO_I: u32 = 0x0C70;
+/// `GL_PIXEL_MAP_S_TO_S`
 pub const PIXEL_MAP_S_TO_S: u32 = 0x0C71;
+/// `GL_PIXEL_MAP_I_TO_R`
 pub const PIXEL_MAP_I_TO_R: u32 = 0x0C72;
+/// `GL_PIXEL_MAP_I_TO_G`
 pub const PIXEL_MAP_I_TO_G: u32 = 0x0C73;
+/// `GL_PIXEL_MAP_I_TO_B`
 pub const PIXEL_MAP_I_TO_B: u32 = 0x0C74;
+/// `GL_PIXEL_MAP_I_TO_A`
 pub const PIXEL_MAP_I_TO_A: u32 = 0x0C75;
+/// `GL_PIXEL_MAP_R_TO_R`
 pub const PIXEL_MAP_R_TO_R: u32 = 0x0C76;
+/// `GL_PIXEL_MAP_G_TO_G`
 pub const PIXEL_MAP_G_TO_G: u32 = 0x0C77;
+/// `GL_PIXEL_MAP_B_TO_B`
 pub const PIXEL_MAP_B_TO_B: u32 = 0x0C78;
+/// `GL_PIXEL_MAP_A_TO_A`
 pub const PIXEL_MAP_A_TO_A: u32 = 0x0C79;
+/// `GL_CURRENT_COLOR`
 pub const CURRENT_COLOR: u32 = 0x0B00;
+/// `GL_CURRENT_INDEX`
 pub const CURRENT_INDEX: u32 = 0x0B01;
+/// `GL_CURRENT_NORMAL`
 pub const CURRENT_NORMAL: u32 = 0x0B02;
+/// `GL_CURRENT_TEXTURE_COORDS`
 pub const CURRENT_TEXTURE_COORDS: u32 = 0x0B03;
+/// `GL_CURRENT_RASTER_COLOR`
 pub const CURRENT_RASTER_COLOR: u32 = 0x0B04;
+/// `GL_CURRENT_RASTER_INDEX`
 pub const CURRENT_RASTER_INDEX: u32 = 0x0B05;
+/// `GL_CURRENT_RASTER_TEXTURE_COORDS`
 pub const CURRENT_RASTER_TEXTURE_COORDS: u32 = 0x0B06;
+/// `GL_CURRENT_RASTER_POSITION`
 pub const CURRENT_RASTER_POSITION: u32 = 0x0B07;
+/// `GL_CURRENT_RASTER_POSITION_VALID`
 pub const CURRENT_RASTER_POSITION_VALID: u32 = 0x0B08;
+/// `GL_CURRENT_RASTER_DISTANCE`
 pub const CURRENT_RASTER_DISTANCE: u32 = 0x0B09;
+/// `GL_POINT_SMOOTH`
 pub const POINT_SMOOTH: u32 = 0x0B10;
+/// `GL_LINE_STIPPLE`
 pub const LINE_STIPPLE: u32 = 0x0B24;
+/// `GL_LINE_STIPPLE_PATTERN`
 pub const LINE_STIPPLE_PATTERN: u32 = 0x0B25;
+/// `GL_LINE_STIPPLE_REPEAT`
 pub const LINE_STIPPLE_REPEAT: u32 = 0x0B26;
+/// `GL_LIST_MODE`
 pub const LIST_MODE: u32 = 0x0B30;
+/// `GL_MAX_LIST_NESTING`
 pub const MAX_LIST_NESTING: u32 = 0x0B31;
+/// `GL_LIST_BASE`
 pub const LIST_BASE: u32 = 0x0B32;
+/// `GL_LIST_INDEX`
 pub const LIST_INDEX: u32 = 0x0B33;
+/// `GL_POLYGON_STIPPLE`
 pub const POLYGON_STIPPLE: u32 = 0x0B42;
+/// `GL_EDGE_FLAG`
 pub const EDGE_FLAG: u32 = 0x0B43;
+/// `GL_LIGHTING`
 pub const LIGHTING: u32 = 0x0B50;
+/// `GL_LIGHT_MODEL_LOCAL_VIEWER`
 pub const LIGHT_MODEL_LOCAL_VIEWER: u32 = 0x0B51;
+/// `GL_LIGHT_MODEL_TWO_SIDE`
 pub const LIGHT_MODEL_TWO_SIDE: u32 = 0x0B52;
+/// `GL_LIGHT_MODEL_AMBIENT`
 pub const LIGHT_MODEL_AMBIENT: u32 = 0x0B53;
+/// `GL_SHADE_MODEL`
 pub const SHADE_MODEL: u32 = 0x0B54;
+/// `GL_COLOR_MATERIAL_FACE`
 pub const COLOR_MATERIAL_FACE: u32 = 0x0B55;
+/// `GL_COLOR_MATERIAL_PARAMETER`
 pub const COLOR_MATERIAL_PARAMETER: u32 = 0x0B56;
+/// `GL_COLOR_MATERIAL`
 pub const COLOR_MATERIAL: u32 = 0x0B57;
+/// `GL_FOG`
 pub const FOG: u32 = 0x0B60;
+/// `GL_FOG_INDEX`
 pub const FOG_INDEX: u32 = 0x0B61;
+/// `GL_FOG_DENSITY`
 pub const FOG_DENSITY: u32 = 0x0B62;
+/// `GL_FOG_START`
 pub const FOG_START: u32 = 0x0B63;
+/// `GL_FOG_END`
 pub const FOG_END: u32 = 0x0B64;
+/// `GL_FOG_MODE`
 pub const FOG_MODE: u32 = 0x0B65;
+/// `GL_FOG_COLOR`
 pub const FOG_COLOR: u32 = 0x0B66;
+/// `GL_ACCUM_CLEAR_VALUE`
 pub const ACCUM_CLEAR_VALUE: u32 = 0x0B80;
+/// `GL_MATRIX_MODE`
 pub const MATRIX_MODE: u32 = 0x0BA0;
+/// `GL_NORMALIZE`
 pub const NORMALIZE: u32 = 0x0BA1;
+/// `GL_MODELVIEW_STACK_DEPTH`
 pub const MODELVIEW_STACK_DEPTH: u32 = 0x0BA3;
+/// `GL_PROJECTION_STACK_DEPTH`
 pub const PROJECTION_STACK_DEPTH: u32 = 0x0BA4;
+/// `GL_TEXTURE_STACK_DEPTH`
 pub const TEXTURE_STACK_DEPTH: u32 = 0x0BA5;
+/// `GL_MODELVIEW_MATRIX`
 pub const MODELVIEW_MATRIX: u32 = 0x0BA6;
+/// `GL_PROJECTION_MATRIX`
 pub const PROJECTION_MATRIX: u32 = 0x0BA7;
+/// `GL_TEXTURE_MATRIX`
 pub const TEXTURE_MATRIX: u32 = 0x0BA8;
+/// `GL_ATTRIB_STACK_DEPTH`
 pub const ATTRIB_STACK_DEPTH: u32 = 0x0BB0;
+/// `GL_ALPHA_TEST`
 pub const ALPHA_TEST: u32 = 0x0BC0;
+/// `GL_ALPHA_TEST_FUNC`
 pub const ALPHA_TEST_FUNC: u32 = 0x0BC1;
+/// `GL_ALPHA_TEST_REF`
 pub const ALPHA_TEST_REF: u32 = 0x0BC2;
+/// `GL_LOGIC_OP`
 pub const LOGIC_OP: u32 = 0x0BF1;
+/// `GL_AUX_BUFFERS`
 pub const AUX_BUFFERS: u32 = 0x0C00;
+/// `GL_INDEX_CLEAR_VALUE`
 pub const INDEX_CLEAR_VALUE: u32 = 0x0C20;
+/// `GL_INDEX_WRITEMASK`
 pub const INDEX_WRITEMASK: u32 = 0x0C21;
+/// `GL_INDEX_MODE`
 pub const INDEX_MODE: u32 = 0x0C30;
+/// `GL_RGBA_MODE`
 pub const RGBA_MODE: u32 = 0x0C31;
+/// `GL_RENDER_MODE`
 pub const RENDER_MODE: u32 = 0x0C40;
+/// `GL_PERSPECTIVE_CORRECTION_HINT`
 pub const PERSPECTIVE_CORRECTION_HINT: u32 = 0x0C50;
+/// `GL_POINT_SMOOTH_HINT`
 pub const POINT_SMOOTH_HINT: u32 = 0x0C51;
+/// `GL_FOG_HINT`
 pub const FOG_HINT: u32 = 0x0C54;
+/// `GL_TEXTURE_GEN_S`
 pub const TEXTURE_GEN_S: u32 = 0x0C60;
+/// `GL_TEXTURE_GEN_T`
 pub const TEXTURE_GEN_T: u32 = 0x0C61;
+/// `GL_TEXTURE_GEN_R`
 pub const TEXTURE_GEN_R: u32 = 0x0C62;
+/// `GL_TEXTURE_GEN_Q`
 pub const TEXTURE_GEN_Q: u32 = 0x0C63;
+/// `GL_PIXEL_MAP_I_TO_I_SIZE`
 pub const PIXEL_MAP_I_TO_I_SIZE: u32 = 0x0CB0;
+/// `GL_PIXEL_MAP_S_TO_S_SIZE`
 pub const PIXEL_MAP_S_TO_S_SIZE: u32 = 0x0CB1;
+/// `GL_PIXEL_MAP_I_TO_R_SIZE`
 pub const PIXEL_MAP_I_TO_R_SIZE: u32 = 0x0CB2;
+/// `GL_PIXEL_MAP_I_TO_G_SIZE`
 pub const PIXEL_MAP_I_TO_G_SIZE: u32 = 0x0CB3;
+/// `GL_PIXEL_MAP_I_TO_B_SIZE`
 pub const PIXEL_MAP_I_TO_B_SIZE: u32 = 0x0CB4;
+/// `GL_PIXEL_MAP_I_TO_A_SIZE`
 pub const PIXEL_MAP_I_TO_A_SIZE: u32 = 0x0CB5;
+/// `GL_PIXEL_MAP_R_TO_R_SIZE`
 pub const PIXEL_MAP_R_TO_R_SIZE: u32 = 0x0CB6;
+/// `GL_PIXEL_MAP_G_TO_G_SIZE`
 pub const PIXEL_MAP_G_TO_G_SIZE: u32 = 0x0CB7;
+/// `GL_PIXEL_MAP_B_TO_B_SIZE`
 pub const PIXEL_MAP_B_TO_B_SIZE: u32 = 0x0CB8;
+/// `GL_PIXEL_MAP_A_TO_A_SIZE`
 pub const PIXEL_MAP_A_TO_A_SIZE: u32 = 0x0CB9;
+/// `GL_MAP_COLOR`
 pub const MAP_COLOR: u32 = 0x0D10;
+/// `GL_MAP_STENCIL`
 pub const MAP_STENCIL: u32 = 0x0D11;
+/// `GL_INDEX_SHIFT`
 pub const INDEX_SHIFT: u32 = 0x0D12;
+/// `GL_INDEX_OFFSET`
 pub const INDEX_OFFSET: u32 = 0x0D13;
+/// `GL_RED_SCALE`
 pub const RED_SCALE: u32 = 0x0D14;
+/// `GL_RED_BIAS`
 pub const RED_BIAS: u32 = 0x0D15;
+/// `GL_ZOOM_X`
 pub const ZOOM_X: u32 = 0x0D16;
+/// `GL_ZOOM_Y`
 pub const ZOOM_Y: u32 = 0x0D17;
+/// `GL_GREEN_SCALE`
 pub const GREEN_SCALE: u32 = 0x0D18;
+/// `GL_GREEN_BIAS`
 pub const GREEN_BIAS: u32 = 0x0D19;
+/// `GL_BLUE_SCALE`
 pub const BLUE_SCALE: u32 = 0x0D1A;
+/// `GL_BLUE_BIAS`
 pub const BLUE_BIAS: u32 = 0x0D1B;
+/// `GL_ALPHA_SCALE`
 pub const ALPHA_SCALE: u32 = 0x0D1C;
+/// `GL_ALPHA_BIAS`
 pub const ALPHA_BIAS: u32 = 0x0D1D;
+/// `GL_DEPTH_SCALE`
 pub const DEPTH_SCALE: u32 = 0x0D1E;
+/// `GL_DEPTH_BIAS`
 pub const DEPTH_BIAS: u32 = 0x0D1F;
+/// `GL_MAX_EVAL_ORDER`
 pub const MAX_EVAL_ORDER: u32 = 0x0D30;
+/// `GL_MAX_LIGHTS`
 pub const MAX_LIGHTS: u32 = 0x0D31;
+/// `GL_MAX_CLIP_PLANES`
 pub const MAX_CLIP_PLANES: u32 = 0x0D32;
+/// `GL_MAX_PIXEL_MAP_TABLE`
 pub const MAX_PIXEL_MAP_TABLE: u32 = 0x0D34;
+/// `GL_MAX_ATTRIB_STACK_DEPTH`
 pub const MAX_ATTRIB_STACK_DEPTH: u32 = 0x0D35;
+/// `GL_MAX_MODELVIEW_STACK_DEPTH`
 pub const MAX_MODELVIEW_STACK_DEPTH: u32 = 0x0D36;
+/// `GL_MAX_NAME_STACK_DEPTH`
 pub const MAX_NAME_STACK_DEPTH: u32 = 0x0D37;
+/// `GL_MAX_PROJECTION_STACK_DEPTH`
 pub const MAX_PROJECTION_STACK_DEPTH: u32 = 0x0D38;
+/// `GL_MAX_TEXTURE_STACK_DEPTH`
 pub const MAX_TEXTURE_STACK_DEPTH: u32 = 0x0D39;
+/// `GL_INDEX_BITS`
 pub const INDEX_BITS: u32 = 0x0D51;
+/// `GL_RED_BITS`
 pub const RED_BITS: u32 = 0x0D52;
+/// `GL_GREEN_BITS`
 pub const GREEN_BITS: u32 = 0x0D53;
+/// `GL_BLUE_BITS`
 pub const BLUE_BITS: u32 = 0x0D54;
+/// `GL_ALPHA_BITS`
 pub const ALPHA_BITS: u32 = 0x0D55;
+/// `GL_DEPTH_BITS`
 pub const DEPTH_BITS: u32 = 0x0D56;
+/// `GL_STENCIL_BITS`
 pub const STENCIL_BITS: u32 = 0x0D57;
+/// `GL_ACCUM_RED_BITS`
 pub const ACCUM_RED_BITS: u32 = 0x0D58;
+/// `GL_ACCUM_GREEN_BITS`
 pub const ACCUM_GREEN_BITS: u32 = 0x0D59;
+/// `GL_ACCUM_BLUE_BITS`
 pub const ACCUM_BLUE_BITS: u32 = 0x0D5A;
+/// `GL_ACCUM_ALPHA_BITS`
 pub const ACCUM_ALPHA_BITS: u32 = 0x0D5B;
+/// `GL_NAME_STACK_DEPTH`
 pub const NAME_STACK_DEPTH: u32 = 0x0D70;
+/// `GL_AUTO_NORMAL`
 pub const AUTO_NORMAL: u32 = 0x0D80;
+/// `GL_MAP1_COLOR_4`
 pub const MAP1_COLOR_4: u32 = 0x0D90;
+/// `GL_MAP1_INDEX`
 pub const MAP1_INDEX: u32 = 0x0D91;
+/// `GL_MAP1_NORMAL`
 pub const MAP1_NORMAL: u32 = 0x0D92;
+/// `GL_MAP1_TEXTURE_COORD_1`
 pub const MAP1_TEXTURE_COORD_1: u32 = 0x0D93;
+/// `GL_MAP1_TEXTURE_COORD_2`
 pub const MAP1_TEXTURE_COORD_2: u32 = 0x0D94;
+/// `GL_MAP1_TEXTURE_COORD_3`
 pub const MAP1_TEXTURE_COORD_3: u32 = 0x0D95;
+/// `GL_MAP1_TEXTURE_COORD_4`
 pub const MAP1_TEXTURE_COORD_4: u32 = 0x0D96;
+/// `GL_MAP1_VERTEX_3`
 pub const MAP1_VERTEX_3: u32 = 0x0D97;
+/// `GL_MAP1_VERTEX_4`
 pub const MAP1_VERTEX_4: u32 = 0x0D98;
+/// `GL_MAP2_COLOR_4`
 pub const MAP2_COLOR_4: u32 = 0x0DB0;
+/// `GL_MAP2_INDEX`
 pub const MAP2_INDEX: u32 = 0x0DB1;
+/// `GL_MAP2_NORMAL`
 pub const MAP2_NORMAL: u32 = 0x0DB2;
+/// `GL_MAP2_TEXTURE_COORD_1`
 pub const MAP2_TEXTURE_COORD_1: u32 = 0x0DB3;
+/// `GL_MAP2_TEXTURE_COORD_2`
 pub const MAP2_TEXTURE_COORD_2: u32 = 0x0DB4;
+/// `GL_MAP2_TEXTURE_COORD_3`
 pub const MAP2_TEXTURE_COORD_3: u32 = 0x0DB5;
+/// `GL_MAP2_TEXTURE_COORD_4`
 pub const MAP2_TEXTURE_COORD_4: u32 = 0x0DB6;
+/// `GL_MAP2_VERTEX_3`
 pub const MAP2_VERTEX_3: u32 = 0x0DB7;
+/// `GL_MAP2_VERTEX_4`
 pub const MAP2_VERTEX_4: u32 = 0x0DB8;
+/// `GL_MAP1_GRID_DOMAIN`
 pub const MAP1_GRID_DOMAIN: u32 = 0x0DD0;
+/// `GL_MAP1_GRID_SEGMENTS`
 pub const MAP1_GRID_SEGMENTS: u32 = 0x0DD1;
+/// `GL_MAP2_GRID_DOMAIN`
 pub const MAP2_GRID_DOMAIN: u32 = 0x0DD2;
+/// `GL_MAP2_GRID_SEGMENTS`
 pub const MAP2_GRID_SEGMENTS: u32 = 0x0DD3;
+/// `GL_TEXTURE_COMPONENTS`
 pub const TEXTURE_COMPONENTS: u32 = 0x1003;
+/// `GL_TEXTURE_BORDER`
 pub const TEXTURE_BORDER: u32 = 0x1005;
+/// `GL_AMBIENT`
 pub const AMBIENT: u32 = 0x1200;
+/// `GL_DIFFUSE`
 pub const DIFFUSE: u32 = 0x1201;
+/// `GL_SPECULAR`
 pub const SPECULAR: u32 = 0x1202;
+/// `GL_POSITION`
 pub const POSITION: u32 = 0x1203;
+/// `GL_SPOT_DIRECTION`
 pub const SPOT_DIRECTION: u32 = 0x1204;
+/// `GL_SPOT_EXPONENT`
 pub const SPOT_EXPONENT: u32 = 0x1205;
+/// `GL_SPOT_CUTOFF`
 pub const SPOT_CUTOFF: u32 = 0x1206;
+/// `GL_CONSTANT_ATTENUATION`
 pub const CONSTANT_ATTENUATION: u32 = 0x1207;
+/// `GL_LINEAR_ATTENUATION`
 pub const LINEAR_ATTENUATION: u32 = 0x1208;
+/// `GL_QUADRATIC_ATTENUATION`
 pub const QUADRATIC_ATTENUATION: u32 = 0x1209;
+/// `GL_COMPILE`
 pub const COMPILE: u32 = 0x1300;
+/// `GL_COMPILE_AND_EXECUTE`
 pub const COMPILE_AND_EXECUTE: u32 = 0x1301;
+/// `GL_2_BYTES`
 pub const _2_BYTES: u32 = 0x1407;
+/// `GL_3_BYTES`
 pub const _3_BYTES: u32 = 0x1408;
+/// `GL_4_BYTES`
 pub const _4_BYTES: u32 = 0x1409;
+/// `GL_EMISSION`
 pub const EMISSION: u32 = 0x1600;
+/// `GL_SHININESS`
 pub const SHININESS: u32 = 0x1601;
+/// `GL_AMBIENT_AND_DIFFUSE`
 pub const AMBIENT_AND_DIFFUSE: u32 = 0x1602;
+/// `GL_COLOR_INDEXES`
 pub const COLOR_INDEXES: u32 = 0x1603;
+/// `GL_MODELVIEW`
 pub const MODELVIEW: u32 = 0x1700;
+/// `GL_PROJECTION`
 pub const PROJECTION: u32 = 0x1701;
+/// `GL_COLOR_INDEX`
 pub const COLOR_INDEX: u32 = 0x1900;
+/// `GL_LUMINANCE`
 pub const LUMINANCE: u32 = 0x1909;
+/// `GL_LUMINANCE_ALPHA`
 pub const LUMINANCE_ALPHA: u32 = 0x190A;
+/// `GL_BITMAP`
 pub const BITMAP: u32 = 0x1A00;
+/// `GL_RENDER`
 pub const RENDER: u32 = 0x1C00;
+/// `GL_FEEDBACK`
 pub const FEEDBACK: u32 = 0x1C01;
+/// `GL_SELECT`
 pub const SELECT: u32 = 0x1C02;
+/// `GL_FLAT`
 pub const FLAT: u32 = 0x1D00;
+/// `GL_SMOOTH`
 pub const SMOOTH: u32 = 0x1D01;
+/// `GL_S`
 pub const S: u32 = 0x2000;
+/// `GL_T`
 pub const T: u32 = 0x2001;
+/// `GL_R`
 pub const R: u32 = 0x2002;
+/// `GL_Q`
 pub const Q: u32 = 0x2003;
+/// `GL_MODULATE`
 pub const MODULATE: u32 = 0x2100;
+/// `GL_DECAL`
 pub const DECAL: u32 = 0x2101;
+/// `GL_TEXTURE_ENV_MODE`
 pub const TEXTURE_ENV_MODE: u32 = 0x2200;
+/// `GL_TEXTURE_ENV_COLOR`
 pub const TEXTURE_ENV_COLOR: u32 = 0x2201;
+/// `GL_TEXTURE_ENV`
 pub const TEXTURE_ENV: u32 = 0x2300;
+/// `GL_EYE_LINEAR`
 pub const EYE_LINEAR: u32 = 0x2400;
+/// `GL_OBJECT_LINEAR`
 pub const OBJECT_LINEAR: u32 = 0x2401;
+/// `GL_SPHERE_MAP`
 pub const SPHERE_MAP: u32 = 0x2402;
+/// `GL_TEXTURE_GEN_MODE`
 pub const TEXTURE_GEN_MODE: u32 = 0x2500;
+/// `GL_OBJECT_PLANE`
 pub const OBJECT_PLANE: u32 = 0x2501;
+/// `GL_EYE_PLANE`
 pub const EYE_PLANE: u32 = 0x2502;
+/// `GL_CLAMP`
 pub const CLAMP: u32 = 0x2900;
+/// `GL_CLIP_PLANE0`
 pub const CLIP_PLANE0: u32 = 0x3000;
+/// `GL_CLIP_PLANE1`
 pub const CLIP_PLANE1: u32 = 0x3001;
+/// `GL_CLIP_PLANE2`
 pub const CLIP_PLANE2: u32 = 0x3002;
+/// `GL_CLIP_PLANE3`
 pub const CLIP_PLANE3: u32 = 0x3003;
+/// `GL_CLIP_PLANE4`
 pub const CLIP_PLANE4: u32 = 0x3004;
+/// `GL_CLIP_PLANE5`
 pub const CLIP_PLANE5: u32 = 0x3005;
+/// `GL_LIGHT0`
 pub const LIGHT0: u32 = 0x4000;
+/// `GL_LIGHT1`
 pub const LIGHT1: u32 = 0x4001;
+/// `GL_LIGHT2`
 pub const LIGHT2: u32 = 0x4002;
+/// `GL_LIGHT3`
 pub const LIGHT3: u32 = 0x4003;
+/// `GL_LIGHT4`
 pub const LIGHT4: u32 = 0x4004;
+/// `GL_LIGHT5`
 pub const LIGHT5: u32 = 0x4005;
+/// `GL_LIGHT6`
 pub const LIGHT6: u32 = 0x4006;
+/// `GL_LIGHT7`
 pub const LIGHT7: u32 = 0x4007;
+/// `GL_COLOR_LOGIC_OP`
 pub const COLOR_LOGIC_OP: u32 = 0x0BF2;
+/// `GL_POLYGON_OFFSET_UNITS`
 pub const POLYGON_OFFSET_UNITS: u32 = 0x2A00;
+/// `GL_POLYGON_OFFSET_POINT`
 pub const POLYGON_OFFSET_POINT: u32 = 0x2A01;
+/// `GL_POLYGON_OFFSET_LINE`
 pub const POLYGON_OFFSET_LINE: u32 = 0x2A02;
+/// `GL_POLYGON_OFFSET_FILL`
 pub const POLYGON_OFFSET_FILL: u32 = 0x8037;
+/// `GL_POLYGON_OFFSET_FACTOR`
 pub const POLYGON_OFFSET_FACTOR: u32 = 0x8038;
+/// `GL_TEXTURE_BINDING_1D`
 pub const TEXTURE_BINDING_1D: u32 = 0x8068;
+/// `GL_TEXTURE_BINDING_2D`
 pub const TEXTURE_BINDING_2D: u32 = 0x8069;
+/// `GL_TEXTURE_INTERNAL_FORMAT`
 pub const TEXTURE_INTERNAL_FORMAT: u32 = 0x1003;
+/// `GL_TEXTURE_RED_SIZE`
 pub const TEXTURE_RED_SIZE: u32 = 0x805C;
+/// `GL_TEXTURE_GREEN_SIZE`
 pub const TEXTURE_GREEN_SIZE: u32 = 0x805D;
+/// `GL_TEXTURE_BLUE_SIZE`
 pub const TEXTURE_BLUE_SIZE: u32 = 0x805E;
+/// `GL_TEXTURE_ALPHA_SIZE`
 pub const TEXTURE_ALPHA_SIZE: u32 = 0x805F;
+/// `GL_DOUBLE`
 pub const DOUBLE: u32 = 0x140A;
+/// `GL_PROXY_TEXTURE_1D`
 pub const PROXY_TEXTURE_1D: u32 = 0x8063;
+/// `GL_PROXY_TEXTURE_2D`
 pub const PROXY_TEXTURE_2D: u32 = 0x8064;
+/// `GL_R3_G3_B2`
 pub const R3_G3_B2: u32 = 0x2A10;
+/// `GL_RGB4`
 pub const RGB4: u32 = 0x804F;
+/// `GL_RGB5`
 pub const RGB5: u32 = 0x8050;
+/// `GL_RGB8`
 pub const RGB8: u32 = 0x8051;
+/// `GL_RGB10`
 pub const RGB10: u32 = 0x8052;
+/// `GL_RGB12`
 pub const RGB12: u32 = 0x8053;
+/// `GL_RGB16`
 pub const RGB16: u32 = 0x8054;
+/// `GL_RGBA2`
 pub const RGBA2: u32 = 0x8055;
+/// `GL_RGBA4`
 pub const RGBA4: u32 = 0x8056;
+/// `GL_RGB5_A1`
 pub const RGB5_A1: u32 = 0x8057;
+/// `GL_RGBA8`
 pub const RGBA8: u32 = 0x8058;
+/// `GL_RGB10_A2`
 pub const RGB10_A2: u32 = 0x8059;
+/// `GL_RGBA12`
 pub const RGBA12: u32 = 0x805A;
+/// `GL_RGBA16`
 pub const RGBA16: u32 = 0x805B;
+/// `GL_CLIENT_PIXEL_STORE_BIT`
 pub const CLIENT_PIXEL_STORE_BIT: u32 = 0x0001;
+/// `GL_CLIENT_VERTEX_ARRAY_BIT`
 pub const CLIENT_VERTEX_ARRAY_BIT: u32 = 0x0002;
+/// `GL_CLIENT_ALL_ATTRIB_BITS`
 pub const CLIENT_ALL_ATTRIB_BITS: u32 = 0xFFFFFFFF;
+/// `GL_VERTEX_ARRAY_POINTER`
 pub const VERTEX_ARRAY_POINTER: u32 = 0x808E;
+/// `GL_NORMAL_ARRAY_POINTER`
 pub const NORMAL_ARRAY_POINTER: u32 = 0x808F;
+/// `GL_COLOR_ARRAY_POINTER`
 pub const COLOR_ARRAY_POINTER: u32 = 0x8090;
+/// `GL_INDEX_ARRAY_POINTER`
 pub const INDEX_ARRAY_POINTER: u32 = 0x8091;
+/// `GL_TEXTURE_COORD_ARRAY_POINTER`
 pub const TEXTURE_COORD_ARRAY_POINTER: u32 = 0x8092;
+/// `GL_EDGE_FLAG_ARRAY_POINTER`
 pub const EDGE_FLAG_ARRAY_POINTER: u32 = 0x8093;
+/// `GL_FEEDBACK_BUFFER_POINTER`
 pub const FEEDBACK_BUFFER_POINTER: u32 = 0x0DF0;
+/// `GL_SELECTION_BUFFER_POINTER`
 pub const SELECTION_BUFFER_POINTER: u32 = 0x0DF3;
+/// `GL_CLIENT_ATTRIB_STACK_DEPTH`
 pub const CLIENT_ATTRIB_STACK_DEPTH: u32 = 0x0BB1;
+/// `GL_INDEX_LOGIC_OP`
 pub const INDEX_LOGIC_OP: u32 = 0x0BF1;
+/// `GL_MAX_CLIENT_ATTRIB_STACK_DEPTH`
 pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: u32 = 0x0D3B;
+/// `GL_FEEDBACK_BUFFER_SIZE`
 pub const FEEDBACK_BUFFER_SIZE: u32 = 0x0DF1;
+/// `GL_FEEDBACK_BUFFER_TYPE`
 pub const FEEDBACK_BUFFER_TYPE: u32 = 0x0DF2;
+/// `GL_SELECTION_BUFFER_SIZE`
 pub const SELECTION_BUFFER_SIZE: u32 = 0x0DF4;
+/// `GL_VERTEX_ARRAY`
 pub const VERTEX_ARRAY: u32 = 0x8074;
+/// `GL_NORMAL_ARRAY`
 pub const NORMAL_ARRAY: u32 = 0x8075;
+/// `GL_COLOR_ARRAY`
 pub const COLOR_ARRAY: u32 = 0x8076;
+/// `GL_INDEX_ARRAY`
 pub const INDEX_ARRAY: u32 = 0x8077;
+/// `GL_TEXTURE_COORD_ARRAY`
 pub const TEXTURE_COORD_ARRAY: u32 = 0x8078;
+/// `GL_EDGE_FLAG_ARRAY`
 pub const EDGE_FLAG_ARRAY: u32 = 0x8079;
+/// `GL_VERTEX_ARRAY_SIZE`
 pub const VERTEX_ARRAY_SIZE: u32 = 0x807A;
+/// `GL_VERTEX_ARRAY_TYPE`
 pub const VERTEX_ARRAY_TYPE: u32 = 0x807B;
+/// `GL_VERTEX_ARRAY_STRIDE`
 pub const VERTEX_ARRAY_STRIDE: u32 = 0x807C;
+/// `GL_NORMAL_ARRAY_TYPE`
 pub const NORMAL_ARRAY_TYPE: u32 = 0x807E;
+/// `GL_NORMAL_ARRAY_STRIDE`
 pub const NORMAL_ARRAY_STRIDE: u32 = 0x807F;
+/// `GL_COLOR_ARRAY_SIZE`
 pub const COLOR_ARRAY_SIZE: u32 = 0x8081;
+/// `GL_COLOR_ARRAY_TYPE`
 pub const COLOR_ARRAY_TYPE: u32 = 0x8082;
+/// `GL_COLOR_ARRAY_STRIDE`
 pub const COLOR_ARRAY_STRIDE: u32 = 0x8083;
+/// `GL_INDEX_ARRAY_TYPE`
 pub const INDEX_ARRAY_TYPE: u32 = 0x8085;
+/// `GL_INDEX_ARRAY_STRIDE`
 pub const INDEX_ARRAY_STRIDE: u32 = 0x8086;
+/// `GL_TEXTURE_COORD_ARRAY_SIZE`
 pub const TEXTURE_COORD_ARRAY_SIZE: u32 = 0x8088;
+/// `GL_TEXTURE_COORD_ARRAY_TYPE`
 pub const TEXTURE_COORD_ARRAY_TYPE: u32 = 0x8089;
+/// `GL_TEXTURE_COORD_ARRAY_STRIDE`
 pub const TEXTURE_COORD_ARRAY_STRIDE: u32 = 0x808A;
+/// `GL_EDGE_FLAG_ARRAY_STRIDE`
 pub const EDGE_FLAG_ARRAY_STRIDE: u32 = 0x808C;
+/// `GL_TEXTURE_LUMINANCE_SIZE`
 pub const TEXTURE_LUMINANCE_SIZE: u32 = 0x8060;
+/// `GL_TEXTURE_INTENSITY_SIZE`
 pub const TEXTURE_INTENSITY_SIZE: u32 = 0x8061;
+/// `GL_TEXTURE_PRIORITY`
 pub const TEXTURE_PRIORITY: u32 = 0x8066;
+/// `GL_TEXTURE_RESIDENT`
 pub const TEXTURE_RESIDENT: u32 = 0x8067;
+/// `GL_ALPHA4`
 pub const ALPHA4: u32 = 0x803B;
+/// `GL_ALPHA8`
 pub const ALPHA8: u32 = 0x803C;
+/// `GL_ALPHA12`
 pub const ALPHA12: u32 = 0x803D;
+/// `GL_ALPHA16`
 pub const ALPHA16: u32 = 0x803E;
+/// `GL_LUMINANCE4`
 pub const LUMINANCE4: u32 = 0x803F;
+/// `GL_LUMINANCE8`
 pub const LUMINANCE8: u32 = 0x8040;
+/// `GL_LUMINANCE12`
 pub const LUMINANCE12: u32 = 0x8041;
+/// `GL_LUMINANCE16`
 pub const LUMINANCE16: u32 = 0x8042;
+/// `GL_LUMINANCE4_ALPHA4`
 pub const LUMINANCE4_ALPHA4: u32 = 0x8043;
+/// `GL_LUMINANCE6_ALPHA2`
 pub const LUMINANCE6_ALPHA2: u32 = 0x8044;
+/// `GL_LUMINANCE8_ALPHA8`
 pub const LUMINANCE8_ALPHA8: u32 = 0x8045;
+/// `GL_LUMINANCE12_ALPHA4`
 pub const LUMINANCE12_ALPHA4: u32 = 0x8046;
+/// `GL_LUMINANCE12_ALPHA12`
 pub const LUMINANCE12_ALPHA12: u32 = 0x8047;
+/// `GL_LUMINANCE16_ALPHA16`
 pub const LUMINANCE16_ALPHA16: u32 = 0x8048;
+/// `GL_INTENSITY`
 pub const INTENSITY: u32 = 0x8049;
+/// `GL_INTENSITY4`
 pub const INTENSITY4: u32 = 0x804A;
+/// `GL_INTENSITY8`
 pub const INTENSITY8: u32 = 0x804B;
+/// `GL_INTENSITY12`
 pub const INTENSITY12: u32 = 0x804C;
+/// `GL_INTENSITY16`
 pub const INTENSITY16: u32 = 0x804D;
+/// `GL_V2F`
 pub const V2F: u32 = 0x2A20;
+/// `GL_V3F`
 pub const V3F: u32 = 0x2A21;
+/// `GL_C4UB_V2F`
 pub const C4UB_V2F: u32 = 0x2A22;
+/// `GL_C4UB_V3F`
 pub const C4UB_V3F: u32 = 0x2A23;
+/// `GL_C3F_V3F`
 pub const C3F_V3F: u32 = 0x2A24;
+/// `GL_N3F_V3F`
 pub const N3F_V3F: u32 = 0x2A25;
+/// `GL_C4F_N3F_V3F`
 pub const C4F_N3F_V3F: u32 = 0x2A26;
+/// `GL_T2F_V3F`
 pub const T2F_V3F: u32 = 0x2A27;
+/// `GL_T4F_V4F`
 pub const T4F_V4F: u32 = 0x2A28;
+/// `GL_T2F_C4UB_V3F`
 pub const T2F_C4UB_V3F: u32 = 0x2A29;
+/// `GL_T2F_C3F_V3F`
 pub const T2F_C3F_V3F: u32 = 0x2A2A;
+/// `GL_T2F_N3F_V3F`
 pub const T2F_N3F_V3F: u32 = 0x2A2B;
+/// `GL_T2F_C4F_N3F_V3F`
 pub const T2F_C4F_N3F_V3F: u32 = 0x2A2C;
+/// `GL_T4F_C4F_N3F_V4F`
 pub const T4F_C4F_N3F_V4F: u32 = 0x2A2D;
+/// `GL_UNSIGNED_BYTE_3_3_2`
 pub const UNSIGNED_BYTE_3_3_2: u32 = 0x8032;
+/// `GL_UNSIGNED_SHORT_4_4_4_4`
 pub const UNSIGNED_SHORT_4_4_4_4: u32 = 0x8033;
+/// `GL_UNSIGNED_SHORT_5_5_5_1`
 pub const UNSIGNED_SHORT_5_5_5_1: u32 = 0x8034;
+/// `GL_UNSIGNED_INT_8_8_8_8`
 pub const UNSIGNED_INT_8_8_8_8: u32 = 0x8035;
+/// `GL_UNSIGNED_INT_10_10_10_2`
 pub const UNSIGNED_INT_10_10_10_2: u32 = 0x8036;
+/// `GL_TEXTURE_BINDING_3D`
 pub const TEXTURE_BINDING_3D: u32 = 0x806A;
+/// `GL_PACK_SKIP_IMAGES`
 pub const PACK_SKIP_IMAGES: u32 = 0x806B;
+/// `GL_PACK_IMAGE_HEIGHT`
 pub const PACK_IMAGE_HEIGHT: u32 = 0x806C;
+/// `GL_UNPACK_SKIP_IMAGES`
 pub const UNPACK_SKIP_IMAGES: u32 = 0x806D;
+/// `GL_UNPACK_IMAGE_HEIGHT`
 pub const UNPACK_IMAGE_HEIGHT: u32 = 0x806E;
+/// `GL_TEXTURE_3D`
 pub const TEXTURE_3D: u32 = 0x806F;
+/// `GL_PROXY_TEXTURE_3D`
 pub const PROXY_TEXTURE_3D: u32 = 0x8070;
+/// `GL_TEXTURE_DEPTH`
 pub const TEXTURE_DEPTH: u32 = 0x8071;
+/// `GL_TEXTURE_WRAP_R`
 pub const TEXTURE_WRAP_R: u32 = 0x8072;
+/// `GL_MAX_3D_TEXTURE_SIZE`
 pub const MAX_3D_TEXTURE_SIZE: u32 = 0x8073;
+/// `GL_UNSIGNED_BYTE_2_3_3_REV`
 pub const UNSIGNED_BYTE_2_3_3_REV: u32 = 0x8362;
+/// `GL_UNSIGNED_SHORT_5_6_5`
 pub const UNSIGNED_SHORT_5_6_5: u32 = 0x8363;
+/// `GL_UNSIGNED_SHORT_5_6_5_REV`
 pub const UNSIGNED_SHORT_5_6_5_REV: u32 = 0x8364;
+/// `GL_UNSIGNED_SHORT_4_4_4_4_REV`
 pub const UNSIGNED_SHORT_4_4_4_4_REV: u32 = 0x8365;
+/// `GL_UNSIGNED_SHORT_1_5_5_5_REV`
 pub const UNSIGNED_SHORT_1_5_5_5_REV: u32 = 0x8366;
+/// `GL_UNSIGNED_INT_8_8_8_8_REV`
 pub const UNSIGNED_INT_8_8_8_8_REV: u32 = 0x8367;
+/// `GL_UNSIGNED_INT_2_10_10_10_REV`
 pub const UNSIGNED_INT_2_10_10_10_REV: u32 = 0x8368;
+/// `GL_BGR`
 pub const BGR: u32 = 0x80E0;
+/// `GL_BGRA`
 pub const BGRA: u32 = 0x80E1;
+/// `GL_MAX_ELEMENTS_VERTICES`
 pub const MAX_ELEMENTS_VERTICES: u32 = 0x80E8;
+/// `GL_MAX_ELEMENTS_INDICES`
 pub const MAX_ELEMENTS_INDICES: u32 = 0x80E9;
+/// `GL_CLAMP_TO_EDGE`
 pub const CLAMP_TO_EDGE: u32 = 0x812F;
+/// `GL_TEXTURE_MIN_LOD`
 pub const TEXTURE_MIN_LOD: u32 = 0x813A;
+/// `GL_TEXTURE_MAX_LOD`
 pub const TEXTURE_MAX_LOD: u32 = 0x813B;
+/// `GL_TEXTURE_BASE_LEVEL`
 pub const TEXTURE_BASE_LEVEL: u32 = 0x813C;
+/// `GL_TEXTURE_MAX_LEVEL`
 pub const TEXTURE_MAX_LEVEL: u32 = 0x813D;
+/// `GL_SMOOTH_POINT_SIZE_RANGE`
 pub const SMOOTH_POINT_SIZE_RANGE: u32 = 0x0B12;
+/// `GL_SMOOTH_POINT_SIZE_GRANULARITY`
 pub const SMOOTH_POINT_SIZE_GRANULARITY: u32 = 0x0B13;
+/// `GL_SMOOTH_LINE_WIDTH_RANGE`
 pub const SMOOTH_LINE_WIDTH_RANGE: u32 = 0x0B22;
+/// `GL_SMOOTH_LINE_WIDTH_GRANULARITY`
 pub const SMOOTH_LINE_WIDTH_GRANULARITY: u32 = 0x0B23;
+/// `GL_ALIASED_LINE_WIDTH_RANGE`
 pub const ALIASED_LINE_WIDTH_RANGE: u32 = 0x846E;
+/// `GL_RESCALE_NORMAL`
 pub const RESCALE_NORMAL: u32 = 0x803A;
+/// `GL_LIGHT_MODEL_COLOR_CONTROL`
 pub const LIGHT_MODEL_COLOR_CONTROL: u32 = 0x81F8;
+/// `GL_SINGLE_COLOR`
 pub const SINGLE_COLOR: u32 = 0x81F9;
+/// `GL_SEPARATE_SPECULAR_COLOR`
 pub const SEPARATE_SPECULAR_COLOR: u32 = 0x81FA;
+/// `GL_ALIASED_POINT_SIZE_RANGE`
 pub const ALIASED_POINT_SIZE_RANGE: u32 = 0x846D;
+/// `GL_BLEND_COLOR`
 pub const BLEND_COLOR: u32 = 0x8005;
+/// `GL_BLEND_EQUATION`
 pub const BLEND_EQUATION: u32 = 0x8009;
+/// `GL_CONSTANT_COLOR`
 pub const CONSTANT_COLOR: u32 = 0x8001;
+/// `GL_ONE_MINUS_CONSTANT_COLOR`
 pub const ONE_MINUS_CONSTANT_COLOR: u32 = 0x8002;
+/// `GL_CONSTANT_ALPHA`
 pub const CONSTANT_ALPHA: u32 = 0x8003;
+/// `GL_ONE_MINUS_CONSTANT_ALPHA`
 pub const ONE_MINUS_CONSTANT_ALPHA: u32 = 0x8004;
+/// `GL_FUNC_ADD`
 pub const FUNC_ADD: u32 = 0x8006;
+/// `GL_FUNC_REVERSE_SUBTRACT`
 pub const FUNC_REVERSE_SUBTRACT: u32 = 0x800B;
+/// `GL_FUNC_SUBTRACT`
 pub const FUNC_SUBTRACT: u32 = 0x800A;
+/// `GL_MIN`
 pub const MIN: u32 = 0x8007;
+/// `GL_MAX`
 pub const MAX: u32 = 0x8008;
+/// `GL_CONVOLUTION_1D`
 pub const CONVOLUTION_1D: u32 = 0x8010;
+/// `GL_CONVOLUTION_2D`
 pub const CONVOLUTION_2D: u32 = 0x8011;
+/// `GL_SEPARABLE_2D`
 pub const SEPARABLE_2D: u32 = 0x8012;
+/// `GL_CONVOLUTION_BORDER_MODE`
 pub const CONVOLUTION_BORDER_MODE: u32 = 0x8013;
+/// `GL_CONVOLUTION_FILTER_SCALE`
 pub const CONVOLUTION_FILTER_SCALE: u32 = 0x8014;
+/// `GL_CONVOLUTION_FILTER_BIAS`
 pub const CONVOLUTION_FILTER_BIAS: u32 = 0x8015;
+/// `GL_REDUCE`
 pub const REDUCE: u32 = 0x8016;
+/// `GL_CONVOLUTION_FORMAT`
 pub const CONVOLUTION_FORMAT: u32 = 0x8017;
+/// `GL_CONVOLUTION_WIDTH`
 pub const CONVOLUTION_WIDTH: u32 = 0x8018;
+/// `GL_CONVOLUTION_HEIGHT`
 pub const CONVOLUTION_HEIGHT: u32 = 0x8019;
+/// `GL_MAX_CONVOLUTION_WIDTH`
 pub const MAX_CONVOLUTION_WIDTH: u32 = 0x801A;
+/// `GL_MAX_CONVOLUTION_HEIGHT`
 pub const MAX_CONVOLUTION_HEIGHT: u32 = 0x801B;
+/// `GL_POST_CONVOLUTION_RED_SCALE`
 pub const POST_CONVOLUTION_RED_SCALE: u32 = 0x801C;
+/// `GL_POST_CONVOLUTION_GREEN_SCALE`
 pub const POST_CONVOLUTION_GREEN_SCALE: u32 = 0x801D;
+/// `GL_POST_CONVOLUTION_BLUE_SCALE`
 pub const POST_CONVOLUTION_BLUE_SCALE: u32 = 0x801E;
+/// `GL_POST_CONVOLUTION_ALPHA_SCALE`
 pub const POST_CONVOLUTION_ALPHA_SCALE: u32 = 0x801F;
+/// `GL_POST_CONVOLUTION_RED_BIAS`
 pub const POST_CONVOLUTION_RED_BIAS: u32 = 0x8020;
+/// `GL_POST_CONVOLUTION_GREEN_BIAS`
 pub const POST_CONVOLUTION_GREEN_BIAS: u32 = 0x8021;
+/// `GL_POST_CONVOLUTION_BLUE_BIAS`
 pub const POST_CONVOLUTION_BLUE_BIAS: u32 = 0x8022;
+/// `GL_POST_CONVOLUTION_ALPHA_BIAS`
 pub const POST_CONVOLUTION_ALPHA_BIAS: u32 = 0x8023;
+/// `GL_HISTOGRAM`
 pub const HISTOGRAM: u32 = 0x8024;
+/// `GL_PROXY_HISTOGRAM`
 pub const PROXY_HISTOGRAM: u32 = 0x8025;
+/// `GL_HISTOGRAM_WIDTH`
 pub const HISTOGRAM_WIDTH: u32 = 0x8026;
+/// `GL_HISTOGRAM_FORMAT`
 pub const HISTOGRAM_FORMAT: u32 = 0x8027;
+/// `GL_HISTOGRAM_RED_SIZE`
 pub const HISTOGRAM_RED_SIZE: u32 = 0x8028;
+/// `GL_HISTOGRAM_GREEN_SIZE`
 pub const HISTOGRAM_GREEN_SIZE: u32 = 0x8029;
+/// `GL_HISTOGRAM_BLUE_SIZE`
 pub const HISTOGRAM_BLUE_SIZE: u32 = 0x802A;
+/// `GL_HISTOGRAM_ALPHA_SIZE`
 pub const HISTOGRAM_ALPHA_SIZE: u32 = 0x802B;
+/// `GL_HISTOGRAM_LUMINANCE_SIZE`
 pub const HISTOGRAM_LUMINANCE_SIZE: u32 = 0x802C;
+/// `GL_HISTOGRAM_SINK`
 pub const HISTOGRAM_SINK: u32 = 0x802D;
+/// `GL_MINMAX`
 pub const MINMAX: u32 = 0x802E;
+/// `GL_MINMAX_FORMAT`
 pub const MINMAX_FORMAT: u32 = 0x802F;
+/// `GL_MINMAX_SINK`
 pub const MINMAX_SINK: u32 = 0x8030;
+/// `GL_TABLE_TOO_LARGE`
 pub const TABLE_TOO_LARGE: u32 = 0x8031;
+/// `GL_COLOR_MATRIX`
 pub const COLOR_MATRIX: u32 = 0x80B1;
+/// `GL_COLOR_MATRIX_STACK_DEPTH`
 pub const COLOR_MATRIX_STACK_DEPTH: u32 = 0x80B2;
+/// `GL_MAX_COLOR_MATRIX_STACK_DEPTH`
 pub const MAX_COLOR_MATRIX_STACK_DEPTH: u32 = 0x80B3;
+/// `GL_POST_COLOR_MATRIX_RED_SCALE`
 pub const POST_COLOR_MATRIX_RED_SCALE: u32 = 0x80B4;
+/// `GL_POST_COLOR_MATRIX_GREEN_SCALE`
 pub const POST_COLOR_MATRIX_GREEN_SCALE: u32 = 0x80B5;
+/// `GL_POST_COLOR_MATRIX_BLUE_SCALE`
 pub const POST_COLOR_MATRIX_BLUE_SCALE: u32 = 0x80B6;
+/// `GL_POST_COLOR_MATRIX_ALPHA_SCALE`
 pub const POST_COLOR_MATRIX_ALPHA_SCALE: u32 = 0x80B7;
+/// `GL_POST_COLOR_MATRIX_RED_BIAS`
 pub const POST_COLOR_MATRIX_RED_BIAS: u32 = 0x80B8;
+/// `GL_POST_COLOR_MATRIX_GREEN_BIAS`
 pub const POST_COLOR_MATRIX_GREEN_BIAS: u32 = 0x80B9;
+/// `GL_POST_COLOR_MATRIX_BLUE_BIAS`
 pub const POST_COLOR_MATRIX_BLUE_BIAS: u32 = 0x80BA;
+/// `GL_POST_COLOR_MATRIX_ALPHA_BIAS`
 pub const POST_COLOR_MATRIX_ALPHA_BIAS: u32 = 0x80BB;
+/// `GL_COLOR_TABLE`
 pub const COLOR_TABLE: u32 = 0x80D0;
+/// `GL_POST_CONVOLUTION_COLOR_TABLE`
 pub const POST_CONVOLUTION_COLOR_TABLE: u32 = 0x80D1;
+/// `GL_POST_COLOR_MATRIX_COLOR_TABLE`
 pub const POST_COLOR_MATRIX_COLOR_TABLE: u32 = 0x80D2;
+/// `GL_PROXY_COLOR_TABLE`
 pub const PROXY_COLOR_TABLE: u32 = 0x80D3;
+/// `GL_PROXY_POST_CONVOLUTION_COLOR_TABLE`
 pub const PROXY_POST_CONVOLUTION_COLOR_TABLE: u32 = 0x80D4;
+/// `GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE`
 pub const PROXY_POST_COLOR_MATRIX_COLOR_TABLE: u32 = 0x80D5;
+/// `GL_COLOR_TABLE_SCALE`
 pub const COLOR_TABLE_SCALE: u32 = 0x80D6;
+/// `GL_COLOR_TABLE_BIAS`
 pub const COLOR_TABLE_BIAS: u32 = 0x80D7;
+/// `GL_COLOR_TABLE_FORMAT`
 pub const COLOR_TABLE_FORMAT: u32 = 0x80D8;
+/// `GL_COLOR_TABLE_WIDTH`
 pub const COLOR_TABLE_WIDTH: u32 = 0x80D9;
+/// `GL_COLOR_TABLE_RED_SIZE`
 pub const COLOR_TABLE_RED_SIZE: u32 = 0x80DA;
+/// `GL_COLOR_TABLE_GREEN_SIZE`
 pub const COLOR_TABLE_GREEN_SIZE: u32 = 0x80DB;
+/// `GL_COLOR_TABLE_BLUE_SIZE`
 pub const COLOR_TABLE_BLUE_SIZE: u32 = 0x80DC;
+/// `GL_COLOR_TABLE_ALPHA_SIZE`
 pub const COLOR_TABLE_ALPHA_SIZE: u32 = 0x80DD;
+/// `GL_COLOR_TABLE_LUMINANCE_SIZE`
 pub const COLOR_TABLE_LUMINANCE_SIZE: u32 = 0x80DE;
+/// `GL_COLOR_TABLE_INTENSITY_SIZE`
 pub const COLOR_TABLE_INTENSITY_SIZE: u32 = 0x80DF;
+/// `GL_CONSTANT_BORDER`
 pub const CONSTANT_BORDER: u32 = 0x8151;
+/// `GL_REPLICATE_BORDER`
 pub const REPLICATE_BORDER: u32 = 0x8153;
+/// `GL_CONVOLUTION_BORDER_COLOR`
 pub const CONVOLUTION_BORDER_COLOR: u32 = 0x8154;
+/// `GL_TEXTURE0`
 pub const TEXTURE0: u32 = 0x84C0;
+/// `GL_TEXTURE1`
 pub const TEXTURE1: u32 = 0x84C1;
+/// `GL_TEXTURE2`
 pub const TEXTURE2: u32 = 0x84C2;
+/// `GL_TEXTURE3`
 pub const TEXTURE3: u32 = 0x84C3;
+/// `GL_TEXTURE4`
 pub const TEXTURE4: u32 = 0x84C4;
+/// `GL_TEXTURE5`
 pub const TEXTURE5: u32 = 0x84C5;
+/// `GL_TEXTURE6`
 pub const TEXTURE6: u32 = 0x84C6;
+/// `GL_TEXTURE7`
 pub const TEXTURE7: u32 = 0x84C7;
+/// `GL_TEXTURE8`
 pub const TEXTURE8: u32 = 0x84C8;
+/// `GL_TEXTURE9`
 pub const TEXTURE9: u32 = 0x84C9;
+/// `GL_TEXTURE10`
 pub const TEXTURE10: u32 = 0x84CA;
+/// `GL_TEXTURE11`
 pub const TEXTURE11: u32 = 0x84CB;
+/// `GL_TEXTURE12`
 pub const TEXTURE12: u32 = 0x84CC;
+/// `GL_TEXTURE13`
 pub const TEXTURE13: u32 = 0x84CD;
+/// `GL_TEXTURE14`
 pub const TEXTURE14: u32 = 0x84CE;
+/// `GL_TEXTURE15`
 pub const TEXTURE15: u32 = 0x84CF;
+/// `GL_TEXTURE16`
 pub const TEXTURE16: u32 = 0x84D0;
+/// `GL_TEXTURE17`
 pub const TEXTURE17: u32 = 0x84D1;
+/// `GL_TEXTURE18`
 pub const TEXTURE18: u32 = 0x84D2;
+/// `GL_TEXTURE19`
 pub const TEXTURE19: u32 = 0x84D3;
+/// `GL_TEXTURE20`
 pub const TEXTURE20: u32 = 0x84D4;
+/// `GL_TEXTURE21`
 pub const TEXTURE21: u32 = 0x84D5;
+/// `GL_TEXTURE22`
 pub const TEXTURE22: u32 = 0x84D6;
+/// `GL_TEXTURE23`
 pub const TEXTURE23: u32 = 0x84D7;
+/// `GL_TEXTURE24`
 pub const TEXTURE24: u32 = 0x84D8;
+/// `GL_TEXTURE25`
 pub const TEXTURE25: u32 = 0x84D9;
+/// `GL_TEXTURE26`
 pub const TEXTURE26: u32 = 0x84DA;
+/// `GL_TEXTURE27`
 pub const TEXTURE27: u32 = 0x84DB;
+/// `GL_TEXTURE28`
 pub const TEXTURE28: u32 = 0x84DC;
+/// `GL_TEXTURE29`
 pub const TEXTURE29: u32 = 0x84DD;
+/// `GL_TEXTURE30`
 pub const TEXTURE30: u32 = 0x84DE;
+/// `GL_TEXTURE31`
 pub const TEXTURE31: u32 = 0x84DF;
+/// `GL_ACTIVE_TEXTURE`
 pub const ACTIVE_TEXTURE: u32 = 0x84E0;
+/// `GL_MULTISAMPLE`
 pub const MULTISAMPLE: u32 = 0x809D;
+/// `GL_SAMPLE_ALPHA_TO_COVERAGE`
 pub const SAMPLE_ALPHA_TO_COVERAGE: u32 = 0x809E;
+/// `GL_SAMPLE_ALPHA_TO_ONE`
 pub const SAMPLE_ALPHA_TO_ONE: u32 = 0x809F;
+/// `GL_SAMPLE_COVERAGE`
 pub const SAMPLE_COVERAGE: u32 = 0x80A0;
+/// `GL_SAMPLE_BUFFERS`
 pub const SAMPLE_BUFFERS: u32 = 0x80A8;
+/// `GL_SAMPLES`
 pub const SAMPLES: u32 = 0x80A9;
+/// `GL_SAMPLE_COVERAGE_VALUE`
 pub const SAMPLE_COVERAGE_VALUE: u32 = 0x80AA;
+/// `GL_SAMPLE_COVERAGE_INVERT`
 pub const SAMPLE_COVERAGE_INVERT: u32 = 0x80AB;
+/// `GL_TEXTURE_CUBE_MAP`
 pub const TEXTURE_CUBE_MAP: u32 = 0x8513;
+/// `GL_TEXTURE_BINDING_CUBE_MAP`
 pub const TEXTURE_BINDING_CUBE_MAP: u32 = 0x8514;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_X`
 pub const TEXTURE_CUBE_MAP_POSITIVE_X: u32 = 0x8515;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_X`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_X: u32 = 0x8516;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Y`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Y: u32 = 0x8517;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Y`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Y: u32 = 0x8518;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Z`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Z: u32 = 0x8519;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Z: u32 = 0x851A;
+/// `GL_PROXY_TEXTURE_CUBE_MAP`
 pub const PROXY_TEXTURE_CUBE_MAP: u32 = 0x851B;
+/// `GL_MAX_CUBE_MAP_TEXTURE_SIZE`
 pub const MAX_CUBE_MAP_TEXTURE_SIZE: u32 = 0x851C;
+/// `GL_COMPRESSED_RGB`
 pub const COMPRESSED_RGB: u32 = 0x84ED;
+/// `GL_COMPRESSED_RGBA`
 pub const COMPRESSED_RGBA: u32 = 0x84EE;
+/// `GL_TEXTURE_COMPRESSION_HINT`
 pub const TEXTURE_COMPRESSION_HINT: u32 = 0x84EF;
+/// `GL_TEXTURE_COMPRESSED_IMAGE_SIZE`
 pub const TEXTURE_COMPRESSED_IMAGE_SIZE: u32 = 0x86A0;
+/// `GL_TEXTURE_COMPRESSED`
 pub const TEXTURE_COMPRESSED: u32 = 0x86A1;
+/// `GL_NUM_COMPRESSED_TEXTURE_FORMATS`
 pub const NUM_COMPRESSED_TEXTURE_FORMATS: u32 = 0x86A2;
+/// `GL_COMPRESSED_TEXTURE_FORMATS`
 pub const COMPRESSED_TEXTURE_FORMATS: u32 = 0x86A3;
+/// `GL_CLAMP_TO_BORDER`
 pub const CLAMP_TO_BORDER: u32 = 0x812D;
+/// `GL_CLIENT_ACTIVE_TEXTURE`
 pub const CLIENT_ACTIVE_TEXTURE: u32 = 0x84E1;
+/// `GL_MAX_TEXTURE_UNITS`
 pub const MAX_TEXTURE_UNITS: u32 = 0x84E2;
+/// `GL_TRANSPOSE_MODELVIEW_MATRIX`
 pub const TRANSPOSE_MODELVIEW_MATRIX: u32 = 0x84E3;
+/// `GL_TRANSPOSE_PROJECTION_MATRIX`
 pub const TRANSPOSE_PROJECTION_MATRIX: u32 = 0x84E4;
+/// `GL_TRANSPOSE_TEXTURE_MATRIX`
 pub const TRANSPOSE_TEXTURE_MATRIX: u32 = 0x84E5;
+/// `GL_TRANSPOSE_COLOR_MATRIX`
 pub const TRANSPOSE_COLOR_MATRIX: u32 = 0x84E6;
+/// `GL_MULTISAMPLE_BIT`
 pub const MULTISAMPLE_BIT: u32 = 0x20000000;
+/// `GL_NORMAL_MAP`
 pub const NORMAL_MAP: u32 = 0x8511;
+/// `GL_REFLECTION_MAP`
 pub const REFLECTION_MAP: u32 = 0x8512;
+/// `GL_COMPRESSED_ALPHA`
 pub const COMPRESSED_ALPHA: u32 = 0x84E9;
+/// `GL_COMPRESSED_LUMINANCE`
 pub const COMPRESSED_LUMINANCE: u32 = 0x84EA;
+/// `GL_COMPRESSED_LUMINANCE_ALPHA`
 pub const COMPRESSED_LUMINANCE_ALPHA: u32 = 0x84EB;
+/// `GL_COMPRESSED_INTENSITY`
 pub const COMPRESSED_INTENSITY: u32 = 0x84EC;
+/// `GL_COMBINE`
 pub const COMBINE: u32 = 0x8570;
+/// `GL_COMBINE_RGB`
 pub const COMBINE_RGB: u32 = 0x8571;
+/// `GL_COMBINE_ALPHA`
 pub const COMBINE_ALPHA: u32 = 0x8572;
+/// `GL_SOURCE0_RGB`
 pub const SOURCE0_RGB: u32 = 0x8580;
+/// `GL_SOURCE1_RGB`
 pub const SOURCE1_RGB: u32 = 0x8581;
+/// `GL_SOURCE2_RGB`
 pub const SOURCE2_RGB: u32 = 0x8582;
+/// `GL_SOURCE0_ALPHA`
 pub const SOURCE0_ALPHA: u32 = 0x8588;
+/// `GL_SOURCE1_ALPHA`
 pub const SOURCE1_ALPHA: u32 = 0x8589;
+/// `GL_SOURCE2_ALPHA`
 pub const SOURCE2_ALPHA: u32 = 0x858A;
+/// `GL_OPERAND0_RGB`
 pub const OPERAND0_RGB: u32 = 0x8590;
+/// `GL_OPERAND1_RGB`
 pub const OPERAND1_RGB: u32 = 0x8591;
+/// `GL_OPERAND2_RGB`
 pub const OPERAND2_RGB: u32 = 0x8592;
+/// `GL_OPERAND0_ALPHA`
 pub const OPERAND0_ALPHA: u32 = 0x8598;
+/// `GL_OPERAND1_ALPHA`
 pub const OPERAND1_ALPHA: u32 = 0x8599;
+/// `GL_OPERAND2_ALPHA`
 pub const OPERAND2_ALPHA: u32 = 0x859A;
+/// `GL_RGB_SCALE`
 pub const RGB_SCALE: u32 = 0x8573;
+/// `GL_ADD_SIGNED`
 pub const ADD_SIGNED: u32 = 0x8574;
+/// `GL_INTERPOLATE`
 pub const INTERPOLATE: u32 = 0x8575;
+/// `GL_SUBTRACT`
 pub const SUBTRACT: u32 = 0x84E7;
+/// `GL_CONSTANT`
 pub const CONSTANT: u32 = 0x8576;
+/// `GL_PRIMARY_COLOR`
 pub const PRIMARY_COLOR: u32 = 0x8577;
+/// `GL_PREVIOUS`
 pub const PREVIOUS: u32 = 0x8578;
+/// `GL_DOT3_RGB`
 pub const DOT3_RGB: u32 = 0x86AE;
+/// `GL_DOT3_RGBA`
 pub const DOT3_RGBA: u32 = 0x86AF;
+/// `GL_BLEND_DST_RGB`
 pub const BLEND_DST_RGB: u32 = 0x80C8;
+/// `GL_BLEND_SRC_RGB`
 pub const BLEND_SRC_RGB: u32 = 0x80C9;
+/// `GL_BLEND_DST_ALPHA`
 pub const BLEND_DST_ALPHA: u32 = 0x80CA;
+/// `GL_BLEND_SRC_ALPHA`
 pub const BLEND_SRC_ALPHA: u32 = 0x80CB;
+/// `GL_POINT_FADE_THRESHOLD_SIZE`
 pub const POINT_FADE_THRESHOLD_SIZE: u32 = 0x8128;
+/// `GL_DEPTH_COMPONENT16`
 pub const DEPTH_COMPONENT16: u32 = 0x81A5;
+/// `GL_DEPTH_COMPONENT24`
 pub const DEPTH_COMPONENT24: u32 = 0x81A6;
+/// `GL_DEPTH_COMPONENT32`
 pub const DEPTH_COMPONENT32: u32 = 0x81A7;
+/// `GL_MIRRORED_REPEAT`
 pub const MIRRORED_REPEAT: u32 = 0x8370;
+/// `GL_MAX_TEXTURE_LOD_BIAS`
 pub const MAX_TEXTURE_LOD_BIAS: u32 = 0x84FD;
+/// `GL_TEXTURE_LOD_BIAS`
 pub const TEXTURE_LOD_BIAS: u32 = 0x8501;
+/// `GL_INCR_WRAP`
 pub const INCR_WRAP: u32 = 0x8507;
+/// `GL_DECR_WRAP`
 pub const DECR_WRAP: u32 = 0x8508;
+/// `GL_TEXTURE_DEPTH_SIZE`
 pub const TEXTURE_DEPTH_SIZE: u32 = 0x884A;
+/// `GL_TEXTURE_COMPARE_MODE`
 pub const TEXTURE_COMPARE_MODE: u32 = 0x884C;
+/// `GL_TEXTURE_COMPARE_FUNC`
 pub const TEXTURE_COMPARE_FUNC: u32 = 0x884D;
+/// `GL_POINT_SIZE_MIN`
 pub const POINT_SIZE_MIN: u32 = 0x8126;
+/// `GL_POINT_SIZE_MAX`
 pub const POINT_SIZE_MAX: u32 = 0x8127;
+/// `GL_POINT_DISTANCE_ATTENUATION`
 pub const POINT_DISTANCE_ATTENUATION: u32 = 0x8129;
+/// `GL_GENERATE_MIPMAP`
 pub const GENERATE_MIPMAP: u32 = 0x8191;
+/// `GL_GENERATE_MIPMAP_HINT`
 pub const GENERATE_MIPMAP_HINT: u32 = 0x8192;
+/// `GL_FOG_COORDINATE_SOURCE`
 pub const FOG_COORDINATE_SOURCE: u32 = 0x8450;
+/// `GL_FOG_COORDINATE`
 pub const FOG_COORDINATE: u32 = 0x8451;
+/// `GL_FRAGMENT_DEPTH`
 pub const FRAGMENT_DEPTH: u32 = 0x8452;
+/// `GL_CURRENT_FOG_COORDINATE`
 pub const CURRENT_FOG_COORDINATE: u32 = 0x8453;
+/// `GL_FOG_COORDINATE_ARRAY_TYPE`
 pub const FOG_COORDINATE_ARRAY_TYPE: u32 = 0x8454;
+/// `GL_FOG_COORDINATE_ARRAY_STRIDE`
 pub const FOG_COORDINATE_ARRAY_STRIDE: u32 = 0x8455;
+/// `GL_FOG_COORDINATE_ARRAY_POINTER`
 pub const FOG_COORDINATE_ARRAY_POINTER: u32 = 0x8456;
+/// `GL_FOG_COORDINATE_ARRAY`
 pub const FOG_COORDINATE_ARRAY: u32 = 0x8457;
+/// `GL_COLOR_SUM`
 pub const COLOR_SUM: u32 = 0x8458;
+/// `GL_CURRENT_SECONDARY_COLOR`
 pub const CURRENT_SECONDARY_COLOR: u32 = 0x8459;
+/// `GL_SECONDARY_COLOR_ARRAY_SIZE`
 pub const SECONDARY_COLOR_ARRAY_SIZE: u32 = 0x845A;
+/// `GL_SECONDARY_COLOR_ARRAY_TYPE`
 pub const SECONDARY_COLOR_ARRAY_TYPE: u32 = 0x845B;
+/// `GL_SECONDARY_COLOR_ARRAY_STRIDE`
 pub const SECONDARY_COLOR_ARRAY_STRIDE: u32 = 0x845C;
+/// `GL_SECONDARY_COLOR_ARRAY_POINTER`
 pub const SECONDARY_COLOR_ARRAY_POINTER: u32 = 0x845D;
+/// `GL_SECONDARY_COLOR_ARRAY`
 pub const SECONDARY_COLOR_ARRAY: u32 = 0x845E;
+/// `GL_TEXTURE_FILTER_CONTROL`
 pub const TEXTURE_FILTER_CONTROL: u32 = 0x8500;
+/// `GL_DEPTH_TEXTURE_MODE`
 pub const DEPTH_TEXTURE_MODE: u32 = 0x884B;
+/// `GL_COMPARE_R_TO_TEXTURE`
 pub const COMPARE_R_TO_TEXTURE: u32 = 0x884E;
+/// `GL_BUFFER_SIZE`
 pub const BUFFER_SIZE: u32 = 0x8764;
+/// `GL_BUFFER_USAGE`
 pub const BUFFER_USAGE: u32 = 0x8765;
+/// `GL_QUERY_COUNTER_BITS`
 pub const QUERY_COUNTER_BITS: u32 = 0x8864;
+/// `GL_CURRENT_QUERY`
 pub const CURRENT_QUERY: u32 = 0x8865;
+/// `GL_QUERY_RESULT`
 pub const QUERY_RESULT: u32 = 0x8866;
+/// `GL_QUERY_RESULT_AVAILABLE`
 pub const QUERY_RESULT_AVAILABLE: u32 = 0x8867;
+/// `GL_ARRAY_BUFFER`
 pub const ARRAY_BUFFER: u32 = 0x8892;
+/// `GL_ELEMENT_ARRAY_BUFFER`
 pub const ELEMENT_ARRAY_BUFFER: u32 = 0x8893;
+/// `GL_ARRAY_BUFFER_BINDING`
 pub const ARRAY_BUFFER_BINDING: u32 = 0x8894;
+/// `GL_ELEMENT_ARRAY_BUFFER_BINDING`
 pub const ELEMENT_ARRAY_BUFFER_BINDING: u32 = 0x8895;
+/// `GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING`
 pub const VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: u32 = 0x889F;
+/// `GL_READ_ONLY`
 pub const READ_ONLY: u32 = 0x88B8;
+/// `GL_WRITE_ONLY`
 pub const WRITE_ONLY: u32 = 0x88B9;
+/// `GL_READ_WRITE`
 pub const READ_WRITE: u32 = 0x88BA;
+/// `GL_BUFFER_ACCESS`
 pub const BUFFER_ACCESS: u32 = 0x88BB;
+/// `GL_BUFFER_MAPPED`
 pub const BUFFER_MAPPED: u32 = 0x88BC;
+/// `GL_BUFFER_MAP_POINTER`
 pub const BUFFER_MAP_POINTER: u32 = 0x88BD;
+/// `GL_STREAM_DRAW`
 pub const STREAM_DRAW: u32 = 0x88E0;
+/// `GL_STREAM_READ`
 pub const STREAM_READ: u32 = 0x88E1;
+/// `GL_STREAM_COPY`
 pub const STREAM_COPY: u32 = 0x88E2;
+/// `GL_STATIC_DRAW`
 pub const STATIC_DRAW: u32 = 0x88E4;
+/// `GL_STATIC_READ`
 pub const STATIC_READ: u32 = 0x88E5;
+/// `GL_STATIC_COPY`
 pub const STATIC_COPY: u32 = 0x88E6;
+/// `GL_DYNAMIC_DRAW`
 pub const DYNAMIC_DRAW: u32 = 0x88E8;
+/// `GL_DYNAMIC_READ`
 pub const DYNAMIC_READ: u32 = 0x88E9;
+/// `GL_DYNAMIC_COPY`
 pub const DYNAMIC_COPY: u32 = 0x88EA;
+/// `GL_SAMPLES_PASSED`
 pub const SAMPLES_PASSED: u32 = 0x8914;
+/// `GL_SRC1_ALPHA`
 pub const SRC1_ALPHA: u32 = 0x8589;
+/// `GL_VERTEX_ARRAY_BUFFER_BINDING`
 pub const VERTEX_ARRAY_BUFFER_BINDING: u32 = 0x8896;
+/// `GL_NORMAL_ARRAY_BUFFER_BINDING`
 pub const NORMAL_ARRAY_BUFFER_BINDING: u32 = 0x8897;
+/// `GL_COLOR_ARRAY_BUFFER_BINDING`
 pub const COLOR_ARRAY_BUFFER_BINDING: u32 = 0x8898;
+/// `GL_INDEX_ARRAY_BUFFER_BINDING`
 pub const INDEX_ARRAY_BUFFER_BINDING: u32 = 0x8899;
+/// `GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING`
 pub const TEXTURE_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889A;
+/// `GL_EDGE_FLAG_ARRAY_BUFFER_BINDING`
 pub const EDGE_FLAG_ARRAY_BUFFER_BINDING: u32 = 0x889B;
+/// `GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING`
 pub const SECONDARY_COLOR_ARRAY_BUFFER_BINDING: u32 = 0x889C;
+/// `GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING`
 pub const FOG_COORDINATE_ARRAY_BUFFER_BINDING: u32 = 0x889D;
+/// `GL_WEIGHT_ARRAY_BUFFER_BINDING`
 pub const WEIGHT_ARRAY_BUFFER_BINDING: u32 = 0x889E;
+/// `GL_FOG_COORD_SRC`
 pub const FOG_COORD_SRC: u32 = 0x8450;
+/// `GL_FOG_COORD`
 pub const FOG_COORD: u32 = 0x8451;
+/// `GL_CURRENT_FOG_COORD`
 pub const CURRENT_FOG_COORD: u32 = 0x8453;
+/// `GL_FOG_COORD_ARRAY_TYPE`
 pub const FOG_COORD_ARRAY_TYPE: u32 = 0x8454;
+/// `GL_FOG_COORD_ARRAY_STRIDE`
 pub const FOG_COORD_ARRAY_STRIDE: u32 = 0x8455;
+/// `GL_FOG_COORD_ARRAY_POINTER`
 pub const FOG_COORD_ARRAY_POINTER: u32 = 0x8456;
+/// `GL_FOG_COORD_ARRAY`
 pub const FOG_COORD_ARRAY: u32 = 0x8457;
+/// `GL_FOG_COORD_ARRAY_BUFFER_BINDING`
 pub const FOG_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889D;
+/// `GL_SRC0_RGB`
 pub const SRC0_RGB: u32 = 0x8580;
+/// `GL_SRC1_RGB`
 pub const SRC1_RGB: u32 = 0x8581;
+/// `GL_SRC2_RGB`
 pub const SRC2_RGB: u32 = 0x8582;
+/// `GL_SRC0_ALPHA`
 pub const SRC0_ALPHA: u32 = 0x8588;
+/// `GL_SRC2_ALPHA`
 pub const SRC2_ALPHA: u32 = 0x858A;
+/// `GL_BLEND_EQUATION_RGB`
 pub const BLEND_EQUATION_RGB: u32 = 0x8009;
+/// `GL_VERTEX_ATTRIB_ARRAY_ENABLED`
 pub const VERTEX_ATTRIB_ARRAY_ENABLED: u32 = 0x8622;
+/// `GL_VERTEX_ATTRIB_ARRAY_SIZE`
 pub const VERTEX_ATTRIB_ARRAY_SIZE: u32 = 0x8623;
+/// `GL_VERTEX_ATTRIB_ARRAY_STRIDE`
 pub const VERTEX_ATTRIB_ARRAY_STRIDE: u32 = 0x8624;
+/// `GL_VERTEX_ATTRIB_ARRAY_TYPE`
 pub const VERTEX_ATTRIB_ARRAY_TYPE: u32 = 0x8625;
+/// `GL_CURRENT_VERTEX_ATTRIB`
 pub const CURRENT_VERTEX_ATTRIB: u32 = 0x8626;
+/// `GL_VERTEX_PROGRAM_POINT_SIZE`
 pub const VERTEX_PROGRAM_POINT_SIZE: u32 = 0x8642;
+/// `GL_VERTEX_ATTRIB_ARRAY_POINTER`
 pub const VERTEX_ATTRIB_ARRAY_POINTER: u32 = 0x8645;
+/// `GL_STENCIL_BACK_FUNC`
 pub const STENCIL_BACK_FUNC: u32 = 0x8800;
+/// `GL_STENCIL_BACK_FAIL`
 pub const STENCIL_BACK_FAIL: u32 = 0x8801;
+/// `GL_STENCIL_BACK_PASS_DEPTH_FAIL`
 pub const STENCIL_BACK_PASS_DEPTH_FAIL: u32 = 0x8802;
+/// `GL_STENCIL_BACK_PASS_DEPTH_PASS`
 pub const STENCIL_BACK_PASS_DEPTH_PASS: u32 = 0x8803;
+/// `GL_MAX_DRAW_BUFFERS`
 pub const MAX_DRAW_BUFFERS: u32 = 0x8824;
+/// `GL_DRAW_BUFFER0`
 pub const DRAW_BUFFER0: u32 = 0x8825;
+/// `GL_DRAW_BUFFER1`
 pub const DRAW_BUFFER1: u32 = 0x8826;
+/// `GL_DRAW_BUFFER2`
 pub const DRAW_BUFFER2: u32 = 0x8827;
+/// `GL_DRAW_BUFFER3`
 pub const DRAW_BUFFER3: u32 = 0x8828;
+/// `GL_DRAW_BUFFER4`
 pub const DRAW_BUFFER4: u32 = 0x8829;
+/// `GL_DRAW_BUFFER5`
 pub const DRAW_BUFFER5: u32 = 0x882A;
+/// `GL_DRAW_BUFFER6`
 pub const DRAW_BUFFER6: u32 = 0x882B;
+/// `GL_DRAW_BUFFER7`
 pub const DRAW_BUFFER7: u32 = 0x882C;
+/// `GL_DRAW_BUFFER8`
 pub const DRAW_BUFFER8: u32 = 0x882D;
+/// `GL_DRAW_BUFFER9`
 pub const DRAW_BUFFER9: u32 = 0x882E;
+/// `GL_DRAW_BUFFER10`
 pub const DRAW_BUFFER10: u32 = 0x882F;
+/// `GL_DRAW_BUFFER11`
 pub const DRAW_BUFFER11: u32 = 0x8830;
+/// `GL_DRAW_BUFFER12`
 pub const DRAW_BUFFER12: u32 = 0x8831;
+/// `GL_DRAW_BUFFER13`
 pub const DRAW_BUFFER13: u32 = 0x8832;
+/// `GL_DRAW_BUFFER14`
 pub const DRAW_BUFFER14: u32 = 0x8833;
+/// `GL_DRAW_BUFFER15`
 pub const DRAW_BUFFER15: u32 = 0x8834;
+/// `GL_BLEND_EQUATION_ALPHA`
 pub const BLEND_EQUATION_ALPHA: u32 = 0x883D;
+/// `GL_MAX_VERTEX_ATTRIBS`
 pub const MAX_VERTEX_ATTRIBS: u32 = 0x8869;
+/// `GL_VERTEX_ATTRIB_ARRAY_NORMALIZED`
 pub const VERTEX_ATTRIB_ARRAY_NORMALIZED: u32 = 0x886A;
+/// `GL_MAX_TEXTURE_IMAGE_UNITS`
 pub const MAX_TEXTURE_IMAGE_UNITS: u32 = 0x8872;
+/// `GL_FRAGMENT_SHADER`
 pub const FRAGMENT_SHADER: u32 = 0x8B30;
+/// `GL_VERTEX_SHADER`
 pub const VERTEX_SHADER: u32 = 0x8B31;
+/// `GL_MAX_FRAGMENT_UNIFORM_COMPONENTS`
 pub const MAX_FRAGMENT_UNIFORM_COMPONENTS: u32 = 0x8B49;
+/// `GL_MAX_VERTEX_UNIFORM_COMPONENTS`
 pub const MAX_VERTEX_UNIFORM_COMPONENTS: u32 = 0x8B4A;
+/// `GL_MAX_VARYING_FLOATS`
 pub const MAX_VARYING_FLOATS: u32 = 0x8B4B;
+/// `GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS`
 pub const MAX_VERTEX_TEXTURE_IMAGE_UNITS: u32 = 0x8B4C;
+/// `GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS`
 pub const MAX_COMBINED_TEXTURE_IMAGE_UNITS: u32 = 0x8B4D;
+/// `GL_SHADER_TYPE`
 pub const SHADER_TYPE: u32 = 0x8B4F;
+/// `GL_FLOAT_VEC2`
 pub const FLOAT_VEC2: u32 = 0x8B50;
+/// `GL_FLOAT_VEC3`
 pub const FLOAT_VEC3: u32 = 0x8B51;
+/// `GL_FLOAT_VEC4`
 pub const FLOAT_VEC4: u32 = 0x8B52;
+/// `GL_INT_VEC2`
 pub const INT_VEC2: u32 = 0x8B53;
+/// `GL_INT_VEC3`
 pub const INT_VEC3: u32 = 0x8B54;
+/// `GL_INT_VEC4`
 pub const INT_VEC4: u32 = 0x8B55;
+/// `GL_BOOL`
 pub const BOOL: u32 = 0x8B56;
+/// `GL_BOOL_VEC2`
 pub const BOOL_VEC2: u32 = 0x8B57;
+/// `GL_BOOL_VEC3`
 pub const BOOL_VEC3: u32 = 0x8B58;
+/// `GL_BOOL_VEC4`
 pub const BOOL_VEC4: u32 = 0x8B59;
+/// `GL_FLOAT_MAT2`
 pub const FLOAT_MAT2: u32 = 0x8B5A;
+/// `GL_FLOAT_MAT3`
 pub const FLOAT_MAT3: u32 = 0x8B5B;
+/// `GL_FLOAT_MAT4`
 pub const FLOAT_MAT4: u32 = 0x8B5C;
+/// `GL_SAMPLER_1D`
 pub const SAMPLER_1D: u32 = 0x8B5D;
+/// `GL_SAMPLER_2D`
 pub const SAMPLER_2D: u32 = 0x8B5E;
+/// `GL_SAMPLER_3D`
 pub const SAMPLER_3D: u32 = 0x8B5F;
+/// `GL_SAMPLER_CUBE`
 pub const SAMPLER_CUBE: u32 = 0x8B60;
+/// `GL_SAMPLER_1D_SHADOW`
 pub const SAMPLER_1D_SHADOW: u32 = 0x8B61;
+/// `GL_SAMPLER_2D_SHADOW`
 pub const SAMPLER_2D_SHADOW: u32 = 0x8B62;
+/// `GL_DELETE_STATUS`
 pub const DELETE_STATUS: u32 = 0x8B80;
+/// `GL_COMPILE_STATUS`
 pub const COMPILE_STATUS: u32 = 0x8B81;
+/// `GL_LINK_STATUS`
 pub const LINK_STATUS: u32 = 0x8B82;
+/// `GL_VALIDATE_STATUS`
 pub const VALIDATE_STATUS: u32 = 0x8B83;
+/// `GL_INFO_LOG_LENGTH`
 pub const INFO_LOG_LENGTH: u32 = 0x8B84;
+/// `GL_ATTACHED_SHADERS`
 pub const ATTACHED_SHADERS: u32 = 0x8B85;
+/// `GL_ACTIVE_UNIFORMS`
 pub const ACTIVE_UNIFORMS: u32 = 0x8B86;
+/// `GL_ACTIVE_UNIFORM_MAX_LENGTH`
 pub const ACTIVE_UNIFORM_MAX_LENGTH: u32 = 0x8B87;
+/// `GL_SHADER_SOURCE_LENGTH`
 pub const SHADER_SOURCE_LENGTH: u32 = 0x8B88;
+/// `GL_ACTIVE_ATTRIBUTES`
 pub const ACTIVE_ATTRIBUTES: u32 = 0x8B89;
+/// `GL_ACTIVE_ATTRIBUTE_MAX_LENGTH`
 pub const ACTIVE_ATTRIBUTE_MAX_LENGTH: u32 = 0x8B8A;
+/// `GL_FRAGMENT_SHADER_DERIVATIVE_HINT`
 pub const FRAGMENT_SHADER_DERIVATIVE_HINT: u32 = 0x8B8B;
+/// `GL_SHADING_LANGUAGE_VERSION`
 pub const SHADING_LANGUAGE_VERSION: u32 = 0x8B8C;
+/// `GL_CURRENT_PROGRAM`
 pub const CURRENT_PROGRAM: u32 = 0x8B8D;
+/// `GL_POINT_SPRITE_COORD_ORIGIN`
 pub const POINT_SPRITE_COORD_ORIGIN: u32 = 0x8CA0;
+/// `GL_LOWER_LEFT`
 pub const LOWER_LEFT: u32 = 0x8CA1;
+/// `GL_UPPER_LEFT`
 pub const UPPER_LEFT: u32 = 0x8CA2;
+/// `GL_STENCIL_BACK_REF`
 pub const STENCIL_BACK_REF: u32 = 0x8CA3;
+/// `GL_STENCIL_BACK_VALUE_MASK`
 pub const STENCIL_BACK_VALUE_MASK: u32 = 0x8CA4;
+/// `GL_STENCIL_BACK_WRITEMASK`
 pub const STENCIL_BACK_WRITEMASK: u32 = 0x8CA5;
+/// `GL_VERTEX_PROGRAM_TWO_SIDE`
 pub const VERTEX_PROGRAM_TWO_SIDE: u32 = 0x8643;
+/// `GL_POINT_SPRITE`
 pub const POINT_SPRITE: u32 = 0x8861;
+/// `GL_COORD_REPLACE`
 pub const COORD_REPLACE: u32 = 0x8862;
+/// `GL_MAX_TEXTURE_COORDS`
 pub const MAX_TEXTURE_COORDS: u32 = 0x8871;
+/// `GL_PIXEL_PACK_BUFFER`
 pub const PIXEL_PACK_BUFFER: u32 = 0x88EB;
+/// `GL_PIXEL_UNPACK_BUFFER`
 pub const PIXEL_UNPACK_BUFFER: u32 = 0x88EC;
+/// `GL_PIXEL_PACK_BUFFER_BINDING`
 pub const PIXEL_PACK_BUFFER_BINDING: u32 = 0x88ED;
+/// `GL_PIXEL_UNPACK_BUFFER_BINDING`
 pub const PIXEL_UNPACK_BUFFER_BINDING: u32 = 0x88EF;
+/// `GL_FLOAT_MAT2x3`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT2x3: u32 = 0x8B65;
+/// `GL_FLOAT_MAT2x4`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT2x4: u32 = 0x8B66;
+/// `GL_FLOAT_MAT3x2`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT3x2: u32 = 0x8B67;
+/// `GL_FLOAT_MAT3x4`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT3x4: u32 = 0x8B68;
+/// `GL_FLOAT_MAT4x2`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT4x2: u32 = 0x8B69;
+/// `GL_FLOAT_MAT4x3`
 #[allow(non_upper_case_globals)]
 pub const FLOAT_MAT4x3: u32 = 0x8B6A;
+/// `GL_SRGB`
 pub const SRGB: u32 = 0x8C40;
+/// `GL_SRGB8`
 pub const SRGB8: u32 = 0x8C41;
+/// `GL_SRGB_ALPHA`
 pub const SRGB_ALPHA: u32 = 0x8C42;
+/// `GL_SRGB8_ALPHA8`
 pub const SRGB8_ALPHA8: u32 = 0x8C43;
+/// `GL_COMPRESSED_SRGB`
 pub const COMPRESSED_SRGB: u32 = 0x8C48;
+/// `GL_COMPRESSED_SRGB_ALPHA`
 pub const COMPRESSED_SRGB_ALPHA: u32 = 0x8C49;
+/// `GL_CURRENT_RASTER_SECONDARY_COLOR`
 pub const CURRENT_RASTER_SECONDARY_COLOR: u32 = 0x845F;
+/// `GL_SLUMINANCE_ALPHA`
 pub const SLUMINANCE_ALPHA: u32 = 0x8C44;
+/// `GL_SLUMINANCE8_ALPHA8`
 pub const SLUMINANCE8_ALPHA8: u32 = 0x8C45;
+/// `GL_SLUMINANCE`
 pub const SLUMINANCE: u32 = 0x8C46;
+/// `GL_SLUMINANCE8`
 pub const SLUMINANCE8: u32 = 0x8C47;
+/// `GL_COMPRESSED_SLUMINANCE`
 pub const COMPRESSED_SLUMINANCE: u32 = 0x8C4A;
+/// `GL_COMPRESSED_SLUMINANCE_ALPHA`
 pub const COMPRESSED_SLUMINANCE_ALPHA: u32 = 0x8C4B;
+/// `GL_TEXTURE0_ARB`
 pub const TEXTURE0_ARB: u32 = 0x84C0;
+/// `GL_TEXTURE1_ARB`
 pub const TEXTURE1_ARB: u32 = 0x84C1;
+/// `GL_TEXTURE2_ARB`
 pub const TEXTURE2_ARB: u32 = 0x84C2;
+/// `GL_TEXTURE3_ARB`
 pub const TEXTURE3_ARB: u32 = 0x84C3;
+/// `GL_TEXTURE4_ARB`
 pub const TEXTURE4_ARB: u32 = 0x84C4;
+/// `GL_TEXTURE5_ARB`
 pub const TEXTURE5_ARB: u32 = 0x84C5;
+/// `GL_TEXTURE6_ARB`
 pub const TEXTURE6_ARB: u32 = 0x84C6;
+/// `GL_TEXTURE7_ARB`
 pub const TEXTURE7_ARB: u32 = 0x84C7;
+/// `GL_TEXTURE8_ARB`
 pub const TEXTURE8_ARB: u32 = 0x84C8;
+/// `GL_TEXTURE9_ARB`
 pub const TEXTURE9_ARB: u32 = 0x84C9;
+/// `GL_TEXTURE10_ARB`
 pub const TEXTURE10_ARB: u32 = 0x84CA;
+/// `GL_TEXTURE11_ARB`
 pub const TEXTURE11_ARB: u32 = 0x84CB;
+/// `GL_TEXTURE12_ARB`
 pub const TEXTURE12_ARB: u32 = 0x84CC;
+/// `GL_TEXTURE13_ARB`
 pub const TEXTURE13_ARB: u32 = 0x84CD;
+/// `GL_TEXTURE14_ARB`
 pub const TEXTURE14_ARB: u32 = 0x84CE;
+/// `GL_TEXTURE15_ARB`
 pub const TEXTURE15_ARB: u32 = 0x84CF;
+/// `GL_TEXTURE16_ARB`
 pub const TEXTURE16_ARB: u32 = 0x84D0;
+/// `GL_TEXTURE17_ARB`
 pub const TEXTURE17_ARB: u32 = 0x84D1;
+/// `GL_TEXTURE18_ARB`
 pub const TEXTURE18_ARB: u32 = 0x84D2;
+/// `GL_TEXTURE19_ARB`
 pub const TEXTURE19_ARB: u32 = 0x84D3;
+/// `GL_TEXTURE20_ARB`
 pub const TEXTURE20_ARB: u32 = 0x84D4;
+/// `GL_TEXTURE21_ARB`
 pub const TEXTURE21_ARB: u32 = 0x84D5;
+/// `GL_TEXTURE22_ARB`
 pub const TEXTURE22_ARB: u32 = 0x84D6;
+/// `GL_TEXTURE23_ARB`
 pub const TEXTURE23_ARB: u32 = 0x84D7;
+/// `GL_TEXTURE24_ARB`
 pub const TEXTURE24_ARB: u32 = 0x84D8;
+/// `GL_TEXTURE25_ARB`
 pub const TEXTURE25_ARB: u32 = 0x84D9;
+/// `GL_TEXTURE26_ARB`
 pub const TEXTURE26_ARB: u32 = 0x84DA;
+/// `GL_TEXTURE27_ARB`
 pub const TEXTURE27_ARB: u32 = 0x84DB;
+/// `GL_TEXTURE28_ARB`
 pub const TEXTURE28_ARB: u32 = 0x84DC;
+/// `GL_TEXTURE29_ARB`
 pub const TEXTURE29_ARB: u32 = 0x84DD;
+/// `GL_TEXTURE30_ARB`
 pub const TEXTURE30_ARB: u32 = 0x84DE;
+/// `GL_TEXTURE31_ARB`
 pub const TEXTURE31_ARB: u32 = 0x84DF;
+/// `GL_ACTIVE_TEXTURE_ARB`
 pub const ACTIVE_TEXTURE_ARB: u32 = 0x84E0;
+/// `GL_CLIENT_ACTIVE_TEXTURE_ARB`
 pub const CLIENT_ACTIVE_TEXTURE_ARB: u32 = 0x84E1;
+/// `GL_MAX_TEXTURE_UNITS_ARB`
 pub const MAX_TEXTURE_UNITS_ARB: u32 = 0x84E2;
+/// `GL_BUFFER_SIZE_ARB`
 pub const BUFFER_SIZE_ARB: u32 = 0x8764;
+/// `GL_BUFFER_USAGE_ARB`
 pub const BUFFER_USAGE_ARB: u32 = 0x8765;
+/// `GL_ARRAY_BUFFER_ARB`
 pub const ARRAY_BUFFER_ARB: u32 = 0x8892;
+/// `GL_ELEMENT_ARRAY_BUFFER_ARB`
 pub const ELEMENT_ARRAY_BUFFER_ARB: u32 = 0x8893;
+/// `GL_ARRAY_BUFFER_BINDING_ARB`
 pub const ARRAY_BUFFER_BINDING_ARB: u32 = 0x8894;
+/// `GL_ELEMENT_ARRAY_BUFFER_BINDING_ARB`
 pub const ELEMENT_ARRAY_BUFFER_BINDING_ARB: u32 = 0x8895;
+/// `GL_VERTEX_ARRAY_BUFFER_BINDING_ARB`
 pub const VERTEX_ARRAY_BUFFER_BINDING_ARB: u32 = 0x8896;
+/// `GL_NORMAL_ARRAY_BUFFER_BINDING_ARB`
 pub const NORMAL_ARRAY_BUFFER_BINDING_ARB: u32 = 0x8897;
+/// `GL_COLOR_ARRAY_BUFFER_BINDING_ARB`
 pub const COLOR_ARRAY_BUFFER_BINDING_ARB: u32 = 0x8898;
+/// `GL_INDEX_ARRAY_BUFFER_BINDING_ARB`
 pub const INDEX_ARRAY_BUFFER_BINDING_ARB: u32 = 0x8899;
+/// `GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING_ARB`
 pub const TEXTURE_COORD_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889A;
+/// `GL_EDGE_FLAG_ARRAY_BUFFER_BINDING_ARB`
 pub const EDGE_FLAG_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889B;
+/// `GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING_ARB`
 pub const SECONDARY_COLOR_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889C;
+/// `GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING_ARB`
 pub const FOG_COORDINATE_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889D;
+/// `GL_WEIGHT_ARRAY_BUFFER_BINDING_ARB`
 pub const WEIGHT_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889E;
+/// `GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB`
 pub const VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB: u32 = 0x889F;
+/// `GL_READ_ONLY_ARB`
 pub const READ_ONLY_ARB: u32 = 0x88B8;
+/// `GL_WRITE_ONLY_ARB`
 pub const WRITE_ONLY_ARB: u32 = 0x88B9;
+/// `GL_READ_WRITE_ARB`
 pub const READ_WRITE_ARB: u32 = 0x88BA;
+/// `GL_BUFFER_ACCESS_ARB`
 pub const BUFFER_ACCESS_ARB: u32 = 0x88BB;
+/// `GL_BUFFER_MAPPED_ARB`
 pub const BUFFER_MAPPED_ARB: u32 = 0x88BC;
+/// `GL_BUFFER_MAP_POINTER_ARB`
 pub const BUFFER_MAP_POINTER_ARB: u32 = 0x88BD;
+/// `GL_STREAM_DRAW_ARB`
 pub const STREAM_DRAW_ARB: u32 = 0x88E0;
+/// `GL_STREAM_READ_ARB`
 pub const STREAM_READ_ARB: u32 = 0x88E1;
+/// `GL_STREAM_COPY_ARB`
 pub const STREAM_COPY_ARB: u32 = 0x88E2;
+/// `GL_STATIC_DRAW_ARB`
 pub const STATIC_DRAW_ARB: u32 = 0x88E4;
+/// `GL_STATIC_READ_ARB`
 pub const STATIC_READ_ARB: u32 = 0x88E5;
+/// `GL_STATIC_COPY_ARB`
 pub const STATIC_COPY_ARB: u32 = 0x88E6;
+/// `GL_DYNAMIC_DRAW_ARB`
 pub const DYNAMIC_DRAW_ARB: u32 = 0x88E8;
+/// `GL_DYNAMIC_READ_ARB`
 pub const DYNAMIC_READ_ARB: u32 = 0x88E9;
+/// `GL_DYNAMIC_COPY_ARB`
 pub const DYNAMIC_COPY_ARB: u32 = 0x88EA;
+/// `GL_PIXEL_PACK_BUFFER_ARB`
 pub const PIXEL_PACK_BUFFER_ARB: u32 = 0x88EB;
+/// `GL_PIXEL_UNPACK_BUFFER_ARB`
 pub const PIXEL_UNPACK_BUFFER_ARB: u32 = 0x88EC;
+/// `GL_PIXEL_PACK_BUFFER_BINDING_ARB`
 pub const PIXEL_PACK_BUFFER_BINDING_ARB: u32 = 0x88ED;
+/// `GL_PIXEL_UNPACK_BUFFER_BINDING_ARB`
 pub const PIXEL_UNPACK_BUFFER_BINDING_ARB: u32 = 0x88EF;
+/// `GL_NORMAL_MAP_ARB`
 pub const NORMAL_MAP_ARB: u32 = 0x8511;
+/// `GL_REFLECTION_MAP_ARB`
 pub const REFLECTION_MAP_ARB: u32 = 0x8512;
+/// `GL_TEXTURE_CUBE_MAP_ARB`
 pub const TEXTURE_CUBE_MAP_ARB: u32 = 0x8513;
+/// `GL_TEXTURE_BINDING_CUBE_MAP_ARB`
 pub const TEXTURE_BINDING_CUBE_MAP_ARB: u32 = 0x8514;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_X_ARB`
 pub const TEXTURE_CUBE_MAP_POSITIVE_X_ARB: u32 = 0x8515;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_X_ARB`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_X_ARB: u32 = 0x8516;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Y_ARB`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Y_ARB: u32 = 0x8517;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_ARB`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Y_ARB: u32 = 0x8518;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Z_ARB`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Z_ARB: u32 = 0x8519;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z_ARB`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Z_ARB: u32 = 0x851A;
+/// `GL_PROXY_TEXTURE_CUBE_MAP_ARB`
 pub const PROXY_TEXTURE_CUBE_MAP_ARB: u32 = 0x851B;
+/// `GL_MAX_CUBE_MAP_TEXTURE_SIZE_ARB`
 pub const MAX_CUBE_MAP_TEXTURE_SIZE_ARB: u32 = 0x851C;
+/// `GL_NORMAL_MAP_EXT`
 pub const NORMAL_MAP_EXT: u32 = 0x8511;
+/// `GL_REFLECTION_MAP_EXT`
 pub const REFLECTION_MAP_EXT: u32 = 0x8512;
+/// `GL_TEXTURE_CUBE_MAP_EXT`
 pub const TEXTURE_CUBE_MAP_EXT: u32 = 0x8513;
+/// `GL_TEXTURE_BINDING_CUBE_MAP_EXT`
 pub const TEXTURE_BINDING_CUBE_MAP_EXT: u32 = 0x8514;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_X_EXT`
 pub const TEXTURE_CUBE_MAP_POSITIVE_X_EXT: u32 = 0x8515;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_X_EXT`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_X_EXT: u32 = 0x8516;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Y_EXT`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Y_EXT: u32 = 0x8517;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_EXT`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Y_EXT: u32 = 0x8518;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Z_EXT`
 pub const TEXTURE_CUBE_MAP_POSITIVE_Z_EXT: u32 = 0x8519;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z_EXT`
 pub const TEXTURE_CUBE_MAP_NEGATIVE_Z_EXT: u32 = 0x851A;
+/// `GL_PROXY_TEXTURE_CUBE_MAP_EXT`
 pub const PROXY_TEXTURE_CUBE_MAP_EXT: u32 = 0x851B;
+/// `GL_MAX_CUBE_MAP_TEXTURE_SIZE_EXT`
 pub const MAX_CUBE_MAP_TEXTURE_SIZE_EXT: u32 = 0x851C;
+/// `GL_TEXTURE_CUBE_MAP_SEAMLESS`
 pub const TEXTURE_CUBE_MAP_SEAMLESS: u32 = 0x884F;
+/// `GL_COMBINE_ARB`
 pub const COMBINE_ARB: u32 = 0x8570;
+/// `GL_COMBINE_RGB_ARB`
 pub const COMBINE_RGB_ARB: u32 = 0x8571;
+/// `GL_COMBINE_ALPHA_ARB`
 pub const COMBINE_ALPHA_ARB: u32 = 0x8572;
+/// `GL_SOURCE0_RGB_ARB`
 pub const SOURCE0_RGB_ARB: u32 = 0x8580;
+/// `GL_SOURCE1_RGB_ARB`
 pub const SOURCE1_RGB_ARB: u32 = 0x8581;
+/// `GL_SOURCE2_RGB_ARB`
 pub const SOURCE2_RGB_ARB: u32 = 0x8582;
+/// `GL_SOURCE0_ALPHA_ARB`
 pub const SOURCE0_ALPHA_ARB: u32 = 0x8588;
+/// `GL_SOURCE1_ALPHA_ARB`
 pub const SOURCE1_ALPHA_ARB: u32 = 0x8589;
+/// `GL_SOURCE2_ALPHA_ARB`
 pub const SOURCE2_ALPHA_ARB: u32 = 0x858A;
+/// `GL_OPERAND0_RGB_ARB`
 pub const OPERAND0_RGB_ARB: u32 = 0x8590;
+/// `GL_OPERAND1_RGB_ARB`
 pub const OPERAND1_RGB_ARB: u32 = 0x8591;
+/// `GL_OPERAND2_RGB_ARB`
 pub const OPERAND2_RGB_ARB: u32 = 0x8592;
+/// `GL_OPERAND0_ALPHA_ARB`
 pub const OPERAND0_ALPHA_ARB: u32 = 0x8598;
+/// `GL_OPERAND1_ALPHA_ARB`
 pub const OPERAND1_ALPHA_ARB: u32 = 0x8599;
+/// `GL_OPERAND2_ALPHA_ARB`
 pub const OPERAND2_ALPHA_ARB: u32 = 0x859A;
+/// `GL_RGB_SCALE_ARB`
 pub const RGB_SCALE_ARB: u32 = 0x8573;
+/// `GL_ADD_SIGNED_ARB`
 pub const ADD_SIGNED_ARB: u32 = 0x8574;
+/// `GL_INTERPOLATE_ARB`
 pub const INTERPOLATE_ARB: u32 = 0x8575;
+/// `GL_SUBTRACT_ARB`
 pub const SUBTRACT_ARB: u32 = 0x84E7;
+/// `GL_CONSTANT_ARB`
 pub const CONSTANT_ARB: u32 = 0x8576;
+/// `GL_PRIMARY_COLOR_ARB`
 pub const PRIMARY_COLOR_ARB: u32 = 0x8577;
+/// `GL_PREVIOUS_ARB`
 pub const PREVIOUS_ARB: u32 = 0x8578;
+/// `GL_COMBINE_EXT`
 pub const COMBINE_EXT: u32 = 0x8570;
+/// `GL_COMBINE_RGB_EXT`
 pub const COMBINE_RGB_EXT: u32 = 0x8571;
+/// `GL_COMBINE_ALPHA_EXT`
 pub const COMBINE_ALPHA_EXT: u32 = 0x8572;
+/// `GL_RGB_SCALE_EXT`
 pub const RGB_SCALE_EXT: u32 = 0x8573;
+/// `GL_ADD_SIGNED_EXT`
 pub const ADD_SIGNED_EXT: u32 = 0x8574;
+/// `GL_INTERPOLATE_EXT`
 pub const INTERPOLATE_EXT: u32 = 0x8575;
+/// `GL_CONSTANT_EXT`
 pub const CONSTANT_EXT: u32 = 0x8576;
+/// `GL_PRIMARY_COLOR_EXT`
 pub const PRIMARY_COLOR_EXT: u32 = 0x8577;
+/// `GL_PREVIOUS_EXT`
 pub const PREVIOUS_EXT: u32 = 0x8578;
+/// `GL_SOURCE0_RGB_EXT`
 pub const SOURCE0_RGB_EXT: u32 = 0x8580;
+/// `GL_SOURCE1_RGB_EXT`
 pub const SOURCE1_RGB_EXT: u32 = 0x8581;
+/// `GL_SOURCE2_RGB_EXT`
 pub const SOURCE2_RGB_EXT: u32 = 0x8582;
+/// `GL_SOURCE0_ALPHA_EXT`
 pub const SOURCE0_ALPHA_EXT: u32 = 0x8588;
+/// `GL_SOURCE1_ALPHA_EXT`
 pub const SOURCE1_ALPHA_EXT: u32 = 0x8589;
+/// `GL_SOURCE2_ALPHA_EXT`
 pub const SOURCE2_ALPHA_EXT: u32 = 0x858A;
+/// `GL_OPERAND0_RGB_EXT`
 pub const OPERAND0_RGB_EXT: u32 = 0x8590;
+/// `GL_OPERAND1_RGB_EXT`
 pub const OPERAND1_RGB_EXT: u32 = 0x8591;
+/// `GL_OPERAND2_RGB_EXT`
 pub const OPERAND2_RGB_EXT: u32 = 0x8592;
+/// `GL_OPERAND0_ALPHA_EXT`
 pub const OPERAND0_ALPHA_EXT: u32 = 0x8598;
+/// `GL_OPERAND1_ALPHA_EXT`
 pub const OPERAND1_ALPHA_EXT: u32 = 0x8599;
+/// `GL_OPERAND2_ALPHA_EXT`
 pub const OPERAND2_ALPHA_EXT: u32 = 0x859A;
+/// `GL_DOT3_RGB_ARB`
 pub const DOT3_RGB_ARB: u32 = 0x86AE;
+/// `GL_DOT3_RGBA_ARB`
 pub const DOT3_RGBA_ARB: u32 = 0x86AF;
+/// `GL_CLAMP_TO_BORDER_ARB`
 pub const CLAMP_TO_BORDER_ARB: u32 = 0x812D;
+/// `GL_CLAMP_TO_EDGE_SGIS`
 pub const CLAMP_TO_EDGE_SGIS: u32 = 0x812F;
+/// `GL_CLAMP_TO_EDGE_EXT`
 pub const CLAMP_TO_EDGE_EXT: u32 = 0x812F;
+/// `GL_MIRRORED_REPEAT_ARB`
 pub const MIRRORED_REPEAT_ARB: u32 = 0x8370;
+/// `GL_GENERATE_MIPMAP_SGIS`
 pub const GENERATE_MIPMAP_SGIS: u32 = 0x8191;
+/// `GL_GENERATE_MIPMAP_HINT_SGIS`
 pub const GENERATE_MIPMAP_HINT_SGIS: u32 = 0x8192;
+/// `GL_BGR_EXT`
 pub const BGR_EXT: u32 = 0x80E0;
+/// `GL_BGRA_EXT`
 pub const BGRA_EXT: u32 = 0x80E1;
+/// `GL_ABGR_EXT`
 pub const ABGR_EXT: u32 = 0x8000;
+/// `GL_MIN_EXT`
 pub const MIN_EXT: u32 = 0x8007;
+/// `GL_MAX_EXT`
 pub const MAX_EXT: u32 = 0x8008;
+/// `GL_FUNC_ADD_EXT`
 pub const FUNC_ADD_EXT: u32 = 0x8006;
+/// `GL_BLEND_EQUATION_EXT`
 pub const BLEND_EQUATION_EXT: u32 = 0x8009;
+/// `GL_FUNC_SUBTRACT_EXT`
 pub const FUNC_SUBTRACT_EXT: u32 = 0x800A;
+/// `GL_FUNC_REVERSE_SUBTRACT_EXT`
 pub const FUNC_REVERSE_SUBTRACT_EXT: u32 = 0x800B;
+/// `GL_CONSTANT_COLOR_EXT`
 pub const CONSTANT_COLOR_EXT: u32 = 0x8001;
+/// `GL_ONE_MINUS_CONSTANT_COLOR_EXT`
 pub const ONE_MINUS_CONSTANT_COLOR_EXT: u32 = 0x8002;
+/// `GL_CONSTANT_ALPHA_EXT`
 pub const CONSTANT_ALPHA_EXT: u32 = 0x8003;
+/// `GL_ONE_MINUS_CONSTANT_ALPHA_EXT`
 pub const ONE_MINUS_CONSTANT_ALPHA_EXT: u32 = 0x8004;
+/// `GL_BLEND_COLOR_EXT`
 pub const BLEND_COLOR_EXT: u32 = 0x8005;
+/// `GL_LIGHT_MODEL_COLOR_CONTROL_EXT`
 pub const LIGHT_MODEL_COLOR_CONTROL_EXT: u32 = 0x81F8;
+/// `GL_SINGLE_COLOR_EXT`
 pub const SINGLE_COLOR_EXT: u32 = 0x81F9;
+/// `GL_SEPARATE_SPECULAR_COLOR_EXT`
 pub const SEPARATE_SPECULAR_COLOR_EXT: u32 = 0x81FA;
+/// `GL_RESCALE_NORMAL_EXT`
 pub const RESCALE_NORMAL_EXT: u32 = 0x803A;
+/// `GL_MAX_TEXTURE_LOD_BIAS_EXT`
 pub const MAX_TEXTURE_LOD_BIAS_EXT: u32 = 0x84FD;
+/// `GL_TEXTURE_FILTER_CONTROL_EXT`
 pub const TEXTURE_FILTER_CONTROL_EXT: u32 = 0x8500;
+/// `GL_TEXTURE_LOD_BIAS_EXT`
 pub const TEXTURE_LOD_BIAS_EXT: u32 = 0x8501;
+/// `GL_TEXTURE_MAX_ANISOTROPY_EXT`
 pub const TEXTURE_MAX_ANISOTROPY_EXT: u32 = 0x84FE;
+/// `GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT`
 pub const MAX_TEXTURE_MAX_ANISOTROPY_EXT: u32 = 0x84FF;
+/// `GL_POLYGON_OFFSET_EXT`
 pub const POLYGON_OFFSET_EXT: u32 = 0x8037;
+/// `GL_POLYGON_OFFSET_FACTOR_EXT`
 pub const POLYGON_OFFSET_FACTOR_EXT: u32 = 0x8038;
+/// `GL_POLYGON_OFFSET_BIAS_EXT`
 pub const POLYGON_OFFSET_BIAS_EXT: u32 = 0x8039;
+/// `GL_COLOR_SUM_EXT`
 pub const COLOR_SUM_EXT: u32 = 0x8458;
+/// `GL_CURRENT_SECONDARY_COLOR_EXT`
 pub const CURRENT_SECONDARY_COLOR_EXT: u32 = 0x8459;
+/// `GL_SECONDARY_COLOR_ARRAY_SIZE_EXT`
 pub const SECONDARY_COLOR_ARRAY_SIZE_EXT: u32 = 0x845A;
+/// `GL_SECONDARY_COLOR_ARRAY_TYPE_EXT`
 pub const SECONDARY_COLOR_ARRAY_TYPE_EXT: u32 = 0x845B;
+/// `GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT`
 pub const SECONDARY_COLOR_ARRAY_STRIDE_EXT: u32 = 0x845C;
+/// `GL_SECONDARY_COLOR_ARRAY_POINTER_EXT`
 pub const SECONDARY_COLOR_ARRAY_POINTER_EXT: u32 = 0x845D;
+/// `GL_SECONDARY_COLOR_ARRAY_EXT`
 pub const SECONDARY_COLOR_ARRAY_EXT: u32 = 0x845E;
+/// `GL_FOG_COORDINATE_SOURCE_EXT`
 pub const FOG_COORDINATE_SOURCE_EXT: u32 = 0x8450;
+/// `GL_FOG_COORDINATE_EXT`
 pub const FOG_COORDINATE_EXT: u32 = 0x8451;
+/// `GL_FRAGMENT_DEPTH_EXT`
 pub const FRAGMENT_DEPTH_EXT: u32 = 0x8452;
+/// `GL_CURRENT_FOG_COORDINATE_EXT`
 pub const CURRENT_FOG_COORDINATE_EXT: u32 = 0x8453;
+/// `GL_FOG_COORDINATE_ARRAY_TYPE_EXT`
 pub const FOG_COORDINATE_ARRAY_TYPE_EXT: u32 = 0x8454;
+/// `GL_FOG_COORDINATE_ARRAY_STRIDE_EXT`
 pub const FOG_COORDINATE_ARRAY_STRIDE_EXT: u32 = 0x8455;
+/// `GL_FOG_COORDINATE_ARRAY_POINTER_EXT`
 pub const FOG_COORDINATE_ARRAY_POINTER_EXT: u32 = 0x8456;
+/// `GL_FOG_COORDINATE_ARRAY_EXT`
 pub const FOG_COORDINATE_ARRAY_EXT: u32 = 0x8457;
+/// `GL_MAX_DRAW_BUFFERS_ARB`
 pub const MAX_DRAW_BUFFERS_ARB: u32 = 0x8824;
+/// `GL_DRAW_BUFFER0_ARB`
 pub const DRAW_BUFFER0_ARB: u32 = 0x8825;
+/// `GL_DRAW_BUFFER1_ARB`
 pub const DRAW_BUFFER1_ARB: u32 = 0x8826;
+/// `GL_DRAW_BUFFER2_ARB`
 pub const DRAW_BUFFER2_ARB: u32 = 0x8827;
+/// `GL_DRAW_BUFFER3_ARB`
 pub const DRAW_BUFFER3_ARB: u32 = 0x8828;
+/// `GL_POINT_SIZE_MIN_ARB`
 pub const POINT_SIZE_MIN_ARB: u32 = 0x8126;
+/// `GL_POINT_SIZE_MAX_ARB`
 pub const POINT_SIZE_MAX_ARB: u32 = 0x8127;
+/// `GL_POINT_FADE_THRESHOLD_SIZE_ARB`
 pub const POINT_FADE_THRESHOLD_SIZE_ARB: u32 = 0x8128;
+/// `GL_POINT_DISTANCE_ATTENUATION_ARB`
 pub const POINT_DISTANCE_ATTENUATION_ARB: u32 = 0x8129;
+/// `GL_POINT_SIZE_MIN_EXT`
 pub const POINT_SIZE_MIN_EXT: u32 = 0x8126;
+/// `GL_POINT_SIZE_MAX_EXT`
 pub const POINT_SIZE_MAX_EXT: u32 = 0x8127;
+/// `GL_POINT_FADE_THRESHOLD_SIZE_EXT`
 pub const POINT_FADE_THRESHOLD_SIZE_EXT: u32 = 0x8128;
+/// `GL_DISTANCE_ATTENUATION_EXT`
 pub const DISTANCE_ATTENUATION_EXT: u32 = 0x8129;
+/// `GL_POINT_SPRITE_ARB`
 pub const POINT_SPRITE_ARB: u32 = 0x8861;
+/// `GL_COORD_REPLACE_ARB`
 pub const COORD_REPLACE_ARB: u32 = 0x8862;
+/// `GL_QUERY_COUNTER_BITS_ARB`
 pub const QUERY_COUNTER_BITS_ARB: u32 = 0x8864;
+/// `GL_CURRENT_QUERY_ARB`
 pub const CURRENT_QUERY_ARB: u32 = 0x8865;
+/// `GL_QUERY_RESULT_ARB`
 pub const QUERY_RESULT_ARB: u32 = 0x8866;
+/// `GL_QUERY_RESULT_AVAILABLE_ARB`
 pub const QUERY_RESULT_AVAILABLE_ARB: u32 = 0x8867;
+/// `GL_SAMPLES_PASSED_ARB`
 pub const SAMPLES_PASSED_ARB: u32 = 0x8914;
+/// `GL_INVALID_FRAMEBUFFER_OPERATION`
 pub const INVALID_FRAMEBUFFER_OPERATION: u32 = 0x0506;
+/// `GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING`
 pub const FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: u32 = 0x8210;
+/// `GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE`
 pub const FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE: u32 = 0x8211;
+/// `GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_RED_SIZE: u32 = 0x8212;
+/// `GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_GREEN_SIZE: u32 = 0x8213;
+/// `GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: u32 = 0x8214;
+/// `GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: u32 = 0x8215;
+/// `GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: u32 = 0x8216;
+/// `GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE`
 pub const FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: u32 = 0x8217;
+/// `GL_FRAMEBUFFER_DEFAULT`
 pub const FRAMEBUFFER_DEFAULT: u32 = 0x8218;
+/// `GL_FRAMEBUFFER_UNDEFINED`
 pub const FRAMEBUFFER_UNDEFINED: u32 = 0x8219;
+/// `GL_DEPTH_STENCIL_ATTACHMENT`
 pub const DEPTH_STENCIL_ATTACHMENT: u32 = 0x821A;
+/// `GL_INDEX`
 pub const INDEX: u32 = 0x8222;
+/// `GL_MAX_RENDERBUFFER_SIZE`
 pub const MAX_RENDERBUFFER_SIZE: u32 = 0x84E8;
+/// `GL_DEPTH_STENCIL`
 pub const DEPTH_STENCIL: u32 = 0x84F9;
+/// `GL_UNSIGNED_INT_24_8`
 pub const UNSIGNED_INT_24_8: u32 = 0x84FA;
+/// `GL_DEPTH24_STENCIL8`
 pub const DEPTH24_STENCIL8: u32 = 0x88F0;
+/// `GL_TEXTURE_STENCIL_SIZE`
 pub const TEXTURE_STENCIL_SIZE: u32 = 0x88F1;
+/// `GL_TEXTURE_RED_TYPE`
 pub const TEXTURE_RED_TYPE: u32 = 0x8C10;
+/// `GL_TEXTURE_GREEN_TYPE`
 pub const TEXTURE_GREEN_TYPE: u32 = 0x8C11;
+/// `GL_TEXTURE_BLUE_TYPE`
 pub const TEXTURE_BLUE_TYPE: u32 = 0x8C12;
+/// `GL_TEXTURE_ALPHA_TYPE`
 pub const TEXTURE_ALPHA_TYPE: u32 = 0x8C13;
+/// `GL_TEXTURE_LUMINANCE_TYPE`
 pub const TEXTURE_LUMINANCE_TYPE: u32 = 0x8C14;
+/// `GL_TEXTURE_INTENSITY_TYPE`
 pub const TEXTURE_INTENSITY_TYPE: u32 = 0x8C15;
+/// `GL_TEXTURE_DEPTH_TYPE`
 pub const TEXTURE_DEPTH_TYPE: u32 = 0x8C16;
+/// `GL_UNSIGNED_NORMALIZED`
 pub const UNSIGNED_NORMALIZED: u32 = 0x8C17;
+/// `GL_FRAMEBUFFER_BINDING`
 pub const FRAMEBUFFER_BINDING: u32 = 0x8CA6;
+/// `GL_DRAW_FRAMEBUFFER_BINDING`
 pub const DRAW_FRAMEBUFFER_BINDING: u32 = 0x8CA6;
+/// `GL_RENDERBUFFER_BINDING`
 pub const RENDERBUFFER_BINDING: u32 = 0x8CA7;
+/// `GL_READ_FRAMEBUFFER`
 pub const READ_FRAMEBUFFER: u32 = 0x8CA8;
+/// `GL_DRAW_FRAMEBUFFER`
 pub const DRAW_FRAMEBUFFER: u32 = 0x8CA9;
+/// `GL_READ_FRAMEBUFFER_BINDING`
 pub const READ_FRAMEBUFFER_BINDING: u32 = 0x8CAA;
+/// `GL_RENDERBUFFER_SAMPLES`
 pub const RENDERBUFFER_SAMPLES: u32 = 0x8CAB;
+/// `GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE`
 pub const FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE: u32 = 0x8CD0;
+/// `GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME`
 pub const FRAMEBUFFER_ATTACHMENT_OBJECT_NAME: u32 = 0x8CD1;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL: u32 = 0x8CD2;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE: u32 = 0x8CD3;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER: u32 = 0x8CD4;
+/// `GL_FRAMEBUFFER_COMPLETE`
 pub const FRAMEBUFFER_COMPLETE: u32 = 0x8CD5;
+/// `GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT`
 pub const FRAMEBUFFER_INCOMPLETE_ATTACHMENT: u32 = 0x8CD6;
+/// `GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT`
 pub const FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: u32 = 0x8CD7;
+/// `GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER`
 pub const FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER: u32 = 0x8CDB;
+/// `GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER`
 pub const FRAMEBUFFER_INCOMPLETE_READ_BUFFER: u32 = 0x8CDC;
+/// `GL_FRAMEBUFFER_UNSUPPORTED`
 pub const FRAMEBUFFER_UNSUPPORTED: u32 = 0x8CDD;
+/// `GL_MAX_COLOR_ATTACHMENTS`
 pub const MAX_COLOR_ATTACHMENTS: u32 = 0x8CDF;
+/// `GL_COLOR_ATTACHMENT0`
 pub const COLOR_ATTACHMENT0: u32 = 0x8CE0;
+/// `GL_COLOR_ATTACHMENT1`
 pub const COLOR_ATTACHMENT1: u32 = 0x8CE1;
+/// `GL_COLOR_ATTACHMENT2`
 pub const COLOR_ATTACHMENT2: u32 = 0x8CE2;
+/// `GL_COLOR_ATTACHMENT3`
 pub const COLOR_ATTACHMENT3: u32 = 0x8CE3;
+/// `GL_COLOR_ATTACHMENT4`
 pub const COLOR_ATTACHMENT4: u32 = 0x8CE4;
+/// `GL_COLOR_ATTACHMENT5`
 pub const COLOR_ATTACHMENT5: u32 = 0x8CE5;
+/// `GL_COLOR_ATTACHMENT6`
 pub const COLOR_ATTACHMENT6: u32 = 0x8CE6;
+/// `GL_COLOR_ATTACHMENT7`
 pub const COLOR_ATTACHMENT7: u32 = 0x8CE7;
+/// `GL_COLOR_ATTACHMENT8`
 pub const COLOR_ATTACHMENT8: u32 = 0x8CE8;
+/// `GL_COLOR_ATTACHMENT9`
 pub const COLOR_ATTACHMENT9: u32 = 0x8CE9;
+/// `GL_COLOR_ATTACHMENT10`
 pub const COLOR_ATTACHMENT10: u32 = 0x8CEA;
+/// `GL_COLOR_ATTACHMENT11`
 pub const COLOR_ATTACHMENT11: u32 = 0x8CEB;
+/// `GL_COLOR_ATTACHMENT12`
 pub const COLOR_ATTACHMENT12: u32 = 0x8CEC;
+/// `GL_COLOR_ATTACHMENT13`
 pub const COLOR_ATTACHMENT13: u32 = 0x8CED;
+/// `GL_COLOR_ATTACHMENT14`
 pub const COLOR_ATTACHMENT14: u32 = 0x8CEE;
+/// `GL_COLOR_ATTACHMENT15`
 pub const COLOR_ATTACHMENT15: u32 = 0x8CEF;
+/// `GL_DEPTH_ATTACHMENT`
 pub const DEPTH_ATTACHMENT: u32 = 0x8D00;
+/// `GL_STENCIL_ATTACHMENT`
 pub const STENCIL_ATTACHMENT: u32 = 0x8D20;
+/// `GL_FRAMEBUFFER`
 pub const FRAMEBUFFER: u32 = 0x8D40;
+/// `GL_RENDERBUFFER`
 pub const RENDERBUFFER: u32 = 0x8D41;
+/// `GL_RENDERBUFFER_WIDTH`
 pub const RENDERBUFFER_WIDTH: u32 = 0x8D42;
+/// `GL_RENDERBUFFER_HEIGHT`
 pub const RENDERBUFFER_HEIGHT: u32 = 0x8D43;
+/// `GL_RENDERBUFFER_INTERNAL_FORMAT`
 pub const RENDERBUFFER_INTERNAL_FORMAT: u32 = 0x8D44;
+/// `GL_STENCIL_INDEX1`
 pub const STENCIL_INDEX1: u32 = 0x8D46;
+/// `GL_STENCIL_INDEX4`
 pub const STENCIL_INDEX4: u32 = 0x8D47;
+/// `GL_STENCIL_INDEX8`
 pub const STENCIL_INDEX8: u32 = 0x8D48;
+/// `GL_STENCIL_INDEX16`
 pub const STENCIL_INDEX16: u32 = 0x8D49;
+/// `GL_RENDERBUFFER_RED_SIZE`
 pub const RENDERBUFFER_RED_SIZE: u32 = 0x8D50;
+/// `GL_RENDERBUFFER_GREEN_SIZE`
 pub const RENDERBUFFER_GREEN_SIZE: u32 = 0x8D51;
+/// `GL_RENDERBUFFER_BLUE_SIZE`
 pub const RENDERBUFFER_BLUE_SIZE: u32 = 0x8D52;
+/// `GL_RENDERBUFFER_ALPHA_SIZE`
 pub const RENDERBUFFER_ALPHA_SIZE: u32 = 0x8D53;
+/// `GL_RENDERBUFFER_DEPTH_SIZE`
 pub const RENDERBUFFER_DEPTH_SIZE: u32 = 0x8D54;
+/// `GL_RENDERBUFFER_STENCIL_SIZE`
 pub const RENDERBUFFER_STENCIL_SIZE: u32 = 0x8D55;
+/// `GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE`
 pub const FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: u32 = 0x8D56;
+/// `GL_MAX_SAMPLES`
 pub const MAX_SAMPLES: u32 = 0x8D57;
+/// `GL_INVALID_FRAMEBUFFER_OPERATION_EXT`
 pub const INVALID_FRAMEBUFFER_OPERATION_EXT: u32 = 0x0506;
+/// `GL_MAX_RENDERBUFFER_SIZE_EXT`
 pub const MAX_RENDERBUFFER_SIZE_EXT: u32 = 0x84E8;
+/// `GL_FRAMEBUFFER_BINDING_EXT`
 pub const FRAMEBUFFER_BINDING_EXT: u32 = 0x8CA6;
+/// `GL_RENDERBUFFER_BINDING_EXT`
 pub const RENDERBUFFER_BINDING_EXT: u32 = 0x8CA7;
+/// `GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT`
 pub const FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT: u32 = 0x8CD0;
+/// `GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT`
 pub const FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT: u32 = 0x8CD1;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT: u32 = 0x8CD2;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_EXT`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_EXT: u32 = 0x8CD3;
+/// `GL_FRAMEBUFFER_COMPLETE_EXT`
 pub const FRAMEBUFFER_COMPLETE_EXT: u32 = 0x8CD5;
+/// `GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT: u32 = 0x8CD6;
+/// `GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT: u32 = 0x8CD7;
+/// `GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT: u32 = 0x8CD9;
+/// `GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_FORMATS_EXT: u32 = 0x8CDA;
+/// `GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT: u32 = 0x8CDB;
+/// `GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT: u32 = 0x8CDC;
+/// `GL_FRAMEBUFFER_UNSUPPORTED_EXT`
 pub const FRAMEBUFFER_UNSUPPORTED_EXT: u32 = 0x8CDD;
+/// `GL_MAX_COLOR_ATTACHMENTS_EXT`
 pub const MAX_COLOR_ATTACHMENTS_EXT: u32 = 0x8CDF;
+/// `GL_COLOR_ATTACHMENT0_EXT`
 pub const COLOR_ATTACHMENT0_EXT: u32 = 0x8CE0;
+/// `GL_COLOR_ATTACHMENT1_EXT`
 pub const COLOR_ATTACHMENT1_EXT: u32 = 0x8CE1;
+/// `GL_COLOR_ATTACHMENT2_EXT`
 pub const COLOR_ATTACHMENT2_EXT: u32 = 0x8CE2;
+/// `GL_COLOR_ATTACHMENT3_EXT`
 pub const COLOR_ATTACHMENT3_EXT: u32 = 0x8CE3;
+/// `GL_COLOR_ATTACHMENT4_EXT`
 pub const COLOR_ATTACHMENT4_EXT: u32 = 0x8CE4;
+/// `GL_COLOR_ATTACHMENT5_EXT`
 pub const COLOR_ATTACHMENT5_EXT: u32 = 0x8CE5;
+/// `GL_COLOR_ATTACHMENT6_EXT`
 pub const COLOR_ATTACHMENT6_EXT: u32 = 0x8CE6;
+/// `GL_COLOR_ATTACHMENT7_EXT`
 pub const COLOR_ATTACHMENT7_EXT: u32 = 0x8CE7;
+/// `GL_COLOR_ATTACHMENT8_EXT`
 pub const COLOR_ATTACHMENT8_EXT: u32 = 0x8CE8;
+/// `GL_COLOR_ATTACHMENT9_EXT`
 pub const COLOR_ATTACHMENT9_EXT: u32 = 0x8CE9;
+/// `GL_COLOR_ATTACHMENT10_EXT`
 pub const COLOR_ATTACHMENT10_EXT: u32 = 0x8CEA;
+/// `GL_COLOR_ATTACHMENT11_EXT`
 pub const COLOR_ATTACHMENT11_EXT: u32 = 0x8CEB;
+/// `GL_COLOR_ATTACHMENT12_EXT`
 pub const COLOR_ATTACHMENT12_EXT: u32 = 0x8CEC;
+/// `GL_COLOR_ATTACHMENT13_EXT`
 pub const COLOR_ATTACHMENT13_EXT: u32 = 0x8CED;
+/// `GL_COLOR_ATTACHMENT14_EXT`
 pub const COLOR_ATTACHMENT14_EXT: u32 = 0x8CEE;
+/// `GL_COLOR_ATTACHMENT15_EXT`
 pub const COLOR_ATTACHMENT15_EXT: u32 = 0x8CEF;
+/// `GL_DEPTH_ATTACHMENT_EXT`
 pub const DEPTH_ATTACHMENT_EXT: u32 = 0x8D00;
+/// `GL_STENCIL_ATTACHMENT_EXT`
 pub const STENCIL_ATTACHMENT_EXT: u32 = 0x8D20;
+/// `GL_FRAMEBUFFER_EXT`
 pub const FRAMEBUFFER_EXT: u32 = 0x8D40;
+/// `GL_RENDERBUFFER_EXT`
 pub const RENDERBUFFER_EXT: u32 = 0x8D41;
+/// `GL_RENDERBUFFER_WIDTH_EXT`
 pub const RENDERBUFFER_WIDTH_EXT: u32 = 0x8D42;
+/// `GL_RENDERBUFFER_HEIGHT_EXT`
 pub const RENDERBUFFER_HEIGHT_EXT: u32 = 0x8D43;
+/// `GL_RENDERBUFFER_INTERNAL_FORMAT_EXT`
 pub const RENDERBUFFER_INTERNAL_FORMAT_EXT: u32 = 0x8D44;
+/// `GL_STENCIL_INDEX1_EXT`
 pub const STENCIL_INDEX1_EXT: u32 = 0x8D46;
+/// `GL_STENCIL_INDEX4_EXT`
 pub const STENCIL_INDEX4_EXT: u32 = 0x8D47;
+/// `GL_STENCIL_INDEX8_EXT`
 pub const STENCIL_INDEX8_EXT: u32 = 0x8D48;
+/// `GL_STENCIL_INDEX16_EXT`
 pub const STENCIL_INDEX16_EXT: u32 = 0x8D49;
+/// `GL_RENDERBUFFER_RED_SIZE_EXT`
 pub const RENDERBUFFER_RED_SIZE_EXT: u32 = 0x8D50;
+/// `GL_RENDERBUFFER_GREEN_SIZE_EXT`
 pub const RENDERBUFFER_GREEN_SIZE_EXT: u32 = 0x8D51;
+/// `GL_RENDERBUFFER_BLUE_SIZE_EXT`
 pub const RENDERBUFFER_BLUE_SIZE_EXT: u32 = 0x8D52;
+/// `GL_RENDERBUFFER_ALPHA_SIZE_EXT`
 pub const RENDERBUFFER_ALPHA_SIZE_EXT: u32 = 0x8D53;
+/// `GL_RENDERBUFFER_DEPTH_SIZE_EXT`
 pub const RENDERBUFFER_DEPTH_SIZE_EXT: u32 = 0x8D54;
+/// `GL_RENDERBUFFER_STENCIL_SIZE_EXT`
 pub const RENDERBUFFER_STENCIL_SIZE_EXT: u32 = 0x8D55;
+/// `GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT`
 pub const FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT: u32 = 0x8CD4;
+/// `GL_DRAW_FRAMEBUFFER_BINDING_EXT`
 pub const DRAW_FRAMEBUFFER_BINDING_EXT: u32 = 0x8CA6;
+/// `GL_READ_FRAMEBUFFER_EXT`
 pub const READ_FRAMEBUFFER_EXT: u32 = 0x8CA8;
+/// `GL_DRAW_FRAMEBUFFER_EXT`
 pub const DRAW_FRAMEBUFFER_EXT: u32 = 0x8CA9;
+/// `GL_READ_FRAMEBUFFER_BINDING_EXT`
 pub const READ_FRAMEBUFFER_BINDING_EXT: u32 = 0x8CAA;
+/// `GL_RENDERBUFFER_SAMPLES_EXT`
 pub const RENDERBUFFER_SAMPLES_EXT: u32 = 0x8CAB;
+/// `GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE_EXT`
 pub const FRAMEBUFFER_INCOMPLETE_MULTISAMPLE_EXT: u32 = 0x8D56;
+/// `GL_MAX_SAMPLES_EXT`
 pub const MAX_SAMPLES_EXT: u32 = 0x8D57;
+/// `GL_DEPTH_STENCIL_EXT`
 pub const DEPTH_STENCIL_EXT: u32 = 0x84F9;
+/// `GL_UNSIGNED_INT_24_8_EXT`
 pub const UNSIGNED_INT_24_8_EXT: u32 = 0x84FA;
+/// `GL_DEPTH24_STENCIL8_EXT`
 pub const DEPTH24_STENCIL8_EXT: u32 = 0x88F0;
+/// `GL_TEXTURE_STENCIL_SIZE_EXT`
 pub const TEXTURE_STENCIL_SIZE_EXT: u32 = 0x88F1;
+/// `GL_ALL_CLIENT_ATTRIB_BITS`
 pub const ALL_CLIENT_ATTRIB_BITS: u32 = 0xFFFFFFFF;

@@ -33,33 +33,87 @@
 //! assert_eq!(ctx.framebuffer().pixel(2, 2), Some([0, 0, 0, 255]));
 //! ```
 
-pub mod accum;
-pub mod color_store;
-pub mod api;
-pub mod command;
-pub mod context;
-pub mod convert;
-pub mod derived;
-pub mod draw;
+// Every public item is documented; with `internals` the pipeline stages are public too,
+// and are not an API to document.
+#![cfg_attr(not(feature = "internals"), warn(missing_docs))]
+
 pub mod envmap;
-pub mod error;
-pub mod fragment;
-pub mod framebuffer;
 #[allow(clippy::all)]
 pub mod gl_enums;
-pub mod matrix;
-pub mod query;
-pub mod raster;
-pub mod simd;
-pub mod state;
-pub mod texture;
-pub mod tnl;
+pub mod raw;
 pub mod typed;
-pub mod vertex;
 
+pub(crate) mod accum;
+pub(crate) mod api;
+pub(crate) mod color_store;
+pub(crate) mod command;
+pub(crate) mod context;
+pub(crate) mod convert;
+pub(crate) mod derived;
+pub(crate) mod draw;
+pub(crate) mod error;
+pub(crate) mod fragment;
+pub(crate) mod framebuffer;
+pub(crate) mod matrix;
+pub(crate) mod query;
+pub(crate) mod raster;
+pub(crate) mod simd;
+pub(crate) mod state;
+pub(crate) mod texture;
+pub(crate) mod tnl;
+pub(crate) mod vertex;
+
+pub use accum::AccumMode;
 pub use command::{Cmd, P4};
 pub use context::{Context, ContextConfig};
-pub use error::{ErrorCode, GlError};
+pub use error::{ErrorCode, GlError, GlResult};
+pub use framebuffer::{ColorFormat, FbConfig, Framebuffer};
 pub use typed::Gl;
 /// The raw GL enums (`gl::TRIANGLES` …) the raw [`Context`] and [`Cmd`] take.
 pub use gl_enums as gl;
+
+/// Not part of the API: the pipeline's stages, reachable for glemu's own benches and
+/// tests. Anything here may change in any release.
+#[doc(hidden)]
+#[cfg(feature = "internals")]
+pub mod internals {
+    pub mod accum {
+        pub use crate::accum::*;
+    }
+    pub mod api {
+        pub use crate::api::*;
+    }
+    pub mod color_store {
+        pub use crate::color_store::*;
+    }
+    pub mod convert {
+        pub use crate::convert::*;
+    }
+    pub mod fragment {
+        pub use crate::fragment::*;
+    }
+    pub mod framebuffer {
+        pub use crate::framebuffer::*;
+    }
+    pub mod matrix {
+        pub use crate::matrix::*;
+    }
+    pub mod raster {
+        pub use crate::raster::*;
+    }
+    pub mod simd {
+        pub use crate::simd::*;
+    }
+    pub mod state {
+        pub use crate::state::*;
+    }
+    pub mod texture {
+        pub use crate::texture::*;
+    }
+    pub mod tnl {
+        pub use crate::tnl::*;
+    }
+    pub mod vertex {
+        pub use crate::vertex::*;
+    }
+}

@@ -70,12 +70,16 @@ def main():
         "// @generated from include/GL/gl.h by tools/gen_enums.py -- do not edit by hand.",
         "// Regenerate with: python3 tools/gen_enums.py",
         "//",
-        "// OpenGL enumerant values (GL 1.0 to 2.1 plus the legacy extension aliases",
-        "// declared in gl.h), with the GL_ prefix removed. Names that would begin",
-        "// with a digit keep a leading underscore (GL_2D -> _2D).",
+        "",
+        "//! OpenGL enumerant values (GL 1.0 to 2.1 plus the legacy extension aliases",
+        "//! declared in gl.h), with the `GL_` prefix removed: what the raw `Context` and",
+        "//! `Cmd` take. Names that would begin with a digit keep a leading underscore",
+        "//! (`GL_2D` is `_2D`). Generated from include/GL/gl.h by tools/gen_enums.py.",
         "",
     ]
     for name, value in enums:
+        gl_name = "GL_" + (name[1:] if name[0] == "_" else name)
+        out.append("/// `%s`" % gl_name)
         if name != name.upper():
             # GL_FLOAT_MAT2x3 and friends keep the spec's spelling.
             out.append("#[allow(non_upper_case_globals)]")

@@ -4,7 +4,7 @@
 //!   removed (cargo puts target/ on it, where our own libOSMesa.so lives) and GALLIUM_DRIVER set;
 //!   LP_NUM_THREADS is inherited unless the caller sets it.
 //! - glemu: the cdylib `libOSMesa.so` of package glemu-osmesa, found beside the render binary
-//!   (target/<profile>/ or target/<profile>/deps/), reached through target/<profile>/glemu-lib/
+//!   (`target/<profile>/` or `target/<profile>/deps/`), reached through `target/<profile>/glemu-lib/`
 //!   whose libOSMesa.so.8, libOSMesa.so, libGL.so.1, libGL.so symlink to it; that folder is the
 //!   child's whole LD_LIBRARY_PATH.
 
@@ -88,7 +88,7 @@ pub struct Rendered {
     pub gl_error: Option<String>,
 }
 
-/// target/<profile>/ for a binary living in it (or in its deps/).
+/// `target/<profile>/` for a binary living in it (or in its deps/).
 pub fn profile_dir(bin: &Path) -> PathBuf {
     let dir = bin.parent().unwrap_or(Path::new(".")).to_path_buf();
     if dir.file_name().is_some_and(|n| n == "deps") {
@@ -104,7 +104,7 @@ pub fn target_dir(bin: &Path) -> PathBuf {
     p.parent().unwrap_or(&p).to_path_buf()
 }
 
-/// Newest `libOSMesa.so` in target/<profile>/ or its deps/.
+/// Newest `libOSMesa.so` in `target/<profile>/` or its deps/.
 pub fn find_glemu_so(profile: &Path) -> Result<PathBuf, String> {
     let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
     for dir in [profile.to_path_buf(), profile.join("deps")] {
@@ -135,7 +135,7 @@ pub fn find_glemu_so(profile: &Path) -> Result<PathBuf, String> {
     })
 }
 
-/// Makes target/<profile>/glemu-lib/ with the four symlinks to glemu's library; returns it.
+/// Makes `target/<profile>/glemu-lib/` with the four symlinks to glemu's library; returns it.
 pub fn glemu_lib_dir(profile: &Path) -> Result<PathBuf, String> {
     static LOCK: Mutex<()> = Mutex::new(());
     let _guard = LOCK.lock().unwrap_or_else(|e| e.into_inner());

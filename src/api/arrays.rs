@@ -12,19 +12,25 @@ use crate::vertex::{Primitive, VertexIn};
 /// an offset into ELEMENT_ARRAY_BUFFER when one is bound (§2.9.2).
 #[derive(Clone, Copy, Debug)]
 pub enum Indices<'a> {
+    /// Indices in client memory.
     Client(&'a [u8]),
+    /// Indices in the bound element array buffer, at this byte offset.
     Buffer(usize),
 }
 
 /// The index types of glDrawElements.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IndexType {
+    /// `GL_UNSIGNED_BYTE` indices.
     U8,
+    /// `GL_UNSIGNED_SHORT` indices.
     U16,
+    /// `GL_UNSIGNED_INT` indices.
     U32,
 }
 
 impl IndexType {
+    /// The index type of a GL type enum (None for another).
     pub fn from_gl(t: u32) -> Option<IndexType> {
         Some(match t {
             gl::UNSIGNED_BYTE => IndexType::U8,
@@ -33,6 +39,7 @@ impl IndexType {
             _ => return None,
         })
     }
+    /// Bytes per index.
     pub fn bytes(self) -> usize {
         match self {
             IndexType::U8 => 1,

@@ -103,6 +103,7 @@ impl Context {
     }
 
 
+    /// glGenFramebuffers: `out.len()` unused names (n < 0 → INVALID_VALUE).
     pub fn gen_framebuffers(&mut self, n: i32, out: &mut [u32]) {
         if self.in_begin() {
             return self.record(ErrorCode::InvalidOperation);
@@ -134,6 +135,7 @@ impl Context {
         }
     }
 
+    /// glIsFramebuffer.
     pub fn is_framebuffer(&mut self, name: u32) -> bool {
         if self.in_begin() {
             self.record(ErrorCode::InvalidOperation);

@@ -84,19 +84,29 @@ pub struct TexSubImage {
 /// glCopyTexImage1D/2D (`sub` false) and glCopyTexSubImage1D/2D (`sub` true).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CopyTex {
+    /// 1 or 2: glCopyTexImage1D/2D's dimensions.
     pub dims: u8,
+    /// A glCopyTexSubImage (into an existing image) rather than glCopyTexImage.
     pub sub: bool,
+    /// The texture target (or cube face).
     pub target: u32,
+    /// The mipmap level.
     pub level: i32,
     /// CopyTexImage only.
     pub internal_format: i32,
+    /// The border width (glCopyTexImage).
     pub border: i32,
     /// CopyTexSubImage only.
     pub xoffset: i32,
+    /// The y offset into the image (glCopyTexSubImage2D).
     pub yoffset: i32,
+    /// Window x of the rectangle read.
     pub x: i32,
+    /// Window y of the rectangle read.
     pub y: i32,
+    /// Width of the rectangle read.
     pub width: i32,
+    /// Height of the rectangle read.
     pub height: i32,
 }
 

@@ -34,17 +34,25 @@ use super::image::EnvImage;
 /// A cube map face, in GL's order (TEXTURE_CUBE_MAP_POSITIVE_X + index).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Face {
+    /// The +X face (GL_TEXTURE_CUBE_MAP_POSITIVE_X).
     PosX = 0,
+    /// The −X face.
     NegX = 1,
+    /// The +Y face.
     PosY = 2,
+    /// The −Y face.
     NegY = 3,
+    /// The +Z face.
     PosZ = 4,
+    /// The −Z face.
     NegZ = 5,
 }
 
 impl Face {
+    /// The faces in GL's target order.
     pub const ALL: [Face; 6] = [Face::PosX, Face::NegX, Face::PosY, Face::NegY, Face::PosZ, Face::NegZ];
 
+    /// The face's index in GL's target order (0 = +X … 5 = −Z).
     pub fn index(self) -> usize {
         self as usize
     }
@@ -117,7 +125,9 @@ pub fn texel_solid_angle(size: u32, x: u32, y: u32) -> f32 {
 /// Six square faces, `faces[Face::index()]`, each `size` × `size`, oriented as GL reads them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CubeMap {
+    /// Width and height of every face.
     pub size: u32,
+    /// The faces in GL's target order.
     pub faces: [EnvImage; 6],
 }
 
@@ -133,10 +143,12 @@ impl CubeMap {
         CubeMap { size, faces }
     }
 
+    /// Face `f`.
     pub fn face(&self, f: Face) -> &EnvImage {
         &self.faces[f.index()]
     }
 
+    /// Face `f`, mutably.
     pub fn face_mut(&mut self, f: Face) -> &mut EnvImage {
         &mut self.faces[f.index()]
     }

@@ -12,7 +12,9 @@
 /// How an axis treats coordinates beyond [0, 1] (GL's CLAMP_TO_EDGE and REPEAT).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Wrap {
+    /// Coordinates outside the image take the edge texel.
     ClampToEdge,
+    /// Coordinates wrap around.
     Repeat,
 }
 
@@ -29,7 +31,9 @@ impl Wrap {
 /// A width × height float RGBA image, row 0 at the bottom (GL's t = 0).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnvImage {
+    /// Width in texels.
     pub width: u32,
+    /// Height in texels.
     pub height: u32,
     /// `width * height` texels, row by row from the bottom.
     pub data: Vec<[f32; 4]>,
@@ -81,6 +85,7 @@ impl EnvImage {
         self.data[y as usize * self.width as usize + x as usize]
     }
 
+    /// Set texel (x, y) (row 0 at the bottom, as GL stores images).
     pub fn set(&mut self, x: u32, y: u32, c: [f32; 4]) {
         let w = self.width as usize;
         self.data[y as usize * w + x as usize] = c;

@@ -84,6 +84,7 @@ impl EnvMap for SphereMap {
 pub struct LatLongMap(pub EnvImage);
 
 impl LatLongMap {
+    /// The map's (s, t) of a direction.
     pub fn coords(dir: [f32; 3]) -> [f32; 2] {
         let r = normalize(dir);
         let phi = r[0].atan2(-r[2]);
@@ -91,6 +92,7 @@ impl LatLongMap {
         [0.5 + phi / (2.0 * std::f32::consts::PI), 0.5 + theta / std::f32::consts::PI]
     }
 
+    /// The direction map point (s, t) stands for.
     pub fn direction(s: f32, t: f32) -> [f32; 3] {
         let phi = (s - 0.5) * 2.0 * std::f32::consts::PI;
         let theta = ((t - 0.5) * std::f32::consts::PI).clamp(-std::f32::consts::FRAC_PI_2, std::f32::consts::FRAC_PI_2);
@@ -109,7 +111,9 @@ impl EnvMap for LatLongMap {
 /// A dual-paraboloid map: `front` for rz ≥ 0, `back` for rz < 0 (see the module note).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DualParaboloid {
+    /// The front (+z) hemisphere's map.
     pub front: EnvImage,
+    /// The back (−z) hemisphere's map.
     pub back: EnvImage,
 }
 

@@ -28,6 +28,7 @@ use super::irradiance::{cube_par, Texels};
 /// (2,0), (2,1), (2,2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sh9 {
+    /// The nine coefficients (bands 0–2), each RGBA.
     pub coeffs: [[f32; 4]; 9],
 }
 

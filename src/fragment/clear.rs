@@ -121,16 +121,19 @@ pub fn apply(view: &mut FbView, op: &ClearOp) {
 }
 
 /// Colour: `value` (RGBA8 packed) where `mask` has bits, the old value elsewhere.
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn color(fb: &mut Framebuffer, r: ClipRect, value: u32, mask: u32) {
     apply(&mut fb.view_mut(), &ClearOp { color: Some((value, mask)), ..ClearOp::new(r) });
 }
 
 /// Depth: `value` in the buffer's fixed point (callers skip this when the depth mask is off).
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn depth(fb: &mut Framebuffer, r: ClipRect, value: u32) {
     apply(&mut fb.view_mut(), &ClearOp { depth: Some(value), ..ClearOp::new(r) });
 }
 
 /// Stencil: `value` through `write_mask` (both already masked to the buffer's bits).
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn stencil(fb: &mut Framebuffer, r: ClipRect, value: u8, write_mask: u8) {
     apply(&mut fb.view_mut(), &ClearOp { stencil: Some((value, write_mask)), ..ClearOp::new(r) });
 }

@@ -71,6 +71,7 @@ pub fn depth_fixed_narrow(z: f32, maxf: f32) -> u32 {
 
 /// A depth-buffer value back to [0, 1] (glReadPixels of DEPTH_COMPONENT as FLOAT).
 #[inline]
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn depth_float(d: u32, max: u32) -> f32 {
     if max == 0 {
         0.0

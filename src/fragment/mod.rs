@@ -214,6 +214,7 @@ impl FragmentPath {
         matches!(self.imp, Impl::Wide)
     }
     /// Whether drawing with this path can change any buffer at all.
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn writes_anything(&self) -> bool {
         let k = &self.k;
         k.color_mask != 0
@@ -249,6 +250,7 @@ impl FragmentPath {
         self.flat_spec().and_then(|spec| flat::constant_color(planes, bounds, spec))
     }
     /// A short name of the chosen stages (for tests and debugging).
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn describe(&self) -> String {
         match &self.imp {
             Impl::Staged(s) => s.describe(),

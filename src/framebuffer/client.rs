@@ -8,10 +8,15 @@ use crate::gl_enums as gl;
 /// The client buffer formats of OSMesaCreateContext / OSMesaMakeCurrent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ClientFormat {
+    /// R, G, B, A bytes (OSMESA_RGBA).
     Rgba,
+    /// B, G, R, A bytes (OSMESA_BGRA).
     Bgra,
+    /// A, R, G, B bytes (OSMESA_ARGB).
     Argb,
+    /// R, G, B bytes (OSMESA_RGB).
     Rgb,
+    /// B, G, R bytes (OSMESA_BGR).
     Bgr,
     /// GL_UNSIGNED_SHORT_5_6_5: native-endian u16, red in the high 5 bits.
     Rgb565,
@@ -48,6 +53,7 @@ impl ClientFormat {
             ClientFormat::Wide(w) => w.color_format(),
         }
     }
+    /// Bytes per pixel in client memory.
     pub fn bytes_per_pixel(self) -> usize {
         match self {
             ClientFormat::Rgba | ClientFormat::Bgra | ClientFormat::Argb => 4,

@@ -27,14 +27,18 @@ pub mod wide;
 pub use client::*;
 use crate::gl_enums as gl;
 pub use crate::color_store::{ClientColor, ColorStore};
-pub use wide::{WideFormat, WideType};
+pub use wide::WideFormat;
+#[cfg(feature = "internals")]
+pub use wide::WideType;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// The ancillary buffers a framebuffer has.
 pub struct FbConfig {
     /// 0, 16, 24 or 32 (other nonzero values are rounded up to one of these).
     pub depth_bits: u32,
     /// 0 or up to 8.
     pub stencil_bits: u32,
+    /// Accumulation buffer bits per channel (0: none).
     pub accum_bits: u32,
 }
 
@@ -52,6 +56,7 @@ pub fn unpack_rgba(p: u32) -> [u8; 4] {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ColorFormat {
     #[default]
+    /// 8 bits per channel, RGBA.
     Rgba8,
     /// No alpha: alpha reads (and blends as destination alpha) 1.
     Rgb8,
@@ -85,6 +90,7 @@ impl Quantize {
 }
 
 impl ColorFormat {
+    /// The quantisation colour writes go through in this format.
     pub fn quantize(self) -> Quantize {
         match self {
             // Wide formats are not stored as RGBA8 (their writes go through `wide::Store`).
@@ -111,6 +117,7 @@ impl ColorFormat {
 }
 
 #[derive(Clone, Debug)]
+/// A framebuffer: colour, depth, stencil and accumulation buffers, rows bottom-up (window y = 0 first).
 pub struct Framebuffer {
     w: u32,
     h: u32,
@@ -125,12 +132,16 @@ pub struct Framebuffer {
     pub wide: Vec<[f32; 4]>,
     /// OSMesaColorClamp: float buffers clamp every colour write to [0, 1] (`wide.rs`).
     pub color_clamp: bool,
+    /// Depth values, one per pixel, in the buffer's fixed point.
     pub depth: Vec<u32>,
+    /// Stencil values, one per pixel.
     pub stencil: Vec<u8>,
+    /// Accumulation values (RGBA per pixel), when there is an accumulation buffer.
     pub accum: Option<Vec<f32>>,
 }
 
 impl Framebuffer {
+    /// A framebuffer of w × h with the buffers of `c`, cleared to zero.
     pub fn new(w: u32, h: u32, c: FbConfig) -> Framebuffer {
         let depth_bits = match c.depth_bits {
             0 => 0,
@@ -155,12 +166,15 @@ impl Framebuffer {
             accum: if c.accum_bits > 0 { Some(vec![0.0; 4 * n]) } else { None },
         }
     }
+    /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.w
     }
+    /// Height in pixels.
     pub fn height(&self) -> u32 {
         self.h
     }
+    /// The ancillary buffers it was made with.
     pub fn config(&self) -> FbConfig {
         FbConfig {
             depth_bits: self.depth_bits,
@@ -168,6 +182,7 @@ impl Framebuffer {
             accum_bits: self.accum_bits,
         }
     }
+    /// The colour buffer's format.
     pub fn color_format(&self) -> ColorFormat {
         self.format
     }
@@ -194,9 +209,11 @@ impl Framebuffer {
             *p = q.apply(*p);
         }
     }
+    /// Depth buffer bits (0: none).
     pub fn depth_bits(&self) -> u32 {
         self.depth_bits
     }
+    /// Stencil buffer bits (0: none).
     pub fn stencil_bits(&self) -> u32 {
         self.stencil_bits
     }
@@ -212,12 +229,15 @@ impl Framebuffer {
     pub fn stencil_max(&self) -> u8 {
         ((1u32 << self.stencil_bits) - 1) as u8
     }
+    /// Whether there is a depth buffer.
     pub fn has_depth(&self) -> bool {
         self.depth_bits > 0
     }
+    /// Whether there is a stencil buffer.
     pub fn has_stencil(&self) -> bool {
         self.stencil_bits > 0
     }
+    /// Whether there is an accumulation buffer.
     pub fn has_accum(&self) -> bool {
         self.accum.is_some()
     }

@@ -129,12 +129,14 @@ impl Edge {
     }
 
     /// An edge from explicit coefficients (points use axis-aligned planes).
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn raw(dcdx: i64, dcdy: i64, c: i64) -> Edge {
         Edge { dcdx, dcdy, c }
     }
 
     /// Value at lp-frame fixed point (x, y).
     #[inline]
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn at(&self, x: i64, y: i64) -> i64 {
         self.c + self.dcdy * y - self.dcdx * x
     }

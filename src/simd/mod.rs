@@ -126,6 +126,7 @@ impl Isa {
     }
 
     /// Every level from scalar up to this one (for tests that compare the levels).
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn levels(self) -> Vec<Isa> {
         Level::ALL.into_iter().filter(|&l| l <= self.0).map(Isa).collect()
     }

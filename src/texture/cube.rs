@@ -23,11 +23,17 @@
 //! arithmetic is exact: see the test `neighbour_round_trips`).
 
 /// Face numbers in GL target order.
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const POS_X: usize = 0;
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const NEG_X: usize = 1;
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const POS_Y: usize = 2;
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const NEG_Y: usize = 3;
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const POS_Z: usize = 4;
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const NEG_Z: usize = 5;
 
 /// For each face: (sc, tc, ma) as (component index, sign) of r (Table 3.19).
@@ -63,6 +69,7 @@ pub fn face_components(f: usize, r: [f32; 3]) -> (f32, f32, f32) {
 
 /// Face and (s, t) of direction r: s = ½(sc/|ma| + 1), t = ½(tc/|ma| + 1).
 #[inline]
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn project(r: [f32; 3]) -> (usize, f32, f32) {
     let f = face_of(r);
     let (sc, tc, ma) = face_components(f, r);
@@ -71,6 +78,7 @@ pub fn project(r: [f32; 3]) -> (usize, f32, f32) {
 }
 
 #[inline]
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 fn fix(v: f32) -> f32 {
     if v.is_nan() {
         0.5
@@ -209,6 +217,7 @@ mod tests {
 /// vectorises: the same comparisons (ties: Z, then Y, then X; a face is negative only when
 /// its major component is < 0), the same products and the same NaN rule, hence the same
 /// faces and coordinates bit for bit (tested against `project`).
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub fn project_chunk(x: &[f32], y: &[f32], z: &[f32], face: &mut [u8], s: &mut [f32], t: &mut [f32]) {
     project_chunk_body(x, y, z, face, s, t)
 }

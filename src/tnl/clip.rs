@@ -34,6 +34,7 @@ pub const OUT_NONFINITE: u8 = 1 << 7;
 /// The x/y frustum bits.
 pub const OUT_XY: u8 = 0x0f;
 /// All frustum bits.
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
 pub const OUT_FRUSTUM: u8 = 0x3f;
 
 /// Signed distance to plane `k` (see the module note); ≥ 0 is inside.

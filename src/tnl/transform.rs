@@ -110,6 +110,7 @@ impl TnlSetup {
     }
 
     /// Whether lighting is on (the colours come from [`LightSetup`]).
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // for the tests and benches
     pub fn lit(&self) -> bool {
         self.light.is_some()
     }

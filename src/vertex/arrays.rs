@@ -193,28 +193,43 @@ impl Default for ArrayState {
 /// Which array a slice belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ArrayKind {
+    /// The vertex array.
     Vertex,
+    /// The normal array.
     Normal,
+    /// The colour array.
     Color,
+    /// The texture coordinate array of a unit.
     Tex(usize),
+    /// The edge flag array.
     Edge,
+    /// The secondary colour array.
     SecondaryColor,
+    /// The fog coordinate array.
     FogCoord,
 }
 
 /// The bytes of each enabled array, as the C layer found them.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ArraySlices<'a> {
+    /// The vertex array's bytes.
     pub vertex: Option<&'a [u8]>,
+    /// The normal array's bytes.
     pub normal: Option<&'a [u8]>,
+    /// The colour array's bytes.
     pub color: Option<&'a [u8]>,
+    /// Each unit's texture coordinate array's bytes.
     pub tex: [Option<&'a [u8]>; MAX_TEXTURE_UNITS],
+    /// The edge flag array's bytes.
     pub edge: Option<&'a [u8]>,
+    /// The secondary colour array's bytes.
     pub secondary: Option<&'a [u8]>,
+    /// The fog coordinate array's bytes.
     pub fog: Option<&'a [u8]>,
 }
 
 impl ArraySlices<'_> {
+    /// The same slices with `kind`'s replaced by `data`.
     pub fn set<'b>(self, kind: ArrayKind, data: &'b [u8]) -> ArraySlices<'b>
     where
         Self: 'b,

@@ -77,6 +77,7 @@ impl Context {
         0
     }
 
+    /// glIsList.
     pub fn is_list(&mut self, list: u32) -> bool {
         if self.in_begin() {
             self.record(ErrorCode::InvalidOperation);
@@ -85,6 +86,7 @@ impl Context {
         self.lists.lists.contains_key(&list)
     }
 
+    /// glDeleteLists: lists `list` .. `list + range` (range < 0 → INVALID_VALUE).
     pub fn delete_lists(&mut self, list: u32, range: i32) {
         if range < 0 {
             return self.record(ErrorCode::InvalidValue);
@@ -97,6 +99,7 @@ impl Context {
         }
     }
 
+    /// glNewList: start compiling list `list` (mode COMPILE or COMPILE_AND_EXECUTE).
     pub fn new_list(&mut self, list: u32, mode: u32) {
         if self.in_begin() || self.lists.compiling() {
             return self.record(ErrorCode::InvalidOperation);
@@ -112,6 +115,7 @@ impl Context {
         self.lists.compiling = Some((list, and_execute, Vec::new()));
     }
 
+    /// glEndList.
     pub fn end_list(&mut self) {
         if self.in_begin() {
             return self.record(ErrorCode::InvalidOperation);

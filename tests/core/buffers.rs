@@ -4,9 +4,9 @@
 //! transfers through pack / unpack buffers.
 
 use crate::{ctx, run};
-use glemu::api::arrays::Indices;
+use glemu::internals::api::arrays::Indices;
 use glemu::gl_enums as gl;
-use glemu::vertex::arrays::{ArrayKind, ArraySlices};
+use glemu::internals::vertex::arrays::{ArrayKind, ArraySlices};
 use glemu::{Cmd, Context, P4};
 
 fn geti(c: &mut Context, pname: u32) -> i32 {

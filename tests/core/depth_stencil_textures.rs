@@ -7,7 +7,7 @@
 //! differs (and tests/README.md says why).
 
 use crate::{ctx, run};
-use glemu::api::texture::CopyTex;
+use glemu::internals::api::texture::CopyTex;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, Context, ContextConfig, P4};
 

@@ -5,7 +5,7 @@
 //! comparison. Pictures of shadow-mapped scenes against Mesa: rig/tests/c_programs.rs (osm_shadow).
 
 use crate::{ctx, run};
-use glemu::api::texture::CopyTex;
+use glemu::internals::api::texture::CopyTex;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, Context, ContextConfig, P4};
 

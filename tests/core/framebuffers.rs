@@ -936,7 +936,7 @@ fn copy_tex_image_reads_the_read_framebuffer() {
     let mut t = [0];
     c.gen_textures(1, &mut t);
     run(&mut c, &[Cmd::BindTexture(gl::TEXTURE_2D, t[0])]);
-    let cp = glemu::api::texture::CopyTex {
+    let cp = glemu::internals::api::texture::CopyTex {
         dims: 2,
         sub: false,
         target: gl::TEXTURE_2D,

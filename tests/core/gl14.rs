@@ -4,7 +4,7 @@
 
 use crate::{ctx, run};
 use glemu::gl_enums as gl;
-use glemu::vertex::arrays::{ArrayKind, ArraySlices};
+use glemu::internals::vertex::arrays::{ArrayKind, ArraySlices};
 use glemu::{Cmd, P4};
 
 fn floats(c: &mut glemu::Context, pname: u32) -> Vec<f32> {

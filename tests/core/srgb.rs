@@ -2,7 +2,7 @@
 //! formats and queries, decoding before filtering, stored values, mipmap generation.
 
 use crate::{ctx, run};
-use glemu::api::texture::CopyTex;
+use glemu::internals::api::texture::CopyTex;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, Context, P4};
 

@@ -1,9 +1,9 @@
 //! Texture objects and images (§3.8.1–3.8.5, 3.8.10–3.8.12, 6.1.3–6.1.4) through the safe API.
 
 use crate::{ctx, run};
-use glemu::api::texture::CopyTex;
+use glemu::internals::api::texture::CopyTex;
 use glemu::gl_enums as gl;
-use glemu::texture::Target;
+use glemu::internals::texture::Target;
 use glemu::{Cmd, Context, P4};
 
 fn int(c: &mut Context, target: u32, level: i32, pname: u32) -> i32 {
@@ -222,7 +222,7 @@ fn round_trips() {
         (gl::UNSIGNED_INT_2_10_10_10_REV, gl::RGBA, 0xC00F_FC00),
         (gl::UNSIGNED_BYTE_3_3_2, gl::RGB, 0xE3),
     ] {
-        let n = glemu::texture::format::pix_type(ty).unwrap().size();
+        let n = glemu::internals::texture::format::pix_type(ty).unwrap().size();
         let bytes = &v.to_ne_bytes()[..n];
         let bytes: Vec<u8> = if n == 2 { (v as u16).to_ne_bytes().to_vec() } else if n == 1 { vec![v as u8] } else { bytes.to_vec() };
         assert_eq!(tex2d(&mut c, 1, 1, gl::RGBA, f, ty, &bytes), gl::NO_ERROR);

@@ -9,8 +9,8 @@
 //! against llvmpipe bit for bit; here it predicts every pixel of every hostile sequence.
 
 use crate::*;
-use glemu::accum::AccumMode;
-use glemu::framebuffer::pack_rgba;
+use glemu::internals::accum::AccumMode;
+use glemu::internals::framebuffer::pack_rgba;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, Context, ContextConfig};
 

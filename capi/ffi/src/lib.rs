@@ -8,7 +8,7 @@
 //!   limits, C strings — so an `unsafe` dereference of a C pointer lives in one file.
 //!
 //! It knows nothing of GL: what a pointer holds (how many values a parameter name takes) is
-//! the core's rule (`glemu::api::params`), and what a library does without a context is that
+//! the core's rule (`glemu::raw::params`), and what a library does without a context is that
 //! library's.
 
 pub mod ptr;

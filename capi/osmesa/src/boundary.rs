@@ -2,12 +2,12 @@
 //!
 //! * No panic crosses into C: the work runs under glemu_ffi's guard (shared with libglut);
 //!   a panic (a bug in glemu) turns into the return type's default value ([`CDefault`]).
-//! * The current context is thread-local ([`CURRENT`]), as OSMesa's is. With no current
+//! * The current context is thread-local (`CURRENT`), as OSMesa's is. With no current
 //!   context a GL call does nothing and returns the default (0, GL_FALSE, NULL).
 //! * The context is locked for the call (`Mutex`), so one context made current on two
 //!   threads cannot race: their calls are serialised. (OSMesa does not promise that; here
 //!   it is simply true.)
-//! * Contexts handed to C are registered in [`LIVE`]; a handle is only ever looked up there,
+//! * Contexts handed to C are registered in `LIVE`; a handle is only ever looked up there,
 //!   never dereferenced, so a NULL, stale or garbage `OSMesaContext` is recognised as such.
 
 use crate::context::{Bound, OsContext};

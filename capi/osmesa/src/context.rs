@@ -11,7 +11,7 @@
 //! OSMesaGetColorBuffer. Gallium OSMesa copies out on flush only; the client buffer
 //! here is never older than the last of those calls.
 
-use glemu::framebuffer::{ClientColor, ClientFormat};
+use glemu::raw::{ClientColor, ClientFormat};
 use glemu::gl_enums as gl;
 use glemu::{Context, ContextConfig};
 use std::sync::Mutex;

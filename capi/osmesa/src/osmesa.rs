@@ -19,7 +19,7 @@ use crate::boundary::{self, guard};
 use crate::context::{client_format, valid_format, ClientBuffer, OsContext};
 use crate::types::*;
 use glemu::gl_enums as gl;
-use glemu::accum::AccumMode;
+use glemu::AccumMode;
 use glemu::ContextConfig;
 use crate::ptr;
 
@@ -61,7 +61,7 @@ pub const GLEMU_ACCUM_FLOAT: GLint = 0x7E01;
 pub const GLEMU_ACCUM_MESA: GLint = 0x7E02;
 
 /// Largest buffer OSMesaMakeCurrent accepts (the core's largest viewport).
-pub const MAX_SIZE: GLint = glemu::api::misc::MAX_VIEWPORT;
+pub const MAX_SIZE: GLint = glemu::raw::MAX_VIEWPORT;
 
 /// The buffer sizes asked for → the core's configuration, as Mesa 22.3.6's OSMesa
 /// chooses its depth/stencil format (probed for depth 0–64 × stencil 0, 1, 8): with any

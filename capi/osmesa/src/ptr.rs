@@ -24,7 +24,7 @@ macro_rules! comp {
         }
     };
 }
-use glemu::convert as cv;
+use glemu::raw::convert as cv;
 comp!(i8, cv::byte_to_float);
 comp!(u8, cv::ubyte_to_float);
 comp!(i16, cv::short_to_float);

@@ -195,7 +195,7 @@ fn lighting_parameters_read_as_many_values_as_the_pname_takes() {
     let amb = [i32::MAX, 0, i32::MAX, i32::MAX];
     // SAFETY: four readable ints.
     unsafe { glLightiv(gl::LIGHT1, gl::AMBIENT, amb.as_ptr()) };
-    assert_eq!(get(gl::AMBIENT)[..4], [1.0, glemu::convert::int_to_float(0), 1.0, 1.0]);
+    assert_eq!(get(gl::AMBIENT)[..4], [1.0, glemu::raw::convert::int_to_float(0), 1.0, 1.0]);
     // The scalar form.
     glLightf(gl::LIGHT1, gl::SPOT_CUTOFF, 45.0);
     assert_eq!(get(gl::SPOT_CUTOFF)[..2], [45.0, -9.0]);

@@ -5,7 +5,7 @@
 //!
 //! Each measurement is a child process (this program with `--child`, started like
 //! glemu-render: Mesa by absolute path without LD_LIBRARY_PATH, glemu through
-//! target/<profile>/glemu-lib) that makes a `size`² RGBA context with a 16-bit accumulation
+//! `target/<profile>/glemu-lib`) that makes a `size`² RGBA context with a 16-bit accumulation
 //! buffer, fills colour and accumulation buffers with glClear, and times `frames` glAccum
 //! calls one by one (after `warmup` untimed ones) with a monotonic clock; both
 //! implementations run glAccum synchronously on the calling thread (glemu on its row-band

@@ -12,8 +12,8 @@
 //! round to round, so slow drift of the shared machine hits all of them alike): a child
 //! `glemu-render` renders `warmup` untimed and `frames` timed frames, each ending in glFinish.
 //! Rounds × frames timed frames per cell (default 30). Prints a Markdown table of median/min/max
-//! milliseconds per frame and the glemu/other ratios, and writes it to target/bench/<name>.md;
-//! writes all frame times to target/bench/<name>.json (name `core` unless `--name`). Progress
+//! milliseconds per frame and the glemu/other ratios, and writes it to `target/bench/<name>.md`;
+//! writes all frame times to `target/bench/<name>.json` (name `core` unless `--name`). Progress
 //! goes to stderr. The last frames are kept as raw RGBA under
 //! target/bench/frames/, and the table shows how close glemu's picture is to llvmpipe's, so a
 //! fast but wrong renderer is visible.

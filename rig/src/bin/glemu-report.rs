@@ -6,8 +6,8 @@
 //! accumulation buffer) is rendered by glemu, Mesa llvmpipe and Mesa softpipe exactly as
 //! rig/tests/conformance.rs does it — `impls::render` starts a child `glemu-render` (found beside
 //! this binary), Mesa by absolute path with LD_LIBRARY_PATH removed — and GL_RENDERER must name
-//! the implementation (and GL_VERSION Mesa, for Mesa). The child writes DIR/img/<scene>-<impl>.png
-//! itself; this program adds DIR/img/<scene>-diff.png, the per-pixel largest channel difference
+//! the implementation (and GL_VERSION Mesa, for Mesa). The child writes `DIR/img/<scene>-<impl>.png`
+//! itself; this program adds `DIR/img/<scene>-diff.png`, the per-pixel largest channel difference
 //! of glemu against the scene's reference (llvmpipe, or softpipe for `SOFTPIPE_REFERENCE`) on the
 //! ramp of `report::heat_colour`, and DIR/index.html with the pictures, the figures of
 //! `compare::compare`, the renderer strings seen, the benchmark tables of glemu-bench and

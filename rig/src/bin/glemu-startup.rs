@@ -14,8 +14,8 @@
 //! A `baseline` row times `glemu-render --list` (same binary, no GL library loaded, no frame):
 //! the cost of starting a process at all.
 //!
-//! Writes a Markdown table (median, min, max ms per process) to target/bench/<name>.md and
-//! all the times to target/bench/<name>.json (`"kind":"process"`); progress on stderr.
+//! Writes a Markdown table (median, min, max ms per process) to `target/bench/<name>.md` and
+//! all the times to `target/bench/<name>.json` (`"kind":"process"`); progress on stderr.
 //! Build first: cargo build --release -p glemu-osmesa -p glemu-rig
 
 use glemu_rig::impls::{self, Impl};

@@ -379,7 +379,7 @@ impl Context {
     }
 
     /// glTexImage1D (`height` ignored: pass 1) and glTexImage2D. `data` None is a NULL
-    /// pointer; otherwise it must hold [`unpack::required_len`] bytes.
+    /// pointer; otherwise it must hold [`Context::tex_image_unpack_size`] bytes.
     #[allow(clippy::too_many_arguments)]
     pub fn tex_image(&mut self, dims: u8, target: u32, level: i32, internal_format: i32, width: i32, height: i32, border: i32, format: u32, ty: u32, data: Option<&[u8]>) {
         let height = if dims == 1 { 2 * border.clamp(0, 1) } else { height };

@@ -26,7 +26,7 @@
 //!
 //! Files: kernels.rs (kernels, selection), cube_kernel.rs (the cube kernel), depth.rs
 //! (depth comparison), reference.rs (f64 reference), tests.rs, fuzz.rs, cube_tests.rs,
-//! bench.rs; the hand-written level functions are in simd/<level>/sample.rs.
+//! bench.rs; the hand-written level functions are in `simd/<level>/sample.rs`.
 //!
 //! ## Coordinates, and what NaN/Inf do
 //! Per axis (u = s·w, w = inner width): REPEAT and MIRRORED_REPEAT reduce s to [0, 1] in

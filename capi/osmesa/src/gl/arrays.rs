@@ -13,9 +13,9 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::arrays::{IndexType, Indices};
+use glemu::raw::{IndexType, Indices};
 use glemu::gl_enums as gl;
-use glemu::vertex::arrays::{ArrayKind, ArraySlices};
+use glemu::raw::{ArrayKind, ArraySlices};
 use glemu::Context;
 
 /// Slices over every enabled array for indices `0 ..= max_index` (none for `None`).
@@ -107,7 +107,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
     });
 }
 
-/// glMultiDrawArrays: glDrawArrays for each (first[i], count[i]) (GL 1.4).
+/// glMultiDrawArrays: glDrawArrays for each (`first[i]`, `count[i]`) (GL 1.4).
 ///
 /// # Safety
 /// `first` and `count` are NULL (nothing is drawn) or hold `drawcount` values each.
@@ -126,7 +126,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
     });
 }
 
-/// glMultiDrawElements: glDrawElements for each (count[i], indices[i]) (GL 1.4).
+/// glMultiDrawElements: glDrawElements for each (`count[i]`, `indices[i]`) (GL 1.4).
 ///
 /// # Safety
 /// `count` and `indices` are NULL (nothing is drawn) or hold `drawcount` entries, each

@@ -9,7 +9,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::params;
+use glemu::raw::params;
 use glemu::gl_enums as gl;
 use glemu::{Cmd, P4};
 
@@ -127,7 +127,7 @@ pub extern "C" fn glDrawBuffer(buf: GLenum) {
 /// `bufs` is NULL or holds `n` GLenums.
 #[no_mangle]
 pub unsafe extern "C" fn glDrawBuffers(n: GLsizei, bufs: *const GLenum) {
-    let k = if (0..=glemu::api::draw_buffers::MAX_DRAW_BUFFERS as GLsizei).contains(&n) { n } else { 0 };
+    let k = if (0..=glemu::raw::MAX_DRAW_BUFFERS as GLsizei).contains(&n) { n } else { 0 };
     // SAFETY: the function's contract; at most MAX_DRAW_BUFFERS entries are read.
     let v = unsafe { ptr::read_n(bufs, k) };
     with_gl(|c| c.submit(Cmd::DrawBuffers(n, v)));

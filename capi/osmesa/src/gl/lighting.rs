@@ -1,7 +1,7 @@
 //! Lighting (§2.14): glLight, glLightModel, glMaterial, glColorMaterial, glShadeModel and
 //! the glGetLight / glGetMaterial queries.
 //!
-//! The `…v` forms read as many values as the parameter takes (`glemu::api::params`); for a
+//! The `…v` forms read as many values as the parameter takes (`glemu::raw::params`); for a
 //! pname the command does not take nothing is read and the command records
 //! GL_INVALID_ENUM. The scalar forms pass their value as the first of four, the rest zero
 //! (as Mesa does); integer forms keep the integer form (`P4::I`) so the core can convert
@@ -10,7 +10,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::params;
+use glemu::raw::params;
 use glemu::{Cmd, P4};
 
 /// # Safety

@@ -3,7 +3,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::params;
+use glemu::raw::params;
 use glemu::Cmd;
 
 #[no_mangle]

@@ -3,7 +3,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::params::point_parameter;
+use glemu::raw::params::point_parameter;
 use glemu::{Cmd, P4};
 
 #[no_mangle]
@@ -31,8 +31,8 @@ pub extern "C" fn glPointSize(size: GLfloat) {
     with_gl(|c| c.submit(Cmd::PointSize(size)));
 }
 
-/// glPointParameter{f,i}[v] (§3.4): the …v forms read as many values as `pname` takes
-/// (`glemu::api::params::point_parameter`; none for an unknown pname, which the core rejects).
+/// `glPointParameter{f,i}[v]` (§3.4): the …v forms read as many values as `pname` takes
+/// (`glemu::raw::params::point_parameter`; none for an unknown pname, which the core rejects).
 #[no_mangle]
 pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
     with_gl(|c| c.submit(Cmd::PointParameter { pname, p: P4::F([param, 0.0, 0.0, 0.0]), vector: false }));

@@ -2,7 +2,7 @@
 //! their queries.
 //!
 //! As in lighting.rs: the `…v` forms read as many values as the pname takes
-//! (`glemu::api::params`; nothing for a pname the command does not take, which then records
+//! (`glemu::raw::params`; nothing for a pname the command does not take, which then records
 //! GL_INVALID_ENUM); a NULL pointer is ignored. The scalar forms pass their value as the
 //! first of four and say so (`vector: false`), since only the vector forms take planes and
 //! colours. glTexGend* convert to float, as Mesa does (the planes are float state).
@@ -10,7 +10,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::params;
+use glemu::raw::params;
 use glemu::{Cmd, P4};
 
 fn env(target: GLenum, pname: GLenum, p: P4, vector: bool) -> Cmd {

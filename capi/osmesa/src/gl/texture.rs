@@ -8,7 +8,7 @@
 use crate::boundary::with_gl;
 use crate::ptr;
 use crate::types::*;
-use glemu::api::texture::CopyTex;
+use glemu::raw::CopyTex;
 use glemu::{Cmd, P4};
 
 use crate::ptr::read_n;
@@ -72,7 +72,7 @@ fn tex_parameter(target: GLenum, pname: GLenum, p: P4, vector: bool) {
 /// Components a glTexParameter*v reads for `pname` (the core's table; none for a pname the
 /// command refuses).
 fn param_count(pname: GLenum) -> usize {
-    glemu::api::params::tex_parameter(pname).unwrap_or(0)
+    glemu::raw::params::tex_parameter(pname).unwrap_or(0)
 }
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {

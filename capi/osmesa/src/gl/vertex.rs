@@ -226,7 +226,7 @@ mod tests {
         // Normals given as integers are normalised too.
         assert_eq!(normal(&[127i8, -128, 0]), Cmd::Normal([1.0, -1.0, 1.0 / 255.0]));
         assert_eq!(normal(&[i16::MAX, i16::MIN, 0]), Cmd::Normal([1.0, -1.0, 1.0 / 65535.0]));
-        assert_eq!(normal(&[i32::MAX, i32::MIN, 0]), Cmd::Normal([1.0, -1.0, glemu::convert::int_to_float(0)]));
+        assert_eq!(normal(&[i32::MAX, i32::MIN, 0]), Cmd::Normal([1.0, -1.0, glemu::raw::convert::int_to_float(0)]));
         assert_eq!(normal(&[0.0f64, 0.0, 2.0]), Cmd::Normal([0.0, 0.0, 2.0]), "float normals as is");
     }
 }
