@@ -34,6 +34,8 @@
 
 mod calls;
 mod enums;
+#[cfg(feature = "image")]
+mod image;
 
 pub use enums::*;
 

@@ -3,6 +3,7 @@
 //! the rig crate (rig/tests).
 
 mod buffers;
+mod c_abi;
 mod depth_stencil_textures;
 mod depth_textures;
 mod draw_buffers;

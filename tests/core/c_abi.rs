@@ -1,0 +1,45 @@
+//! The examples that drive glemu's C ABI from Rust — `OSMesa::OsMesaContext` with the
+//! compatibility bindings (examples/c_abi.rs) and the `gl` crate beside them
+//! (examples/gl_crate.rs) — against pictures computed here from the spec's rules.
+
+#[path = "../../examples/c_abi.rs"]
+#[allow(dead_code)]
+mod c_abi;
+#[path = "../../examples/gl_crate.rs"]
+#[allow(dead_code)]
+mod gl_crate;
+
+#[test]
+fn texgen_stripes_blend_through_the_accumulation_buffer() {
+    let size = 128usize;
+    let px = c_abi::render(size as u32).unwrap();
+    // s = x/2 + 1/2 over the quad (the object plane), the second pass's s moved by 1/8;
+    // NEAREST picks texel ⌊4s⌋ (REPEAT); even texels red, odd white; 0.75 and 0.25 weights.
+    let texel = |s: f32| ((4.0 * s).floor() as i64).rem_euclid(4);
+    let color = |t: i64| if t % 2 == 0 { [255.0, 0.0, 0.0] } else { [255.0, 255.0, 255.0] };
+    for y in [3, 64, 120] {
+        for x in 0..size {
+            let s = (x as f32 + 0.5) / size as f32;
+            let (a, b) = (color(texel(s)), color(texel(s + 0.125)));
+            let p = &px[(y * size + x) * 4..][..4];
+            for c in 0..3 {
+                let want = 0.75 * a[c] + 0.25 * b[c];
+                // ±1: the accumulation buffer's 16-bit steps.
+                assert!((p[c] as f32 - want).abs() <= 1.0, "({x}, {y}) channel {c}: {} vs {want}", p[c]);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_gl_crate_and_the_compatibility_bindings_share_the_context() {
+    let px = gl_crate::render(64).unwrap();
+    let at = |x: usize, y: usize| <[u8; 4]>::try_from(&px[(y * 64 + x) * 4..][..4]).unwrap();
+    assert_eq!(at(2, 2), [0, 255, 0, 255], "the scissored clear");
+    assert_eq!(at(2, 61), [0, 0, 255, 255], "the full clear");
+    assert_eq!(at(61, 61), [255, 0, 0, 255], "the triangle");
+    // The triangle is (48, 48), (64, 48), (64, 64) in window coordinates: below the
+    // diagonal x = y inside it, above outside.
+    assert_eq!(at(58, 55), [255, 0, 0, 255], "below the diagonal");
+    assert_eq!(at(55, 58), [0, 0, 255, 255], "above the diagonal");
+}
