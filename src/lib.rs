@@ -14,9 +14,16 @@
 //!  glAccum ─► accum.rs: the accumulation buffer's ops (float or Mesa-exact SNORM16)
 //! ```
 //!
-//! The safe entry point is [`Context`]; the C ABI in `capi/osmesa` only adapts to it.
-//! Every listable GL command is a [`Cmd`] given to [`Context::submit`] (so immediate mode and
-//! display lists share one path); queries and client-side calls are methods.
+//! ## The API
+//! - [`Gl`] (with [`typed`]'s enums): typed calls returning `Result<_, GlError>`. Start here.
+//! - [`Context`]: the raw API the C ABI adapts to, taking GL's `u32` enums ([`gl`]); every
+//!   listable GL command is a [`Cmd`] given to [`Context::submit`] (so immediate mode and
+//!   display lists share one path), queries and client-side calls are methods, and errors
+//!   go to GL's error flag ([`Context::get_error`]). [`raw`] holds the forms it takes.
+//! - [`envmap`]: environment-map tools (conversions, irradiance, prefiltering).
+//!
+//! A [`Context`] (and so a [`Gl`]) is `Send`, not `Sync`. The `image` feature adds
+//! conversions to and from the `image` crate's buffers.
 //!
 //! ```
 //! use glemu::gl_enums as gl;
