@@ -108,3 +108,17 @@ fn a_context_moves_between_threads_mid_frame() {
     render(&mut here, SIZE, &JITTER4).unwrap();
     assert!(frame(&mut moved) == frame(&mut here));
 }
+
+#[path = "../../examples/raw_scene.rs"]
+#[allow(dead_code)]
+mod raw_scene;
+
+#[test]
+fn the_raw_program_draws_the_same_bytes() {
+    let mut gl = context(SIZE as u32);
+    render(&mut gl, SIZE, &JITTER4).unwrap();
+    let mut raw = raw_scene::context(SIZE as u32);
+    assert_eq!(raw_scene::render(&mut raw, SIZE, &JITTER4), glemu::gl::NO_ERROR);
+    let mut raw = Gl::from(raw);
+    assert!(frame(&mut gl) == frame(&mut raw));
+}
