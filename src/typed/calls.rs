@@ -150,6 +150,60 @@ calls! {
     fn raster_pos(v: [f32; 3]) => "glRasterPos3f", Cmd::RasterPos([v[0], v[1], v[2], 1.0]);
 }
 
+calls! {
+    /// User clip plane `index` (0–5; GL_INVALID_ENUM from 6 on), in object coordinates
+    /// (transformed by the modelview matrix when set).
+    fn clip_plane(index: u32, eq: [f64; 4]) => "glClipPlane", Cmd::ClipPlane(gl::CLIP_PLANE0.saturating_add(index), eq);
+    /// An implementation hint.
+    fn hint(target: HintTarget, mode: HintMode) => "glHint", Cmd::Hint(target.into(), mode.into());
+    /// The raster position in window coordinates.
+    fn window_pos(p: [f32; 3]) => "glWindowPos3f", Cmd::WindowPos(p);
+    /// Copy a rectangle of the read buffer into level `level` of a 2D texture or cube face
+    /// (internal format `internal`, no border).
+    fn copy_tex_image_2d(target: ImageTarget, level: i32, internal: InternalFormat, x: i32, y: i32, width: i32, height: i32) => "glCopyTexImage2D", Cmd::CopyTex(crate::api::texture::CopyTex {
+        dims: 2, sub: false, target: target.into(), level, internal_format: u32::from(internal) as i32,
+        border: 0, xoffset: 0, yoffset: 0, x, y, width, height,
+    });
+}
+
+impl Gl {
+    /// A rectangle of the read buffer (window coordinates, rows bottom-up) in `format` and
+    /// `ty`, under the current pack modes.
+    ///
+    /// `glReadPixels`; its errors are returned.
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: PixelFormat, ty: PixelType) -> Result<Vec<u8>, GlError> {
+        let n = self.ctx.pixel_pack_size(width, height, format.into(), ty.into()).unwrap_or(0);
+        let mut out = vec![0u8; n];
+        self.ctx.read_pixels(x, y, width, height, format.into(), ty.into(), &mut out);
+        self.check("glReadPixels").map(|_| out)
+    }
+
+    /// Replace a rectangle of level `level` of a 2D texture or cube face with client pixels
+    /// (see [`Gl::tex_image_2d`] for the layout); a short slice is GL_INVALID_VALUE.
+    ///
+    /// `glTexSubImage2D`; its errors are returned.
+    #[allow(clippy::too_many_arguments)]
+    pub fn tex_sub_image_2d(&mut self, target: ImageTarget, level: i32, x: i32, y: i32, width: i32, height: i32, format: PixelFormat, ty: PixelType, pixels: &[u8]) -> Result<(), GlError> {
+        let need = self.ctx.tex_image_unpack_size(width, height, format.into(), ty.into());
+        if need.is_some_and(|n| pixels.len() < n) {
+            return Err(GlError { code: ErrorCode::InvalidValue, call: "glTexSubImage2D" });
+        }
+        self.ctx.tex_sub_image(2, target.into(), level, x, y, width, height, format.into(), ty.into(), Some(pixels));
+        self.check("glTexSubImage2D")
+    }
+
+    /// A string of the implementation (GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS,
+    /// GL_SHADING_LANGUAGE_VERSION).
+    ///
+    /// `glGetString`; its errors are returned.
+    pub fn get_string(&mut self, name: StringName) -> Result<&'static str, GlError> {
+        let s = self.ctx.get_string(name.into());
+        self.check("glGetString")?;
+        s.ok_or(GlError { code: ErrorCode::InvalidEnum, call: "glGetString" })
+    }
+}
+
 impl Gl {
     /// A texture object parameter of the texture bound to `target`.
     ///

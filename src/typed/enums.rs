@@ -522,3 +522,26 @@ mod tests {
         assert_eq!(u32::from(ClearMask::COLOR | ClearMask::DEPTH), gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
     }
 }
+
+gl_enum! {
+    /// glHint's targets (§5.6).
+    HintTarget {
+        PerspectiveCorrection = PERSPECTIVE_CORRECTION_HINT, PointSmooth = POINT_SMOOTH_HINT,
+        LineSmooth = LINE_SMOOTH_HINT, PolygonSmooth = POLYGON_SMOOTH_HINT, Fog = FOG_HINT,
+        GenerateMipmap = GENERATE_MIPMAP_HINT, TextureCompression = TEXTURE_COMPRESSION_HINT,
+        FragmentShaderDerivative = FRAGMENT_SHADER_DERIVATIVE_HINT,
+    }
+}
+
+gl_enum! {
+    /// glHint's modes.
+    HintMode { Fastest = FASTEST, Nicest = NICEST, DontCare = DONT_CARE }
+}
+
+gl_enum! {
+    /// glGetString's names (§6.1.11).
+    StringName {
+        Vendor = VENDOR, Renderer = RENDERER, Version = VERSION, Extensions = EXTENSIONS,
+        ShadingLanguageVersion = SHADING_LANGUAGE_VERSION,
+    }
+}

@@ -122,3 +122,29 @@ fn the_raw_program_draws_the_same_bytes() {
     let mut raw = Gl::from(raw);
     assert!(frame(&mut gl) == frame(&mut raw));
 }
+
+#[test]
+fn reads_copies_strings_and_hints() {
+    let mut gl = Gl::new(8, 8);
+    assert!(gl.get_string(StringName::Renderer).unwrap().contains("glemu"));
+    gl.hint(HintTarget::PerspectiveCorrection, HintMode::Nicest).unwrap();
+    assert_eq!(gl.clip_plane(6, [0.0; 4]).unwrap_err().code, ErrorCode::InvalidEnum);
+    gl.clear_color([1.0, 0.0, 0.0, 1.0]).unwrap();
+    gl.clear(ClearMask::COLOR).unwrap();
+    // Green over the left half; glReadPixels of one row, then a copy into a texture read
+    // back as the texture's level 0.
+    gl.color([0.0, 1.0, 0.0, 1.0]).unwrap();
+    gl.rect(-1.0, -1.0, 0.0, 1.0).unwrap();
+    let row = gl.read_pixels(0, 3, 8, 1, PixelFormat::Rgb, PixelType::UnsignedByte).unwrap();
+    assert_eq!(row.len(), 24);
+    assert_eq!((&row[..3], &row[21..]), (&[0, 255, 0][..], &[255, 0, 0][..]));
+    let t = gl.gen_textures(1).unwrap()[0];
+    gl.bind_texture(TextureTarget::Texture2D, t).unwrap();
+    gl.copy_tex_image_2d(ImageTarget::Texture2D, 0, InternalFormat::Rgb8, 2, 2, 4, 4).unwrap();
+    gl.tex_sub_image_2d(ImageTarget::Texture2D, 0, 0, 0, 1, 1, PixelFormat::Rgb, PixelType::UnsignedByte, &[0, 0, 255]).unwrap();
+    let img = gl.tex_image_to_image(ImageTarget::Texture2D, 0).unwrap().expect("level 0");
+    // Image rows are top-down: texel (0, 0) of GL is the image's bottom-left.
+    assert_eq!(img.get_pixel(0, 3).0, [0, 0, 255, 255]);
+    assert_eq!(img.get_pixel(1, 0).0, [0, 255, 0, 255], "window x = 3: green");
+    assert_eq!(img.get_pixel(3, 0).0, [255, 0, 0, 255], "window x = 5: red");
+}
