@@ -545,3 +545,38 @@ gl_enum! {
         ShadingLanguageVersion = SHADING_LANGUAGE_VERSION,
     }
 }
+
+gl_enum! {
+    /// The binding points of glBindFramebuffer (ARB_framebuffer_object).
+    FramebufferTarget { Framebuffer = FRAMEBUFFER, Read = READ_FRAMEBUFFER, Draw = DRAW_FRAMEBUFFER }
+}
+
+gl_enum! {
+    /// A framebuffer attachment point (MAX_COLOR_ATTACHMENTS is 1).
+    Attachment {
+        Color0 = COLOR_ATTACHMENT0, Depth = DEPTH_ATTACHMENT, Stencil = STENCIL_ATTACHMENT,
+        DepthStencil = DEPTH_STENCIL_ATTACHMENT,
+    }
+}
+
+gl_enum! {
+    /// Renderbuffer internal formats glemu stores.
+    RenderbufferFormat {
+        Rgba8 = RGBA8, Rgb8 = RGB8, Rgba = RGBA, Rgb = RGB, DepthComponent16 = DEPTH_COMPONENT16,
+        DepthComponent24 = DEPTH_COMPONENT24, DepthComponent32 = DEPTH_COMPONENT32,
+        Depth24Stencil8 = DEPTH24_STENCIL8, StencilIndex8 = STENCIL_INDEX8,
+    }
+}
+
+gl_enum! {
+    /// glCheckFramebufferStatus's answers (§4.4.4.2).
+    FramebufferStatus {
+        Complete = FRAMEBUFFER_COMPLETE, Undefined = FRAMEBUFFER_UNDEFINED,
+        IncompleteAttachment = FRAMEBUFFER_INCOMPLETE_ATTACHMENT,
+        IncompleteMissingAttachment = FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT,
+        IncompleteDrawBuffer = FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER,
+        IncompleteReadBuffer = FRAMEBUFFER_INCOMPLETE_READ_BUFFER,
+        Unsupported = FRAMEBUFFER_UNSUPPORTED,
+        IncompleteMultisample = FRAMEBUFFER_INCOMPLETE_MULTISAMPLE,
+    }
+}

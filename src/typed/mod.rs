@@ -34,6 +34,9 @@
 
 mod calls;
 mod enums;
+mod objects;
+
+pub use objects::Arrays;
 #[cfg(feature = "image")]
 mod image;
 

@@ -148,3 +148,52 @@ fn reads_copies_strings_and_hints() {
     assert_eq!(img.get_pixel(1, 0).0, [0, 255, 0, 255], "window x = 3: green");
     assert_eq!(img.get_pixel(3, 0).0, [255, 0, 0, 255], "window x = 5: red");
 }
+
+#[test]
+fn arrays_draw_from_slices_and_refuse_short_ones() {
+    let mut gl = Gl::new(16, 16);
+    // The left half by glDrawArrays (two triangles), coloured per vertex.
+    let left = [-1.0, -1.0, 0.0, -1.0, 0.0, 1.0, -1.0, -1.0, 0.0, 1.0, -1.0, 1.0];
+    let green = [0.0, 1.0, 0.0, 1.0].repeat(6);
+    let arrays = Arrays { vertex: &left, vertex_size: 2, color: Some(&green), ..Default::default() };
+    gl.draw_arrays(Primitive::Triangles, 0, 6, &arrays).unwrap();
+    // The right half by glDrawElements over a quad's corners, without colours (current colour).
+    gl.color([0.0, 0.0, 1.0, 1.0]).unwrap();
+    let corners = [0.0, -1.0, 1.0, -1.0, 1.0, 1.0, 0.0, 1.0];
+    let quad = Arrays { vertex: &corners, vertex_size: 2, ..Default::default() };
+    gl.draw_elements(Primitive::Triangles, &[0, 1, 2, 0, 2, 3], &quad).unwrap();
+    assert_eq!(gl.pixel(3, 8), Some([0, 255, 0, 255]));
+    assert_eq!(gl.pixel(12, 8), Some([0, 0, 255, 255]));
+    // Past the arrays: an error, and nothing drawn.
+    assert_eq!(gl.draw_arrays(Primitive::Triangles, 4, 3, &arrays).unwrap_err().code, ErrorCode::InvalidValue);
+    assert_eq!(gl.draw_elements(Primitive::Points, &[4], &quad).unwrap_err().code, ErrorCode::InvalidValue);
+    let short = Arrays { color: Some(&green[..8]), ..arrays };
+    assert_eq!(gl.draw_arrays(Primitive::Triangles, 0, 3, &short).unwrap_err(), GlError { code: ErrorCode::InvalidValue, call: "glDrawArrays" });
+}
+
+#[test]
+fn a_multisample_framebuffer_resolves_into_a_texture() {
+    let mut gl = Gl::new(8, 8);
+    let tex = gl.gen_textures(1).unwrap()[0];
+    gl.bind_texture(TextureTarget::Texture2D, tex).unwrap();
+    gl.tex_image_2d(ImageTarget::Texture2D, 0, InternalFormat::Rgba8, 8, 8, PixelFormat::Rgba, PixelType::UnsignedByte, &[0; 256]).unwrap();
+    let fbo = gl.gen_framebuffers(2).unwrap();
+    let rb = gl.gen_renderbuffers(1).unwrap()[0];
+    gl.bind_renderbuffer(rb).unwrap();
+    gl.renderbuffer_storage(4, RenderbufferFormat::Rgba8, 8, 8).unwrap();
+    gl.bind_framebuffer(FramebufferTarget::Framebuffer, fbo[0]).unwrap();
+    assert_eq!(gl.check_framebuffer_status(FramebufferTarget::Framebuffer), Ok(FramebufferStatus::IncompleteMissingAttachment));
+    gl.framebuffer_renderbuffer(FramebufferTarget::Framebuffer, Attachment::Color0, rb).unwrap();
+    assert_eq!(gl.check_framebuffer_status(FramebufferTarget::Framebuffer), Ok(FramebufferStatus::Complete));
+    gl.clear_color([1.0, 0.0, 1.0, 1.0]).unwrap();
+    gl.clear(ClearMask::COLOR).unwrap();
+    // Resolve into a framebuffer drawing into the texture.
+    gl.bind_framebuffer(FramebufferTarget::Draw, fbo[1]).unwrap();
+    gl.framebuffer_texture_2d(FramebufferTarget::Draw, Attachment::Color0, ImageTarget::Texture2D, tex, 0).unwrap();
+    gl.blit_framebuffer([0, 0, 8, 8], [0, 0, 8, 8], ClearMask::COLOR, Filter::Nearest).unwrap();
+    gl.bind_framebuffer(FramebufferTarget::Framebuffer, 0).unwrap();
+    let img = gl.tex_image_to_image(ImageTarget::Texture2D, 0).unwrap().unwrap();
+    assert!(img.pixels().all(|p| p.0 == [255, 0, 255, 255]));
+    // ARB_framebuffer_object binds only names glGenFramebuffers made.
+    assert_eq!(gl.bind_framebuffer(FramebufferTarget::Framebuffer, 99).unwrap_err().code, ErrorCode::InvalidOperation);
+}
