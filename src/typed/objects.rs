@@ -40,6 +40,8 @@ impl Gl {
             return Err(bad);
         }
         let n = a.vertex.len() / a.vertex_size as usize;
+        // A bound array buffer would make the pointers offsets into it: the slices are the data.
+        self.ctx.bind_buffer(gl::ARRAY_BUFFER, 0);
         let mut s = ArraySlices::default();
         let mut set = |gl: &mut Gl, kind: ArrayKind, cap: u32, unit: Option<u32>, data: Option<&'a [f32]>, size: i32| -> Result<(), GlError> {
             if let Some(u) = unit {
@@ -74,7 +76,8 @@ impl Gl {
     }
 
     /// Draw vertices `first .. first + count` of `arrays` (glDrawArrays with exactly the
-    /// arrays given enabled; GL_INVALID_VALUE if they hold fewer vertices).
+    /// arrays given enabled; GL_INVALID_VALUE if they hold fewer vertices). The client
+    /// arrays are left pointing nowhere useful and the ARRAY_BUFFER binding at 0.
     ///
     /// `glDrawArrays`; its errors are returned.
     pub fn draw_arrays(&mut self, mode: Primitive, first: usize, count: usize, arrays: &Arrays) -> Result<(), GlError> {
@@ -90,7 +93,8 @@ impl Gl {
     }
 
     /// Draw the vertices of `arrays` that `indices` name (glDrawElements with UNSIGNED_INT
-    /// indices from client memory; GL_INVALID_VALUE for an index past the arrays).
+    /// indices from client memory; GL_INVALID_VALUE for an index past the arrays). The
+    /// ARRAY_BUFFER and ELEMENT_ARRAY_BUFFER bindings are left at 0.
     ///
     /// `glDrawElements`; its errors are returned.
     pub fn draw_elements(&mut self, mode: Primitive, indices: &[u32], arrays: &Arrays) -> Result<(), GlError> {

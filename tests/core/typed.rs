@@ -197,3 +197,22 @@ fn a_multisample_framebuffer_resolves_into_a_texture() {
     // ARB_framebuffer_object binds only names glGenFramebuffers made.
     assert_eq!(gl.bind_framebuffer(FramebufferTarget::Framebuffer, 99).unwrap_err().code, ErrorCode::InvalidOperation);
 }
+
+#[test]
+fn typed_arrays_ignore_a_buffer_bound_through_the_raw_context() {
+    let mut gl = Gl::new(8, 8);
+    let c = gl.context_mut();
+    let mut b = [0u32; 1];
+    c.gen_buffers(1, &mut b);
+    c.bind_buffer(glemu::gl::ARRAY_BUFFER, b[0]);
+    c.bind_buffer(glemu::gl::ELEMENT_ARRAY_BUFFER, b[0]);
+    gl.color([1.0, 1.0, 0.0, 1.0]).unwrap();
+    let full = [-1.0, -1.0, 3.0, -1.0, -1.0, 3.0];
+    let a = Arrays { vertex: &full, vertex_size: 2, ..Default::default() };
+    gl.draw_arrays(Primitive::Triangles, 0, 3, &a).unwrap();
+    assert_eq!(gl.pixel(4, 4), Some([255, 255, 0, 255]));
+    gl.context_mut().bind_buffer(glemu::gl::ARRAY_BUFFER, b[0]);
+    gl.color([0.0, 1.0, 1.0, 1.0]).unwrap();
+    gl.draw_elements(Primitive::Triangles, &[0, 1, 2], &a).unwrap();
+    assert_eq!(gl.pixel(4, 4), Some([0, 255, 255, 255]));
+}
