@@ -14,17 +14,10 @@ use OSMesa as osmesa; // the glemu-osmesa crate (its library is named after the 
 use glemu_rig::gl::{self, Gl};
 use std::ffi::{c_void, CString};
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let out = args.first().cloned().unwrap_or_else(|| "lit_scene.png".into());
-    let w: i32 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(512);
-    let h: i32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(512);
-    let scene_name = match args.get(3).map(String::as_str) {
-        Some("flat") => "lit_flat",
-        _ => "lit_smooth",
-    };
+/// The rig's `lit_flat` or `lit_smooth` scene at `w` × `h` through the C ABI: RGBA rows
+/// bottom-up, as OSMesa leaves them.
+pub fn render(w: i32, h: i32, scene_name: &str) -> Vec<u8> {
     let scene = glemu_rig::scenes::find(scene_name).expect("the rig has the lit scenes");
-
     let mut buffer = vec![0u8; (w * h * 4) as usize];
     // SAFETY: the OSMesa contract — `buffer` holds w × h RGBA pixels and outlives the context's
     // use of it (the context is destroyed below, before `buffer` is dropped).
@@ -41,6 +34,20 @@ fn main() {
         g.Finish();
         osmesa::OSMesaDestroyContext(ctx);
     }
+    buffer
+}
+
+#[allow(dead_code)]
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let out = args.first().cloned().unwrap_or_else(|| "lit_scene.png".into());
+    let w: i32 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(512);
+    let h: i32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(512);
+    let scene_name = match args.get(3).map(String::as_str) {
+        Some("flat") => "lit_flat",
+        _ => "lit_smooth",
+    };
+    let buffer = render(w, h, scene_name);
     // OSMesa's default is Y_UP: the first row in memory is the bottom of the picture.
     let mut img = image::RgbaImage::from_raw(w as u32, h as u32, buffer).expect("buffer size");
     image::imageops::flip_vertical_in_place(&mut img);

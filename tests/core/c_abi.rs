@@ -43,3 +43,24 @@ fn the_gl_crate_and_the_compatibility_bindings_share_the_context() {
     assert_eq!(at(58, 55), [255, 0, 0, 255], "below the diagonal");
     assert_eq!(at(55, 58), [0, 0, 255, 255], "above the diagonal");
 }
+
+#[path = "../../examples/lit_scene.rs"]
+#[allow(dead_code)]
+mod lit_scene;
+
+#[test]
+fn the_lit_scene_example_draws_both_shadings_over_the_same_pixels() {
+    let (w, h) = (96, 96);
+    let flat = lit_scene::render(w, h, "lit_flat");
+    let smooth = lit_scene::render(w, h, "lit_smooth");
+    // The scene clears to (0, 0, 0, 0); the shade model changes colours, never which
+    // pixels are covered (§2.14.7 is about colours only), so the two cover the same set.
+    let covered = |v: &[u8]| v.chunks(4).map(|p| p != [0, 0, 0, 0]).collect::<Vec<_>>();
+    let (cf, cs) = (covered(&flat), covered(&smooth));
+    let n = cf.iter().filter(|&&c| c).count();
+    assert!(n > (w * h) as usize / 10, "the objects cover {n} pixels");
+    assert!(cf == cs, "flat and smooth cover different pixels");
+    // Flat shading gives one colour per face; smooth shading interpolates.
+    let distinct = |v: &[u8]| v.chunks(4).collect::<std::collections::BTreeSet<_>>().len();
+    assert!(distinct(&flat) * 2 < distinct(&smooth), "{} flat colours, {} smooth", distinct(&flat), distinct(&smooth));
+}
