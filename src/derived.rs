@@ -113,7 +113,6 @@ impl Context {
             d.tnl = Some(TnlSetup::new(st, self.mats.modelview.top(), self.mats.projection.top(), &tex_matrices, d.tex_mask));
             d.rebuilds.tnl += 1;
         }
-        let tex_mask = d.tex_mask;
         d.user_clip_mask = st
             .enables
             .clip_plane
@@ -127,8 +126,7 @@ impl Context {
         d.flat = st.lighting.shade_model == ShadeModel::Flat;
         d.two_side = st.enables.lighting && st.lighting.model.two_side;
         // Varyings up to the highest unit that textures.
-        d.n_tex_units = (u8::BITS - tex_mask.leading_zeros()) as usize;
-        d.tex_mask = tex_mask;
+        d.n_tex_units = (u8::BITS - d.tex_mask.leading_zeros()) as usize;
         d.n_var = if d.n_tex_units > 0 {
             var::TEX + 4 * d.n_tex_units
         } else if st.enables.fog {

@@ -104,8 +104,9 @@ pub fn target_dir(bin: &Path) -> PathBuf {
     p.parent().unwrap_or(&p).to_path_buf()
 }
 
-/// Newest `libOSMesa.so` in `target/<profile>/` or its deps/.
-pub fn find_glemu_so(profile: &Path) -> Result<PathBuf, String> {
+/// Newest non-symlink `<stem>.so` (or cargo's hashed `<stem>-*.so`) in `target/<profile>/`
+/// or its deps/; `None` when there is none.
+pub fn find_newest_lib(profile: &Path, stem: &str) -> Option<PathBuf> {
     let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
     for dir in [profile.to_path_buf(), profile.join("deps")] {
         let Ok(entries) = std::fs::read_dir(&dir) else {
@@ -113,26 +114,41 @@ pub fn find_glemu_so(profile: &Path) -> Result<PathBuf, String> {
         };
         for e in entries.flatten() {
             let name = e.file_name().to_string_lossy().into_owned();
-            let is_lib =
-                name == "libOSMesa.so" || (name.starts_with("libOSMesa-") && name.ends_with(".so"));
+            let is_lib = name == format!("{stem}.so") || (name.starts_with(&format!("{stem}-")) && name.ends_with(".so"));
             if !is_lib || e.path().is_symlink() {
                 continue;
             }
-            let t = e
-                .metadata()
-                .and_then(|m| m.modified())
-                .unwrap_or(std::time::UNIX_EPOCH);
+            let t = e.metadata().and_then(|m| m.modified()).unwrap_or(std::time::UNIX_EPOCH);
             if best.as_ref().is_none_or(|(bt, _)| t > *bt) {
                 best = Some((t, e.path()));
             }
         }
     }
-    best.map(|(_, p)| p).ok_or_else(|| {
+    best.map(|(_, p)| p)
+}
+
+/// Newest `libOSMesa.so` in `target/<profile>/` or its deps/.
+pub fn find_glemu_so(profile: &Path) -> Result<PathBuf, String> {
+    find_newest_lib(profile, "libOSMesa").ok_or_else(|| {
         format!(
             "glemu's libOSMesa.so not found in {} or its deps/ (build it: cargo build -p glemu-osmesa, same profile)",
             profile.display()
         )
     })
+}
+
+/// Run a build or helper command; its output in the error when it fails.
+pub fn run_tool(cmd: &mut std::process::Command, what: &str) -> Result<(), String> {
+    let out = cmd.output().map_err(|e| format!("{what}: cannot run {cmd:?}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{what} failed ({}):\n{cmd:?}\n{}{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(())
 }
 
 /// Makes `target/<profile>/glemu-lib/` with the four symlinks to glemu's library; returns it.

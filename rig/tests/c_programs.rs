@@ -136,20 +136,7 @@ fn require_cc() -> Result<(), String> {
     }
 }
 
-fn run_tool(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let out = cmd
-        .output()
-        .map_err(|e| format!("{what}: cannot run {cmd:?}: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{what} failed ({}):\n{cmd:?}\n{}{}",
-            out.status,
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(())
-}
+use glemu_rig::impls::run_tool;
 
 /// A folder holding only `libOSMesa.so` → Mesa's library, so `-lOSMesa` finds Mesa even where
 /// the development symlink is not installed.

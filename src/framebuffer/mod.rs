@@ -247,6 +247,18 @@ impl Framebuffer {
     pub fn index(&self, x: u32, y: u32) -> usize {
         y as usize * self.w as usize + x as usize
     }
+    /// The colour buffer as RGBA8 bytes, top row first (as image files store them; a wide
+    /// buffer's colours converted).
+    pub fn rgba_top_down(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.w as usize * self.h as usize * 4);
+        for y in (0..self.h).rev() {
+            for x in 0..self.w {
+                out.extend_from_slice(&self.pixel(x, y).unwrap_or([0; 4]));
+            }
+        }
+        out
+    }
+
     /// The RGBA8 colour at (x, y) (a wide buffer's converted), or None outside the buffer.
     pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
         if x >= self.w || y >= self.h {

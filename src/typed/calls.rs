@@ -443,13 +443,6 @@ impl Gl {
     /// The colour buffer as RGBA8 rows, top row first (as image files store them).
     pub fn read_rgba(&mut self) -> (u32, u32, Vec<u8>) {
         let fb = self.ctx.framebuffer();
-        let (w, h) = (fb.width(), fb.height());
-        let mut out = Vec::with_capacity(w as usize * h as usize * 4);
-        for y in (0..h).rev() {
-            for x in 0..w {
-                out.extend_from_slice(&fb.pixel(x, y).unwrap_or([0; 4]));
-            }
-        }
-        (w, h, out)
+        (fb.width(), fb.height(), fb.rgba_top_down())
     }
 }

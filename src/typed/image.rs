@@ -17,8 +17,7 @@ fn flip<T: Copy>(data: &[T], row: usize) -> Vec<T> {
 impl Framebuffer {
     /// The colour buffer as an RGBA8 image (a wide buffer's colours converted).
     pub fn to_rgba_image(&self) -> RgbaImage {
-        let (w, h) = (self.width(), self.height());
-        RgbaImage::from_fn(w, h, |x, y| Rgba(self.pixel(x, h - 1 - y).unwrap_or([0; 4])))
+        RgbaImage::from_raw(self.width(), self.height(), self.rgba_top_down()).unwrap_or_default()
     }
 }
 

@@ -54,32 +54,10 @@ pub fn cc() -> String {
     std::env::var("CC").unwrap_or_else(|_| "cc".to_string())
 }
 
-/// Newest non-symlink `libglut.so` in target/<profile>/ or its deps/.
+/// Newest non-symlink `libglut.so` in `target/<profile>/` or its deps/.
 fn find_libglut(profile: &Path) -> Result<PathBuf, String> {
-    let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
-    for dir in [profile.to_path_buf(), profile.join("deps")] {
-        for e in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
-            let name = e.file_name().to_string_lossy().into_owned();
-            let is_lib =
-                name == "libglut.so" || (name.starts_with("libglut-") && name.ends_with(".so"));
-            if !is_lib || e.path().is_symlink() {
-                continue;
-            }
-            let t = e
-                .metadata()
-                .and_then(|m| m.modified())
-                .unwrap_or(std::time::UNIX_EPOCH);
-            if best.as_ref().is_none_or(|(bt, _)| t > *bt) {
-                best = Some((t, e.path()));
-            }
-        }
-    }
-    best.map(|(_, p)| p).ok_or_else(|| {
-        format!(
-            "libglut.so not found in {} (cargo build -p glemu-glut)",
-            profile.display()
-        )
-    })
+    impls::find_newest_lib(profile, "libglut")
+        .ok_or_else(|| format!("libglut.so not found in {} (cargo build -p glemu-glut)", profile.display()))
 }
 
 fn link_all(dir: &Path, target: &Path, names: &[&str]) -> Result<(), String> {
@@ -154,20 +132,7 @@ pub fn lib_dir(lib: Lib) -> Result<PathBuf, String> {
     })
 }
 
-pub fn run_tool(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let out = cmd
-        .output()
-        .map_err(|e| format!("{what}: cannot run {cmd:?}: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{what} failed ({}):\n{cmd:?}\n{}{}",
-            out.status,
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(())
-}
+pub use impls::run_tool;
 
 /// Compiles and links examples/glut/<prog>.c once per test process — strictly (C89,
 /// -pedantic -Wall -Wextra -Werror) or, `plain`, with the user's command
