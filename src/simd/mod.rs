@@ -17,6 +17,14 @@
 //!   dispatcher that takes the `Isa`. The instances run the same IEEE operations lane for
 //!   lane (Rust never contracts a·b + c into a fused multiply-add), so every level gives the
 //!   same bits; the tests render at each level and compare.
+//! - The lane math the hand-written kernels share (wrap, weights, lerp) is written once over
+//!   the [`lanes::Lanes`] trait, which each level's token implements at its width — the
+//!   portable level and SSE2 four lanes, AVX2 eight, AVX-512 sixteen — and the texture level
+//!   functions over it once (sample.rs); a level adds its own code only where its
+//!   instructions were measured to matter (AVX2's and AVX-512's fetch of a magnified row,
+//!   AVX-512's pair gathers). The portable level is plain Rust on arrays of four: what
+//!   `GLEMU_SIMD=scalar` runs, and what a target without a level of its own compiles (LLVM
+//!   vectorises it: NEON on AArch64).
 //! - Intrinsics live in `simd/<isa>/`, one folder per level, and nowhere else.
 
 use std::sync::OnceLock;
@@ -25,6 +33,9 @@ use std::sync::OnceLock;
 pub mod avx2;
 #[cfg(target_arch = "x86_64")]
 pub mod avx512;
+pub mod lanes;
+pub mod portable;
+pub mod sample;
 #[cfg(target_arch = "x86_64")]
 pub mod sse2;
 
@@ -208,7 +219,7 @@ macro_rules! multiversion {
 }
 pub(crate) use multiversion;
 
-#[cfg(all(test, target_arch = "x86_64"))]
+#[cfg(test)]
 mod sample_tests;
 
 #[cfg(test)]

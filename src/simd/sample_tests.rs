@@ -1,20 +1,19 @@
-//! The hand-written level functions of every level the CPU has (SSE2, AVX2, AVX-512)
-//! against the scalar filter of texture/sample.rs, fragment for fragment.
+//! The level functions of every level the CPU has (portable, SSE2, AVX2, AVX-512) against
+//! the scalar filter of texture/sample.rs, fragment for fragment.
 
 // Kernels index several parallel per-fragment arrays by one index.
 #![allow(clippy::needless_range_loop)]
 
-use super::{avx2, avx512, sse2};
 use crate::texture::sample::tests::{level, xorshift};
 use crate::texture::sample::{linear, nearest, LevelFn, Sampler, TexCoords, CHUNK, EDGE, REPEAT};
 use crate::texture::{Filter, Params, Target, Wrap};
 
-/// Magnified rows (constant t, s in small steps: the permute window of `window8`), also
-/// across the REPEAT wrap and the image's last row, equal the scalar filter.
+/// Magnified rows (constant t, s in small steps: one t for the chunk, and the permute
+/// windows of AVX2 and AVX-512), also across the REPEAT wrap and the image's last row, equal
+/// the scalar filter at every level.
 #[test]
 fn window_path_matches_scalar() {
     let isa = crate::simd::isa();
-    let Some(avx2) = isa.avx2() else { return println!("SKIPPED: no AVX2 on this CPU") };
     let mut rnd = xorshift(0x9e37_79b9_7f4a_7c15u64);
     for (w, h, wrap) in [(16u32, 16u32, Wrap::Repeat), (8, 4, Wrap::Repeat), (12, 5, Wrap::Repeat), (16, 16, Wrap::ClampToEdge), (9, 3, Wrap::ClampToEdge)] {
         let tex = level(w, h, 0, (0..w * h).map(|_| rnd() as u32).collect());
@@ -46,12 +45,10 @@ fn window_path_matches_scalar() {
                 c.t[i] = rnd() as f32 - 1e9;
             }
             let mut got = [0u32; CHUNK];
-            // Even rounds the AVX2 function, odd ones the AVX-512 one where the CPU has it.
+            // Each level the CPU has in turn (AVX2's and AVX-512's permute windows included).
             let rep = wrap == Wrap::Repeat;
-            let f = match isa.avx512() {
-                Some(t) if round % 2 == 1 => avx512::sample::bilinear(t, rep, rep && !pot),
-                _ => avx2::sample::bilinear(avx2, rep, rep && !pot),
-            };
+            let levels = isa.levels();
+            let f = super::sample::level_fns_at(levels[round % levels.len()], rep, rep && !pot).1;
             f(l0, 0, &c, n, &mut got);
             for i in 0..n {
                 let want = match (wrap, pot) {
@@ -109,27 +106,14 @@ fn simd_matches_scalar() {
             }
             let n = CHUNK - (round % 11);
             let l0 = &inner.faces[0][0];
-            // Variants: (function, linear?, repeat?, for power-of-two sizes only?).
+            // Variants: (function, linear?, repeat?, for power-of-two sizes only?), the level
+            // functions of every level the CPU has (the portable one included).
             let mut fns: Vec<(LevelFn, bool, bool, bool)> = Vec::new();
-            if let Some(t) = isa.sse2() {
-                fns.extend([(sse2::sample::bilinear(t, true), true, true, true), (sse2::sample::bilinear(t, false), true, false, false)]);
-            }
-            if let Some(t) = isa.avx2() {
-                fns.extend([
-                    (avx2::sample::bilinear(t, true, false), true, true, true),
-                    (avx2::sample::bilinear(t, true, true), true, true, false),
-                    (avx2::sample::bilinear(t, false, false), true, false, false),
-                    (avx2::sample::nearest(t, true, false), false, true, true),
-                    (avx2::sample::nearest(t, true, true), false, true, false),
-                    (avx2::sample::nearest(t, false, false), false, false, false),
-                ]);
-            }
-            if let Some(t) = isa.avx512() {
-                fns.extend([
-                    (avx512::sample::bilinear(t, true, false), true, true, true),
-                    (avx512::sample::bilinear(t, true, true), true, true, false),
-                    (avx512::sample::bilinear(t, false, false), true, false, false),
-                ]);
+            for l in isa.levels() {
+                for (rep, npot, pot_only) in [(true, false, true), (true, true, false), (false, false, false)] {
+                    let (near, lin) = super::sample::level_fns_at(l, rep, npot);
+                    fns.extend([(lin, true, rep, pot_only), (near, false, rep, pot_only)]);
+                }
             }
             for (v, &(f, lin, rep, pot_only)) in fns.iter().enumerate() {
             if rep != (wrap == Wrap::Repeat) || (pot_only && !pot) {

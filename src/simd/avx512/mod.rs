@@ -7,6 +7,7 @@
 pub mod cube;
 pub mod depth;
 pub mod flat;
+pub mod lanes;
 pub mod sample;
 pub mod tex_poly;
 pub mod write;

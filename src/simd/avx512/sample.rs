@@ -1,20 +1,21 @@
-//! AVX-512 (F + BW) bilinear for the same case as `simd::level_bilinear_avx2` (2D, LINEAR,
-//! border 0, REPEAT or CLAMP_TO_EDGE on both axes): sixteen fragments per step, the AVX2
-//! kernel's coordinates lane for lane (the same float ops, cvtps2dq round-half-even) and
-//! its lerp in fewer operations (`lerp`: a + mulhrs(b − a, 128·w), an exact identity), so
-//! the same bits (tests `simd_matches_scalar` and `window_path_matches_scalar` in
-//! simd/sample_tests.rs run it against the scalar filter; `lerp_mulhrs_is_exact` below).
-//! A row of sixteen fragments that reads one row pair within sixteen neighbouring columns
+//! AVX-512 (F + BW) bilinear for the case of simd/sample.rs (2D, LINEAR, border 0, REPEAT
+//! or CLAMP_TO_EDGE on both axes): sixteen fragments per step, the coordinates, weights and
+//! lerp of the lane math (simd/lanes.rs at `Avx512`: simd/avx512/lanes.rs), so the same bits
+//! (tests `simd_matches_scalar` and `window_path_matches_scalar` in simd/sample_tests.rs run
+//! it against the scalar filter). What is AVX-512's own is the fetch, written and timed on a
+//! Zen 4 machine when the kernel was built (the AVX2 machine of later rounds cannot run it):
+//! a row of sixteen fragments that reads one row pair within sixteen neighbouring columns
 //! loads those texels once and permutes (the textured path's blocks, which span two rows
 //! of a triangle, use a window of three texel rows, `window3`); otherwise each row's texel
 //! pairs (i0, i0 + 1) come from two 64-bit gathers of eight — half the elements of 32-bit
 //! gathers, which is what costs on Zen 4 — with a masked 32-bit gather for the lanes
-//! whose right texel is not the next one (REPEAT's wrap, CLAMP_TO_EDGE's last column, 1-texel-wide levels), and four
-//! plain gathers when a pair could reach past the storage. `cube_bilinear_avx512` does the
-//! same for a cube chunk's fragments on several faces in one pass. Reached only through
-//! [`bilinear`] and [`cube_bilinear`], which take the Avx512 token, and by the whole-triangle
-//! textured path (tex_poly.rs, itself behind the token).
+//! whose right texel is not the next one (REPEAT's wrap, CLAMP_TO_EDGE's last column,
+//! 1-texel-wide levels), and four plain gathers when a pair could reach past the storage.
+//! `cube_bilinear_avx512` does the same for a cube chunk's fragments on several faces in
+//! one pass. Reached only through [`bilinear`] and [`cube_bilinear`], which take the Avx512
+//! token, and by the whole-triangle textured path (tex_poly.rs, itself behind the token).
 
+use crate::simd::lanes::{self, Lanes};
 use crate::simd::Avx512;
 use crate::texture::sample::*;
 use std::arch::x86_64::*;
@@ -71,72 +72,7 @@ fn one_t(c: &TexCoords, n: usize) -> bool {
     all == 0xFFFF && c.t[n16..n].iter().all(|v| v.to_bits() == t0)
 }
 
-#[target_feature(enable = "avx512f")]
-fn axis16<const REP: bool, const NPOT: bool>(s: __m512, n: i32, nf: f32) -> (__m512i, __m512i, __m512i) {
-    let nfv = _mm512_set1_ps(nf);
-    let u = if REP {
-        let abs = _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(s), _mm512_set1_epi32(0x7FFF_FFFF)));
-        let ok = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(abs, _mm512_set1_ps(8_388_608.0));
-        // ⌊s⌋ in one rounding instruction: for |s| < 2^23 the same integer as the AVX2
-        // kernel's truncate-and-adjust; other lanes (and NaN) are zeroed by `ok` either way.
-        let t = _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(s);
-        _mm512_mul_ps(_mm512_maskz_mov_ps(ok, _mm512_sub_ps(s, t)), nfv)
-    } else {
-        _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(s, nfv), _mm512_set1_ps(0.5)), _mm512_set1_ps(nf - 0.5))
-    };
-    let v = _mm512_sub_epi32(_mm512_cvtps_epi32(_mm512_mul_ps(u, _mm512_set1_ps(256.0))), _mm512_set1_epi32(128));
-    let i0 = _mm512_srai_epi32::<8>(v);
-    let w = _mm512_and_si512(v, _mm512_set1_epi32(255));
-    let one = _mm512_set1_epi32(1);
-    if REP && NPOT {
-        let rep = |i: __m512i| {
-            let nv = _mm512_set1_epi32(n);
-            let i = _mm512_mask_add_epi32(i, _mm512_cmplt_epi32_mask(i, _mm512_setzero_si512()), i, nv);
-            _mm512_mask_sub_epi32(i, _mm512_cmpgt_epi32_mask(i, _mm512_set1_epi32(n - 1)), i, nv)
-        };
-        (rep(i0), rep(_mm512_add_epi32(i0, one)), w)
-    } else if REP {
-        let m = _mm512_set1_epi32(n - 1);
-        (_mm512_and_si512(i0, m), _mm512_and_si512(_mm512_add_epi32(i0, one), m), w)
-    } else {
-        (i0, _mm512_min_epi32(_mm512_add_epi32(i0, one), _mm512_set1_epi32(n - 1)), w)
-    }
-}
-
-/// Per-pixel weights (0..=255 in 32-bit lanes) as [`lerp`] takes them on the channel
-/// halves of [`bilerp`]: 128·w in both 16-bit halves of the pixel's lane.
-#[target_feature(enable = "avx512f,avx512bw")]
-fn w128(w: __m512i) -> __m512i {
-    let w = _mm512_slli_epi32::<7>(w);
-    _mm512_or_si512(w, _mm512_slli_epi32::<16>(w))
-}
-
-/// Bilinear of sixteen pixels' four texels with weights from [`w128`]: the channels split
-/// by masks and shifts into R, B (even bytes) and G, A (odd bytes) on 16-bit lanes — the
-/// lerps are per channel, so the same values as unpacking bytes, without the shuffles that
-/// bound this loop on Zen 4 — lerped s first then t (llvmpipe's order), and joined again.
-#[target_feature(enable = "avx512f,avx512bw")]
-fn bilerp(t00: __m512i, t10: __m512i, t01: __m512i, t11: __m512i, ws: __m512i, wt: __m512i) -> __m512i {
-    let m = _mm512_set1_epi32(0x00FF_00FF);
-    let ev = |v: __m512i| _mm512_and_si512(v, m);
-    let od = |v: __m512i| _mm512_and_si512(_mm512_srli_epi32::<8>(v), m);
-    let re = lerp(lerp(ev(t00), ev(t10), ws), lerp(ev(t01), ev(t11), ws), wt);
-    let ro = lerp(lerp(od(t00), od(t10), ws), lerp(od(t01), od(t11), ws), wt);
-    // Every channel result is ≤ 255: the halves do not overlap.
-    _mm512_or_si512(re, _mm512_slli_epi32::<8>(ro))
-}
-
-/// The lerp of `simd::lerp16x`, (a·256 + (b − a)·w + 128) >> 8, 32 lanes, in three
-/// operations: a + mulhrs(b − a, 128·w) (`w128` = 128·w, from [`w128`]). Exact:
-/// a·256 is a multiple of 256, so the value is a + ⌊((b − a)·w + 128) / 256⌋, and vpmulhrsw
-/// gives ⌊(x·y + 2^14) / 2^15⌋ = ⌊((b − a)·w + 128) / 256⌋ for y = 128·w (the product fits
-/// its 32 bits; test `lerp_mulhrs_is_exact` checks every a, b, w).
-#[target_feature(enable = "avx512f,avx512bw")]
-fn lerp(a: __m512i, b: __m512i, w128: __m512i) -> __m512i {
-    _mm512_add_epi16(a, _mm512_mulhrs_epi16(_mm512_sub_epi16(b, a), w128))
-}
-
-/// The sixteen-column window of `simd::window8`: (first texel of each row, first column)
+/// The sixteen-column window of `window8` (simd/avx2/lanes.rs): (first texel of each row, first column)
 /// when every i0, i1 of the `live` lanes lies in [lo, lo + 16) with lo ≥ 0 and both windows
 /// inside the storage.
 #[target_feature(enable = "avx512f")]
@@ -213,18 +149,17 @@ unsafe fn pairs(a: __m512i, base: *const i32) -> (__m512i, __m512i) {
 fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCoords, n16: usize, out: &mut [u32; CHUNK]) {
     // SAFETY: Block16's methods need AVX-512 F/BW, which this function has.
     let Some(b) = (unsafe { Block16::new(l) }) else { return };
-    let row_t = axis16::<REP, NPOT>(_mm512_set1_ps(c.t[0]), l.h, l.hf);
-    let row_w = w128(row_t.2);
+    let k = b.k;
+    let row_t = lanes::axis::<Avx512, REP, NPOT>(k, k.splat_f(c.t[0]), l.h, l.hf);
+    let row_w = k.weights(row_t.2);
     let mut q = 0;
     while q < n16 {
-        // SAFETY: 64 bytes from a slice of sixteen f32.
-        let s = axis16::<REP, NPOT>(unsafe { _mm512_loadu_ps(c.s[q..q + 16].as_ptr()) }, l.w, l.wf);
+        let s = lanes::axis::<Avx512, REP, NPOT>(k, k.load_f(&c.s[q..]), l.w, l.wf);
         let (t, wt) = if ONE_T {
             (row_t, row_w)
         } else {
-            // SAFETY: as above.
-            let t = axis16::<REP, NPOT>(unsafe { _mm512_loadu_ps(c.t[q..q + 16].as_ptr()) }, l.h, l.hf);
-            (t, w128(t.2))
+            let t = lanes::axis::<Avx512, REP, NPOT>(k, k.load_f(&c.t[q..]), l.h, l.hf);
+            (t, k.weights(t.2))
         };
         // SAFETY: Block16 as above; 64 bytes into a slice of sixteen u32.
         unsafe { _mm512_storeu_si512(out[q..q + 16].as_mut_ptr() as *mut _, b.filter::<false>(s, (t.0, t.1), wt, ONE_T, 0xFFFF)) };
@@ -237,6 +172,8 @@ fn body<const REP: bool, const NPOT: bool, const ONE_T: bool>(l: &Lvl, c: &TexCo
 /// `live` get some texels (every index is clamped into the storage) and are only ignored
 /// when choosing between the window and the gathers, which read the same texels.
 pub(crate) struct Block16<'a> {
+    /// Made by `new`, whose contract is that the CPU has AVX-512 F/BW.
+    k: Avx512,
     l: &'a Lvl,
     tex: &'a [u32],
     last: __m512i,
@@ -257,6 +194,7 @@ impl<'a> Block16<'a> {
         }
         // SAFETY: (every intrinsic in these methods): the caller has AVX-512 F/BW.
         unsafe { Some(Block16 {
+            k: Avx512(()),
             l,
             tex,
             last: _mm512_set1_epi32(tex.len() as i32 - 1),
@@ -272,13 +210,14 @@ impl<'a> Block16<'a> {
         let l = self.l;
         // SAFETY: the caller has AVX-512 F/BW (this method's contract).
         unsafe {
-            let s = axis16::<REP, NPOT>(s, l.w, l.wf);
-            let t = axis16::<REP, NPOT>(t, l.h, l.hf);
-            self.filter::<true>(s, (t.0, t.1), w128(t.2), false, live)
+            let k = self.k;
+            let s = lanes::axis::<Avx512, REP, NPOT>(k, s, l.w, l.wf);
+            let t = lanes::axis::<Avx512, REP, NPOT>(k, t, l.h, l.hf);
+            self.filter::<true>(s, (t.0, t.1), k.weights(t.2), false, live)
         }
     }
 
-    /// `s`: (i0, i1, weight) of each lane, `t`: (j0, j1), `wt`: the t weights by [`w128`];
+    /// `s`: (i0, i1, weight) of each lane, `t`: (j0, j1), `wt`: the t weights by `Lanes::weights`;
     /// `one_row`: every lane is known to read the same row pair. `ROWS3`: the window is
     /// [`window3`]'s (the textured path's blocks over two rows), else [`window16`]'s.
     #[inline(always)]
@@ -363,7 +302,7 @@ impl<'a> Block16<'a> {
                     }
                 }
             };
-            bilerp(t00, t10, t01, t11, w128(ws), wt)
+            lanes::bilerp(self.k, [t00, t10, t01, t11], self.k.weights(ws), wt)
         }
     }
 }
@@ -461,6 +400,8 @@ unsafe fn cube_body<const REP: bool, const NPOT: bool>(faces: &[Vec<Lvl>], off: 
 /// [`cube_body`]'s step: the bilinear of sixteen fragments on their own faces' level 0, also
 /// taken by the whole-triangle textured path (`fragment::tex_poly`) one block at a time.
 pub(crate) struct CubeBlock16<'a> {
+    /// Made by `new`, whose contract is that the CPU has AVX-512 F/BW.
+    k: Avx512,
     l: &'a Lvl,
     base: *const i32,
     last: __m512i,
@@ -483,6 +424,7 @@ impl<'a> CubeBlock16<'a> {
                 return None;
             }
             Some(CubeBlock16 {
+                k: Avx512(()),
                 l,
                 base: tex.as_ptr() as *const i32,
                 last: _mm512_set1_epi32(tex.len() as i32 - 1),
@@ -503,9 +445,10 @@ impl<'a> CubeBlock16<'a> {
         unsafe {
             let l = self.l;
             let (base, last, zero) = (self.base, self.last, _mm512_setzero_si512());
-            let (i0, i1, ws) = axis16::<REP, NPOT>(s, l.w, l.wf);
-            let (j0, j1, wt) = axis16::<REP, NPOT>(t, l.h, l.hf);
-            let wt = w128(wt);
+            let k = self.k;
+            let (i0, i1, ws) = lanes::axis::<Avx512, REP, NPOT>(k, s, l.w, l.wf);
+            let (j0, j1, wt) = lanes::axis::<Avx512, REP, NPOT>(k, t, l.h, l.hf);
+            let wt = k.weights(wt);
             // Each lane's face offset (only 0..5 are ever stored; 6 and 7 would read 0: face 0).
             let fb = |k: usize| _mm512_cvtepu8_epi64(_mm_loadl_epi64(face[k..k + 8].as_ptr() as *const __m128i));
             let fo = (_mm512_permutexvar_epi64(fb(0), self.offs), _mm512_permutexvar_epi64(fb(8), self.offs));
@@ -528,7 +471,7 @@ impl<'a> CubeBlock16<'a> {
                 let g = |r: __m512i, i: __m512i| gather_wide(zero, 0xFFFF, clamped(r, i), base);
                 (g(r0, i0), g(r0, i1), g(r1, i0), g(r1, i1))
             };
-            bilerp(t00, t10, t01, t11, w128(ws), wt)
+            lanes::bilerp(k, [t00, t10, t01, t11], k.weights(ws), wt)
         }
     }
 }
@@ -623,12 +566,13 @@ mod tests {
         assert!(rows3 > 3000, "{rows3} blocks through the three-row window");
     }
 
-    /// [`lerp`] equals llvmpipe's formula for every a, b (0..=255) and w (0..=255).
+    /// The AVX-512 `Lanes::lerp16` equals llvmpipe's formula for every a, b (0..=255) and w
+    /// (0..=255).
     #[test]
     fn lerp_mulhrs_is_exact() {
-        if crate::simd::isa().avx512().is_none() {
+        let Some(k) = crate::simd::isa().avx512() else {
             return println!("SKIPPED: no AVX-512 on this CPU");
-        }
+        };
         // a·256 + (b − a)·w + 128 = a·(256 − w) + b·w + 128 ≥ 0: no overflow in i32.
         let reference = |a: u16, b: u16, w: u16| ((a as i32 * 256 + (b as i32 - a as i32) * w as i32 + 128) >> 8) as u16 & 0xFF;
         let mut checked = 0;
@@ -639,7 +583,7 @@ mod tests {
                     // SAFETY: AVX-512 F/BW checked above.
                     let got: [u16; 32] = unsafe {
                         let wv = _mm512_set1_epi16((w << 7) as i16);
-                        std::mem::transmute(lerp(_mm512_set1_epi16(a as i16), _mm512_loadu_si512(b.as_ptr() as *const _), wv))
+                        std::mem::transmute(k.lerp16(_mm512_set1_epi16(a as i16), _mm512_loadu_si512(b.as_ptr() as *const _), wv))
                     };
                     for k in 0..32 {
                         assert_eq!(got[k], reference(a, b[k], w), "a {a} b {} w {w}", b[k]);

@@ -202,25 +202,11 @@ pub(super) fn select_kernel(isa: Isa, target: Target, needs: bool, mag_lin: bool
         };
     }
     let (mut near, mut lin): (LevelFn, LevelFn) = if pot { (lv!(false, true), lv!(true, true)) } else { (lv!(false, false), lv!(true, false)) };
-    // The hand-written level functions of the highest level that has one for this case.
-    #[cfg(target_arch = "x86_64")]
+    // The lane kernels (simd/sample.rs) of the run-time level for the common case.
     if target != Target::T1D && border0 && ((ws == REPEAT && wt == REPEAT) || (ws == EDGE && wt == EDGE)) {
-        use crate::simd::{avx2, avx512, sse2};
         let rep = ws == REPEAT;
-        let npot = rep && !pot;
-        if let Some(t) = isa.avx2() {
-            (near, lin) = (avx2::sample::nearest(t, rep, npot), avx2::sample::bilinear(t, rep, npot));
-        } else if let Some(t) = isa.sse2() {
-            // SSE2: REPEAT only on a power of two.
-            if !npot {
-                lin = sse2::sample::bilinear(t, rep);
-            }
-        }
-        if let Some(t) = isa.avx512() {
-            lin = avx512::sample::bilinear(t, rep, npot);
-        }
+        (near, lin) = crate::simd::sample::level_fns_at(isa, rep, rep && !pot);
     }
-    let _ = (border0, &mut lin, &mut near);
     // `cube!(ws, wt, pot, seam, lod)`: that k_cube (`cube!(EDGE, …)`: CLAMP_TO_EDGE on both
     // axes, for seamless filtering); it runs the instance of the sampler's level (`Inner::isa`).
     macro_rules! cube {

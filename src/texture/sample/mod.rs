@@ -17,16 +17,17 @@
 //!
 //! Texels are filtered in 8.8 fixed point exactly as llvmpipe does (below), four channels
 //! at once in the 16-bit lanes of a u64 (SWAR: `spread`/`lerp`/`pack`). 2D LINEAR and
-//! NEAREST with REPEAT (power of two) or CLAMP_TO_EDGE and no border have SSE2/AVX2 level
-//! functions (simd/sse2/sample.rs, simd/avx2/sample.rs; LINEAR also AVX-512,
-//! simd/avx512/sample.rs), bit-identical to the scalar ones (simd/sample_tests.rs); the
-//! level is the run-time one (`crate::simd::isa`).
+//! NEAREST with REPEAT or CLAMP_TO_EDGE and no border — the common case — have level
+//! functions written once over the SIMD layer's lanes (simd/sample.rs), compiled at every
+//! level (portable four lanes, SSE2 four, AVX2 eight; LINEAR at AVX-512 sixteen, with its
+//! own fetch, simd/avx512/sample.rs), bit-identical to the scalar ones here
+//! (simd/sample_tests.rs); the level is the run-time one (`crate::simd::isa`).
 //!
 //! Throughput per kernel: bench.rs (figures in doc/tuning.md).
 //!
 //! Files: kernels.rs (kernels, selection), cube_kernel.rs (the cube kernel), depth.rs
 //! (depth comparison), reference.rs (f64 reference), tests.rs, fuzz.rs, cube_tests.rs,
-//! bench.rs; the hand-written level functions are in `simd/<level>/sample.rs`.
+//! bench.rs; the lane level functions are in `simd/sample.rs` and `simd/<level>/`.
 //!
 //! ## Coordinates, and what NaN/Inf do
 //! Per axis (u = s·w, w = inner width): REPEAT and MIRRORED_REPEAT reduce s to [0, 1] in
@@ -487,6 +488,26 @@ fn near_axis<const W: u8, const POT: bool>(s: f32, n: i32, nf: f32) -> i32 {
         }
         MIRROR => (mirror(s) * nf).max(0.0).min(nf - 1.0) as i32,
         _ => (s * nf).max(0.0).min(nf - 1.0) as i32, // CLAMP and CLAMP_TO_EDGE
+    }
+}
+
+/// `lin_axis` for REPEAT (`pot`: a power of two) or CLAMP_TO_EDGE, for the lane tests.
+#[cfg(test)]
+pub(crate) fn lin_axis_for_tests(rep: bool, pot: bool, s: f32, n: i32, nf: f32) -> (i32, i32, u32) {
+    match (rep, pot) {
+        (true, true) => lin_axis::<REPEAT, true>(s, n, nf),
+        (true, false) => lin_axis::<REPEAT, false>(s, n, nf),
+        _ => lin_axis::<EDGE, true>(s, n, nf),
+    }
+}
+
+/// `near_axis`, as [`lin_axis_for_tests`].
+#[cfg(test)]
+pub(crate) fn near_axis_for_tests(rep: bool, pot: bool, s: f32, n: i32, nf: f32) -> i32 {
+    match (rep, pot) {
+        (true, true) => near_axis::<REPEAT, true>(s, n, nf),
+        (true, false) => near_axis::<REPEAT, false>(s, n, nf),
+        _ => near_axis::<EDGE, true>(s, n, nf),
     }
 }
 
