@@ -174,6 +174,7 @@ impl Recorded {
 
     /// Primitive `i`'s planes as stored: depth, 1/w, then its first varyings (the rest
     /// are zero; see [`Prim`]).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // read by the x86-64 levels
     pub(super) fn compact_planes(&self, i: usize) -> &[Plane] {
         self.prims.get(i).and_then(|p| self.planes.get(p.at as usize..p.at as usize + 2 + p.n as usize)).unwrap_or(&[])
     }

@@ -33,8 +33,6 @@ pub(crate) trait Lanes: Copy {
     fn load_f(self, v: &[f32]) -> Self::F;
     /// Into the first N values of `out` (at least N long).
     fn store_u(self, v: Self::I, out: &mut [u32]);
-    /// Lane 0.
-    fn first_i(self, v: Self::I) -> i32;
 
     fn mul_f(self, a: Self::F, b: Self::F) -> Self::F;
     /// `a > b ? a : b` per lane (NaN in `a` gives `b`).

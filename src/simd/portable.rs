@@ -53,10 +53,6 @@ impl Lanes for Portable {
         }
     }
     #[inline(always)]
-    fn first_i(self, v: [i32; 4]) -> i32 {
-        v[0]
-    }
-    #[inline(always)]
     fn mul_f(self, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         zip(a, b, |x, y| x * y)
     }

@@ -95,6 +95,7 @@ pub(crate) fn nearest_level<L: Lanes, const REP: bool, const NPOT: bool>(k: L, l
 /// `#[target_feature(enable = $features)]` (none: the baseline's), as `nearest(token, rep,
 /// npot)` and `bilinear(token, rep, npot)`: REPEAT (`npot`: not a power of two) or
 /// CLAMP_TO_EDGE on both axes.
+#[cfg(target_arch = "x86_64")]
 macro_rules! level_fns {
     ($tok:ident $(, $features:literal)?) => {
         /// The LINEAR level function (`rep`: REPEAT, `npot`: not a power of two; else
@@ -139,6 +140,7 @@ macro_rules! level_fns {
         }
     };
 }
+#[cfg(target_arch = "x86_64")]
 pub(crate) use level_fns;
 
 /// The portable level's (NEAREST, LINEAR) level functions, wraps as [`level_fns!`]'s.

@@ -127,7 +127,8 @@ pub fn color_sum(g: &Gl, w: i32, h: i32) {
         g.Vertex2fv(v[0].as_ptr());
         g.SecondaryColor3us(10000, 50000, 20000);
         g.Vertex2fv(v[1].as_ptr());
-        g.SecondaryColor3b(100, 20, -50);
+        // GLbyte is gl_generator's c_char, unsigned on AArch64: the signed byte by its bits.
+        g.SecondaryColor3b(100, 20, -50i8 as _);
         g.Vertex2fv(v[2].as_ptr());
         g.End();
         let v = tri(11);

@@ -32,11 +32,6 @@ impl Lanes for Avx2 {
         unsafe { _mm256_storeu_si256(out[..8].as_mut_ptr() as *mut __m256i, v) }
     }
     #[inline(always)]
-    fn first_i(self, v: __m256i) -> i32 {
-        // SAFETY: the Avx2 token proves the CPU runs AVX2.
-        unsafe { _mm256_cvtsi256_si32(v) }
-    }
-    #[inline(always)]
     fn mul_f(self, a: __m256, b: __m256) -> __m256 {
         // SAFETY: the Avx2 token proves the CPU runs AVX2.
         unsafe { _mm256_mul_ps(a, b) }
@@ -184,7 +179,8 @@ fn window8(k: Avx2, j: (__m256i, __m256i), i: (__m256i, __m256i), origin: i64, s
     if lo < 0 || hi - lo >= 8 {
         return None;
     }
-    let row = |j: __m256i| origin + k.first_i(j) as i64 * stride;
+    // SAFETY: the Avx2 token proves the CPU runs AVX2.
+    let row = |j: __m256i| origin + unsafe { _mm256_cvtsi256_si32(j) } as i64 * stride;
     let (a0, a1) = (row(j.0) + lo as i64, row(j.1) + lo as i64);
     let ok = |a: i64| a >= 0 && a as usize + 8 <= len;
     // SAFETY: as above.

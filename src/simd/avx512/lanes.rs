@@ -50,11 +50,6 @@ impl Lanes for Avx512 {
         unsafe { _mm512_storeu_si512(out[..16].as_mut_ptr() as *mut _, v) }
     }
     #[inline(always)]
-    fn first_i(self, v: __m512i) -> i32 {
-        // SAFETY: the Avx512 token proves the CPU runs AVX-512 F and BW.
-        unsafe { _mm512_cvtsi512_si32(v) }
-    }
-    #[inline(always)]
     fn mul_f(self, a: __m512, b: __m512) -> __m512 {
         // SAFETY: the Avx512 token proves the CPU runs AVX-512 F and BW.
         unsafe { _mm512_mul_ps(a, b) }

@@ -32,11 +32,6 @@ impl Lanes for Sse2 {
         unsafe { _mm_storeu_si128(out[..4].as_mut_ptr() as *mut __m128i, v) }
     }
     #[inline(always)]
-    fn first_i(self, v: __m128i) -> i32 {
-        // SAFETY: the Sse2 token proves the CPU runs SSE2 (the x86-64 baseline).
-        unsafe { _mm_cvtsi128_si32(v) }
-    }
-    #[inline(always)]
     fn mul_f(self, a: __m128, b: __m128) -> __m128 {
         // SAFETY: the Sse2 token proves the CPU runs SSE2 (the x86-64 baseline).
         unsafe { _mm_mul_ps(a, b) }

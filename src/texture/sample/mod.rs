@@ -184,8 +184,10 @@ pub(crate) struct Inner {
     /// Cube maps sampled with LINEAR on level 0 only (no λ, not seamless) on AVX-512 CPUs:
     /// the bilinear of a chunk's fragments on several faces in one pass, and the faces'
     /// element offsets it needs (`avx512::sample::cube_offsets`; kernels.rs).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // read by the x86-64 levels
     joint: Option<(JointFn, [i64; 6])>,
     /// Set when the whole sampler is `avx512::sample::Block16` on level 0 (see [`Sampler::block16`]).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // read by the x86-64 levels
     block16: Option<Block16Wrap>,
     /// A depth texture's comparison and mode (sample_depth.rs; `kernel` is its kernel).
     pub(crate) depth: Option<depth::DepthK>,
@@ -327,6 +329,7 @@ impl Sampler {
     /// When sampling is exactly the bilinear of level 0 by `avx512::sample::Block16` (2D, LINEAR
     /// for both filters, no mipmaps, no border, REPEAT or CLAMP_TO_EDGE on both axes, an
     /// AVX-512 CPU): its wrap modes and the level, for callers that sample block by block.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // read by the x86-64 levels
     pub(crate) fn block16(&self) -> Option<(Block16Wrap, &Lvl)> {
         let k = &*self.inner;
         k.block16.filter(|_| k.target == Target::T2D).map(|w| (w, &k.faces[0][0]))
@@ -337,6 +340,7 @@ impl Sampler {
     /// mipmaps, not seamless, no border, REPEAT or CLAMP_TO_EDGE on both axes, faces of one
     /// layout, an AVX-512 CPU) — and, for blocks on one face, by `Block16` on that face: the
     /// wraps, the faces and their element offsets.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // read by the x86-64 levels
     pub(crate) fn cube_block16(&self) -> Option<(Block16Wrap, &[Vec<Lvl>], &[i64; 6])> {
         let k = &*self.inner;
         match (k.block16, &k.joint) {
