@@ -56,17 +56,10 @@ pub const NARROW_MAX: u32 = (1 << 24) - 1;
 /// Same result as `depth_fixed` for every z (tested below).
 #[inline(always)]
 pub fn depth_fixed_narrow(z: f32, maxf: f32) -> u32 {
-    const TWO23: f32 = 8_388_608.0;
-    let v = sat01(z) * maxf;
-    // Read the integers from the bits instead of converting (a float → int conversion with
-    // Rust's saturating semantics does not vectorise): below 2^23 the rounded sum
-    // v + 2^23 has bits 0x4B00_0000 + round(v) (a carry into the exponent at round(v) = 2^23
-    // gives the same); from 2^23 on, v's own bits are 0x4B00_0000 + (v − 2^23).
-    if v < TWO23 {
-        (v + TWO23).to_bits().wrapping_sub(0x4B00_0000)
-    } else {
-        v.to_bits().wrapping_sub(0x4A80_0000)
-    }
+    // The integers read from the bits instead of converted (a float → int conversion with
+    // Rust's saturating semantics does not vectorise): `lanes::depth_unorm`, the one
+    // definition, at one lane (the AVX-512 depth kernels take it at sixteen).
+    crate::simd::lanes::depth_unorm(crate::simd::portable::One, z, maxf) as u32
 }
 
 /// A depth-buffer value back to [0, 1] (glReadPixels of DEPTH_COMPONENT as FLOAT).

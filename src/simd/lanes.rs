@@ -26,6 +26,8 @@ pub(crate) trait Lanes: Copy {
     const N: usize;
     type F: Copy;
     type I: Copy;
+    /// A lane mask: what comparisons give and [`Lanes::select_i`] takes.
+    type M: Copy;
 
     fn splat_f(self, x: f32) -> Self::F;
     fn splat_i(self, x: i32) -> Self::I;
@@ -34,7 +36,12 @@ pub(crate) trait Lanes: Copy {
     /// Into the first N values of `out` (at least N long).
     fn store_u(self, v: Self::I, out: &mut [u32]);
 
+    fn add_f(self, a: Self::F, b: Self::F) -> Self::F;
     fn mul_f(self, a: Self::F, b: Self::F) -> Self::F;
+    /// a < b per lane (false where either is NaN).
+    fn lt_f(self, a: Self::F, b: Self::F) -> Self::M;
+    /// The bits of each f32 lane.
+    fn bits(self, a: Self::F) -> Self::I;
     /// `a > b ? a : b` per lane (NaN in `a` gives `b`).
     fn max_f(self, a: Self::F, b: Self::F) -> Self::F;
     /// `a < b ? a : b` per lane (NaN in `a` gives `b`).
@@ -55,6 +62,13 @@ pub(crate) trait Lanes: Copy {
     fn min_i(self, a: Self::I, b: Self::I) -> Self::I;
     /// −1 where a > b (signed), else 0.
     fn gt_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// `a` where `m`, else `b`.
+    fn select_i(self, m: Self::M, a: Self::I, b: Self::I) -> Self::I;
+    /// The comparison of glDepthFunc (`CompareFunc::test`, by its discriminant `F`: NEVER,
+    /// LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS) of incoming `a` against stored
+    /// `b`, on unsigned lanes.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // by the AVX-512 kernels
+    fn cmp_u<const F: u8>(self, a: Self::I, b: Self::I) -> Self::M;
     /// Arithmetic shift right by 8.
     fn sra8(self, a: Self::I) -> Self::I;
     /// Logical shifts by 8 of each 32-bit lane.
@@ -154,6 +168,21 @@ pub(crate) fn near_axis<L: Lanes, const REP: bool, const NPOT: bool>(k: L, s: L:
     } else {
         k.trunc_i(k.min_f(k.max_f(k.mul_f(s, nfv), k.splat_f(0.0)), k.splat_f(nf - 1.0)))
     }
+}
+
+/// Window depth z in the fixed point of a buffer of at most 24 bits whose largest value is
+/// `maxf` (2^bits − 1, exact in f32): convert::depth_fixed_narrow's rule, of which this is the
+/// one definition (the one-lane instance is that function). v = sat01(z)·max, rounded half to
+/// even by reading the bits: below 2^23 the sum v + 2^23 has bits 0x4B00_0000 + round(v) (a
+/// carry into the exponent at round(v) = 2^23 gives the same); from 2^23 on, v's own bits are
+/// 0x4B00_0000 + (v − 2^23). NaN gives 0 (`max_f` drops it).
+#[inline(always)]
+pub(crate) fn depth_unorm<L: Lanes>(k: L, z: L::F, maxf: L::F) -> L::I {
+    let two23 = k.splat_f(8_388_608.0);
+    let v = k.mul_f(k.min_f(k.max_f(z, k.splat_f(0.0)), k.splat_f(1.0)), maxf);
+    let rounded = k.sub_i(k.bits(k.add_f(v, two23)), k.splat_i(0x4B00_0000));
+    let exact = k.sub_i(k.bits(v), k.splat_i(0x4A80_0000));
+    k.select_i(k.lt_f(v, two23), rounded, exact)
 }
 
 /// The bilinear of each lane's four RGBA8 texels `t` = [t00, t10, t01, t11] with weights
@@ -292,6 +321,85 @@ mod tests {
                 Level::Scalar => continue,
             };
             assert!(n > 5000, "{:?}: {n}", l.level());
+        }
+    }
+
+    /// `depth_unorm` and `cmp_u` of a level against the one-lane instance (the per-fragment
+    /// rule `depth_fixed_narrow` and `CompareFunc::test`) lane for lane: window depths around
+    /// 0, 1, the rounding ties and 2^23/max, NaN and ±Inf; stored values across the sign bit
+    /// (the comparison is unsigned).
+    fn depth_rules_match<L: Lanes>(k: L) -> usize {
+        use crate::simd::portable::One;
+        let mut s = 0x9E37_79B9_7F4A_7C15u64;
+        let mut rnd = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let special = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0, 1.0, 1.5, -1e-30, 0.5 / 16_777_215.0, 0.5, 1.0 - 1e-7];
+        let mut checked = 0;
+        for maxf in [255.0f32, 65_535.0, 16_777_215.0] {
+            for round in 0..2000 {
+                let z: Vec<f32> = (0..L::N)
+                    .map(|_| {
+                        let r = rnd();
+                        match round % 4 {
+                            0 => special[(r % special.len() as u64) as usize],
+                            // Ties: (m + ½)/max.
+                            1 => ((r % maxf as u64) as f32 + 0.5) / maxf,
+                            _ => (r >> 40) as f32 / (1u64 << 24) as f32 * 1.2 - 0.1,
+                        }
+                    })
+                    .collect();
+                let got = lanes_of(k, depth_unorm(k, k.load_f(&z), k.splat_f(maxf)));
+                let stored: Vec<u32> = (0..L::N)
+                    .map(|i| match rnd() % 3 {
+                        0 => got[i],
+                        1 => got[i].wrapping_add(rnd() as u32 % 3).wrapping_sub(1),
+                        _ => rnd() as u32,
+                    })
+                    .collect();
+                let (a, b) = (vec_of(k, &got), vec_of(k, &stored));
+                let passes: [Vec<u32>; 8] = [
+                    lanes_of(k, k.select_i(k.cmp_u::<0>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<1>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<2>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<3>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<4>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<5>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<6>(a, b), k.splat_i(1), k.splat_i(0))),
+                    lanes_of(k, k.select_i(k.cmp_u::<7>(a, b), k.splat_i(1), k.splat_i(0))),
+                ];
+                for i in 0..L::N {
+                    let want = crate::fragment::convert::depth_fixed_narrow(z[i], maxf);
+                    assert_eq!(got[i], want, "{} lanes: z {:e} max {maxf}", L::N, z[i]);
+                    assert_eq!(want, depth_unorm(One, z[i], maxf) as u32);
+                    for (f, p) in passes.iter().enumerate() {
+                        let func = crate::state::fragment::CompareFunc::from_u8(f as u8);
+                        assert_eq!(p[i] == 1, func.test(got[i], stored[i]), "{} lanes: {func:?} {} vs {}", L::N, got[i], stored[i]);
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        checked
+    }
+
+    #[test]
+    fn depth_conversion_and_compare_match_the_per_fragment_rules() {
+        use crate::simd::portable::One;
+        assert_eq!(depth_rules_match(One), 6000);
+        assert_eq!(depth_rules_match(Portable), 24_000);
+        #[cfg(target_arch = "x86_64")]
+        for l in isa().levels() {
+            let n = match l.level() {
+                Level::Sse2 => depth_rules_match(l.sse2().unwrap()),
+                Level::Avx2 => depth_rules_match(l.avx2().unwrap()),
+                Level::Avx512 => depth_rules_match(l.avx512().unwrap()),
+                Level::Scalar => continue,
+            };
+            assert!(n >= 24_000, "{:?}: {n}", l.level());
         }
     }
 }

@@ -10,6 +10,48 @@ impl Lanes for Avx2 {
     const N: usize = 8;
     type F = __m256;
     type I = __m256i;
+    type M = __m256i;
+
+    #[inline(always)]
+    fn add_f(self, a: __m256, b: __m256) -> __m256 {
+        // SAFETY: the Avx2 token proves the CPU runs AVX2.
+        unsafe { _mm256_add_ps(a, b) }
+    }
+    #[inline(always)]
+    fn lt_f(self, a: __m256, b: __m256) -> __m256i {
+        // SAFETY: as above.
+        unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_LT_OQ>(a, b)) }
+    }
+    #[inline(always)]
+    fn bits(self, a: __m256) -> __m256i {
+        // SAFETY: as above.
+        unsafe { _mm256_castps_si256(a) }
+    }
+    #[inline(always)]
+    fn select_i(self, m: __m256i, a: __m256i, b: __m256i) -> __m256i {
+        // SAFETY: as above.
+        unsafe { _mm256_blendv_epi8(b, a, m) }
+    }
+    #[inline(always)]
+    fn cmp_u<const F: u8>(self, a: __m256i, b: __m256i) -> __m256i {
+        // SAFETY: as above.
+        unsafe {
+            // Unsigned order as the signed order of the values with the sign bit flipped.
+            let s = _mm256_set1_epi32(i32::MIN);
+            let (a, b) = (_mm256_xor_si256(a, s), _mm256_xor_si256(b, s));
+            let ones = _mm256_set1_epi32(-1);
+            match F {
+                0 => _mm256_setzero_si256(),
+                1 => _mm256_cmpgt_epi32(b, a),
+                2 => _mm256_cmpeq_epi32(a, b),
+                3 => _mm256_xor_si256(_mm256_cmpgt_epi32(a, b), ones),
+                4 => _mm256_cmpgt_epi32(a, b),
+                5 => _mm256_xor_si256(_mm256_cmpeq_epi32(a, b), ones),
+                6 => _mm256_xor_si256(_mm256_cmpgt_epi32(b, a), ones),
+                _ => ones,
+            }
+        }
+    }
 
     #[inline(always)]
     fn splat_f(self, x: f32) -> __m256 {

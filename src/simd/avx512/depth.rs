@@ -5,15 +5,15 @@
 //! loops. Here every 16 pixels, the last partial group included, take one masked step:
 //! masked loads and stores never touch the depth row past the span.
 //!
-//! The same arithmetic as `depth_body` with `depth_fixed_narrow`, operation for operation
-//! (see `flat.rs`: a product and a sum each rounded, max(z, 0) then min(·, 1), ×max,
-//! round half to even through + 2^23), and the compare function's unsigned comparison, so
-//! the same bits; the path equivalence tests (fragment/tests.rs) run it against the
-//! general path.
+//! The same rules as `depth_body`: the window depth's conversion is `lanes::depth_unorm`,
+//! the one definition `depth_fixed_narrow` is the one-lane instance of, and the comparison
+//! `Lanes::cmp_u` (CompareFunc's, on unsigned lanes), so the same bits; the path
+//! equivalence tests (fragment/tests.rs) run it against the general path.
 
 use crate::fragment::stages::{Chunk, Rows};
 use crate::fragment::{Consts, CHUNK};
 use crate::raster::Planes;
+use crate::simd::lanes::Lanes as _;
 use crate::simd::Avx512;
 use std::arch::x86_64::*;
 
@@ -61,16 +61,8 @@ impl Depth16 {
 /// textured path for blocks whose lanes come from several rows.
 #[inline(always)]
 pub(crate) unsafe fn fixed16(z: __m512, m: __m512) -> __m512i {
-    // SAFETY: callers are compiled with AVX-512 F/BW/VL.
-    unsafe {
-        let two23 = _mm512_set1_ps(8_388_608.0);
-        let z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0));
-        let vz = _mm512_mul_ps(z, m);
-        let small = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(vz, two23);
-        let rounded = _mm512_sub_epi32(_mm512_castps_si512(_mm512_add_ps(vz, two23)), _mm512_set1_epi32(0x4B00_0000));
-        let exact = _mm512_sub_epi32(_mm512_castps_si512(vz), _mm512_set1_epi32(0x4A80_0000));
-        _mm512_mask_blend_epi32(small, exact, rounded)
-    }
+    // SAFETY: callers are compiled with AVX-512 F/BW/VL (this function's contract).
+    crate::simd::lanes::depth_unorm(unsafe { super::assume() }, z, m)
 }
 
 /// The lanes of the 16-pixel group starting `left` pixels before the end of a span.
@@ -87,6 +79,8 @@ pub(crate) fn lanes(left: usize) -> __mmask16 {
 unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: i32, n: usize, d: *mut u32, alive: *mut bool) -> bool {
     // SAFETY: this function has AVX-512 F/BW/VL, which Depth16's methods need.
     let depth = unsafe { Depth16::new(za, rz, maxf) };
+    // SAFETY: as above (the token of this function's features).
+    let k = unsafe { super::assume() };
     let mut q = 0;
     let mut any: __mmask16 = 0;
     while q < n {
@@ -101,18 +95,7 @@ unsafe fn body<const F: u8, const WRITE: bool>(za: f32, rz: f32, maxf: f32, x0: 
         // multiple of 16).
         let live = unsafe { _mm_loadu_si128(alive.add(q) as *const __m128i) };
         let live = _mm_test_epi8_mask(live, live) & lanes;
-        // CompareFunc's discriminants: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
-        // GEQUAL, ALWAYS.
-        let test = match F {
-            0 => 0,
-            1 => _mm512_cmplt_epu32_mask(zi, old),
-            2 => _mm512_cmpeq_epu32_mask(zi, old),
-            3 => _mm512_cmple_epu32_mask(zi, old),
-            4 => _mm512_cmpgt_epu32_mask(zi, old),
-            5 => _mm512_cmpneq_epu32_mask(zi, old),
-            6 => _mm512_cmpge_epu32_mask(zi, old),
-            _ => 0xFFFF,
-        };
+        let test = k.cmp_u::<F>(zi, old);
         let pass = live & test;
         any |= pass;
         if WRITE {

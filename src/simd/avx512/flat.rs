@@ -16,6 +16,7 @@
 use super::depth::{lanes, Depth16};
 use crate::fragment::stages::{Chunk, FlatPolyFn, FusedFlatFn};
 use crate::fragment::{row_part, Consts, CHUNK};
+use crate::simd::lanes::Lanes as _;
 use crate::simd::Avx512;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
@@ -101,12 +102,8 @@ unsafe fn body<const F: u8>(za: f32, rz: f32, maxf: f32, v: u32, x0: i32, n: usi
         let zi = unsafe { depth.at(x0 + q as i32) };
         // SAFETY: masked to the span's lanes: values q .. n of the n at `d` (the contract).
         let old = unsafe { _mm512_maskz_loadu_epi32(lanes, d.add(q) as *const _) };
-        let pass = lanes
-            & if F == 1 {
-                _mm512_cmplt_epu32_mask(zi, old)
-            } else {
-                _mm512_cmple_epu32_mask(zi, old)
-            };
+        // SAFETY: this function has the features (the token of them).
+        let pass = lanes & unsafe { super::assume() }.cmp_u::<F>(zi, old);
         // SAFETY: masked to passing lanes of the span, in `d` and in `row` (n values each).
         unsafe { _mm512_mask_storeu_epi32(d.add(q) as *mut _, pass, zi) };
         // SAFETY: as above.

@@ -9,6 +9,44 @@ impl Lanes for Avx512 {
     const N: usize = 16;
     type F = __m512;
     type I = __m512i;
+    type M = __mmask16;
+
+    #[inline(always)]
+    fn add_f(self, a: __m512, b: __m512) -> __m512 {
+        // SAFETY: the Avx512 token proves the CPU runs AVX-512 F and BW.
+        unsafe { _mm512_add_ps(a, b) }
+    }
+    #[inline(always)]
+    fn lt_f(self, a: __m512, b: __m512) -> __mmask16 {
+        // SAFETY: as above.
+        unsafe { _mm512_cmp_ps_mask::<_CMP_LT_OQ>(a, b) }
+    }
+    #[inline(always)]
+    fn bits(self, a: __m512) -> __m512i {
+        // SAFETY: as above.
+        unsafe { _mm512_castps_si512(a) }
+    }
+    #[inline(always)]
+    fn select_i(self, m: __mmask16, a: __m512i, b: __m512i) -> __m512i {
+        // SAFETY: as above.
+        unsafe { _mm512_mask_blend_epi32(m, b, a) }
+    }
+    #[inline(always)]
+    fn cmp_u<const F: u8>(self, a: __m512i, b: __m512i) -> __mmask16 {
+        // SAFETY: as above.
+        unsafe {
+            match F {
+                0 => 0,
+                1 => _mm512_cmplt_epu32_mask(a, b),
+                2 => _mm512_cmpeq_epu32_mask(a, b),
+                3 => _mm512_cmple_epu32_mask(a, b),
+                4 => _mm512_cmpgt_epu32_mask(a, b),
+                5 => _mm512_cmpneq_epu32_mask(a, b),
+                6 => _mm512_cmpge_epu32_mask(a, b),
+                _ => 0xFFFF,
+            }
+        }
+    }
 
     /// 128·w in both 16-bit halves (the form of [`Lanes::lerp16`] here).
     #[inline(always)]

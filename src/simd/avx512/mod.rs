@@ -11,3 +11,13 @@ pub mod lanes;
 pub mod sample;
 pub mod tex_poly;
 pub mod write;
+
+/// The AVX-512 token inside this folder's kernels, which are reached only through functions
+/// that took one and are compiled with the features (or whose contracts say the CPU has them).
+///
+/// # Safety
+/// The CPU must run AVX-512 F, BW and VL and AVX2.
+#[inline(always)]
+pub(crate) unsafe fn assume() -> crate::simd::Avx512 {
+    crate::simd::Avx512(())
+}

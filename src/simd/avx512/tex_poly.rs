@@ -46,6 +46,7 @@
 use super::depth::{fixed16, lanes};
 use super::sample::{Block16, CubeBlock16};
 use crate::fragment::Consts;
+use crate::simd::lanes::Lanes as _;
 use crate::simd::Avx512;
 use crate::framebuffer::FbView;
 use crate::raster::edge::{self, Edge};
@@ -290,12 +291,8 @@ unsafe fn block<const F: u8, const REP: bool, const NPOT: bool, const MOD: bool>
         let xc = _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_add_epi32(xv, iota)), set(0.5));
         let zi = fixed16(_mm512_add_ps(_mm512_mul_ps(set(t.z.a), xc), row(&t.z)), set(t.maxf));
         let old = _mm512_mask_loadu_epi32(_mm512_maskz_loadu_epi32(g0.m, g0.d as *const _), g1.m, g1.d as *const _);
-        let pass = lanes
-            & if F == 1 {
-                _mm512_cmplt_epu32_mask(zi, old)
-            } else {
-                _mm512_cmple_epu32_mask(zi, old)
-            };
+        // (`assume`: this function runs with the features, the block's contract above.)
+        let pass = lanes & super::assume().cmp_u::<F>(zi, old);
         if pass == 0 {
             return;
         }

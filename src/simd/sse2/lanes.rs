@@ -10,6 +10,48 @@ impl Lanes for Sse2 {
     const N: usize = 4;
     type F = __m128;
     type I = __m128i;
+    type M = __m128i;
+
+    #[inline(always)]
+    fn add_f(self, a: __m128, b: __m128) -> __m128 {
+        // SAFETY: the Sse2 token proves the CPU runs SSE2 (the x86-64 baseline).
+        unsafe { _mm_add_ps(a, b) }
+    }
+    #[inline(always)]
+    fn lt_f(self, a: __m128, b: __m128) -> __m128i {
+        // SAFETY: as above.
+        unsafe { _mm_castps_si128(_mm_cmplt_ps(a, b)) }
+    }
+    #[inline(always)]
+    fn bits(self, a: __m128) -> __m128i {
+        // SAFETY: as above.
+        unsafe { _mm_castps_si128(a) }
+    }
+    #[inline(always)]
+    fn select_i(self, m: __m128i, a: __m128i, b: __m128i) -> __m128i {
+        // SAFETY: as above.
+        unsafe { _mm_or_si128(_mm_and_si128(m, a), _mm_andnot_si128(m, b)) }
+    }
+    #[inline(always)]
+    fn cmp_u<const F: u8>(self, a: __m128i, b: __m128i) -> __m128i {
+        // SAFETY: as above.
+        unsafe {
+            // Unsigned order as the signed order of the values with the sign bit flipped.
+            let s = _mm_set1_epi32(i32::MIN);
+            let (a, b) = (_mm_xor_si128(a, s), _mm_xor_si128(b, s));
+            let ones = _mm_set1_epi32(-1);
+            match F {
+                0 => _mm_setzero_si128(),
+                1 => _mm_cmpgt_epi32(b, a),
+                2 => _mm_cmpeq_epi32(a, b),
+                3 => _mm_xor_si128(_mm_cmpgt_epi32(a, b), ones),
+                4 => _mm_cmpgt_epi32(a, b),
+                5 => _mm_xor_si128(_mm_cmpeq_epi32(a, b), ones),
+                6 => _mm_xor_si128(_mm_cmpgt_epi32(b, a), ones),
+                _ => ones,
+            }
+        }
+    }
 
     #[inline(always)]
     fn splat_f(self, x: f32) -> __m128 {
