@@ -21,10 +21,10 @@ pub fn sat01(v: f32) -> f32 {
 /// A colour component in [0, 1] (anything else is clamped, NaN → 0) as unorm8.
 #[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
-    let v = sat01(c) * 255.0;
     // Adding 2^23 leaves the value rounded to an integer (ties to even, the default FP
-    // rounding) in the low mantissa bits: v ≤ 255 fits in the low 8 bits.
-    (v + 8_388_608.0).to_bits() as u8
+    // rounding) in the low mantissa bits: `lanes::unorm8_bits`, the one definition, at one
+    // lane (the AVX-512 write takes it at sixteen).
+    crate::simd::lanes::unorm8_bits(crate::simd::portable::One, c) as u8
 }
 
 #[inline(always)]

@@ -185,6 +185,20 @@ pub(crate) fn depth_unorm<L: Lanes>(k: L, z: L::F, maxf: L::F) -> L::I {
     k.select_i(k.lt_f(v, two23), rounded, exact)
 }
 
+/// A colour component as unorm8 (convert::unorm8, its one-lane instance): sat01(c)·255
+/// rounded half to even by adding 2^23, the byte in the low eight bits of each lane (the
+/// upper bits are the sum's exponent, for callers that mask as they pack). NaN gives 0.
+#[inline(always)]
+pub(crate) fn unorm8_bits<L: Lanes>(k: L, c: L::F) -> L::I {
+    unit8_bits(k, k.min_f(k.max_f(c, k.splat_f(0.0)), k.splat_f(1.0)))
+}
+
+/// [`unorm8_bits`] of values already in [0, 1].
+#[inline(always)]
+pub(crate) fn unit8_bits<L: Lanes>(k: L, v: L::F) -> L::I {
+    k.bits(k.add_f(k.mul_f(v, k.splat_f(255.0)), k.splat_f(8_388_608.0)))
+}
+
 /// The bilinear of each lane's four RGBA8 texels `t` = [t00, t10, t01, t11] with weights
 /// `ws`, `wt` from [`Lanes::weights`]: s first, then t (llvmpipe's order), each channel by
 /// [`Lanes::lerp16`] — R and B in the even bytes' 16-bit halves, G and A in the odd ones —
@@ -324,8 +338,8 @@ mod tests {
         }
     }
 
-    /// `depth_unorm` and `cmp_u` of a level against the one-lane instance (the per-fragment
-    /// rule `depth_fixed_narrow` and `CompareFunc::test`) lane for lane: window depths around
+    /// `depth_unorm`, `unorm8_bits` and `cmp_u` of a level against the one-lane instance (the
+    /// per-fragment rules `depth_fixed_narrow`, `unorm8` and `CompareFunc::test`) lane for lane: window depths around
     /// 0, 1, the rounding ties and 2^23/max, NaN and ±Inf; stored values across the sign bit
     /// (the comparison is unsigned).
     fn depth_rules_match<L: Lanes>(k: L) -> usize {
@@ -353,6 +367,10 @@ mod tests {
                     })
                     .collect();
                 let got = lanes_of(k, depth_unorm(k, k.load_f(&z), k.splat_f(maxf)));
+                let bytes = lanes_of(k, unorm8_bits(k, k.load_f(&z)));
+                for i in 0..L::N {
+                    assert_eq!(bytes[i] as u8, crate::fragment::convert::unorm8(z[i]), "{} lanes: unorm8 of {:e}", L::N, z[i]);
+                }
                 let stored: Vec<u32> = (0..L::N)
                     .map(|i| match rnd() % 3 {
                         0 => got[i],
@@ -387,7 +405,7 @@ mod tests {
     }
 
     #[test]
-    fn depth_conversion_and_compare_match_the_per_fragment_rules() {
+    fn depth_and_colour_conversions_and_compares_match_the_per_fragment_rules() {
         use crate::simd::portable::One;
         assert_eq!(depth_rules_match(One), 6000);
         assert_eq!(depth_rules_match(Portable), 24_000);

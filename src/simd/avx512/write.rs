@@ -2,8 +2,8 @@
 //! hand: every 16 pixels, the last partial group included, in one masked step (see
 //! `depth.rs` for why short spans want that).
 //!
-//! The same operations as `stages::write`: `unorm8` per channel (max(c, 0) — NaN → 0 as
-//! `f32::max` — then min(·, 1), ×255, + 2^23 and the low byte of the bits), packed RGBA8,
+//! The same operations as `stages::write`: `unorm8` per channel (`lanes::unorm8_bits`, the
+//! definition `convert::unorm8` is the one-lane instance of), packed RGBA8,
 //! the colour mask merged with the old value, then the buffer's quantisation, written where
 //! the fragment lives. The path equivalence tests (fragment/tests.rs) run it against the
 //! general path.
@@ -33,31 +33,22 @@ fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u3
     unsafe { body::<MASKED>(k, c, n, row.as_mut_ptr()) }
 }
 
-/// `unorm8` of sixteen values already in [0, 1]: ×255, + 2^23 (round half to even) and the
-/// low byte of the bits, one per 32-bit lane. Shared with the whole-triangle textured path.
-/// Inlined into callers compiled with AVX-512 F.
-#[inline(always)]
-pub(crate) unsafe fn unit_to_byte(v: __m512) -> __m512i {
-    // SAFETY: inlined into callers compiled with AVX-512 F (this function's contract).
-    unsafe { _mm512_and_si512(unit_to_bits(v), _mm512_set1_epi32(0xFF)) }
-}
-
-/// [`unit_to_byte`] before the mask: the byte is the low eight bits of each lane (the
-/// textured path masks it as it packs the channels).
+/// `unorm8` of sixteen values already in [0, 1] (`lanes::unit8_bits`): the byte is the low
+/// eight bits of each lane (the textured path masks it as it packs the channels).
 #[inline(always)]
 pub(crate) unsafe fn unit_to_bits(v: __m512) -> __m512i {
     // SAFETY: inlined into callers compiled with AVX-512 F (this function's contract).
-    unsafe { _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0)), _mm512_set1_ps(8_388_608.0))) }
+    crate::simd::lanes::unit8_bits(unsafe { super::assume() }, v)
 }
 
 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx2")]
 unsafe fn body<const MASKED: bool>(k: &Consts, c: &Chunk, n: usize, row: *mut u32) {
-    let (zero, one) = (_mm512_setzero_ps(), _mm512_set1_ps(1.0));
+    // SAFETY: this function has the features (the token of them).
+    let t = unsafe { super::assume() };
     let q = k.quant;
     let (keep, lo5, lo6, force) = (_mm512_set1_epi32(q.keep as i32), _mm512_set1_epi32(q.lo5 as i32), _mm512_set1_epi32(q.lo6 as i32), _mm512_set1_epi32(q.force as i32));
     let m = _mm512_set1_epi32(k.color_mask as i32);
-    // SAFETY: this function has AVX-512 F, which unit_to_byte needs.
-    let unorm = |v: __m512| unsafe { unit_to_byte(_mm512_min_ps(_mm512_max_ps(v, zero), one)) };
+    let unorm = |v: __m512| _mm512_and_si512(crate::simd::lanes::unorm8_bits(t, v), _mm512_set1_epi32(0xFF));
     let [cr, cg, cb, ca] = &c.rgba;
     let mut i = 0;
     while i < n {
