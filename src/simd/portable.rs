@@ -27,6 +27,11 @@ fn zip<T: Copy, U>(a: [T; 4], b: [T; 4], f: impl Fn(T, T) -> U) -> [U; 4] {
     [f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2]), f(a[3], b[3])]
 }
 
+#[inline(always)]
+fn zip3<T: Copy, U>(a: [T; 4], b: [T; 4], c: [T; 4], f: impl Fn(T, T, T) -> U) -> [U; 4] {
+    [f(a[0], b[0], c[0]), f(a[1], b[1], c[1]), f(a[2], b[2], c[2]), f(a[3], b[3], c[3])]
+}
+
 /// One 16-bit half of [`Lanes::lerp16`].
 #[inline(always)]
 fn lerp_half(a: u16, b: u16, w: u16) -> u16 {
@@ -266,7 +271,7 @@ impl Lanes for Portable {
     }
     #[inline(always)]
     fn select_i(self, m: [bool; 4], a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
-        [0, 1, 2, 3].map(|k| One.select_i(m[k], a[k], b[k]))
+        [One.select_i(m[0], a[0], b[0]), One.select_i(m[1], a[1], b[1]), One.select_i(m[2], a[2], b[2]), One.select_i(m[3], a[3], b[3])]
     }
     #[inline(always)]
     fn cmp_u<const F: u8>(self, a: [i32; 4], b: [i32; 4]) -> [bool; 4] {
@@ -286,7 +291,7 @@ impl Lanes for Portable {
     }
     #[inline(always)]
     fn lerp16(self, a: [i32; 4], b: [i32; 4], w: [i32; 4]) -> [i32; 4] {
-        [0, 1, 2, 3].map(|k| One.lerp16(a[k], b[k], w[k]))
+        zip3(a, b, w, |a, b, w| One.lerp16(a, b, w))
     }
     #[inline(always)]
     fn gather(self, tex: &[u32], idx: [i32; 4]) -> [i32; 4] {
