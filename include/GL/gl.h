@@ -1951,7 +1951,8 @@ GLAPI void GLAPIENTRY glBlendColorEXT(GLfloat red, GLfloat green, GLfloat blue, 
 #define GL_TEXTURE_MAX_ANISOTROPY_EXT                0x84FE
 #define GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT            0x84FF
 
-/* GL_EXT_polygon_offset: polygon offset enable names (glPolygonOffsetEXT itself is not declared) */
+/* GL_EXT_polygon_offset's enable names; the extension itself is not offered (glPolygonOffsetEXT's
+ * bias is in other units than glPolygonOffset's and is not declared; Mesa 22.3 does not offer it either) */
 #define GL_POLYGON_OFFSET_EXT                        0x8037
 #define GL_POLYGON_OFFSET_FACTOR_EXT                 0x8038
 #define GL_POLYGON_OFFSET_BIAS_EXT                   0x8039
@@ -2003,6 +2004,72 @@ GLAPI void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const vo
 #define GL_EXT_multi_draw_arrays 1
 GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
 GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei primcount);
+
+/* GL_ARB_transpose_matrix: row-major matrices, core in 1.3 */
+#define GL_ARB_transpose_matrix 1
+#define GL_TRANSPOSE_MODELVIEW_MATRIX_ARB            0x84E3
+#define GL_TRANSPOSE_PROJECTION_MATRIX_ARB           0x84E4
+#define GL_TRANSPOSE_TEXTURE_MATRIX_ARB              0x84E5
+#define GL_TRANSPOSE_COLOR_MATRIX_ARB                0x84E6
+GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m);
+GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m);
+GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *m);
+
+/* GL_ARB_window_pos: the window raster position, core in 1.4 */
+#define GL_ARB_window_pos 1
+GLAPI void GLAPIENTRY glWindowPos2dARB(GLdouble x, GLdouble y);
+GLAPI void GLAPIENTRY glWindowPos2dvARB(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos2fARB(GLfloat x, GLfloat y);
+GLAPI void GLAPIENTRY glWindowPos2fvARB(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos2iARB(GLint x, GLint y);
+GLAPI void GLAPIENTRY glWindowPos2ivARB(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos2sARB(GLshort x, GLshort y);
+GLAPI void GLAPIENTRY glWindowPos2svARB(const GLshort *v);
+GLAPI void GLAPIENTRY glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
+GLAPI void GLAPIENTRY glWindowPos3dvARB(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
+GLAPI void GLAPIENTRY glWindowPos3fvARB(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos3iARB(GLint x, GLint y, GLint z);
+GLAPI void GLAPIENTRY glWindowPos3ivARB(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
+GLAPI void GLAPIENTRY glWindowPos3svARB(const GLshort *v);
+
+/* GL_EXT_draw_range_elements: glDrawRangeElements, core in 1.2 */
+#define GL_EXT_draw_range_elements 1
+#define GL_MAX_ELEMENTS_VERTICES_EXT                 0x80E8
+#define GL_MAX_ELEMENTS_INDICES_EXT                  0x80E9
+GLAPI void GLAPIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
+
+/* GL_EXT_blend_func_separate and GL_EXT_blend_equation_separate: core in 1.4 and 2.0 */
+#define GL_EXT_blend_func_separate 1
+#define GL_BLEND_DST_RGB_EXT                         0x80C8
+#define GL_BLEND_SRC_RGB_EXT                         0x80C9
+#define GL_BLEND_DST_ALPHA_EXT                       0x80CA
+#define GL_BLEND_SRC_ALPHA_EXT                       0x80CB
+GLAPI void GLAPIENTRY glBlendFuncSeparateEXT(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+#define GL_EXT_blend_equation_separate 1
+#define GL_BLEND_EQUATION_RGB_EXT                    0x8009
+#define GL_BLEND_EQUATION_ALPHA_EXT                  0x883D
+GLAPI void GLAPIENTRY glBlendEquationSeparateEXT(GLenum modeRGB, GLenum modeAlpha);
+
+/* GL_EXT_texture_object: texture objects, core in 1.1 */
+#define GL_EXT_texture_object 1
+#define GL_TEXTURE_PRIORITY_EXT                      0x8066
+#define GL_TEXTURE_RESIDENT_EXT                      0x8067
+#define GL_TEXTURE_1D_BINDING_EXT                    0x8068
+#define GL_TEXTURE_2D_BINDING_EXT                    0x8069
+GLAPI GLboolean GLAPIENTRY glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean *residences);
+GLAPI void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint texture);
+GLAPI void GLAPIENTRY glDeleteTexturesEXT(GLsizei n, const GLuint *textures);
+GLAPI void GLAPIENTRY glGenTexturesEXT(GLsizei n, GLuint *textures);
+GLAPI GLboolean GLAPIENTRY glIsTextureEXT(GLuint texture);
+GLAPI void GLAPIENTRY glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+
+/* GL_EXT_subtexture: glTexSubImage1D/2D, core in 1.1 */
+#define GL_EXT_subtexture 1
+GLAPI void GLAPIENTRY glTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
+GLAPI void GLAPIENTRY glTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
 
 /* GL_ARB_draw_buffers: the ARB spelling of glDrawBuffers, core in 2.0. glemu exports it
  * but does not name the extension in GL_EXTENSIONS, which requires ARB_fragment_program or

@@ -158,6 +158,9 @@ impl Context {
             gl::TEXTURE_BINDING_2D => Got::int(self.st.texunits[unit].bound[crate::texture::Target::T2D.index()] as i64),
             gl::TEXTURE_BINDING_CUBE_MAP => Got::int(self.st.texunits[unit].bound[crate::texture::Target::Cube.index()] as i64),
             gl::MAX_TEXTURE_SIZE | gl::MAX_CUBE_MAP_TEXTURE_SIZE => Got::int(crate::texture::object::MAX_TEXTURE_SIZE as i64),
+            // glDrawRangeElements' recommended maxima (§2.8; implementation-dependent): advice only, any
+            // count works; Mesa 22.3's value, probed.
+            gl::MAX_ELEMENTS_VERTICES | gl::MAX_ELEMENTS_INDICES => Got::int(3000),
             _ => return None,
         })
     }

@@ -139,16 +139,29 @@ impl Context {
     }
 }
 
-/// Extensions whose enums and behaviour glemu implements.
-pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax \
-GL_EXT_blend_subtract GL_EXT_separate_specular_color GL_EXT_rescale_normal \
-GL_EXT_polygon_offset GL_ARB_transpose_matrix GL_EXT_bgra GL_EXT_stencil_wrap \
-GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object GL_ARB_pixel_buffer_object \
-GL_EXT_secondary_color GL_EXT_fog_coord GL_ARB_point_parameters GL_EXT_point_parameters \
-GL_ARB_occlusion_query GL_ARB_point_sprite GL_EXT_multi_draw_arrays GL_ARB_framebuffer_object \
-GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample \
-GL_ARB_depth_texture GL_ARB_shadow GL_EXT_shadow_funcs \
+/// Extensions whose enums, entry points and behaviour glemu implements: each one's every
+/// command is exported (under the extension's own names) and each is checked by
+/// capi/osmesa/tests/extensions.rs. Not offered: EXT_polygon_offset (glPolygonOffsetEXT's bias
+/// is not glPolygonOffset's units; Mesa 22.3 does not offer it), ARB_draw_buffers (it requires a
+/// fragment program or shader), and whatever needs entry points still missing (EXT_texture3D,
+/// ARB_texture_compression, ARB_multisample, EXT_packed_depth_stencil's pixel paths, …).
+pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_ARB_transpose_matrix GL_ARB_window_pos \
+GL_ARB_texture_cube_map GL_EXT_texture_cube_map GL_ARB_seamless_cube_map \
+GL_ARB_texture_env_add GL_EXT_texture_env_add GL_ARB_texture_env_combine \
+GL_EXT_texture_env_combine GL_ARB_texture_env_dot3 GL_ARB_texture_env_crossbar \
+GL_ARB_texture_border_clamp GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp \
+GL_EXT_texture_edge_clamp GL_ARB_texture_mirrored_repeat GL_IBM_texture_mirrored_repeat \
+GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_SGIS_generate_mipmap GL_NV_texgen_reflection \
+GL_EXT_texture_object GL_EXT_subtexture GL_EXT_blend_color GL_EXT_blend_minmax \
+GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_blend_equation_separate \
+GL_NV_blend_square GL_EXT_separate_specular_color GL_EXT_rescale_normal GL_EXT_bgra \
+GL_EXT_stencil_wrap GL_EXT_draw_range_elements GL_ARB_vertex_buffer_object \
+GL_ARB_pixel_buffer_object GL_EXT_secondary_color GL_EXT_fog_coord GL_ARB_point_parameters \
+GL_EXT_point_parameters GL_ARB_occlusion_query GL_ARB_point_sprite GL_EXT_multi_draw_arrays \
+GL_ARB_framebuffer_object GL_EXT_framebuffer_object GL_EXT_framebuffer_blit \
+GL_EXT_framebuffer_multisample GL_ARB_depth_texture GL_ARB_shadow GL_EXT_shadow_funcs \
 GL_EXT_texture_sRGB GL_ARB_texture_non_power_of_two";
+
 
 pub(crate) fn check_buffer(b: u32) -> GlResult<u32> {
     match b {

@@ -75,7 +75,7 @@ fn headers_declare_what_the_function_list_says() {
         .lines()
         .map(str::to_string)
         .collect();
-    assert_eq!(gl.len(), 706);
+    assert_eq!(gl.len(), 737);
     assert_eq!(gl, listed);
     assert_eq!(declared("include/GL/osmesa.h").len(), 13);
     assert_eq!(declared("include/GL/glemu_glx.h").into_iter().collect::<Vec<_>>(), ["glXGetProcAddress", "glXGetProcAddressARB"]);
