@@ -23,9 +23,11 @@ pub fn client_format(format: u32, ty: u32) -> Option<ClientFormat> {
     ClientFormat::from_osmesa(format, ty)
 }
 
-/// Whether `format` is a layout glemu renders to (with either component type).
+/// Whether OSMesaCreateContext* takes `format`: a layout glemu renders to (with either
+/// component type), or OSMESA_COLOR_INDEX, which Mesa 22.3 also takes and then refuses every
+/// buffer for at OSMesaMakeCurrent (probed: rig/tests/osmesa_matrix.rs); glemu does the same.
 pub fn valid_format(format: u32) -> bool {
-    client_format(format, gl::UNSIGNED_BYTE).or(client_format(format, gl::UNSIGNED_SHORT_5_6_5)).is_some()
+    format == gl::COLOR_INDEX || client_format(format, gl::UNSIGNED_BYTE).or(client_format(format, gl::UNSIGNED_SHORT_5_6_5)).is_some()
 }
 
 /// The application's buffer given to OSMesaMakeCurrent.

@@ -199,7 +199,15 @@ fn a_context_destroyed_by_another_thread_goes_quiet_here() {
 #[test]
 fn create_context_rejects_what_mesa_rejects() {
     let nul = null_mut();
-    assert!(OSMesaCreateContext(OSMESA_COLOR_INDEX, nul).is_null(), "no colour-index rendering");
+    // Colour index: Mesa 22.3 makes the context and refuses every buffer for it.
+    let ci = OSMesaCreateContext(OSMESA_COLOR_INDEX, nul);
+    assert!(!ci.is_null(), "a colour-index context is made, as Mesa makes one");
+    let mut buf = [0u8; 64];
+    for ty in [gl::UNSIGNED_BYTE, gl::UNSIGNED_SHORT, gl::FLOAT] {
+        // SAFETY: 64 bytes hold 2×2 pixels of any type.
+        assert_eq!(unsafe { OSMesaMakeCurrent(ci, buf.as_mut_ptr().cast(), ty, 2, 2) }, GL_FALSE, "no colour-index rendering");
+    }
+    OSMesaDestroyContext(ci);
     assert!(OSMesaCreateContext(0x1234, nul).is_null());
     assert!(OSMesaCreateContextExt(OSMESA_RGBA, -1, 0, 0, nul).is_null(), "negative depth bits");
     let attribs = |list: &[i32]| {
