@@ -644,7 +644,7 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_shadow, osm_msaa, osm_srgb);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_fbo_targets, osm_shadow, osm_msaa, osm_srgb);
 
 /// The lines osm_occlusion prints about its queries (counts, availability, CURRENT_QUERY,
 /// QUERY_COUNTER_BITS, glIsQuery), in order.
