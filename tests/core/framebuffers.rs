@@ -128,7 +128,7 @@ fn initial_state_and_limits() {
     assert_eq!(c.get_error(), gl::INVALID_ENUM);
     let ext = c.get_string(gl::EXTENSIONS).unwrap();
     assert!(ext.contains("GL_EXT_framebuffer_object") && ext.contains("GL_EXT_framebuffer_blit"));
-    assert!(ext.contains("GL_ARB_framebuffer_object"), "MAX_SAMPLES 0 is ARB's minimum");
+    assert!(ext.contains("GL_ARB_framebuffer_object") && ext.contains("GL_EXT_framebuffer_multisample"), "4-sample renderbuffers (MAX_SAMPLES 4)");
 }
 
 #[test]

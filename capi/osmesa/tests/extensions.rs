@@ -498,3 +498,22 @@ fn suffixed_names_do_what_the_core_functions_do() {
     assert_eq!(px, [255, 0, 0, 255]);
     no_error("suffixed calls");
 }
+
+/// glXGetProcAddress and glXGetProcAddressARB (libGL.so.1's loader entry points) answer as
+/// OSMesaGetProcAddress: the same address for every name it knows, NULL for others and NULL.
+#[test]
+fn glx_loaders_answer_as_osmesa_get_proc_address() {
+    for name in ["glBegin", "glWindowPos2fARB", "glBindFramebufferEXT", "glGenBuffersARB", "OSMesaGetCurrentContext", "glNoSuchFunction", ""] {
+        let c = CString::new(name).unwrap();
+        // SAFETY (the three calls): a NUL-terminated name.
+        let (o, a, g) = unsafe {
+            (OSMesaGetProcAddress(c.as_ptr()), glXGetProcAddressARB(c.as_ptr().cast()), glXGetProcAddress(c.as_ptr().cast()))
+        };
+        let addr = |p: OSMESAproc| p.map(|f| f as usize);
+        assert_eq!(addr(a), addr(o), "glXGetProcAddressARB({name:?})");
+        assert_eq!(addr(g), addr(o), "glXGetProcAddress({name:?})");
+        assert_eq!(o.is_some(), !name.is_empty() && name != "glNoSuchFunction", "{name:?}");
+    }
+    // SAFETY: NULL is allowed and answers NULL.
+    assert!(unsafe { glXGetProcAddress(std::ptr::null()) }.is_none());
+}
