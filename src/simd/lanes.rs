@@ -38,6 +38,8 @@ pub(crate) trait Lanes: Copy {
 
     fn add_f(self, a: Self::F, b: Self::F) -> Self::F;
     fn mul_f(self, a: Self::F, b: Self::F) -> Self::F;
+    /// Each integer lane as f32 (cvtdq2ps: exact below 2^24, rounded to nearest above).
+    fn to_f(self, a: Self::I) -> Self::F;
     /// a < b per lane (false where either is NaN).
     fn lt_f(self, a: Self::F, b: Self::F) -> Self::M;
     /// The bits of each f32 lane.

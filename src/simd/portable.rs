@@ -73,6 +73,10 @@ impl Lanes for One {
         a * b
     }
     #[inline(always)]
+    fn to_f(self, a: i32) -> f32 {
+        a as f32
+    }
+    #[inline(always)]
     fn lt_f(self, a: f32, b: f32) -> bool {
         a < b
     }
@@ -212,6 +216,10 @@ impl Lanes for Portable {
     #[inline(always)]
     fn mul_f(self, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         zip(a, b, |x, y| One.mul_f(x, y))
+    }
+    #[inline(always)]
+    fn to_f(self, a: [i32; 4]) -> [f32; 4] {
+        map(a, |x| One.to_f(x))
     }
     #[inline(always)]
     fn lt_f(self, a: [f32; 4], b: [f32; 4]) -> [bool; 4] {

@@ -91,6 +91,77 @@ pub(crate) fn nearest_level<L: Lanes, const REP: bool, const NPOT: bool>(k: L, l
     }
 }
 
+/// What the depth-comparison level function needs of a depth sampler (texture/sample/depth.rs
+/// makes it): D = (texel & mask)·scale, and the result, 0 or 255, for r < D, r = D, r > D.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DepthCmp {
+    pub(crate) scale: f32,
+    pub(crate) mask: i32,
+    pub(crate) lt: i32,
+    pub(crate) eq: i32,
+    pub(crate) gt: i32,
+}
+
+/// A depth-comparison level function: NEAREST, CLAMP_TO_EDGE on both axes of a 2D level with
+/// border 0, COMPARE_R_TO_TEXTURE, the texel as DEPTH_TEXTURE_MODE makes it.
+pub(crate) type DepthLevelFn = fn(&Lvl, &DepthCmp, &TexCoords, usize, &mut [u32; CHUNK]);
+
+/// [`DepthLevelFn`]'s body: `k_depth`'s NEAREST compare (texture/sample/depth.rs) lane for lane
+/// — r clamped to [0, 1], D in float, the pass 0 or 255 — and MODE 0 LUMINANCE (x, x, x, 255),
+/// 1 INTENSITY (x, x, x, x), 2 ALPHA (0, 0, 0, x).
+#[inline(always)]
+pub(crate) fn depth_nearest_level<L: Lanes, const MODE: u8>(k: L, l: &Lvl, d: &DepthCmp, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+    let tex: &[u32] = &l.texels.texels;
+    let n = n.min(CHUNK);
+    if tex.is_empty() {
+        return;
+    }
+    let (zero, one, scale, mask) = (k.splat_f(0.0), k.splat_f(1.0), k.splat_f(d.scale), k.splat_i(d.mask));
+    let (lt, eq, gt) = (k.splat_i(d.lt), k.splat_i(d.eq), k.splat_i(d.gt));
+    let mut q = 0;
+    while q < n {
+        let i = lanes::near_axis::<L, false, false>(k, k.load_f(&c.s[q..]), l.w, l.wf);
+        let j = lanes::near_axis::<L, false, false>(k, k.load_f(&c.t[q..]), l.h, l.hf);
+        let dd = k.mul_f(k.to_f(k.and_i(k.texel(tex, k.row(l, j), i), mask)), scale);
+        let r = k.min_f(k.max_f(k.load_f(&c.r[q..]), zero), one);
+        let x = k.select_i(k.lt_f(r, dd), lt, k.select_i(k.lt_f(dd, r), gt, eq));
+        let t = match MODE {
+            0 => k.or_i(k.or_i(x, k.sll8(x)), k.or_i(k.sll8(k.sll8(x)), k.splat_i(0xFF00_0000u32 as i32))),
+            1 => k.mul_i(x, k.splat_i(0x0101_0101)),
+            _ => k.sll8(k.sll8(k.sll8(x))),
+        };
+        k.store_u(t, &mut out[q..]);
+        q += L::N;
+    }
+}
+
+/// The depth-comparison level function of level `isa` for DEPTH_TEXTURE_MODE `mode` (0
+/// LUMINANCE, 1 INTENSITY, 2 ALPHA).
+pub(crate) fn depth_fn_at(isa: Isa, mode: u8) -> DepthLevelFn {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use super::{avx2, avx512, sse2};
+        if let Some(t) = isa.avx512() {
+            return avx512::sample::depth_nearest(t, mode);
+        }
+        if let Some(t) = isa.avx2() {
+            return avx2::sample::depth_nearest(t, mode);
+        }
+        if let Some(t) = isa.sse2() {
+            return sse2::sample::depth_nearest(t, mode);
+        }
+    }
+    let _ = isa;
+    fn dn<const MODE: u8>(l: &Lvl, d: &DepthCmp, c: &TexCoords, n: usize, out: &mut [u32; CHUNK]) {
+        depth_nearest_level::<Portable, MODE>(Portable, l, d, c, n, out)
+    }
+    match mode {
+        0 => dn::<0>,
+        1 => dn::<1>,
+        _ => dn::<2>,
+    }
+}
+
 /// The (NEAREST, LINEAR) level functions of a level whose token is `$tok`, compiled with
 /// `#[target_feature(enable = $features)]` (none: the baseline's), as `nearest(token, rep,
 /// npot)` and `bilinear(token, rep, npot)`: REPEAT (`npot`: not a power of two) or
@@ -119,6 +190,36 @@ macro_rules! level_fns {
 
         $crate::simd::sample::level_fns!(@entry lin, bilinear_level, $tok $(, $features)?);
         $crate::simd::sample::level_fns!(@entry near, nearest_level, $tok $(, $features)?);
+
+        /// The depth-comparison level function (`simd::sample::DepthLevelFn`) for
+        /// DEPTH_TEXTURE_MODE `mode` (0 LUMINANCE, 1 INTENSITY, 2 ALPHA).
+        pub(crate) fn depth_nearest(_: $tok, mode: u8) -> $crate::simd::sample::DepthLevelFn {
+            match mode {
+                0 => dnear::<0>,
+                1 => dnear::<1>,
+                _ => dnear::<2>,
+            }
+        }
+        $crate::simd::sample::level_fns!(@depth dnear, $tok $(, $features)?);
+    };
+    (@depth $name:ident, $tok:ident, $features:literal) => {
+        fn $name<const MODE: u8>(l: &$crate::texture::sample::Lvl, d: &$crate::simd::sample::DepthCmp, c: &$crate::texture::sample::TexCoords, n: usize, out: &mut [u32; $crate::texture::sample::CHUNK]) {
+            #[target_feature(enable = $features)]
+            fn run<const MODE: u8>(l: &$crate::texture::sample::Lvl, d: &$crate::simd::sample::DepthCmp, c: &$crate::texture::sample::TexCoords, n: usize, out: &mut [u32; $crate::texture::sample::CHUNK]) {
+                // The token: this function runs only through the pointer `depth_nearest`
+                // hands out, and it takes one.
+                $crate::simd::sample::depth_nearest_level::<$crate::simd::$tok, MODE>($crate::simd::$tok(()), l, d, c, n, out)
+            }
+            // SAFETY: as above: reached only through a function that takes the token, which
+            // proves the CPU runs these features.
+            unsafe { run::<MODE>(l, d, c, n, out) }
+        }
+    };
+    (@depth $name:ident, $tok:ident) => {
+        fn $name<const MODE: u8>(l: &$crate::texture::sample::Lvl, d: &$crate::simd::sample::DepthCmp, c: &$crate::texture::sample::TexCoords, n: usize, out: &mut [u32; $crate::texture::sample::CHUNK]) {
+            // The token: reached only through `depth_nearest`, which takes one.
+            $crate::simd::sample::depth_nearest_level::<$crate::simd::$tok, MODE>($crate::simd::$tok(()), l, d, c, n, out)
+        }
     };
     (@entry $name:ident, $body:ident, $tok:ident, $features:literal) => {
         fn $name<const REP: bool, const NPOT: bool>(l: &$crate::texture::sample::Lvl, _bc: u32, c: &$crate::texture::sample::TexCoords, n: usize, out: &mut [u32; $crate::texture::sample::CHUNK]) {

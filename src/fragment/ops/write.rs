@@ -12,9 +12,15 @@ use crate::framebuffer::{pack_rgba, unpack_rgba, ColorFormat};
 use crate::raster::Planes;
 use crate::simd::multiversion;
 
-/// Colour write (blend, mask, quantisation). The replace modes are branch-free (dead
-/// pixels keep their value); blending stays per live pixel (its factors are not cheap).
-pub(crate) fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
+multiversion! {
+/// Colour write (blend, mask, quantisation), compiled for every level. Branch-free: every
+/// pixel of the chunk is blended and dead pixels keep their old value, so the loop
+/// vectorises (a fixed blend mode's factors fold to constants; GENERAL keeps its matches).
+pub(crate) fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) = write_body;
+}
+
+#[inline(always)]
+fn write_body<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
     let bk = match (B, &k.blend) {
         (mode::GENERAL, Some(b)) => *b,
         _ => fixed_blend(B, k.blend.map_or([0; 4], |b| b.color)),
@@ -33,16 +39,15 @@ pub(crate) fn write<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row:
         return;
     }
     for i in 0..n {
-        if c.alive[i] {
-            let old = row[i];
-            let s = unorm8x4([cr[i], cg[i], cb[i], ca[i]]);
-            let v = pack_rgba(blend::blend(&bk, s, unpack_rgba(old)));
-            row[i] = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
-        }
+        let old = row[i];
+        let s = unorm8x4([cr[i], cg[i], cb[i], ca[i]]);
+        let v = pack_rgba(blend::blend(&bk, s, unpack_rgba(old)));
+        let v = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
+        row[i] = if c.alive[i] { v } else { old };
     }
 }
 
-pub(crate) fn write_none(_: &Consts, _: &Chunk, _: &mut [u32]) {}
+pub(crate) fn write_none(_: crate::simd::Isa, _: &Consts, _: &Chunk, _: &mut [u32]) {}
 
 multiversion! {
 /// The direct textured write ([`texturing::TexK::is_direct`]): where the depth / stencil

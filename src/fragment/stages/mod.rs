@@ -132,7 +132,7 @@ pub(crate) type AlphaFn = fn(&Consts, &mut Chunk);
 /// (consts, planes, rows, chunk, depth row, stencil row, face: 0 front / 1 back)
 /// Returns whether any fragment of the chunk is still alive.
 pub(crate) type ZsFn = fn(Isa, &Consts, &Planes, &Rows, &mut Chunk, &mut [u32], &mut [u8], usize) -> bool;
-pub(crate) type WriteFn = fn(&Consts, &Chunk, &mut [u32]);
+pub(crate) type WriteFn = fn(Isa, &Consts, &Chunk, &mut [u32]);
 
 /// Shades every pixel of the chunk, dead or alive (no branch per pixel, so the loop
 /// vectorises; the colour of a dead pixel is never written). FOG: 0 = off, 1 + FogMode

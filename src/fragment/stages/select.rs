@@ -285,7 +285,7 @@ impl Stages {
                     if let Some(sh) = shade {
                         sh(isa, k, p, &r, c);
                     }
-                    write(k, c, row);
+                    write(isa, k, c, row);
                 }
                 SpanPlan::Staged { shade, alpha, zs, write } => {
                     if let Some(sh) = shade {
@@ -295,7 +295,7 @@ impl Stages {
                     if let Some(zs) = zs {
                         let _ = zs(isa, k, p, &r, c, drow, srow, face);
                     }
-                    write(k, c, row);
+                    write(isa, k, c, row);
                 }
             }
         }

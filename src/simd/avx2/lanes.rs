@@ -79,6 +79,11 @@ impl Lanes for Avx2 {
         unsafe { _mm256_mul_ps(a, b) }
     }
     #[inline(always)]
+    fn to_f(self, a: __m256i) -> __m256 {
+        // SAFETY: the Avx2 token proves the CPU runs AVX2.
+        unsafe { _mm256_cvtepi32_ps(a) }
+    }
+    #[inline(always)]
     fn max_f(self, a: __m256, b: __m256) -> __m256 {
         // SAFETY: the Avx2 token proves the CPU runs AVX2.
         unsafe { _mm256_max_ps(a, b) }

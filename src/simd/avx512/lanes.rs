@@ -93,6 +93,11 @@ impl Lanes for Avx512 {
         unsafe { _mm512_mul_ps(a, b) }
     }
     #[inline(always)]
+    fn to_f(self, a: __m512i) -> __m512 {
+        // SAFETY: the Avx512 token proves the CPU runs AVX-512 F and BW.
+        unsafe { _mm512_cvtepi32_ps(a) }
+    }
+    #[inline(always)]
     fn max_f(self, a: __m512, b: __m512) -> __m512 {
         // SAFETY: the Avx512 token proves the CPU runs AVX-512 F and BW.
         unsafe { _mm512_max_ps(a, b) }

@@ -595,3 +595,15 @@ mod tests {
         assert_eq!(checked, 1 << 24);
     }
 }
+
+/// The depth-comparison level function (`simd::sample::DepthLevelFn`) at sixteen lanes, the
+/// body written once over Lanes (simd/sample.rs), for DEPTH_TEXTURE_MODE `mode` (0 LUMINANCE,
+/// 1 INTENSITY, 2 ALPHA).
+pub(crate) fn depth_nearest(_: Avx512, mode: u8) -> crate::simd::sample::DepthLevelFn {
+    match mode {
+        0 => dnear::<0>,
+        1 => dnear::<1>,
+        _ => dnear::<2>,
+    }
+}
+crate::simd::sample::level_fns!(@depth dnear, Avx512, "avx512f,avx512bw,avx512vl,avx2");

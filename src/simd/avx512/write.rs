@@ -25,7 +25,7 @@ pub(crate) fn replace(_: Avx512, masked: bool) -> WriteFn {
 
 /// A `stages::WriteFn` for REPLACE; `MASKED`: some colour channel is not written. Reached
 /// only through [`replace`], which takes the Avx512 token.
-fn write_replace_avx512<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
+fn write_replace_avx512<const MASKED: bool>(_: crate::simd::Isa, k: &Consts, c: &Chunk, row: &mut [u32]) {
     let n = c.n.min(CHUNK).min(row.len());
     // SAFETY: reached only through `replace` (the token: the CPU has the features); the chunk's arrays
     // are CHUNK long (whole 16-lane groups are read from them), the row is read and written

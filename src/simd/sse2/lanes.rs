@@ -79,6 +79,11 @@ impl Lanes for Sse2 {
         unsafe { _mm_mul_ps(a, b) }
     }
     #[inline(always)]
+    fn to_f(self, a: __m128i) -> __m128 {
+        // SAFETY: the Sse2 token proves the CPU runs SSE2 (the x86-64 baseline).
+        unsafe { _mm_cvtepi32_ps(a) }
+    }
+    #[inline(always)]
     fn max_f(self, a: __m128, b: __m128) -> __m128 {
         // SAFETY: the Sse2 token proves the CPU runs SSE2 (the x86-64 baseline).
         unsafe { _mm_max_ps(a, b) }

@@ -35,6 +35,7 @@
 
 use super::{frac, ifloor, lambda, mip_nearest, mirror, near_axis, rep, Inner, Kernel, Lvl, TexCoords, CHUNK};
 use super::{BORDER, CLAMP, EDGE, MIRROR, REPEAT};
+use crate::simd::sample::{depth_fn_at, DepthCmp, DepthLevelFn};
 use crate::state::fragment::CompareFunc;
 use crate::texture::{DepthMode, DepthParams, Filter, Target};
 
@@ -52,6 +53,10 @@ pub(crate) struct DepthK {
     mode: DepthMode,
     /// TEXTURE_COMPARE_MODE is COMPARE_R_TO_TEXTURE (the R coordinate is read).
     pub(crate) compare: bool,
+    /// With the comparison: the level function at the process's SIMD level for the common
+    /// case (NEAREST, CLAMP_TO_EDGE, 2D, border 0; `k_depth` takes it when the kernel and the
+    /// level fit), and its constants.
+    near: Option<(DepthLevelFn, DepthCmp)>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -89,15 +94,30 @@ impl Cmp {
 }
 
 impl DepthK {
-    pub(crate) fn new(p: &DepthParams, bits: u32, mask: u32, border_color: [f32; 4]) -> DepthK {
+    pub(crate) fn new(isa: crate::simd::Isa, p: &DepthParams, bits: u32, mask: u32, border_color: [f32; 4]) -> DepthK {
         let r = border_color[0];
+        // Bits above the depth value's (DEPTH_STENCIL's stencil index) are not depth.
+        let d_mask = mask & crate::texture::depth_max(bits);
+        let cmp = Cmp::new(p);
+        let scale = 1.0 / crate::texture::depth_max(bits) as f32;
+        let mode = match p.mode {
+            DepthMode::Luminance => 0,
+            DepthMode::Intensity => 1,
+            DepthMode::Alpha => 2,
+        };
+        let w = |x: f32| (x * 255.0 + 0.5) as i32;
+        // The lane kernel converts the masked texel as a signed integer: only masks below 2³¹.
+        let near = (p.compare && d_mask <= i32::MAX as u32).then(|| {
+            (depth_fn_at(isa, mode), DepthCmp { scale, mask: d_mask as i32, lt: w(cmp.lt), eq: w(cmp.eq), gt: w(cmp.gt) })
+        });
         DepthK {
-            cmp: Cmp::new(p),
-            scale: 1.0 / crate::texture::depth_max(bits) as f32,
-            mask,
+            cmp,
+            scale,
+            mask: d_mask,
             border: if r.is_nan() { 0.0 } else { r.max(0.0).min(1.0) },
             mode: p.mode,
             compare: p.compare,
+            near,
         }
     }
 }
@@ -207,6 +227,13 @@ fn k_depth<const WS: u8, const WT: u8, const D2: bool>(k: &Inner, c: &TexCoords,
     let r_of = |i: usize| if dk.compare { c.r[i].max(0.0).min(1.0) } else { 0.0 };
     if !(k.min.is_mipmap() || k.min != k.mag) {
         let lin = k.mag == Filter::Linear;
+        if WS == EDGE && WT == EDGE && D2 && !lin {
+            if let (Some((f, d)), l0) = (&dk.near, &levels[0]) {
+                if l0.b == 0 && l0.bt == 0 {
+                    return f(l0, d, c, n, out);
+                }
+            }
+        }
         for i in 0..n {
             v[i] = one::<WS, WT, D2>(&levels[0], dk, lin, c.s[i], c.t[i], r_of(i));
         }
@@ -352,5 +379,72 @@ mod tests {
         let mut o = [0u32; CHUNK];
         sm.sample(&c, 3, 0.0, &mut o);
         assert_eq!([o[0] & 255, o[1] & 255, o[2] & 255], [255, 0, 255], "border D = 1 passes; 0.75 fails; NaN r → 0 passes");
+    }
+
+    /// The lane kernel of the common case (NEAREST, CLAMP_TO_EDGE, 2D, border 0) at every
+    /// level against the scalar rule (`one`), texel for texel: every function, every mode,
+    /// a DEPTH24 and a DEPTH24_STENCIL8 level (the stencil masked off), s and t inside, outside
+    /// and NaN, r in and out of [0, 1], ±Inf and NaN, r equal to texel values.
+    #[test]
+    fn lane_kernel_is_the_scalar_rule_at_every_level() {
+        let (w, h) = (7u32, 5u32);
+        let mut seed = 0x2545_f491u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for (internal, stencil) in [(crate::gl_enums::DEPTH_COMPONENT24, 0), (crate::gl_enums::DEPTH24_STENCIL8, !0u32)] {
+            // Depth in the low 24 bits; DEPTH24_STENCIL8's stencil index above (random).
+            let depth: Vec<u32> = (0..(w * h) as usize).map(|i| if i % 5 == 0 { (i as u32 * 0x10_0001) & 0xFF_FFFF } else { rnd() & 0xFF_FFFF }).collect();
+            let texels: Vec<u32> = depth.iter().map(|&d| d | (rnd() & 255) << 24 & stencil).collect();
+            let l = Arc::new(Level { width: w, height: h, border: 0, internal_format: internal as i32, base: BaseFormat::Depth, texels });
+            for func in [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always] {
+                for mode in [DepthMode::Luminance, DepthMode::Intensity, DepthMode::Alpha] {
+                    let mut p = Params { min_filter: Filter::Nearest, mag_filter: Filter::Nearest, wrap: [Wrap::ClampToEdge; 3], ..Params::default() };
+                    p.depth = DepthParams { mode, compare: true, func };
+                    let mut c = TexCoords::default();
+                    for i in 0..CHUNK {
+                        let f = |x: u32| (x % 2000) as f32 / 1000.0 - 0.5;
+                        (c.s[i], c.t[i]) = (f(rnd()), f(rnd()));
+                        let d = depth[rnd() as usize % depth.len()];
+                        c.r[i] = match i % 8 {
+                            0 => d as f32 / 16_777_215.0,
+                            1 => f32::NAN,
+                            2 => f32::INFINITY,
+                            3 => f32::NEG_INFINITY,
+                            _ => f(rnd()),
+                        };
+                        if i % 13 == 0 {
+                            c.s[i] = f32::NAN;
+                        }
+                    }
+                    let sm = Sampler::new_at(crate::simd::Isa::SCALAR, Target::T2D, &p, vec![vec![l.clone()]], false);
+                    let dk = sm.inner.depth.as_ref().unwrap();
+                    let lv = &sm.inner.faces[0][0];
+                    let want: Vec<u32> = (0..CHUNK)
+                        .map(|i| {
+                            let v = one::<EDGE, EDGE, true>(lv, dk, false, c.s[i], c.t[i], c.r[i].max(0.0).min(1.0));
+                            let x = (v * 255.0 + 0.5) as u32;
+                            match mode {
+                                DepthMode::Luminance => x * 0x0001_0101 | 0xFF00_0000,
+                                DepthMode::Intensity => x * 0x0101_0101,
+                                DepthMode::Alpha => x << 24,
+                            }
+                        })
+                        .collect();
+                    for isa in crate::simd::isa().levels() {
+                        let sm = Sampler::new_at(isa, Target::T2D, &p, vec![vec![l.clone()]], false);
+                        assert!(sm.inner.depth.as_ref().unwrap().near.is_some(), "the lane kernel is chosen");
+                        for n in [CHUNK, 3] {
+                            let mut o = [0xDEAD_BEEFu32; CHUNK];
+                            sm.sample(&c, n, 0.0, &mut o);
+                            assert_eq!(&o[..n], &want[..n], "{isa:?} {internal:#x} {func:?} {mode:?} n = {n}");
+                        }
+                    }
+                }
+            }
+        }
     }
 }

@@ -274,7 +274,7 @@ impl Sampler {
         // A depth texture: its own kernel, no whole-triangle or joint fast path, and the
         // texture environment sees DEPTH_TEXTURE_MODE's format.
         let (kernel, joint, block16, depth, base) = if base.is_depth() {
-            let dk = depth::DepthK::new(&params.depth, depth_bits, depth_mask, params.border_color);
+            let dk = depth::DepthK::new(isa, &params.depth, depth_bits, depth_mask, params.border_color);
             (depth::select(target, ws, wt), None, None, Some(dk), params.depth.mode.base())
         } else {
             (kernel, joint, block16, None, base)
