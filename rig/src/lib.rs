@@ -29,6 +29,7 @@ pub mod chart;
 pub mod compare;
 pub mod impls;
 pub mod json;
+pub mod mujoco;
 pub mod picture;
 pub mod report;
 pub mod scenes;

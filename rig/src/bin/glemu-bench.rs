@@ -21,6 +21,15 @@
 //! Scenes of `ACCUM_SCENES` (the antialiasing frames `aa8`, `aa32`) get a 16-bit accumulation
 //! buffer: `glemu-bench --scenes aa8,aa32 --impls glemu,llvmpipe2`.
 //!
+//! MuJoCo's own renderer is a scene too: `--scenes mujoco:shadows,mujoco:bodies` (any of
+//! `glemu_rig::mujoco::SCENES`, each at its own size; `--sizes` does not apply) renders through
+//! MuJoCo's Python bindings with MUJOCO_GL=osmesa on each implementation (rig/src/mujoco.rs):
+//! one Python process per cell and round making `warmup` (at least 1: llvmpipe compiles its
+//! shaders in the first frame) + `frames` frames, 60 physics steps apart, each timed from
+//! mjr_render to the end of mjr_readPixels; the pinned PyPI packages go into
+//! target/mujoco-venv on first use. Its picture agreement is over the last frame:
+//! `glemu-bench --scenes mujoco:ground,mujoco:skybox,mujoco:shadows,mujoco:reflection,mujoco:fog,mujoco:text,mujoco:bodies --impls glemu,llvmpipe2 --rounds 5 --frames 5`.
+//!
 //! Whole-process time of a one-frame program (where Mesa's JIT start-up counts) is
 //! `glemu-startup`'s, not this program's.
 //!
@@ -28,7 +37,7 @@
 
 use glemu_rig::compare::compare;
 use glemu_rig::impls::{self, Impl, RenderJob, Rendered};
-use glemu_rig::scenes;
+use glemu_rig::{mujoco, scenes};
 use std::path::{Path, PathBuf};
 
 #[derive(Clone, Copy)]
@@ -142,6 +151,8 @@ fn parse() -> Result<Opts, String> {
 struct Cell {
     scene: String,
     size: u32,
+    /// Height, when it is not `size` (MuJoCo's scenes).
+    height: u32,
     variant: Variant,
     renderer: String,
     frames_ms: Vec<f64>,
@@ -179,12 +190,23 @@ fn main() {
     let bench_dir = impls::target_dir(&exe).join("bench");
     let mut cells: Vec<Cell> = Vec::new();
     for scene in &opts.scenes {
-        for &size in &opts.sizes {
+        let client = scene.strip_prefix("mujoco:").map(|n| mujoco::scene(n).ok_or(n));
+        let sizes: Vec<(u32, u32)> = match client {
+            Some(Ok(m)) => vec![(m.width, m.height)],
+            Some(Err(n)) => {
+                let known: Vec<&str> = mujoco::SCENES.iter().map(|s| s.name).collect();
+                eprintln!("glemu-bench: no MuJoCo scene {n} ({})", known.join(", "));
+                std::process::exit(2);
+            }
+            None => opts.sizes.iter().map(|&s| (s, s)).collect(),
+        };
+        for (size, height) in sizes {
             let base = cells.len();
             for &variant in &opts.variants {
                 let c = Cell {
                     scene: scene.clone(),
                     size,
+                    height,
                     variant,
                     renderer: String::new(),
                     frames_ms: vec![],
@@ -207,19 +229,25 @@ fn main() {
                         opts.rounds,
                         v.label
                     );
-                    let out = bench_dir
-                        .join("frames")
-                        .join(format!("{scene}-{size}-{}.rgba", v.key));
-                    let mut job = RenderJob::new(scene, size, size, out);
-                    job.frames = Some((opts.frames, opts.warmup));
-                    job.lp_threads = v.threads;
-                    if scenes::ACCUM_SCENES
-                        .iter()
-                        .any(|s| s.name == scene.as_str())
-                    {
-                        job.accum_bits = 16;
-                    }
-                    match impls::render(v.imp, &render_bin, &job) {
+                    let rendered = match client {
+                        Some(Ok(m)) => mujoco_cell(m, v, &opts, &render_bin, &bench_dir),
+                        _ => {
+                            let out = bench_dir
+                                .join("frames")
+                                .join(format!("{scene}-{size}-{}.rgba", v.key));
+                            let mut job = RenderJob::new(scene, size, size, out);
+                            job.frames = Some((opts.frames, opts.warmup));
+                            job.lp_threads = v.threads;
+                            if scenes::ACCUM_SCENES
+                                .iter()
+                                .any(|s| s.name == scene.as_str())
+                            {
+                                job.accum_bits = 16;
+                            }
+                            impls::render(v.imp, &render_bin, &job)
+                        }
+                    };
+                    match rendered {
                         Ok(r) if !r.renderer.contains(v.imp.renderer_tag()) => {
                             cell.error = Some(format!(
                                 "GL_RENDERER {:?} does not name {}",
@@ -254,6 +282,37 @@ fn main() {
     }
     if cells.iter().any(|c| c.error.is_some()) {
         std::process::exit(1);
+    }
+}
+
+/// One round of a MuJoCo scene on `v`: the timed frames (after at least one untimed) and
+/// the last frame's picture.
+fn mujoco_cell(m: &mujoco::Scene, v: Variant, opts: &Opts, render_bin: &Path, bench_dir: &Path) -> Result<Rendered, String> {
+    let py = mujoco::venv_python(&mujoco::venv_of(&impls::target_dir(render_bin)))?;
+    let side = match v.imp {
+        Impl::Glemu => mujoco::Side::Glemu(impls::glemu_lib_dir(&impls::profile_dir(render_bin))?),
+        Impl::Llvmpipe => mujoco::Side::Mesa { driver: "llvmpipe", lp_threads: v.threads },
+        Impl::Softpipe => mujoco::Side::Mesa { driver: "softpipe", lp_threads: None },
+    };
+    let warmup = opts.warmup.max(1);
+    let dir = bench_dir.join("frames").join(format!("mujoco-{}-{}", m.name, v.key));
+    let run = mujoco::render(&py, &side, &[m], warmup + opts.frames, &dir, false)?;
+    let key = |f: usize| (m.name.to_string(), f);
+    Ok(Rendered {
+        renderer: run.renderers[0].clone(),
+        version: String::new(),
+        picture: run.frames[&key(warmup + opts.frames - 1)].clone(),
+        frames_ms: (warmup..warmup + opts.frames).map(|f| 1e3 * run.times[&key(f)]).collect(),
+        gl_error: None,
+    })
+}
+
+/// "512²", or "W×H" for a scene of its own size.
+fn size_label(c: &Cell) -> String {
+    if c.height == c.size {
+        format!("{}²", c.size)
+    } else {
+        format!("{}×{}", c.size, c.height)
     }
 }
 
@@ -299,7 +358,7 @@ fn markdown_table(cells: &[Cell], opts: &Opts) -> String {
         "---|".repeat(head.matches('|').count() - 1)
     );
     for group in cells.chunks(nv) {
-        let mut line = format!("| {} | {}² |", group[0].scene, group[0].size);
+        let mut line = format!("| {} | {} |", group[0].scene, size_label(&group[0]));
         for c in group {
             line += &format!(" {} |", fmt_stats(c));
         }
@@ -359,9 +418,10 @@ fn write_json(cells: &[Cell], opts: &Opts, dir: &Path) -> Result<PathBuf, String
         };
         let frames: Vec<String> = c.frames_ms.iter().map(|&x| num(x)).collect();
         rows.push(format!(
-            "    {{\"scene\":\"{}\",\"size\":{},\"impl\":\"{}\",\"lp_num_threads\":{},\"renderer\":\"{}\",\"median_ms\":{},\"min_ms\":{},\"max_ms\":{},\"error\":{},\"label\":\"{}\",\"glemu_vs_llvmpipe_within2_pct\":{},\"frames_ms\":[{}]}}",
+            "    {{\"scene\":\"{}\",\"size\":{},\"height\":{},\"impl\":\"{}\",\"lp_num_threads\":{},\"renderer\":\"{}\",\"median_ms\":{},\"min_ms\":{},\"max_ms\":{},\"error\":{},\"label\":\"{}\",\"glemu_vs_llvmpipe_within2_pct\":{},\"frames_ms\":[{}]}}",
             esc(&c.scene),
             c.size,
+            c.height,
             c.variant.key,
             c.variant.threads.map_or("null".into(), |t| t.to_string()),
             esc(&c.renderer),
