@@ -147,6 +147,13 @@ fn osm_msaa_is_clean_under_memcheck() {
     memcheck("osm_msaa");
 }
 
+/// Framebuffers rendering into a 1D texture, cube faces and mip levels, and a 4-sample
+/// colour + DEPTH24_STENCIL8 framebuffer resolved by one blit.
+#[test]
+fn osm_fbo_targets_is_clean_under_memcheck() {
+    memcheck("osm_fbo_targets");
+}
+
 /// Depth textures rendered into through a framebuffer (their texels lent to it and given
 /// back) and copied from the window's depth buffer, then compared while sampled.
 #[test]
@@ -171,5 +178,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_formats", "osm_lit", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_fbo_targets", "osm_formats", "osm_lit", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
 }
