@@ -174,6 +174,7 @@ commands! {
     BlendFuncSeparate(a: u32, b: u32, c: u32, d: u32) [outside, state] => ctx.blend_func_separate(a, b, c, d),
     BlendEquationSeparate(a: u32, b: u32) [outside, state] => ctx.blend_equation_separate(a, b),
     BlendColor(c: [f32; 4]) [outside, state] => ctx.blend_color(c),
+    LogicOp(op: u32) [outside, state] => ctx.logic_op(op),
     ColorMask(m: [bool; 4]) [outside, state] => ctx.color_mask(m),
     ClearColor(c: [f32; 4]) [outside, state] => ctx.clear_color(c),
     Scissor(x: i32, y: i32, w: i32, h: i32) [outside, state] => ctx.scissor(x, y, w, h),

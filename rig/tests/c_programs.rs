@@ -644,7 +644,21 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_fbo_targets, osm_shadow, osm_msaa, osm_srgb);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_fbo_targets, osm_shadow, osm_msaa, osm_srgb, osm_logicop);
+
+/// osm_logicop's 16-bit and float buffers (XOR with blending also enabled): the stored values
+/// equal llvmpipe's — the operation on unorm16 values with llvmpipe's conversion of the
+/// fragment colour, none on float (the plain colour, not blended).
+#[test]
+fn osm_logicop_wide_values_equal_mesa() {
+    let prog = "osm_logicop";
+    let lines = |r: &Run| -> Vec<String> { r.stderr.lines().filter(|l| l.starts_with("wide ")).map(str::to_string).collect() };
+    let mesa = must(binary(prog, Build::OursMesa).and_then(|b| run(prog, &b, Lib::Llvmpipe, "wide-llvmpipe")));
+    let ours = must(binary(prog, Build::OursGlemu).and_then(|b| run(prog, &b, Lib::Glemu, "wide-glemu")));
+    let want = lines(&mesa);
+    assert_eq!(want.len(), 2, "{want:?}");
+    assert_eq!(lines(&ours), want);
+}
 
 /// The lines osm_occlusion prints about its queries (counts, availability, CURRENT_QUERY,
 /// QUERY_COUNTER_BITS, glIsQuery), in order.

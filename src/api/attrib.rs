@@ -60,6 +60,8 @@ fn restore_enables(mask: u32, cur: &mut Enables, saved: &Enables) {
         cur.alpha_test = saved.alpha_test;
         cur.blend = saved.blend;
         cur.dither = saved.dither;
+        cur.color_logic_op = saved.color_logic_op;
+        cur.index_logic_op = saved.index_logic_op;
     }
     if mask & gl::TRANSFORM_BIT != 0 {
         cur.clip_plane = saved.clip_plane;

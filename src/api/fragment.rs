@@ -9,7 +9,7 @@ use crate::error::{ErrorCode, GlResult};
 use crate::fragment::{clear, convert};
 use crate::gl_enums as gl;
 use crate::state::fragment::{
-    BlendEquation, BlendFactor, CompareFunc, FogCoordSrc, FogMode, PixelStoreParam, PixelStoreState,
+    BlendEquation, BlendFactor, CompareFunc, LogicOp, FogCoordSrc, FogMode, PixelStoreParam, PixelStoreState,
     StencilOp,
 };
 
@@ -131,6 +131,13 @@ impl Context {
         let (a, b) = (e(rgb)?, e(alpha)?);
         self.st.color.eq_rgb = a;
         self.st.color.eq_alpha = b;
+        self.touch(Dirty::COLOR_BUFFER);
+        Ok(())
+    }
+
+    /// glLogicOp (§4.1.10): one of the sixteen operations, else INVALID_ENUM.
+    pub(crate) fn logic_op(&mut self, op: u32) -> GlResult {
+        self.st.color.logic_op = LogicOp::from_gl(op).ok_or(ErrorCode::InvalidEnum)?;
         self.touch(Dirty::COLOR_BUFFER);
         Ok(())
     }

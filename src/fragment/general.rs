@@ -21,7 +21,8 @@ pub(crate) trait ColorOut {
 }
 
 /// The RGBA8 colour buffer: the fragment colour to unorm8, blending in 8-bit unorm
-/// arithmetic as llvmpipe (`ops/blend.rs`), then quantised to the colour format.
+/// arithmetic as llvmpipe (`ops/blend.rs`) or the logical operation (`ops/logic.rs`), then
+/// quantised to the colour format.
 pub(crate) struct Rgba8Out;
 
 impl ColorOut for Rgba8Out {
@@ -29,9 +30,10 @@ impl ColorOut for Rgba8Out {
     fn write(k: &Consts, fb: &mut FbView, i: usize, rgba: [f32; 4]) {
         let old = fb.color[i];
         let s = unorm8x4(rgba);
-        let v = match &k.blend {
-            Some(bk) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
-            None => pack_rgba(s),
+        let v = match (&k.logic, &k.blend) {
+            (Some(m), _) => super::ops::logic::apply(m, k.quant.apply(pack_rgba(s)), old),
+            (None, Some(bk)) => pack_rgba(blend::blend(bk, s, unpack_rgba(old))),
+            (None, None) => pack_rgba(s),
         };
         fb.color[i] = k.quant.apply((v & k.color_mask) | (old & !k.color_mask));
     }

@@ -116,6 +116,9 @@ pub struct Consts {
     pub stencil: Option<[StencilK; 2]>,
     pub depth: Option<DepthK>,
     pub blend: Option<BlendK>,
+    /// The logical operation's masks (`ops/logic.rs`), when COLOR_LOGIC_OP is enabled with an
+    /// operation other than COPY; `blend` is then None (§4.1.8).
+    pub logic: Option<[u32; 4]>,
     /// Bits of each RGBA8 pixel the colour write may change (0: no colour writes).
     pub color_mask: u32,
     /// Quantisation of written colours to the buffer's colour format (RGB, RGB565).
@@ -139,7 +142,8 @@ impl Consts {
             write: st.depth.write,
             max: fb.depth_max() as f64,
         });
-        let blend = en.blend.then(|| BlendK {
+        let logic = (en.color_logic_op && c.logic_op != ops::logic::LogicOp::COPY).then(|| c.logic_op.masks());
+        let blend = (en.blend && !en.color_logic_op).then(|| BlendK {
             src_rgb: c.src_rgb,
             dst_rgb: c.dst_rgb,
             src_alpha: c.src_alpha,
@@ -162,7 +166,7 @@ impl Consts {
             blend_color: c.blend_color,
             mask: if c.draws() { c.color_mask } else { [false; 4] },
         });
-        Consts { color_sum: inp.color_sum, tex: inp.tex.clone(), fog, alpha, stencil, depth, blend, color_mask, quant, wide }
+        Consts { color_sum: inp.color_sum, tex: inp.tex.clone(), fog, alpha, stencil, depth, blend, logic, color_mask, quant, wide }
     }
 }
 

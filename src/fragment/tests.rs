@@ -92,6 +92,9 @@ fn random_state(rng: &mut Rng) -> (State, FragmentInputs) {
     e.alpha_test = rng.below(3) == 0;
     e.blend = rng.bool();
     e.fog = rng.bool();
+    // The logical operation (§4.1.10) now and then, over blending or not; any of the sixteen.
+    e.color_logic_op = rng.below(5) == 0;
+    st.color.logic_op = crate::state::fragment::LogicOp::from_gl(crate::gl_enums::CLEAR + rng.below(16) as u32).unwrap();
     st.depth.func = rng.pick(&funcs);
     st.depth.write = rng.below(4) != 0;
     for f in [&mut st.stencil.front, &mut st.stencil.back] {

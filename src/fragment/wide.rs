@@ -1,7 +1,9 @@
 //! The fragment path's last step for 16-bit and float colour buffers
-//! (`framebuffer/wide.rs`): blending (§4.1.8) in f32, the colour mask (§4.2.2), and the
-//! write through the buffer's [`Store`] (16-bit: clamp and round to unorm16; float: the
-//! value itself, or clamped after OSMesaColorClamp).
+//! (`framebuffer/wide.rs`): blending (§4.1.8) in f32 or the logical operation (§4.1.10) on
+//! unorm16 values (none on float buffers, `ops/logic.rs`), the colour mask (§4.2.2), and the
+//! write through the buffer's [`Store`] (16-bit: clamped and converted as llvmpipe's
+//! fragment shader converts, `unorm16_fragment`; float: the value itself, or clamped after
+//! OSMesaColorClamp).
 //!
 //! Such buffers are drawn by the general path only (one fragment at a time; `general.rs`
 //! with [`WideOut`]), never deferred to the band renderer and without the RGBA8 fast paths:
@@ -14,7 +16,7 @@
 
 use super::general::ColorOut;
 use super::Consts;
-use crate::framebuffer::wide::Store;
+use crate::framebuffer::wide::{unorm16_fragment, Store};
 use crate::framebuffer::FbView;
 use crate::state::fragment::{BlendEquation, BlendFactor};
 
@@ -76,10 +78,19 @@ impl ColorOut for WideOut {
         let Some(w) = &k.wide else { return };
         let Some(old) = fb.wide.get(i).copied() else { return };
         let s = rgba.map(super::convert::sat01);
-        let v = match &k.blend {
-            Some(bk) => blend(bk, s, old, w.blend_color),
-            None => s,
+        let v = match (&k.logic, &k.blend) {
+            // 16-bit buffers: the operation on the unorm16 values; float buffers: none.
+            (Some(m), _) if w.store.is_unorm16() => {
+                let (f, u) = (unorm16_fragment, crate::framebuffer::wide::unorm16);
+                std::array::from_fn(|ch| (super::ops::logic::apply(m, f(s[ch]) as u32, u(old[ch]) as u32) & 0xFFFF) as f32 / 65535.0)
+            }
+            (Some(_), _) => s,
+            (None, Some(bk)) => blend(bk, s, old, w.blend_color),
+            (None, None) => s,
         };
+        // A 16-bit buffer takes the fragment's value as llvmpipe converts it (the store's own
+        // rounding then keeps it: k / 65535 converts back to k).
+        let v = if w.store.is_unorm16() { v.map(|x| unorm16_fragment(x) as f32 / 65535.0) } else { v };
         let v = std::array::from_fn(|ch| if w.mask[ch] { v[ch] } else { old[ch] });
         fb.wide[i] = w.store.apply(v);
     }

@@ -132,10 +132,22 @@ pub struct Store {
     alpha: bool,
 }
 
-/// `v · 65535` rounded half up in f32, as llvmpipe stores unorm16 (v in [0, 1]).
+/// `v · 65535` rounded half up in f32, as llvmpipe stores unorm16 (v in [0, 1]) when it
+/// clears and converts client data.
 #[inline(always)]
 pub fn unorm16(v: f32) -> u16 {
     (crate::fragment::convert::sat01(v) * 65535.0 + 0.5) as u16
+}
+
+/// A fragment colour (blended or not) to unorm16 as llvmpipe's fragment shader converts it
+/// (gallivm's float-to-unorm conversion for 16 bits): `v · 65535/65536 + 128` in f32, whose
+/// low 16 mantissa bits are the value — two f32 roundings, so it differs from [`unorm16`]
+/// where v · 65535 lies within an ulp of a half (probed: 0.7 → 45874, 0.3 → 19660, where
+/// [`unorm16`] gives 45875, 19661).
+#[inline(always)]
+pub fn unorm16_fragment(v: f32) -> u16 {
+    let x = crate::fragment::convert::sat01(v) * (65535.0 / 65536.0) + 128.0;
+    (x.to_bits() & 0xFFFF) as u16
 }
 
 impl Store {
@@ -143,6 +155,10 @@ impl Store {
     pub fn new(f: ColorFormat, clamp: bool) -> Store {
         let unorm16 = matches!(f, ColorFormat::Rgba16 | ColorFormat::Rgb16);
         Store { unorm16, clamp: clamp || unorm16, alpha: matches!(f, ColorFormat::Rgba16 | ColorFormat::Rgba32F) }
+    }
+    /// Whether the buffer holds unorm16 values (GL_UNSIGNED_SHORT).
+    pub fn is_unorm16(&self) -> bool {
+        self.unorm16
     }
     /// The value the buffer holds after writing `v`.
     #[inline(always)]
@@ -244,6 +260,18 @@ mod tests {
         assert_eq!((unorm16(-1.0), unorm16(2.0), unorm16(f32::NAN)), (0, 65535, 0));
         for k in [0u16, 1, 2, 255, 256, 32767, 32768, 65534, 65535] {
             assert_eq!(unorm16(k as f32 / 65535.0), k, "stored values convert back exactly");
+        }
+    }
+
+    #[test]
+    fn fragment_colours_convert_as_llvmpipe() {
+        // Probed on Mesa 22.3.6 llvmpipe (rig's osm_logicop and a quad of colour 0.7, 0.3,
+        // 0.1, 0.9 into a GL_UNSIGNED_SHORT buffer): 45874 19660 6554 58982.
+        assert_eq!([0.7, 0.3, 0.1, 0.9].map(unorm16_fragment), [45874, 19660, 6554, 58982]);
+        assert_eq!([0.5, 0.1234567].map(unorm16_fragment), [32768, 8091]);
+        assert_eq!((unorm16_fragment(-1.0), unorm16_fragment(2.0), unorm16_fragment(f32::NAN)), (0, 65535, 0));
+        for k in 0..=65535u16 {
+            assert_eq!(unorm16_fragment(k as f32 / 65535.0), k, "stored values convert back exactly");
         }
     }
 

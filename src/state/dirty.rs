@@ -65,7 +65,7 @@ impl Dirty {
     /// The group a glEnable capability belongs to (Table 6.*'s attribute column).
     pub fn of_cap(cap: u32) -> Dirty {
         match cap {
-            gl::ALPHA_TEST | gl::BLEND | gl::DITHER => Dirty::COLOR_BUFFER,
+            gl::ALPHA_TEST | gl::BLEND | gl::DITHER | gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => Dirty::COLOR_BUFFER,
             c if (gl::CLIP_PLANE0..gl::CLIP_PLANE0 + 6).contains(&c) => Dirty::TRANSFORM,
             gl::NORMALIZE | gl::RESCALE_NORMAL => Dirty::TRANSFORM,
             c if (gl::LIGHT0..gl::LIGHT0 + 8).contains(&c) => Dirty::LIGHTING,

@@ -1,7 +1,7 @@
 //! The GL_ENABLE_BIT group: every capability glEnable/glDisable/glIsEnabled know.
 //!
 //! Capabilities of features glemu does not render (line/polygon stipple and smoothing,
-//! logic ops, evaluator maps, …) are not listed: glEnable of them records
+//! evaluator maps, …) are not listed: glEnable of them records
 //! GL_INVALID_ENUM instead of drawing a silently wrong picture.
 
 use crate::gl_enums as gl;
@@ -26,6 +26,11 @@ pub struct Enables {
     pub auto_normal: bool,
     pub blend: bool,
     pub clip_plane: [bool; MAX_CLIP_PLANES],
+    /// COLOR_LOGIC_OP (§4.1.10).
+    pub color_logic_op: bool,
+    /// INDEX_LOGIC_OP (= LOGIC_OP): colour-index logic; kept for glIsEnabled and the
+    /// attribute stack, no effect in an RGBA context.
+    pub index_logic_op: bool,
     pub color_material: bool,
     /// GL_COLOR_SUM (§3.9): add the secondary colour when lighting is off.
     pub color_sum: bool,
@@ -60,6 +65,8 @@ impl Default for Enables {
             auto_normal: false,
             blend: false,
             clip_plane: [false; MAX_CLIP_PLANES],
+            color_logic_op: false,
+            index_logic_op: false,
             color_material: false,
             color_sum: false,
             cull_face: false,
@@ -99,6 +106,8 @@ impl Enables {
             c if (gl::CLIP_PLANE0..gl::CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
                 &mut self.clip_plane[(c - gl::CLIP_PLANE0) as usize]
             }
+            gl::COLOR_LOGIC_OP => &mut self.color_logic_op,
+            gl::INDEX_LOGIC_OP => &mut self.index_logic_op,
             gl::COLOR_MATERIAL => &mut self.color_material,
             gl::COLOR_SUM => &mut self.color_sum,
             gl::CULL_FACE => &mut self.cull_face,

@@ -180,6 +180,28 @@ impl BlendFactor {
     }
 }
 
+/// The sixteen logical operations of §4.1.10 (Table 4.3). The GL enum's low four bits are
+/// the operation's truth table: bit 0 is the result for (s, d) = (1, 1), bit 1 for (1, 0),
+/// bit 2 for (0, 1), bit 3 for (0, 0) (CLEAR 0x1500 … SET 0x150F).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LogicOp(u8);
+
+impl LogicOp {
+    pub const COPY: LogicOp = LogicOp(3);
+
+    pub fn from_gl(e: u32) -> Option<LogicOp> {
+        (gl::CLEAR..=gl::SET).contains(&e).then(|| LogicOp((e - gl::CLEAR) as u8))
+    }
+    pub fn to_gl(self) -> u32 {
+        gl::CLEAR + self.0 as u32
+    }
+    /// The four masks (all ones or zero) of the truth table: the result is
+    /// `m[0] & s & d | m[1] & s & !d | m[2] & !s & d | m[3] & !s & !d`, bit for bit.
+    pub fn masks(self) -> [u32; 4] {
+        std::array::from_fn(|i| if self.0 >> i & 1 != 0 { u32::MAX } else { 0 })
+    }
+}
+
 /// Blend equations (§4.1.8; EXT_blend_subtract, EXT_blend_minmax).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BlendEquation {
@@ -342,8 +364,7 @@ impl StencilState {
     }
 }
 
-/// GL_COLOR_BUFFER_BIT (logic ops are not implemented: COLOR_LOGIC_OP is not an
-/// accepted capability, see `state::enable`).
+/// GL_COLOR_BUFFER_BIT.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ColorBufferState {
     pub alpha_func: CompareFunc,
@@ -357,6 +378,8 @@ pub struct ColorBufferState {
     pub eq_alpha: BlendEquation,
     /// Clamped to [0, 1].
     pub blend_color: [f32; 4],
+    /// LOGIC_OP_MODE (§4.1.10).
+    pub logic_op: LogicOp,
     pub color_mask: [bool; 4],
     /// Clamped to [0, 1].
     pub clear_color: [f32; 4],
@@ -381,6 +404,7 @@ impl Default for ColorBufferState {
             eq_rgb: BlendEquation::Add,
             eq_alpha: BlendEquation::Add,
             blend_color: [0.0; 4],
+            logic_op: LogicOp::COPY,
             color_mask: [true; 4],
             clear_color: [0.0; 4],
             clear_color_unclamped: [0.0; 4],
@@ -420,7 +444,7 @@ impl ColorBufferState {
             // DRAW_BUFFER is DRAW_BUFFER0 (GL 2.0 Table 6.21; MAX_DRAW_BUFFERS 1, api::draw_buffers).
             gl::DRAW_BUFFER | gl::DRAW_BUFFER0 => Got::enum_(self.draw_buffer),
             gl::READ_BUFFER => Got::enum_(self.read_buffer),
-            gl::LOGIC_OP_MODE => Got::enum_(gl::COPY),
+            gl::LOGIC_OP_MODE => Got::enum_(self.logic_op.to_gl()),
             _ => return None,
         })
     }

@@ -154,6 +154,12 @@ fn osm_fbo_targets_is_clean_under_memcheck() {
     memcheck("osm_fbo_targets");
 }
 
+/// The sixteen logical operations, their state, 16-bit and float buffers.
+#[test]
+fn osm_logicop_is_clean_under_memcheck() {
+    memcheck("osm_logicop");
+}
+
 /// Depth textures rendered into through a framebuffer (their texels lent to it and given
 /// back) and copied from the window's depth buffer, then compared while sampled.
 #[test]
@@ -178,5 +184,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_fbo_targets", "osm_formats", "osm_lit", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_fbo_targets", "osm_formats", "osm_lit", "osm_logicop", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
 }

@@ -192,6 +192,8 @@ pub(crate) mod mode {
     /// DST_COLOR, ZERO, FUNC_ADD (modulate).
     pub const MODULATE: u8 = 4;
     pub const GENERAL: u8 = 5;
+    /// Not a blend: the logical operation replaces blending (`ops/logic.rs`).
+    pub const LOGIC: u8 = 6;
 }
 
 pub(crate) fn fixed_blend(b: u8, color: [u8; 4]) -> BlendK {

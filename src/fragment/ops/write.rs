@@ -1,5 +1,6 @@
-//! The colour write (§4.1.8 blending, §4.2.2 the colour mask, the buffer's quantisation): one
-//! instance per fixed blend mode and mask, the general blend, no write at all, and the direct
+//! The colour write (§4.1.8 blending, §4.1.10 the logical operation, §4.2.2 the colour mask,
+//! the buffer's quantisation): one instance per fixed blend mode and mask, the general blend,
+//! the logical operation, no write at all, and the direct
 //! texel write of unlit REPLACE texturing (the AVX-512 REPLACE write is
 //! simd/avx512/write.rs).
 
@@ -42,6 +43,29 @@ fn write_body<const B: u8, const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut 
         let old = row[i];
         let s = unorm8x4([cr[i], cg[i], cb[i], ca[i]]);
         let v = pack_rgba(blend::blend(&bk, s, unpack_rgba(old)));
+        let v = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
+        row[i] = if c.alive[i] { v } else { old };
+    }
+}
+
+multiversion! {
+/// Colour write with the logical operation (§4.1.10, `logic.rs`), compiled for every level:
+/// the fragment colour in unorm8 quantised to the buffer's format, combined with the stored
+/// pixel by the operation's masks, then the colour mask. Branch-free as [`write`].
+pub(crate) fn write_logic<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) = write_logic_body;
+}
+
+#[inline(always)]
+fn write_logic_body<const MASKED: bool>(k: &Consts, c: &Chunk, row: &mut [u32]) {
+    let Some(lm) = k.logic else { return };
+    let (m, q) = (k.color_mask, k.quant);
+    let n = c.len();
+    let row = &mut row[..n];
+    let [cr, cg, cb, ca] = &c.rgba;
+    for i in 0..n {
+        let old = row[i];
+        let s = q.apply(pack_rgba(unorm8x4([cr[i], cg[i], cb[i], ca[i]])));
+        let v = super::logic::apply(&lm, s, old);
         let v = q.apply(if MASKED { (v & m) | (old & !m) } else { v });
         row[i] = if c.alive[i] { v } else { old };
     }

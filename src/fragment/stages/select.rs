@@ -93,9 +93,10 @@ impl Stages {
                 Some(if d.max <= NARROW_MAX as f64 { depth::depth_fn::<true>(d.func, d.write) } else { depth::depth_fn::<false>(d.func, d.write) })
             })
         };
-        let bmode = match &k.blend {
-            None => blend::mode::REPLACE,
-            Some(b) => blend::classify_blend(b),
+        let bmode = match (&k.logic, &k.blend) {
+            (Some(_), _) => blend::mode::LOGIC,
+            (None, None) => blend::mode::REPLACE,
+            (None, Some(b)) => blend::classify_blend(b),
         };
         let masked = k.color_mask != u32::MAX;
         let write: WriteFn = match (k.color_mask == 0, bmode, masked) {
@@ -110,6 +111,8 @@ impl Stages {
             (_, blend::mode::PREMUL, true) => write::write::<{ blend::mode::PREMUL }, true>,
             (_, blend::mode::MODULATE, false) => write::write::<{ blend::mode::MODULATE }, false>,
             (_, blend::mode::MODULATE, true) => write::write::<{ blend::mode::MODULATE }, true>,
+            (_, blend::mode::LOGIC, false) => write::write_logic::<false>,
+            (_, blend::mode::LOGIC, true) => write::write_logic::<true>,
             (_, _, false) => write::write::<{ blend::mode::GENERAL }, false>,
             (_, _, true) => write::write::<{ blend::mode::GENERAL }, true>,
         };
@@ -141,6 +144,7 @@ impl Stages {
                 (true, _) => "no-write",
                 (_, blend::mode::REPLACE) => "write",
                 (_, blend::mode::GENERAL) => "blend-general",
+                (_, blend::mode::LOGIC) => "logic-op",
                 _ => "blend-fixed",
             },
         ];

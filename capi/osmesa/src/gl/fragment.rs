@@ -81,6 +81,10 @@ pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
     glBlendEquation(mode)
 }
 #[no_mangle]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    with_gl(|c| c.submit(Cmd::LogicOp(opcode)));
+}
+#[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     with_gl(|c| c.submit(Cmd::BlendColor([r, g, b, a])));
 }

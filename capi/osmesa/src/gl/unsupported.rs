@@ -6,7 +6,6 @@ use crate::types::*;
 
 crate::unsupported! {
     // GL_VERSION_1_0
-    fn glLogicOp(GLenum);
     fn glIndexd(GLdouble);
     fn glIndexdv(*const GLdouble);
     fn glIndexf(GLfloat);
