@@ -50,6 +50,8 @@ pub struct Context {
     pub(crate) buffers: crate::state::buffers::BufferTable,
     /// Occlusion query objects and the active query (`crate::query`).
     pub(crate) queries: crate::query::Queries,
+    /// The render mode and selection (`crate::select`).
+    pub(crate) select: crate::select::Selection,
     /// Framebuffer and renderbuffer objects; while one is bound for drawing `fb` holds its
     /// images and the window framebuffer waits here (`api/framebuffers.rs`).
     pub(crate) fbo: crate::api::framebuffers::FboState,
@@ -87,6 +89,7 @@ impl Context {
             textures: Default::default(),
             buffers: Default::default(),
             queries: Default::default(),
+            select: Default::default(),
             fbo: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),

@@ -130,6 +130,25 @@ struct DrawEnv<'a> {
     /// The inverse projection, when points are attenuated: the eye position of a polygon's
     /// (possibly clipped) vertex drawn as a point (glPolygonMode POINT) from its clip position.
     inv_projection: Option<glam::Mat4>,
+    /// In selection mode (§5.2): the hit gathered so far (least and greatest window z).
+    /// Primitives that survive clipping and culling add their vertices' z here and are not
+    /// rasterized.
+    hits: Option<&'a std::cell::Cell<Option<(f32, f32)>>>,
+}
+
+/// A selection hit at window depth `z` into `h`.
+fn add_hit(h: &std::cell::Cell<Option<(f32, f32)>>, z: f32) {
+    h.set(Some(match h.get() {
+        Some((lo, hi)) => (lo.min(z), hi.max(z)),
+        None => (z, z),
+    }));
+}
+
+/// The sink of selection mode: no fragments.
+struct NoSpans;
+
+impl SpanSink for NoSpans {
+    fn span(&mut self, _: &raster::Planes, _: i32, _: i32, _: i32) {}
 }
 
 impl Context {
@@ -151,7 +170,9 @@ impl Context {
             tnl.run(&self.st, verts, &mut sc.clip_verts);
         }
         self.derived.scratch = sc;
-        if self.fbo.planes.is_empty() {
+        if self.selecting() {
+            self.select_batch(prim, verts);
+        } else if self.fbo.planes.is_empty() {
             self.draw_batch_once(prim, verts);
         } else {
             self.for_each_sample(|c| c.draw_batch_once(prim, verts));
@@ -187,6 +208,28 @@ impl Context {
         self.derived.sample_shapes = false;
     }
 
+    /// Selection mode: the batch's primitives clipped and culled as for drawing, their
+    /// vertices' window z gathered as a hit (`crate::select`), nothing rasterized.
+    fn select_batch(&mut self, prim: Primitive, verts: &[VertexIn]) {
+        let mut sc = std::mem::take(&mut self.derived.scratch);
+        let hits = std::cell::Cell::new(None);
+        let env = DrawEnv {
+            st: &self.st,
+            d: &self.derived,
+            depth_bits: self.fb.depth_bits(),
+            modelview: self.mats.modelview.top(),
+            inv_projection: None,
+            hits: Some(&hits),
+        };
+        let split = if self.asm.indexed || self.lists.replaying() { QuadSplit::Indexed } else { QuadSplit::Fan };
+        primitives(&env, &mut sc, prim, verts, split, &mut NoSpans);
+        self.derived.scratch = sc;
+        if let Some((lo, hi)) = hits.get() {
+            self.select.hit(lo);
+            self.select.hit(hi);
+        }
+    }
+
     /// Rasterize one batch whose clip-space vertices [`Context::draw_batch`] left in the
     /// scratch buffers into `Context::fb`.
     fn draw_batch_once(&mut self, prim: Primitive, verts: &[VertexIn]) {
@@ -202,6 +245,7 @@ impl Context {
             depth_bits: self.fb.depth_bits(),
             modelview: self.mats.modelview.top(),
             inv_projection,
+            hits: None,
         };
         let mut direct;
         let sink: &mut dyn SpanSink = if queue.deferring() && !path.is_wide() {
@@ -211,24 +255,7 @@ impl Context {
             direct = FragmentSink::new(&path, &mut self.fb);
             &mut direct
         };
-        match prim {
-            Primitive::Points => draw_points(&env, &sc, verts, sink),
-            Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
-                sc.segs.clear();
-                decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
-                draw_lines(&env, &sc, sink);
-            }
-            _ => {
-                sc.codes.clear();
-                sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
-                // llvmpipe splits every quad of a batch along v1–v3 once any vertex of the
-                // batch needs clipping (its clipping pipeline decomposes quads that way).
-                let split = if prim == Primitive::Quads && sc.codes.iter().any(|&c| c != 0) { QuadSplit::Indexed } else { split };
-                sc.tris.clear();
-                decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
-                draw_tris(&env, &mut sc, sink);
-            }
-        }
+        primitives(&env, &mut sc, prim, verts, split, sink);
         queue.kick(&mut self.fb);
         self.derived.queue = queue;
         self.derived.scratch = sc;
@@ -334,6 +361,28 @@ impl Context {
 }
 
 /// Window position (x, y, z, 1/w) of a clip-space vertex; varyings zero.
+/// The batch's primitives of type `prim` from the clip-space vertices in `sc`, to `sink`.
+fn primitives(env: &DrawEnv, sc: &mut DrawScratch, prim: Primitive, verts: &[VertexIn], split: QuadSplit, sink: &mut dyn SpanSink) {
+    match prim {
+        Primitive::Points => draw_points(env, sc, verts, sink),
+        Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
+            sc.segs.clear();
+            decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
+            draw_lines(env, sc, sink);
+        }
+        _ => {
+            sc.codes.clear();
+            sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
+            // llvmpipe splits every quad of a batch along v1–v3 once any vertex of the
+            // batch needs clipping (its clipping pipeline decomposes quads that way).
+            let split = if prim == Primitive::Quads && sc.codes.iter().any(|&c| c != 0) { QuadSplit::Indexed } else { split };
+            sc.tris.clear();
+            decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
+            draw_tris(env, sc, sink);
+        }
+    }
+}
+
 fn win_pos(d: &Derived, v: &ClipVertex) -> WinVertex {
     let [x, y, z, w] = v.clip;
     let iw = 1.0 / w;
@@ -373,6 +422,13 @@ fn draw_points(env: &DrawEnv, sc: &DrawScratch, verts: &[VertexIn], sink: &mut d
     let attenuated = pt.attenuated();
     let sprite = sprite_of(env);
     for (i, v) in sc.clip_verts.iter().enumerate() {
+        if let Some(h) = env.hits {
+            // Selection counts points inside the whole view volume (§5.2, §2.12).
+            if clip::point_inside(v, mask) {
+                add_hit(h, win_pos(d, v).z);
+            }
+            continue;
+        }
         if !clip::point_visible(v, mask) {
             continue;
         }
@@ -457,6 +513,14 @@ fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
     let (mask, width, n_var, rect, flat) = (d.user_clip_mask, env.st.line.draw_width(), d.n_var, d.clip_rect, d.flat);
     for &(ia, ib) in &sc.segs {
         let (a, b) = (&sc.clip_verts[ia], &sc.clip_verts[ib]);
+        if let Some(h) = env.hits {
+            // Selection clips against the whole view volume (§5.2, §2.12).
+            if let Some((a, b)) = clip::clip_line_all(a, b, mask) {
+                add_hit(h, win_pos(d, &a).z);
+                add_hit(h, win_pos(d, &b).z);
+            }
+            continue;
+        }
         let Some((a, b)) = clip::clip_line(a, b, mask) else { continue };
         let provoking = &sc.clip_verts[ib];
         let fs = flat.then_some(provoking);
@@ -536,10 +600,22 @@ fn draw_polygon<'v>(
             area += raster::triangle::snapped_area(&[win[0], win[i], win[i + 1]]);
         }
     }
+    let front = st.polygon.front_face.is_front(area);
+    if let Some(h) = env.hits {
+        // A hit unless culled (§5.2); zero-area polygons hit, as in Mesa, whose culling
+        // (only when enabled) takes a zero area as clockwise and drops NaN areas.
+        let culled = st.enables.cull_face && (!area.is_finite() || st.polygon.cull_face_mode.culls(front));
+        let drawn = st.polygon.mode(front) == PolygonFill::Fill || (0..n).any(&edge);
+        if !culled && drawn {
+            for w in win.iter() {
+                add_hit(h, w.z);
+            }
+        }
+        return;
+    }
     if area == 0.0 || !area.is_finite() {
         return;
     }
-    let front = st.polygon.front_face.is_front(area);
     if st.enables.cull_face && st.polygon.cull_face_mode.culls(front) {
         return;
     }

@@ -64,6 +64,7 @@ pub(crate) mod framebuffer;
 pub(crate) mod matrix;
 pub(crate) mod query;
 pub(crate) mod raster;
+pub(crate) mod select;
 pub(crate) mod simd;
 pub(crate) mod state;
 pub(crate) mod texture;

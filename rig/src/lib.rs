@@ -31,6 +31,7 @@ pub mod impls;
 pub mod json;
 pub mod mujoco;
 pub mod picture;
+pub mod probe;
 pub mod report;
 pub mod scenes;
 pub mod shapes;

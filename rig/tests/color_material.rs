@@ -12,54 +12,14 @@
 //! sequences where its pending glMaterial lands after the enable, Mesa keeps the glMaterial value
 //! and glemu has the current colour (the divergence recorded in tests/README.md, §2.14.3).
 
-use glemu_rig::impls::{self, run_with_timeout};
+use glemu_rig::probe;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::Duration;
-
-fn build() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let lib = impls::glemu_lib_dir(&impls::profile_dir(&exe)).expect("glemu-lib");
-    let dir = impls::target_dir(&exe).join("color-material");
-    std::fs::create_dir_all(&dir).unwrap();
-    let bin = dir.join(format!("osm_colormat.{}", std::process::id()));
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .args(["-std=c89", "-pedantic", "-Wall", "-Wextra", "-Werror"])
-        .arg(format!("-I{}", root.join("../include").display()))
-        .arg(root.join("tests/c/osm_colormat.c"))
-        .arg(format!("-L{}", lib.display()))
-        .args(["-l:libOSMesa.so.8", "-o"])
-        .arg(&bin)
-        .output()
-        .expect("cc runs (apt-get install build-essential)");
-    assert!(out.status.success(), "building osm_colormat.c: {}", String::from_utf8_lossy(&out.stderr));
-    bin
-}
 
 /// The program's lines by case, on Mesa's `driver` or (None) on glemu.
-fn run(bin: &Path, driver: Option<&str>) -> BTreeMap<String, String> {
-    let mut cmd = Command::new(bin);
-    for k in ["LD_LIBRARY_PATH", "LD_PRELOAD", "GALLIUM_DRIVER"] {
-        cmd.env_remove(k);
-    }
-    match driver {
-        Some(d) => cmd.env("GALLIUM_DRIVER", d),
-        None => {
-            let exe = std::env::current_exe().unwrap();
-            cmd.env("LD_LIBRARY_PATH", impls::glemu_lib_dir(&impls::profile_dir(&exe)).unwrap())
-        }
-    };
-    let o = run_with_timeout(cmd, Duration::from_secs(60)).expect("osm_colormat runs");
-    assert!(o.status.success(), "osm_colormat: {}\n{}", o.status, String::from_utf8_lossy(&o.stderr));
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    let renderer = stderr.lines().find_map(|l| l.strip_prefix("renderer: ")).unwrap_or("");
-    let want = driver.unwrap_or("glemu");
-    assert!(renderer.contains(want) && (driver.is_none() || !renderer.contains("glemu")), "{want} expected: {renderer:?}");
-    String::from_utf8(o.stdout)
-        .unwrap()
-        .lines()
+fn run(bin: &std::path::Path, driver: Option<&str>) -> BTreeMap<String, String> {
+    let exe = std::env::current_exe().unwrap();
+    let out = probe::run(&exe, bin, driver).unwrap_or_else(|e| panic!("{e}"));
+    out.lines()
         .map(|l| {
             let (k, v) = l.split_once(':').unwrap();
             (k.to_string(), v.trim().to_string())
@@ -74,7 +34,7 @@ const TRACKED: &str = "diffuse 0.250 0.500 0.750; pixel 64 128 191; error 0x0";
 
 #[test]
 fn enabling_color_material_takes_the_current_colour() {
-    let bin = build();
+    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_colormat").unwrap_or_else(|e| panic!("{e}"));
     let ours = run(&bin, None);
     // (case, glemu = the spec, Mesa 22.3)
     let cases = [

@@ -13,56 +13,15 @@
 //! - BGR: Mesa refuses it with every type; glemu takes it with the three types RGB takes and
 //!   writes Mesa's RGB (8-bit, float) or RGBA (16-bit) values in reverse order.
 
-use glemu_rig::impls::{self, run_with_timeout};
+use glemu_rig::probe;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::Duration;
 
-fn build() -> PathBuf {
+/// The program's lines by their key (the text before the first ':'), on Mesa's llvmpipe
+/// (`mesa`) or on glemu.
+fn run(bin: &std::path::Path, mesa: bool) -> BTreeMap<String, String> {
     let exe = std::env::current_exe().unwrap();
-    let lib = impls::glemu_lib_dir(&impls::profile_dir(&exe)).expect("glemu-lib");
-    let dir = impls::target_dir(&exe).join("osmesa-matrix");
-    std::fs::create_dir_all(&dir).unwrap();
-    let bin = dir.join(format!("osm_matrix.{}", std::process::id()));
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .args(["-std=c89", "-pedantic", "-Wall", "-Wextra", "-Werror"])
-        .arg(format!("-I{}", root.join("../include").display()))
-        .arg(root.join("tests/c/osm_matrix.c"))
-        .arg(format!("-L{}", lib.display()))
-        .args(["-l:libOSMesa.so.8", "-o"])
-        .arg(&bin)
-        .output()
-        .expect("cc runs (apt-get install build-essential)");
-    assert!(out.status.success(), "building osm_matrix.c: {}", String::from_utf8_lossy(&out.stderr));
-    bin
-}
-
-/// The program's lines by their key (the text before the first ':').
-fn run(bin: &Path, mesa: bool) -> BTreeMap<String, String> {
-    let mut cmd = Command::new(bin);
-    for k in ["LD_LIBRARY_PATH", "LD_PRELOAD", "GALLIUM_DRIVER"] {
-        cmd.env_remove(k);
-    }
-    if mesa {
-        cmd.env("GALLIUM_DRIVER", "llvmpipe");
-    } else {
-        let exe = std::env::current_exe().unwrap();
-        cmd.env("LD_LIBRARY_PATH", impls::glemu_lib_dir(&impls::profile_dir(&exe)).unwrap());
-    }
-    let o = run_with_timeout(cmd, Duration::from_secs(60)).expect("osm_matrix runs");
-    assert!(o.status.success(), "osm_matrix: {}\n{}", o.status, String::from_utf8_lossy(&o.stderr));
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    let renderer = stderr.lines().find_map(|l| l.strip_prefix("renderer: ")).unwrap_or("");
-    if mesa {
-        assert!(renderer.contains("llvmpipe") && !renderer.contains("glemu"), "the reference must be Mesa's llvmpipe: {renderer:?}");
-    } else {
-        assert!(renderer.contains("glemu"), "{renderer:?}");
-    }
-    String::from_utf8(o.stdout)
-        .unwrap()
-        .lines()
+    let out = probe::run(&exe, bin, mesa.then_some("llvmpipe")).unwrap_or_else(|e| panic!("{e}"));
+    out.lines()
         .map(|l| {
             let (k, v) = l.split_once(':').unwrap();
             (k.to_string(), v.to_string())
@@ -90,7 +49,7 @@ fn rows(line: &str) -> &str {
 
 #[test]
 fn every_format_and_type_as_mesa_takes_it() {
-    let bin = build();
+    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_matrix").unwrap_or_else(|e| panic!("{e}"));
     let mesa = run(&bin, true);
     let glemu = run(&bin, false);
     let _ = std::fs::remove_file(&bin);

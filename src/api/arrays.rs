@@ -366,6 +366,7 @@ impl Context {
             gl::EDGE_FLAG_ARRAY_POINTER => a.edge.ptr,
             gl::SECONDARY_COLOR_ARRAY_POINTER => a.secondary.ptr,
             gl::FOG_COORD_ARRAY_POINTER => a.fog.ptr,
+            gl::SELECTION_BUFFER_POINTER => self.select.buffer.map_or(0, |(addr, _)| addr),
             _ => {
                 self.record(ErrorCode::InvalidEnum);
                 return None;

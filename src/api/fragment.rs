@@ -210,6 +210,10 @@ impl Context {
             return Err(ErrorCode::InvalidValue);
         }
         self.check_draw_framebuffer()?;
+        // Nothing is written in selection mode (Mesa 22.3; `crate::select`).
+        if self.selecting() {
+            return Ok(());
+        }
         let rect = if self.st.enables.scissor_test {
             self.st.scissor.rect()
         } else {
@@ -269,6 +273,9 @@ impl Context {
         // must be one (EXT_framebuffer_blit, ARB_framebuffer_object §4.2.4): INVALID_OPERATION.
         if !self.fb.has_accum() || self.fbo.table.draw != self.fbo.table.read {
             return Err(ErrorCode::InvalidOperation);
+        }
+        if self.selecting() {
+            return Ok(());
         }
         let rect = if self.st.enables.scissor_test {
             self.st.scissor.rect()

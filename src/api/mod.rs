@@ -20,6 +20,7 @@ pub mod pixels;
 pub mod polygon;
 pub mod query;
 pub mod raster_pos;
+pub mod select;
 pub mod texture;
 pub mod texenv;
 pub mod texgen;

@@ -92,6 +92,9 @@ impl Context {
             },
             tex,
         };
+        if self.selecting() {
+            self.select.hit(self.st.current.raster.window[2]);
+        }
         Ok(())
     }
 
@@ -109,6 +112,9 @@ impl Context {
             distance: 0.0,
             tex: cur.tex,
         };
+        if self.selecting() {
+            self.select.hit(z);
+        }
         Ok(())
     }
 
@@ -138,7 +144,11 @@ impl Context {
         if !r.valid {
             return Ok(());
         }
-        if img.drawable() {
+        if self.selecting() {
+            // A hit at the raster position; nothing drawn, the position still moves.
+            let z = r.window[2];
+            self.select.hit(z);
+        } else if img.drawable() {
             let x0 = (r.window[0] - img.orig[0] + BITMAP_EPSILON).floor();
             let y0 = (r.window[1] - img.orig[1] + BITMAP_EPSILON).floor();
             let mut wv = WinVertex { z: clamp01f(r.window[2]), inv_w: 1.0, ..WinVertex::default() };

@@ -190,17 +190,23 @@ pub fn clip_polygon(poly: &[ClipVertex], user_mask: u8, out: &mut Vec<ClipVertex
 
 /// Clip a line (see the module note: near/far and user planes only, as llvmpipe).
 /// `None` when nothing is left.
-pub fn clip_line(
-    a: &ClipVertex,
-    b: &ClipVertex,
-    user_mask: u8,
-) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex, user_mask: u8) -> Option<(ClipVertex, ClipVertex)> {
+    clip_line_to(a, b, user_mask, false)
+}
+
+/// Clip a line against the whole view volume and the user planes (§2.12), x and y too:
+/// what selection counts (Mesa clips there as the spec does).
+pub fn clip_line_all(a: &ClipVertex, b: &ClipVertex, user_mask: u8) -> Option<(ClipVertex, ClipVertex)> {
+    clip_line_to(a, b, user_mask, true)
+}
+
+fn clip_line_to(a: &ClipVertex, b: &ClipVertex, user_mask: u8, xy: bool) -> Option<(ClipVertex, ClipVertex)> {
     let ma = clip_mask(a, user_mask)?;
     let mb = clip_mask(b, user_mask)?;
     if ma & mb != 0 {
         return None;
     }
-    let mask = (ma | mb) & !(OUT_XY as u16);
+    let mask = if xy { ma | mb } else { (ma | mb) & !(OUT_XY as u16) };
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
     let mut planes = mask;
     while planes != 0 {
@@ -224,6 +230,12 @@ pub fn clip_line(
         return None;
     }
     Some((na, nb))
+}
+
+/// Whether a point lies inside the whole view volume and the user planes (§2.12): what
+/// selection counts.
+pub fn point_inside(v: &ClipVertex, user_mask: u8) -> bool {
+    clip_mask(v, user_mask) == Some(0) && v.clip[3] > 0.0
 }
 
 /// Whether a point survives clipping (see the module note).

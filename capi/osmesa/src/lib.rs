@@ -61,6 +61,7 @@ pub use gl::lists::*;
 pub use gl::pixels::*;
 pub use gl::query::*;
 pub use gl::raster::*;
+pub use gl::select::*;
 pub use gl::rasterpos::*;
 pub use gl::state::*;
 pub use gl::texenv::*;

@@ -235,7 +235,7 @@ fn unsupported_functions_record_invalid_operation() {
     glPassThrough(1.0);
     assert_eq!(glGetError(), gl::INVALID_OPERATION);
     assert_eq!(glGetError(), 0);
-    assert_eq!(glRenderMode(0x1C00), 0);
+    assert_eq!(glIsShader(1), 0);
     assert_eq!(glGetError(), gl::INVALID_OPERATION);
     assert!(glMapBuffer(0x8892, 0x88B8).is_null());
     assert_eq!(glGetError(), gl::INVALID_OPERATION);

@@ -28,7 +28,8 @@ mod tests {
     /// Table 4.3, operation by operation, over every pair of bits.
     #[test]
     fn every_operation_is_table_4_3() {
-        let table: [(u32, fn(bool, bool) -> bool); 16] = [
+        type Rule = fn(bool, bool) -> bool;
+        let table: [(u32, Rule); 16] = [
             (gl::CLEAR, |_, _| false),
             (gl::AND, |s, d| s & d),
             (gl::AND_REVERSE, |s, d| s & !d),

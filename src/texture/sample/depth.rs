@@ -428,7 +428,7 @@ mod tests {
                             let v = one::<EDGE, EDGE, true>(lv, dk, false, c.s[i], c.t[i], c.r[i].max(0.0).min(1.0));
                             let x = (v * 255.0 + 0.5) as u32;
                             match mode {
-                                DepthMode::Luminance => x * 0x0001_0101 | 0xFF00_0000,
+                                DepthMode::Luminance => (x * 0x0001_0101) | 0xFF00_0000,
                                 DepthMode::Intensity => x * 0x0101_0101,
                                 DepthMode::Alpha => x << 24,
                             }

@@ -57,6 +57,7 @@ pub mod pixels;
 pub mod query;
 pub mod raster;
 pub mod rasterpos;
+pub mod select;
 pub mod state;
 pub mod texenv;
 pub mod texture;

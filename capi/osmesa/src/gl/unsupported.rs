@@ -17,13 +17,7 @@ crate::unsupported! {
     fn glLineStipple(GLint, GLushort);
     fn glPolygonStipple(*const GLubyte);
     fn glFeedbackBuffer(GLsizei, GLenum, *mut GLfloat);
-    fn glSelectBuffer(GLsizei, *mut GLuint);
-    fn glRenderMode(GLenum) -> GLint;
-    fn glInitNames();
-    fn glLoadName(GLuint);
     fn glPassThrough(GLfloat);
-    fn glPopName();
-    fn glPushName(GLuint);
     fn glClearIndex(GLfloat);
     fn glIndexMask(GLuint);
     fn glMap1d(GLenum, GLdouble, GLdouble, GLint, GLint, *const GLdouble);
