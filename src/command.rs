@@ -128,6 +128,11 @@ commands! {
         ctx.st.current.fog_coord = f;
         Ok(())
     },
+    /// glIndex: the current colour index (no effect on drawing in an RGBA context).
+    Index(i: f32) [begin, state] => {
+        ctx.st.current.index = i;
+        Ok(())
+    },
     Material(face: u32, pname: u32, p: P4) [begin, state] => ctx.material(face, pname, p),
     CallList(l: u32) [begin, state] => ctx.call_list(l),
     /// glCallLists: list names before adding the list base, which applies at execution.
@@ -175,6 +180,8 @@ commands! {
     BlendEquationSeparate(a: u32, b: u32) [outside, state] => ctx.blend_equation_separate(a, b),
     BlendColor(c: [f32; 4]) [outside, state] => ctx.blend_color(c),
     LogicOp(op: u32) [outside, state] => ctx.logic_op(op),
+    ClearIndex(i: f32) [outside, state] => ctx.clear_index(i),
+    IndexMask(m: u32) [outside, state] => ctx.index_mask(m),
     InitNames [outside, state] => ctx.init_names(),
     LoadName(n: u32) [outside, state] => ctx.load_name(n),
     PushName(n: u32) [outside, state] => ctx.push_name(n),

@@ -73,6 +73,8 @@ fn valid_pointer(kind: ArrayKind, size: i32, ty: CompType) -> GlResult {
         // fog coordinates 1 of FLOAT or DOUBLE (glFogCoordPointer).
         ArrayKind::SecondaryColor => (&[3], &[Byte, UByte, Short, UShort, Int, UInt, Float, Double]),
         ArrayKind::FogCoord => (&[1], &[Float, Double]),
+        // glIndexPointer (§2.8 Table 2.4): UNSIGNED_BYTE, SHORT, INT, FLOAT, DOUBLE.
+        ArrayKind::Index => (&[1], &[UByte, Short, Int, Float, Double]),
     };
     if !types.contains(&ty) {
         return Err(ErrorCode::InvalidEnum);
@@ -146,6 +148,7 @@ impl Context {
         let unit = self.client.arrays.client_active_texture;
         let a = &mut self.client.arrays;
         a.edge.enabled = false;
+        a.index.enabled = false;
         // GL 1.4+ (§2.8, InterleavedArrays): the secondary colour and fog coordinate
         // arrays are disabled too.
         a.secondary.enabled = false;
@@ -366,6 +369,7 @@ impl Context {
             gl::EDGE_FLAG_ARRAY_POINTER => a.edge.ptr,
             gl::SECONDARY_COLOR_ARRAY_POINTER => a.secondary.ptr,
             gl::FOG_COORD_ARRAY_POINTER => a.fog.ptr,
+            gl::INDEX_ARRAY_POINTER => a.index.ptr,
             gl::SELECTION_BUFFER_POINTER => self.select.buffer.map_or(0, |(addr, _)| addr),
             _ => {
                 self.record(ErrorCode::InvalidEnum);

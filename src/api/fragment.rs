@@ -142,6 +142,19 @@ impl Context {
         Ok(())
     }
 
+    /// glClearIndex: kept as the integer Mesa stores (truncated toward zero; the spec leaves
+    /// the fixed-point form to the implementation, §4.2.3).
+    pub(crate) fn clear_index(&mut self, i: f32) -> GlResult {
+        self.st.color.clear_index = if i.is_finite() { (i.trunc() as i32) as f32 } else { 0.0 };
+        Ok(())
+    }
+
+    /// glIndexMask.
+    pub(crate) fn index_mask(&mut self, m: u32) -> GlResult {
+        self.st.color.index_mask = m;
+        Ok(())
+    }
+
     /// glBlendColor: components clamped to [0, 1] (GL 2.1 §4.1.8).
     pub(crate) fn blend_color(&mut self, c: [f32; 4]) -> GlResult {
         self.st.color.blend_color = c.map(clamp01);

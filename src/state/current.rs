@@ -13,6 +13,9 @@ pub struct CurrentState {
     pub secondary: [f32; 4],
     /// GL_CURRENT_FOG_COORD (glFogCoord).
     pub fog_coord: f32,
+    /// GL_CURRENT_INDEX (glIndex): kept for queries and the attribute stack; an RGBA
+    /// context draws nothing with it.
+    pub index: f32,
     /// The current raster position (glRasterPos, glWindowPos; moved by glBitmap).
     pub raster: RasterPos,
 }
@@ -26,6 +29,7 @@ impl Default for CurrentState {
             edge_flag: true,
             secondary: [0.0, 0.0, 0.0, 1.0],
             fog_coord: 0.0,
+            index: 1.0,
             raster: RasterPos::default(),
         }
     }

@@ -380,6 +380,10 @@ pub struct ColorBufferState {
     pub blend_color: [f32; 4],
     /// LOGIC_OP_MODE (§4.1.10).
     pub logic_op: LogicOp,
+    /// INDEX_CLEAR_VALUE and INDEX_WRITEMASK: colour-index state, kept for queries and the
+    /// attribute stack (an RGBA context neither clears nor masks with them).
+    pub clear_index: f32,
+    pub index_mask: u32,
     pub color_mask: [bool; 4],
     /// Clamped to [0, 1].
     pub clear_color: [f32; 4],
@@ -405,6 +409,8 @@ impl Default for ColorBufferState {
             eq_alpha: BlendEquation::Add,
             blend_color: [0.0; 4],
             logic_op: LogicOp::COPY,
+            clear_index: 0.0,
+            index_mask: u32::MAX,
             color_mask: [true; 4],
             clear_color: [0.0; 4],
             clear_color_unclamped: [0.0; 4],
@@ -445,6 +451,9 @@ impl ColorBufferState {
             gl::DRAW_BUFFER | gl::DRAW_BUFFER0 => Got::enum_(self.draw_buffer),
             gl::READ_BUFFER => Got::enum_(self.read_buffer),
             gl::LOGIC_OP_MODE => Got::enum_(self.logic_op.to_gl()),
+            gl::INDEX_CLEAR_VALUE => Got::float(self.clear_index),
+            // A GLint, as Mesa answers (~0 reads as −1 through every glGet).
+            gl::INDEX_WRITEMASK => Got::int(self.index_mask as i32 as i64),
             _ => return None,
         })
     }

@@ -166,6 +166,8 @@ pub struct ArrayState {
     pub secondary: ArrayDesc,
     /// glFogCoordPointer (size 1).
     pub fog: ArrayDesc,
+    /// glIndexPointer (size 1): state only, never read (an RGBA context has no use for it).
+    pub index: ArrayDesc,
     pub client_active_texture: usize,
     /// ARRAY_BUFFER_BINDING (Table 6.8, vertex-array group).
     pub array_buffer: u32,
@@ -183,6 +185,7 @@ impl Default for ArrayState {
             edge: ArrayDesc::new(1, CompType::UByte),
             secondary: ArrayDesc::new(3, CompType::Float),
             fog: ArrayDesc::new(1, CompType::Float),
+            index: ArrayDesc::new(1, CompType::Float),
             client_active_texture: 0,
             array_buffer: 0,
             element_buffer: 0,
@@ -207,6 +210,8 @@ pub enum ArrayKind {
     SecondaryColor,
     /// The fog coordinate array.
     FogCoord,
+    /// The colour index array (state only).
+    Index,
 }
 
 /// The bytes of each enabled array, as the C layer found them.
@@ -243,6 +248,7 @@ impl ArraySlices<'_> {
             ArrayKind::Edge => s.edge = Some(data),
             ArrayKind::SecondaryColor => s.secondary = Some(data),
             ArrayKind::FogCoord => s.fog = Some(data),
+            ArrayKind::Index => {}
         }
         s
     }
@@ -258,6 +264,7 @@ impl ArrayState {
             ArrayKind::Edge => &self.edge,
             ArrayKind::SecondaryColor => &self.secondary,
             ArrayKind::FogCoord => &self.fog,
+            ArrayKind::Index => &self.index,
         }
     }
 
@@ -271,6 +278,7 @@ impl ArrayState {
             ArrayKind::Edge => &mut self.edge,
             ArrayKind::SecondaryColor => &mut self.secondary,
             ArrayKind::FogCoord => &mut self.fog,
+            ArrayKind::Index => &mut self.index,
         }
     }
 
@@ -321,6 +329,7 @@ impl ArrayState {
             gl::EDGE_FLAG_ARRAY => &mut self.edge.enabled,
             gl::SECONDARY_COLOR_ARRAY => &mut self.secondary.enabled,
             gl::FOG_COORD_ARRAY => &mut self.fog.enabled,
+            gl::INDEX_ARRAY => &mut self.index.enabled,
             _ => return None,
         })
     }

@@ -178,6 +178,10 @@ pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const
     with_gl(|c| c.array_pointer(ArrayKind::FogCoord, 1, ty, stride, pointer as usize));
 }
 #[no_mangle]
+pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_gl(|c| c.array_pointer(ArrayKind::Index, 1, ty, stride, pointer as usize));
+}
+#[no_mangle]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_gl(|c| c.interleaved_arrays(format, stride, pointer as usize));
 }

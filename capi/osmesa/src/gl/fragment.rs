@@ -81,6 +81,14 @@ pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
     glBlendEquation(mode)
 }
 #[no_mangle]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    with_gl(|ctx| ctx.submit(Cmd::ClearIndex(c)));
+}
+#[no_mangle]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    with_gl(|c| c.submit(Cmd::IndexMask(mask)));
+}
+#[no_mangle]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
     with_gl(|c| c.submit(Cmd::LogicOp(opcode)));
 }

@@ -6,20 +6,10 @@ use crate::types::*;
 
 crate::unsupported! {
     // GL_VERSION_1_0
-    fn glIndexd(GLdouble);
-    fn glIndexdv(*const GLdouble);
-    fn glIndexf(GLfloat);
-    fn glIndexfv(*const GLfloat);
-    fn glIndexi(GLint);
-    fn glIndexiv(*const GLint);
-    fn glIndexs(GLshort);
-    fn glIndexsv(*const GLshort);
     fn glLineStipple(GLint, GLushort);
     fn glPolygonStipple(*const GLubyte);
     fn glFeedbackBuffer(GLsizei, GLenum, *mut GLfloat);
     fn glPassThrough(GLfloat);
-    fn glClearIndex(GLfloat);
-    fn glIndexMask(GLuint);
     fn glMap1d(GLenum, GLdouble, GLdouble, GLint, GLint, *const GLdouble);
     fn glMap1f(GLenum, GLfloat, GLfloat, GLint, GLint, *const GLfloat);
     fn glMap2d(GLenum, GLdouble, GLdouble, GLint, GLint, GLdouble, GLdouble, GLint, GLint, *const GLdouble);
@@ -55,10 +45,6 @@ crate::unsupported! {
     fn glGetPixelMapuiv(GLenum, *mut GLuint);
     fn glGetPixelMapusv(GLenum, *mut GLushort);
     fn glGetPolygonStipple(*mut GLubyte);
-    // GL_VERSION_1_1
-    fn glIndexPointer(GLenum, GLsizei, *const c_void);
-    fn glIndexub(GLubyte);
-    fn glIndexubv(*const GLubyte);
     // GL_VERSION_1_2
     fn glTexImage3D(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum, *const c_void);
     fn glTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLenum, *const c_void);

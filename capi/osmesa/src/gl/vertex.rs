@@ -31,6 +31,9 @@ fn secondary<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
 fn fog_coord<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::FogCoord(ptr::raw(v, [0.0; 4])[0])
 }
+fn index<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
+    Cmd::Index(ptr::raw(v, [0.0; 4])[0])
+}
 fn tex0<T: Comp, const N: usize>(v: &[T; N]) -> Cmd {
     Cmd::TexCoord(gl::TEXTURE0, ptr::raw(v, ORIGIN))
 }
@@ -168,6 +171,12 @@ attr!(glSecondaryColor3ui, glSecondaryColor3uiv, GLuint, 3, [r, g, b], secondary
 
 attr!(glFogCoordf, glFogCoordfv, GLfloat, 1, [coord], fog_coord);
 attr!(glFogCoordd, glFogCoorddv, GLdouble, 1, [coord], fog_coord);
+// glIndex: the value as given (no normalisation, §2.7), unsigned bytes included.
+attr!(glIndexd, glIndexdv, GLdouble, 1, [c], index);
+attr!(glIndexf, glIndexfv, GLfloat, 1, [c], index);
+attr!(glIndexi, glIndexiv, GLint, 1, [c], index);
+attr!(glIndexs, glIndexsv, GLshort, 1, [c], index);
+attr!(glIndexub, glIndexubv, GLubyte, 1, [c], index);
 
 attr!(glTexCoord1s, glTexCoord1sv, GLshort, 1, [s], tex0);
 attr!(glTexCoord1i, glTexCoord1iv, GLint, 1, [s], tex0);
