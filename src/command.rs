@@ -164,6 +164,7 @@ commands! {
     PolygonMode(face: u32, mode: u32) [outside, state] => ctx.polygon_mode(face, mode),
     PolygonOffset(f: f32, u: f32) [outside, state] => ctx.polygon_offset(f, u),
     LineWidth(w: f32) [outside, state] => ctx.line_width(w),
+    LineStipple(factor: i32, pattern: u16) [outside, state] => ctx.line_stipple(factor, pattern),
     PointSize(s: f32) [outside, state] => ctx.point_size(s),
     /// `glPointParameter{f,i}[v](pname, …)`; `vector`: a …v form (only those take the
     /// attenuation's three values).

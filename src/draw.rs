@@ -31,6 +31,11 @@ struct Tri {
     v: [usize; 3],
     provoking: usize,
     boundary: [bool; 3],
+    /// Whether the line stipple counter restarts at this triangle when its edges are drawn
+    /// as lines (glPolygonMode LINE): at every independent triangle and strip or fan
+    /// triangle, at the first triangle of each quad and of a polygon (Mesa's decomposition,
+    /// which llvmpipe's unfilled polygons go through).
+    reset: bool,
 }
 
 /// How a batch of quads is split (see the module note).
@@ -40,10 +45,16 @@ pub enum QuadSplit {
     Fan,
     /// Along v1–v3: indexed draws and display-list replay.
     Indexed,
+    /// Polygons drawn as lines or points (glPolygonMode LINE / POINT on either face), which
+    /// llvmpipe sends through Mesa's draw pipeline: quads split along v1–v3 as
+    /// (0, 1, 3), (1, 2, 3), quad strips as (2i + 2, 2i, 2i + 3), (2i, 2i + 1, 2i + 3),
+    /// the stipple counter restarting once per quad (see [`Tri::reset`]).
+    Unfilled,
 }
 
 fn decompose_triangles(prim: Primitive, n: usize, split: QuadSplit, out: &mut Vec<Tri>) {
-    let t = |a, b, c, p, e: [bool; 3]| Tri { v: [a, b, c], provoking: p, boundary: e };
+    let t = |a, b, c, p, e: [bool; 3]| Tri { v: [a, b, c], provoking: p, boundary: e, reset: true };
+    let cont = |a, b, c, p, e: [bool; 3]| Tri { v: [a, b, c], provoking: p, boundary: e, reset: false };
     match prim {
         Primitive::Triangles => {
             for i in (0..n / 3 * 3).step_by(3) {
@@ -65,25 +76,31 @@ fn decompose_triangles(prim: Primitive, n: usize, split: QuadSplit, out: &mut Ve
             for i in (0..n / 4 * 4).step_by(4) {
                 if split == QuadSplit::Fan {
                     out.push(t(i, i + 1, i + 2, i + 3, [true, true, false]));
-                    out.push(t(i, i + 2, i + 3, i + 3, [false, true, true]));
+                    out.push(cont(i, i + 2, i + 3, i + 3, [false, true, true]));
                 } else {
                     out.push(t(i, i + 1, i + 3, i + 3, [true, false, true]));
-                    out.push(t(i + 1, i + 2, i + 3, i + 3, [true, true, false]));
+                    out.push(cont(i + 1, i + 2, i + 3, i + 3, [true, true, false]));
                 }
             }
         }
         Primitive::QuadStrip => {
             let mut i = 0;
             while i + 3 < n {
-                out.push(t(i, i + 1, i + 3, i + 3, [true, true, false]));
-                out.push(t(i, i + 3, i + 2, i + 3, [false, true, true]));
+                if split == QuadSplit::Unfilled {
+                    out.push(t(i + 2, i, i + 3, i + 3, [true, false, true]));
+                    out.push(cont(i, i + 1, i + 3, i + 3, [true, true, false]));
+                } else {
+                    out.push(t(i, i + 1, i + 3, i + 3, [true, true, false]));
+                    out.push(cont(i, i + 3, i + 2, i + 3, [false, true, true]));
+                }
                 i += 2;
             }
         }
         Primitive::Polygon => {
             if n >= 3 {
                 for i in 0..n - 2 {
-                    out.push(t(i + 1, i + 2, 0, 0, [true, i + 3 == n, i == 0]));
+                    let tri = if i == 0 { t } else { cont };
+                    out.push(tri(i + 1, i + 2, 0, 0, [true, i + 3 == n, i == 0]));
                 }
             }
         }
@@ -360,7 +377,6 @@ impl Context {
     }
 }
 
-/// Window position (x, y, z, 1/w) of a clip-space vertex; varyings zero.
 /// The batch's primitives of type `prim` from the clip-space vertices in `sc`, to `sink`.
 fn primitives(env: &DrawEnv, sc: &mut DrawScratch, prim: Primitive, verts: &[VertexIn], split: QuadSplit, sink: &mut dyn SpanSink) {
     match prim {
@@ -368,14 +384,21 @@ fn primitives(env: &DrawEnv, sc: &mut DrawScratch, prim: Primitive, verts: &[Ver
         Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
             sc.segs.clear();
             decompose_lines(prim, sc.clip_verts.len(), &mut sc.segs);
-            draw_lines(env, sc, sink);
+            draw_lines(env, sc, prim == Primitive::Lines, sink);
         }
         _ => {
             sc.codes.clear();
             sc.codes.extend(sc.clip_verts.iter().map(clip::outcode));
             // llvmpipe splits every quad of a batch along v1–v3 once any vertex of the
             // batch needs clipping (its clipping pipeline decomposes quads that way).
-            let split = if prim == Primitive::Quads && sc.codes.iter().any(|&c| c != 0) { QuadSplit::Indexed } else { split };
+            let p = &env.st.polygon;
+            let split = if p.mode(true) != PolygonFill::Fill || p.mode(false) != PolygonFill::Fill {
+                QuadSplit::Unfilled
+            } else if prim == Primitive::Quads && sc.codes.iter().any(|&c| c != 0) {
+                QuadSplit::Indexed
+            } else {
+                split
+            };
             sc.tris.clear();
             decompose_triangles(prim, sc.clip_verts.len(), split, &mut sc.tris);
             draw_tris(env, sc, sink);
@@ -383,6 +406,7 @@ fn primitives(env: &DrawEnv, sc: &mut DrawScratch, prim: Primitive, verts: &[Ver
     }
 }
 
+/// Window position (x, y, z, 1/w) of a clip-space vertex; varyings zero.
 fn win_pos(d: &Derived, v: &ClipVertex) -> WinVertex {
     let [x, y, z, w] = v.clip;
     let iw = 1.0 / w;
@@ -508,10 +532,18 @@ fn eye_length(e: glam::Vec4) -> f32 {
     if e.w == 0.0 { l } else { l / e.w.abs() }
 }
 
-fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
+fn draw_lines(env: &DrawEnv, sc: &DrawScratch, independent: bool, sink: &mut dyn SpanSink) {
     let d = env.d;
     let (mask, width, n_var, rect, flat) = (d.user_clip_mask, env.st.line.draw_width(), d.n_var, d.clip_rect, d.flat);
+    // Line stipple (§3.4.2, raster/stipple.rs): the counter starts with the primitive and
+    // again with each segment of GL_LINES.
+    let mut stipple = stipple_of(env);
     for &(ia, ib) in &sc.segs {
+        if independent {
+            if let Some(s) = &mut stipple {
+                s.reset();
+            }
+        }
         let (a, b) = (&sc.clip_verts[ia], &sc.clip_verts[ib]);
         if let Some(h) = env.hits {
             // Selection clips against the whole view volume (§5.2, §2.12).
@@ -525,8 +557,17 @@ fn draw_lines(env: &DrawEnv, sc: &DrawScratch, sink: &mut dyn SpanSink) {
         let provoking = &sc.clip_verts[ib];
         let fs = flat.then_some(provoking);
         let (wa, wb) = (to_window(d, &a, false, fs), to_window(d, &b, false, fs));
-        draw_line_in(d, &wa, &wb, width, n_var, &rect, sink);
+        match &mut stipple {
+            Some(s) => s.segment(&wa, &wb, |p, q| draw_line_in(d, p, q, width, n_var, &rect, sink)),
+            None => draw_line_in(d, &wa, &wb, width, n_var, &rect, sink),
+        }
     }
+}
+
+/// The line stipple of the state, when LINE_STIPPLE is enabled.
+fn stipple_of(env: &DrawEnv) -> Option<raster::stipple::Stipple> {
+    let l = &env.st.line;
+    env.st.enables.line_stipple.then(|| raster::stipple::Stipple::new(l.stipple_pattern, l.stipple_factor))
 }
 
 fn draw_tris(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
@@ -541,6 +582,8 @@ crate::simd::multiversion! {
 #[inline(always)]
 fn draw_tris_body(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) {
     let mask = env.d.user_clip_mask;
+    // The line stipple counter of edges drawn as lines, carried from triangle to triangle.
+    let mut stipple = stipple_of(env);
     // `sc.codes` holds every vertex's outcode (draw_batch).
     for k in 0..sc.tris.len() {
         let t = sc.tris[k];
@@ -552,7 +595,8 @@ fn draw_tris_body(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) 
         }
         if codes[0] | codes[1] | codes[2] == 0 {
             let edge = [vs[0].edge & t.boundary[0], vs[1].edge & t.boundary[1], vs[2].edge & t.boundary[2]];
-            draw_polygon(env, &mut sc.win, 3, |i| vs[i], |i| edge[i], provoking, sink);
+            let edges = Edges { flag: |i| edge[i], reset: t.reset, clipped: false };
+            draw_polygon(env, &mut sc.win, 3, |i| vs[i], edges, &mut stipple, provoking, sink);
             continue;
         }
         sc.poly_in.clear();
@@ -567,12 +611,25 @@ fn draw_tris_body(env: &DrawEnv, sc: &mut DrawScratch, sink: &mut dyn SpanSink) 
             continue;
         }
         let out = &sc.poly_out;
-        draw_polygon(env, &mut sc.win, out.len(), |i| &out[i], |i| out[i].edge, provoking, sink);
+        let edges = Edges { flag: |i| out[i].edge, reset: true, clipped: true };
+        draw_polygon(env, &mut sc.win, out.len(), |i| &out[i], edges, &mut stipple, provoking, sink);
     }
 }
 
+/// How a polygon's edges are drawn in glPolygonMode LINE / POINT: `flag(i)` for edge i → i+1
+/// (and vertex i), and for line stipple whether the counter restarts with this polygon and
+/// whether it came out of the clipper. As Mesa's unfilled stage: an unclipped triangle's
+/// edges in the order 2→0, 0→1, 1→2; a clipped polygon's (which Mesa's clipper fans from
+/// its first vertex, restarting the counter) 0→1, 1→2, …, (n−1)→0.
+struct Edges<F: Fn(usize) -> bool> {
+    flag: F,
+    reset: bool,
+    clipped: bool,
+}
+
 /// A convex polygon in clip space (inside the view volume) of `n` vertices `vert(i)` with
-/// edge flags `edge(i)`: facing, culling, polygon mode, then triangles fanned from vertex 0.
+/// edge flags `edges.flag(i)`: facing, culling, polygon mode, then triangles fanned from
+/// vertex 0.
 /// Each window position is computed once; the varyings are packed when the face (and so
 /// the colours) is known.
 #[allow(clippy::too_many_arguments)]
@@ -581,10 +638,12 @@ fn draw_polygon<'v>(
     win: &mut Vec<WinVertex>,
     n: usize,
     vert: impl Fn(usize) -> &'v ClipVertex,
-    edge: impl Fn(usize) -> bool,
+    edges: Edges<impl Fn(usize) -> bool>,
+    stipple: &mut Option<raster::stipple::Stipple>,
     provoking: &ClipVertex,
     sink: &mut dyn SpanSink,
 ) {
+    let edge = &edges.flag;
     let (st, d) = (env.st, env.d);
     win.clear();
     win.extend((0..n).map(|i| win_pos(d, vert(i))));
@@ -661,13 +720,20 @@ fn draw_polygon<'v>(
             // (the eye position from the clip position) and sprites.
             let size = st.point.draw_size();
             let sprite = if is_line { None } else { sprite_of(env) };
-            for i in 0..n {
+            if let (true, Some(s)) = (edges.reset, stipple.as_mut()) {
+                s.reset();
+            }
+            for k in 0..n {
+                let i = if edges.clipped { k } else { (k + n - 1) % n };
                 if !edge(i) {
                     continue;
                 }
                 if is_line {
                     let j = (i + 1) % n;
-                    draw_line_in(d, &win[i], &win[j], width, n_var, &rect, sink);
+                    match stipple {
+                        Some(s) => s.segment(&win[i], &win[j], |p, q| draw_line_in(d, p, q, width, n_var, &rect, sink)),
+                        None => draw_line_in(d, &win[i], &win[j], width, n_var, &rect, sink),
+                    }
                 } else {
                     let size = match &env.inv_projection {
                         Some(ip) => {

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-/// Compile `rig/tests/c/<name>.c` for the test binary `exe` (target/<profile>/…); returns
+/// Compile `rig/tests/c/<name>.c` for the test binary `exe` (in `target/<profile>/`); returns
 /// the program.
 pub fn build(exe: &Path, name: &str) -> Result<PathBuf, String> {
     let lib = impls::glemu_lib_dir(&impls::profile_dir(exe))?;

@@ -644,7 +644,7 @@ macro_rules! program_tests {
     };
 }
 
-program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_fbo_targets, osm_shadow, osm_msaa, osm_srgb, osm_logicop);
+program_tests!(osm_lit, osm_arrays, osm_blend, osm_formats, osm_vbo, osm_occlusion, osm_fbo, osm_fbo_targets, osm_shadow, osm_msaa, osm_srgb, osm_logicop, osm_stipple);
 
 /// osm_logicop's 16-bit and float buffers (XOR with blending also enabled): the stored values
 /// equal llvmpipe's — the operation on unorm16 values with llvmpipe's conversion of the

@@ -41,6 +41,9 @@ fn restore_enables(mask: u32, cur: &mut Enables, saved: &Enables) {
         cur.light = saved.light;
         cur.color_material = saved.color_material;
     }
+    if mask & gl::LINE_BIT != 0 {
+        cur.line_stipple = saved.line_stipple;
+    }
     if mask & gl::POINT_BIT != 0 {
         // Table 6.12: POINT_SPRITE's attribute group is point/enable.
         cur.point_sprite = saved.point_sprite;

@@ -61,6 +61,14 @@ impl Context {
         Ok(())
     }
 
+    /// glLineStipple: the factor clamped to [1, 256] (§3.4.2).
+    pub(crate) fn line_stipple(&mut self, factor: i32, pattern: u16) -> GlResult {
+        self.st.line.stipple_factor = factor.clamp(1, 256);
+        self.st.line.stipple_pattern = pattern;
+        self.touch(Dirty::RASTER);
+        Ok(())
+    }
+
     /// glPointSize: GL_INVALID_VALUE for size ≤ 0.
     /// glPointParameter{f,i}[v] (§3.4): POINT_SIZE_MIN, POINT_SIZE_MAX and
     /// POINT_FADE_THRESHOLD_SIZE (negative → INVALID_VALUE), POINT_DISTANCE_ATTENUATION

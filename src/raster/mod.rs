@@ -15,6 +15,7 @@ pub mod bitmap;
 pub mod edge;
 pub mod line;
 pub mod point;
+pub mod stipple;
 pub mod triangle;
 
 /// Varying slots of a window vertex. Colours are already front/back selected.

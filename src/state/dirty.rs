@@ -75,6 +75,7 @@ impl Dirty {
             gl::STENCIL_TEST => Dirty::STENCIL_BUFFER,
             gl::SCISSOR_TEST => Dirty::SCISSOR,
             gl::CULL_FACE
+            | gl::LINE_STIPPLE
             | gl::POLYGON_OFFSET_FILL
             | gl::POLYGON_OFFSET_LINE
             | gl::POLYGON_OFFSET_POINT

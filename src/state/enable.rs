@@ -1,6 +1,6 @@
 //! The GL_ENABLE_BIT group: every capability glEnable/glDisable/glIsEnabled know.
 //!
-//! Capabilities of features glemu does not render (line/polygon stipple and smoothing,
+//! Capabilities of features glemu does not render (polygon stipple, smoothing,
 //! evaluator maps, …) are not listed: glEnable of them records
 //! GL_INVALID_ENUM instead of drawing a silently wrong picture.
 
@@ -36,6 +36,8 @@ pub struct Enables {
     pub color_sum: bool,
     pub cull_face: bool,
     pub depth_test: bool,
+    /// LINE_STIPPLE (§3.4.2).
+    pub line_stipple: bool,
     pub dither: bool,
     pub fog: bool,
     pub light: [bool; MAX_LIGHTS],
@@ -71,6 +73,7 @@ impl Default for Enables {
             color_sum: false,
             cull_face: false,
             depth_test: false,
+            line_stipple: false,
             dither: true,
             fog: false,
             light: [false; MAX_LIGHTS],
@@ -112,6 +115,7 @@ impl Enables {
             gl::COLOR_SUM => &mut self.color_sum,
             gl::CULL_FACE => &mut self.cull_face,
             gl::DEPTH_TEST => &mut self.depth_test,
+            gl::LINE_STIPPLE => &mut self.line_stipple,
             gl::DITHER => &mut self.dither,
             gl::FOG => &mut self.fog,
             c if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&c) => {

@@ -93,7 +93,7 @@ impl PointState {
 pub struct LineState {
     /// glLineWidth as given (clamped to the supported range when drawing).
     pub width: f32,
-    /// glLineStipple pattern and repeat factor (stored; stippling is not rendered).
+    /// glLineStipple pattern and repeat factor (§3.4.2; `raster/stipple.rs`).
     pub stipple_pattern: u16,
     pub stipple_factor: i32,
 }

@@ -45,6 +45,7 @@ gl_enum! {
         AlphaTest = ALPHA_TEST, Blend = BLEND,
         ClipPlane0 = CLIP_PLANE0, ClipPlane1 = CLIP_PLANE1, ClipPlane2 = CLIP_PLANE2,
         ClipPlane3 = CLIP_PLANE3, ClipPlane4 = CLIP_PLANE4, ClipPlane5 = CLIP_PLANE5,
+        ColorLogicOp = COLOR_LOGIC_OP, IndexLogicOp = INDEX_LOGIC_OP, LineStipple = LINE_STIPPLE,
         ColorMaterial = COLOR_MATERIAL, ColorSum = COLOR_SUM, CullFace = CULL_FACE,
         DepthTest = DEPTH_TEST, Dither = DITHER, Fog = FOG,
         Light0 = LIGHT0, Light1 = LIGHT1, Light2 = LIGHT2, Light3 = LIGHT3,
@@ -517,7 +518,7 @@ mod tests {
             assert_eq!(Filter::try_from(u32::from(f)), Ok(f));
         }
         assert_eq!(u32::from(Primitive::QuadStrip), gl::QUAD_STRIP);
-        assert_eq!(Capability::try_from(gl::LINE_STIPPLE), Err(ErrorCode::InvalidEnum), "not implemented: not nameable");
+        assert_eq!(Capability::try_from(gl::POLYGON_STIPPLE), Err(ErrorCode::InvalidEnum), "not implemented: not nameable");
         assert_eq!(Func::try_from(gl::TRIANGLES), Err(ErrorCode::InvalidEnum));
         assert_eq!(u32::from(ClearMask::COLOR | ClearMask::DEPTH), gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
     }

@@ -15,7 +15,8 @@ fn invalid_enums() {
     assert_eq!(run(&mut c, &[Cmd::ShadeModel(gl::LINE)]), gl::INVALID_ENUM);
     assert_eq!(run(&mut c, &[Cmd::Hint(gl::FOG_HINT, gl::ONE)]), gl::INVALID_ENUM);
     // Features glemu does not render are refused, not drawn wrong.
-    assert_eq!(run(&mut c, &[Cmd::Enable(gl::LINE_STIPPLE)]), gl::INVALID_ENUM);
+    assert_eq!(run(&mut c, &[Cmd::Enable(gl::LINE_SMOOTH)]), gl::INVALID_ENUM);
+    assert_eq!(run(&mut c, &[Cmd::Enable(gl::LINE_STIPPLE)]), gl::NO_ERROR, "line stipple is drawn (§3.4.2)");
     assert_eq!(run(&mut c, &[Cmd::Enable(gl::POLYGON_STIPPLE)]), gl::INVALID_ENUM);
     assert_eq!(run(&mut c, &[Cmd::Enable(gl::COLOR_LOGIC_OP)]), gl::NO_ERROR, "logic ops are drawn (§4.1.10)");
     assert_eq!(run(&mut c, &[Cmd::LogicOp(gl::CLEAR - 1)]), gl::INVALID_ENUM);

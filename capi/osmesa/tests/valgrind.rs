@@ -160,6 +160,12 @@ fn osm_logicop_is_clean_under_memcheck() {
     memcheck("osm_logicop");
 }
 
+/// Stippled lines, strips, loops, wide and smooth lines, polygon edges and perspective.
+#[test]
+fn osm_stipple_is_clean_under_memcheck() {
+    memcheck("osm_stipple");
+}
+
 /// Depth textures rendered into through a framebuffer (their texels lent to it and given
 /// back) and copied from the window's depth buffer, then compared while sampled.
 #[test]
@@ -184,5 +190,5 @@ fn every_example_is_checked() {
         })
         .collect();
     found.sort();
-    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_fbo_targets", "osm_formats", "osm_lit", "osm_logicop", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_vbo"], "update tests/valgrind.rs");
+    assert_eq!(found, ["osm_arrays", "osm_blend", "osm_fbo", "osm_fbo_targets", "osm_formats", "osm_lit", "osm_logicop", "osm_msaa", "osm_occlusion", "osm_shadow", "osm_srgb", "osm_stipple", "osm_vbo"], "update tests/valgrind.rs");
 }

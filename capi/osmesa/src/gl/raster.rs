@@ -23,6 +23,10 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     with_gl(|c| c.submit(Cmd::PolygonOffset(factor, units)));
 }
 #[no_mangle]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_gl(|c| c.submit(Cmd::LineStipple(factor, pattern)));
+}
+#[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
     with_gl(|c| c.submit(Cmd::LineWidth(width)));
 }

@@ -6,7 +6,6 @@ use crate::types::*;
 
 crate::unsupported! {
     // GL_VERSION_1_0
-    fn glLineStipple(GLint, GLushort);
     fn glPolygonStipple(*const GLubyte);
     fn glFeedbackBuffer(GLsizei, GLenum, *mut GLfloat);
     fn glPassThrough(GLfloat);
