@@ -155,10 +155,7 @@ struct DrawEnv<'a> {
 
 /// A selection hit at window depth `z` into `h`.
 fn add_hit(h: &std::cell::Cell<Option<(f32, f32)>>, z: f32) {
-    h.set(Some(match h.get() {
-        Some((lo, hi)) => (lo.min(z), hi.max(z)),
-        None => (z, z),
-    }));
+    h.set(crate::select::widen(h.get(), z));
 }
 
 /// The sink of selection mode: no fragments.

@@ -59,14 +59,19 @@ pub fn depth_word(z: f32) -> u32 {
     }
 }
 
+/// The least and greatest depth of `range` and `z`.
+pub fn widen(range: Option<(f32, f32)>, z: f32) -> Option<(f32, f32)> {
+    Some(match range {
+        Some((lo, hi)) => (lo.min(z), hi.max(z)),
+        None => (z, z),
+    })
+}
+
 impl Selection {
     /// A hit at window depth `z`.
     pub fn hit(&mut self, z: f32) {
         let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-        self.hit = Some(match self.hit {
-            Some((lo, hi)) => (lo.min(z), hi.max(z)),
-            None => (z, z),
-        });
+        self.hit = widen(self.hit, z);
     }
 
     fn word(&mut self, w: u32) {

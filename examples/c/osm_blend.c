@@ -24,7 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <GL/osmesa.h>
-#include "ppm.h"
+#include "osm_run.h"
 
 #define WIDTH  256
 #define HEIGHT 256
@@ -213,47 +213,14 @@ static void draw(void)
     points();
 }
 
+/* The picture: draw() and nothing else of its own to check. */
+static int scene(void)
+{
+    draw();
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    OSMesaContext ctx;
-    unsigned char *buffer;
-    GLenum err;
-
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s OUT.pam\n", argv[0]);
-        return 2;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
-    if (ctx == NULL) {
-        fprintf(stderr, "OSMesaCreateContextExt failed\n");
-        return 1;
-    }
-    buffer = (unsigned char *) malloc((size_t) WIDTH * HEIGHT * 4);
-    if (buffer == NULL) {
-        fprintf(stderr, "out of memory\n");
-        return 1;
-    }
-    if (!OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {
-        fprintf(stderr, "OSMesaMakeCurrent failed\n");
-        return 1;
-    }
-    fprintf(stderr, "renderer: %s\n", (const char *) glGetString(GL_RENDERER));
-    fprintf(stderr, "version: %s\n", (const char *) glGetString(GL_VERSION));
-
-    draw();
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned) err);
-        return 1;
-    }
-
-    /* The client buffer is current after glFinish; rows are bottom-up
-     * (OSMESA_Y_UP defaults to 1). */
-    if (write_image(argv[1], buffer, WIDTH, HEIGHT, 4, (long) WIDTH * 4, 1) != 0) {
-        return 1;
-    }
-    OSMesaDestroyContext(ctx);
-    free(buffer);
-    return 0;
+    return osm_run(argc, argv, WIDTH, HEIGHT, 24, 8, scene);
 }

@@ -32,7 +32,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <GL/osmesa.h>
-#include "ppm.h"
+#include "osm_run.h"
 
 #define WIDTH  256
 #define HEIGHT 320
@@ -189,47 +189,18 @@ static int wide(GLenum type)
     return glGetError() != GL_NO_ERROR;
 }
 
+/* The picture and its checks. */
+static int scene(void)
+{
+    draw();
+    return failures;
+}
+
 int main(int argc, char **argv)
 {
-    OSMesaContext ctx;
-    unsigned char *buffer;
-    GLenum err;
-
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s OUT.pam\n", argv[0]);
-        return 2;
+    int status = osm_run(argc, argv, WIDTH, HEIGHT, 0, 0, scene);
+    if (status != 0) {
+        return status;
     }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
-    if (ctx == NULL) {
-        fprintf(stderr, "OSMesaCreateContextExt failed\n");
-        return 1;
-    }
-    buffer = (unsigned char *) malloc((size_t) WIDTH * HEIGHT * 4);
-    if (buffer == NULL) {
-        fprintf(stderr, "out of memory\n");
-        return 1;
-    }
-    if (!OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {
-        fprintf(stderr, "OSMesaMakeCurrent failed\n");
-        return 1;
-    }
-    fprintf(stderr, "renderer: %s\n", (const char *) glGetString(GL_RENDERER));
-    fprintf(stderr, "version: %s\n", (const char *) glGetString(GL_VERSION));
-
-    draw();
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned) err);
-        return 1;
-    }
-    if (failures != 0) {
-        return 1;
-    }
-    if (write_image(argv[1], buffer, WIDTH, HEIGHT, 4, (long) WIDTH * 4, 1) != 0) {
-        return 1;
-    }
-    OSMesaDestroyContext(ctx);
-    free(buffer);
     return wide(GL_UNSIGNED_SHORT) | wide(GL_FLOAT);
 }

@@ -9,11 +9,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-/// Compile `rig/tests/c/<name>.c` for the test binary `exe` (in `target/<profile>/`); returns
-/// the program.
-pub fn build(exe: &Path, name: &str) -> Result<PathBuf, String> {
-    let lib = impls::glemu_lib_dir(&impls::profile_dir(exe))?;
-    let dir = impls::target_dir(exe).join("probes");
+/// Compile `rig/tests/c/<name>.c` for the running test binary (its `target/<profile>/`);
+/// returns the program.
+pub fn build(name: &str) -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let lib = impls::glemu_lib_dir(&impls::profile_dir(&exe))?;
+    let dir = impls::target_dir(&exe).join("probes");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let bin = dir.join(format!("{name}.{}", std::process::id()));
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -32,16 +33,17 @@ pub fn build(exe: &Path, name: &str) -> Result<PathBuf, String> {
     Ok(bin)
 }
 
-/// Run probe `bin` (built by [`build`] for `exe`) on Mesa's `driver` ("llvmpipe",
-/// "softpipe"; the library path cleared) or, with None, on glemu; its stdout.
-pub fn run(exe: &Path, bin: &Path, driver: Option<&str>) -> Result<String, String> {
+/// Run probe `bin` (built by [`build`]) on Mesa's `driver` ("llvmpipe", "softpipe"; the
+/// library path cleared) or, with None, on glemu; its stdout lines.
+pub fn run(bin: &Path, driver: Option<&str>) -> Result<Vec<String>, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut cmd = Command::new(bin);
     for k in ["LD_LIBRARY_PATH", "LD_PRELOAD", "GALLIUM_DRIVER"] {
         cmd.env_remove(k);
     }
     match driver {
         Some(d) => cmd.env("GALLIUM_DRIVER", d),
-        None => cmd.env("LD_LIBRARY_PATH", impls::glemu_lib_dir(&impls::profile_dir(exe))?),
+        None => cmd.env("LD_LIBRARY_PATH", impls::glemu_lib_dir(&impls::profile_dir(&exe))?),
     };
     let o = run_with_timeout(cmd, Duration::from_secs(60))?;
     let stderr = String::from_utf8_lossy(&o.stderr);
@@ -53,5 +55,14 @@ pub fn run(exe: &Path, bin: &Path, driver: Option<&str>) -> Result<String, Strin
     if !renderer.contains(want) || (driver.is_some() && renderer.contains("glemu")) {
         return Err(format!("{want} expected, GL_RENDERER is {renderer:?}"));
     }
-    String::from_utf8(o.stdout).map_err(|e| e.to_string())
+    let out = String::from_utf8(o.stdout).map_err(|e| e.to_string())?;
+    Ok(out.lines().map(str::to_string).collect())
+}
+
+/// [`run`]'s lines as "key: value" pairs, split at the first ':' (the value as printed).
+pub fn run_keyed(bin: &Path, driver: Option<&str>) -> Result<std::collections::BTreeMap<String, String>, String> {
+    run(bin, driver)?
+        .iter()
+        .map(|l| l.split_once(':').map(|(k, v)| (k.to_string(), v.to_string())).ok_or_else(|| format!("no ':' in {l:?}")))
+        .collect()
 }

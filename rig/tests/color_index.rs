@@ -16,13 +16,12 @@
 use glemu_rig::probe;
 
 fn run(bin: &std::path::Path, driver: Option<&str>) -> Vec<String> {
-    let exe = std::env::current_exe().unwrap();
-    probe::run(&exe, bin, driver).unwrap_or_else(|e| panic!("{e}")).lines().map(str::to_string).collect()
+    probe::run(bin, driver).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
 fn colour_index_state_as_mesa_but_for_the_recorded_divergences() {
-    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_index").unwrap_or_else(|e| panic!("{e}"));
+    let bin = probe::build("osm_index").unwrap_or_else(|e| panic!("{e}"));
     let ours = run(&bin, None);
     for driver in ["llvmpipe", "softpipe"] {
         let mesa = run(&bin, Some(driver));

@@ -15,16 +15,10 @@
 use glemu_rig::probe;
 use std::collections::BTreeMap;
 
-/// The program's lines by case, on Mesa's `driver` or (None) on glemu.
+/// The program's lines by case (values trimmed), on Mesa's `driver` or (None) on glemu.
 fn run(bin: &std::path::Path, driver: Option<&str>) -> BTreeMap<String, String> {
-    let exe = std::env::current_exe().unwrap();
-    let out = probe::run(&exe, bin, driver).unwrap_or_else(|e| panic!("{e}"));
-    out.lines()
-        .map(|l| {
-            let (k, v) = l.split_once(':').unwrap();
-            (k.to_string(), v.trim().to_string())
-        })
-        .collect()
+    let lines = probe::run_keyed(bin, driver).unwrap_or_else(|e| panic!("{e}"));
+    lines.into_iter().map(|(k, v)| (k, v.trim().to_string())).collect()
 }
 
 const WHITE: &str = "diffuse 1.000 1.000 1.000; pixel 255 255 255; error 0x0";
@@ -34,7 +28,7 @@ const TRACKED: &str = "diffuse 0.250 0.500 0.750; pixel 64 128 191; error 0x0";
 
 #[test]
 fn enabling_color_material_takes_the_current_colour() {
-    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_colormat").unwrap_or_else(|e| panic!("{e}"));
+    let bin = probe::build("osm_colormat").unwrap_or_else(|e| panic!("{e}"));
     let ours = run(&bin, None);
     // (case, glemu = the spec, Mesa 22.3)
     let cases = [

@@ -19,14 +19,7 @@ use std::collections::BTreeMap;
 /// The program's lines by their key (the text before the first ':'), on Mesa's llvmpipe
 /// (`mesa`) or on glemu.
 fn run(bin: &std::path::Path, mesa: bool) -> BTreeMap<String, String> {
-    let exe = std::env::current_exe().unwrap();
-    let out = probe::run(&exe, bin, mesa.then_some("llvmpipe")).unwrap_or_else(|e| panic!("{e}"));
-    out.lines()
-        .map(|l| {
-            let (k, v) = l.split_once(':').unwrap();
-            (k.to_string(), v.to_string())
-        })
-        .collect()
+    probe::run_keyed(bin, mesa.then_some("llvmpipe")).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The bytes after "first pixel", grouped into channels of `size` bytes.
@@ -49,7 +42,7 @@ fn rows(line: &str) -> &str {
 
 #[test]
 fn every_format_and_type_as_mesa_takes_it() {
-    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_matrix").unwrap_or_else(|e| panic!("{e}"));
+    let bin = probe::build("osm_matrix").unwrap_or_else(|e| panic!("{e}"));
     let mesa = run(&bin, true);
     let glemu = run(&bin, false);
     let _ = std::fs::remove_file(&bin);

@@ -15,14 +15,12 @@ use glemu_rig::probe;
 
 /// The program's lines on Mesa's `driver` or (None) on glemu.
 fn run(bin: &std::path::Path, driver: Option<&str>) -> Vec<String> {
-    let exe = std::env::current_exe().unwrap();
-    let out = probe::run(&exe, bin, driver).unwrap_or_else(|e| panic!("{e}"));
-    out.lines().map(str::to_string).collect()
+    probe::run(bin, driver).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
 fn selection_as_mesa_but_for_the_recorded_divergences() {
-    let bin = probe::build(&std::env::current_exe().unwrap(), "osm_select").unwrap_or_else(|e| panic!("{e}"));
+    let bin = probe::build("osm_select").unwrap_or_else(|e| panic!("{e}"));
     let ours = run(&bin, None);
     for driver in ["llvmpipe", "softpipe"] {
         let mesa = run(&bin, Some(driver));

@@ -88,11 +88,9 @@ impl ColorOut for WideOut {
             (None, Some(bk)) => blend(bk, s, old, w.blend_color),
             (None, None) => s,
         };
-        // A 16-bit buffer takes the fragment's value as llvmpipe converts it (the store's own
-        // rounding then keeps it: k / 65535 converts back to k).
-        let v = if w.store.is_unorm16() { v.map(|x| unorm16_fragment(x) as f32 / 65535.0) } else { v };
+        // Masked channels keep the stored value, which converts back to itself.
         let v = std::array::from_fn(|ch| if w.mask[ch] { v[ch] } else { old[ch] });
-        fb.wide[i] = w.store.apply(v);
+        fb.wide[i] = w.store.apply_fragment(v);
     }
 }
 

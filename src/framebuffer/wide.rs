@@ -160,12 +160,22 @@ impl Store {
     pub fn is_unorm16(&self) -> bool {
         self.unorm16
     }
-    /// The value the buffer holds after writing `v`.
+    /// The value the buffer holds after writing `v` (a clear colour, client or blitted data).
     #[inline(always)]
     pub fn apply(&self, v: [f32; 4]) -> [f32; 4] {
+        self.store_with(v, unorm16)
+    }
+    /// The value the buffer holds after a fragment writes `v`: 16-bit buffers convert it as
+    /// llvmpipe's fragment shader does ([`unorm16_fragment`]).
+    #[inline(always)]
+    pub fn apply_fragment(&self, v: [f32; 4]) -> [f32; 4] {
+        self.store_with(v, unorm16_fragment)
+    }
+    #[inline(always)]
+    fn store_with(&self, v: [f32; 4], to16: fn(f32) -> u16) -> [f32; 4] {
         let mut o = v;
         if self.unorm16 {
-            o = v.map(|c| unorm16(c) as f32 / 65535.0);
+            o = v.map(|c| to16(c) as f32 / 65535.0);
         } else if self.clamp {
             o = v.map(crate::fragment::convert::sat01);
         }
