@@ -10,6 +10,7 @@ mod draw_buffers;
 mod errors;
 mod external;
 mod gl14;
+mod framebuffer_drawing;
 mod framebuffers;
 mod lists;
 mod multisample;
